@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(tuner VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TUNER_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TUNER_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+
+include(GNUInstallDirs)
+
+# The engine API version: a plugin built against another one is refused at load time.
+set(TUNER_API_VERSION 1)
+
+# Build-tree layout mirrors the install tree, so the binary finds its plugins the same way in both:
+# <prefix>/bin/tuner and <prefix>/lib/tuner/plugins/*.so.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+set(TUNER_PLUGIN_SUBDIR ${CMAKE_INSTALL_LIBDIR}/tuner/plugins)
+set(TUNER_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/${TUNER_PLUGIN_SUBDIR})
+set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+include(cmake/TunerPlugin.cmake)
+
+add_subdirectory(core)
+add_subdirectory(plugins)
+add_subdirectory(optimizers)
+add_subdirectory(tools)
+
+if(TUNER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TUNER_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

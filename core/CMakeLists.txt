@@ -1,0 +1,21 @@
+# The shared core library: interfaces, registry, episode runner, metrics, evaluator, math helpers.
+# Plugins link it so every interface type has exactly one typeinfo in the process.
+file(GLOB TUNER_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(tuner_core SHARED ${TUNER_CORE_SOURCES})
+add_library(tuner::core ALIAS tuner_core)
+target_include_directories(tuner_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(tuner_core PUBLIC cxx_std_20)
+target_compile_definitions(tuner_core PRIVATE BOOST_DLL_USE_STD_FS
+  TUNER_PLUGIN_SUBDIR="${TUNER_PLUGIN_SUBDIR}")
+target_link_libraries(tuner_core
+  PUBLIC Boost::headers
+  PRIVATE Eigen3::Eigen TBB::tbb Boost::filesystem nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+set_target_properties(tuner_core PROPERTIES OUTPUT_NAME tuner-core
+  VERSION ${PROJECT_VERSION} SOVERSION ${TUNER_API_VERSION})
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(tuner_core PRIVATE -Wall -Wextra -Wpedantic)
+endif()
+install(TARGETS tuner_core EXPORT tunerTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/tuner DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,61 @@
+#pragma once
+// Evaluating a batch of candidates: one episode per (candidate, scenario) pair.
+//
+// The evaluator is a backend behind an interface: oneTBB on one machine now, a distributed
+// backend later, taking the same batches without the optimizers knowing. Every backend must give
+// results that depend only on the inputs: each task writes its own preallocated slot, and the
+// per-candidate costs are combined serially afterwards.
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "tuner/controller.hpp"
+#include "tuner/episode.hpp"
+#include "tuner/objective.hpp"
+#include "tuner/optimizer.hpp"
+#include "tuner/plant.hpp"
+#include "tuner/scenario.hpp"
+
+namespace tuner {
+
+struct ScenarioCase {
+  Scenario scenario;
+  std::shared_ptr<const Plant> plant;  // the plant under this scenario's conditions
+};
+
+// Everything an episode needs besides the gains; shared read-only by all tasks.
+struct EvaluationProblem {
+  std::shared_ptr<const ControllerFactory> controller;
+  std::shared_ptr<const Plant> model;  // the controller's model of the plant
+  std::vector<ScenarioCase> cases;
+  Objective objective;
+};
+
+struct BatchResult {
+  std::vector<EpisodeResult> episodes;  // candidate-major: episodes[i * cases + j]
+  std::vector<double> costs;            // one per candidate
+  std::size_t steps = 0;                // integration steps over the batch
+};
+
+// One episode of one candidate in one scenario; exceptions become a failed result.
+EpisodeResult evaluate_episode(const EvaluationProblem& problem, std::span<const double> gains,
+                               const ScenarioCase& scenario_case, TrajectorySink* sink = nullptr);
+
+// The serial reduction shared by every backend: per-candidate costs from the episodes.
+void combine_costs(const EvaluationProblem& problem, BatchResult& result);
+
+class Evaluator {
+ public:
+  virtual ~Evaluator();
+  virtual void evaluate_batch(const EvaluationProblem& problem, const Batch& candidates,
+                              BatchResult& result) = 0;
+  virtual std::string backend() const = 0;
+  virtual int threads() const = 0;
+};
+
+// oneTBB backend on a task arena of `threads` threads (0: all cores).
+std::unique_ptr<Evaluator> make_tbb_evaluator(int threads);
+
+}  // namespace tuner

@@ -1,0 +1,53 @@
+#pragma once
+// Metrics of an episode (DESIGN.md section 4), accumulated sample by sample without allocating.
+#include <cstddef>
+#include <optional>
+
+namespace tuner {
+
+struct EpisodeMetrics {
+  double ise = 0.0;        // integral of e_x^2 dt (m^2 s)
+  double iae = 0.0;        // integral of |e_x| dt (m s)
+  double itae = 0.0;       // integral of t |e_x| dt (m s^2)
+  double ise_theta = 0.0;  // integral of theta^2 dt (rad^2 s)
+  // 2 % settling time and overshoot (percent of the step), only for step references. The
+  // settling time is the first sample time after which every sample stays within 2 % of the step
+  // size of the target; empty when the last sample is still outside (it never settled).
+  std::optional<double> settling_time;  // s
+  std::optional<double> overshoot;      // %
+  double max_abs_theta = 0.0;           // rad
+  double control_effort = 0.0;          // integral of Va^2 dt (V^2 s)
+  double max_abs_u = 0.0;               // V
+  double total_variation_u = 0.0;       // sum |Va_k - Va_{k-1}| (V): chattering
+  double final_abs_error = 0.0;         // |e_x| at the last sample (m)
+};
+
+// Errors are integrated with the trapezoidal rule over the samples t_k; the voltage, held over
+// each step, exactly (Va_k^2 dt per step).
+class MetricsAccumulator {
+ public:
+  // For a step reference: its final value and its size (final minus initial x_d), which set the
+  // settling band and the overshoot; nullopt for references that are no step.
+  MetricsAccumulator(std::optional<double> step_target, std::optional<double> step_size);
+
+  // One sample at t_k: position error, position, tilt and the voltage held from t_k to t_k + dt.
+  void add(double t, double dt, double e_x, double x, double theta, double u);
+  // The last sample (t = end of the episode); its voltage is not held over any step.
+  void finish(double t, double e_x, double x, double theta);
+
+  const EpisodeMetrics& metrics() const { return m_; }
+
+ private:
+  void add_error(double t, double e_x, double x, double theta);
+  EpisodeMetrics m_;
+  std::optional<double> step_target_;
+  std::optional<double> step_size_;
+  bool have_previous_ = false;
+  double t_prev_ = 0.0, e_prev_ = 0.0, theta_prev_ = 0.0, u_prev_ = 0.0;
+  bool have_u_ = false;
+  double max_signed_excess_ = 0.0;
+  std::optional<double> last_outside_band_;  // t of the last sample outside the 2 % band
+  bool ever_sampled_ = false;
+};
+
+}  // namespace tuner

@@ -1,0 +1,44 @@
+#pragma once
+// From episode results to one cost per candidate (DESIGN.md section 4).
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tuner/episode.hpp"
+
+namespace tuner {
+
+// Every fall ranks worse than every episode that stays up, and an earlier fall worse than a later
+// one: a stay-up cost is capped below kFallCostBase, a fall costs kFallCostBase * (2 - t/T) + 1.
+// A failed episode (an exception, a non-finite voltage) costs kFailedCost, worse than any fall.
+inline constexpr double kFallCostBase = 1e9;
+inline constexpr double kFailedCost = 1e10;
+
+enum class Aggregate { mean, max };
+
+struct Objective {
+  // Weighted sum of metrics; the default is the paper's cost, ISE alone.
+  std::vector<std::pair<std::string, double>> weights{{"ise", 1.0}};
+  Aggregate aggregate = Aggregate::mean;
+
+  // The cost of one episode of a scenario of the given duration.
+  double episode_cost(const EpisodeResult& result, double duration) const;
+  // Several scenarios' costs into one.
+  double combine(std::span<const double> scenario_costs) const;
+};
+
+// The metric names a weighted cost may use.
+const std::vector<std::string>& cost_metric_names();
+
+// The value of a named metric (throws UsageError for an unknown name).
+double metric_value(const EpisodeMetrics& metrics, const std::string& name);
+
+// Parses "ise", "iae", "itae" or a weighted sum "ise+0.1*control_effort"; `where` names the
+// source for errors.
+std::vector<std::pair<std::string, double>> parse_cost(const std::string& text,
+                                                       const std::string& where);
+
+Aggregate parse_aggregate(const std::string& text, const std::string& where);
+
+}  // namespace tuner

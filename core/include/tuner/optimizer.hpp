@@ -1,0 +1,78 @@
+#pragma once
+// The optimizer interface: batch ask/tell over a box.
+//
+// The engine calls ask() for a batch, evaluates every candidate (in parallel), then calls tell()
+// with the costs in the same order; it repeats until finished(). An iteration may take several
+// ask/tell rounds (cuckoo search spends two per nest), so iteration() tells the engine when one
+// has completed. All random draws happen inside the optimizer, on the engine's thread, from the
+// seed in OptimizerSetup, never from a thread id: a run is a pure function of its setup.
+// Errors: create() throws UsageError for options it refuses; ask() and tell() must not throw.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "tuner/plugin_base.hpp"
+
+namespace tuner {
+
+struct Box {
+  std::vector<double> lower;
+  std::vector<double> upper;
+  std::size_t dim() const { return lower.size(); }
+};
+
+// Candidates as rows of a row-major matrix.
+class Batch {
+ public:
+  Batch() = default;
+  Batch(std::size_t count, std::size_t dim) : dim_(dim), values_(count * dim) {}
+  std::size_t size() const { return dim_ == 0 ? 0 : values_.size() / dim_; }
+  std::size_t dim() const { return dim_; }
+  void resize(std::size_t count, std::size_t dim) {
+    dim_ = dim;
+    values_.resize(count * dim);
+  }
+  std::span<double> row(std::size_t i) { return {values_.data() + i * dim_, dim_}; }
+  std::span<const double> row(std::size_t i) const { return {values_.data() + i * dim_, dim_}; }
+
+ private:
+  std::size_t dim_ = 0;
+  std::vector<double> values_;
+};
+
+struct OptimizerSetup {
+  Box box;
+  std::size_t population = 0;  // candidates per batch (particles, nests)
+  std::size_t iterations = 0;  // T of the schedules: iteration t runs 1..T
+  std::uint64_t seed = 0;
+  std::vector<double> options;  // the factory's parameters(), in order
+};
+
+class Optimizer {
+ public:
+  virtual ~Optimizer();
+  // The candidates to evaluate next, inside the box. Called only while !finished().
+  virtual const Batch& ask() = 0;
+  // The costs of the candidates of the last ask(), in their order (lower is better).
+  virtual void tell(std::span<const double> costs) = 0;
+  // Iterations completed: 0 once the initial population has been told, T at the end.
+  virtual std::size_t iteration() const = 0;
+  bool finished() const;
+  virtual std::size_t total_iterations() const = 0;
+};
+
+class OptimizerFactory : public PluginFactory {
+ public:
+  // parameters(): the optimizer's options, with default values; lower/upper is the range it
+  // accepts.
+  virtual std::size_t default_population() const = 0;
+  virtual std::size_t default_iterations() const = 0;
+  // Evaluations spent by the initial population and by each iteration, for a population.
+  virtual std::size_t initial_evaluations(std::size_t population) const = 0;
+  virtual std::size_t evaluations_per_iteration(std::size_t population) const = 0;
+  virtual std::unique_ptr<Optimizer> create(const OptimizerSetup& setup) const = 0;
+};
+
+}  // namespace tuner

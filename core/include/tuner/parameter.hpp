@@ -1,0 +1,41 @@
+#pragma once
+// What a plugin says about each of its parameters.
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace tuner {
+
+struct ParameterSpec {
+  std::string name;
+  double default_value = 0.0;
+  // For controllers and optimizers: the default search box of the tuner.
+  // For plants: the range of values the plant accepts (a value outside is refused).
+  double lower = 0.0;
+  double upper = 0.0;
+  std::string unit;         // "" for dimensionless
+  std::string description;  // one line
+};
+
+using ParameterList = std::vector<ParameterSpec>;
+
+// Index of the parameter called `name`, or nullopt.
+std::optional<std::size_t> find_parameter(const ParameterList& params, const std::string& name);
+
+// "a, b, c": the names, for error messages that list what exists.
+std::string parameter_names(const ParameterList& params);
+
+// The default values, in declaration order.
+std::vector<double> default_values(const ParameterList& params);
+
+// Throws UsageError naming `where` if values.size() differs or a value is not finite.
+void check_values(const ParameterList& params, std::span<const double> values,
+                  const std::string& where);
+
+// Throws UsageError if a value lies outside [lower, upper] (used for plant parameters).
+void check_in_range(const ParameterList& params, std::span<const double> values,
+                    const std::string& where);
+
+}  // namespace tuner

@@ -1,0 +1,49 @@
+#pragma once
+// The plant interface: a position-and-tilt mechanical system driven by one voltage.
+//
+// Threads: a Plant is immutable after creation and shared read-only by every episode running in
+// parallel, so every member function is const and must be safe to call concurrently.
+// Errors: create() throws UsageError for values it refuses; the per-step functions must not
+// throw (a non-finite result is caught by the episode runner as a fall).
+#include <memory>
+#include <span>
+
+#include "tuner/plugin_base.hpp"
+#include "tuner/state.hpp"
+
+namespace tuner {
+
+// What is held constant over one integration step (zero-order hold).
+struct PlantInput {
+  double voltage = 0.0;  // V, after the plant's voltage limit
+  double force = 0.0;    // N, horizontal disturbance on the body
+};
+
+class Plant {
+ public:
+  virtual ~Plant();
+
+  // ds/dt for inputs held over the step.
+  virtual State derivative(const State& s, const PlantInput& in) const = 0;
+
+  // The disturbance force at time t (sampled at the start of a step, then held).
+  virtual double disturbance(double t) const = 0;
+
+  // The voltage actually applied for a commanded one (the optional actuator limit).
+  virtual double limit_voltage(double commanded) const = 0;
+
+  // Accelerations as f + b*Va: f is the solution at Va = 0, b the solution at Va = 1 minus f.
+  // Exact for plants affine in the voltage, which is what model-based controllers assume.
+  AffineModel affine(const State& s, double force) const;
+
+  // One classic fourth-order Runge-Kutta step of length dt with `in` held over it.
+  State step(const State& s, const PlantInput& in, double dt) const;
+};
+
+class PlantFactory : public PluginFactory {
+ public:
+  // A plant with the given parameter values (in parameters() order, already range-checked).
+  virtual std::unique_ptr<Plant> create(std::span<const double> values) const = 0;
+};
+
+}  // namespace tuner

@@ -1,0 +1,81 @@
+#pragma once
+// Finding and loading plugins with Boost.DLL.
+//
+// Folders are searched in this order, the first plugin of a kind and name winning:
+// --plugin-dir folders, then $TUNER_PLUGIN_PATH (colon-separated), then the plugin folder beside
+// the binary (<prefix>/lib/tuner/plugins for <prefix>/bin/tuner, in the build and install trees).
+// A file that cannot be used is skipped with a warning that names it; asking for it by name then
+// fails with that reason. The registry must outlive nothing in particular: every factory and
+// every object made from one holds its library.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tuner/controller.hpp"
+#include "tuner/optimizer.hpp"
+#include "tuner/plant.hpp"
+#include "tuner/plugin.hpp"
+
+namespace tuner {
+
+const char* to_string(PluginKind kind);
+
+struct PluginInfo {
+  std::filesystem::path path;
+  PluginKind kind = PluginKind::plant;
+  std::string name;
+  std::string version;
+  std::string description;
+  std::uint32_t api_version = 0;
+};
+
+// One loaded shared object and its descriptor. Copies share the library.
+class LoadedPlugin {
+ public:
+  // Loads `path` and checks its descriptor; throws RunError naming the file and the reason
+  // (not a shared object, no entry point, another API version, an unknown kind).
+  static LoadedPlugin load(const std::filesystem::path& path);
+
+  const PluginInfo& info() const { return info_; }
+  // A new factory from the plugin; it keeps the library loaded. Throws RunError if the plugin's
+  // create() fails or makes an object of another kind.
+  std::shared_ptr<const PluginFactory> make_factory() const;
+
+ private:
+  PluginInfo info_;
+  std::shared_ptr<void> library_;  // a boost::dll::shared_library
+  const tuner_plugin_descriptor* descriptor_ = nullptr;
+};
+
+class PluginRegistry {
+ public:
+  explicit PluginRegistry(std::vector<std::filesystem::path> folders);
+
+  // --plugin-dir folders, then $TUNER_PLUGIN_PATH, then the folder beside the binary.
+  static std::vector<std::filesystem::path> default_folders(
+      const std::vector<std::filesystem::path>& plugin_dirs);
+
+  const std::vector<LoadedPlugin>& plugins() const { return plugins_; }
+  // Files skipped, each "path: reason", and duplicate names.
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+  // Factories by name; throw UsageError listing the names of that kind that exist.
+  std::shared_ptr<const PlantFactory> plant(const std::string& name) const;
+  std::shared_ptr<const ControllerFactory> controller(const std::string& name) const;
+  std::shared_ptr<const OptimizerFactory> optimizer(const std::string& name) const;
+
+  std::vector<std::string> names(PluginKind kind) const;
+
+ private:
+  std::shared_ptr<const PluginFactory> factory(PluginKind kind, const std::string& name) const;
+  std::vector<LoadedPlugin> plugins_;
+  std::vector<std::string> warnings_;
+  std::vector<std::pair<std::filesystem::path, std::string>> rejected_;
+};
+
+// A plant made by a factory, holding that factory (and so its library) for as long as it lives.
+std::shared_ptr<const Plant> make_plant(const std::shared_ptr<const PlantFactory>& factory,
+                                        std::span<const double> values);
+
+}  // namespace tuner

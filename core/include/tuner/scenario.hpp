@@ -1,0 +1,49 @@
+#pragma once
+// A scenario: what the robot is asked to do, under which plant conditions, for how long.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tuner/state.hpp"
+
+namespace tuner {
+
+// x_d(t). A step holds `amplitude` from `start` on (x_d_dot = 0: the jump itself is not
+// differentiated); a sine is amplitude*sin(omega*t + phase) + offset.
+struct ReferenceProfile {
+  enum class Kind { step, sine };
+  Kind kind = Kind::step;
+  double amplitude = 1.0;  // m
+  double omega = 0.0;      // rad/s (sine)
+  double phase = 0.0;      // rad (sine)
+  double offset = 0.0;     // m (sine; for a step, x_d before `start`)
+  double start = 0.0;      // s (step)
+
+  Reference at(double t) const;
+};
+
+struct Scenario {
+  std::string name;
+  ReferenceProfile reference;
+  // Plant parameters this scenario sets (payload, force pulse...), applied over the plant's
+  // configuration; the controller's model never sees them.
+  std::vector<std::pair<std::string, double>> plant_overrides;
+  double duration = 10.0;   // s
+  double dt = 1e-3;         // s
+  State initial{};          // s(0)
+  double theta_fall = 0.5;  // rad: |theta| >= this is a fall
+
+  // Number of integration steps: duration / dt, rounded to the nearest integer.
+  std::size_t steps() const;
+};
+
+// The three scenarios of the paper (DESIGN.md section 4): step, sine, disturbance.
+const std::vector<Scenario>& builtin_scenarios();
+
+// A built-in scenario by name; throws UsageError listing the names that exist.
+Scenario builtin_scenario(const std::string& name);
+
+// Throws UsageError naming `where` if a field is out of range (dt, duration, fall angle...).
+void validate(const Scenario& scenario, const std::string& where);
+
+}  // namespace tuner

@@ -1,0 +1,19 @@
+// Out-of-line destructors: the key functions that give each interface one typeinfo, in the core
+// library, shared by the engine and every plugin.
+#include "tuner/controller.hpp"
+#include "tuner/episode.hpp"
+#include "tuner/evaluator.hpp"
+#include "tuner/optimizer.hpp"
+#include "tuner/plugin_base.hpp"
+
+namespace tuner {
+
+PluginFactory::~PluginFactory() = default;
+Controller::~Controller() = default;
+Optimizer::~Optimizer() = default;
+TrajectorySink::~TrajectorySink() = default;
+Evaluator::~Evaluator() = default;
+
+bool Optimizer::finished() const { return iteration() >= total_iterations(); }
+
+}  // namespace tuner

@@ -1,0 +1,30 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+get_property(TUNER_ALL_PLUGINS GLOBAL PROPERTY TUNER_PLUGINS)
+
+# tuner_add_gtest(NAME SOURCES...): one GoogleTest binary, each test a ctest entry. Tests find the
+# build tree's plugins through TUNER_TEST_PLUGIN_DIR and the tuner binary through TUNER_TEST_BIN.
+function(tuner_add_gtest name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE tuner::core GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE
+    TUNER_TEST_PLUGIN_DIR="${TUNER_PLUGIN_OUTPUT_DIR}"
+    TUNER_TEST_BIN="${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}/tuner"
+    TUNER_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    TUNER_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+  if(TUNER_ALL_PLUGINS)
+    add_dependencies(${name} ${TUNER_ALL_PLUGINS})
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+file(GLOB children LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/*)
+list(SORT children)
+foreach(child IN LISTS children)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${child}/CMakeLists.txt)
+    add_subdirectory(${child})
+  endif()
+endforeach()
