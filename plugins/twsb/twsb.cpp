@@ -1,0 +1,117 @@
+#include "twsb.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tuner/error.hpp"
+#include "tuner/format.hpp"
+
+namespace tuner::twsb {
+
+namespace {
+// Strictly positive physical quantities get this lower bound: zero would divide by zero.
+constexpr double kTiny = 1e-9;
+constexpr double kHuge = TwsbParameters::kConstantForce;
+}  // namespace
+
+ParameterList twsb_parameters() {
+  const TwsbParameters d;
+  return {
+      {"Mp", d.Mp, kTiny, 1e4, "kg", "body mass"},
+      {"Mw", d.Mw, kTiny, 1e4, "kg", "mass of each wheel"},
+      {"Ke", d.Ke, 0.0, 1e3, "V s/rad", "motor back-EMF constant"},
+      {"Km", d.Km, 0.0, 1e3, "N m/A", "motor torque constant (0: no motor torque)"},
+      {"l", d.l, kTiny, 1e3, "m", "axle to the body's centre of mass (body: a rod of length 2l)"},
+      {"R", d.R, kTiny, 1e6, "ohm", "motor resistance"},
+      {"r", d.r, kTiny, 1e3, "m", "wheel radius"},
+      {"g", d.g, 0.0, 1e3, "m/s^2", "gravitational acceleration"},
+      {"Iw", d.Iw, kTiny, 1e4, "kg m^2", "inertia of each wheel about its axle"},
+      {"M", d.M, 0.0, 1e4, "kg", "payload mass"},
+      {"y", d.y, 0.0, 2.0, "", "payload position factor: the payload sits y*l above the axle"},
+      {"F", d.F, -1e6, 1e6, "N", "horizontal disturbance force on the body, positive toward +x"},
+      {"Z", d.Z, -1e3, 1e3, "m", "height above the axle where the force acts"},
+      {"F_start", d.F_start, 0.0, kHuge, "s", "time the force starts"},
+      {"F_duration", d.F_duration, 0.0, kHuge, "s",
+       "how long the force lasts (1e300: constant from F_start)"},
+      {"Vmax", d.Vmax, 0.0, 1e6, "V", "motor voltage limit |Va| <= Vmax (0: no limit)"},
+  };
+}
+
+TwsbParameters TwsbParameters::from_values(std::span<const double> v) {
+  TwsbParameters p;
+  double* fields[] = {&p.Mp, &p.Mw, &p.Ke, &p.Km, &p.l, &p.R,       &p.r,          &p.g,
+                      &p.Iw, &p.M,  &p.y,  &p.F,  &p.Z, &p.F_start, &p.F_duration, &p.Vmax};
+  static_assert(std::size(fields) == 16);
+  for (std::size_t i = 0; i < std::size(fields) && i < v.size(); ++i) *fields[i] = v[i];
+  return p;
+}
+
+std::vector<double> TwsbParameters::values() const {
+  return {Mp, Mw, Ke, Km, l, R, r, g, Iw, M, y, F, Z, F_start, F_duration, Vmax};
+}
+
+TwsbPlant::TwsbPlant(const TwsbParameters& params) : p_(params) {
+  const std::vector<double> values = p_.values();
+  check_in_range(twsb_parameters(), values, "twsb");
+
+  // Eqs. (7)-(9), with Eq. (9)'s missing factor l restored: Lg = (Mp*l + M*Q) / m.
+  const double q = p_.y * p_.l;
+  m_ = p_.Mp + p_.M;
+  lg_ = (p_.Mp * p_.l + p_.M * q) / m_;
+  ig_ = p_.Mp * (2.0 * p_.l) * (2.0 * p_.l) / 12.0 + p_.Mp * (lg_ - p_.l) * (lg_ - p_.l) +
+        p_.M * (q - lg_) * (q - lg_);
+  a11_ = 2.0 * p_.Mw + 2.0 * p_.Iw / (p_.r * p_.r) + m_;
+  a22_ = ig_ + m_ * lg_ * lg_;
+  torque_gain_ = 2.0 * p_.Km / p_.R;
+
+  // The mass matrix's determinant is >= m*Ig*... > 0 for any accepted values; this only guards
+  // against values so extreme that it underflows or overflows.
+  const double det_upright = a11_ * a22_ - m_ * lg_ * m_ * lg_;
+  if (!(det_upright > 0.0) || !std::isfinite(det_upright))
+    throw UsageError("twsb: the parameters give a singular mass matrix (det = " +
+                     format_number(det_upright) + "); check Mp = " + format_number(p_.Mp) +
+                     ", l = " + format_number(p_.l) + ", M = " + format_number(p_.M));
+}
+
+State TwsbPlant::derivative(const State& s, const PlantInput& in) const {
+  const double x_dot = s[kXDot];
+  const double sin_t = std::sin(s[kTheta]);
+  const double cos_t = std::cos(s[kTheta]);
+  const double theta_dot = s[kThetaDot];
+
+  // Torque of both motors on the wheels; its reaction acts on the body.
+  const double tau = torque_gain_ * (in.voltage - p_.Ke * x_dot / p_.r);
+  const double coupling = m_ * lg_ * cos_t;
+
+  // [a11 coupling; coupling a22] [x_dd; theta_dd] = [rhs_x; rhs_theta]  (Lagrange, theta from
+  // upright: gravity enters with +sin, the paper's Eq. 6 has the hanging pendulum's sign).
+  const double rhs_x = tau / p_.r + m_ * lg_ * theta_dot * theta_dot * sin_t + in.force;
+  const double rhs_theta = -tau + m_ * p_.g * lg_ * sin_t + in.force * p_.Z * cos_t;
+
+  // Cramer's rule; det >= a11*a22 - (m Lg)^2 > 0 for every theta.
+  const double det = a11_ * a22_ - coupling * coupling;
+  const double x_dd = (rhs_x * a22_ - coupling * rhs_theta) / det;
+  const double theta_dd = (a11_ * rhs_theta - coupling * rhs_x) / det;
+  return {x_dot, x_dd, theta_dot, theta_dd};
+}
+
+double TwsbPlant::disturbance(double t) const {
+  if (p_.F == 0.0) return 0.0;
+  const bool started = t >= p_.F_start - kTimeTolerance;
+  const bool ended = p_.F_duration < kHuge && t >= p_.F_start + p_.F_duration - kTimeTolerance;
+  return started && !ended ? p_.F : 0.0;
+}
+
+double TwsbPlant::limit_voltage(double commanded) const {
+  if (p_.Vmax <= 0.0) return commanded;
+  return std::clamp(commanded, -p_.Vmax, p_.Vmax);
+}
+
+ParameterList TwsbFactory::parameters() const { return twsb_parameters(); }
+
+std::unique_ptr<Plant> TwsbFactory::create(std::span<const double> values) const {
+  check_values(twsb_parameters(), values, "twsb");
+  return std::make_unique<TwsbPlant>(TwsbParameters::from_values(values));
+}
+
+}  // namespace tuner::twsb

@@ -1,0 +1,79 @@
+#pragma once
+// The two-wheeled self-balancing robot of Karam & Mjeed 2018 (DESIGN.md section 2).
+//
+// State s = [x, x_dot, theta, theta_dot]; theta from upright, positive leaning toward +x.
+// The two equations of motion are a 2x2 linear system in (x_dd, theta_dd), solved exactly
+// at every evaluation (the paper's Eqs. 5-6 each contain the other's acceleration).
+#include <span>
+#include <vector>
+
+#include "tuner/parameter.hpp"
+#include "tuner/plant.hpp"
+
+namespace tuner::twsb {
+
+// The plant's parameters, in the order of twsb_parameters().
+struct TwsbParameters {
+  double Mp = 6.0;       // body mass (kg)
+  double Mw = 0.3;       // mass of each wheel (kg)
+  double Ke = 0.0458;    // back-EMF constant (V s/rad)
+  double Km = 0.0458;    // torque constant (N m/A)
+  double l = 0.2;        // axle to the body's centre of mass (m); the body is a rod of 2l
+  double R = 2.49;       // motor resistance (ohm)
+  double r = 0.077;      // wheel radius (m)
+  double g = 9.81;       // gravity (m/s^2)
+  double Iw = 0.0017;    // inertia of each wheel (kg m^2)
+  double M = 0.0;        // payload (kg)
+  double y = 0.0;        // payload position factor: the payload sits at Q = y*l
+  double F = 0.0;        // disturbance force on the body, toward +x (N)
+  double Z = 0.4;        // height of the force above the axle (m)
+  double F_start = 0.0;  // s
+  double F_duration = kConstantForce;  // s
+  double Vmax = 0.0;                   // |Va| limit (V); 0: no limit
+
+  // F_duration meaning "from F_start on, for ever".
+  static constexpr double kConstantForce = 1e300;
+
+  // From a value vector in twsb_parameters() order (its size is checked by the caller).
+  static TwsbParameters from_values(std::span<const double> values);
+  std::vector<double> values() const;
+};
+
+// Name, default, accepted range, unit and description of every parameter, in order.
+ParameterList twsb_parameters();
+
+class TwsbPlant : public Plant {
+ public:
+  // Throws UsageError naming the offending value if a parameter is out of range.
+  explicit TwsbPlant(const TwsbParameters& params);
+
+  State derivative(const State& s, const PlantInput& in) const override;
+  // F while F_start <= t < F_start + F_duration, 0 otherwise (see kTimeTolerance).
+  double disturbance(double t) const override;
+  double limit_voltage(double commanded) const override;
+
+  // Derived quantities (DESIGN.md section 2, Eqs. 8-9).
+  double mass() const { return m_; }   // m = Mp + M (kg)
+  double lg() const { return lg_; }    // height of the body+payload centre of mass (m)
+  double ig() const { return ig_; }    // inertia of body+payload about that centre (kg m^2)
+  double a11() const { return a11_; }  // translational inertia, wheels included (kg)
+  double a22() const { return a22_; }  // inertia of body+payload about the axle (kg m^2)
+  const TwsbParameters& parameters() const { return p_; }
+
+  // Times closer than this (s) count as equal at the pulse edges, so that t_k = k*dt lands on
+  // the intended side of F_start and F_start + F_duration despite rounding in k*dt.
+  static constexpr double kTimeTolerance = 1e-9;
+
+ private:
+  TwsbParameters p_;
+  double m_ = 0.0, lg_ = 0.0, ig_ = 0.0, a11_ = 0.0, a22_ = 0.0;
+  double torque_gain_ = 0.0;  // 2*Km/R (N m/V)
+};
+
+class TwsbFactory : public PlantFactory {
+ public:
+  ParameterList parameters() const override;
+  std::unique_ptr<Plant> create(std::span<const double> values) const override;
+};
+
+}  // namespace tuner::twsb
