@@ -155,4 +155,8 @@ double state_feedback_voltage(const StateGain& K, const State& s, const Referenc
            K[3] * s[kThetaDot]);
 }
 
+double StateFeedbackController::update(double /*t*/, const State& s, const Reference& ref) {
+  return state_feedback_voltage(gain_, s, ref);
+}
+
 }  // namespace tuner

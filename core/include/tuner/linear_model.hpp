@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <array>
 
+#include "tuner/controller.hpp"
 #include "tuner/plant.hpp"
 #include "tuner/state.hpp"
 
@@ -49,5 +50,17 @@ using StateGain = std::array<double, 4>;
 // The state-feedback law shared by the state-feedback and LQR controllers:
 // Va = -K (s - s_ref), s_ref = [x_d, x_d_dot, 0, 0].
 double state_feedback_voltage(const StateGain& K, const State& s, const Reference& ref);
+
+// A controller applying state_feedback_voltage with a fixed gain; stateless, so one instance
+// per episode costs nothing. Used by the state-feedback and LQR plugins.
+class StateFeedbackController final : public Controller {
+ public:
+  explicit StateFeedbackController(const StateGain& gain) : gain_(gain) {}
+  double update(double t, const State& s, const Reference& ref) override;
+  const StateGain& gain() const { return gain_; }
+
+ private:
+  StateGain gain_;
+};
 
 }  // namespace tuner

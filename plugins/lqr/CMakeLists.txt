@@ -1,0 +1,2 @@
+tuner_add_plugin(lqr lqr.cpp)
+target_link_libraries(lqr PRIVATE Eigen3::Eigen)

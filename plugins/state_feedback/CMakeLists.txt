@@ -1,0 +1,2 @@
+tuner_add_plugin(state-feedback state_feedback.cpp)
+target_link_libraries(state-feedback PRIVATE Eigen3::Eigen)

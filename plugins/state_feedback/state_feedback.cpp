@@ -1,0 +1,30 @@
+#include "state_feedback.hpp"
+
+#include "tuner/linear_model.hpp"
+#include "tuner/plugin.hpp"
+
+namespace tuner::state_feedback {
+
+ParameterList StateFeedbackFactory::parameters() const {
+  // The nominal LQR gain (lqr defaults) is K = [-31.6, -40.3, -257.9, -32.3]; Va > 0 drives
+  // toward +x, so a robot behind its target (x < x_d) first gets a positive voltage.
+  return {
+      {"k_x", -32.0, -150.0, 50.0, "V/m", "gain on the position error x - x_d"},
+      {"k_x_dot", -40.0, -200.0, 50.0, "V s/m", "gain on the velocity error x_dot - x_d_dot"},
+      {"k_theta", -258.0, -1000.0, 200.0, "V/rad", "gain on the tilt theta"},
+      {"k_theta_dot", -32.0, -150.0, 50.0, "V s/rad", "gain on the tilt rate theta_dot"},
+  };
+}
+
+std::unique_ptr<Controller> StateFeedbackFactory::create(std::span<const double> gains,
+                                                         const ControllerSetup& /*setup*/) const {
+  check_values(parameters(), gains, "state-feedback");
+  return std::make_unique<StateFeedbackController>(
+      StateGain{gains[0], gains[1], gains[2], gains[3]});
+}
+
+}  // namespace tuner::state_feedback
+
+TUNER_PLUGIN(tuner::PluginKind::controller, "state-feedback", "1.0.0",
+             "full state feedback Va = -K (s - s_ref) with a given gain",
+             tuner::state_feedback::StateFeedbackFactory)
