@@ -1,0 +1,1 @@
+tuner_add_plugin(cs cs.cpp cs_plugin.cpp)

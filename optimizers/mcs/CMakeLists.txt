@@ -1,0 +1,1 @@
+tuner_add_plugin(mcs mcs.cpp mcs_plugin.cpp)

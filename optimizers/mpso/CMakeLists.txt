@@ -1,0 +1,1 @@
+tuner_add_plugin(mpso mpso.cpp mpso_plugin.cpp)

@@ -1,0 +1,1 @@
+tuner_add_plugin(pso pso.cpp pso_plugin.cpp)
