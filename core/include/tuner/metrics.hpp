@@ -38,16 +38,16 @@ class MetricsAccumulator {
   const EpisodeMetrics& metrics() const { return m_; }
 
  private:
-  void add_error(double t, double e_x, double x, double theta);
+  void add_sample(double t, double e_x, double x, double theta);
   EpisodeMetrics m_;
   std::optional<double> step_target_;
   std::optional<double> step_size_;
-  bool have_previous_ = false;
-  double t_prev_ = 0.0, e_prev_ = 0.0, theta_prev_ = 0.0, u_prev_ = 0.0;
+  bool have_sample_ = false;
+  double t_prev_ = 0.0, abs_e_prev_ = 0.0, e2_prev_ = 0.0, theta2_prev_ = 0.0;
   bool have_u_ = false;
-  double max_signed_excess_ = 0.0;
-  std::optional<double> last_outside_band_;  // t of the last sample outside the 2 % band
-  bool ever_sampled_ = false;
+  double u_prev_ = 0.0;
+  double max_excess_ = 0.0;                // largest (x - target) * sign(step size)
+  std::optional<double> settle_candidate_;  // first sample time of the current in-band run
 };
 
 }  // namespace tuner

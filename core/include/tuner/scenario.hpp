@@ -24,6 +24,7 @@ struct ReferenceProfile {
 
 struct Scenario {
   std::string name;
+  std::string source = "built-in";  // where it came from, for error messages
   ReferenceProfile reference;
   // Plant parameters this scenario sets (payload, force pulse...), applied over the plant's
   // configuration; the controller's model never sees them.

@@ -1,0 +1,57 @@
+#pragma once
+// The tuning loop: ask a batch, evaluate it, tell the costs, until a budget runs out.
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tuner/evaluator.hpp"
+#include "tuner/optimizer.hpp"
+
+namespace tuner {
+
+struct TuningBudget {
+  std::size_t max_evaluations = 0;   // 0: no limit besides the optimizer's iterations
+  std::optional<double> target_cost;  // stop once the best cost is at or below it
+  double time_limit_s = 0.0;          // 0: none; checked at iteration boundaries
+};
+
+struct HistoryEntry {
+  std::size_t iteration = 0;    // 0 = the initial population
+  std::size_t evaluations = 0;  // candidates evaluated so far
+  double best_cost = 0.0;       // best so far (never rises)
+  double iteration_best = 0.0;  // best of this iteration's candidates
+  double mean_cost = 0.0;       // mean of this iteration's candidates
+  std::size_t fallen = 0;       // this iteration's candidates with a fall in some scenario
+  double wall_s = 0.0;          // since the start of the run
+};
+
+enum class TuningStatus { completed, interrupted, failed };
+const char* to_string(TuningStatus status);
+
+struct TuningResult {
+  TuningStatus status = TuningStatus::completed;
+  std::string stop_reason;  // "iterations", "evaluations", "target_cost", "time_limit", ...
+  std::vector<HistoryEntry> history;
+  std::vector<double> best_gains;
+  double best_cost = 0.0;
+  std::size_t evaluations = 0;         // candidates
+  std::size_t episodes = 0;            // candidates x scenarios
+  std::size_t failed_episodes = 0;     // an exception or a non-finite value in a plugin
+  std::vector<std::string> failures;   // the first few failure messages
+  std::size_t steps = 0;               // integration steps over all episodes
+  double wall_s = 0.0;
+  double cpu_s = 0.0;
+};
+
+using ProgressCallback = std::function<void(const HistoryEntry&)>;
+
+// Runs the optimizer to the end of its iterations or of the budget. `stop`, when set by another
+// thread (a signal handler), ends the run after the batch in flight with status interrupted.
+TuningResult tune(Optimizer& optimizer, Evaluator& evaluator, const EvaluationProblem& problem,
+                  const TuningBudget& budget, const ProgressCallback& progress = {},
+                  const std::atomic<bool>* stop = nullptr);
+
+}  // namespace tuner

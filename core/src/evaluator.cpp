@@ -1,0 +1,67 @@
+#include "tuner/evaluator.hpp"
+
+#include <cmath>
+#include <exception>
+
+#include "tuner/format.hpp"
+
+namespace tuner {
+
+namespace {
+bool metrics_finite(const EpisodeMetrics& m) {
+  for (double v : {m.ise, m.iae, m.itae, m.ise_theta, m.max_abs_theta, m.control_effort,
+                   m.max_abs_u, m.total_variation_u, m.final_abs_error})
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+}  // namespace
+
+EpisodeResult evaluate_episode(const EvaluationProblem& problem, std::span<const double> gains,
+                               const ScenarioCase& scenario_case, TrajectorySink* sink) {
+  EpisodeResult result;
+  try {
+    const ControllerSetup setup{problem.model.get(), scenario_case.scenario.dt};
+    const std::unique_ptr<Controller> controller = problem.controller->create(gains, setup);
+    if (!controller) {
+      result.status = EpisodeStatus::failed;
+      result.message = "the controller factory returned no controller";
+      return result;
+    }
+    result = run_episode(*scenario_case.plant, *controller, scenario_case.scenario, sink);
+  } catch (const std::exception& e) {
+    result.status = EpisodeStatus::failed;
+    result.message = std::string("creating the controller: ") + e.what();
+  } catch (...) {
+    result.status = EpisodeStatus::failed;
+    result.message = "creating the controller: unknown exception";
+  }
+  if (result.status == EpisodeStatus::completed && !metrics_finite(result.metrics)) {
+    result.status = EpisodeStatus::failed;
+    result.message = "the episode's metrics are not finite";
+  }
+  return result;
+}
+
+void combine_costs(const EvaluationProblem& problem, BatchResult& result) {
+  const std::size_t cases = problem.cases.size();
+  const std::size_t candidates = cases == 0 ? 0 : result.episodes.size() / cases;
+  result.costs.resize(candidates);
+  result.steps = 0;
+  double scenario_costs[64];
+  std::vector<double> many;  // only for more than 64 scenarios
+  for (std::size_t i = 0; i < candidates; ++i) {
+    double* costs = scenario_costs;
+    if (cases > 64) {
+      many.resize(cases);
+      costs = many.data();
+    }
+    for (std::size_t j = 0; j < cases; ++j) {
+      const EpisodeResult& e = result.episodes[i * cases + j];
+      costs[j] = problem.objective.episode_cost(e, problem.cases[j].scenario.duration);
+      result.steps += e.steps;
+    }
+    result.costs[i] = problem.objective.combine({costs, cases});
+  }
+}
+
+}  // namespace tuner

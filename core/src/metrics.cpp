@@ -1,0 +1,57 @@
+#include "tuner/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tuner {
+
+MetricsAccumulator::MetricsAccumulator(std::optional<double> step_target,
+                                       std::optional<double> step_size)
+    : step_target_(step_target), step_size_(step_size) {}
+
+void MetricsAccumulator::add_sample(double t, double e_x, double x, double theta) {
+  const double abs_e = std::abs(e_x);
+  const double e2 = e_x * e_x;
+  const double theta2 = theta * theta;
+  if (have_sample_) {
+    const double h = t - t_prev_;
+    m_.ise += 0.5 * h * (e2_prev_ + e2);
+    m_.iae += 0.5 * h * (abs_e_prev_ + abs_e);
+    m_.itae += 0.5 * h * (t_prev_ * abs_e_prev_ + t * abs_e);
+    m_.ise_theta += 0.5 * h * (theta2_prev_ + theta2);
+  }
+  have_sample_ = true;
+  t_prev_ = t;
+  abs_e_prev_ = abs_e;
+  e2_prev_ = e2;
+  theta2_prev_ = theta2;
+  m_.max_abs_theta = std::max(m_.max_abs_theta, std::abs(theta));
+  m_.final_abs_error = abs_e;
+
+  if (step_target_ && step_size_ && *step_size_ != 0.0) {
+    const double band = 0.02 * std::abs(*step_size_);
+    const double error_to_target = x - *step_target_;
+    if (std::abs(error_to_target) > band)
+      settle_candidate_.reset();
+    else if (!settle_candidate_)
+      settle_candidate_ = t;
+    max_excess_ = std::max(max_excess_, error_to_target * (*step_size_ > 0.0 ? 1.0 : -1.0));
+    m_.settling_time = settle_candidate_;
+    m_.overshoot = 100.0 * max_excess_ / std::abs(*step_size_);
+  }
+}
+
+void MetricsAccumulator::add(double t, double dt, double e_x, double x, double theta, double u) {
+  add_sample(t, e_x, x, theta);
+  m_.control_effort += u * u * dt;
+  m_.max_abs_u = std::max(m_.max_abs_u, std::abs(u));
+  if (have_u_) m_.total_variation_u += std::abs(u - u_prev_);
+  have_u_ = true;
+  u_prev_ = u;
+}
+
+void MetricsAccumulator::finish(double t, double e_x, double x, double theta) {
+  add_sample(t, e_x, x, theta);
+}
+
+}  // namespace tuner

@@ -1,0 +1,94 @@
+#include "tuner/objective.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tuner/error.hpp"
+#include "tuner/format.hpp"
+
+namespace tuner {
+
+const std::vector<std::string>& cost_metric_names() {
+  static const std::vector<std::string> names{
+      "ise",       "iae",         "itae",          "ise_theta",         "max_abs_theta",
+      "control_effort", "max_abs_u", "total_variation_u", "final_abs_error", "settling_time",
+      "overshoot"};
+  return names;
+}
+
+double metric_value(const EpisodeMetrics& m, const std::string& name) {
+  if (name == "ise") return m.ise;
+  if (name == "iae") return m.iae;
+  if (name == "itae") return m.itae;
+  if (name == "ise_theta") return m.ise_theta;
+  if (name == "max_abs_theta") return m.max_abs_theta;
+  if (name == "control_effort") return m.control_effort;
+  if (name == "max_abs_u") return m.max_abs_u;
+  if (name == "total_variation_u") return m.total_variation_u;
+  if (name == "final_abs_error") return m.final_abs_error;
+  // A step that never settles counts as settling at +inf for ranking; callers cap it.
+  if (name == "settling_time") return m.settling_time.value_or(HUGE_VAL);
+  if (name == "overshoot") return m.overshoot.value_or(0.0);
+  std::string names;
+  for (const auto& n : cost_metric_names()) names += (names.empty() ? "" : ", ") + n;
+  throw UsageError("unknown metric '" + name + "' (known: " + names + ")");
+}
+
+double Objective::episode_cost(const EpisodeResult& result, double duration) const {
+  switch (result.status) {
+    case EpisodeStatus::failed:
+      return kFailedCost;
+    case EpisodeStatus::fell:
+      return kFallCostBase * (2.0 - std::clamp(result.end_time / duration, 0.0, 1.0)) + 1.0;
+    case EpisodeStatus::completed:
+      break;
+  }
+  double cost = 0.0;
+  for (const auto& [name, weight] : weights) cost += weight * metric_value(result.metrics, name);
+  if (std::isnan(cost)) return kFailedCost;
+  // Capped so that an absurd stay-up cost still ranks better than any fall.
+  return std::min(cost, std::nextafter(kFallCostBase, 0.0));
+}
+
+double Objective::combine(std::span<const double> costs) const {
+  if (costs.empty()) return kFailedCost;
+  if (aggregate == Aggregate::max) return *std::max_element(costs.begin(), costs.end());
+  double sum = 0.0;
+  for (double c : costs) sum += c;  // serial, in scenario order: reproducible
+  return sum / static_cast<double>(costs.size());
+}
+
+std::vector<std::pair<std::string, double>> parse_cost(const std::string& text,
+                                                       const std::string& where) {
+  std::vector<std::pair<std::string, double>> terms;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t plus = text.find('+', start);
+    const std::string term = text.substr(start, plus == std::string::npos ? plus : plus - start);
+    const std::size_t star = term.find('*');
+    const std::string name = star == std::string::npos ? term : term.substr(star + 1);
+    const double weight = star == std::string::npos
+                              ? 1.0
+                              : parse_number(term.substr(0, star), where + " (weight of " + name + ")");
+    if (weight < 0.0)
+      throw UsageError(where + ": weight " + format_number(weight) + " of " + name +
+                       " is negative");
+    try {
+      metric_value(EpisodeMetrics{}, name);
+    } catch (const UsageError& e) {
+      throw UsageError(where + ": " + e.what());
+    }
+    terms.emplace_back(name, weight);
+    if (plus == std::string::npos) break;
+    start = plus + 1;
+  }
+  return terms;
+}
+
+Aggregate parse_aggregate(const std::string& text, const std::string& where) {
+  if (text == "mean") return Aggregate::mean;
+  if (text == "max") return Aggregate::max;
+  throw UsageError(where + ": unknown aggregate '" + text + "' (known: mean, max)");
+}
+
+}  // namespace tuner

@@ -1,0 +1,207 @@
+#include "tuner/registry.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <system_error>
+
+#include <boost/dll/runtime_symbol_info.hpp>
+#include <boost/dll/shared_library.hpp>
+
+#include "tuner/error.hpp"
+
+namespace tuner {
+
+namespace fs = std::filesystem;
+
+const char* to_string(PluginKind kind) {
+  switch (kind) {
+    case PluginKind::plant:
+      return "plant";
+    case PluginKind::controller:
+      return "controller";
+    case PluginKind::optimizer:
+      return "optimizer";
+  }
+  return "unknown";
+}
+
+namespace {
+
+bool is_elf(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  char magic[4] = {};
+  in.read(magic, 4);
+  return in && magic[0] == 0x7f && magic[1] == 'E' && magic[2] == 'L' && magic[3] == 'F';
+}
+
+bool known_kind(std::uint32_t kind) {
+  return kind == static_cast<std::uint32_t>(PluginKind::plant) ||
+         kind == static_cast<std::uint32_t>(PluginKind::controller) ||
+         kind == static_cast<std::uint32_t>(PluginKind::optimizer);
+}
+
+}  // namespace
+
+LoadedPlugin LoadedPlugin::load(const fs::path& path) {
+  const std::string where = path.string();
+  std::error_code exists_error;
+  if (!fs::is_regular_file(path, exists_error)) throw RunError(where + ": no such plugin file");
+  if (!is_elf(path)) throw RunError(where + ": not a shared object");
+
+  // rtld_now: a plugin with an unresolved symbol fails here, not in the middle of a run.
+  auto library = std::make_shared<boost::dll::shared_library>();
+  std::error_code ec;
+  library->load(path, ec, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
+  if (ec) throw RunError(where + ": cannot be loaded (" + ec.message() + ")");
+  if (!library->has(TUNER_PLUGIN_ENTRY_NAME))
+    throw RunError(where + ": not a tuner plugin (no '" TUNER_PLUGIN_ENTRY_NAME
+                           "' entry point)");
+
+  using Entry = const tuner_plugin_descriptor*() noexcept;
+  const tuner_plugin_descriptor* d = library->get<Entry>(TUNER_PLUGIN_ENTRY_NAME)();
+  if (d == nullptr) throw RunError(where + ": the plugin's entry point returned no descriptor");
+  // The API version first: nothing else in the descriptor can be trusted before it matches.
+  if (d->api_version != kApiVersion)
+    throw RunError(where + ": built against engine API version " +
+                   std::to_string(d->api_version) + ", this engine has API version " +
+                   std::to_string(kApiVersion) + "; rebuild the plugin");
+  if (!known_kind(d->kind))
+    throw RunError(where + ": names plugin kind " + std::to_string(d->kind) +
+                   ", which this engine does not know (plant = 1, controller = 2, optimizer = 3)");
+  if (d->name == nullptr || *d->name == '\0' || d->create == nullptr || d->destroy == nullptr)
+    throw RunError(where + ": the plugin descriptor has no name or no create/destroy function");
+
+  LoadedPlugin plugin;
+  plugin.info_.path = path;
+  plugin.info_.kind = static_cast<PluginKind>(d->kind);
+  plugin.info_.name = d->name;
+  plugin.info_.version = d->version ? d->version : "";
+  plugin.info_.description = d->description ? d->description : "";
+  plugin.info_.api_version = d->api_version;
+  plugin.library_ = library;
+  plugin.descriptor_ = d;
+  return plugin;
+}
+
+std::shared_ptr<const PluginFactory> LoadedPlugin::make_factory() const {
+  char error[512] = {};
+  void* raw = descriptor_->create(error, sizeof error);
+  if (raw == nullptr)
+    throw RunError(info_.path.string() + ": plugin '" + info_.name +
+                   "' failed to create its factory: " + (error[0] ? error : "no reason given"));
+  auto* factory = static_cast<PluginFactory*>(raw);
+  // The deleter holds the library: it is unloaded only after the factory is destroyed.
+  return std::shared_ptr<const PluginFactory>(
+      factory, [library = library_, destroy = descriptor_->destroy](const PluginFactory* f) {
+        destroy(const_cast<PluginFactory*>(f));
+      });
+}
+
+std::vector<fs::path> PluginRegistry::default_folders(const std::vector<fs::path>& plugin_dirs) {
+  std::vector<fs::path> folders = plugin_dirs;
+  if (const char* env = std::getenv("TUNER_PLUGIN_PATH")) {
+    std::string paths = env;
+    std::size_t start = 0;
+    while (start <= paths.size()) {
+      const std::size_t colon = paths.find(':', start);
+      const std::string item =
+          paths.substr(start, colon == std::string::npos ? std::string::npos : colon - start);
+      if (!item.empty()) folders.emplace_back(item);
+      if (colon == std::string::npos) break;
+      start = colon + 1;
+    }
+  }
+  // Beside the core library: <prefix>/lib/libtuner-core.so -> <prefix>/lib/tuner/plugins, the
+  // same in the build and the install tree, with no environment variable.
+  const fs::path core = boost::dll::this_line_location();
+  folders.push_back(core.parent_path().parent_path() / TUNER_PLUGIN_SUBDIR);
+  return folders;
+}
+
+PluginRegistry::PluginRegistry(std::vector<fs::path> folders) {
+  for (const fs::path& folder : folders) {
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec)) {
+      warnings_.push_back(folder.string() + ": plugin folder does not exist");
+      continue;
+    }
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(folder, ec))
+      if (entry.path().extension() == ".so") files.push_back(entry.path());
+    std::sort(files.begin(), files.end());  // a stable order whatever the file system says
+    for (const fs::path& file : files) {
+      try {
+        LoadedPlugin plugin = LoadedPlugin::load(file);
+        const auto same = std::find_if(plugins_.begin(), plugins_.end(), [&](const auto& p) {
+          return p.info().kind == plugin.info().kind && p.info().name == plugin.info().name;
+        });
+        if (same != plugins_.end()) {
+          warnings_.push_back(file.string() + ": " + to_string(plugin.info().kind) + " '" +
+                              plugin.info().name + "' is also in " +
+                              same->info().path.string() + ", which is used");
+          continue;
+        }
+        plugins_.push_back(std::move(plugin));
+      } catch (const RunError& e) {
+        warnings_.push_back(e.what());
+        rejected_.emplace_back(file, e.what());
+      }
+    }
+  }
+}
+
+std::vector<std::string> PluginRegistry::names(PluginKind kind) const {
+  std::vector<std::string> names;
+  for (const auto& p : plugins_)
+    if (p.info().kind == kind) names.push_back(p.info().name);
+  return names;
+}
+
+std::shared_ptr<const PluginFactory> PluginRegistry::factory(PluginKind kind,
+                                                             const std::string& name) const {
+  for (const auto& p : plugins_)
+    if (p.info().kind == kind && p.info().name == name) return p.make_factory();
+  // A file named after the plugin that was refused: say why, rather than "unknown".
+  for (const auto& [path, reason] : rejected_)
+    if (path.stem().string() == "tuner-" + name || path.stem().string() == name)
+      throw RunError(reason);
+  std::string known;
+  for (const auto& n : names(kind)) known += (known.empty() ? "" : ", ") + n;
+  throw UsageError(std::string("unknown ") + to_string(kind) + " '" + name +
+                   "' (installed: " + (known.empty() ? "none" : known) + ")");
+}
+
+namespace {
+template <class T>
+std::shared_ptr<const T> as(const std::shared_ptr<const PluginFactory>& f, PluginKind kind,
+                            const std::string& name) {
+  auto typed = std::dynamic_pointer_cast<const T>(f);
+  if (!typed)
+    throw RunError(std::string(to_string(kind)) + " plugin '" + name +
+                   "' made a factory of another kind");
+  return typed;
+}
+}  // namespace
+
+std::shared_ptr<const PlantFactory> PluginRegistry::plant(const std::string& name) const {
+  return as<PlantFactory>(factory(PluginKind::plant, name), PluginKind::plant, name);
+}
+std::shared_ptr<const ControllerFactory> PluginRegistry::controller(
+    const std::string& name) const {
+  return as<ControllerFactory>(factory(PluginKind::controller, name), PluginKind::controller,
+                               name);
+}
+std::shared_ptr<const OptimizerFactory> PluginRegistry::optimizer(const std::string& name) const {
+  return as<OptimizerFactory>(factory(PluginKind::optimizer, name), PluginKind::optimizer, name);
+}
+
+std::shared_ptr<const Plant> make_plant(const std::shared_ptr<const PlantFactory>& factory,
+                                        std::span<const double> values) {
+  std::unique_ptr<Plant> plant = factory->create(values);
+  if (!plant) throw RunError("the plant factory returned no plant");
+  return std::shared_ptr<const Plant>(plant.release(),
+                                      [factory](const Plant* p) { delete p; });
+}
+
+}  // namespace tuner

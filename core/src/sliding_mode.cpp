@@ -1,0 +1,139 @@
+#include "tuner/sliding_mode.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tuner/error.hpp"
+#include "tuner/format.hpp"
+
+namespace tuner {
+
+namespace {
+const char* loop_name(std::size_t loop) { return loop == kLoopX ? "x" : "theta"; }
+}  // namespace
+
+bool IntegralSlidingModeOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& why) {
+    if (error) *error = why;
+    return false;
+  };
+  for (std::size_t q = 0; q < kLoopCount; ++q) {
+    const SlidingLoopGains& g = loops[q];
+    if (!std::isfinite(g.lambda) || !std::isfinite(g.k) || !std::isfinite(g.l1) ||
+        !std::isfinite(g.l2))
+      return fail(std::string("the gains of the ") + loop_name(q) + " loop must be finite");
+  }
+  if (!(phi > 0.0) || !std::isfinite(phi))
+    return fail("phi = " + format_number(phi) + ": the boundary layer must be > 0");
+  if (!(dt > 0.0) || !std::isfinite(dt))
+    return fail("dt = " + format_number(dt) + ": the control period must be > 0");
+  if (!(min_input_gain >= 0.0) || !std::isfinite(min_input_gain))
+    return fail("min_input_gain = " + format_number(min_input_gain) + " must be >= 0");
+  if (!enabled[kLoopX] && !enabled[kLoopTheta]) return fail("no loop is enabled");
+  return true;
+}
+
+double saturate(double v) { return std::clamp(v, -1.0, 1.0); }
+
+LoopError loop_error(std::size_t loop, const State& s, const Reference& ref) {
+  if (loop == kLoopX) return {ref.x - s[kX], ref.x_dot - s[kXDot], ref.x_ddot};
+  return {0.0 - s[kTheta], 0.0 - s[kThetaDot], 0.0};
+}
+
+SlidingLoopTerms sliding_loop_terms(const SlidingLoopGains& gains, double phi, const LoopError& e,
+                                    double z, double drift, double input_gain) {
+  SlidingLoopTerms t;
+  t.error = e.error;
+  t.error_rate = e.error_rate;
+  t.s0 = gains.lambda * e.error + e.error_rate;
+  t.z = z;
+  t.s = t.s0 + z;
+  t.drift = drift;
+  t.input_gain = input_gain;
+  // With Va = equivalent alone, q_dd = f + b Va = q_d_ddot + l1 e + l2 e_dot, so e follows
+  // Eq. 26; the switching term then gives s_dot = -k sat(s/phi) (DESIGN.md section 3).
+  t.equivalent =
+      (e.desired_acceleration - drift + gains.l1 * e.error + gains.l2 * e.error_rate) / input_gain;
+  t.switching = gains.k / input_gain * saturate(t.s / phi);
+  return t;
+}
+
+double integral_term_rate(const SlidingLoopGains& gains, const LoopError& e) {
+  return -gains.lambda * e.error_rate + gains.l1 * e.error + gains.l2 * e.error_rate;
+}
+
+IntegralSlidingMode::IntegralSlidingMode(const IntegralSlidingModeOptions& options)
+    : options_(options) {
+  std::string why;
+  if (!options_.IsValid(&why)) throw UsageError("integral sliding mode: " + why);
+}
+
+const SlidingTerms& IntegralSlidingMode::update(const State& s, const Reference& ref,
+                                                const AffineModel& model) {
+  for (std::size_t q = 0; q < kLoopCount; ++q) {
+    if (!options_.enabled[q]) continue;
+    const double b = model.b[q];
+    if (!(std::abs(b) >= options_.min_input_gain) || !std::isfinite(b))
+      throw RunError(std::string("integral sliding mode: the model's input gain b_") +
+                     loop_name(q) + " = " + format_number(b) + " is too close to 0 (|b| < " +
+                     format_number(options_.min_input_gain) + ") at x = " + format_number(s[kX]) +
+                     ", theta = " + format_number(s[kTheta]));
+    const SlidingLoopGains& g = options_.loops[q];
+    const LoopError e = loop_error(q, s, ref);
+    if (!started_) {
+      z_[q] = -(g.lambda * e.error + e.error_rate);
+    } else {
+      // Exact for the e_dot terms, forward Euler for l1 e (see the header).
+      z_[q] += (g.l2 - g.lambda) * (e.error - previous_error_[q]) +
+               options_.dt * g.l1 * previous_error_[q];
+    }
+    previous_error_[q] = e.error;
+    terms_[q] = sliding_loop_terms(g, options_.phi, e, z_[q], model.f[q], b);
+  }
+  started_ = true;
+  return terms_;
+}
+
+double IntegralSlidingMode::ismc_voltage() const {
+  double va = 0.0;
+  for (std::size_t q = 0; q < kLoopCount; ++q)
+    if (options_.enabled[q]) va += terms_[q].equivalent + terms_[q].switching;
+  return va;
+}
+
+ParameterList sliding_mode_parameters() {
+  // Search boxes: signed for k, l1, l2 (with all of them positive the linearized summed law is
+  // unstable for every sampled vector; docs/controllers.md). lambda cancels out of s, so its box
+  // only matters for the split of s between s0 and z.
+  // Defaults: found by `stability_study --k-limit 50 --l-limit 10 --find-defaults 1000000`
+  // (the best step ISE among the linearly stable vectors that stay up on the step and the sine),
+  // rounded; lambda set to 1 since it changes nothing.
+  return {
+      {"lambda_x", 1.0, 0.1, 5.0, "1/s", "slope of s0_x = lambda_x e_x + e_x_dot (cancels in s)"},
+      {"lambda_theta", 1.0, 0.1, 5.0, "1/s", "slope of s0_theta (cancels in s)"},
+      {"k_x", 0.77, -50.0, 50.0, "m/s^2", "switching gain of the x loop"},
+      {"k_theta", 36.4, -50.0, 50.0, "rad/s^2", "switching gain of the theta loop"},
+      {"l1_x", -8.9, -10.0, 10.0, "1/s^2", "x error dynamics e_dd = -l1 e - l2 e_dot: l1"},
+      {"l2_x", -9.4, -10.0, 10.0, "1/s", "x error dynamics: l2"},
+      {"l1_theta", 3.5, -10.0, 10.0, "1/s^2", "theta error dynamics: l1"},
+      {"l2_theta", 1.9, -10.0, 10.0, "1/s", "theta error dynamics: l2"},
+      {"phi", 0.98, 0.005, 2.0, "", "boundary layer of sat(s/phi), > 0"},
+  };
+}
+
+IntegralSlidingModeOptions sliding_mode_options(std::span<const double> values, double dt) {
+  if (values.size() < kSlidingModeParameterCount)
+    throw UsageError("integral sliding mode: expected at least " +
+                     std::to_string(kSlidingModeParameterCount) + " values, got " +
+                     std::to_string(values.size()));
+  IntegralSlidingModeOptions o;
+  o.loops[kLoopX] = {values[0], values[2], values[4], values[5]};
+  o.loops[kLoopTheta] = {values[1], values[3], values[6], values[7]};
+  o.phi = values[8];
+  o.dt = dt;
+  std::string why;
+  if (!o.IsValid(&why)) throw UsageError("integral sliding mode: " + why);
+  return o;
+}
+
+}  // namespace tuner

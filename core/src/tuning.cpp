@@ -1,0 +1,106 @@
+#include "tuner/tuning.hpp"
+
+#include <chrono>
+#include <ctime>
+#include <limits>
+
+namespace tuner {
+
+const char* to_string(TuningStatus status) {
+  switch (status) {
+    case TuningStatus::completed:
+      return "completed";
+    case TuningStatus::interrupted:
+      return "interrupted";
+    case TuningStatus::failed:
+      return "failed";
+  }
+  return "unknown";
+}
+
+TuningResult tune(Optimizer& optimizer, Evaluator& evaluator, const EvaluationProblem& problem,
+                  const TuningBudget& budget, const ProgressCallback& progress,
+                  const std::atomic<bool>* stop) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  const std::clock_t cpu_start = std::clock();
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+
+  TuningResult out;
+  out.best_cost = std::numeric_limits<double>::infinity();
+  BatchResult batch_result;
+  std::size_t last_iteration = std::numeric_limits<std::size_t>::max();
+  double iteration_sum = 0.0, iteration_best = std::numeric_limits<double>::infinity();
+  std::size_t iteration_count = 0, iteration_fallen = 0;
+
+  while (!optimizer.finished()) {
+    if (budget.max_evaluations != 0 && out.evaluations >= budget.max_evaluations) {
+      out.stop_reason = "evaluations";
+      break;
+    }
+    const Batch& batch = optimizer.ask();
+    evaluator.evaluate_batch(problem, batch, batch_result);
+    const std::size_t cases = problem.cases.size();
+    // Serial bookkeeping in candidate order: the result does not depend on the thread count.
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      const double cost = batch_result.costs[i];
+      if (cost < out.best_cost) {
+        out.best_cost = cost;
+        out.best_gains.assign(batch.row(i).begin(), batch.row(i).end());
+      }
+      iteration_sum += cost;
+      iteration_best = std::min(iteration_best, cost);
+      bool fell = false;
+      for (std::size_t j = 0; j < cases; ++j) {
+        const EpisodeResult& e = batch_result.episodes[i * cases + j];
+        fell = fell || e.status == EpisodeStatus::fell;
+        if (e.status == EpisodeStatus::failed) {
+          ++out.failed_episodes;
+          if (out.failures.size() < 10) out.failures.push_back(e.message);
+        }
+      }
+      iteration_fallen += fell ? 1 : 0;
+    }
+    iteration_count += batch.size();
+    out.evaluations += batch.size();
+    out.episodes += batch.size() * cases;
+    out.steps += batch_result.steps;
+    optimizer.tell(batch_result.costs);
+
+    if (optimizer.iteration() != last_iteration) {
+      last_iteration = optimizer.iteration();
+      HistoryEntry h;
+      h.iteration = last_iteration;
+      h.evaluations = out.evaluations;
+      h.best_cost = out.best_cost;
+      h.iteration_best = iteration_best;
+      h.mean_cost = iteration_sum / static_cast<double>(iteration_count);
+      h.fallen = iteration_fallen;
+      h.wall_s = elapsed();
+      out.history.push_back(h);
+      if (progress) progress(h);
+      iteration_sum = 0.0;
+      iteration_best = std::numeric_limits<double>::infinity();
+      iteration_count = iteration_fallen = 0;
+      if (budget.target_cost && out.best_cost <= *budget.target_cost) {
+        out.stop_reason = "target_cost";
+        break;
+      }
+      if (budget.time_limit_s > 0.0 && h.wall_s >= budget.time_limit_s) {
+        out.stop_reason = "time_limit";
+        break;
+      }
+    }
+    if (stop && stop->load()) {
+      out.status = TuningStatus::interrupted;
+      out.stop_reason = "signal";
+      break;
+    }
+  }
+  if (out.stop_reason.empty()) out.stop_reason = "iterations";
+  out.wall_s = elapsed();
+  out.cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  return out;
+}
+
+}  // namespace tuner

@@ -1,0 +1,23 @@
+#pragma once
+// Options shared by the commands that build a problem (simulate, tune).
+#include "problem_builder.hpp"
+#include "request.hpp"
+#include "tuner/registry.hpp"
+
+namespace tuner::app {
+
+// --plugin-dir, --plant, --controller, --set, --duration, --dt, --theta0.
+void add_problem_options(CLI::App& app, Request& request, const std::string& default_controller);
+
+PluginRegistry make_registry(const Request& request);
+
+// The settings from --set and the --duration/--dt/--theta0 shorthands, in that order.
+std::vector<Setting> problem_settings(const Request& request);
+
+// One-line warnings about skipped plugin files, on stderr.
+void print_registry_warnings(const PluginRegistry& registry);
+
+// Runs CLI11 on args; returns false after printing help (the caller exits 0).
+bool parse_command_line(CLI::App& app, std::vector<std::string> args);
+
+}  // namespace tuner::app

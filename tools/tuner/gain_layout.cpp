@@ -1,0 +1,108 @@
+#include "gain_layout.hpp"
+
+#include <cmath>
+
+#include "tuner/error.hpp"
+#include "tuner/format.hpp"
+
+namespace tuner::app {
+
+namespace {
+std::size_t index_of(const ParameterList& params, const std::string& name,
+                     const std::string& where) {
+  const auto i = find_parameter(params, name);
+  if (!i)
+    throw UsageError(where + ": the controller has no parameter '" + name +
+                     "' (it has: " + parameter_names(params) + ")");
+  return *i;
+}
+}  // namespace
+
+GainLayout::GainLayout(const ParameterList& params, const std::vector<BoundSetting>& bounds,
+                       const std::vector<FixSetting>& fixed)
+    : params_(params), full_(default_values(params)) {
+  std::vector<double> lower(params.size()), upper(params.size());
+  std::vector<bool> is_fixed(params.size(), false);
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    lower[i] = params[i].lower;
+    upper[i] = params[i].upper;
+  }
+  for (const BoundSetting& b : bounds) {
+    const std::size_t i = index_of(params, b.name, b.where);
+    if (!std::isfinite(b.lower) || !std::isfinite(b.upper))
+      throw UsageError(b.where + ": bounds of " + b.name + " must be finite");
+    if (!(b.lower < b.upper))
+      throw UsageError(b.where + ": bounds of " + b.name + " [" + format_number(b.lower) + ", " +
+                       format_number(b.upper) +
+                       "] are empty or inverted (lower must be below upper; use --fix to hold a "
+                       "parameter)");
+    lower[i] = b.lower;
+    upper[i] = b.upper;
+  }
+  for (const FixSetting& f : fixed) {
+    const std::size_t i = index_of(params, f.name, f.where);
+    if (!std::isfinite(f.value))
+      throw UsageError(f.where + ": " + f.name + " = " + format_number(f.value) +
+                       " is not finite");
+    for (const BoundSetting& b : bounds)
+      if (b.name == f.name)
+        throw UsageError(f.where + ": " + f.name + " is both fixed and given bounds (" + b.where +
+                         ")");
+    is_fixed[i] = true;
+    full_[i] = f.value;
+  }
+  for (std::size_t i = 0; i < params.size(); ++i)
+    if (!is_fixed[i]) {
+      free_.push_back(i);
+      box_.lower.push_back(lower[i]);
+      box_.upper.push_back(upper[i]);
+    }
+  if (free_.empty()) throw UsageError("--fix: every controller parameter is fixed; nothing to tune");
+}
+
+bool GainLayout::is_fixed(std::size_t index) const {
+  for (std::size_t i : free_)
+    if (i == index) return false;
+  return true;
+}
+
+std::vector<double> GainLayout::expand(std::span<const double> free_values) const {
+  std::vector<double> full = full_;
+  for (std::size_t j = 0; j < free_.size(); ++j) full[free_[j]] = free_values[j];
+  return full;
+}
+
+namespace {
+
+class FreeGainsFactory final : public ControllerFactory {
+ public:
+  FreeGainsFactory(std::shared_ptr<const ControllerFactory> inner, const GainLayout& layout)
+      : inner_(std::move(inner)), layout_(layout) {}
+
+  ParameterList parameters() const override {
+    ParameterList free;
+    for (std::size_t i : layout_.free_indices()) free.push_back(layout_.all()[i]);
+    return free;
+  }
+
+  std::unique_ptr<Controller> create(std::span<const double> gains,
+                                     const ControllerSetup& setup) const override {
+    if (layout_.free_indices().size() == layout_.all().size()) return inner_->create(gains, setup);
+    // One small allocation per episode, not per step.
+    const std::vector<double> full = layout_.expand(gains);
+    return inner_->create(full, setup);
+  }
+
+ private:
+  std::shared_ptr<const ControllerFactory> inner_;
+  GainLayout layout_;
+};
+
+}  // namespace
+
+std::shared_ptr<const ControllerFactory> restrict_to_free(
+    std::shared_ptr<const ControllerFactory> inner, const GainLayout& layout) {
+  return std::make_shared<FreeGainsFactory>(std::move(inner), layout);
+}
+
+}  // namespace tuner::app

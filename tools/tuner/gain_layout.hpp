@@ -1,0 +1,49 @@
+#pragma once
+// The tuner's search space: which controller parameters are searched, in which box, and which are
+// held fixed. The optimizer sees only the free ones; the controller always gets the full vector.
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "tuner/controller.hpp"
+#include "tuner/optimizer.hpp"
+
+namespace tuner::app {
+
+struct BoundSetting {
+  std::string name;
+  double lower = 0.0, upper = 0.0;
+  std::string where;
+};
+struct FixSetting {
+  std::string name;
+  double value = 0.0;
+  std::string where;
+};
+
+class GainLayout {
+ public:
+  // Throws UsageError for an unknown name, inverted or empty bounds, a parameter both bounded and
+  // fixed, or every parameter fixed.
+  GainLayout(const ParameterList& params, const std::vector<BoundSetting>& bounds,
+             const std::vector<FixSetting>& fixed);
+
+  const Box& box() const { return box_; }
+  const ParameterList& all() const { return params_; }
+  const std::vector<std::size_t>& free_indices() const { return free_; }
+  std::vector<double> expand(std::span<const double> free_values) const;
+  bool is_fixed(std::size_t index) const;
+
+ private:
+  ParameterList params_;
+  std::vector<std::size_t> free_;
+  std::vector<double> full_;  // defaults with fixed values in place
+  Box box_;
+};
+
+// A controller factory over the free parameters only, expanding them to the full vector.
+std::shared_ptr<const ControllerFactory> restrict_to_free(
+    std::shared_ptr<const ControllerFactory> inner, const GainLayout& layout);
+
+}  // namespace tuner::app

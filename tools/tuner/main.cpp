@@ -1,0 +1,56 @@
+// The tuner command: dispatch to a sub-command; map errors to exit statuses.
+//   0 success, 2 bad input (usage), 3 run-time failure, 130/143 interrupted by SIGINT/SIGTERM.
+#include <atomic>
+#include <csignal>
+#include <cstring>
+#include <iostream>
+#include <unistd.h>
+
+#include "commands.hpp"
+#include "tuner/error.hpp"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void on_signal(int signal) {
+  if (g_signal != 0) _exit(128 + signal);  // a second signal stops at once, touching nothing
+  g_signal = signal;
+  g_stop.store(true);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  std::string command = "tune";
+  if (!args.empty() && (args[0] == "tune" || args[0] == "simulate" || args[0] == "plugins")) {
+    command = args[0];
+    args.erase(args.begin());
+  } else if (!args.empty() && !args[0].starts_with("-")) {
+    std::cerr << "tuner: unknown command '" << args[0]
+              << "' (commands: tune, simulate, plugins; see tuner --help)\n";
+    return 2;
+  }
+  struct sigaction action {};
+  action.sa_handler = on_signal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+  try {
+    if (command == "simulate") return tuner::app::run_simulate(args);
+    if (command == "plugins") return tuner::app::run_plugins(args);
+    const int status = tuner::app::run_tune(args, &g_stop);
+    return status == 130 && g_signal == SIGTERM ? 143 : status;
+  } catch (const tuner::UsageError& e) {
+    std::cerr << "tuner: " << e.what() << '\n';
+    return 2;
+  } catch (const tuner::RunError& e) {
+    std::cerr << "tuner: " << e.what() << '\n';
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "tuner: " << e.what() << '\n';
+    return 3;
+  }
+}

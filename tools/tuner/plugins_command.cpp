@@ -1,0 +1,82 @@
+// tuner plugins: what is installed, with parameters.
+#include <iomanip>
+#include <iostream>
+
+#include "commands.hpp"
+#include "common_options.hpp"
+#include "report.hpp"
+#include "tuner/error.hpp"
+#include "tuner/format.hpp"
+
+namespace tuner::app {
+
+namespace {
+
+ParameterList plugin_parameters(const LoadedPlugin& plugin, std::string* extra) {
+  const auto factory = plugin.make_factory();
+  if (const auto* o = dynamic_cast<const OptimizerFactory*>(factory.get()))
+    *extra = "population " + std::to_string(o->default_population()) + ", iterations " +
+             std::to_string(o->default_iterations()) + ", evaluations " +
+             std::to_string(o->initial_evaluations(o->default_population())) + " + " +
+             std::to_string(o->evaluations_per_iteration(o->default_population())) +
+             " per iteration";
+  return factory->parameters();
+}
+
+}  // namespace
+
+int run_plugins(std::vector<std::string> args) {
+  CLI::App app{"List the plugins the engine finds, with their parameters.", "tuner plugins"};
+  Request request;
+  request.add_list(app, "plugin-dir", "also load plugins from DIR (searched first)");
+  request.add_flag(app, "json", "print the listing as JSON");
+  if (!parse_command_line(app, std::move(args))) return 0;
+  request.take_command_line();
+  const PluginRegistry registry = make_registry(request);
+
+  if (request.flag("json")) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& p : registry.plugins()) {
+      nlohmann::json j = plugin_json(p.info());
+      j["description"] = p.info().description;
+      std::string extra;
+      try {
+        j["parameters"] = parameters_json(plugin_parameters(p, &extra));
+      } catch (const std::exception& e) {
+        j["error"] = e.what();
+      }
+      list.push_back(j);
+    }
+    nlohmann::json warnings = registry.warnings();
+    write_json(std::cout, {{"plugins", list}, {"warnings", warnings}});
+    return 0;
+  }
+  print_registry_warnings(registry);
+  for (PluginKind kind : {PluginKind::plant, PluginKind::controller, PluginKind::optimizer}) {
+    std::cout << to_string(kind) << "s:\n";
+    for (const auto& p : registry.plugins()) {
+      if (p.info().kind != kind) continue;
+      std::cout << "  " << p.info().name << ' ' << p.info().version << " (API "
+                << p.info().api_version << "): " << p.info().description << "\n    "
+                << p.info().path.string() << '\n';
+      std::string extra;
+      ParameterList params;
+      try {
+        params = plugin_parameters(p, &extra);
+      } catch (const std::exception& e) {
+        std::cout << "    error: " << e.what() << '\n';
+        continue;
+      }
+      if (!extra.empty()) std::cout << "    defaults: " << extra << '\n';
+      const char* range_label = kind == PluginKind::controller ? "search" : "range";
+      for (const auto& q : params)
+        std::cout << "    " << std::left << std::setw(14) << q.name << std::setw(10)
+                  << format_number(q.default_value) << range_label << " ["
+                  << format_number(q.lower) << ", " << format_number(q.upper) << "] "
+                  << (q.unit.empty() ? "" : q.unit + "  ") << q.description << '\n';
+    }
+  }
+  return 0;
+}
+
+}  // namespace tuner::app

@@ -1,0 +1,119 @@
+#include "problem_builder.hpp"
+
+#include <cmath>
+
+#include "scenario_file.hpp"
+#include "tuner/error.hpp"
+#include "tuner/format.hpp"
+
+namespace tuner::app {
+
+const std::vector<std::string>& scenario_setting_keys() {
+  static const std::vector<std::string> keys{
+      "duration", "dt",     "theta_fall", "x0",    "x_dot0", "theta0", "theta_dot0",
+      "amplitude", "omega", "phase",      "offset", "start"};
+  return keys;
+}
+
+namespace {
+
+bool is_scenario_key(const std::string& key) {
+  for (const auto& k : scenario_setting_keys())
+    if (k == key) return true;
+  return false;
+}
+
+void apply_scenario_setting(Scenario& s, const Setting& set) {
+  const std::string& k = set.key;
+  const double v = set.value;
+  if (k == "duration") s.duration = v;
+  else if (k == "dt") s.dt = v;
+  else if (k == "theta_fall") s.theta_fall = v;
+  else if (k == "x0") s.initial[kX] = v;
+  else if (k == "x_dot0") s.initial[kXDot] = v;
+  else if (k == "theta0") s.initial[kTheta] = v;
+  else if (k == "theta_dot0") s.initial[kThetaDot] = v;
+  else if (k == "amplitude") s.reference.amplitude = v;
+  else if (k == "omega") s.reference.omega = v;
+  else if (k == "phase") s.reference.phase = v;
+  else if (k == "offset") s.reference.offset = v;
+  else if (k == "start") s.reference.start = v;
+}
+
+// Plant values: the plugin's defaults, then `layers` in order, each value checked against the
+// plant's range with the source that set it.
+std::vector<double> plant_values(const ParameterList& params,
+                                 const std::vector<std::vector<Setting>>& layers) {
+  std::vector<double> values = default_values(params);
+  for (const auto& layer : layers)
+    for (const Setting& set : layer) {
+      const auto index = find_parameter(params, set.key);
+      if (!index)
+        throw UsageError(set.where + ": the plant has no parameter '" + set.key + "' (plant: " +
+                         parameter_names(params) + ")");
+      const ParameterSpec& p = params[*index];
+      if (!std::isfinite(set.value) || set.value < p.lower || set.value > p.upper)
+        throw UsageError(set.where + ": " + set.key + " = " + format_number(set.value) +
+                         " is outside its range [" + format_number(p.lower) + ", " +
+                         format_number(p.upper) + "]" + (p.unit.empty() ? "" : " " + p.unit));
+      values[*index] = set.value;
+    }
+  return values;
+}
+
+std::string known_setting_keys(const ParameterList& params) {
+  std::string keys = parameter_names(params);
+  for (const auto& k : scenario_setting_keys()) keys += ", " + k;
+  return keys + ", model.<plant parameter>";
+}
+
+}  // namespace
+
+Problem build_problem(const PluginRegistry& registry, const ProblemSpec& spec) {
+  Problem out;
+  out.plant_factory = registry.plant(spec.plant);
+  out.controller_factory = registry.controller(spec.controller);
+  const ParameterList plant_params = out.plant_factory->parameters();
+
+  std::vector<Setting> plant_settings, model_settings, scenario_settings;
+  for (const Setting& set : spec.settings) {
+    if (set.key.starts_with("model.")) {
+      model_settings.push_back({set.key.substr(6), set.value, set.where});
+    } else if (is_scenario_key(set.key)) {
+      scenario_settings.push_back(set);
+    } else if (find_parameter(plant_params, set.key)) {
+      plant_settings.push_back(set);
+    } else {
+      throw UsageError(set.where + ": unknown parameter '" + set.key +
+                       "' (known: " + known_setting_keys(plant_params) + ")");
+    }
+  }
+
+  out.model_values = plant_values(plant_params, {model_settings});
+  out.evaluation.model = make_plant(out.plant_factory, out.model_values);
+  out.evaluation.controller = out.controller_factory;
+  out.evaluation.objective = spec.objective;
+
+  if (spec.scenarios.empty()) throw UsageError("no scenario given");
+  for (const std::string& name : spec.scenarios) {
+    Scenario scenario = resolve_scenario(name);
+    for (const Setting& set : scenario_settings) {
+      apply_scenario_setting(scenario, set);
+      validate(scenario, set.where);
+    }
+    const std::string where =
+        scenario.source == "built-in" ? "scenario '" + scenario.name + "'" : scenario.source;
+    validate(scenario, where);
+    for (const auto& c : out.evaluation.cases)
+      if (c.scenario.name == scenario.name)
+        throw UsageError("scenario '" + scenario.name + "' is given twice");
+    std::vector<Setting> overrides;
+    for (const auto& [key, value] : scenario.plant_overrides)
+      overrides.push_back({key, value, where + ": plant"});
+    const std::vector<double> values = plant_values(plant_params, {overrides, plant_settings});
+    out.evaluation.cases.push_back({scenario, make_plant(out.plant_factory, values)});
+  }
+  return out;
+}
+
+}  // namespace tuner::app

@@ -1,0 +1,40 @@
+#pragma once
+// From what the user typed to an EvaluationProblem: plugins, plant values, scenarios.
+#include <string>
+#include <vector>
+
+#include "tuner/evaluator.hpp"
+#include "tuner/registry.hpp"
+
+namespace tuner::app {
+
+// One `key=value` the user gave, and where ("--set M=5", "config file a.json: set.M").
+struct Setting {
+  std::string key;
+  double value = 0.0;
+  std::string where;
+};
+
+// Keys a Setting may name besides the plant's parameters ("model.<plant parameter>" sets the
+// controller's model instead of the simulated plant).
+const std::vector<std::string>& scenario_setting_keys();
+
+struct ProblemSpec {
+  std::string plant = "twsb";
+  std::string controller;
+  std::vector<std::string> scenarios{"step"};  // built-in names or .json files
+  std::vector<Setting> settings;
+  Objective objective;
+};
+
+struct Problem {
+  std::shared_ptr<const PlantFactory> plant_factory;
+  std::shared_ptr<const ControllerFactory> controller_factory;
+  EvaluationProblem evaluation;
+  std::vector<double> model_values;  // the controller model's plant parameters
+};
+
+// Throws UsageError naming the bad value and its source.
+Problem build_problem(const PluginRegistry& registry, const ProblemSpec& spec);
+
+}  // namespace tuner::app

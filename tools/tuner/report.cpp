@@ -1,0 +1,148 @@
+#include "report.hpp"
+
+#include <cmath>
+
+#include "tuner/format.hpp"
+
+namespace tuner::app {
+
+using nlohmann::json;
+
+namespace {
+json optional_number(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+}  // namespace
+
+json metrics_json(const EpisodeMetrics& m) {
+  return json{{"ise", m.ise},
+              {"iae", m.iae},
+              {"itae", m.itae},
+              {"ise_theta", m.ise_theta},
+              {"settling_time", optional_number(m.settling_time)},
+              {"overshoot", optional_number(m.overshoot)},
+              {"max_abs_theta", m.max_abs_theta},
+              {"control_effort", m.control_effort},
+              {"max_abs_u", m.max_abs_u},
+              {"total_variation_u", m.total_variation_u},
+              {"final_abs_error", m.final_abs_error}};
+}
+
+json episode_json(const EpisodeResult& r) {
+  json j = metrics_json(r.metrics);
+  j["status"] = to_string(r.status);
+  j["fell"] = r.status == EpisodeStatus::fell;
+  j["end_time"] = r.end_time;
+  j["steps"] = r.steps;
+  if (!r.message.empty()) j["message"] = r.message;
+  return j;
+}
+
+json scenario_json(const Scenario& s) {
+  json ref;
+  if (s.reference.kind == ReferenceProfile::Kind::step) {
+    ref = {{"kind", "step"},
+           {"amplitude", s.reference.amplitude},
+           {"start", s.reference.start},
+           {"initial", s.reference.offset}};
+  } else {
+    ref = {{"kind", "sine"},
+           {"amplitude", s.reference.amplitude},
+           {"omega", s.reference.omega},
+           {"phase", s.reference.phase},
+           {"offset", s.reference.offset}};
+  }
+  json plant = json::object();
+  for (const auto& [k, v] : s.plant_overrides) plant[k] = v;
+  return json{{"name", s.name},
+              {"reference", ref},
+              {"plant", plant},
+              {"duration", s.duration},
+              {"dt", s.dt},
+              {"initial",
+               {{"x", s.initial[kX]},
+                {"x_dot", s.initial[kXDot]},
+                {"theta", s.initial[kTheta]},
+                {"theta_dot", s.initial[kThetaDot]}}},
+              {"theta_fall", s.theta_fall}};
+}
+
+json gains_json(const ParameterList& params, std::span<const double> values) {
+  json j = json::object();
+  for (std::size_t i = 0; i < params.size() && i < values.size(); ++i)
+    j[params[i].name] = values[i];
+  return j;
+}
+
+json parameters_json(const ParameterList& params) {
+  json j = json::array();
+  for (const auto& p : params)
+    j.push_back({{"name", p.name},
+                 {"default", number_or_null(p.default_value)},
+                 {"lower", number_or_null(p.lower)},
+                 {"upper", number_or_null(p.upper)},
+                 {"unit", p.unit},
+                 {"description", p.description}});
+  return j;
+}
+
+json plugin_json(const PluginInfo& info) {
+  return json{{"kind", to_string(info.kind)},
+              {"name", info.name},
+              {"version", info.version},
+              {"api_version", info.api_version},
+              {"path", info.path.string()}};
+}
+
+void TrajectoryRecorder::record(double t, const State& s, double voltage, const Reference& ref,
+                                double force) {
+  const Row row{t, s, voltage, ref.x, ref.x_dot, force};
+  last_kept_ = count_ % stride_ == 0;
+  if (last_kept_) rows_.push_back(row);
+  last_ = row;
+  ++count_;
+}
+
+void TrajectoryRecorder::finish() {
+  if (!last_kept_) rows_.push_back(last_);
+  last_kept_ = true;
+}
+
+json TrajectoryRecorder::to_json() const {
+  json t = json::array(), x = json::array(), x_dot = json::array(), theta = json::array(),
+       theta_dot = json::array(), u = json::array(), x_ref = json::array(), e_x = json::array(),
+       force = json::array();
+  for (const Row& r : rows_) {
+    t.push_back(r.t);
+    x.push_back(number_or_null(r.s[kX]));
+    x_dot.push_back(number_or_null(r.s[kXDot]));
+    theta.push_back(number_or_null(r.s[kTheta]));
+    theta_dot.push_back(number_or_null(r.s[kThetaDot]));
+    u.push_back(number_or_null(r.u));
+    x_ref.push_back(r.x_ref);
+    e_x.push_back(number_or_null(r.x_ref - r.s[kX]));
+    force.push_back(r.force);
+  }
+  return json{{"t", t},         {"x", x},         {"x_dot", x_dot},
+              {"theta", theta}, {"theta_dot", theta_dot}, {"u", u},
+              {"x_ref", x_ref}, {"e_x", e_x},     {"force", force}};
+}
+
+void TrajectoryRecorder::write_csv(std::ostream& out) const {
+  out << "t,x,x_dot,theta,theta_dot,u,x_ref,e_x,x_ref_dot,force\n";
+  for (const Row& r : rows_) {
+    out << format_exact(r.t) << ',' << format_exact(r.s[kX]) << ',' << format_exact(r.s[kXDot])
+        << ',' << format_exact(r.s[kTheta]) << ',' << format_exact(r.s[kThetaDot]) << ','
+        << format_exact(r.u) << ',' << format_exact(r.x_ref) << ','
+        << format_exact(r.x_ref - r.s[kX]) << ',' << format_exact(r.x_ref_dot) << ','
+        << format_exact(r.force) << '\n';
+  }
+}
+
+std::size_t decimation_stride(std::size_t steps, std::size_t max_points) {
+  if (max_points < 2 || steps + 1 <= max_points) return 1;
+  return (steps + max_points - 2) / (max_points - 1);
+}
+
+void write_json(std::ostream& out, const json& doc) { out << doc.dump(2) << '\n'; }
+
+}  // namespace tuner::app

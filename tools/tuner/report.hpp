@@ -1,0 +1,53 @@
+#pragma once
+// JSON pieces shared by the tuning report and the simulation summary (docs/report.md).
+#include <cstddef>
+#include <ostream>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "tuner/episode.hpp"
+#include "tuner/parameter.hpp"
+#include "tuner/registry.hpp"
+
+namespace tuner::app {
+
+inline constexpr int kReportSchemaVersion = 1;
+
+nlohmann::json metrics_json(const EpisodeMetrics& metrics);
+nlohmann::json episode_json(const EpisodeResult& result);
+nlohmann::json scenario_json(const Scenario& scenario);
+nlohmann::json gains_json(const ParameterList& params, std::span<const double> values);
+nlohmann::json parameters_json(const ParameterList& params);
+nlohmann::json plugin_json(const PluginInfo& info);
+
+// Keeps every `stride`-th sample of an episode, and always the last one.
+class TrajectoryRecorder final : public TrajectorySink {
+ public:
+  explicit TrajectoryRecorder(std::size_t stride = 1) : stride_(stride == 0 ? 1 : stride) {}
+  void record(double t, const State& s, double voltage, const Reference& ref,
+              double force) override;
+  void finish();  // appends the last sample if the stride skipped it
+  nlohmann::json to_json() const;
+  void write_csv(std::ostream& out) const;
+
+ private:
+  struct Row {
+    double t;
+    State s;
+    double u, x_ref, x_ref_dot, force;
+  };
+  std::size_t stride_;
+  std::size_t count_ = 0;
+  std::vector<Row> rows_;
+  Row last_{};
+  bool last_kept_ = true;
+};
+
+// Stride that keeps at most `max_points` samples of an episode of `steps` steps.
+std::size_t decimation_stride(std::size_t steps, std::size_t max_points);
+
+// JSON with doubles at full precision (nlohmann prints round-trip precision already).
+void write_json(std::ostream& out, const nlohmann::json& doc);
+
+}  // namespace tuner::app

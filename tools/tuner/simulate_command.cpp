@@ -1,0 +1,87 @@
+// tuner simulate: one episode, a CSV time response and a JSON summary.
+#include <iomanip>
+#include <iostream>
+
+#include "atomic_file.hpp"
+#include "commands.hpp"
+#include "common_options.hpp"
+#include "report.hpp"
+#include "tuner/error.hpp"
+#include "tuner/format.hpp"
+#include "tuner/version.hpp"
+
+namespace tuner::app {
+
+int run_simulate(std::vector<std::string> args) {
+  CLI::App app{"Simulate one closed-loop episode of a controller with given gains.", "tuner simulate"};
+  app.footer(
+      "Examples:\n"
+      "  tuner simulate                                  # LQR on the 1 m step, defaults\n"
+      "  tuner simulate --controller state-feedback --gains=-10,-20,-90,-15 --scenario sine\n"
+      "  tuner simulate --controller ismc --scenario disturbance --trajectory d.csv\n"
+      "Negative gains need the '=' form: --gains=-1,2. Gains follow the controller's parameter\n"
+      "order (tuner plugins lists it); without --gains the controller's defaults are used.\n"
+      "The CSV's row k holds t_k = k*dt, the state at t_k and the voltage applied from t_k to\n"
+      "t_(k+1); the last row is t = duration.");
+  Request request;
+  add_problem_options(app, request, "lqr");
+  request.add_scalar(app, "gains", "V1,V2,...: the controller's parameters in order");
+  request.add_scalar(app, "scenario", "step, sine, disturbance or a scenario file .json", "step");
+  request.add_scalar(app, "trajectory", "CSV time response", "tuner-trajectory.csv");
+  request.add_scalar(app, "summary", "JSON summary of the episode's metrics", "tuner-summary.json");
+  if (!parse_command_line(app, std::move(args))) return 0;
+  request.take_command_line();
+
+  const PluginRegistry registry = make_registry(request);
+  print_registry_warnings(registry);
+  ProblemSpec spec;
+  spec.plant = request.text("plant", "twsb");
+  spec.controller = request.text("controller", "lqr");
+  spec.scenarios = {request.text("scenario", "step")};
+  spec.settings = problem_settings(request);
+  const Problem problem = build_problem(registry, spec);
+
+  const ParameterList params = problem.controller_factory->parameters();
+  std::vector<double> gains = default_values(params);
+  if (const auto g = request.scalar("gains")) {
+    gains = parse_number_list(g->text, g->where);
+    check_values(params, gains, g->where + " (" + spec.controller + ")");
+  }
+
+  // Open both outputs before running, so a bad path fails before any work and leaves nothing.
+  AtomicFile csv(request.text("trajectory", "tuner-trajectory.csv"), "trajectory");
+  AtomicFile summary(request.text("summary", "tuner-summary.json"), "summary");
+
+  const ScenarioCase& scenario_case = problem.evaluation.cases.front();
+  TrajectoryRecorder recorder;
+  const EpisodeResult result = evaluate_episode(problem.evaluation, gains, scenario_case, &recorder);
+  recorder.finish();
+  recorder.write_csv(csv.stream());
+
+  nlohmann::json doc{
+      {"schema_version", kReportSchemaVersion},
+      {"tool_version", kToolVersion},
+      {"command", "simulate"},
+      {"plant", spec.plant},
+      {"controller", spec.controller},
+      {"gains", gains_json(params, gains)},
+      {"scenario", scenario_json(scenario_case.scenario)},
+      {"episode", episode_json(result)},
+  };
+  write_json(summary.stream(), doc);
+  csv.commit();
+  summary.commit();
+
+  const EpisodeMetrics& m = result.metrics;
+  std::cout << std::setprecision(6) << spec.controller << " on " << scenario_case.scenario.name
+            << ": " << to_string(result.status) << " at t = " << result.end_time << " s"
+            << (result.message.empty() ? "" : " (" + result.message + ")") << "\n"
+            << "  ISE " << m.ise << " m^2 s, IAE " << m.iae << " m s, max |theta| "
+            << m.max_abs_theta << " rad, max |Va| " << m.max_abs_u << " V";
+  if (m.settling_time) std::cout << ", settling " << *m.settling_time << " s";
+  std::cout << "\n  wrote " << csv.target().string() << " and " << summary.target().string()
+            << '\n';
+  return result.status == EpisodeStatus::failed ? 3 : 0;
+}
+
+}  // namespace tuner::app

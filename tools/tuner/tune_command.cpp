@@ -1,0 +1,321 @@
+// tuner [tune]: tune a controller's gains with an optimizer plugin and write a JSON report.
+#include <iostream>
+#include <thread>
+
+#include "atomic_file.hpp"
+#include "commands.hpp"
+#include "common_options.hpp"
+#include "gain_layout.hpp"
+#include "progress_line.hpp"
+#include "report.hpp"
+#include "tuner/error.hpp"
+#include "tuner/format.hpp"
+#include "tuner/tuning.hpp"
+#include "tuner/version.hpp"
+
+namespace tuner::app {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kDefaultController = "mismc";
+constexpr const char* kDefaultOptimizer = "mcs";
+constexpr std::uint64_t kDefaultSeed = 1;
+constexpr std::size_t kReportTrajectoryPoints = 2001;
+
+struct TuneSetup {
+  ProblemSpec spec;
+  std::string optimizer_name;
+  std::string cost_text;
+  std::vector<BoundSetting> bounds;
+  std::vector<FixSetting> fixed;
+  std::vector<NamedNumber> options;
+  std::optional<std::uint64_t> iterations, population, max_evaluations;
+  std::optional<double> target_cost;
+  double time_limit = 0.0;
+  std::uint64_t seed = kDefaultSeed;
+  int threads = 0;
+  std::string report_path = "tuner-report.json";
+  bool quiet = false;
+  std::vector<std::string> plugin_dirs;
+};
+
+void add_tune_options(CLI::App& app, Request& r) {
+  add_problem_options(app, r, kDefaultController);
+  r.add_scalar(app, "optimizer", "optimizer plugin: mpso, mcs, pso, cs", kDefaultOptimizer);
+  r.add_list(app, "scenario", "NAME or FILE.json: step, sine, disturbance (default: step)");
+  r.add_scalar(app, "aggregate", "combine several scenarios' costs: mean or max", "mean");
+  r.add_scalar(app, "cost", "ise, iae, itae, or a weighted sum like ise+0.01*control_effort",
+               "ise");
+  r.add_scalar(app, "iterations", "optimizer iterations T (default: the optimizer's, 20)");
+  r.add_scalar(app, "population", "particles or nests (default: the optimizer's)");
+  r.add_scalar(app, "max-evaluations",
+               "evaluation budget; alone, it also sets T to what the budget allows");
+  r.add_scalar(app, "target-cost", "stop once the best cost is at or below this");
+  r.add_scalar(app, "time-limit", "stop at the first iteration boundary after S seconds");
+  r.add_scalar(app, "seed", "random seed: the same seed gives the same report",
+               std::to_string(kDefaultSeed));
+  r.add_scalar(app, "threads", "worker threads (default: all cores)");
+  r.add_list(app, "bounds", "NAME=LO:HI: the search box of a controller parameter");
+  r.add_list(app, "fix", "NAME=VALUE: hold a controller parameter out of the search");
+  r.add_list(app, "opt", "KEY=VALUE: an optimizer option (tuner plugins lists them)");
+  r.add_scalar(app, "report", "the JSON report", "tuner-report.json");
+  r.add_scalar(app, "config", "FILE.json with the same keys as these options; the command line wins");
+  r.add_flag(app, "quiet", "no progress line");
+}
+
+TuneSetup resolve(const Request& r) {
+  TuneSetup s;
+  s.spec.plant = r.text("plant", "twsb");
+  s.spec.controller = r.text("controller", kDefaultController);
+  s.optimizer_name = r.text("optimizer", kDefaultOptimizer);
+  s.spec.scenarios.clear();
+  for (const Given& g : r.list("scenario")) s.spec.scenarios.push_back(g.text);
+  if (s.spec.scenarios.empty()) s.spec.scenarios = {"step"};
+  s.spec.settings = problem_settings(r);
+  s.cost_text = r.text("cost", "ise");
+  const auto cost_where = r.scalar("cost");
+  s.spec.objective.weights = parse_cost(s.cost_text, cost_where ? cost_where->where : "--cost");
+  if (const auto a = r.scalar("aggregate")) s.spec.objective.aggregate = parse_aggregate(a->text, a->where);
+  for (const Given& g : r.list("bounds")) {
+    const auto [name, range] = split_assignment(g.text, g.where);
+    const std::size_t colon = range.find(':');
+    if (colon == std::string::npos)
+      throw UsageError(g.where + ": bounds must be NAME=LO:HI, not '" + g.text + "'");
+    s.bounds.push_back({name, parse_number(range.substr(0, colon), g.where),
+                        parse_number(range.substr(colon + 1), g.where), g.where});
+  }
+  for (const NamedNumber& n : named_numbers(r.list("fix"))) s.fixed.push_back({n.name, n.value, n.where});
+  s.options = named_numbers(r.list("opt"));
+  s.iterations = r.count("iterations", 1, 1'000'000);
+  s.population = r.count("population", 2, 100'000);
+  s.max_evaluations = r.count("max-evaluations", 1, 1'000'000'000);
+  s.target_cost = r.number("target-cost");
+  if (const auto t = r.number("time-limit")) {
+    if (*t <= 0.0) throw UsageError(r.scalar("time-limit")->where + ": must be positive seconds");
+    s.time_limit = *t;
+  }
+  if (const auto seed = r.count("seed", 0, UINT64_MAX)) s.seed = *seed;
+  if (const auto t = r.scalar("threads")) {
+    const double v = parse_number(t->text, t->where);
+    if (v < 1 || v > 1024 || v != static_cast<int>(v))
+      throw UsageError(t->where + ": '" + t->text + "' is not a thread count from 1 to 1024");
+    s.threads = static_cast<int>(v);
+  }
+  s.report_path = r.text("report", "tuner-report.json");
+  s.quiet = r.flag("quiet");
+  for (const Given& d : r.list("plugin-dir")) s.plugin_dirs.push_back(d.text);
+  return s;
+}
+
+// The optimizer's option values: its defaults, then --opt, each checked against its range.
+std::vector<double> optimizer_options(const ParameterList& params,
+                                      const std::vector<NamedNumber>& given,
+                                      const std::string& optimizer) {
+  std::vector<double> values = default_values(params);
+  for (const NamedNumber& n : given) {
+    const auto i = find_parameter(params, n.name);
+    if (!i)
+      throw UsageError(n.where + ": optimizer '" + optimizer + "' has no option '" + n.name +
+                       "' (it has: " + (params.empty() ? "none" : parameter_names(params)) + ")");
+    if (n.value < params[*i].lower || n.value > params[*i].upper)
+      throw UsageError(n.where + ": " + n.name + " = " + format_number(n.value) +
+                       " is outside [" + format_number(params[*i].lower) + ", " +
+                       format_number(params[*i].upper) + "]");
+    values[*i] = n.value;
+  }
+  return values;
+}
+
+json config_json(const TuneSetup& s, const ParameterList& controller_params,
+                 const GainLayout& layout, const ParameterList& option_params,
+                 const std::vector<double>& option_values, std::size_t population,
+                 std::size_t iterations) {
+  json set = json::object();
+  for (const Setting& v : s.spec.settings) set[v.key] = v.value;
+  json bounds = json::object();
+  for (std::size_t j = 0; j < layout.free_indices().size(); ++j)
+    bounds[controller_params[layout.free_indices()[j]].name] = {layout.box().lower[j],
+                                                               layout.box().upper[j]};
+  json fix = json::object();
+  for (const FixSetting& f : s.fixed) fix[f.name] = f.value;
+  json opt = json::object();
+  for (std::size_t i = 0; i < option_params.size(); ++i) opt[option_params[i].name] = option_values[i];
+  json c{{"plant", s.spec.plant},
+         {"controller", s.spec.controller},
+         {"optimizer", s.optimizer_name},
+         {"scenario", s.spec.scenarios},
+         {"aggregate", s.spec.objective.aggregate == Aggregate::max ? "max" : "mean"},
+         {"cost", s.cost_text},
+         {"iterations", iterations},
+         {"population", population},
+         {"seed", s.seed},
+         {"set", set},
+         {"bounds", bounds},
+         {"fix", fix},
+         {"opt", opt}};
+  if (s.max_evaluations) c["max-evaluations"] = *s.max_evaluations;
+  if (s.target_cost) c["target-cost"] = *s.target_cost;
+  if (s.time_limit > 0.0) c["time-limit"] = s.time_limit;
+  if (!s.plugin_dirs.empty()) c["plugin-dir"] = s.plugin_dirs;
+  return c;
+}
+
+}  // namespace
+
+int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
+  CLI::App app{"Tune a controller's gains with an optimizer; write a JSON report.", "tuner"};
+  app.footer(
+      "Commands:\n"
+      "  tuner [tune] [options]     tune (this help); the default command\n"
+      "  tuner simulate [options]   one episode, a CSV time response (tuner simulate --help)\n"
+      "  tuner plugins [--json]     the installed plugins and their parameters\n"
+      "Examples:\n"
+      "  tuner --optimizer mcs --controller mismc\n"
+      "  tuner --optimizer mpso --controller ismc --scenario step --scenario disturbance \\\n"
+      "        --scenario sine --aggregate max --max-evaluations 3000 --seed 7\n"
+      "  tuner --controller state-feedback --bounds k_x=-100:0 --fix k_x_dot=-20 --threads 2\n"
+      "Plugins are found in --plugin-dir folders, then $TUNER_PLUGIN_PATH (colon-separated),\n"
+      "then the plugin folder of this installation.");
+  Request request;
+  add_tune_options(app, request);
+  if (!parse_command_line(app, std::move(args))) return 0;
+  request.take_command_line();
+  if (const auto config = request.scalar("config")) {
+    request.load_config(config->text);
+    request.take_command_line();  // the command line wins over the file
+  }
+  const TuneSetup s = resolve(request);
+
+  const PluginRegistry registry = make_registry(request);
+  print_registry_warnings(registry);
+  Problem problem = build_problem(registry, s.spec);
+  const auto optimizer_factory = registry.optimizer(s.optimizer_name);
+  const ParameterList controller_params = problem.controller_factory->parameters();
+  const GainLayout layout(controller_params, s.bounds, s.fixed);
+  problem.evaluation.controller = restrict_to_free(problem.controller_factory, layout);
+
+  const ParameterList option_params = optimizer_factory->parameters();
+  OptimizerSetup setup;
+  setup.box = layout.box();
+  setup.options = optimizer_options(option_params, s.options, s.optimizer_name);
+  setup.seed = s.seed;
+  setup.population = s.population ? *s.population : optimizer_factory->default_population();
+  const std::size_t init = optimizer_factory->initial_evaluations(setup.population);
+  const std::size_t per_iteration = optimizer_factory->evaluations_per_iteration(setup.population);
+  if (s.iterations) {
+    setup.iterations = *s.iterations;
+  } else if (s.max_evaluations) {
+    // The budget alone sets T, so the schedules that depend on t/T run their whole course.
+    if (*s.max_evaluations < init + per_iteration)
+      throw UsageError("--max-evaluations: " + std::to_string(*s.max_evaluations) +
+                       " is below one iteration of " + s.optimizer_name + " with population " +
+                       std::to_string(setup.population) + " (" +
+                       std::to_string(init + per_iteration) + " evaluations)");
+    setup.iterations = (*s.max_evaluations - init) / per_iteration;
+  } else {
+    setup.iterations = optimizer_factory->default_iterations();
+  }
+  std::unique_ptr<Optimizer> optimizer = optimizer_factory->create(setup);
+  if (!optimizer) throw RunError("optimizer '" + s.optimizer_name + "' created nothing");
+  const json config = config_json(s, controller_params, layout, option_params, setup.options,
+                                  setup.population, setup.iterations);
+
+  AtomicFile report(s.report_path, "report");  // fails now, before any work, if unwritable
+  std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(s.threads);
+  TuningBudget budget;
+  budget.max_evaluations = s.max_evaluations.value_or(0);
+  budget.target_cost = s.target_cost;
+  budget.time_limit_s = s.time_limit;
+  const std::size_t planned = std::min<std::size_t>(
+      init + setup.iterations * per_iteration,
+      s.max_evaluations ? *s.max_evaluations : SIZE_MAX);
+  ProgressLine progress(s.quiet, setup.iterations, planned, problem.evaluation.cases.size());
+  const TuningResult result = tune(*optimizer, *evaluator, problem.evaluation, budget,
+                                   [&](const HistoryEntry& h) { progress.update(h); }, stop);
+  progress.finish();
+
+  // The best candidate again, per scenario, for its metrics and time responses.
+  const std::vector<double> best = layout.expand(result.best_gains);
+  json metrics = json::object(), trajectories = json::object(), scenarios = json::array();
+  EvaluationProblem full = problem.evaluation;
+  full.controller = problem.controller_factory;
+  bool any_fell = false;
+  for (const ScenarioCase& c : full.cases) {
+    TrajectoryRecorder recorder(decimation_stride(c.scenario.steps(), kReportTrajectoryPoints));
+    const EpisodeResult e = evaluate_episode(full, best, c, &recorder);
+    recorder.finish();
+    any_fell = any_fell || e.status != EpisodeStatus::completed;
+    metrics[c.scenario.name] = episode_json(e);
+    trajectories[c.scenario.name] = recorder.to_json();
+    scenarios.push_back(scenario_json(c.scenario));
+  }
+
+  json history = json::array();
+  for (const HistoryEntry& h : result.history)
+    history.push_back({{"iteration", h.iteration},
+                       {"evaluations", h.evaluations},
+                       {"best_cost", h.best_cost},
+                       {"iteration_best_cost", h.iteration_best},
+                       {"mean_cost", h.mean_cost},
+                       {"fallen", h.fallen},
+                       {"wall_s", h.wall_s}});
+  json plugins = json::array();
+  for (const auto& p : registry.plugins())
+    if ((p.info().kind == PluginKind::plant && p.info().name == s.spec.plant) ||
+        (p.info().kind == PluginKind::controller && p.info().name == s.spec.controller) ||
+        (p.info().kind == PluginKind::optimizer && p.info().name == s.optimizer_name))
+      plugins.push_back(plugin_json(p.info()));
+  const double wall = result.wall_s > 0.0 ? result.wall_s : 1e-9;
+  json doc{
+      {"schema_version", kReportSchemaVersion},
+      {"tool_version", kToolVersion},
+      {"command", "tune"},
+      {"config", config},
+      {"seed", s.seed},
+      {"threads", evaluator->threads()},
+      {"backend", evaluator->backend()},
+      {"plugins", plugins},
+      {"parameters", parameters_json(controller_params)},
+      {"scenarios", scenarios},
+      {"history", history},
+      {"result",
+       {{"best", {{"cost", result.best_cost}, {"gains", gains_json(controller_params, best)}}},
+        {"metrics", metrics},
+        {"trajectory", trajectories}}},
+      {"status", to_string(result.status)},
+      {"stop_reason", result.stop_reason},
+      {"evaluations", result.evaluations},
+      {"failed_episodes", result.failed_episodes},
+      {"failures", result.failures},
+      {"timing",
+       {{"wall_s", result.wall_s},
+        {"cpu_s", result.cpu_s},
+        {"episodes", result.episodes},
+        {"steps", result.steps},
+        {"episodes_per_s", static_cast<double>(result.episodes) / wall},
+        {"steps_per_s", static_cast<double>(result.steps) / wall}}},
+  };
+  write_json(report.stream(), doc);
+  report.commit();
+
+  std::cout << s.optimizer_name << " on " << s.spec.controller << ": " << to_string(result.status)
+            << " after " << result.history.size() - (result.history.empty() ? 0 : 1)
+            << " iterations, " << result.evaluations << " evaluations, " << result.wall_s
+            << " s\n  best cost " << format_number(result.best_cost) << "  gains";
+  for (std::size_t i = 0; i < best.size(); ++i)
+    std::cout << ' ' << controller_params[i].name << '=' << format_number(best[i]);
+  std::cout << '\n';
+  for (const ScenarioCase& c : full.cases) {
+    const json& m = metrics[c.scenario.name];
+    std::cout << "  " << c.scenario.name << ": " << m["status"].get<std::string>() << ", ISE "
+              << m["ise"].get<double>() << ", max |theta| " << m["max_abs_theta"].get<double>()
+              << " rad\n";
+  }
+  std::cout << "  report: " << report.target().string() << '\n';
+  if (any_fell) std::cout << "  warning: the best gains do not keep the robot up in every scenario\n";
+  return result.status == TuningStatus::interrupted ? 130 : 0;
+}
+
+}  // namespace tuner::app
