@@ -1,0 +1,42 @@
+#include "adaline.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tuner/error.hpp"
+#include "tuner/format.hpp"
+
+namespace tuner::mismc {
+
+bool AdalineOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& why) {
+    if (error) *error = why;
+    return false;
+  };
+  if (!(learning_rate >= 0.0) || !std::isfinite(learning_rate))
+    return fail("gamma = " + format_number(learning_rate) + ": the learning rate must be >= 0");
+  if (!(weight_limit > 0.0) || !std::isfinite(weight_limit))
+    return fail("weight_limit = " + format_number(weight_limit) + " must be > 0");
+  for (double w : initial_weights)
+    if (!(std::abs(w) <= weight_limit))
+      return fail("initial weight " + format_number(w) + " is outside +-weight_limit");
+  return true;
+}
+
+Adaline::Adaline(const AdalineOptions& options)
+    : options_(options), weights_(options.initial_weights) {
+  std::string why;
+  if (!options_.IsValid(&why)) throw UsageError("adaline: " + why);
+}
+
+double Adaline::output(double input) const { return weights_[0] * input + weights_[1]; }
+
+void Adaline::learn(double input, double error) {
+  if (!std::isfinite(input) || !std::isfinite(error)) return;
+  const double step = options_.learning_rate * error;
+  const double limit = options_.weight_limit;
+  weights_[0] = std::clamp(weights_[0] + step * input, -limit, limit);
+  weights_[1] = std::clamp(weights_[1] + step, -limit, limit);
+}
+
+}  // namespace tuner::mismc

@@ -1,0 +1,51 @@
+#include "mismc.hpp"
+
+#include "tuner/error.hpp"
+
+namespace tuner::mismc {
+
+MismcController::MismcController(const IntegralSlidingModeOptions& law,
+                                 const AdalineOptions& adaline, const Plant& model)
+    : law_(law), adalines_{Adaline(adaline), Adaline(adaline)}, model_(&model) {}
+
+double MismcController::update(double /*t*/, const State& s, const Reference& ref) {
+  const SlidingTerms& terms = law_.update(s, ref, model_->affine(s, 0.0));
+  double va = 0.0;
+  for (std::size_t q = 0; q < kLoopCount; ++q) {
+    if (!law_.options().enabled[q]) continue;
+    const SlidingLoopTerms& t = terms[q];
+    outputs_[q] = adalines_[q].output(t.switching);
+    va += t.equivalent + outputs_[q];
+    // The LMS error: s_q in volt-seconds. In the loop's own dynamics s_q_dot = -b_q y_q (+ the
+    // disturbance), so dividing by b_q gives the sign that makes the update descend s_q^2 / 2
+    // (docs/controllers.md); the weights move after the output is used (W(n+1) from X(n)).
+    adalines_[q].learn(t.switching, t.s / t.input_gain);
+  }
+  return va;
+}
+
+ParameterList mismc_parameters() {
+  ParameterList params = sliding_mode_parameters();
+  params.push_back({"gamma", 1e-3, 0.0, 0.01, "",
+                    "Adaline learning rate per control step (LMS error s_q/b_q in V s)"});
+  params.push_back({"weight_limit", 10.0, 1.0, 100.0, "",
+                    "bound on each Adaline weight (|W_i| <= this), keeps the weights finite"});
+  return params;
+}
+
+ParameterList MismcFactory::parameters() const { return mismc_parameters(); }
+
+std::unique_ptr<Controller> MismcFactory::create(std::span<const double> gains,
+                                                 const ControllerSetup& setup) const {
+  check_values(mismc_parameters(), gains, "mismc");
+  if (setup.model == nullptr) throw UsageError("mismc: needs a model plant (none was given)");
+  AdalineOptions adaline;
+  adaline.learning_rate = gains[kSlidingModeParameterCount];
+  adaline.weight_limit = gains[kSlidingModeParameterCount + 1];
+  std::string why;
+  if (!adaline.IsValid(&why)) throw UsageError("mismc: " + why);
+  return std::make_unique<MismcController>(sliding_mode_options(gains, setup.dt), adaline,
+                                           *setup.model);
+}
+
+}  // namespace tuner::mismc
