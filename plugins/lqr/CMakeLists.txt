@@ -1,2 +1,2 @@
-tuner_add_plugin(lqr lqr.cpp)
+tuner_add_plugin(lqr lqr.cpp plugin.cpp)
 target_link_libraries(lqr PRIVATE Eigen3::Eigen)

@@ -4,7 +4,6 @@
 
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
-#include "tuner/plugin.hpp"
 
 namespace tuner::lqr {
 
@@ -56,7 +55,3 @@ std::unique_ptr<Controller> LqrFactory::create(std::span<const double> weights,
 }
 
 }  // namespace tuner::lqr
-
-TUNER_PLUGIN(tuner::PluginKind::controller, "lqr", "1.0.0",
-             "LQR state feedback: K from the model's upright linearization and the CARE",
-             tuner::lqr::LqrFactory)

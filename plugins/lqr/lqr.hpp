@@ -22,7 +22,7 @@ struct LqrWeights {
 
   // In parameters() order.
   static LqrWeights from_values(std::span<const double> values);
-  // Throws UsageError naming the first weight that is not > 0 (q) or > 0 (r).
+  // Throws UsageError naming the first weight that is not positive.
   void validate(const std::string& where) const;
 };
 

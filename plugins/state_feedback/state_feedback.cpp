@@ -1,7 +1,6 @@
 #include "state_feedback.hpp"
 
 #include "tuner/linear_model.hpp"
-#include "tuner/plugin.hpp"
 
 namespace tuner::state_feedback {
 
@@ -11,7 +10,7 @@ ParameterList StateFeedbackFactory::parameters() const {
   return {
       {"k_x", -32.0, -150.0, 50.0, "V/m", "gain on the position error x - x_d"},
       {"k_x_dot", -40.0, -200.0, 50.0, "V s/m", "gain on the velocity error x_dot - x_d_dot"},
-      {"k_theta", -258.0, -1000.0, 200.0, "V/rad", "gain on the tilt theta"},
+      {"k_theta", -258.0, -1000.0, 300.0, "V/rad", "gain on the tilt theta"},
       {"k_theta_dot", -32.0, -150.0, 50.0, "V s/rad", "gain on the tilt rate theta_dot"},
   };
 }
@@ -24,7 +23,3 @@ std::unique_ptr<Controller> StateFeedbackFactory::create(std::span<const double>
 }
 
 }  // namespace tuner::state_feedback
-
-TUNER_PLUGIN(tuner::PluginKind::controller, "state-feedback", "1.0.0",
-             "full state feedback Va = -K (s - s_ref) with a given gain",
-             tuner::state_feedback::StateFeedbackFactory)
