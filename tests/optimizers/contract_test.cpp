@@ -1,0 +1,181 @@
+// What every optimizer owes the engine: candidates inside the box, a pure function of the seed,
+// the evaluations its factory announces, and refusals that name the bad option.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "benchmark_functions.hpp"
+#include "optimizer_cases.hpp"
+#include "tuner/error.hpp"
+#include "tuner/swarm/random.hpp"
+
+namespace tuner::optimizers::testing {
+namespace {
+
+class EveryOptimizer : public ::testing::TestWithParam<OptimizerCase> {
+ protected:
+  const OptimizerFactory& factory() const { return *GetParam().factory; }
+};
+
+// A box with a wide, a narrow and an off-origin dimension.
+Box awkward_box() { return {{-1.0, 0.0, 5.0}, {1.0, 1e-3, 6.0}}; }
+
+TEST_P(EveryOptimizer, EveryCandidateOfEveryAskIsInsideTheBox) {
+  // Random costs, huge ones included (falls at 1e9..2e9, failures at 1e10), drive the swarm
+  // everywhere; bound handling must keep every candidate inside.
+  const Box box = awkward_box();
+  auto optimizer = factory().create({box, 12, 200, 5, {}});
+  swarm::Rng cost_rng(99);
+  std::vector<double> costs;
+  std::size_t asks = 0;
+  while (!optimizer->finished()) {
+    const Batch& batch = optimizer->ask();
+    ++asks;
+    for (std::size_t i = 0; i < batch.size(); ++i)
+      for (std::size_t j = 0; j < box.dim(); ++j) {
+        ASSERT_GE(batch.row(i)[j], box.lower[j]) << "ask " << asks << " candidate " << i;
+        ASSERT_LE(batch.row(i)[j], box.upper[j]) << "ask " << asks << " candidate " << i;
+      }
+    costs.resize(batch.size());
+    for (double& c : costs) {
+      const double u = cost_rng.uniform01();
+      c = u < 0.1 ? 1e10 : u < 0.3 ? 1e9 + 1e9 * cost_rng.uniform01() : 1e3 * cost_rng.uniform01();
+    }
+    optimizer->tell(costs);
+  }
+  EXPECT_GE(asks, 201u);
+}
+
+std::vector<double> all_candidates(const OptimizerFactory& factory, std::uint64_t seed) {
+  auto optimizer = factory.create({cube(3, -2, 2), 8, 10, seed, {}});
+  std::vector<double> out;
+  std::vector<double> costs;
+  while (!optimizer->finished()) {
+    const Batch& batch = optimizer->ask();
+    costs.clear();
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      out.insert(out.end(), batch.row(i).begin(), batch.row(i).end());
+      costs.push_back(rastrigin(batch.row(i)));
+    }
+    optimizer->tell(costs);
+  }
+  return out;
+}
+
+TEST_P(EveryOptimizer, SameSeedGivesTheSameCandidatesAnotherSeedOthers) {
+  const std::vector<double> first = all_candidates(factory(), 1234);
+  EXPECT_EQ(first, all_candidates(factory(), 1234));
+  const std::vector<double> other = all_candidates(factory(), 1235);
+  ASSERT_EQ(first.size(), other.size());
+  std::size_t equal = 0;
+  for (std::size_t k = 0; k < first.size(); ++k) equal += first[k] == other[k];
+  EXPECT_LT(equal, first.size() / 10);  // clamped components may coincide, little else
+}
+
+TEST_P(EveryOptimizer, SpendsTheEvaluationsItsFactoryAnnounces) {
+  for (std::size_t population : {2u, 7u, 25u}) {
+    for (std::size_t iterations : {1u, 13u}) {
+      SCOPED_TRACE(std::to_string(population) + " x " + std::to_string(iterations));
+      auto optimizer = factory().create({cube(2, -1, 1), population, iterations, 3, {}});
+      std::size_t asked = 0;
+      std::size_t last_iteration = 0;
+      std::size_t initial = 0;
+      bool initial_done = false;
+      while (!optimizer->finished()) {
+        const Batch& batch = optimizer->ask();
+        EXPECT_EQ(batch.size(), population);
+        EXPECT_EQ(batch.dim(), 2u);
+        asked += batch.size();
+        optimizer->tell(std::vector<double>(batch.size(), 1.0));
+        if (!initial_done) {
+          initial = asked;
+          initial_done = true;
+          EXPECT_EQ(optimizer->iteration(), 0u);
+        } else if (optimizer->iteration() != last_iteration) {
+          EXPECT_EQ(optimizer->iteration(), last_iteration + 1);
+          // Each completed iteration has spent exactly its announced evaluations.
+          EXPECT_EQ(asked, initial + optimizer->iteration() *
+                                         factory().evaluations_per_iteration(population));
+          last_iteration = optimizer->iteration();
+        }
+      }
+      EXPECT_EQ(initial, factory().initial_evaluations(population));
+      EXPECT_EQ(optimizer->iteration(), iterations);
+      EXPECT_EQ(optimizer->total_iterations(), iterations);
+      EXPECT_EQ(asked, factory().initial_evaluations(population) +
+                           iterations * factory().evaluations_per_iteration(population));
+    }
+  }
+}
+
+TEST_P(EveryOptimizer, DefaultOptionsAreAcceptedEmptyOrExplicit) {
+  const std::vector<double> defaults = default_values(factory().parameters());
+  EXPECT_NO_THROW(factory().create({cube(2, -1, 1), 5, 3, 1, defaults}));
+  EXPECT_NO_THROW(factory().create({cube(2, -1, 1), 5, 3, 1, {}}));
+  for (const ParameterSpec& p : factory().parameters()) {
+    EXPECT_GE(p.default_value, p.lower) << p.name;
+    EXPECT_LE(p.default_value, p.upper) << p.name;
+    EXPECT_FALSE(p.description.empty()) << p.name;
+  }
+}
+
+std::string refusal(const OptimizerFactory& factory, const OptimizerSetup& setup) {
+  try {
+    factory.create(setup);
+  } catch (const UsageError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+TEST_P(EveryOptimizer, RefusesABadSetupWithAMessageThatSaysWhy) {
+  const std::string name = GetParam().name;
+  const Box box = cube(2, -1, 1);
+  EXPECT_NE(refusal(factory(), {box, 1, 5, 1, {}}).find("population"), std::string::npos);
+  EXPECT_NE(refusal(factory(), {box, 5, 0, 1, {}}).find("iterations"), std::string::npos);
+  EXPECT_NE(refusal(factory(), {{{0.0}, {}}, 5, 5, 1, {}}).find("bound"), std::string::npos);
+  EXPECT_NE(refusal(factory(), {{{1.0}, {0.0}}, 5, 5, 1, {}}).find("dimension 0"),
+            std::string::npos);
+  EXPECT_NE(
+      refusal(factory(), {box, 5, 5, 1, {1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0}}).find("expected"),
+      std::string::npos);
+  EXPECT_EQ(refusal(factory(), {box, 5, 5, 1, {}}), "(accepted)");
+  // Every message says which optimizer refused.
+  EXPECT_EQ(refusal(factory(), {box, 1, 5, 1, {}}).rfind(name + ": ", 0), 0u);
+}
+
+TEST_P(EveryOptimizer, RefusesEachOptionOutsideItsRangeNamingIt) {
+  const ParameterList params = factory().parameters();
+  for (std::size_t k = 0; k < params.size(); ++k) {
+    for (double bad : {params[k].lower - 1.0, params[k].upper + 1.0}) {
+      std::vector<double> values = default_values(params);
+      values[k] = bad;
+      const std::string message = refusal(factory(), {cube(2, -1, 1), 5, 5, 1, values});
+      EXPECT_NE(message.find(params[k].name + " = "), std::string::npos) << message;
+      EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Optimizers, EveryOptimizer, ::testing::ValuesIn(all_optimizers()),
+                         case_name);
+
+TEST(OptionRules, CrossChecksNameTheOption) {
+  const Box box = cube(2, -1, 1);
+  EXPECT_NE(refusal(MpsoFactory(), {box, 5, 5, 1, {0.4, 0.9, 0.1}}).find("w_min"),
+            std::string::npos);
+  EXPECT_NE(refusal(McsFactory(), {box, 5, 5, 1, {0.01, 0.25, 0.3, 0.5}}).find("w_min"),
+            std::string::npos);
+  EXPECT_NE(refusal(PsoFactory(), {box, 5, 5, 1, {0.5, 0.9, 0.4, 2, 2, 0.2, 0.1}}).find("variant"),
+            std::string::npos);
+  EXPECT_NE(refusal(CsFactory(), {box, 5, 5, 1, {0.25, 0.01, 2.5}}).find("beta"),
+            std::string::npos);
+  std::string error;
+  EXPECT_FALSE((CsOptions{.pa = 1.5}).IsValid(&error));
+  EXPECT_EQ(error.rfind("pa = 1.5", 0), 0u) << error;
+  EXPECT_TRUE(CsOptions{}.IsValid(&error));
+}
+
+}  // namespace
+}  // namespace tuner::optimizers::testing
