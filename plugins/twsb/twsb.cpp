@@ -64,7 +64,7 @@ TwsbPlant::TwsbPlant(const TwsbParameters& params) : p_(params) {
   a22_ = ig_ + m_ * lg_ * lg_;
   torque_gain_ = 2.0 * p_.Km / p_.R;
 
-  // The mass matrix's determinant is >= m*Ig*... > 0 for any accepted values; this only guards
+  // The mass matrix's determinant is >= m*Ig > 0 (a11 >= m) for accepted values; this only guards
   // against values so extreme that it underflows or overflows.
   const double det_upright = a11_ * a22_ - m_ * lg_ * m_ * lg_;
   if (!(det_upright > 0.0) || !std::isfinite(det_upright))
