@@ -4,6 +4,7 @@ set(optimizer_dir ${PROJECT_SOURCE_DIR}/optimizers)
 tuner_add_gtest(optimizers_test
   random_test.cpp
   levy_test.cpp
+  bounds_test.cpp
   schedule_test.cpp
   mpso_test.cpp
   mcs_test.cpp

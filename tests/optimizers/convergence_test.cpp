@@ -3,10 +3,13 @@
 // says the optimizer works, the worst that no seed is far off (a run stuck in Rastrigin's nearest
 // local minima, at 0.995, is allowed for the worst seed but not for the median).
 //
-// Thresholds: the values measured with these seeds (in the comments, x86-64 GCC Release) times a
-// margin of about 100 for the median and 10 for the worst, so that a change of compiler or libm
-// (which moves the last bits of exp and pow, and so the whole trajectory) does not fail the test,
-// while a broken update (which leaves costs near the initial swarm's, 1e-1..1e1) does.
+// Thresholds: the values measured with these seeds (in the comments: median / worst, x86-64 GCC
+// 12 Release) times about 100 for the median and 10 for the worst, rounded up to a power of ten,
+// so that a change of compiler or libm (which moves the last bits of exp and pow, and so the
+// whole trajectory) does not fail the test, while a broken update (which leaves costs near the
+// initial swarm's best, 1e-2..1e0) does. Where a worst seed sits in one of Rastrigin's nearest
+// local minima (0.995) the worst bound is 1.5, one ring of local minima; where the worst bound
+// comes out below the median one, the median bound is lowered to it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -62,30 +65,33 @@ void expect_converges(const Expectation& e) {
 
 TEST(Convergence, Mpso) {
   const MpsoFactory f;  // 30 particles x 100 iterations: 3030 evaluations
-  expect_converges({f, kSphere, 100, 1e-3, 1e-1});
-  expect_converges({f, kRosenbrock, 100, 1e-3, 1e-1});
-  expect_converges({f, kRastrigin, 100, 1e-3, 1.5});
+  expect_converges({f, kSphere, 100, 1e-8, 1e-5});       // 1.0e-10 / 3.0e-7
+  expect_converges({f, kRosenbrock, 100, 1e-10, 1e-2});  // 2.6e-13 / 5.6e-4
+  expect_converges({f, kRastrigin, 100, 1e-8, 1.5});     // 2.2e-11 / 0.995 (one seed)
 }
 
 TEST(Convergence, Pso) {
   const PsoFactory f;  // 30 particles x 100 iterations: 3030 evaluations
-  expect_converges({f, kSphere, 100, 1e-3, 1e-1});
-  expect_converges({f, kRosenbrock, 100, 1e-3, 1e-1});
-  expect_converges({f, kRastrigin, 100, 1e-3, 1.5});
+  expect_converges({f, kSphere, 100, 1e-4, 1e-4});      // 7.2e-7 / 1.5e-6
+  expect_converges({f, kRosenbrock, 100, 1e-3, 1e-2});  // 6.1e-6 / 1.7e-4
+  expect_converges({f, kRastrigin, 100, 1e-7, 1e-6});   // 9.5e-10 / 1.6e-8
 }
 
 TEST(Convergence, Mcs) {
-  const McsFactory f;  // 25 nests x 300 iterations x 2 rounds: 15025 evaluations
-  expect_converges({f, kSphere, 300, 1e-3, 1e-1});
-  expect_converges({f, kRosenbrock, 300, 1e-1, 1.0});
-  expect_converges({f, kRastrigin, 300, 1e-3, 1.5});
+  // 25 nests x 300 iterations x 2 rounds: 15025 evaluations. The optima of sphere and Rastrigin
+  // are at the origin, where Eq. 49 pulls every nest; Rosenbrock's (1, 1) is found by the
+  // discovery step alone, slowly (docs/optimizers.md).
+  const McsFactory f;
+  expect_converges({f, kSphere, 300, 1e-11, 1e-11});   // 2.6e-14 / 1.4e-13
+  expect_converges({f, kRosenbrock, 300, 1e-1, 1.0});  // 3.2e-3 / 7.2e-2 (30x, 14x)
+  expect_converges({f, kRastrigin, 300, 1e-8, 1e-8});  // 3.6e-10 / 9.4e-10
 }
 
 TEST(Convergence, Cs) {
   const CsFactory f;  // 25 nests x 300 iterations x 2 rounds: 15025 evaluations
-  expect_converges({f, kSphere, 300, 1e-3, 1e-1});
-  expect_converges({f, kRosenbrock, 300, 1e-1, 1.0});
-  expect_converges({f, kRastrigin, 300, 1e-3, 1.5});
+  expect_converges({f, kSphere, 300, 1e-5, 1e-5});      // 4.1e-7 / 6.9e-7
+  expect_converges({f, kRosenbrock, 300, 1e-1, 1e-1});  // 1.3e-3 / 9.1e-3 (77x, 11x)
+  expect_converges({f, kRastrigin, 300, 1e-3, 1e-3});   // 1.4e-5 / 8.5e-5
 }
 
 }  // namespace

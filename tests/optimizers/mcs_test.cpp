@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -122,6 +123,38 @@ TEST(Mcs, DefaultsAreThePapersTable3) {
   EXPECT_DOUBLE_EQ(defaults.w_max, 0.9);
   EXPECT_DOUBLE_EQ(defaults.w_min, 0.4);
   EXPECT_EQ(factory.evaluations_per_iteration(25), 50u);
+}
+
+}  // namespace
+}  // namespace tuner::optimizers
+
+namespace tuner::optimizers {
+namespace {
+
+double median_best(const testing::Objective& objective, std::size_t dim) {
+  const McsFactory factory;
+  std::vector<double> best;
+  for (std::uint64_t seed = 1; seed <= 9; ++seed) {
+    auto mcs = factory.create({cube(dim, -5.12, 5.12), 25, 20, seed, {}});
+    best.push_back(testing::run_to_end(*mcs, objective).best_cost);
+  }
+  std::ranges::sort(best);
+  return best[best.size() / 2];
+}
+
+TEST(Mcs, Equation49FavoursTheOrigin) {
+  // Eq. 49 shrinks every nest toward 0, so the same bowl is found far better when its minimum
+  // is at the origin than at (2, 2, 2) (paper budget, 25 nests x 20 iterations). Measured
+  // medians: 4.1e-6 and 0.091; the test asks for a factor of 100 (measured about 22000).
+  const double at_origin = median_best(testing::sphere, 3);
+  const double shifted = median_best(
+      [](std::span<const double> x) {
+        double sum = 0.0;
+        for (double xi : x) sum += (xi - 2.0) * (xi - 2.0);
+        return sum;
+      },
+      3);
+  EXPECT_LT(100.0 * at_origin, shifted);
 }
 
 }  // namespace
