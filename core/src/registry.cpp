@@ -8,6 +8,7 @@
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 
+#include "library_bound.hpp"
 #include "tuner/error.hpp"
 
 namespace tuner {
@@ -114,7 +115,8 @@ std::vector<fs::path> PluginRegistry::default_folders(const std::vector<fs::path
   }
   // Beside the core library: <prefix>/lib/libtuner-core.so -> <prefix>/lib/tuner/plugins, the
   // same in the build and the install tree, with no environment variable.
-  const fs::path core = boost::dll::this_line_location();
+  std::error_code ec;
+  const fs::path core = fs::weakly_canonical(boost::dll::this_line_location(), ec);
   folders.push_back(core.parent_path().parent_path() / TUNER_PLUGIN_SUBDIR);
   return folders;
 }
@@ -180,7 +182,7 @@ std::shared_ptr<const T> as(const std::shared_ptr<const PluginFactory>& f, Plugi
   if (!typed)
     throw RunError(std::string(to_string(kind)) + " plugin '" + name +
                    "' made a factory of another kind");
-  return typed;
+  return detail::bind_library(std::move(typed));
 }
 }  // namespace
 
