@@ -26,7 +26,7 @@ double MismcController::update(double /*t*/, const State& s, const Reference& re
 
 ParameterList mismc_parameters() {
   ParameterList params = sliding_mode_parameters();
-  params.push_back({"gamma", 1e-3, 0.0, 0.01, "",
+  params.push_back({"gamma", 1e-5, 0.0, 1e-3, "",
                     "Adaline learning rate per control step (LMS error s_q/b_q in V s)"});
   params.push_back({"weight_limit", 10.0, 1.0, 100.0, "",
                     "bound on each Adaline weight (|W_i| <= this), keeps the weights finite"});
