@@ -12,13 +12,14 @@ namespace fs = std::filesystem;
 AtomicFile::AtomicFile(fs::path target, const std::string& what)
     : target_(std::move(target)), what_(what) {
   std::error_code ec;
+  // A path that cannot be written is bad input (exit 2), found before any work is done.
   if (fs::is_directory(target_, ec))
-    throw RunError(what_ + " '" + target_.string() + "' is a directory");
+    throw UsageError(what_ + " '" + target_.string() + "' is a directory");
   const fs::path dir = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
   temporary_ = dir / ("." + target_.filename().string() + ".tmp." + std::to_string(::getpid()));
   out_.open(temporary_, std::ios::binary | std::ios::trunc);
   if (!out_)
-    throw RunError("cannot write " + what_ + " '" + target_.string() + "' (" +
+    throw UsageError("cannot write " + what_ + " '" + target_.string() + "' (" +
                    std::error_code(errno, std::generic_category()).message() + ")");
 }
 

@@ -1,0 +1,176 @@
+// The tuner command end to end: reproducibility, budgets, config files, the simulation CSV.
+#include <gtest/gtest.h>
+
+#include "run_tuner.hpp"
+
+namespace tuner {
+namespace {
+
+using nlohmann::json;
+using testing::TunerFolder;
+
+// The reproducible part of a report: everything but wall-clock times.
+json reproducible(json report) {
+  for (auto& h : report["history"]) h.erase("wall_s");
+  return json{{"history", report["history"]},
+              {"result", report["result"]},
+              {"evaluations", report["evaluations"]},
+              {"config", report["config"]}};
+}
+
+class EachOptimizer : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(EachOptimizer, SameSeedGivesTheSameReportAtOneTwoAndFourThreads) {
+  const TunerFolder dir;
+  const std::string base = std::string("--controller state-feedback --optimizer ") + GetParam() +
+                           " --iterations 4 --duration 3 --quiet";
+  std::string reference;
+  for (const char* threads : {"1", "2", "4", "2"}) {
+    const auto r = dir.run(base + " --seed 7 --threads " + threads + " --report r.json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const json report = dir.json("r.json");
+    EXPECT_EQ(report["threads"], std::stoi(threads));
+    const std::string text = reproducible(report).dump();
+    if (reference.empty())
+      reference = text;
+    else
+      EXPECT_EQ(text, reference) << GetParam() << " at " << threads << " threads";
+  }
+  // And another seed gives another search.
+  ASSERT_EQ(dir.run(base + " --seed 8 --report s.json").status, 0);
+  EXPECT_NE(reproducible(dir.json("s.json"))["history"].dump(),
+            json::parse(reference)["history"].dump());
+}
+
+TEST_P(EachOptimizer, HistoryBestNeverRisesAndEvaluationsAreCounted) {
+  const TunerFolder dir;
+  const auto r = dir.run(std::string("--controller state-feedback --optimizer ") + GetParam() +
+                         " --seed 3 --iterations 5 --duration 2 --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json report = dir.json("tuner-report.json");
+  const auto& history = report["history"];
+  ASSERT_EQ(history.size(), 6u);  // iteration 0 (the initial population) and 1..5
+  const std::size_t pop = report["config"]["population"];
+  const bool cuckoo = std::string(GetParam()).find("cs") != std::string::npos;
+  const std::size_t per_iteration = cuckoo ? 2 * pop : pop;  // two evaluations per nest
+  for (std::size_t i = 0; i < history.size(); ++i) {
+    EXPECT_EQ(history[i]["iteration"], i);
+    EXPECT_EQ(history[i]["evaluations"], pop + i * per_iteration);
+    if (i > 0) EXPECT_LE(history[i]["best_cost"], history[i - 1]["best_cost"]);
+  }
+  EXPECT_EQ(report["evaluations"], pop + 5 * per_iteration);
+  EXPECT_EQ(report["result"]["best"]["cost"], history.back()["best_cost"]);
+  EXPECT_EQ(report["status"], "completed");
+}
+
+INSTANTIATE_TEST_SUITE_P(Tuner, EachOptimizer, ::testing::Values("mpso", "mcs", "pso", "cs"));
+
+TEST(Tune, MaxEvaluationsAloneSetsTheIterations) {
+  const TunerFolder dir;
+  // cs with 25 nests: 25 + 50 per iteration, so 300 evaluations allow T = 5 (275 spent).
+  ASSERT_EQ(dir.run("--controller state-feedback --optimizer cs --max-evaluations 300 "
+                    "--duration 1 --quiet")
+                .status,
+            0);
+  const json report = dir.json("tuner-report.json");
+  EXPECT_EQ(report["config"]["iterations"], 5);
+  EXPECT_EQ(report["evaluations"], 275);
+}
+
+TEST(Tune, TheCommandLineWinsOverTheConfigFileAndTheReportsConfigReruns) {
+  const TunerFolder dir;
+  dir.write("c.json", R"({"controller": "state-feedback", "optimizer": "pso",
+                          "iterations": 3, "seed": 11, "set": {"duration": 1.5},
+                          "bounds": {"k_x": [-80, -1]}})");
+  ASSERT_EQ(dir.run("--config c.json --iterations 2 --quiet --report a.json").status, 0);
+  const json a = dir.json("a.json");
+  EXPECT_EQ(a["config"]["iterations"], 2);
+  EXPECT_EQ(a["config"]["seed"], 11);
+  EXPECT_EQ(a["config"]["bounds"]["k_x"], json::array({-80.0, -1.0}));
+  EXPECT_EQ(a["scenarios"][0]["duration"], 1.5);
+  const double k_x = a["result"]["best"]["gains"]["k_x"];
+  EXPECT_GE(k_x, -80.0);
+  EXPECT_LE(k_x, -1.0);
+  dir.write("again.json", a["config"].dump());
+  ASSERT_EQ(dir.run("--config again.json --quiet --report b.json").status, 0);
+  EXPECT_EQ(reproducible(dir.json("b.json")).dump(), reproducible(a).dump());
+}
+
+TEST(Tune, FixedParametersStayOutOfTheSearch) {
+  const TunerFolder dir;
+  ASSERT_EQ(dir.run("--controller state-feedback --optimizer mpso --iterations 2 --duration 1 "
+                    "--fix k_x_dot=-33.5 --quiet")
+                .status,
+            0);
+  const json report = dir.json("tuner-report.json");
+  EXPECT_EQ(report["result"]["best"]["gains"]["k_x_dot"], -33.5);
+  EXPECT_FALSE(report["config"]["bounds"].contains("k_x_dot"));
+  EXPECT_EQ(report["config"]["fix"]["k_x_dot"], -33.5);
+}
+
+TEST(Tune, ReportCarriesEveryScenariosMetricsAndTrajectory) {
+  const TunerFolder dir;
+  ASSERT_EQ(dir.run("--controller state-feedback --optimizer pso --iterations 2 "
+                    "--scenario step --scenario sine --aggregate max --quiet")
+                .status,
+            0);
+  const json report = dir.json("tuner-report.json");
+  for (const char* name : {"step", "sine"}) {
+    const json& m = report["result"]["metrics"][name];
+    for (const char* key : {"ise", "iae", "max_abs_theta", "fell", "settling_time"})
+      EXPECT_TRUE(m.contains(key)) << name << " " << key;
+    const json& t = report["result"]["trajectory"][name];
+    EXPECT_LE(t["t"].size(), 2001u);
+    if (!m["fell"].get<bool>()) EXPECT_DOUBLE_EQ(t["t"].back().get<double>(), 10.0);
+  }
+  EXPECT_TRUE(report["result"]["metrics"]["sine"]["settling_time"].is_null());
+  for (const char* key : {"wall_s", "cpu_s", "episodes", "steps", "episodes_per_s", "steps_per_s"})
+    EXPECT_TRUE(report["timing"].contains(key)) << key;
+  EXPECT_EQ(report["timing"]["episodes"], 2 * report["evaluations"].get<int>());
+}
+
+TEST(Simulate, TheCsvHasOneRowPerStepFromZeroToTheDuration) {
+  const TunerFolder dir;
+  const auto r = dir.run("simulate --controller state-feedback --gains=-32,-40,-258,-32 "
+                         "--duration 2 --dt 0.01 --trajectory t.csv --summary s.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream csv(dir.read("t.csv"));
+  std::string header, line, first, last;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("t,x,x_dot,theta,theta_dot,u,x_ref,e_x", 0), 0u);
+  std::size_t rows = 0;
+  while (std::getline(csv, line)) {
+    if (rows == 0) first = line;
+    last = line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 201u);
+  EXPECT_EQ(first.rfind("0,0,0,0,0,", 0), 0u);
+  EXPECT_EQ(last.rfind("2,", 0), 0u);
+  const json summary = dir.json("s.json");
+  EXPECT_EQ(summary["episode"]["status"], "completed");
+  EXPECT_EQ(summary["gains"]["k_theta"], -258);
+  EXPECT_GT(summary["episode"]["ise"].get<double>(), 0.0);
+}
+
+TEST(Simulate, NegativeGainsWorkInTheEqualsFormAndTheDefaultsRunWithoutGains) {
+  const TunerFolder dir;
+  EXPECT_EQ(dir.run("simulate --controller state-feedback --gains=-1,-2,-90,-10").status, 0);
+  const auto r = dir.run("simulate");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("completed"), std::string::npos) << r.out;
+}
+
+TEST(Plugins, ListsEveryBundledPluginWithItsParameters) {
+  const TunerFolder dir;
+  const auto r = dir.run("plugins");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* name : {"twsb", "state-feedback", "lqr", "mpso", "mcs", "pso", "cs", "k_theta"})
+    EXPECT_NE(r.out.find(name), std::string::npos) << name;
+  const auto j = dir.run("plugins --json");
+  ASSERT_EQ(j.status, 0);
+  EXPECT_GE(json::parse(j.out)["plugins"].size(), 7u);
+}
+
+}  // namespace
+}  // namespace tuner

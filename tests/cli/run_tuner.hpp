@@ -1,0 +1,70 @@
+#pragma once
+// Runs the built tuner binary in a fresh folder and captures its exit status and output.
+#include <sys/wait.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+namespace tuner::testing {
+
+struct TunerRun {
+  int status = -1;
+  std::string out, err;
+};
+
+class TunerFolder {
+ public:
+  TunerFolder() {
+    static std::atomic<int> counter{0};
+    dir_ = std::filesystem::temp_directory_path() /
+           ("tuner-cli-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  ~TunerFolder() { std::filesystem::remove_all(dir_); }
+
+  const std::filesystem::path& path() const { return dir_; }
+  std::filesystem::path operator/(const std::string& name) const { return dir_ / name; }
+
+  TunerRun run(const std::string& args) const {
+    const std::string cmd = "cd '" + dir_.string() + "' && " + TUNER_TEST_BIN + " " + args +
+                            " > stdout.txt 2> stderr.txt < /dev/null";
+    TunerRun r;
+    const int raw = std::system(cmd.c_str());
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+    r.out = read("stdout.txt");
+    r.err = read("stderr.txt");
+    std::filesystem::remove(dir_ / "stdout.txt");
+    std::filesystem::remove(dir_ / "stderr.txt");
+    return r;
+  }
+
+  std::string read(const std::string& name) const {
+    std::ifstream in(dir_ / name);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  nlohmann::json json(const std::string& name) const { return nlohmann::json::parse(read(name)); }
+  void write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir_ / name) << text;
+  }
+  // Files other than those the test wrote itself.
+  std::size_t file_count() const {
+    std::size_t n = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir_)) n += e.is_regular_file();
+    return n;
+  }
+
+ private:
+  std::filesystem::path dir_;
+};
+
+}  // namespace tuner::testing
