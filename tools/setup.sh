@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libtbb-dev libboost-dev libboost-filesystem-dev
   nlohmann-json3-dev libcli11-dev
   libbenchmark-dev libgtest-dev
+  libpagmo-dev python3 python3-scipy python3-matplotlib
 )
 
 missing=()
