@@ -19,17 +19,25 @@ const char* to_string(TuningStatus status) {
 }
 
 TuningResult tune(Optimizer& optimizer, Evaluator& evaluator, const EvaluationProblem& problem,
-                  const TuningBudget& budget, const ProgressCallback& progress,
-                  const std::atomic<bool>* stop) {
+                  const TuningBudget& budget, const TuningCallbacks& callbacks,
+                  const std::atomic<bool>* stop, const TuningResult* resume) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   const std::clock_t cpu_start = std::clock();
+  const double wall_before = resume ? resume->wall_s : 0.0;
+  const double cpu_before = resume ? resume->cpu_s : 0.0;
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
 
   TuningResult out;
   out.best_cost = std::numeric_limits<double>::infinity();
-  BatchResult batch_result;
   std::size_t last_iteration = std::numeric_limits<std::size_t>::max();
+  if (resume) {
+    out = *resume;
+    out.status = TuningStatus::completed;
+    out.stop_reason.clear();
+    if (!out.history.empty()) last_iteration = out.history.back().iteration;
+  }
+  BatchResult batch_result;
   double iteration_sum = 0.0, iteration_best = std::numeric_limits<double>::infinity();
   std::size_t iteration_count = 0, iteration_fallen = 0;
 
@@ -66,6 +74,7 @@ TuningResult tune(Optimizer& optimizer, Evaluator& evaluator, const EvaluationPr
     out.episodes += batch.size() * cases;
     out.steps += batch_result.steps;
     optimizer.tell(batch_result.costs);
+    if (callbacks.on_batch) callbacks.on_batch(batch, batch_result.costs);
 
     if (optimizer.iteration() != last_iteration) {
       last_iteration = optimizer.iteration();
@@ -76,17 +85,19 @@ TuningResult tune(Optimizer& optimizer, Evaluator& evaluator, const EvaluationPr
       h.iteration_best = iteration_best;
       h.mean_cost = iteration_sum / static_cast<double>(iteration_count);
       h.fallen = iteration_fallen;
-      h.wall_s = elapsed();
+      h.wall_s = wall_before + elapsed();
       out.history.push_back(h);
-      if (progress) progress(h);
+      out.wall_s = h.wall_s;
+      out.cpu_s = cpu_before + static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
       iteration_sum = 0.0;
       iteration_best = std::numeric_limits<double>::infinity();
       iteration_count = iteration_fallen = 0;
+      if (callbacks.on_iteration) callbacks.on_iteration(h, out);
       if (budget.target_cost && out.best_cost <= *budget.target_cost) {
         out.stop_reason = "target_cost";
         break;
       }
-      if (budget.time_limit_s > 0.0 && h.wall_s >= budget.time_limit_s) {
+      if (budget.time_limit_s > 0.0 && elapsed() >= budget.time_limit_s) {
         out.stop_reason = "time_limit";
         break;
       }
@@ -98,8 +109,8 @@ TuningResult tune(Optimizer& optimizer, Evaluator& evaluator, const EvaluationPr
     }
   }
   if (out.stop_reason.empty()) out.stop_reason = "iterations";
-  out.wall_s = elapsed();
-  out.cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  out.wall_s = wall_before + elapsed();
+  out.cpu_s = cpu_before + static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   return out;
 }
 

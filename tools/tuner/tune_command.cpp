@@ -232,8 +232,10 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
       init + setup.iterations * per_iteration,
       s.max_evaluations ? *s.max_evaluations : SIZE_MAX);
   ProgressLine progress(s.quiet, setup.iterations, planned, problem.evaluation.cases.size());
-  const TuningResult result = tune(*optimizer, *evaluator, problem.evaluation, budget,
-                                   [&](const HistoryEntry& h) { progress.update(h); }, stop);
+  const TuningResult result = tune(
+      *optimizer, *evaluator, problem.evaluation, budget,
+      TuningCallbacks{nullptr, [&](const HistoryEntry& h, const TuningResult&) { progress.update(h); }},
+      stop);
   progress.finish();
 
   // The best candidate again, per scenario, for its metrics and time responses.

@@ -46,12 +46,19 @@ struct TuningResult {
   double cpu_s = 0.0;
 };
 
-using ProgressCallback = std::function<void(const HistoryEntry&)>;
+struct TuningCallbacks {
+  // After every evaluated batch, with its candidates and costs (a checkpoint records them).
+  std::function<void(const Batch&, std::span<const double>)> on_batch;
+  // After every completed iteration, with the run so far.
+  std::function<void(const HistoryEntry&, const TuningResult&)> on_iteration;
+};
 
 // Runs the optimizer to the end of its iterations or of the budget. `stop`, when set by another
 // thread (a signal handler), ends the run after the batch in flight with status interrupted.
+// `resume` continues a run whose optimizer has been brought to the state of its last completed
+// iteration (history, best, counters and times carry on from it).
 TuningResult tune(Optimizer& optimizer, Evaluator& evaluator, const EvaluationProblem& problem,
-                  const TuningBudget& budget, const ProgressCallback& progress = {},
-                  const std::atomic<bool>* stop = nullptr);
+                  const TuningBudget& budget, const TuningCallbacks& callbacks = {},
+                  const std::atomic<bool>* stop = nullptr, const TuningResult* resume = nullptr);
 
 }  // namespace tuner

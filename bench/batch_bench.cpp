@@ -1,0 +1,69 @@
+// Batch evaluation: a swarm of 30 candidates (the paper's MPSO population) evaluated by the oneTBB
+// evaluator at 1 and 2 threads. Wall time is what the user waits for, so UseRealTime; speedup and
+// parallel efficiency are computed from the two wall times of one run (bench/summarize.py).
+#include <benchmark/benchmark.h>
+
+#include "bench_support.hpp"
+#include "tuner/evaluator.hpp"
+
+namespace tuner::bench {
+namespace {
+
+constexpr std::size_t kSwarm = 30;
+
+// 30 candidates within +-2 % of the controller's defaults, all of which keep the robot up, so
+// every task is a full 10 s episode and the measurement is of the evaluator, not of when
+// candidates happen to fall. The spread is a fixed pattern, the same at every thread count.
+Batch swarm_near(const std::vector<double>& gains) {
+  Batch batch(kSwarm, gains.size());
+  for (std::size_t i = 0; i < kSwarm; ++i)
+    for (std::size_t j = 0; j < gains.size(); ++j) {
+      const double spread = 0.02 * (static_cast<double>((i * 7 + j * 3) % 11) / 5.0 - 1.0);
+      batch.row(i)[j] = gains[j] * (1.0 + spread);
+    }
+  return batch;
+}
+
+void BM_Batch(benchmark::State& state, const std::string& controller) {
+  if (!has_controller(controller)) {
+    state.SkipWithError(("controller plugin '" + controller + "' is not built").c_str());
+    return;
+  }
+  const int threads = static_cast<int>(state.range(0));
+  const StepProblem step = make_step_problem(controller);
+  const EvaluationProblem& problem = step.problem.evaluation;
+  const Batch candidates = swarm_near(step.default_gains);
+  const std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(threads);
+  BatchResult result;
+  std::size_t steps = 0, episodes = 0;
+  for (auto _ : state) {
+    evaluator->evaluate_batch(problem, candidates, result);
+    benchmark::DoNotOptimize(result.costs.data());
+    steps += result.steps;
+    episodes += result.episodes.size();
+  }
+  for (const EpisodeResult& e : result.episodes)
+    if (e.status != EpisodeStatus::completed) {
+      state.SkipWithError("a candidate of the batch fell: the batch would not be uniform");
+      return;
+    }
+  state.counters["threads"] = threads;
+  state.counters["candidates"] = static_cast<double>(kSwarm);
+  state.counters["episodes/s"] =
+      benchmark::Counter(static_cast<double>(episodes), benchmark::Counter::kIsRate);
+  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
+
+const bool registered = [] {
+  for (const std::string& c : {std::string("ismc"), std::string("lqr")})
+    benchmark::RegisterBenchmark(("BM_Batch30/" + c).c_str(), BM_Batch, c)
+        ->ArgName("threads")
+        ->Arg(1)
+        ->Arg(2)
+        ->UseRealTime()
+        ->Unit(benchmark::kMillisecond);
+  return true;
+}();
+
+}  // namespace
+}  // namespace tuner::bench

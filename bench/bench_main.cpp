@@ -1,0 +1,62 @@
+// The suite's main: Google Benchmark's, plus the suite's own flags, taken off the command line
+// before Google Benchmark sees it.
+//   --tuner_smoke          a quick pass for CI: 2 seeds and 2 iterations in the tuning benchmarks
+//   --tuner_seeds=N        seeds per convergence benchmark (default 10)
+//   --tuner_iterations=N   optimizer iterations / pagmo generations (default: 20, the paper's)
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "bench_support.hpp"
+
+namespace {
+
+bool take_count(const char* arg, const char* prefix, std::size_t& out) {
+  const std::size_t n = std::strlen(prefix);
+  if (std::strncmp(arg, prefix, n) != 0) return false;
+  char* end = nullptr;
+  const unsigned long long v = std::strtoull(arg + n, &end, 10);
+  if (end == arg + n || *end != '\0' || v == 0) {
+    std::cerr << "tuner_bench: " << arg << ": expected a positive integer\n";
+    std::exit(2);
+  }
+  out = static_cast<std::size_t>(v);
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  auto& s = tuner::bench::settings();
+  std::vector<char*> rest{argv[0]};
+  std::size_t seeds = 0, iterations = 0;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--tuner_smoke") == 0) {
+      s.smoke = true;
+    } else if (!take_count(argv[i], "--tuner_seeds=", seeds) &&
+               !take_count(argv[i], "--tuner_iterations=", iterations)) {
+      rest.push_back(argv[i]);
+    }
+  }
+  if (s.smoke) {
+    s.seeds = 2;
+    s.iterations = 2;
+  }
+  if (seeds) s.seeds = seeds;
+  if (iterations) s.iterations = iterations;
+  int rest_count = static_cast<int>(rest.size());
+  rest.push_back(nullptr);
+
+  benchmark::AddCustomContext("tuner_seeds", std::to_string(s.seeds));
+  benchmark::AddCustomContext("tuner_iterations",
+                              s.iterations ? std::to_string(s.iterations) : "optimizer default");
+  benchmark::Initialize(&rest_count, rest.data());
+  if (benchmark::ReportUnrecognizedArguments(rest_count, rest.data())) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

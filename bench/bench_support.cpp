@@ -1,0 +1,147 @@
+#include "bench_support.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "tuner/scenario.hpp"
+
+namespace tuner::bench {
+
+SuiteSettings& settings() {
+  static SuiteSettings s;
+  return s;
+}
+
+const PluginRegistry& registry() {
+  static const PluginRegistry r(PluginRegistry::default_folders({}));
+  return r;
+}
+
+bool has_controller(const std::string& name) {
+  const auto names = registry().names(PluginKind::controller);
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+StepProblem make_step_problem(const std::string& controller) {
+  app::ProblemSpec spec;
+  spec.plant = "twsb";
+  spec.controller = controller;
+  spec.scenarios = {"step"};
+  StepProblem out;
+  out.problem = app::build_problem(registry(), spec);
+  const ParameterList params = out.problem.controller_factory->parameters();
+  out.layout = std::make_unique<app::GainLayout>(params, std::vector<app::BoundSetting>{},
+                                                 std::vector<app::FixSetting>{});
+  out.default_gains = default_values(params);
+  return out;
+}
+
+const std::vector<std::string>& throughput_controllers() {
+  static const std::vector<std::string> names{"state-feedback", "lqr", "ismc", "mismc"};
+  return names;
+}
+
+const std::vector<std::string>& tuned_controllers() {
+  static const std::vector<std::string> names{"ismc", "mismc"};
+  return names;
+}
+
+const std::vector<std::string>& our_optimizers() {
+  static const std::vector<std::string> names{"mpso", "mcs", "pso", "cs"};
+  return names;
+}
+
+std::unique_ptr<Optimizer> make_optimizer(const std::string& name, const Box& box,
+                                          std::uint64_t seed) {
+  const auto factory = registry().optimizer(name);
+  OptimizerSetup setup;
+  setup.box = box;
+  setup.population = factory->default_population();
+  setup.iterations =
+      settings().iterations > 0 ? settings().iterations : factory->default_iterations();
+  setup.seed = seed;
+  setup.options = default_values(factory->parameters());
+  return factory->create(setup);
+}
+
+const std::vector<double>& cost_targets(const std::string& controller) {
+  // Position ISE (m^2 s) on the 1 m step. The controllers' defaults score about 0.73; the targets
+  // were read off a 10-seed measurement of every optimizer (docs/benchmarks.md): the loosest is
+  // reached by nearly every run, the tightest by the better half of the best optimizers.
+  static const std::map<std::string, std::vector<double>> targets{
+      {"ismc", {1.0, 0.6, 0.45}},
+      {"mismc", {1.0, 0.6, 0.45}},
+  };
+  static const std::vector<double> none;
+  const auto it = targets.find(controller);
+  return it == targets.end() ? none : it->second;
+}
+
+Curve curve_from_history(const std::vector<HistoryEntry>& history) {
+  Curve curve;
+  curve.reserve(history.size());
+  for (const HistoryEntry& h : history) curve.push_back({h.evaluations, h.wall_s, h.best_cost});
+  return curve;
+}
+
+const CurvePoint* first_reaching(const Curve& curve, double target) {
+  for (const CurvePoint& p : curve)
+    if (p.best_cost <= target) return &p;
+  return nullptr;
+}
+
+double median(std::vector<double> values) {
+  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+namespace {
+// Google Benchmark's JSON has no infinity: "the median seed never got there" is written as -1.
+double finite_or_minus_one(double v) { return std::isfinite(v) ? v : -1.0; }
+
+std::string target_label(double target) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", target);
+  return text;
+}
+}  // namespace
+
+void report_convergence(benchmark::State& state, const std::vector<Curve>& curves,
+                        const std::vector<double>& targets, double total_wall_s) {
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  std::vector<double> finals;
+  double evaluations = 0.0;
+  for (const Curve& c : curves) {
+    if (c.empty()) continue;
+    finals.push_back(c.back().best_cost);
+    evaluations += static_cast<double>(c.back().evaluations);
+  }
+  state.counters["seeds"] = static_cast<double>(curves.size());
+  state.counters["final_cost_median"] = median(finals);
+  state.counters["final_cost_best"] =
+      finals.empty() ? 0.0 : *std::min_element(finals.begin(), finals.end());
+  state.counters["final_cost_worst"] =
+      finals.empty() ? 0.0 : *std::max_element(finals.begin(), finals.end());
+  state.counters["evaluations_per_run"] = curves.empty() ? 0.0 : evaluations / curves.size();
+  state.counters["wall_s_per_evaluation"] = evaluations > 0 ? total_wall_s / evaluations : 0.0;
+  for (double target : targets) {
+    std::vector<double> evals, walls;
+    double reached = 0;
+    for (const Curve& c : curves) {
+      const CurvePoint* p = first_reaching(c, target);
+      evals.push_back(p ? static_cast<double>(p->evaluations) : kNever);
+      walls.push_back(p ? p->wall_s : kNever);
+      if (p) ++reached;
+    }
+    const std::string t = target_label(target);
+    state.counters["reached@" + t] = reached;
+    state.counters["evals_to@" + t] = finite_or_minus_one(median(evals));
+    state.counters["wall_s_to@" + t] = finite_or_minus_one(median(walls));
+  }
+}
+
+}  // namespace tuner::bench

@@ -1,0 +1,81 @@
+#pragma once
+// What every benchmark of the suite shares: the plugins of the build tree, the problems built from
+// names the way the tuner command builds them, the suite's settings, and convergence statistics.
+#include <benchmark/benchmark.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gain_layout.hpp"
+#include "problem_builder.hpp"
+#include "tuner/registry.hpp"
+#include "tuner/tuning.hpp"
+
+namespace tuner::bench {
+
+// Set once by main() from the command line, before any benchmark runs.
+struct SuiteSettings {
+  bool smoke = false;               // --tuner_smoke: a quick pass for CI
+  std::size_t seeds = 10;           // --tuner_seeds=N: seeds per convergence benchmark
+  std::size_t iterations = 0;       // --tuner_iterations=N: 0 keeps each optimizer's default (20)
+  int convergence_threads = 2;      // the convergence runs use two cores, as the design asks
+};
+SuiteSettings& settings();
+
+// The build tree's plugins (found beside the binary), loaded once.
+const PluginRegistry& registry();
+
+// True if the registry has a controller of that name (the ISMC plugins may be missing).
+bool has_controller(const std::string& name);
+
+// The 1 m step of the paper (10 s, dt = 1 ms) with `controller` on the nominal twsb, built like
+// `tuner --controller NAME`; its search box is the controller's default one.
+struct StepProblem {
+  app::Problem problem;
+  std::unique_ptr<app::GainLayout> layout;
+  std::vector<double> default_gains;  // the controller's defaults (they keep the robot up)
+};
+StepProblem make_step_problem(const std::string& controller);
+
+// The controllers whose throughput is measured, and the pairs tuned for convergence.
+const std::vector<std::string>& throughput_controllers();
+const std::vector<std::string>& tuned_controllers();
+const std::vector<std::string>& our_optimizers();
+
+// An optimizer of the build tree at its defaults (population, options; iterations from the
+// suite's settings if set there) over `box`, seeded with `seed`.
+std::unique_ptr<Optimizer> make_optimizer(const std::string& name, const Box& box,
+                                          std::uint64_t seed);
+
+// Cost targets for the convergence benchmarks, per tuned controller (chosen from a measurement,
+// see docs/benchmarks.md).
+const std::vector<double>& cost_targets(const std::string& controller);
+
+// A run's best-so-far curve: after `evaluations` candidates and `wall_s` seconds, `best_cost`.
+struct CurvePoint {
+  std::size_t evaluations = 0;
+  double wall_s = 0.0;
+  double best_cost = 0.0;
+};
+using Curve = std::vector<CurvePoint>;
+
+Curve curve_from_history(const std::vector<HistoryEntry>& history);
+
+// The first point of `curve` at or below `target`, or nullptr.
+const CurvePoint* first_reaching(const Curve& curve, double target);
+
+// Median of `values`; +infinity stands for "never", so the median is infinite when half the seeds
+// or more never got there.
+double median(std::vector<double> values);
+
+// Publishes, for curves of several seeds on one problem: median final cost, median evaluations and
+// wall time to each target (-1 when the median seed does not reach it), how many seeds reached
+// each target, total evaluations and wall time per evaluation.
+void report_convergence(benchmark::State& state, const std::vector<Curve>& curves,
+                        const std::vector<double>& targets, double total_wall_s);
+
+}  // namespace tuner::bench

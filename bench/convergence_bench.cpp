@@ -1,0 +1,49 @@
+// Convergence speed on 2 cores: each of our optimizers tuning ISMC and MISMC on the 1 m step at its
+// paper settings (mpso, pso: 30 x 20; mcs, cs: 25 x 20), over several seeds. Reports the median
+// evaluations and wall time to reach each cost target (bench_support.cpp) and the final costs.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+
+#include "bench_support.hpp"
+
+namespace tuner::bench {
+namespace {
+
+void BM_Convergence(benchmark::State& state, const std::string& optimizer_name,
+                    const std::string& controller) {
+  if (!has_controller(controller)) {
+    state.SkipWithError(("controller plugin '" + controller + "' is not built").c_str());
+    return;
+  }
+  const StepProblem step = make_step_problem(controller);
+  const std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(settings().convergence_threads);
+  std::vector<Curve> curves;
+  double wall_s = 0.0;
+  for (auto _ : state) {
+    curves.clear();
+    wall_s = 0.0;
+    for (std::uint64_t seed = 1; seed <= settings().seeds; ++seed) {
+      const std::unique_ptr<Optimizer> optimizer =
+          make_optimizer(optimizer_name, step.layout->box(), seed);
+      const TuningResult r = tune(*optimizer, *evaluator, step.problem.evaluation, {});
+      curves.push_back(curve_from_history(r.history));
+      wall_s += r.wall_s;
+    }
+  }
+  state.SetLabel(optimizer_name + " on " + controller);
+  report_convergence(state, curves, cost_targets(controller), wall_s);
+}
+
+const bool registered = [] {
+  for (const std::string& c : tuned_controllers())
+    for (const std::string& o : our_optimizers())
+      benchmark::RegisterBenchmark(("BM_Convergence/" + c + "/" + o).c_str(), BM_Convergence, o, c)
+          ->Iterations(1)
+          ->UseRealTime()
+          ->Unit(benchmark::kSecond);
+  return true;
+}();
+
+}  // namespace
+}  // namespace tuner::bench

@@ -1,0 +1,46 @@
+// Episode throughput: one 10 s step episode (dt = 1 ms, 10,000 RK4 steps) of each controller with
+// its default gains on the nominal twsb, on one thread, through the engine's evaluate_episode.
+#include <benchmark/benchmark.h>
+
+#include "bench_support.hpp"
+#include "tuner/evaluator.hpp"
+
+namespace tuner::bench {
+namespace {
+
+void BM_Episode(benchmark::State& state, const std::string& controller) {
+  if (!has_controller(controller)) {
+    state.SkipWithError(("controller plugin '" + controller + "' is not built").c_str());
+    return;
+  }
+  const StepProblem step = make_step_problem(controller);
+  const EvaluationProblem& problem = step.problem.evaluation;
+  const ScenarioCase& step_case = problem.cases.front();
+  std::size_t steps = 0, episodes = 0, fallen = 0;
+  double ise = 0.0;
+  for (auto _ : state) {
+    const EpisodeResult r = evaluate_episode(problem, step.default_gains, step_case);
+    benchmark::DoNotOptimize(r.metrics);
+    steps += r.steps;
+    ++episodes;
+    if (r.status != EpisodeStatus::completed) ++fallen;
+    ise = r.metrics.ise;
+  }
+  // A benchmark of an episode that falls would time a shorter run: refuse it.
+  if (fallen > 0) state.SkipWithError("the default gains do not keep the robot up on the step");
+  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+  state.counters["episodes/s"] =
+      benchmark::Counter(static_cast<double>(episodes), benchmark::Counter::kIsRate);
+  state.counters["steps_per_episode"] = episodes ? static_cast<double>(steps) / episodes : 0.0;
+  state.counters["ise"] = ise;
+}
+
+const bool registered = [] {
+  for (const std::string& c : throughput_controllers())
+    benchmark::RegisterBenchmark(("BM_Episode/" + c).c_str(), BM_Episode, c)
+        ->Unit(benchmark::kMillisecond);
+  return true;
+}();
+
+}  // namespace
+}  // namespace tuner::bench

@@ -1,0 +1,95 @@
+// pagmo2 as a peer, on the same problem and budget as our optimizers: the step tuning of ISMC and
+// MISMC, population 30, 20 generations (630 evaluations), the same seeds, the same cost targets.
+// pso_gen evaluates its swarm through pagmo::thread_bfe, so it uses both cores as our evaluator
+// does; sade and cmaes have no batch evaluation in pagmo 2.18 and evaluate one candidate at a time.
+// Each run evolves one generation per call (with memory, so the run is one continuous evolution) to
+// record the best-so-far curve against the problem's evaluation counter.
+#include <benchmark/benchmark.h>
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <functional>
+#include <pagmo/algorithm.hpp>
+#include <pagmo/algorithms/cmaes.hpp>
+#include <pagmo/algorithms/pso_gen.hpp>
+#include <pagmo/algorithms/sade.hpp>
+#include <pagmo/batch_evaluators/thread_bfe.hpp>
+#include <pagmo/bfe.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+
+#include "bench_support.hpp"
+#include "pagmo_problem.hpp"
+
+namespace tuner::bench {
+namespace {
+
+constexpr unsigned kPopulation = 30;
+constexpr unsigned kGenerations = 20;
+
+// One generation of each algorithm, with the adapted state kept between calls.
+pagmo::algorithm make_algorithm(const std::string& name, unsigned seed) {
+  if (name == "pso_gen") {
+    // pagmo's defaults (Clerc-Kennedy constriction, lbest ring), velocities kept between calls.
+    pagmo::pso_gen pso(1u, 0.7298, 2.05, 2.05, 0.5, 5u, 2u, 4u, /*memory=*/true, seed);
+    pso.set_bfe(pagmo::bfe{pagmo::thread_bfe{}});
+    return pagmo::algorithm{pso};
+  }
+  if (name == "sade") return pagmo::algorithm{pagmo::sade(1u, 2u, 1u, 1e-6, 1e-6, true, seed)};
+  // cmaes: default learning rates and sigma0, bounds enforced so every candidate is in the box.
+  return pagmo::algorithm{
+      pagmo::cmaes(1u, -1, -1, -1, -1, 0.5, 1e-6, 1e-6, /*memory=*/true, /*force_bounds=*/true, seed)};
+}
+
+void BM_Pagmo(benchmark::State& state, const std::string& algorithm_name,
+              const std::string& controller) {
+  if (!has_controller(controller)) {
+    state.SkipWithError(("controller plugin '" + controller + "' is not built").c_str());
+    return;
+  }
+  const StepProblem step = make_step_problem(controller);
+  const auto shared =
+      std::make_shared<const EvaluationProblem>(step.problem.evaluation);
+  const pagmo::problem problem{PagmoEpisodeProblem(shared, step.layout->box())};
+  const unsigned generations = settings().iterations > 0 ? settings().iterations : kGenerations;
+  // Both cores, the same as our evaluator's arena, whatever the machine has.
+  tbb::task_arena arena(settings().convergence_threads);
+  std::vector<Curve> curves;
+  double wall_s = 0.0;
+  for (auto _ : state) {
+    curves.clear();
+    wall_s = 0.0;
+    for (unsigned seed = 1; seed <= settings().seeds; ++seed) {
+      arena.execute([&] {
+        using Clock = std::chrono::steady_clock;
+        const auto start = Clock::now();
+        auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+        // The initial population is evaluated in parallel for every algorithm.
+        pagmo::population pop(problem, pagmo::bfe{pagmo::thread_bfe{}}, kPopulation, seed);
+        Curve curve{{pop.get_problem().get_fevals(), elapsed(), pop.champion_f()[0]}};
+        pagmo::algorithm algorithm = make_algorithm(algorithm_name, seed);
+        for (unsigned g = 0; g < generations; ++g) {
+          pop = algorithm.evolve(pop);
+          curve.push_back({pop.get_problem().get_fevals(), elapsed(), pop.champion_f()[0]});
+        }
+        wall_s += curve.back().wall_s;
+        curves.push_back(std::move(curve));
+      });
+    }
+  }
+  state.SetLabel("pagmo " + algorithm_name + " on " + controller);
+  report_convergence(state, curves, cost_targets(controller), wall_s);
+}
+
+const bool registered = [] {
+  for (const std::string& c : tuned_controllers())
+    for (const std::string a : {"pso_gen", "sade", "cmaes"})
+      benchmark::RegisterBenchmark(("BM_Pagmo/" + c + "/" + a).c_str(), BM_Pagmo, a, c)
+          ->Iterations(1)
+          ->UseRealTime()
+          ->Unit(benchmark::kSecond);
+  return true;
+}();
+
+}  // namespace
+}  // namespace tuner::bench
