@@ -37,6 +37,7 @@ add_subdirectory(core)
 add_subdirectory(plugins)
 add_subdirectory(optimizers)
 add_subdirectory(tools)
+include(cmake/TunerPackage.cmake)
 
 if(TUNER_BUILD_TESTS)
   enable_testing()

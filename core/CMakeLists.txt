@@ -12,7 +12,8 @@ target_compile_definitions(tuner_core PRIVATE BOOST_DLL_USE_STD_FS
 target_link_libraries(tuner_core
   PUBLIC Boost::headers
   PRIVATE Eigen3::Eigen TBB::tbb Boost::filesystem nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
-set_target_properties(tuner_core PROPERTIES OUTPUT_NAME tuner-core
+# Exported as tuner::core, the name out-of-tree plugins link (cmake/TunerPackage.cmake).
+set_target_properties(tuner_core PROPERTIES OUTPUT_NAME tuner-core EXPORT_NAME core
   VERSION ${PROJECT_VERSION} SOVERSION ${TUNER_API_VERSION})
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(tuner_core PRIVATE -Wall -Wextra -Wpedantic)
