@@ -1,13 +1,29 @@
 #pragma once
 // The controller interface.
 //
-// Lifecycle: the engine creates one Controller per episode with ControllerFactory::create (so a
-// controller may keep state: integrators, neural weights), calls update() once at the start of
-// every step in time order, and destroys it at the end of the episode. Different episodes run on
-// different threads at once, each with its own instance: a controller must not share mutable
-// state between instances. The model plant is shared read-only.
-// Errors: create() may throw UsageError for gains it refuses; update() may throw, which marks
-// that episode failed (the run goes on); a non-finite voltage is treated the same way.
+// When the engine calls what:
+// - ControllerFactory::parameters(): on the main thread, when a command starts (to build the
+//   search box, check --fix/--bounds/--gains, list the plugin); it must return the same list
+//   every time.
+// - ControllerFactory::create(): once per episode, that is once per (candidate, scenario) pair
+//   of every batch, so a controller may keep state (integrators, neural weights) and starts
+//   fresh every episode. Episodes run in parallel on the evaluator's worker threads, so
+//   create() is called concurrently on the one factory: it must be const in fact as in name.
+// - Controller::update(): once at the start of every integration step, in time order, on the
+//   thread that created the instance; the voltage is held over the step. The instance is used
+//   by that one thread only and destroyed at the end of its episode (on the same thread).
+// - setup.model is shared read-only by all episodes at once: call only its const members.
+//   A controller must not share mutable state between instances (no mutable statics).
+// What may throw, and what happens:
+// - create(): any std::exception (UsageError for gains it refuses, by convention) marks that
+//   episode failed with "creating the controller: <message>"; so does returning nullptr. A
+//   failed episode costs kFailedCost (objective.hpp), worse than any fall; the run goes on and
+//   the report lists the first failure messages. `tuner simulate` exits 3 on a failed episode.
+// - update(): an exception marks the episode failed at that time ("at t = ... s: <message>");
+//   a non-finite voltage is treated the same way. It runs every step: allocate nothing there.
+// - parameters(): an exception ends `tuner` and `tuner simulate` with exit status 3 and the
+//   message; `tuner plugins` prints it under the plugin and lists the others.
+// Nothing may escape a destructor.
 #include <memory>
 #include <span>
 

@@ -1,12 +1,29 @@
 #pragma once
 // The optimizer interface: batch ask/tell over a box.
 //
-// The engine calls ask() for a batch, evaluates every candidate (in parallel), then calls tell()
-// with the costs in the same order; it repeats until finished(). An iteration may take several
-// ask/tell rounds (cuckoo search spends two per nest), so iteration() tells the engine when one
-// has completed. All random draws happen inside the optimizer, on the engine's thread, from the
-// seed in OptimizerSetup, never from a thread id: a run is a pure function of its setup.
-// Errors: create() throws UsageError for options it refuses; ask() and tell() must not throw.
+// When the engine calls what: everything below runs on the one thread that runs the tuning loop
+// (tuning.hpp), never concurrently; only the episodes of a batch run in parallel, between ask()
+// and tell().
+// - OptimizerFactory::parameters(), default_population(), default_iterations(),
+//   initial_evaluations(), evaluations_per_iteration(): when `tuner` starts, to fill
+//   OptimizerSetup, turn --max-evaluations into iterations and plan the progress line; also by
+//   `tuner plugins`. Options given with --opt are already checked against [lower, upper].
+// - create(): once per run, with the setup.
+// - The loop: while !finished(): ask() for a batch, evaluate every candidate, tell() the costs
+//   in the same order. An iteration may take several ask/tell rounds (cuckoo search spends two
+//   per nest), so iteration() tells the engine when one has completed; it is read after every
+//   tell(), and a change of value closes an iteration (a history entry, the target-cost and
+//   time-limit checks). The run also stops when the evaluation budget is spent, possibly in the
+//   middle of an iteration: the optimizer is then destroyed without a last tell().
+// Determinism: all random draws happen inside the optimizer, on the engine's thread, from the
+// seed in OptimizerSetup, never from a thread id or the clock: a run is a pure function of its
+// setup (the report is the same at any --threads).
+// What may throw, and what happens:
+// - create(): UsageError for a setup or options it refuses (exit 2), RunError otherwise
+//   (exit 3); returning nullptr is a run-time error. Either way no report is written.
+// - ask() and tell() must not throw: an exception ends the run with exit status 3 and no
+//   report. Lower costs are better; falls and failures cost more than kFallCostBase
+//   (objective.hpp), so an optimizer needs no special case for them.
 #include <cstddef>
 #include <cstdint>
 #include <memory>

@@ -1,10 +1,21 @@
 #pragma once
 // The plant interface: a position-and-tilt mechanical system driven by one voltage.
 //
-// Threads: a Plant is immutable after creation and shared read-only by every episode running in
-// parallel, so every member function is const and must be safe to call concurrently.
-// Errors: create() throws UsageError for values it refuses; the per-step functions must not
-// throw (a non-finite result is caught by the episode runner as a fall).
+// When the engine calls what:
+// - PlantFactory::parameters(), create(): on the main thread, when a command starts: once for
+//   the simulated plant of each scenario (its overrides applied) and once for the controller's
+//   model plant (ControllerSetup::model). Values come in parameters() order, already checked
+//   against each parameter's [lower, upper].
+// - Plant members: from every worker thread at once, for the whole run; the model plant also
+//   from controllers (Plant::affine). A Plant is immutable after creation and shared read-only,
+//   so every member function is const and must be safe to call concurrently (no caches, no
+//   mutable members). Per step the runner calls limit_voltage() and disturbance() once and
+//   derivative() four times (step()).
+// What may throw, and what happens:
+// - create(): UsageError for values it refuses (exit 2, naming the value), RunError for a
+//   failure to build (exit 3); returning nullptr is a run-time error too. Nothing is written.
+// - The per-step functions must not throw: an exception there marks the episode failed. A
+//   non-finite state is not an error: the episode runner counts it as a fall.
 #include <memory>
 #include <span>
 

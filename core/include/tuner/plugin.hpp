@@ -10,6 +10,17 @@
 // itself; the engine reads the descriptor, checks api_version before anything else, and calls
 // create() only for plugins it needs. No exception crosses the C boundary: create() reports
 // failure as a null result and a message.
+//
+// FACTORY is default-constructed by the descriptor's create(), on the main thread, each time the
+// engine needs a factory (when a run starts, when `tuner plugins` lists the plugin). If its
+// constructor throws, or a hand-written create() returns null, the registry reports
+//     <file>: plugin '<name>' failed to create its factory: <message, or "no reason given">
+// and the command that asked for the plugin exits with status 3; `tuner plugins` prints it
+// under the plugin and lists the others.
+//
+// Build a plugin with tuner_add_plugin (cmake/TunerPlugin.cmake, installed with the tuner CMake
+// package): it hides every symbol but the entry point, names the file tuner-<name>.so and
+// checks the API version; docs/writing-a-plugin.md walks through it.
 #include <cstddef>
 #include <cstdint>
 #include <cstring>

@@ -2,11 +2,15 @@
 // Finding and loading plugins with Boost.DLL.
 //
 // Folders are searched in this order, the first plugin of a kind and name winning:
-// --plugin-dir folders, then $TUNER_PLUGIN_PATH (colon-separated), then the plugin folder beside
-// the binary (<prefix>/lib/tuner/plugins for <prefix>/bin/tuner, in the build and install trees).
-// A file that cannot be used is skipped with a warning that names it; asking for it by name then
-// fails with that reason. The registry must outlive nothing in particular: every factory and
-// every object made from one holds its library.
+// --plugin-dir folders, then $TUNER_PLUGIN_PATH (colon-separated), then the plugin folder of the
+// core library (<prefix>/lib/tuner/plugins for <prefix>/lib/libtuner-core.so, in the build and
+// install trees). A file that cannot be used (not a shared object, no entry point, another API
+// version, an unknown kind) is skipped with a warning that names it; asking for it by name then
+// fails with that reason. A second plugin of the same kind and name is skipped with a warning
+// naming both files. A factory that throws or returns nothing is found only when it is created
+// (RunError naming the file): `tuner plugins` prints it under the plugin, `tuner` refuses to
+// start when it is the plugin asked for. The registry must outlive nothing in particular: every
+// factory and every object made from one holds its library.
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -52,7 +56,7 @@ class PluginRegistry {
  public:
   explicit PluginRegistry(std::vector<std::filesystem::path> folders);
 
-  // --plugin-dir folders, then $TUNER_PLUGIN_PATH, then the folder beside the binary.
+  // --plugin-dir folders, then $TUNER_PLUGIN_PATH, then the folder of the core library.
   static std::vector<std::filesystem::path> default_folders(
       const std::vector<std::filesystem::path>& plugin_dirs);
 
