@@ -1,0 +1,9 @@
+# An out-of-tree controller plugin: builds tuner-pid.so against an installed tuner.
+#   cmake -S . -B build -DCMAKE_PREFIX_PATH=<tuner prefix> && cmake --build build
+#   <tuner prefix>/bin/tuner --plugin-dir build --controller pid
+cmake_minimum_required(VERSION 3.25)
+project(tuner_pid_controller LANGUAGES CXX)
+
+find_package(tuner 0.1 CONFIG REQUIRED)
+
+tuner_add_plugin(NAME pid SOURCES pid.cpp)

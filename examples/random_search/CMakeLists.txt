@@ -1,0 +1,9 @@
+# An out-of-tree optimizer plugin: builds tuner-random-search.so against an installed tuner.
+#   cmake -S . -B build -DCMAKE_PREFIX_PATH=<tuner prefix> && cmake --build build
+#   <tuner prefix>/bin/tuner --plugin-dir build --optimizer random-search
+cmake_minimum_required(VERSION 3.25)
+project(tuner_random_search LANGUAGES CXX)
+
+find_package(tuner 0.1 CONFIG REQUIRED)
+
+tuner_add_plugin(NAME random-search SOURCES random_search.cpp)
