@@ -1,0 +1,68 @@
+# One example of examples/ built out of tree against the installed prefix only, listed by the
+# installed tuner and used in a short tuning run.
+include(${CMAKE_CURRENT_LIST_DIR}/sdk_common.cmake)
+
+get_filename_component(example ${SDK_EXAMPLE_SOURCE} NAME)
+set(build ${SDK_WORK}/${example})
+file(REMOVE_RECURSE ${build})
+
+# What each example is and how it is tuned: the bundled mcs tunes the pid controller, the
+# random-search optimizer tunes the bundled state-feedback controller.
+if(example STREQUAL "pid_controller")
+  set(kind controller)
+  set(name pid)
+  set(tune --controller pid --optimizer mcs)
+elseif(example STREQUAL "random_search")
+  set(kind optimizer)
+  set(name random-search)
+  set(tune --controller state-feedback --optimizer random-search)
+else()
+  message(FATAL_ERROR "no test plan for example '${example}'")
+endif()
+
+sdk_run(COMMAND ${CMAKE_COMMAND} -S ${SDK_EXAMPLE_SOURCE} -B ${build} -G ${SDK_GENERATOR}
+        -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${SDK_CXX_COMPILER}
+        -DCMAKE_PREFIX_PATH=${SDK_PREFIX})
+# The package must come from the prefix, not from some other tuner on the machine.
+file(STRINGS ${build}/CMakeCache.txt tuner_dir REGEX "^tuner_DIR:")
+file(REAL_PATH "${SDK_PREFIX}/${SDK_LIBDIR}/cmake/tuner" expected_dir)
+sdk_expect("${tuner_dir}" "tuner_DIR:PATH=${expected_dir}" "the tuner package found")
+sdk_run(COMMAND ${CMAKE_COMMAND} --build ${build})
+
+# Listed by the installed tuner, from the example's build folder, with its parameters.
+sdk_run(OUT text COMMAND ${SDK_PREFIX}/bin/tuner plugins --plugin-dir ${build})
+string(FIND "${text}" "  ${name} 1.0.0 (API " at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "tuner plugins does not list ${name}:\n${text}")
+endif()
+sdk_run(OUT listing COMMAND ${SDK_PREFIX}/bin/tuner plugins --json --plugin-dir ${build})
+sdk_find_plugin(JSON "${listing}" NAME ${name} KIND ${kind} OUT i)
+string(JSON path GET "${listing}" plugins ${i} path)
+file(REAL_PATH "${build}/tuner-${name}.so" expected)
+sdk_expect("${path}" "${expected}" "path of ${name}")
+string(JSON error ERROR_VARIABLE no_error GET "${listing}" plugins ${i} error)
+if(NOT no_error)
+  message(FATAL_ERROR "${name} could not be created: ${error}")
+endif()
+
+# A short tuning run: it completes and the best candidate stays up with no plugin fault.
+set(report ${build}/r.json)
+sdk_run(COMMAND ${SDK_PREFIX}/bin/tuner --plugin-dir ${build} ${tune} --max-evaluations 200
+        --threads 2 --quiet --report ${report})
+if(NOT EXISTS ${report})
+  message(FATAL_ERROR "no report at ${report}")
+endif()
+file(READ ${report} report_json)
+string(JSON status GET "${report_json}" status)
+sdk_expect("${status}" completed "status of the tuning run")
+string(JSON evaluations GET "${report_json}" evaluations)
+if(evaluations LESS 20 OR evaluations GREATER 200)
+  message(FATAL_ERROR "the tuning run spent ${evaluations} evaluations of a budget of 200")
+endif()
+string(JSON failed GET "${report_json}" failed_episodes)
+sdk_expect("${failed}" 0 "failed episodes of the tuning run")
+string(JSON best_status GET "${report_json}" result metrics step status)
+sdk_expect("${best_status}" completed "the best candidate's step episode")
+sdk_find_plugin(JSON "${report_json}" NAME ${name} KIND ${kind} OUT i)
+string(JSON path GET "${report_json}" plugins ${i} path)
+sdk_expect("${path}" "${expected}" "path of ${name} in the report")
