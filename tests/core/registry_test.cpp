@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "tuner/error.hpp"
+#include "tuner/evaluator.hpp"
 
 namespace tuner {
 namespace {
@@ -90,6 +91,44 @@ TEST(Registry, TheFirstFolderWinsAndADuplicateIsAWarning) {
   ASSERT_EQ(registry.names(PluginKind::controller).size(), 1u);
   EXPECT_EQ(registry.plugins().front().info().version, "2.0.0");  // folder_b's copy
   EXPECT_TRUE(any_warning_has(registry, "is also in"));
+}
+
+TEST(Registry, AFactoryThatIsNotMadeIsARunErrorNamingTheFileAndTheOthersStayUsable) {
+  const PluginRegistry registry({kFolder / "folder_bad", kFolder / "folder_a"});
+  try {
+    registry.controller("empty-factory");
+    FAIL() << "a plugin that makes no factory was accepted";
+  } catch (const RunError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("tuner-empty-factory.so"), std::string::npos) << m;
+    EXPECT_NE(m.find("failed to create its factory: no reason given"), std::string::npos) << m;
+  }
+  EXPECT_THROW(registry.controller("throwing"), RunError);
+  EXPECT_NO_THROW(registry.controller("echo"));
+}
+
+TEST(Registry, AControllerFactoryThatReturnsNothingFailsTheEpisodeWithAMessage) {
+  const PluginRegistry registry({kFolder / "folder_bad"});
+  EvaluationProblem problem;
+  problem.controller = registry.controller("no-controller");
+  ScenarioCase scenario_case;  // the episode must end before the plant is needed
+  const double gain = 0.0;
+  const EpisodeResult r = evaluate_episode(problem, {&gain, 1}, scenario_case);
+  EXPECT_EQ(r.status, EpisodeStatus::failed);
+  EXPECT_EQ(r.message, "the controller factory returned no controller");
+  EXPECT_EQ(r.steps, 0u);
+}
+
+TEST(Registry, ADuplicateIsAWarningNamingBothFilesAndTheFirstFoundIsUsed) {
+  const PluginRegistry registry({kFolder / "folder_a", kFolder / "folder_b"});
+  ASSERT_EQ(registry.plugins().size(), 1u);
+  EXPECT_EQ(registry.plugins().front().info().version, "1.0.0");  // folder_a's copy
+  ASSERT_EQ(registry.warnings().size(), 1u);
+  EXPECT_EQ(registry.warnings().front(),
+            (kFolder / "folder_b/tuner-echo-copy.so").string() +
+                ": controller 'echo' is also in " + (kFolder / "folder_a/tuner-echo.so").string() +
+                ", which is used");
+  EXPECT_NO_THROW(registry.controller("echo"));
 }
 
 TEST(Registry, ObjectsKeepTheirLibraryLoadedAfterTheRegistryIsGone) {
