@@ -13,6 +13,7 @@
 
 #include "tuner/controller.hpp"
 #include "tuner/error.hpp"
+#include "tuner/parameter.hpp"
 #include "tuner/plugin.hpp"
 
 namespace {

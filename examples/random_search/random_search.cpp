@@ -14,6 +14,7 @@
 
 #include "tuner/error.hpp"
 #include "tuner/optimizer.hpp"
+#include "tuner/parameter.hpp"
 #include "tuner/plugin.hpp"
 #include "tuner/swarm/bounds.hpp"
 #include "tuner/swarm/random.hpp"
