@@ -97,8 +97,10 @@ def response_figure(responses, title):
     figure, axes = plt.subplots(2, 2, figsize=(9.0, 6.0), sharex=True, constrained_layout=True)
     for (column, ylabel), ax in zip(_PANELS, axes.flat):
         if column == "x" and responses:
-            ax.plot(responses[0][1]["t"], responses[0][1]["x_ref"], color="k", linestyle="--",
-                    linewidth=1, label="reference")
+            # The reference of the longest response: a response that falls stops early.
+            longest = max((columns for _, columns in responses), key=lambda c: len(c["t"]))
+            ax.plot(longest["t"], longest["x_ref"], color="k", linestyle="--", linewidth=1,
+                    label="reference")
         for label, columns in responses:
             ax.plot(columns["t"], columns[column], linewidth=1.1, label=label)
         ax.set_ylabel(ylabel)
@@ -122,6 +124,7 @@ def ecdf_figure(panels, title):
             ys = [0.0] + [f for _, f in points] + [points[-1][1] if points else 0.0]
             ax.step(xs, ys, where="post", label=label)
         ax.set_xscale("log")
+        ax.set_xlim(left=10)
         ax.set_ylim(0, 1)
         ax.set_xlabel("evaluations")
         ax.set_title(panel_title)

@@ -1,0 +1,22 @@
+# The Python tools of the reproduction (tools/tunerpy, tools/plot, tools/reproduce). They need a
+# python3 with SciPy and matplotlib: Debian's (tools/setup.sh installs python3-scipy and
+# python3-matplotlib); a python3 earlier on PATH (pyenv, venv) may lack them.
+find_program(TUNER_REPRO_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT TUNER_REPRO_PYTHON)
+  find_program(TUNER_REPRO_PYTHON NAMES python3)
+endif()
+if(TUNER_REPRO_PYTHON)
+  execute_process(COMMAND ${TUNER_REPRO_PYTHON} -c "import scipy, matplotlib"
+                  RESULT_VARIABLE repro_imports OUTPUT_QUIET ERROR_QUIET)
+endif()
+if(NOT TUNER_REPRO_PYTHON OR NOT repro_imports EQUAL 0)
+  message(WARNING "tests/repro: no python3 with scipy and matplotlib (run tools/setup.sh); "
+                  "the repro tests will fail")
+endif()
+
+add_test(NAME repro_stats
+  COMMAND ${TUNER_REPRO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/stats_test.py -v)
+add_test(NAME repro_plot
+  COMMAND ${TUNER_REPRO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py -v
+          --tuner $<TARGET_FILE:tuner> --work-dir ${CMAKE_CURRENT_BINARY_DIR}/plot_test)
+set_tests_properties(repro_stats repro_plot PROPERTIES TIMEOUT 120)
