@@ -379,8 +379,8 @@ def section_verdicts(data, tests, arts):
     if mcs_ahead > mpso_ahead and wins[1] == 0:
         verdict = "**Supported.**"
     elif mpso_ahead > mcs_ahead or wins[1] > wins[0]:
-        verdict = ("**Not supported: the measurements say the opposite, MPSO gets there "
-                   "first.**")
+        verdict = "**Not supported: MPSO reaches the targets in fewer evaluations" + (
+            ", and ends significantly lower.**" if wins[1] > wins[0] else ".**")
     else:
         verdict = "**Not supported: no clear difference.**"
     lines.append(f"- *MCS converges faster than MPSO* (paper, section VII). {verdict} "
@@ -389,38 +389,57 @@ def section_verdicts(data, tests, arts):
                  f"{data.group(C[0], 'mpso')[0]['evaluations']}: the paper counts iterations, "
                  "and an MCS iteration costs two evaluations per nest.")
 
-    # Claim 2: MISMC better than ISMC.
-    m_w, i_w, ties = _count_readings(tests, "mismc_vs_ismc", "MISMC")
-    total = m_w + i_w + ties
-    if m_w > 0 and i_w == 0 and m_w * 2 >= total:
+    # Claim 2: MISMC better than ISMC, scenario by scenario over the four optimizers.
+    verdicts, detail = {}, []
+    for scenario in data.d["scenarios"]:
+        m_w = i_w = 0
+        for (cl, label, *_), t in tests:
+            if cl == "mismc_vs_ismc" and label.endswith(", " + scenario) and t.p < SIGNIFICANCE:
+                m_w += t.a_lower > 0.5
+                i_w += t.a_lower < 0.5
+        n_opt = len(data.d["optimizers"])
+        if m_w * 2 >= n_opt and i_w == 0:
+            verdicts[scenario] = "MISMC"
+        elif i_w * 2 >= n_opt and m_w == 0:
+            verdicts[scenario] = "ISMC"
+        else:
+            verdicts[scenario] = None
+        m_f = sum(data.falls("mismc", o, scenario) for o in data.d["optimizers"])
+        i_f = sum(data.falls("ismc", o, scenario) for o in data.d["optimizers"])
+        detail.append(f"{scenario}: MISMC significantly lower with {m_w} of {n_opt} "
+                      f"optimizers, ISMC with {i_w}; falls MISMC {m_f}, ISMC {i_f} of "
+                      f"{data.n * n_opt}")
+    better = [s for s, v in verdicts.items() if v == "MISMC"]
+    worse = [s for s, v in verdicts.items() if v == "ISMC"]
+    if len(better) == len(verdicts):
         verdict = "**Supported.**"
-    elif i_w > 0 and m_w == 0 and i_w * 2 >= total:
-        verdict = "**Not supported: the measurements say the opposite, ISMC does better.**"
+    elif better:
+        verdict = (f"**Partly supported: MISMC is better on {', '.join(better)}, not on "
+                   f"{', '.join(s for s in verdicts if s not in better)}.**")
+    elif worse:
+        verdict = (f"**Not supported: ISMC is better on {', '.join(worse)}, MISMC nowhere.**")
     else:
-        verdict = "**Not supported in general.**"
-    mis_ts = [settling_or_inf(e) for o in data.d["optimizers"]
-              for e in data.episodes("mismc", o, "step")]
-    is_ts = [settling_or_inf(e) for o in data.d["optimizers"]
-             for e in data.episodes("ismc", o, "step")]
-    falls = "; ".join(
-        f"{scenario}: MISMC {sum(data.falls('mismc', o, scenario) for o in data.d['optimizers'])}"
-        f", ISMC {sum(data.falls('ismc', o, scenario) for o in data.d['optimizers'])}"
-        for scenario in data.d["scenarios"])
-    n_all = data.n * len(data.d["optimizers"])
+        verdict = "**Not supported: no consistent difference.**"
+    ts = {}
+    for c in C:
+        values = [settling_or_inf(e) for o in data.d["optimizers"]
+                  for e in data.episodes(c, o, "step")]
+        settled = sum(1 for v in values if not math.isinf(v))
+        ts[c] = f"{miq(values)} s ({settled} of {len(values)} runs settle)"
     lines.append(f"- *MISMC (Adaline) tracks better than ISMC* (Tables 4-5, Figures 5-8). "
-                 f"{verdict} Of {total} (optimizer, scenario) comparisons of ISE, MISMC is "
-                 f"significantly lower in {m_w}, ISMC in {i_w}, neither in {ties}. Tuned "
-                 f"gains that let the robot fall, of {n_all} per controller ({falls}). Step "
-                 f"settling time over all optimizers' runs: MISMC {miq(mis_ts)} s, ISMC "
-                 f"{miq(is_ts)} s (paper: 2.3-2.37 s against 3.1-3.76 s).")
+                 f"{verdict} ISE of every run's gains, rank-sum test per optimizer ("
+                 + "; ".join(detail) + f"). Step settling time (2 %) over all optimizers' "
+                 f"runs: MISMC {ts['mismc']}, ISMC {ts['ismc']}; the paper: 2.3-2.37 s "
+                 "against 3.1-3.76 s.")
 
     # Claim 3: the modified algorithms better than the standard ones.
     m_w, s_w, ties = _count_readings(tests, "modified_vs_standard", "modified")
     total = m_w + s_w + ties
     faster = [(c, mod, std) + _faster_count(arts, c, mod, std) for c in C
               for mod, std in paper.STANDARD_OF.items()]
-    speed = "; ".join(f"{NAME[mod]} vs {NAME[std]} with {NAME[c]}: lower aRT at {a} and {b} "
-                      f"of {len(TARGETS)} targets" for c, mod, std, a, b in faster)
+    speed = "; ".join(f"with {NAME[c]}, {NAME[mod]} has the lower aRT at {a} of "
+                      f"{len(TARGETS)} targets, {NAME[std]} at {b}"
+                      for c, mod, std, a, b in faster)
     if m_w > 0 and s_w == 0 and m_w * 2 >= total:
         verdict = "**Supported.**"
     elif s_w > 0 and m_w == 0:
