@@ -79,6 +79,9 @@ class PlotTest(unittest.TestCase):
         missing = self.plot(out, os.path.join(self.work, "missing.json"))
         self.assertEqual(missing.returncode, 2)
         self.assertIn("missing.json", missing.stderr)
+        no_out = run([sys.executable, os.path.join(TOOLS, "plot"), self.reports[0]])
+        self.assertEqual(no_out.returncode, 2)
+        self.assertEqual(len(no_out.stderr.strip().splitlines()), 1, no_out.stderr)
 
     def test_reproduce_refuses_bad_options(self):
         script = os.path.join(TOOLS, "reproduce")
@@ -90,6 +93,7 @@ class PlotTest(unittest.TestCase):
                        + args)
             self.assertEqual(done.returncode, 2, args)
             self.assertIn(word, done.stderr)
+            self.assertEqual(len(done.stderr.strip().splitlines()), 1, done.stderr)
         self.assertFalse(os.path.exists(os.path.join(self.work, "r")))
 
 
