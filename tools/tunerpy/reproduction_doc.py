@@ -487,7 +487,8 @@ def write_document(path, d):
         f"{len(d['controllers']) * len(d['optimizers']) * data.n} tuning runs, then every run's "
         f"gains on {len(d['scenarios'])} scenarios; {d['commands']} tuner processes, "
         f"{d['jobs']} at a time, single-threaded each. **Wall time {d['wall_s']:.0f} s "
-        f"({minutes:.1f} min)** on this machine ({os.cpu_count()} cores), after the build"
+        f"({minutes:.1f} min)** on this machine ({os.cpu_count()} cores; 1-minute load average "
+        f"{d['load_at_start']:.1f} when it started), after the build"
         + (f"; {d['reused']} tuning reports were reused from an earlier run" if d["reused"]
            else "") + ". Rerun the command to regenerate this page and its figures.\n\n"
         "The paper tunes each controller once with each optimizer and prints that run. Here "
