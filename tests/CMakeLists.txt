@@ -20,6 +20,18 @@ function(tuner_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
+# tuner_test_plugin(NAME FOLDER SOURCE): a plugin made only for tests, built into FOLDER under the
+# current binary folder (never the real plugin folder), so a test loads it with --plugin-dir.
+# Appends NAME to TEST_PLUGINS in the caller's scope.
+function(tuner_test_plugin name folder source)
+  add_library(${name} MODULE ${source})
+  target_link_libraries(${name} PRIVATE tuner::core)
+  set_target_properties(${name} PROPERTIES PREFIX "" OUTPUT_NAME "tuner-${name}"
+    CXX_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${folder})
+  list(APPEND TEST_PLUGINS ${name})
+  set(TEST_PLUGINS ${TEST_PLUGINS} PARENT_SCOPE)
+endfunction()
+
 file(GLOB children LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/*)
 list(SORT children)

@@ -50,14 +50,16 @@ EpisodeResult run_episode(const Plant& plant, Controller& controller, const Scen
     for (;; ++k) {
       const double t = static_cast<double>(k) * dt;  // a product, never accumulated
       const Reference ref = scenario.reference.at(t);
-      const double u = plant.limit_voltage(controller.update(t, s, ref));
-      const double force = plant.disturbance(t);
-      if (!std::isfinite(u)) {
+      // Checked before the plant's limit, which would clamp an infinite voltage to Vmax.
+      const double commanded = controller.update(t, s, ref);
+      if (!std::isfinite(commanded)) {
         result.status = EpisodeStatus::failed;
-        result.message = "controller returned a non-finite voltage (" + format_number(u) +
+        result.message = "controller returned a non-finite voltage (" + format_number(commanded) +
                          ") at t = " + format_number(t) + " s";
         break;
       }
+      const double u = plant.limit_voltage(commanded);
+      const double force = plant.disturbance(t);
       if (sink) sink->record(t, s, u, ref, force);
       const double e_x = ref.x - s[kX];
       if (k == n) {

@@ -82,6 +82,9 @@ std::vector<std::pair<std::string, double>> parse_cost(const std::string& text,
     if (plus == std::string::npos) break;
     start = plus + 1;
   }
+  // All weights zero (0*ise, -0*ise) would rank every candidate equal: nothing to tune.
+  if (std::all_of(terms.begin(), terms.end(), [](const auto& t) { return t.second == 0.0; }))
+    throw UsageError(where + ": '" + text + "' weighs every metric zero, so every cost is 0");
   return terms;
 }
 

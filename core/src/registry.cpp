@@ -1,5 +1,7 @@
 #include "tuner/registry.hpp"
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
@@ -42,6 +44,18 @@ bool known_kind(std::uint32_t kind) {
          kind == static_cast<std::uint32_t>(PluginKind::optimizer);
 }
 
+// Boost.DLL clears dlerror() and reports every failure as "Bad file descriptor"; asking the
+// loader again gives its own reason (a missing symbol, an executable, a wrong architecture).
+std::string loader_message(const fs::path& path, const std::error_code& ec) {
+  void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (handle != nullptr) {
+    ::dlclose(handle);
+    return ec.message();
+  }
+  const char* reason = ::dlerror();
+  return reason != nullptr ? reason : ec.message();
+}
+
 }  // namespace
 
 LoadedPlugin LoadedPlugin::load(const fs::path& path) {
@@ -54,7 +68,7 @@ LoadedPlugin LoadedPlugin::load(const fs::path& path) {
   auto library = std::make_shared<boost::dll::shared_library>();
   std::error_code ec;
   library->load(path, ec, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
-  if (ec) throw RunError(where + ": cannot be loaded (" + ec.message() + ")");
+  if (ec) throw RunError(where + ": cannot be loaded (" + loader_message(path, ec) + ")");
   if (!library->has(TUNER_PLUGIN_ENTRY_NAME))
     throw RunError(where + ": not a tuner plugin (no '" TUNER_PLUGIN_ENTRY_NAME
                            "' entry point)");

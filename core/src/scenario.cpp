@@ -75,6 +75,21 @@ void validate(const Scenario& s, const std::string& where) {
   const auto& r = s.reference;
   for (double v : {r.amplitude, r.omega, r.phase, r.offset, r.start})
     if (!std::isfinite(v)) fail("reference", v, "is not finite");
+  // Finite is not enough: a 1e308 m step or start position makes every episode's squared error
+  // overflow, so every candidate would fail with no word of why. 1e6 m is far beyond any robot
+  // and keeps ISE = e^2 * duration finite for the longest episode allowed (1e8 steps of 0.1 s).
+  constexpr double kMaxDistance = 1e6;
+  const std::pair<const char*, double> distances[] = {{"amplitude", r.amplitude},
+                                                      {"offset", r.offset},
+                                                      {"x0", s.initial[kX]},
+                                                      {"x_dot0", s.initial[kXDot]},
+                                                      {"theta_dot0", s.initial[kThetaDot]}};
+  for (const auto& [field, v] : distances)
+    if (std::abs(v) > kMaxDistance)
+      fail(field, v, "is beyond +-1e6, more than any episode can hold");
+  // Sampled at dt, a faster sine is another, aliased, sine.
+  if (r.kind == ReferenceProfile::Kind::sine && std::abs(r.omega) * s.dt > std::numbers::pi)
+    fail("omega", r.omega, "is above pi/dt, too fast to be sampled at this dt");
 }
 
 }  // namespace tuner

@@ -1,14 +1,5 @@
-# Plugins made only for the registry tests, each in a folder of its own (never the real plugin
-# folder): good ones, a duplicate, and one of each kind of broken plugin.
-function(tuner_test_plugin name folder source)
-  add_library(${name} MODULE ${source})
-  target_link_libraries(${name} PRIVATE tuner::core)
-  set_target_properties(${name} PROPERTIES PREFIX "" OUTPUT_NAME "tuner-${name}"
-    CXX_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${folder})
-  list(APPEND TEST_PLUGINS ${name})
-  set(TEST_PLUGINS ${TEST_PLUGINS} PARENT_SCOPE)
-endfunction()
-
+# Plugins made only for the registry tests (tuner_test_plugin, tests/CMakeLists.txt): good ones,
+# a duplicate, and one of each kind of broken plugin.
 tuner_test_plugin(echo folder_a test_plugins/echo_controller.cpp)
 tuner_test_plugin(echo-copy folder_b test_plugins/echo_copy.cpp)
 tuner_test_plugin(wrong-api folder_bad test_plugins/wrong_api.cpp)
@@ -26,3 +17,10 @@ target_compile_definitions(core_tests PRIVATE
   TEST_PLUGIN_FOLDER="${CMAKE_CURRENT_BINARY_DIR}")
 target_link_libraries(core_tests PRIVATE tuner_app)
 add_dependencies(core_tests ${TEST_PLUGINS})
+
+# The evaluator's tests alone, for ThreadSanitizer (tools/ci/sanitizers.sh): built on request
+# only, so that job needs neither the plugins nor the rest of the suite. ctest runs the same tests
+# from core_tests.
+add_executable(evaluator_tests EXCLUDE_FROM_ALL evaluator_test.cpp)
+target_link_libraries(evaluator_tests PRIVATE tuner::core GTest::gtest_main)
+target_include_directories(evaluator_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

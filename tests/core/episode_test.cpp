@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -117,6 +118,15 @@ TEST(Episode, ANonFiniteVoltageFailsTheEpisode) {
   const EpisodeResult r = run_episode(plant, controller, scenario(1.0, 0.01));
   EXPECT_EQ(r.status, EpisodeStatus::failed);
   EXPECT_NE(r.message.find("non-finite voltage"), std::string::npos);
+}
+
+TEST(Episode, AnInfiniteVoltageFailsEvenWhereThePlantsLimitWouldClampIt) {
+  DoubleIntegrator plant(0.0, /*vmax=*/2.0);
+  OpenLoop controller(
+      [](double t) { return t > 0.5 ? std::numeric_limits<double>::infinity() : 0.0; });
+  const EpisodeResult r = run_episode(plant, controller, scenario(1.0, 0.01));
+  EXPECT_EQ(r.status, EpisodeStatus::failed);
+  EXPECT_NE(r.message.find("non-finite voltage (inf)"), std::string::npos) << r.message;
 }
 
 TEST(Episode, ThePlantsVoltageLimitIsWhatIsAppliedAndRecorded) {

@@ -36,6 +36,10 @@ GainLayout::GainLayout(const ParameterList& params, const std::vector<BoundSetti
                        format_number(b.upper) +
                        "] are empty or inverted (lower must be below upper; use --fix to hold a "
                        "parameter)");
+    // -1e308:1e308 is finite at both ends, but the optimizers scale by upper - lower.
+    if (!std::isfinite(b.upper - b.lower))
+      throw UsageError(b.where + ": bounds of " + b.name + " [" + format_number(b.lower) + ", " +
+                       format_number(b.upper) + "] are too wide (upper - lower is not finite)");
     lower[i] = b.lower;
     upper[i] = b.upper;
   }

@@ -1,11 +1,10 @@
 #include "request.hpp"
 
 #include <charconv>
-#include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "input_file.hpp"
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
 
@@ -64,16 +63,7 @@ std::string scalar_text(const json& v, const std::string& where) {
 
 void Request::load_config(const std::string& path) {
   const std::string file = "config file '" + path + "'";
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UsageError(file + " cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  json doc;
-  try {
-    doc = json::parse(text.str());
-  } catch (const json::parse_error& e) {
-    throw UsageError(file + ": not valid JSON (" + std::string(e.what()) + ")");
-  }
+  const json doc = parse_input_json(read_input_file(path, file), file);
   if (!doc.is_object()) throw UsageError(file + ": a config file holds one JSON object");
   for (const auto& [key, value] : doc.items()) {
     const std::string where = file + ": " + key;

@@ -1,11 +1,10 @@
 #include "scenario_file.hpp"
 
-#include <fstream>
 #include <numbers>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "input_file.hpp"
 #include "tuner/error.hpp"
 
 namespace tuner::app {
@@ -50,12 +49,7 @@ const json& object_field(const json& parent, const char* key, const std::string&
 
 Scenario parse_scenario(const std::string& text, const std::string& where,
                         const std::string& default_name) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw UsageError(where + ": not valid JSON (" + std::string(e.what()) + ")");
-  }
+  const json doc = parse_input_json(text, where);
   if (!doc.is_object()) throw UsageError(where + ": a scenario file holds one JSON object");
   refuse_unknown_keys(doc, {"name", "reference", "plant", "duration", "dt", "initial", "theta_fall"},
                       where);
@@ -112,14 +106,8 @@ Scenario parse_scenario(const std::string& text, const std::string& where,
 }
 
 Scenario load_scenario_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UsageError("scenario file '" + path.string() + "' cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (text.str().size() > (1u << 20))
-    throw UsageError("scenario file '" + path.string() + "' is larger than 1 MiB");
-  return parse_scenario(text.str(), "scenario file '" + path.string() + "'",
-                        path.stem().string());
+  const std::string where = "scenario file '" + path.string() + "'";
+  return parse_scenario(read_input_file(path, where), where, path.stem().string());
 }
 
 Scenario resolve_scenario(const std::string& name_or_file) {

@@ -33,7 +33,6 @@ int run_simulate(std::vector<std::string> args) {
   request.take_command_line();
 
   const PluginRegistry registry = make_registry(request);
-  print_registry_warnings(registry);
   ProblemSpec spec;
   spec.plant = request.text("plant", "twsb");
   spec.controller = request.text("controller", "lqr");
@@ -51,6 +50,8 @@ int run_simulate(std::vector<std::string> args) {
   // Open both outputs before running, so a bad path fails before any work and leaves nothing.
   AtomicFile csv(request.text("trajectory", "tuner-trajectory.csv"), "trajectory");
   AtomicFile summary(request.text("summary", "tuner-summary.json"), "summary");
+  // Only once the input is known good: a refused run prints its one error line and nothing else.
+  print_registry_warnings(registry);
 
   const ScenarioCase& scenario_case = problem.evaluation.cases.front();
   TrajectoryRecorder recorder;
@@ -81,7 +82,10 @@ int run_simulate(std::vector<std::string> args) {
   if (m.settling_time) std::cout << ", settling " << *m.settling_time << " s";
   std::cout << "\n  wrote " << csv.target().string() << " and " << summary.target().string()
             << '\n';
-  return result.status == EpisodeStatus::failed ? 3 : 0;
+  if (result.status != EpisodeStatus::failed) return 0;
+  // The files hold the episode up to the fault; stderr says why it stopped.
+  std::cerr << "tuner: the episode failed: " << result.message << '\n';
+  return 3;
 }
 
 }  // namespace tuner::app

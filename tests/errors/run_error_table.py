@@ -1,0 +1,235 @@
+#!/usr/bin/env python3
+"""Runs every row of the bad-input table in docs/errors.md against the built tuner.
+
+Each row runs in a fresh folder holding the fixture files its command names (the table
+"Fixture files" in the same document, plus the generated ones below) and an earlier run's
+outputs (tuner-report.json, tuner-trajectory.csv, tuner-summary.json). A row passes when tuner
+ends with the row's exit status (not a signal), writes exactly one line on stderr, that line
+contains the row's expected text, and the folder is byte for byte as it was before.
+
+Usage: run_error_table.py --tuner BUILD/bin/tuner --table docs/errors.md --build BUILD
+"""
+
+import argparse
+import concurrent.futures
+import hashlib
+import os
+import re
+import shlex
+import shutil
+import subprocess
+import sys
+import tempfile
+
+# Outputs of an earlier run: a refused run must leave them as they are.
+EARLIER_OUTPUTS = ("tuner-report.json", "tuner-trajectory.csv", "tuner-summary.json")
+HUGE_CONFIG_BYTES = 50 * 1024 * 1024
+ROW_TIMEOUT_S = 120
+
+
+def cells(line):
+    """The cells of a Markdown table row, with the code spans' backticks removed."""
+    parts = [c.strip() for c in line.strip().strip("|").split("|")]
+    return [p[1:-1] if len(p) >= 2 and p[0] == "`" and p[-1] == "`" else p for p in parts]
+
+
+def tables(text):
+    """Every Markdown table in text: a list of (header cells, rows of cells)."""
+    found, current = [], None
+    for line in text.splitlines():
+        if line.startswith("|"):
+            if current is None:
+                current = (cells(line), [])
+                found.append(current)
+            elif not re.fullmatch(r"\|[\s:|-]+\|?", line.strip()):
+                current[1].append(cells(line))
+        else:
+            current = None
+    return found
+
+
+def table_with(all_tables, first_header):
+    for header, rows in all_tables:
+        if header and header[0] == first_header:
+            return header, rows
+    sys.exit(f"no table whose first column is '{first_header}' in the errors document")
+
+
+class Fixtures:
+    """Makes the fixture files a command names, in the row's folder."""
+
+    def __init__(self, listed, build, scratch):
+        self.listed = listed  # name -> content, from the document
+        self.build = build
+        self.scratch = scratch
+        self.huge = None
+
+    def huge_config(self):
+        # Written once, outside the row folders, and linked in: 50 MB of valid JSON (one long
+        # string) that tuner must refuse by size without reading it whole.
+        if self.huge is None:
+            self.huge = os.path.join(self.scratch, "huge.json")
+            with open(self.huge, "w") as f:
+                f.write('{"iterations": 3, "note": "')
+                f.write("x" * (HUGE_CONFIG_BYTES - 40))
+                f.write('"}')
+        return self.huge
+
+    def generated(self, name, path):
+        if name == "huge.json":
+            os.symlink(self.huge_config(), path)
+        elif name == "nul.json":
+            with open(path, "wb") as f:
+                f.write(b'{"iterations": 3}\0{"iterations": "many"}')
+        elif name == "unreadable.json":
+            with open(path, "w") as f:
+                f.write('{"iterations": 3}')
+            os.chmod(path, 0)
+        elif name == "readonly":
+            os.mkdir(path)
+            os.chmod(path, 0o555)
+        elif name == "dir.json":
+            os.mkdir(path)
+        elif name == "no-entry/tuner-core.so":
+            # An ELF shared object that is no plugin: the engine's own library.
+            shutil.copy(os.path.join(self.build, "lib", "libtuner-core.so"), path)
+        elif name == "an-executable/tuner-exe.so":
+            shutil.copy(sys.executable, path)
+        else:
+            return False
+        return True
+
+    def make(self, command, folder):
+        for name in sorted(set(self.listed) | GENERATED):
+            if not re.search(r"(^|[\s=/])" + re.escape(name.split("/")[0]) + r"($|[\s/])",
+                             command):
+                continue
+            path = os.path.join(folder, name)
+            os.makedirs(os.path.dirname(path), exist_ok=True)
+            if name in self.listed:
+                with open(path, "w") as f:
+                    f.write(self.listed[name])
+            else:
+                self.generated(name, path)
+
+
+GENERATED = {"huge.json", "nul.json", "unreadable.json", "readonly", "dir.json",
+             "no-entry/tuner-core.so", "an-executable/tuner-exe.so"}
+
+
+def snapshot(folder):
+    """Every path under folder with its type and content digest."""
+    state = {}
+    for root, dirs, files in os.walk(folder):
+        for d in dirs:
+            state[os.path.relpath(os.path.join(root, d), folder)] = "dir"
+        for f in files:
+            p = os.path.join(root, f)
+            rel = os.path.relpath(p, folder)
+            if os.path.islink(p):
+                state[rel] = "link:" + os.readlink(p)
+            elif not os.access(p, os.R_OK):
+                state[rel] = "unreadable:%d" % os.stat(p).st_size
+            else:
+                with open(p, "rb") as fh:
+                    state[rel] = hashlib.sha256(fh.read()).hexdigest()
+    return state
+
+
+def skip_reason(command):
+    # Permission bits do not stop root: those rows cannot fail the way they mean to.
+    if os.geteuid() == 0 and ("unreadable.json" in command or "readonly" in command):
+        return "running as root, where permission bits do not stop reading or writing"
+    return None
+
+
+def run_row(row, tuner, build, fixtures, scratch):
+    number, _, command, expected_exit, expected_text = row
+    command = command.replace("{build}", build)
+    reason = skip_reason(command)
+    if reason:
+        return number, None, f"skipped: {reason}"
+    folder = tempfile.mkdtemp(prefix=f"row{number}-", dir=scratch)
+    for name in EARLIER_OUTPUTS:
+        with open(os.path.join(folder, name), "w") as f:
+            f.write("an earlier run's output\n")
+    fixtures.make(command, folder)
+    before = snapshot(folder)
+    args = shlex.split(command)
+    if args[0] != "tuner":
+        return number, False, f"the command must start with 'tuner': {command}"
+    env = {k: v for k, v in os.environ.items() if k != "TUNER_PLUGIN_PATH"}
+    try:
+        p = subprocess.run([tuner] + args[1:], cwd=folder, env=env, stdin=subprocess.DEVNULL,
+                           capture_output=True, timeout=ROW_TIMEOUT_S)
+    except subprocess.TimeoutExpired:
+        return number, False, f"no answer within {ROW_TIMEOUT_S} s: {command}"
+    err = p.stderr.decode(errors="replace")
+    problems = []
+    if p.returncode < 0:
+        problems.append(f"killed by signal {-p.returncode}")
+    elif p.returncode != int(expected_exit):
+        problems.append(f"exit status {p.returncode}, expected {expected_exit}")
+    if err.count("\n") != 1 or not err.endswith("\n"):
+        problems.append(f"{err.count(chr(10))} lines on stderr, expected exactly one")
+    if expected_text not in err:
+        problems.append(f"stderr does not contain '{expected_text}'")
+    after = snapshot(folder)
+    if after != before:
+        changed = sorted(k for k in set(before) | set(after) if before.get(k) != after.get(k))
+        problems.append(f"files created, changed or removed: {', '.join(changed)}")
+    shutil.rmtree(folder, ignore_errors=True)
+    if problems:
+        return number, False, f"{command}\n    " + "\n    ".join(problems) + f"\n    stderr: {err!r}"
+    return number, True, ""
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--tuner", required=True)
+    ap.add_argument("--table", required=True)
+    ap.add_argument("--build", required=True)
+    ap.add_argument("--jobs", type=int, default=2)
+    a = ap.parse_args()
+    tuner, build = os.path.abspath(a.tuner), os.path.abspath(a.build)
+    with open(a.table) as f:
+        all_tables = tables(f.read())
+    header, rows = table_with(all_tables, "#")
+    if header != ["#", "Bad input", "Command", "Exit", "stderr contains"]:
+        sys.exit(f"unexpected columns in the bad-input table: {header}")
+    _, fixture_rows = table_with(all_tables, "File")
+    listed = {r[0]: r[1] for r in fixture_rows if not r[1].startswith("*")}
+
+    numbers = [r[0] for r in rows]
+    if len(set(numbers)) != len(numbers):
+        sys.exit("row numbers repeat in the bad-input table")
+    commands = [r[2] for r in rows]
+    if len(set(commands)) != len(commands):
+        sys.exit("a command repeats in the bad-input table")
+
+    scratch = tempfile.mkdtemp(prefix="tuner-error-table-")
+    fixtures = Fixtures(listed, build, scratch)
+    fixtures.huge_config()  # before the workers start, so they do not race to write it
+    failed = skipped = 0
+    try:
+        with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
+            results = list(pool.map(lambda r: run_row(r, tuner, build, fixtures, scratch), rows))
+        for number, ok, message in results:
+            if ok is None:
+                skipped += 1
+                print(f"row {number}: {message}")
+            elif not ok:
+                failed += 1
+                print(f"row {number}: FAILED {message}")
+    finally:
+        for root, dirs, _ in os.walk(scratch):
+            for d in dirs:
+                os.chmod(os.path.join(root, d), 0o755)
+        shutil.rmtree(scratch, ignore_errors=True)
+    print(f"{len(rows)} bad inputs: {len(rows) - failed - skipped} refused as documented, "
+          f"{failed} failed, {skipped} skipped")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,7 @@
+# Faults inside plugins through a real tuner run, with a controller that misbehaves on purpose.
+tuner_test_plugin(faulty plugins faulty_controller.cpp)
+tuner_add_gtest(fault_tests plugin_fault_test.cpp)
+target_link_libraries(fault_tests PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(fault_tests PRIVATE
+  FAULTY_PLUGIN_FOLDER="${CMAKE_CURRENT_BINARY_DIR}/plugins")
+add_dependencies(fault_tests tuner faulty)

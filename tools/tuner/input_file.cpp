@@ -1,0 +1,43 @@
+#include "input_file.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <system_error>
+
+#include "tuner/error.hpp"
+
+namespace tuner::app {
+
+std::string read_input_file(const std::filesystem::path& path, const std::string& what,
+                            std::size_t max_bytes) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw UsageError(what + " is a directory");
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw UsageError(what + " cannot be read" +
+                     (errno != 0 ? " (" + std::string(std::strerror(errno)) + ")" : ""));
+  // One byte past the limit tells "exactly at the limit" from "larger", without reading a
+  // device like /dev/zero forever.
+  std::string text(max_bytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) throw UsageError(what + " cannot be read");
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > max_bytes)
+    throw UsageError(what + " is larger than the limit of " + std::to_string(max_bytes) + " bytes");
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
+    throw UsageError(what + " holds a NUL byte at offset " + std::to_string(nul) +
+                     " (not a JSON text file)");
+  return text;
+}
+
+nlohmann::json parse_input_json(const std::string& text, const std::string& what) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw UsageError(what + ": not valid JSON (" + std::string(e.what()) + ")");
+  }
+}
+
+}  // namespace tuner::app
