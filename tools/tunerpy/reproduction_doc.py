@@ -39,10 +39,16 @@ def fmt_p(p):
     return f"{p:.2g}" if p >= 1e-4 else "< 1e-4"
 
 
+def p_text(p):
+    return f"p = {p:.2g}" if p >= 1e-4 else "p < 1e-4"
+
+
 def miq(values, inf_word="inf"):
     """median [q1, q3]; inf, and fall costs (>= FALL_COST), shown as inf_word."""
-    m, q1, q3 = stats.median_iqr(values)
-    word = lambda v: inf_word if v >= reports.FALL_COST else fmt(v)  # noqa: E731
+    # A fall as inf, so that a quartile between a fall and a stand reads as a fall, not as a
+    # number interpolated between an ISE and a fall cost.
+    m, q1, q3 = stats.median_iqr([math.inf if v >= reports.FALL_COST else v for v in values])
+    word = lambda v: inf_word if math.isinf(v) else fmt(v)  # noqa: E731
     return f"{word(m)} [{word(q1)}, {word(q3)}]"
 
 
@@ -103,9 +109,9 @@ class Data:
 def reading(a, b, test):
     """Plain words for a two-sided test of a against b, lower is better."""
     if test.p >= SIGNIFICANCE:
-        return f"no significant difference (p = {fmt_p(test.p)})"
+        return f"no significant difference ({p_text(test.p)})"
     better = a if test.a_lower > 0.5 else b
-    return f"{better} lower (p = {fmt_p(test.p)})"
+    return f"{better} lower ({p_text(test.p)})"
 
 
 def _table(header, rows):
@@ -313,7 +319,8 @@ def section_art(data, arts):
     for c in data.d["controllers"]:
         rows = []
         for o in data.d["optimizers"]:
-            rows.append([NAME[o]] + [f"{fmt(a, 4)} ({s}/{data.n})" for a, s in arts[(c, o)]])
+            rows.append([NAME[o]] + [f"{'inf' if math.isinf(a) else f'{a:.0f}'} ({s}/{data.n})"
+                                     for a, s in arts[(c, o)]])
         parts.append(f"### {NAME[c]}\n\n" + _table(["optimizer"] + [n for _, n in TARGETS],
                                                   rows))
     return "\n\n".join(parts)
