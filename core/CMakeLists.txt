@@ -7,8 +7,7 @@ target_include_directories(tuner_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(tuner_core PUBLIC cxx_std_20)
-target_compile_definitions(tuner_core PRIVATE BOOST_DLL_USE_STD_FS
-  TUNER_PLUGIN_SUBDIR="${TUNER_PLUGIN_SUBDIR}")
+target_compile_definitions(tuner_core PRIVATE BOOST_DLL_USE_STD_FS)
 target_link_libraries(tuner_core
   PUBLIC Boost::headers
   PRIVATE Eigen3::Eigen TBB::tbb Boost::filesystem nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})

@@ -127,11 +127,12 @@ std::vector<fs::path> PluginRegistry::default_folders(const std::vector<fs::path
       start = colon + 1;
     }
   }
-  // Beside the core library: <prefix>/lib/libtuner-core.so -> <prefix>/lib/tuner/plugins, the
-  // same in the build and the install tree, with no environment variable.
+  // Beside the core library: <libdir>/libtuner-core.so -> <libdir>/tuner/plugins, the same in
+  // the build and the install tree (also where libdir is lib/x86_64-linux-gnu), with no
+  // environment variable.
   std::error_code ec;
   const fs::path core = fs::weakly_canonical(boost::dll::this_line_location(), ec);
-  folders.push_back(core.parent_path().parent_path() / TUNER_PLUGIN_SUBDIR);
+  folders.push_back(core.parent_path() / "tuner" / "plugins");
   return folders;
 }
 

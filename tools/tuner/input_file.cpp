@@ -20,10 +20,14 @@ std::string read_input_file(const std::filesystem::path& path, const std::string
                      (errno != 0 ? " (" + std::string(std::strerror(errno)) + ")" : ""));
   // One byte past the limit tells "exactly at the limit" from "larger", without reading a
   // device like /dev/zero forever.
-  std::string text(max_bytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  // Read in chunks: the buffer grows with the file, not with the limit (a checkpoint's is 1 GiB).
+  std::string text;
+  char chunk[1 << 16];
+  while (text.size() <= max_bytes && in) {
+    in.read(chunk, sizeof chunk);
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+  }
   if (in.bad()) throw UsageError(what + " cannot be read");
-  text.resize(static_cast<std::size_t>(in.gcount()));
   if (text.size() > max_bytes)
     throw UsageError(what + " is larger than the limit of " + std::to_string(max_bytes) + " bytes");
   if (const std::size_t nul = text.find('\0'); nul != std::string::npos)

@@ -1,7 +1,6 @@
 #include "request.hpp"
 
 #include <charconv>
-
 #include <nlohmann/json.hpp>
 
 #include "input_file.hpp"
@@ -64,14 +63,20 @@ std::string scalar_text(const json& v, const std::string& where) {
 void Request::load_config(const std::string& path) {
   const std::string file = "config file '" + path + "'";
   const json doc = parse_input_json(read_input_file(path, file), file);
+  load_config(doc, file);
+}
+
+void Request::load_config(const nlohmann::json& doc, const std::string& file) {
   if (!doc.is_object()) throw UsageError(file + ": a config file holds one JSON object");
   for (const auto& [key, value] : doc.items()) {
     const std::string where = file + ": " + key;
     const auto it = slots_.find(key);
-    if (it == slots_.end() || key == "config") {
+    // A file that names another file to read its configuration from is refused: no chains.
+    const auto chains = [](const std::string& k) { return k == "config" || k == "resume"; };
+    if (it == slots_.end() || chains(key)) {
       std::string known;
       for (const auto& [name, slot] : slots_)
-        if (name != "config") known += (known.empty() ? "" : ", ") + name;
+        if (!chains(name)) known += (known.empty() ? "" : ", ") + name;
       throw UsageError(file + ": unknown key '" + key + "' (known: " + known + ")");
     }
     const Slot& slot = it->second;
@@ -98,8 +103,7 @@ void Request::load_config(const std::string& path) {
         }
       } else if (value.is_array()) {
         for (std::size_t i = 0; i < value.size(); ++i)
-          items.push_back(
-              {scalar_text(value[i], where + "[" + std::to_string(i) + "]"), where});
+          items.push_back({scalar_text(value[i], where + "[" + std::to_string(i) + "]"), where});
       } else {
         items.push_back({scalar_text(value, where), where});
       }

@@ -2,13 +2,13 @@
 // What the user asked for, as text with its source, from the command line and a config file.
 // Values stay text until they are resolved, so every error can name the value and where it came
 // from ("--iterations: 'x' is not a number", "config file a.json: seed: ...").
+#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 namespace tuner::app {
 
@@ -29,6 +29,8 @@ class Request {
   void take_command_line();
   // A JSON config file with the same keys as the long options; throws UsageError.
   void load_config(const std::string& path);
+  // The same from a parsed object (a checkpoint's configuration); `file` names its source.
+  void load_config(const nlohmann::json& doc, const std::string& file);
 
   std::optional<Given> scalar(const std::string& name) const;
   std::vector<Given> list(const std::string& name) const;

@@ -3,6 +3,7 @@
 #include <thread>
 
 #include "atomic_file.hpp"
+#include "checkpoint.hpp"
 #include "commands.hpp"
 #include "common_options.hpp"
 #include "gain_layout.hpp"
@@ -37,6 +38,7 @@ struct TuneSetup {
   std::uint64_t seed = kDefaultSeed;
   int threads = 0;
   std::string report_path = "tuner-report.json";
+  std::string checkpoint_path;  // empty: none
   bool quiet = false;
   std::vector<std::string> plugin_dirs;
 };
@@ -61,7 +63,12 @@ void add_tune_options(CLI::App& app, Request& r) {
   r.add_list(app, "fix", "NAME=VALUE: hold a controller parameter out of the search");
   r.add_list(app, "opt", "KEY=VALUE: an optimizer option (tuner plugins lists them)");
   r.add_scalar(app, "report", "the JSON report", "tuner-report.json");
-  r.add_scalar(app, "config", "FILE.json with the same keys as these options; the command line wins");
+  r.add_scalar(app, "config",
+               "FILE.json with the same keys as these options; the command line wins");
+  r.add_scalar(app, "checkpoint", "FILE: the run's state, written after every iteration");
+  r.add_scalar(app, "resume",
+               "FILE: go on with the run a checkpoint holds, to its original budget (it keeps "
+               "checkpointing there unless --checkpoint says otherwise)");
   r.add_flag(app, "quiet", "no progress line");
 }
 
@@ -77,7 +84,8 @@ TuneSetup resolve(const Request& r) {
   s.cost_text = r.text("cost", "ise");
   const auto cost_where = r.scalar("cost");
   s.spec.objective.weights = parse_cost(s.cost_text, cost_where ? cost_where->where : "--cost");
-  if (const auto a = r.scalar("aggregate")) s.spec.objective.aggregate = parse_aggregate(a->text, a->where);
+  if (const auto a = r.scalar("aggregate"))
+    s.spec.objective.aggregate = parse_aggregate(a->text, a->where);
   for (const Given& g : r.list("bounds")) {
     const auto [name, range] = split_assignment(g.text, g.where);
     const std::size_t colon = range.find(':');
@@ -86,7 +94,8 @@ TuneSetup resolve(const Request& r) {
     s.bounds.push_back({name, parse_number(range.substr(0, colon), g.where),
                         parse_number(range.substr(colon + 1), g.where), g.where});
   }
-  for (const NamedNumber& n : named_numbers(r.list("fix"))) s.fixed.push_back({n.name, n.value, n.where});
+  for (const NamedNumber& n : named_numbers(r.list("fix")))
+    s.fixed.push_back({n.name, n.value, n.where});
   s.options = named_numbers(r.list("opt"));
   s.iterations = r.count("iterations", 1, 1'000'000);
   s.population = r.count("population", 2, 100'000);
@@ -104,6 +113,7 @@ TuneSetup resolve(const Request& r) {
     s.threads = static_cast<int>(v);
   }
   s.report_path = r.text("report", "tuner-report.json");
+  s.checkpoint_path = r.text("checkpoint", r.text("resume", ""));
   s.quiet = r.flag("quiet");
   for (const Given& d : r.list("plugin-dir")) s.plugin_dirs.push_back(d.text);
   return s;
@@ -120,9 +130,9 @@ std::vector<double> optimizer_options(const ParameterList& params,
       throw UsageError(n.where + ": optimizer '" + optimizer + "' has no option '" + n.name +
                        "' (it has: " + (params.empty() ? "none" : parameter_names(params)) + ")");
     if (n.value < params[*i].lower || n.value > params[*i].upper)
-      throw UsageError(n.where + ": " + n.name + " = " + format_number(n.value) +
-                       " is outside [" + format_number(params[*i].lower) + ", " +
-                       format_number(params[*i].upper) + "]");
+      throw UsageError(n.where + ": " + n.name + " = " + format_number(n.value) + " is outside [" +
+                       format_number(params[*i].lower) + ", " + format_number(params[*i].upper) +
+                       "]");
     values[*i] = n.value;
   }
   return values;
@@ -137,11 +147,12 @@ json config_json(const TuneSetup& s, const ParameterList& controller_params,
   json bounds = json::object();
   for (std::size_t j = 0; j < layout.free_indices().size(); ++j)
     bounds[controller_params[layout.free_indices()[j]].name] = {layout.box().lower[j],
-                                                               layout.box().upper[j]};
+                                                                layout.box().upper[j]};
   json fix = json::object();
   for (const FixSetting& f : s.fixed) fix[f.name] = f.value;
   json opt = json::object();
-  for (std::size_t i = 0; i < option_params.size(); ++i) opt[option_params[i].name] = option_values[i];
+  for (std::size_t i = 0; i < option_params.size(); ++i)
+    opt[option_params[i].name] = option_values[i];
   json c{{"plant", s.spec.plant},
          {"controller", s.spec.controller},
          {"optimizer", s.optimizer_name},
@@ -182,7 +193,19 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
   add_tune_options(app, request);
   if (!parse_command_line(app, std::move(args))) return 0;
   request.take_command_line();
-  if (const auto config = request.scalar("config")) {
+  std::optional<Checkpoint> checkpoint;
+  if (const auto resume = request.scalar("resume")) {
+    if (request.scalar("config"))
+      throw UsageError(resume->where + ": cannot be combined with --config (the checkpoint " +
+                       "holds the configuration)");
+    checkpoint = read_checkpoint(resume->text);
+    // A time limit bounds one session, not the search: a resumed run has none unless given again.
+    json config = checkpoint->identity.at("config");
+    config.erase("time-limit");
+    checkpoint->identity["config"] = config;
+    request.load_config(config, checkpoint->source);
+    request.take_command_line();  // a changed setting is then refused by check_same_run
+  } else if (const auto config = request.scalar("config")) {
     request.load_config(config->text);
     request.take_command_line();  // the command line wins over the file
   }
@@ -229,18 +252,46 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
   budget.target_cost = s.target_cost;
   budget.time_limit_s = s.time_limit;
   const std::size_t planned = std::min<std::size_t>(
-      init + setup.iterations * per_iteration,
-      s.max_evaluations ? *s.max_evaluations : SIZE_MAX);
+      init + setup.iterations * per_iteration, s.max_evaluations ? *s.max_evaluations : SIZE_MAX);
+  json scenarios = json::array();
+  for (const ScenarioCase& c : problem.evaluation.cases)
+    scenarios.push_back(scenario_json(c.scenario));
+  json plugins = json::array();
+  for (const auto& p : registry.plugins())
+    if ((p.info().kind == PluginKind::plant && p.info().name == s.spec.plant) ||
+        (p.info().kind == PluginKind::controller && p.info().name == s.spec.controller) ||
+        (p.info().kind == PluginKind::optimizer && p.info().name == s.optimizer_name))
+      plugins.push_back(plugin_json(p.info()));
+  // What makes two runs the same run: a checkpoint of another one is refused.
+  json identity{{"config", config}, {"scenarios", scenarios}, {"plugins", plugins}};
+  identity["config"].erase("time-limit");
+
+  TuningCallbacks callbacks;
+  std::optional<CheckpointWriter> checkpoint_writer;
+  if (checkpoint) {
+    check_same_run(*checkpoint, identity);
+    replay(*optimizer, *checkpoint);
+  }
+  if (!s.checkpoint_path.empty()) {
+    checkpoint_writer.emplace(s.checkpoint_path, identity, checkpoint ? &*checkpoint : nullptr);
+    callbacks.on_batch = [&](const Batch& b, std::span<const double> costs) {
+      checkpoint_writer->record(b, costs);
+    };
+  }
+  const TuningResult* resumed_state =
+      checkpoint && !checkpoint->state.history.empty() ? &checkpoint->state : nullptr;
   ProgressLine progress(s.quiet, setup.iterations, planned, problem.evaluation.cases.size());
-  const TuningResult result = tune(
-      *optimizer, *evaluator, problem.evaluation, budget,
-      TuningCallbacks{nullptr, [&](const HistoryEntry& h, const TuningResult&) { progress.update(h); }},
-      stop);
+  callbacks.on_iteration = [&](const HistoryEntry& h, const TuningResult& state) {
+    progress.update(h);
+    if (checkpoint_writer) checkpoint_writer->write(state);
+  };
+  const TuningResult result =
+      tune(*optimizer, *evaluator, problem.evaluation, budget, callbacks, stop, resumed_state);
   progress.finish();
 
   // The best candidate again, per scenario, for its metrics and time responses.
   const std::vector<double> best = layout.expand(result.best_gains);
-  json metrics = json::object(), trajectories = json::object(), scenarios = json::array();
+  json metrics = json::object(), trajectories = json::object();
   EvaluationProblem full = problem.evaluation;
   full.controller = problem.controller_factory;
   bool any_fell = false;
@@ -251,7 +302,6 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
     any_fell = any_fell || e.status != EpisodeStatus::completed;
     metrics[c.scenario.name] = episode_json(e);
     trajectories[c.scenario.name] = recorder.to_json();
-    scenarios.push_back(scenario_json(c.scenario));
   }
 
   json history = json::array();
@@ -263,12 +313,6 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
                        {"mean_cost", h.mean_cost},
                        {"fallen", h.fallen},
                        {"wall_s", h.wall_s}});
-  json plugins = json::array();
-  for (const auto& p : registry.plugins())
-    if ((p.info().kind == PluginKind::plant && p.info().name == s.spec.plant) ||
-        (p.info().kind == PluginKind::controller && p.info().name == s.spec.controller) ||
-        (p.info().kind == PluginKind::optimizer && p.info().name == s.optimizer_name))
-      plugins.push_back(plugin_json(p.info()));
   const double wall = result.wall_s > 0.0 ? result.wall_s : 1e-9;
   json doc{
       {"schema_version", kReportSchemaVersion},
@@ -316,7 +360,8 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
               << " rad\n";
   }
   std::cout << "  report: " << report.target().string() << '\n';
-  if (any_fell) std::cout << "  warning: the best gains do not keep the robot up in every scenario\n";
+  if (any_fell)
+    std::cout << "  warning: the best gains do not keep the robot up in every scenario\n";
   return result.status == TuningStatus::interrupted ? 130 : 0;
 }
 

@@ -13,7 +13,7 @@
 namespace tuner {
 
 struct TuningBudget {
-  std::size_t max_evaluations = 0;   // 0: no limit besides the optimizer's iterations
+  std::size_t max_evaluations = 0;    // 0: no limit besides the optimizer's iterations
   std::optional<double> target_cost;  // stop once the best cost is at or below it
   double time_limit_s = 0.0;          // 0: none; checked at iteration boundaries
 };
@@ -37,11 +37,11 @@ struct TuningResult {
   std::vector<HistoryEntry> history;
   std::vector<double> best_gains;
   double best_cost = 0.0;
-  std::size_t evaluations = 0;         // candidates
-  std::size_t episodes = 0;            // candidates x scenarios
-  std::size_t failed_episodes = 0;     // an exception or a non-finite value in a plugin
-  std::vector<std::string> failures;   // the first few failure messages
-  std::size_t steps = 0;               // integration steps over all episodes
+  std::size_t evaluations = 0;        // candidates
+  std::size_t episodes = 0;           // candidates x scenarios
+  std::size_t failed_episodes = 0;    // an exception or a non-finite value in a plugin
+  std::vector<std::string> failures;  // the first few failure messages
+  std::size_t steps = 0;              // integration steps over all episodes
   double wall_s = 0.0;
   double cpu_s = 0.0;
 };

@@ -1,0 +1,252 @@
+// Interrupts, checkpoints and resume, end to end through the built tuner binary.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <sstream>
+#include <thread>
+
+#include "run_tuner.hpp"
+
+namespace tuner {
+namespace {
+
+using nlohmann::json;
+using testing::TunerFolder;
+
+// What a stopped-and-resumed run must share with an uninterrupted one: all but wall-clock times.
+json search_of(json report) {
+  for (auto& h : report["history"]) h.erase("wall_s");
+  return json{{"history", report["history"]},
+              {"best", report["result"]["best"]},
+              {"metrics", report["result"]["metrics"]},
+              {"evaluations", report["evaluations"]}};
+}
+
+// A checkpoint journal's lines, and back.
+std::vector<json> journal_lines(const std::string& text) {
+  std::vector<json> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(json::parse(line));
+  return lines;
+}
+
+std::string journal_text(const std::vector<json>& lines) {
+  std::string text;
+  for (const json& line : lines) text += line.dump() + "\n";
+  return text;
+}
+
+// Starts tuner in `dir` (output to files there) and returns its pid.
+pid_t start_tuner(const TunerFolder& dir, const std::string& args) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (::chdir(dir.path().c_str()) != 0) _exit(120);
+    const std::string cmd = std::string("exec ") + TUNER_TEST_BIN + " " + args +
+                            " > stdout.txt 2> stderr.txt < /dev/null";
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(121);
+  }
+  return pid;
+}
+
+int wait_status(pid_t pid) {
+  int raw = 0;
+  ::waitpid(pid, &raw, 0);
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+}
+
+// Waits until the checkpoint `name` in `dir` holds a completed iteration: the run is under way.
+bool wait_for_first_iteration(const TunerFolder& dir, const std::string& name) {
+  for (int i = 0; i < 20000; ++i) {
+    const std::string text = dir.read(name);
+    if (std::count(text.begin(), text.end(), '\n') >= 3) return true;  // header, batch, iteration
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  return false;
+}
+
+// Long enough (a few seconds) that a signal sent after the first checkpoint lands mid-run.
+const std::string kLongRun =
+    "--controller state-feedback --optimizer mpso --iterations 250 --duration 1.5 --seed 11 "
+    "--quiet";
+
+class ResumeEachOptimizer : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ResumeEachOptimizer, RunStoppedByItsTimeLimitAndResumedEqualsAnUninterruptedRun) {
+  const TunerFolder dir;
+  const std::string base = std::string("--controller ismc --optimizer ") + GetParam() +
+                           " --iterations 12 --duration 4 --seed 5 --quiet";
+  ASSERT_EQ(dir.run(base + " --report full.json").status, 0);
+  // The time limit stops the run at the first iteration boundary after it.
+  const auto first = dir.run(base + " --time-limit 1e-6 --checkpoint ck.json --report part.json");
+  ASSERT_EQ(first.status, 0) << first.err;
+  const json part = dir.json("part.json");
+  EXPECT_EQ(part["stop_reason"], "time_limit");
+  ASSERT_LT(part["history"].size(), 13u);
+  const auto resumed = dir.run("--resume ck.json --report resumed.json");
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  const json full = dir.json("full.json"), res = dir.json("resumed.json");
+  EXPECT_EQ(res["status"], "completed");
+  EXPECT_EQ(res["history"].size(), 13u);
+  EXPECT_EQ(search_of(res).dump(), search_of(full).dump()) << GetParam();
+  // The config is the original one (the session's time limit is not carried over).
+  EXPECT_EQ(res["config"], full["config"]);
+  // The checkpoint kept being written: at the end it holds the whole run.
+  const json last = journal_lines(dir.read("ck.json")).back();
+  EXPECT_EQ(last["evaluations"], full["evaluations"]);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cli, ResumeEachOptimizer, ::testing::Values("mpso", "mcs", "pso", "cs"));
+
+TEST(Interrupt, SigintFinishesTheBatchWritesAnInterruptedReportAndResumesToTheSameResult) {
+  const TunerFolder dir;
+  const pid_t pid = start_tuner(dir, kLongRun + " --checkpoint ck.json --report part.json");
+  ASSERT_TRUE(wait_for_first_iteration(dir, "ck.json"));
+  ::kill(pid, SIGINT);
+  ASSERT_EQ(wait_status(pid), 130) << dir.read("stderr.txt");
+  const json part = dir.json("part.json");
+  EXPECT_EQ(part["status"], "interrupted");
+  EXPECT_EQ(part["stop_reason"], "signal");
+  ASSERT_GE(part["history"].size(), 1u);
+  EXPECT_LT(part["history"].size(), 251u);
+  // The report's best is the best of everything evaluated, so no better than the full run's.
+  const auto resumed = dir.run("--resume ck.json --threads 1 --report resumed.json");
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  ASSERT_EQ(dir.run(kLongRun + " --report full.json").status, 0);
+  const json full = dir.json("full.json"), res = dir.json("resumed.json");
+  EXPECT_EQ(search_of(res).dump(), search_of(full).dump());
+  EXPECT_GE(part["result"]["best"]["cost"].get<double>(),
+            full["result"]["best"]["cost"].get<double>());
+}
+
+TEST(Interrupt, SigtermExits143WithAnInterruptedReport) {
+  const TunerFolder dir;
+  const pid_t pid = start_tuner(dir, kLongRun + " --checkpoint ck.json --report part.json");
+  ASSERT_TRUE(wait_for_first_iteration(dir, "ck.json"));
+  ::kill(pid, SIGTERM);
+  ASSERT_EQ(wait_status(pid), 143);
+  EXPECT_EQ(dir.json("part.json")["status"], "interrupted");
+}
+
+TEST(Interrupt, SecondSignalStopsAtOnceWithoutTouchingTheReportOrTheCheckpoint) {
+  const TunerFolder dir;
+  dir.write("part.json", "an earlier report\n");
+  const pid_t pid = start_tuner(dir, kLongRun + " --checkpoint ck.json --report part.json");
+  ASSERT_TRUE(wait_for_first_iteration(dir, "ck.json"));
+  // Two different signals: a second SIGINT sent while the first is pending would merge with it.
+  ::kill(pid, SIGINT);
+  ::kill(pid, SIGTERM);
+  const int status = wait_status(pid);
+  EXPECT_TRUE(status == 130 || status == 143) << status;  // the kernel picks which one is second
+  EXPECT_EQ(dir.read("part.json"), "an earlier report\n");
+  // The checkpoint still resumes (a torn last line, if the signal cut an append, is dropped).
+  const auto resumed = dir.run("--resume ck.json --report resumed.json");
+  EXPECT_EQ(resumed.status, 0) << resumed.err;
+}
+
+class Refusal : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto r = dir.run(
+        "--controller state-feedback --optimizer mcs --iterations 3 --duration 2 --seed 2 --quiet "
+        "--time-limit 1e-6 --checkpoint ck.json --report part.json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    lines = journal_lines(dir.read("ck.json"));
+    ASSERT_GE(lines.size(), 3u);  // header, the initial batch, the end of iteration 0
+  }
+  // Resumes from `text` written as bad.json; expects exit 2, one line naming `fragment`, no report.
+  void expect_refused(const std::string& text, const std::string& extra,
+                      const std::string& fragment) {
+    dir.write("bad.json", text);
+    const auto r = dir.run("--resume bad.json --report out.json " + extra);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find(fragment), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.json"));
+  }
+  void expect_refused(const std::vector<json>& doc, const std::string& extra,
+                      const std::string& fragment) {
+    expect_refused(journal_text(doc), extra, fragment);
+  }
+  TunerFolder dir;
+  std::vector<json> lines;
+};
+
+TEST_F(Refusal, AChangedSettingIsNamedWithBothValues) {
+  expect_refused(lines, "--seed 3", "config.seed is 2 there but 3 here");
+  expect_refused(lines, "--set M=5", "config.set");
+}
+
+TEST_F(Refusal, AnotherToolVersionOrFormat) {
+  auto other = lines;
+  other[0]["tool_version"] = "0.0.9";
+  expect_refused(other, "", "written by tuner 0.0.9");
+  other = lines;
+  other[0]["checkpoint_format"] = 7;
+  expect_refused(other, "", "checkpoint format 7");
+}
+
+TEST_F(Refusal, AnotherPluginVersion) {
+  auto other = lines;
+  other[0]["run"]["plugins"][0]["version"] = "9.9.9";
+  expect_refused(other, "", "is from another run: plugins");
+}
+
+TEST_F(Refusal, ABatchTheOptimizerDoesNotAskForAgain) {
+  auto other = lines;
+  other[1]["digest"] = "123abc";
+  expect_refused(other, "", "batch 0 asked for now differs from the recorded one");
+}
+
+TEST_F(Refusal, CostsThatDoNotAddUpOrAMalformedFile) {
+  auto other = lines;
+  other[1]["costs"].push_back(1.0);
+  expect_refused(other, "", "costs but its state counts");
+  other = lines;
+  other[2].erase("best_gains");
+  expect_refused(other, "", "line 3 is malformed");
+  expect_refused("{\"status\": \"completed\"}\n", "", "not a tuner checkpoint");
+  expect_refused("", "", "not a tuner checkpoint");
+}
+
+TEST_F(Refusal, ATornLastLineAndAnUnfinishedIterationAreDroppedNotRefused) {
+  // A run killed while appending leaves a partial line; the batches of an unfinished iteration
+  // have no iteration line after them. Both are redone on resume.
+  const std::string text = journal_text(lines) + journal_text({lines[1]}) + "{\"digest\": \"ab";
+  dir.write("torn.json", text);
+  const auto r = dir.run("--resume torn.json --report out.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(dir.json("out.json")["status"], "completed");
+  // The rewritten checkpoint has whole lines only.
+  for (const json& line : journal_lines(dir.read("torn.json"))) EXPECT_TRUE(line.is_object());
+}
+
+TEST_F(Refusal, ACheckpointWithNoCompletedIterationStartsTheRunOver) {
+  dir.write("fresh.json", journal_text({lines[0]}));
+  ASSERT_EQ(dir.run("--resume fresh.json --report out.json").status, 0);
+  ASSERT_EQ(dir.run("--controller state-feedback --optimizer mcs --iterations 3 --duration 2 "
+                    "--seed 2 --quiet --report full.json")
+                .status,
+            0);
+  EXPECT_EQ(search_of(dir.json("out.json")).dump(), search_of(dir.json("full.json")).dump());
+}
+
+TEST_F(Refusal, ResumeWithAConfigFile) {
+  dir.write("c.json", "{}");
+  expect_refused(lines, "--config c.json", "cannot be combined with --config");
+}
+
+TEST_F(Refusal, AnUnwritableCheckpointIsRefusedBeforeAnyWork) {
+  const auto r = dir.run(
+      "--controller state-feedback --iterations 2 --checkpoint no/such/ck.json "
+      "--report r.json --quiet");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("cannot write checkpoint 'no/such/ck.json'"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "r.json"));
+}
+
+}  // namespace
+}  // namespace tuner
