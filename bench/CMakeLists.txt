@@ -22,6 +22,8 @@ target_link_libraries(tuner_bench PRIVATE tuner_app benchmark::benchmark TBB::tb
 if(pagmo_FOUND)
   target_link_libraries(tuner_bench PRIVATE Pagmo::pagmo)
 endif()
+# Recorded in the JSON's context: a benchmark of a Debug build would mean nothing.
+target_compile_definitions(tuner_bench PRIVATE TUNER_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(tuner_bench PRIVATE -Wall -Wextra)
 endif()
@@ -30,11 +32,13 @@ if(TUNER_ALL_PLUGINS)
   add_dependencies(tuner_bench ${TUNER_ALL_PLUGINS})
 endif()
 
-# The whole suite once, shrunk: one iteration of each fixed-time benchmark, 2 seeds and 2
-# iterations in the tuning ones. Checks that every benchmark runs, not how fast.
+# The whole suite once, shrunk, through the same driver as the real run (tuner_bench, the Python
+# peer, the summary): one iteration of each fixed-time benchmark, 2 seeds and 2 iterations in the
+# tuning ones, 0.2 s Python episodes. Checks that every benchmark runs and that the summary can be
+# made from its output (it fails on a benchmark that reported an error), not how fast anything is.
 if(TUNER_BUILD_TESTS)
   add_test(NAME bench_smoke
-           COMMAND tuner_bench --tuner_smoke --benchmark_min_time=0.001
-                   --benchmark_format=console)
-  set_tests_properties(bench_smoke PROPERTIES TIMEOUT 120 FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_benchmarks.sh --smoke
+                   --build ${CMAKE_BINARY_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/bench-smoke)
+  set_tests_properties(bench_smoke PROPERTIES TIMEOUT 120)
 endif()

@@ -1,6 +1,7 @@
 // Batch evaluation: a swarm of 30 candidates (the paper's MPSO population) evaluated by the oneTBB
 // evaluator at 1 and 2 threads. Wall time is what the user waits for, so UseRealTime; speedup and
-// parallel efficiency are computed from the two wall times of one run (bench/summarize.py).
+// parallel efficiency are computed from the two wall times of one run by bench/summarize.py. The
+// candidates (bench_support.hpp) all keep the robot up, so the tasks are of equal length.
 #include <benchmark/benchmark.h>
 
 #include "bench_support.hpp"
@@ -8,21 +9,6 @@
 
 namespace tuner::bench {
 namespace {
-
-constexpr std::size_t kSwarm = 30;
-
-// 30 candidates within +-2 % of the controller's defaults, all of which keep the robot up, so
-// every task is a full 10 s episode and the measurement is of the evaluator, not of when
-// candidates happen to fall. The spread is a fixed pattern, the same at every thread count.
-Batch swarm_near(const std::vector<double>& gains) {
-  Batch batch(kSwarm, gains.size());
-  for (std::size_t i = 0; i < kSwarm; ++i)
-    for (std::size_t j = 0; j < gains.size(); ++j) {
-      const double spread = 0.02 * (static_cast<double>((i * 7 + j * 3) % 11) / 5.0 - 1.0);
-      batch.row(i)[j] = gains[j] * (1.0 + spread);
-    }
-  return batch;
-}
 
 void BM_Batch(benchmark::State& state, const std::string& controller) {
   if (!has_controller(controller)) {
@@ -32,7 +18,7 @@ void BM_Batch(benchmark::State& state, const std::string& controller) {
   const int threads = static_cast<int>(state.range(0));
   const StepProblem step = make_step_problem(controller);
   const EvaluationProblem& problem = step.problem.evaluation;
-  const Batch candidates = swarm_near(step.default_gains);
+  const Batch candidates = swarm_near(step.default_gains, kSwarmSize);
   const std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(threads);
   BatchResult result;
   std::size_t steps = 0, episodes = 0;
@@ -48,10 +34,11 @@ void BM_Batch(benchmark::State& state, const std::string& controller) {
       return;
     }
   state.counters["threads"] = threads;
-  state.counters["candidates"] = static_cast<double>(kSwarm);
+  state.counters["candidates"] = static_cast<double>(kSwarmSize);
   state.counters["episodes/s"] =
       benchmark::Counter(static_cast<double>(episodes), benchmark::Counter::kIsRate);
-  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+  state.counters["steps/s"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
 
 const bool registered = [] {

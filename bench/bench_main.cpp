@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
   int rest_count = static_cast<int>(rest.size());
   rest.push_back(nullptr);
 
+  benchmark::AddCustomContext("tuner_build_type", TUNER_BENCH_BUILD_TYPE);
   benchmark::AddCustomContext("tuner_seeds", std::to_string(s.seeds));
   benchmark::AddCustomContext("tuner_iterations",
                               s.iterations ? std::to_string(s.iterations) : "optimizer default");

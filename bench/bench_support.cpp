@@ -38,6 +38,16 @@ StepProblem make_step_problem(const std::string& controller) {
   return out;
 }
 
+Batch swarm_near(const std::vector<double>& gains, std::size_t size) {
+  Batch batch(size, gains.size());
+  for (std::size_t i = 0; i < size; ++i)
+    for (std::size_t j = 0; j < gains.size(); ++j) {
+      const double spread = 0.02 * (static_cast<double>((i * 7 + j * 3) % 11) / 5.0 - 1.0);
+      batch.row(i)[j] = gains[j] * (1.0 + spread);
+    }
+  return batch;
+}
+
 const std::vector<std::string>& throughput_controllers() {
   static const std::vector<std::string> names{"state-feedback", "lqr", "ismc", "mismc"};
   return names;

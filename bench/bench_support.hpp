@@ -19,10 +19,10 @@ namespace tuner::bench {
 
 // Set once by main() from the command line, before any benchmark runs.
 struct SuiteSettings {
-  bool smoke = false;               // --tuner_smoke: a quick pass for CI
-  std::size_t seeds = 10;           // --tuner_seeds=N: seeds per convergence benchmark
-  std::size_t iterations = 0;       // --tuner_iterations=N: 0 keeps each optimizer's default (20)
-  int convergence_threads = 2;      // the convergence runs use two cores, as the design asks
+  bool smoke = false;           // --tuner_smoke: a quick pass for CI
+  std::size_t seeds = 10;       // --tuner_seeds=N: seeds per convergence benchmark
+  std::size_t iterations = 0;   // --tuner_iterations=N: 0 keeps each optimizer's default (20)
+  int convergence_threads = 2;  // the convergence runs use two cores, as the design asks
 };
 SuiteSettings& settings();
 
@@ -40,6 +40,14 @@ struct StepProblem {
   std::vector<double> default_gains;  // the controller's defaults (they keep the robot up)
 };
 StepProblem make_step_problem(const std::string& controller);
+
+// The batch size of the batch benchmarks: the paper's MPSO population.
+constexpr std::size_t kSwarmSize = 30;
+
+// A swarm of `size` candidates within +-2 % of `gains` (a fixed pattern, the same on every call),
+// all of which keep the robot up when `gains` do: every task is then a full 10 s episode, and a
+// batch measurement is of the evaluator, not of when candidates happen to fall.
+Batch swarm_near(const std::vector<double>& gains, std::size_t size);
 
 // The controllers whose throughput is measured, and the pairs tuned for convergence.
 const std::vector<std::string>& throughput_controllers();

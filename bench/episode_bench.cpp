@@ -28,7 +28,8 @@ void BM_Episode(benchmark::State& state, const std::string& controller) {
   }
   // A benchmark of an episode that falls would time a shorter run: refuse it.
   if (fallen > 0) state.SkipWithError("the default gains do not keep the robot up on the step");
-  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+  state.counters["steps/s"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
   state.counters["episodes/s"] =
       benchmark::Counter(static_cast<double>(episodes), benchmark::Counter::kIsRate);
   state.counters["steps_per_episode"] = episodes ? static_cast<double>(steps) / episodes : 0.0;

@@ -66,7 +66,8 @@ void BM_OptimizerOverhead(benchmark::State& state, const std::string& optimizer_
   std::size_t iterations = 0, evaluations = 0;
   std::uint64_t seed = 1;
   for (auto _ : state) {
-    const std::unique_ptr<Optimizer> inner = make_optimizer(optimizer_name, step.layout->box(), seed++);
+    const std::unique_ptr<Optimizer> inner =
+        make_optimizer(optimizer_name, step.layout->box(), seed++);
     TimedOptimizer optimizer(*inner);
     TimedEvaluator evaluator(*tbb);
     const TuningResult r = tune(optimizer, evaluator, step.problem.evaluation, {});
@@ -79,9 +80,9 @@ void BM_OptimizerOverhead(benchmark::State& state, const std::string& optimizer_
   state.SetLabel(controller);
   state.counters["ask_tell_us_per_iteration"] = 1e6 * optimizer_s / iterations;
   state.counters["evaluate_ms_per_iteration"] = 1e3 * evaluation_s / iterations;
-  state.counters["overhead_fraction"] = optimizer_s / evaluation_s;
+  state.counters["overhead_percent"] = 100.0 * optimizer_s / evaluation_s;
   // What tune() itself spends besides the two (bookkeeping, history), for completeness.
-  state.counters["loop_fraction"] = (wall_s - optimizer_s - evaluation_s) / evaluation_s;
+  state.counters["loop_percent"] = 100.0 * (wall_s - optimizer_s - evaluation_s) / evaluation_s;
   state.counters["evaluations"] = static_cast<double>(evaluations);
 }
 

@@ -37,8 +37,8 @@ pagmo::algorithm make_algorithm(const std::string& name, unsigned seed) {
   }
   if (name == "sade") return pagmo::algorithm{pagmo::sade(1u, 2u, 1u, 1e-6, 1e-6, true, seed)};
   // cmaes: default learning rates and sigma0, bounds enforced so every candidate is in the box.
-  return pagmo::algorithm{
-      pagmo::cmaes(1u, -1, -1, -1, -1, 0.5, 1e-6, 1e-6, /*memory=*/true, /*force_bounds=*/true, seed)};
+  return pagmo::algorithm{pagmo::cmaes(1u, -1, -1, -1, -1, 0.5, 1e-6, 1e-6, /*memory=*/true,
+                                       /*force_bounds=*/true, seed)};
 }
 
 void BM_Pagmo(benchmark::State& state, const std::string& algorithm_name,
@@ -48,8 +48,7 @@ void BM_Pagmo(benchmark::State& state, const std::string& algorithm_name,
     return;
   }
   const StepProblem step = make_step_problem(controller);
-  const auto shared =
-      std::make_shared<const EvaluationProblem>(step.problem.evaluation);
+  const auto shared = std::make_shared<const EvaluationProblem>(step.problem.evaluation);
   const pagmo::problem problem{PagmoEpisodeProblem(shared, step.layout->box())};
   const unsigned generations = settings().iterations > 0 ? settings().iterations : kGenerations;
   // Both cores, the same as our evaluator's arena, whatever the machine has.
@@ -81,7 +80,45 @@ void BM_Pagmo(benchmark::State& state, const std::string& algorithm_name,
   report_convergence(state, curves, cost_targets(controller), wall_s);
 }
 
+// The batch of BM_Batch30 (the same 30 candidates on the same cost) evaluated by pagmo's
+// thread_bfe on an arena of 2 threads: against BM_Batch30/<controller>/threads:2, the wall time
+// per evaluation of the two parallel evaluators, free of any difference in where optimizers search.
+void BM_PagmoThreadBfe30(benchmark::State& state, const std::string& controller) {
+  if (!has_controller(controller)) {
+    state.SkipWithError(("controller plugin '" + controller + "' is not built").c_str());
+    return;
+  }
+  const int threads = static_cast<int>(state.range(0));
+  const StepProblem step = make_step_problem(controller);
+  const auto shared = std::make_shared<const EvaluationProblem>(step.problem.evaluation);
+  const pagmo::problem problem{PagmoEpisodeProblem(shared, step.layout->box())};
+  const Batch candidates = swarm_near(step.default_gains, kSwarmSize);
+  pagmo::vector_double flat;
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    flat.insert(flat.end(), candidates.row(i).begin(), candidates.row(i).end());
+  tbb::task_arena arena(threads);
+  const pagmo::thread_bfe bfe;
+  pagmo::vector_double costs;
+  std::size_t evaluations = 0;
+  for (auto _ : state) {
+    arena.execute([&] { costs = bfe(problem, flat); });
+    benchmark::DoNotOptimize(costs.data());
+    evaluations += candidates.size();
+  }
+  state.counters["threads"] = threads;
+  state.counters["candidates"] = static_cast<double>(candidates.size());
+  state.counters["episodes/s"] =
+      benchmark::Counter(static_cast<double>(evaluations), benchmark::Counter::kIsRate);
+}
+
 const bool registered = [] {
+  for (const std::string c : {"ismc", "lqr"})
+    benchmark::RegisterBenchmark(("BM_PagmoThreadBfe30/" + c).c_str(), BM_PagmoThreadBfe30, c)
+        ->ArgName("threads")
+        ->Arg(1)
+        ->Arg(2)
+        ->UseRealTime()
+        ->Unit(benchmark::kMillisecond);
   for (const std::string& c : tuned_controllers())
     for (const std::string a : {"pso_gen", "sade", "cmaes"})
       benchmark::RegisterBenchmark(("BM_Pagmo/" + c + "/" + a).c_str(), BM_Pagmo, a, c)

@@ -4,10 +4,9 @@
 // evaluator computes for our optimizers. Copies share the read-only EvaluationProblem, so pagmo's
 // thread_bfe can evaluate copies in parallel.
 #include <memory>
+#include <pagmo/types.hpp>
 #include <string>
 #include <utility>
-
-#include <pagmo/types.hpp>
 
 #include "tuner/evaluator.hpp"
 #include "tuner/optimizer.hpp"

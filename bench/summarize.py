@@ -1,0 +1,286 @@
+#!/usr/bin/env python3
+"""Turns one run of bench/run_benchmarks.sh into the tables of docs/benchmarks.md: reads the JSON of
+tuner_bench (--benchmark_format=json) and of bench/peers/twsb_scipy.py --json, derives what needs
+two measurements of the same run (speedup and parallel efficiency, per-evaluation ratios against
+pagmo2, per-episode ratios against Python), and says for each target of issue 6 whether it is met.
+
+    summarize.py --bench tuner_bench.json --peer scipy.json [--load-start "..."] [--load-end "..."]
+
+Exits 1 if a benchmark reported an error (a benchmark that could not measure what it should).
+"""
+import argparse
+import json
+import os
+import platform
+import re
+import sys
+
+TIME_UNITS = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+OURS = ["mpso", "mcs", "pso", "cs"]
+PAGMO = ["pso_gen", "sade", "cmaes"]
+TUNED = ["ismc", "mismc"]
+
+
+def machine():
+    model = "unknown"
+    with open("/proc/cpuinfo") as fh:
+        for line in fh:
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    ram_gib = 0.0
+    with open("/proc/meminfo") as fh:
+        for line in fh:
+            if line.startswith("MemTotal:"):
+                ram_gib = int(line.split()[1]) / 2 ** 20
+                break
+    return model, os.cpu_count(), ram_gib
+
+
+def load_runs(path):
+    with open(path) as fh:
+        doc = json.load(fh)
+    runs = {}
+    for b in doc["benchmarks"]:
+        # Google Benchmark appends the fixed settings: /iterations:1, /real_time.
+        name = re.sub(r"/(iterations:\d+|real_time)", "", b["name"])
+        runs[name] = b
+    return doc["context"], runs
+
+
+def seconds(run, field="real_time"):
+    return run[field] * TIME_UNITS[run["time_unit"]]
+
+
+def fmt(v, digits=3):
+    if v is None:
+        return "n/a"
+    return f"{v:.{digits}g}"
+
+
+def ms(v):
+    return "n/a" if v is None else f"{1e3 * v:.3f}"
+
+
+def verdict(ok):
+    return "**met**" if ok else "**not met**"
+
+
+class Report:
+    def __init__(self):
+        self.errors = []
+        self.lines = []
+
+    def out(self, text=""):
+        self.lines.append(text)
+
+    def table(self, header, rows):
+        self.out("| " + " | ".join(header) + " |")
+        self.out("|" + "|".join("---" for _ in header) + "|")
+        for r in rows:
+            self.out("| " + " | ".join(str(c) for c in r) + " |")
+        self.out()
+
+    def get(self, runs, name):
+        run = runs.get(name)
+        if run is None:
+            return None
+        if run.get("error_occurred"):
+            self.errors.append(f"{name}: {run.get('error_message', 'error')}")
+            return None
+        return run
+
+
+def summarize(args):
+    context, runs = load_runs(args.bench)
+    with open(args.peer) as fh:
+        peer = json.load(fh)
+    rep = Report()
+    model, cpus, ram = machine()
+
+    rep.out("## Machine and run")
+    rep.out()
+    rep.out(f"- CPU: {model}, {cpus} logical CPUs (nproc), {ram:.1f} GiB RAM; {platform.system()} "
+            f"{platform.release()}")
+    rep.out(f"- load average (1, 5, 15 min) at start: {args.load_start or 'n/a'}; at end: "
+            f"{args.load_end or 'n/a'}")
+    build_type = context.get("tuner_build_type", "?")
+    if build_type != "Release":
+        rep.out(f"- WARNING: tuner_bench was built as '{build_type}', not Release: its times mean "
+                "nothing")
+    rep.out(f"- tuner_bench: {build_type} build, seeds per convergence run "
+            f"{context.get('tuner_seeds', '?')}, iterations "
+            f"{context.get('tuner_iterations', '?')}; Python {peer.get('python', '?')}")
+    rep.out()
+
+    # Episode throughput.
+    rep.out("## Episode throughput (one thread, dt = 1 ms, 10 s step, default gains)")
+    rep.out()
+    rows = []
+    episode = {}
+    for c in ["state-feedback", "lqr", "ismc", "mismc"]:
+        r = rep.get(runs, f"BM_Episode/{c}")
+        if r is None:
+            continue
+        episode[c] = r
+        rows.append([c, ms(seconds(r)), ms(seconds(r, "cpu_time")), f"{r['steps/s'] / 1e6:.2f}",
+                     f"{r['episodes/s']:.0f}", f"{r['ise']:.6g}"])
+    rep.table(["controller", "ms/episode (wall)", "ms/episode (CPU)", "Msteps/s", "episodes/s",
+               "ISE (m^2 s)"], rows)
+
+    # Batch scaling, and pagmo's thread_bfe on the same batch.
+    rep.out("## Batch of 30 candidates: 1 vs 2 threads, and pagmo2 thread_bfe on the same batch")
+    rep.out()
+    rows = []
+    efficiency = {}
+    bfe_ratio = {}
+    for c in ["ismc", "lqr"]:
+        one = rep.get(runs, f"BM_Batch30/{c}/threads:1")
+        two = rep.get(runs, f"BM_Batch30/{c}/threads:2")
+        p1 = rep.get(runs, f"BM_PagmoThreadBfe30/{c}/threads:1")
+        p2 = rep.get(runs, f"BM_PagmoThreadBfe30/{c}/threads:2")
+        if one is None or two is None:
+            continue
+        t1, t2 = seconds(one), seconds(two)
+        speedup = t1 / t2
+        efficiency[c] = speedup / 2
+        pt1 = seconds(p1) if p1 else None
+        pt2 = seconds(p2) if p2 else None
+        if pt2:
+            bfe_ratio[c] = t2 / pt2
+        rows.append([c, ms(t1), ms(t2), f"{speedup:.3f}", f"{speedup / 2:.3f}",
+                     ms(t2 / 30), ms(pt1), ms(pt2), ms(pt2 / 30) if pt2 else "n/a",
+                     f"{t2 / pt2:.3f}" if pt2 else "n/a"])
+    rep.table(["controller", "tuner 1 thr (ms/batch)", "tuner 2 thr (ms/batch)", "speedup",
+               "efficiency", "tuner ms/eval (2 thr)", "pagmo bfe 1 thr (ms/batch)",
+               "pagmo bfe 2 thr (ms/batch)", "pagmo ms/eval (2 thr)", "tuner / pagmo"], rows)
+
+    # Optimizer overhead.
+    rep.out("## Optimizer overhead (ISMC step tuning, 2 threads, default population x 20 iterations)")
+    rep.out()
+    rows = []
+    overhead = {}
+    for o in OURS:
+        r = rep.get(runs, f"BM_OptimizerOverhead/{o}")
+        if r is None:
+            continue
+        overhead[o] = r["overhead_percent"]
+        rows.append([o, f"{r['ask_tell_us_per_iteration']:.1f}",
+                     f"{r['evaluate_ms_per_iteration']:.2f}", f"{r['overhead_percent']:.4f}",
+                     f"{r['loop_percent']:.4f}"])
+    rep.table(["optimizer", "ask+tell (us/iteration)", "evaluation (ms/iteration)",
+               "overhead (% of evaluation)", "rest of tune() (%)"], rows)
+
+    # Convergence, ours and pagmo's.
+    conv = {}
+    for c in TUNED:
+        entries = [(o, f"BM_Convergence/{c}/{o}") for o in OURS] + \
+                  [("pagmo " + a, f"BM_Pagmo/{c}/{a}") for a in PAGMO]
+        got = [(label, rep.get(runs, name)) for label, name in entries]
+        got = [(label, r) for label, r in got if r is not None]
+        if not got:
+            continue
+        targets = sorted({k.split("@", 1)[1] for _, r in got for k in r if k.startswith("evals_to@")},
+                         key=float, reverse=True)
+        seeds = int(got[0][1]["seeds"])
+        rep.out(f"## Convergence on 2 threads: {c.upper()} step tuning, median over {seeds} seeds")
+        rep.out()
+        header = ["optimizer", "final cost (median)", "best", "worst"]
+        for t in targets:
+            header += [f"evals to {t} (reached)", f"wall s to {t}"]
+        header += ["ms/eval"]
+        rows = []
+        for label, r in got:
+            row = [label, fmt(r["final_cost_median"], 4), fmt(r["final_cost_best"], 4),
+                   fmt(r["final_cost_worst"], 4)]
+            for t in targets:
+                e, w = r[f"evals_to@{t}"], r[f"wall_s_to@{t}"]
+                n = int(r[f"reached@{t}"])
+                row += [("never" if e < 0 else f"{e:.0f}") + f" ({n}/{seeds})",
+                        "never" if w < 0 else f"{w:.3f}"]
+            row += [ms(r["wall_s_per_evaluation"])]
+            rows.append(row)
+        rep.table(header, rows)
+        conv[c] = (got, targets)
+        ours = [(label, r) for label, r in got if not label.startswith("pagmo")]
+        theirs = [(label, r) for label, r in got if label.startswith("pagmo")]
+        if ours and theirs:
+            best_ours = min(ours, key=lambda x: x[1]["final_cost_median"])
+            best_theirs = min(theirs, key=lambda x: x[1]["final_cost_median"])
+            a, b = best_ours[1]["final_cost_median"], best_theirs[1]["final_cost_median"]
+            who = "pagmo2 beats ours" if b < a else "ours is at least as good"
+            rep.out(f"Best median final cost on {c}: ours {best_ours[0]} {a:.4g}, pagmo2 "
+                    f"{best_theirs[0].split()[1]} {b:.4g}: {who}.")
+            rep.out()
+
+    # Python peers.
+    rep.out("## The same episode in Python (state-feedback, default gains, 10 s step)")
+    rep.out()
+    rows = []
+    ratios = {}
+    sf = episode.get("state-feedback")
+    if sf:
+        tuner_step = seconds(sf) / sf["steps_per_episode"]
+        tuner_step_cpu = seconds(sf, "cpu_time") / sf["steps_per_episode"]
+        rows.append(["tuner (C++)", ms(seconds(sf)), ms(seconds(sf, "cpu_time")), "1", "1",
+                     f"{sf['ise']:.12g}"])
+    for v, r in peer["variants"].items():
+        wall_step = r["episode_s_median"] / r["steps"]
+        cpu_step = r["episode_cpu_s_median"] / r["steps"]
+        if sf:
+            ratios[v] = wall_step / tuner_step
+        rows.append([v, ms(r["episode_s_median"]), ms(r["episode_cpu_s_median"]),
+                     f"{wall_step / tuner_step:.0f}" if sf else "n/a",
+                     f"{cpu_step / tuner_step_cpu:.0f}" if sf else "n/a", f"{r['ise']:.12g}"])
+    rep.table(["implementation", "ms/episode (wall)", "ms/episode (CPU)", "times slower (wall)",
+               "times slower (CPU)", "ISE"], rows)
+
+    # The four targets of issue 6.
+    rep.out("## Targets of issue 6")
+    rep.out()
+    rows = []
+    if "ismc" in efficiency:
+        e = efficiency["ismc"]
+        rows.append(["parallel efficiency, 30-candidate ISMC batch, 2 cores", ">= 0.95",
+                     f"{e:.3f}", verdict(e >= 0.95)])
+    if overhead:
+        worst = max(overhead, key=overhead.get)
+        rows.append(["optimizer overhead (ask + tell) / evaluation", "< 1 %",
+                     f"{overhead[worst]:.4f} % (worst: {worst})", verdict(overhead[worst] < 1.0)])
+    scipy = {v: x for v, x in ratios.items() if v.startswith("ivp")}
+    if scipy:
+        closest = min(scipy, key=scipy.get)
+        rows.append(["per-episode speed vs SciPy solve_ivp", ">= 100 x",
+                     f"{scipy[closest]:.0f} x (vs the faster SciPy variant, {closest})",
+                     verdict(scipy[closest] >= 100)])
+    if "ismc" in bfe_ratio:
+        r = bfe_ratio["ismc"]
+        rows.append(["wall time per evaluation vs pagmo2 thread_bfe (ISMC, 2 threads)",
+                     "<= 1 (tuner / pagmo)", f"{r:.3f}", verdict(r <= 1.0)])
+    rep.table(["target", "goal", "measured", "verdict"], rows)
+
+    if rep.errors:
+        rep.out("## Errors")
+        rep.out()
+        for e in rep.errors:
+            rep.out(f"- {e}")
+    print("\n".join(rep.lines))
+    return 1 if rep.errors else 0
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--bench", required=True, help="tuner_bench --benchmark_format=json output")
+    ap.add_argument("--peer", required=True, help="bench/peers/twsb_scipy.py --json output")
+    ap.add_argument("--load-start", default="")
+    ap.add_argument("--load-end", default="")
+    args = ap.parse_args()
+    for path in (args.bench, args.peer):
+        if not os.path.isfile(path):
+            print(f"summarize.py: {path}: no such file", file=sys.stderr)
+            return 2
+    return summarize(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
