@@ -6,8 +6,10 @@ find_package(pagmo CONFIG QUIET)
 
 set(TUNER_BENCH_SOURCES
   bench_main.cpp
+  allocation_counter.cpp
   bench_support.cpp
   episode_bench.cpp
+  step_cost_bench.cpp
   batch_bench.cpp
   overhead_bench.cpp
   convergence_bench.cpp)

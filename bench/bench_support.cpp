@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
 
 #include "tuner/scenario.hpp"
 
@@ -77,16 +76,14 @@ std::unique_ptr<Optimizer> make_optimizer(const std::string& name, const Box& bo
 }
 
 const std::vector<double>& cost_targets(const std::string& controller) {
-  // Position ISE (m^2 s) on the 1 m step. The controllers' defaults score about 0.73; the targets
-  // were read off a 10-seed measurement of every optimizer (docs/benchmarks.md): the loosest is
-  // reached by nearly every run, the tightest by the better half of the best optimizers.
-  static const std::map<std::string, std::vector<double>> targets{
-      {"ismc", {1.0, 0.6, 0.45}},
-      {"mismc", {1.0, 0.6, 0.45}},
-  };
+  // The cost (position ISE on the 1 m step, m^2 s; the defaults score 0.73 for ISMC, 0.82 for
+  // MISMC) read off a 10-seed run of every optimizer, ours and pagmo2's, at the paper's budget
+  // (docs/benchmarks.md): 2 is reached by nearly every run, 1 by the better half of the better
+  // optimizers, 0.8 only by their best runs. Tighter targets (0.6) were reached by none.
+  static const std::vector<double> targets{2.0, 1.0, 0.8};
   static const std::vector<double> none;
-  const auto it = targets.find(controller);
-  return it == targets.end() ? none : it->second;
+  const auto& tuned = tuned_controllers();
+  return std::find(tuned.begin(), tuned.end(), controller) == tuned.end() ? none : targets;
 }
 
 Curve curve_from_history(const std::vector<HistoryEntry>& history) {
@@ -121,7 +118,8 @@ std::string target_label(double target) {
 }  // namespace
 
 void report_convergence(benchmark::State& state, const std::vector<Curve>& curves,
-                        const std::vector<double>& targets, double total_wall_s) {
+                        const std::vector<double>& targets, double total_wall_s,
+                        std::size_t total_steps) {
   constexpr double kNever = std::numeric_limits<double>::infinity();
   std::vector<double> finals;
   double evaluations = 0.0;
@@ -138,6 +136,12 @@ void report_convergence(benchmark::State& state, const std::vector<Curve>& curve
       finals.empty() ? 0.0 : *std::max_element(finals.begin(), finals.end());
   state.counters["evaluations_per_run"] = curves.empty() ? 0.0 : evaluations / curves.size();
   state.counters["wall_s_per_evaluation"] = evaluations > 0 ? total_wall_s / evaluations : 0.0;
+  // Evaluations end early when a candidate falls, and optimizers differ in how many of theirs
+  // fall: wall time per integration step compares the evaluators' speed despite that.
+  state.counters["wall_ns_per_step"] =
+      total_steps > 0 ? 1e9 * total_wall_s / static_cast<double>(total_steps) : 0.0;
+  state.counters["steps_per_evaluation"] =
+      evaluations > 0 ? static_cast<double>(total_steps) / evaluations : 0.0;
   for (double target : targets) {
     std::vector<double> evals, walls;
     double reached = 0;

@@ -60,7 +60,7 @@ std::unique_ptr<Optimizer> make_optimizer(const std::string& name, const Box& bo
                                           std::uint64_t seed);
 
 // Cost targets for the convergence benchmarks, per tuned controller (chosen from a measurement,
-// see docs/benchmarks.md).
+// see docs/benchmarks.md); none for the others.
 const std::vector<double>& cost_targets(const std::string& controller);
 
 // A run's best-so-far curve: after `evaluations` candidates and `wall_s` seconds, `best_cost`.
@@ -82,8 +82,10 @@ double median(std::vector<double> values);
 
 // Publishes, for curves of several seeds on one problem: median final cost, median evaluations and
 // wall time to each target (-1 when the median seed does not reach it), how many seeds reached
-// each target, total evaluations and wall time per evaluation.
+// each target, total evaluations, wall time per evaluation and per integration step (`total_steps`
+// over all the runs' episodes).
 void report_convergence(benchmark::State& state, const std::vector<Curve>& curves,
-                        const std::vector<double>& targets, double total_wall_s);
+                        const std::vector<double>& targets, double total_wall_s,
+                        std::size_t total_steps);
 
 }  // namespace tuner::bench

@@ -20,19 +20,22 @@ void BM_Convergence(benchmark::State& state, const std::string& optimizer_name,
   const std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(settings().convergence_threads);
   std::vector<Curve> curves;
   double wall_s = 0.0;
+  std::size_t steps = 0;
   for (auto _ : state) {
     curves.clear();
     wall_s = 0.0;
+    steps = 0;
     for (std::uint64_t seed = 1; seed <= settings().seeds; ++seed) {
       const std::unique_ptr<Optimizer> optimizer =
           make_optimizer(optimizer_name, step.layout->box(), seed);
       const TuningResult r = tune(*optimizer, *evaluator, step.problem.evaluation, {});
       curves.push_back(curve_from_history(r.history));
       wall_s += r.wall_s;
+      steps += r.steps;
     }
   }
   state.SetLabel(optimizer_name + " on " + controller);
-  report_convergence(state, curves, cost_targets(controller), wall_s);
+  report_convergence(state, curves, cost_targets(controller), wall_s, steps);
 }
 
 const bool registered = [] {

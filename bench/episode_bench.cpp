@@ -2,6 +2,7 @@
 // its default gains on the nominal twsb, on one thread, through the engine's evaluate_episode.
 #include <benchmark/benchmark.h>
 
+#include "allocation_counter.hpp"
 #include "bench_support.hpp"
 #include "tuner/evaluator.hpp"
 
@@ -18,6 +19,7 @@ void BM_Episode(benchmark::State& state, const std::string& controller) {
   const ScenarioCase& step_case = problem.cases.front();
   std::size_t steps = 0, episodes = 0, fallen = 0;
   double ise = 0.0;
+  const std::size_t allocations_before = allocation_count();
   for (auto _ : state) {
     const EpisodeResult r = evaluate_episode(problem, step.default_gains, step_case);
     benchmark::DoNotOptimize(r.metrics);
@@ -26,6 +28,7 @@ void BM_Episode(benchmark::State& state, const std::string& controller) {
     if (r.status != EpisodeStatus::completed) ++fallen;
     ise = r.metrics.ise;
   }
+  const std::size_t allocations = allocation_count() - allocations_before;
   // A benchmark of an episode that falls would time a shorter run: refuse it.
   if (fallen > 0) state.SkipWithError("the default gains do not keep the robot up on the step");
   state.counters["steps/s"] =
@@ -34,6 +37,9 @@ void BM_Episode(benchmark::State& state, const std::string& controller) {
       benchmark::Counter(static_cast<double>(episodes), benchmark::Counter::kIsRate);
   state.counters["steps_per_episode"] = episodes ? static_cast<double>(steps) / episodes : 0.0;
   state.counters["ise"] = ise;
+  // Per episode, whatever its 10,000 steps: creating the controller, nothing in the step loop.
+  state.counters["allocations_per_episode"] =
+      episodes ? static_cast<double>(allocations) / episodes : 0.0;
 }
 
 const bool registered = [] {

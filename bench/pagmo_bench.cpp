@@ -49,7 +49,8 @@ void BM_Pagmo(benchmark::State& state, const std::string& algorithm_name,
   }
   const StepProblem step = make_step_problem(controller);
   const auto shared = std::make_shared<const EvaluationProblem>(step.problem.evaluation);
-  const pagmo::problem problem{PagmoEpisodeProblem(shared, step.layout->box())};
+  const auto steps = std::make_shared<std::atomic<std::size_t>>(0);
+  const pagmo::problem problem{PagmoEpisodeProblem(shared, step.layout->box(), steps)};
   const unsigned generations = settings().iterations > 0 ? settings().iterations : kGenerations;
   // Both cores, the same as our evaluator's arena, whatever the machine has.
   tbb::task_arena arena(settings().convergence_threads);
@@ -58,6 +59,7 @@ void BM_Pagmo(benchmark::State& state, const std::string& algorithm_name,
   for (auto _ : state) {
     curves.clear();
     wall_s = 0.0;
+    steps->store(0);
     for (unsigned seed = 1; seed <= settings().seeds; ++seed) {
       arena.execute([&] {
         using Clock = std::chrono::steady_clock;
@@ -77,7 +79,7 @@ void BM_Pagmo(benchmark::State& state, const std::string& algorithm_name,
     }
   }
   state.SetLabel("pagmo " + algorithm_name + " on " + controller);
-  report_convergence(state, curves, cost_targets(controller), wall_s);
+  report_convergence(state, curves, cost_targets(controller), wall_s, steps->load());
 }
 
 // The batch of BM_Batch30 (the same 30 candidates on the same cost) evaluated by pagmo's
@@ -91,7 +93,8 @@ void BM_PagmoThreadBfe30(benchmark::State& state, const std::string& controller)
   const int threads = static_cast<int>(state.range(0));
   const StepProblem step = make_step_problem(controller);
   const auto shared = std::make_shared<const EvaluationProblem>(step.problem.evaluation);
-  const pagmo::problem problem{PagmoEpisodeProblem(shared, step.layout->box())};
+  const pagmo::problem problem{PagmoEpisodeProblem(shared, step.layout->box(),
+                                                   std::make_shared<std::atomic<std::size_t>>(0))};
   const Batch candidates = swarm_near(step.default_gains, kSwarmSize);
   pagmo::vector_double flat;
   for (std::size_t i = 0; i < candidates.size(); ++i)

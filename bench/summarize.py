@@ -124,9 +124,21 @@ def summarize(args):
             continue
         episode[c] = r
         rows.append([c, ms(seconds(r)), ms(seconds(r, "cpu_time")), f"{r['steps/s'] / 1e6:.2f}",
-                     f"{r['episodes/s']:.0f}", f"{r['ise']:.6g}"])
+                     f"{r['episodes/s']:.0f}", f"{r['allocations_per_episode']:.0f}",
+                     f"{r['ise']:.6g}"])
     rep.table(["controller", "ms/episode (wall)", "ms/episode (CPU)", "Msteps/s", "episodes/s",
-               "ISE (m^2 s)"], rows)
+               "heap allocations/episode", "ISE (m^2 s)"], rows)
+
+    rows = []
+    for part in ["plant/derivative", "plant/rk4_step", "plant/affine", "update/state-feedback",
+                 "update/lqr", "update/ismc", "update/mismc"]:
+        r = rep.get(runs, f"BM_StepCost/{part}")
+        if r is not None:
+            rows.append([part, f"{1e9 * seconds(r):.1f}", f"{1e9 * seconds(r, 'cpu_time'):.1f}"])
+    if rows:
+        rep.out("Per-step pieces (one call each; an episode step is one rk4_step plus one update):")
+        rep.out()
+        rep.table(["call", "ns (wall)", "ns (CPU)"], rows)
 
     # Batch scaling, and pagmo's thread_bfe on the same batch.
     rep.out("## Batch of 30 candidates: 1 vs 2 threads, and pagmo2 thread_bfe on the same batch")
@@ -188,7 +200,7 @@ def summarize(args):
         header = ["optimizer", "final cost (median)", "best", "worst"]
         for t in targets:
             header += [f"evals to {t} (reached)", f"wall s to {t}"]
-        header += ["ms/eval"]
+        header += ["ms/eval", "steps/eval", "ns/step (wall)"]
         rows = []
         for label, r in got:
             row = [label, fmt(r["final_cost_median"], 4), fmt(r["final_cost_best"], 4),
@@ -198,7 +210,8 @@ def summarize(args):
                 n = int(r[f"reached@{t}"])
                 row += [("never" if e < 0 else f"{e:.0f}") + f" ({n}/{seeds})",
                         "never" if w < 0 else f"{w:.3f}"]
-            row += [ms(r["wall_s_per_evaluation"])]
+            row += [ms(r["wall_s_per_evaluation"]), f"{r['steps_per_evaluation']:.0f}",
+                    f"{r['wall_ns_per_step']:.0f}"]
             rows.append(row)
         rep.table(header, rows)
         conv[c] = (got, targets)
