@@ -9,6 +9,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev
   libbenchmark-dev libgtest-dev
   libpagmo-dev python3 python3-scipy python3-matplotlib
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()
