@@ -41,7 +41,39 @@ void BM_Batch(benchmark::State& state, const std::string& controller) {
       benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
 
+// The speedup from one run that the machine's load cannot skew: the same batch on 1 thread, then
+// at once on 2, repeated; the median of the per-pair ratios t1 / t2 is the speedup, half of it the
+// parallel efficiency on 2 cores.
+void BM_Batch30Speedup(benchmark::State& state, const std::string& controller) {
+  if (!has_controller(controller)) {
+    state.SkipWithError(("controller plugin '" + controller + "' is not built").c_str());
+    return;
+  }
+  const StepProblem step = make_step_problem(controller);
+  const EvaluationProblem& problem = step.problem.evaluation;
+  const Batch candidates = swarm_near(step.default_gains, kSwarmSize);
+  const std::unique_ptr<Evaluator> one = make_tbb_evaluator(1);
+  const std::unique_ptr<Evaluator> two = make_tbb_evaluator(2);
+  BatchResult result;
+  std::vector<double> t1, t2;
+  const OtherLoad others;
+  for (auto _ : state) {
+    for (std::size_t p = 0; p < settings().pairs; ++p) {
+      t1.push_back(wall_seconds([&] { one->evaluate_batch(problem, candidates, result); }));
+      t2.push_back(wall_seconds([&] { two->evaluate_batch(problem, candidates, result); }));
+    }
+  }
+  state.counters["other_processes_cores"] = others.cores();
+  report_pairs(state, t1, t2, "threads_1", "threads_2", "speedup");
+  state.counters["efficiency"] = state.counters["speedup"] / 2.0;
+}
+
 const bool registered = [] {
+  for (const std::string& c : {std::string("ismc"), std::string("lqr")})
+    benchmark::RegisterBenchmark(("BM_Batch30Speedup/" + c).c_str(), BM_Batch30Speedup, c)
+        ->Iterations(1)
+        ->UseRealTime()
+        ->Unit(benchmark::kSecond);
   for (const std::string& c : {std::string("ismc"), std::string("lqr")})
     benchmark::RegisterBenchmark(("BM_Batch30/" + c).c_str(), BM_Batch, c)
         ->ArgName("threads")

@@ -1,6 +1,7 @@
 // The suite's main: Google Benchmark's, plus the suite's own flags, taken off the command line
 // before Google Benchmark sees it.
-//   --tuner_smoke          a quick pass for CI: 2 seeds and 2 iterations in the tuning benchmarks
+//   --tuner_smoke          a quick pass for CI: 2 seeds and 2 iterations in the tuning benchmarks,
+//                          2 pairs in the paired comparisons
 //   --tuner_seeds=N        seeds per convergence benchmark (default 10)
 //   --tuner_iterations=N   optimizer iterations / pagmo generations (default: 20, the paper's)
 #include <benchmark/benchmark.h>
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
   if (s.smoke) {
     s.seeds = 2;
     s.iterations = 2;
+    s.pairs = 2;
   }
   if (seeds) s.seeds = seeds;
   if (iterations) s.iterations = iterations;

@@ -1,8 +1,13 @@
 #include "bench_support.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <string>
 
 #include "tuner/scenario.hpp"
 
@@ -116,6 +121,48 @@ std::string target_label(double target) {
   return text;
 }
 }  // namespace
+
+namespace {
+// Busy time of all CPUs since boot, s: every /proc/stat field except idle and iowait; 0 where
+// there is no /proc/stat.
+double machine_busy_s() {
+  std::ifstream in("/proc/stat");
+  std::string cpu;
+  double total = 0.0, field = 0.0;
+  in >> cpu;
+  for (int i = 0; i < 8 && in >> field; ++i)
+    if (i != 3 && i != 4) total += field;  // 3: idle, 4: iowait
+  return total / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
+double clock_s(clockid_t clock) {
+  timespec ts{};
+  clock_gettime(clock, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+}  // namespace
+
+OtherLoad::OtherLoad()
+    : busy_s_(machine_busy_s()),
+      own_s_(clock_s(CLOCK_PROCESS_CPUTIME_ID)),
+      wall_s_(clock_s(CLOCK_MONOTONIC)) {}
+
+double OtherLoad::cores() const {
+  const double wall = clock_s(CLOCK_MONOTONIC) - wall_s_;
+  const double others = (machine_busy_s() - busy_s_) - (clock_s(CLOCK_PROCESS_CPUTIME_ID) - own_s_);
+  return wall > 0.0 ? std::max(0.0, others / wall) : 0.0;
+}
+
+void report_pairs(benchmark::State& state, const std::vector<double>& a_s,
+                  const std::vector<double>& b_s, const std::string& a_name,
+                  const std::string& b_name, const std::string& ratio_name) {
+  std::vector<double> ratios;
+  for (std::size_t i = 0; i < a_s.size() && i < b_s.size(); ++i) ratios.push_back(a_s[i] / b_s[i]);
+  state.counters[a_name + "_ms"] = 1e3 * median(a_s);
+  state.counters[b_name + "_ms"] = 1e3 * median(b_s);
+  state.counters[ratio_name] = median(ratios);
+  state.counters["pairs"] = static_cast<double>(ratios.size());
+}
 
 void report_convergence(benchmark::State& state, const std::vector<Curve>& curves,
                         const std::vector<double>& targets, double total_wall_s,

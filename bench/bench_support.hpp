@@ -3,6 +3,7 @@
 // names the way the tuner command builds them, the suite's settings, and convergence statistics.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -23,6 +24,7 @@ struct SuiteSettings {
   std::size_t seeds = 10;       // --tuner_seeds=N: seeds per convergence benchmark
   std::size_t iterations = 0;   // --tuner_iterations=N: 0 keeps each optimizer's default (20)
   int convergence_threads = 2;  // the convergence runs use two cores, as the design asks
+  std::size_t pairs = 15;       // back-to-back pairs in the paired comparisons (smoke: 2)
 };
 SuiteSettings& settings();
 
@@ -79,6 +81,33 @@ const CurvePoint* first_reaching(const Curve& curve, double target);
 // Median of `values`; +infinity stands for "never", so the median is infinite when half the seeds
 // or more never got there.
 double median(std::vector<double> values);
+
+// Wall time of one call of `f`, in seconds.
+template <class F>
+double wall_seconds(F&& f) {
+  const auto start = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// How many cores other processes kept busy on average while this one measured: the machine's busy
+// time (/proc/stat) minus this process's CPU time, over the wall time since construction. A
+// parallel efficiency on 2 cores means something only when this is near 0.
+class OtherLoad {
+ public:
+  OtherLoad();
+  double cores() const;
+
+ private:
+  double busy_s_, own_s_, wall_s_;
+};
+
+// Publishes, for back-to-back pairs of timings (a[i] then b[i], so that a change of load on the
+// machine during the run hits both halves of a pair alike): the median of a and of b in ms, the
+// median of the ratios a[i] / b[i] as `ratio_name`, and the number of pairs.
+void report_pairs(benchmark::State& state, const std::vector<double>& a_s,
+                  const std::vector<double>& b_s, const std::string& a_name,
+                  const std::string& b_name, const std::string& ratio_name);
 
 // Publishes, for curves of several seeds on one problem: median final cost, median evaluations and
 // wall time to each target (-1 when the median seed does not reach it), how many seeds reached

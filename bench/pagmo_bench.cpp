@@ -114,7 +114,53 @@ void BM_PagmoThreadBfe30(benchmark::State& state, const std::string& controller)
       benchmark::Counter(static_cast<double>(evaluations), benchmark::Counter::kIsRate);
 }
 
+// Our evaluator and pagmo's thread_bfe on the same batch, both on 2 threads, back to back and
+// repeated: the median of the per-pair ratios (tuner / pagmo) of wall time per batch, that is per
+// evaluation, unskewed by the machine's load changing during the run.
+void BM_TunerVsThreadBfe30(benchmark::State& state, const std::string& controller) {
+  if (!has_controller(controller)) {
+    state.SkipWithError(("controller plugin '" + controller + "' is not built").c_str());
+    return;
+  }
+  const int threads = settings().convergence_threads;
+  const StepProblem step = make_step_problem(controller);
+  const auto shared = std::make_shared<const EvaluationProblem>(step.problem.evaluation);
+  const pagmo::problem problem{PagmoEpisodeProblem(shared, step.layout->box(),
+                                                   std::make_shared<std::atomic<std::size_t>>(0))};
+  const Batch candidates = swarm_near(step.default_gains, kSwarmSize);
+  pagmo::vector_double flat;
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    flat.insert(flat.end(), candidates.row(i).begin(), candidates.row(i).end());
+  tbb::task_arena arena(threads);
+  const pagmo::thread_bfe bfe;
+  const std::unique_ptr<Evaluator> ours = make_tbb_evaluator(threads);
+  BatchResult result;
+  pagmo::vector_double costs;
+  std::vector<double> t_ours, t_pagmo;
+  const OtherLoad others;
+  for (auto _ : state) {
+    for (std::size_t p = 0; p < settings().pairs; ++p) {
+      t_ours.push_back(wall_seconds([&] { ours->evaluate_batch(*shared, candidates, result); }));
+      t_pagmo.push_back(wall_seconds([&] { arena.execute([&] { costs = bfe(problem, flat); }); }));
+    }
+  }
+  // The same cost function: the same 30 costs, or the comparison is of different work.
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    if (costs[i] != result.costs[i]) {
+      state.SkipWithError("pagmo's costs differ from the engine's on the same candidates");
+      return;
+    }
+  state.counters["other_processes_cores"] = others.cores();
+  report_pairs(state, t_ours, t_pagmo, "tuner", "pagmo_thread_bfe", "tuner_over_pagmo");
+  state.counters["threads"] = threads;
+}
+
 const bool registered = [] {
+  for (const std::string c : {"ismc", "lqr"})
+    benchmark::RegisterBenchmark(("BM_TunerVsThreadBfe30/" + c).c_str(), BM_TunerVsThreadBfe30, c)
+        ->Iterations(1)
+        ->UseRealTime()
+        ->Unit(benchmark::kSecond);
   for (const std::string c : {"ismc", "lqr"})
     benchmark::RegisterBenchmark(("BM_PagmoThreadBfe30/" + c).c_str(), BM_PagmoThreadBfe30, c)
         ->ArgName("threads")

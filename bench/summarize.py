@@ -143,29 +143,42 @@ def summarize(args):
     # Batch scaling, and pagmo's thread_bfe on the same batch.
     rep.out("## Batch of 30 candidates: 1 vs 2 threads, and pagmo2 thread_bfe on the same batch")
     rep.out()
+    rep.out("Paired (the verdicts use these): each pair times the same batch back to back, the ratio "
+            "is the median over the pairs; 'other cores' is how many cores other processes kept "
+            "busy meanwhile (0 = a quiet machine).")
+    rep.out()
     rows = []
     efficiency = {}
     bfe_ratio = {}
+    for c in ["ismc", "lqr"]:
+        sp = rep.get(runs, f"BM_Batch30Speedup/{c}")
+        vs = rep.get(runs, f"BM_TunerVsThreadBfe30/{c}")
+        if sp is None or vs is None:
+            continue
+        efficiency[c] = (sp["efficiency"], sp["other_processes_cores"])
+        bfe_ratio[c] = (vs["tuner_over_pagmo"], vs["other_processes_cores"])
+        rows.append([c, f"{sp['threads_1_ms']:.2f}", f"{sp['threads_2_ms']:.2f}",
+                     f"{sp['speedup']:.3f}", f"{sp['efficiency']:.3f}",
+                     f"{sp['other_processes_cores']:.2f}", f"{vs['tuner_ms'] / 30:.3f}",
+                     f"{vs['pagmo_thread_bfe_ms'] / 30:.3f}", f"{vs['tuner_over_pagmo']:.3f}",
+                     f"{vs['other_processes_cores']:.2f}", f"{int(sp['pairs'])}"])
+    rep.table(["controller", "1 thread (ms/batch)", "2 threads (ms/batch)", "speedup",
+               "efficiency", "other cores", "tuner ms/eval (2 thr)", "pagmo bfe ms/eval (2 thr)",
+               "tuner / pagmo", "other cores", "pairs"], rows)
+    rows = []
     for c in ["ismc", "lqr"]:
         one = rep.get(runs, f"BM_Batch30/{c}/threads:1")
         two = rep.get(runs, f"BM_Batch30/{c}/threads:2")
         p1 = rep.get(runs, f"BM_PagmoThreadBfe30/{c}/threads:1")
         p2 = rep.get(runs, f"BM_PagmoThreadBfe30/{c}/threads:2")
-        if one is None or two is None:
+        if None in (one, two, p1, p2):
             continue
-        t1, t2 = seconds(one), seconds(two)
-        speedup = t1 / t2
-        efficiency[c] = speedup / 2
-        pt1 = seconds(p1) if p1 else None
-        pt2 = seconds(p2) if p2 else None
-        if pt2:
-            bfe_ratio[c] = t2 / pt2
-        rows.append([c, ms(t1), ms(t2), f"{speedup:.3f}", f"{speedup / 2:.3f}",
-                     ms(t2 / 30), ms(pt1), ms(pt2), ms(pt2 / 30) if pt2 else "n/a",
-                     f"{t2 / pt2:.3f}" if pt2 else "n/a"])
-    rep.table(["controller", "tuner 1 thr (ms/batch)", "tuner 2 thr (ms/batch)", "speedup",
-               "efficiency", "tuner ms/eval (2 thr)", "pagmo bfe 1 thr (ms/batch)",
-               "pagmo bfe 2 thr (ms/batch)", "pagmo ms/eval (2 thr)", "tuner / pagmo"], rows)
+        t1, t2, pt1, pt2 = seconds(one), seconds(two), seconds(p1), seconds(p2)
+        rows.append([c, ms(t1), ms(t2), f"{t1 / t2:.3f}", ms(pt1), ms(pt2), f"{pt1 / pt2:.3f}"])
+    rep.out("Separate Google Benchmark runs (each one timed for 0.5 s, one after the other):")
+    rep.out()
+    rep.table(["controller", "tuner 1 thr (ms/batch)", "tuner 2 thr (ms/batch)", "tuner speedup",
+               "pagmo bfe 1 thr (ms/batch)", "pagmo bfe 2 thr (ms/batch)", "pagmo speedup"], rows)
 
     # Optimizer overhead.
     rep.out("## Optimizer overhead (ISMC step tuning, 2 threads, default population x 20 iterations)")
@@ -253,9 +266,9 @@ def summarize(args):
     rep.out()
     rows = []
     if "ismc" in efficiency:
-        e = efficiency["ismc"]
+        e, others = efficiency["ismc"]
         rows.append(["parallel efficiency, 30-candidate ISMC batch, 2 cores", ">= 0.95",
-                     f"{e:.3f}", verdict(e >= 0.95)])
+                     f"{e:.3f} (other processes: {others:.2f} cores)", verdict(e >= 0.95)])
     if overhead:
         worst = max(overhead, key=overhead.get)
         rows.append(["optimizer overhead (ask + tell) / evaluation", "< 1 %",
@@ -267,9 +280,10 @@ def summarize(args):
                      f"{scipy[closest]:.0f} x (vs the faster SciPy variant, {closest})",
                      verdict(scipy[closest] >= 100)])
     if "ismc" in bfe_ratio:
-        r = bfe_ratio["ismc"]
+        r, others = bfe_ratio["ismc"]
         rows.append(["wall time per evaluation vs pagmo2 thread_bfe (ISMC, 2 threads)",
-                     "<= 1 (tuner / pagmo)", f"{r:.3f}", verdict(r <= 1.0)])
+                     "<= 1 (tuner / pagmo)", f"{r:.3f} (other processes: {others:.2f} cores)",
+                     verdict(r <= 1.0)])
     rep.table(["target", "goal", "measured", "verdict"], rows)
 
     if rep.errors:
