@@ -20,11 +20,12 @@ opt_flags="-O1 -DNDEBUG -g1 -fno-omit-frame-pointer"
 configure() {
   local dir=$1 flags=$2
   shift 2
+  mkdir -p "$dir"
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DTUNER_BUILD_BENCHMARKS=OFF \
     -DCMAKE_CXX_FLAGS_RELEASE="$opt_flags" -DCMAKE_CXX_FLAGS="$flags" \
     -DCMAKE_EXE_LINKER_FLAGS="$flags" -DCMAKE_SHARED_LINKER_FLAGS="$flags" \
-    -DCMAKE_MODULE_LINKER_FLAGS="$flags" "$@" > "$dir.configure.log" ||
-    { cat "$dir.configure.log"; return 1; }
+    -DCMAKE_MODULE_LINKER_FLAGS="$flags" "$@" > "$dir/configure.log" ||
+    { cat "$dir/configure.log"; return 1; }
 }
 
 run_asan() {
