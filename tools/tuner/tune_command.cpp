@@ -212,7 +212,6 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
   const TuneSetup s = resolve(request);
 
   const PluginRegistry registry = make_registry(request);
-  print_registry_warnings(registry);
   Problem problem = build_problem(registry, s.spec);
   const auto optimizer_factory = registry.optimizer(s.optimizer_name);
   const ParameterList controller_params = problem.controller_factory->parameters();
@@ -246,6 +245,8 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
                                   setup.population, setup.iterations);
 
   AtomicFile report(s.report_path, "report");  // fails now, before any work, if unwritable
+  // Only now: a run refused above prints its one error line and no warnings.
+  print_registry_warnings(registry);
   std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(s.threads);
   TuningBudget budget;
   budget.max_evaluations = s.max_evaluations.value_or(0);
