@@ -82,9 +82,9 @@ std::unique_ptr<Optimizer> make_optimizer(const std::string& name, const Box& bo
 
 const std::vector<double>& cost_targets(const std::string& controller) {
   // The cost (position ISE on the 1 m step, m^2 s; the defaults score 0.73 for ISMC, 0.82 for
-  // MISMC) read off a 10-seed run of every optimizer, ours and pagmo2's, at the paper's budget
-  // (docs/benchmarks.md): 2 is reached by nearly every run, 1 by the better half of the better
-  // optimizers, 0.8 only by their best runs. Tighter targets (0.6) were reached by none.
+  // MISMC), targets read off a 10-seed run of every optimizer, ours and pagmo2's, at the paper's
+  // budget (docs/benchmarks.md): 2 is reached by most runs, 1 by about half the runs of the better
+  // optimizers, 0.8 by few (most of pso's on ISMC). Tighter ones (0.6) were reached by none.
   static const std::vector<double> targets{2.0, 1.0, 0.8};
   static const std::vector<double> none;
   const auto& tuned = tuned_controllers();
