@@ -85,6 +85,25 @@ void BM_Pagmo(benchmark::State& state, const std::string& algorithm_name,
 // The batch of BM_Batch30 (the same 30 candidates on the same cost) evaluated by pagmo's
 // thread_bfe on an arena of 2 threads: against BM_Batch30/<controller>/threads:2, the wall time
 // per evaluation of the two parallel evaluators, free of any difference in where optimizers search.
+// The 30-candidate batch near the defaults, as our Batch and as pagmo's flat decision vectors,
+// with the pagmo problem that evaluates the engine's own cost.
+struct PagmoBatch {
+  pagmo::problem problem;
+  Batch candidates;
+  pagmo::vector_double flat;
+};
+
+PagmoBatch make_pagmo_batch(const StepProblem& step) {
+  const auto shared = std::make_shared<const EvaluationProblem>(step.problem.evaluation);
+  PagmoBatch b{pagmo::problem{PagmoEpisodeProblem(shared, step.layout->box(),
+                                                  std::make_shared<std::atomic<std::size_t>>(0))},
+               swarm_near(step.default_gains, kSwarmSize),
+               {}};
+  for (std::size_t i = 0; i < b.candidates.size(); ++i)
+    b.flat.insert(b.flat.end(), b.candidates.row(i).begin(), b.candidates.row(i).end());
+  return b;
+}
+
 void BM_PagmoThreadBfe30(benchmark::State& state, const std::string& controller) {
   if (!has_controller(controller)) {
     state.SkipWithError(("controller plugin '" + controller + "' is not built").c_str());
@@ -92,13 +111,10 @@ void BM_PagmoThreadBfe30(benchmark::State& state, const std::string& controller)
   }
   const int threads = static_cast<int>(state.range(0));
   const StepProblem step = make_step_problem(controller);
-  const auto shared = std::make_shared<const EvaluationProblem>(step.problem.evaluation);
-  const pagmo::problem problem{PagmoEpisodeProblem(shared, step.layout->box(),
-                                                   std::make_shared<std::atomic<std::size_t>>(0))};
-  const Batch candidates = swarm_near(step.default_gains, kSwarmSize);
-  pagmo::vector_double flat;
-  for (std::size_t i = 0; i < candidates.size(); ++i)
-    flat.insert(flat.end(), candidates.row(i).begin(), candidates.row(i).end());
+  const PagmoBatch batch = make_pagmo_batch(step);
+  const pagmo::problem& problem = batch.problem;
+  const Batch& candidates = batch.candidates;
+  const pagmo::vector_double& flat = batch.flat;
   tbb::task_arena arena(threads);
   const pagmo::thread_bfe bfe;
   pagmo::vector_double costs;
@@ -124,13 +140,10 @@ void BM_TunerVsThreadBfe30(benchmark::State& state, const std::string& controlle
   }
   const int threads = settings().convergence_threads;
   const StepProblem step = make_step_problem(controller);
-  const auto shared = std::make_shared<const EvaluationProblem>(step.problem.evaluation);
-  const pagmo::problem problem{PagmoEpisodeProblem(shared, step.layout->box(),
-                                                   std::make_shared<std::atomic<std::size_t>>(0))};
-  const Batch candidates = swarm_near(step.default_gains, kSwarmSize);
-  pagmo::vector_double flat;
-  for (std::size_t i = 0; i < candidates.size(); ++i)
-    flat.insert(flat.end(), candidates.row(i).begin(), candidates.row(i).end());
+  const PagmoBatch batch = make_pagmo_batch(step);
+  const pagmo::problem& problem = batch.problem;
+  const Batch& candidates = batch.candidates;
+  const pagmo::vector_double& flat = batch.flat;
   tbb::task_arena arena(threads);
   const pagmo::thread_bfe bfe;
   const std::unique_ptr<Evaluator> ours = make_tbb_evaluator(threads);
@@ -140,7 +153,8 @@ void BM_TunerVsThreadBfe30(benchmark::State& state, const std::string& controlle
   const OtherLoad others;
   for (auto _ : state) {
     for (std::size_t p = 0; p < settings().pairs; ++p) {
-      t_ours.push_back(wall_seconds([&] { ours->evaluate_batch(*shared, candidates, result); }));
+      t_ours.push_back(
+          wall_seconds([&] { ours->evaluate_batch(step.problem.evaluation, candidates, result); }));
       t_pagmo.push_back(wall_seconds([&] { arena.execute([&] { costs = bfe(problem, flat); }); }));
     }
   }
