@@ -9,9 +9,9 @@
 namespace tuner::app {
 
 const std::vector<std::string>& scenario_setting_keys() {
-  static const std::vector<std::string> keys{
-      "duration", "dt",     "theta_fall", "x0",    "x_dot0", "theta0", "theta_dot0",
-      "amplitude", "omega", "phase",      "offset", "start"};
+  static const std::vector<std::string> keys{"duration", "dt",     "theta_fall", "x0",
+                                             "x_dot0",   "theta0", "theta_dot0", "amplitude",
+                                             "omega",    "phase",  "offset",     "start"};
   return keys;
 }
 
@@ -26,18 +26,30 @@ bool is_scenario_key(const std::string& key) {
 void apply_scenario_setting(Scenario& s, const Setting& set) {
   const std::string& k = set.key;
   const double v = set.value;
-  if (k == "duration") s.duration = v;
-  else if (k == "dt") s.dt = v;
-  else if (k == "theta_fall") s.theta_fall = v;
-  else if (k == "x0") s.initial[kX] = v;
-  else if (k == "x_dot0") s.initial[kXDot] = v;
-  else if (k == "theta0") s.initial[kTheta] = v;
-  else if (k == "theta_dot0") s.initial[kThetaDot] = v;
-  else if (k == "amplitude") s.reference.amplitude = v;
-  else if (k == "omega") s.reference.omega = v;
-  else if (k == "phase") s.reference.phase = v;
-  else if (k == "offset") s.reference.offset = v;
-  else if (k == "start") s.reference.start = v;
+  if (k == "duration")
+    s.duration = v;
+  else if (k == "dt")
+    s.dt = v;
+  else if (k == "theta_fall")
+    s.theta_fall = v;
+  else if (k == "x0")
+    s.initial[kX] = v;
+  else if (k == "x_dot0")
+    s.initial[kXDot] = v;
+  else if (k == "theta0")
+    s.initial[kTheta] = v;
+  else if (k == "theta_dot0")
+    s.initial[kThetaDot] = v;
+  else if (k == "amplitude")
+    s.reference.amplitude = v;
+  else if (k == "omega")
+    s.reference.omega = v;
+  else if (k == "phase")
+    s.reference.phase = v;
+  else if (k == "offset")
+    s.reference.offset = v;
+  else if (k == "start")
+    s.reference.start = v;
 }
 
 // Plant values: the plugin's defaults, then `layers` in order, each value checked against the
@@ -49,8 +61,8 @@ std::vector<double> plant_values(const ParameterList& params,
     for (const Setting& set : layer) {
       const auto index = find_parameter(params, set.key);
       if (!index)
-        throw UsageError(set.where + ": the plant has no parameter '" + set.key + "' (plant: " +
-                         parameter_names(params) + ")");
+        throw UsageError(set.where + ": the plant has no parameter '" + set.key +
+                         "' (plant: " + parameter_names(params) + ")");
       const ParameterSpec& p = params[*index];
       if (!std::isfinite(set.value) || set.value < p.lower || set.value > p.upper)
         throw UsageError(set.where + ": " + set.key + " = " + format_number(set.value) +
@@ -65,6 +77,27 @@ std::string known_setting_keys(const ParameterList& params) {
   std::string keys = parameter_names(params);
   for (const auto& k : scenario_setting_keys()) keys += ", " + k;
   return keys + ", model.<plant parameter>";
+}
+
+// A controller factory that makes nothing even from its own defaults is a broken plugin: refused
+// before any work (exit 3, naming the file) rather than failing every episode. A law that throws
+// for its defaults is left to the episodes, which report the message per candidate.
+void refuse_a_factory_that_makes_nothing(const PluginRegistry& registry, const std::string& name,
+                                         const Problem& problem) {
+  const ControllerSetup probe{problem.evaluation.model.get(),
+                              problem.evaluation.cases.front().scenario.dt};
+  bool made = true;
+  try {
+    made = problem.controller_factory->create(
+               default_values(problem.controller_factory->parameters()), probe) != nullptr;
+  } catch (const std::exception&) {
+  }
+  if (made) return;
+  std::string file = "?";
+  for (const auto& p : registry.plugins())
+    if (p.info().kind == PluginKind::controller && p.info().name == name) file = p.info().path;
+  throw RunError(file + ": controller '" + name +
+                 "' made no controller from its default parameters (its create() returned null)");
 }
 
 }  // namespace
@@ -113,6 +146,7 @@ Problem build_problem(const PluginRegistry& registry, const ProblemSpec& spec) {
     const std::vector<double> values = plant_values(plant_params, {overrides, plant_settings});
     out.evaluation.cases.push_back({scenario, make_plant(out.plant_factory, values)});
   }
+  refuse_a_factory_that_makes_nothing(registry, spec.controller, out);
   return out;
 }
 

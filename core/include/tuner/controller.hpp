@@ -16,7 +16,8 @@
 //   A controller must not share mutable state between instances (no mutable statics).
 // What may throw, and what happens:
 // - create(): any std::exception (UsageError for gains it refuses, by convention) marks that
-//   episode failed with "creating the controller: <message>"; so does returning nullptr. A
+//   episode failed with "creating the controller: <message>"; so does returning nullptr (and a
+//   factory that returns nullptr for its own default parameters is refused at start). A
 //   failed episode costs kFailedCost (objective.hpp), worse than any fall; the run goes on and
 //   the report lists the first failure messages. `tuner simulate` exits 3 on a failed episode.
 // - update(): an exception marks the episode failed at that time ("at t = ... s: <message>");
