@@ -191,6 +191,8 @@ TEST_F(Refusal, AnotherToolVersionOrFormat) {
 
 TEST_F(Refusal, AnotherPluginVersion) {
   auto other = lines;
+  // Plugins are the same by kind, name and versions, not by path (a moved build still resumes).
+  EXPECT_FALSE(lines[0]["run"]["plugins"][0].contains("path"));
   other[0]["run"]["plugins"][0]["version"] = "9.9.9";
   expect_refused(other, "", "is from another run: plugins");
 }

@@ -264,8 +264,10 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
         (p.info().kind == PluginKind::optimizer && p.info().name == s.optimizer_name))
       plugins.push_back(plugin_json(p.info()));
   // What makes two runs the same run: a checkpoint of another one is refused.
+  // (Plugins by kind, name and versions, not by path: a moved build or an install still resumes.)
   json identity{{"config", config}, {"scenarios", scenarios}, {"plugins", plugins}};
   identity["config"].erase("time-limit");
+  for (json& p : identity["plugins"]) p.erase("path");
 
   TuningCallbacks callbacks;
   std::optional<CheckpointWriter> checkpoint_writer;
