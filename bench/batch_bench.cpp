@@ -11,10 +11,7 @@ namespace tuner::bench {
 namespace {
 
 void BM_Batch(benchmark::State& state, const std::string& controller) {
-  if (!has_controller(controller)) {
-    state.SkipWithError(("controller plugin '" + controller + "' is not built").c_str());
-    return;
-  }
+  if (skip_unless_built(state, controller)) return;
   const int threads = static_cast<int>(state.range(0));
   const StepProblem step = make_step_problem(controller);
   const EvaluationProblem& problem = step.problem.evaluation;
@@ -45,10 +42,7 @@ void BM_Batch(benchmark::State& state, const std::string& controller) {
 // at once on 2, repeated; the median of the per-pair ratios t1 / t2 is the speedup, half of it the
 // parallel efficiency on 2 cores.
 void BM_Batch30Speedup(benchmark::State& state, const std::string& controller) {
-  if (!has_controller(controller)) {
-    state.SkipWithError(("controller plugin '" + controller + "' is not built").c_str());
-    return;
-  }
+  if (skip_unless_built(state, controller)) return;
   const StepProblem step = make_step_problem(controller);
   const EvaluationProblem& problem = step.problem.evaluation;
   const Batch candidates = swarm_near(step.default_gains, kSwarmSize);
@@ -70,10 +64,8 @@ void BM_Batch30Speedup(benchmark::State& state, const std::string& controller) {
 
 const bool registered = [] {
   for (const std::string& c : {std::string("ismc"), std::string("lqr")})
-    benchmark::RegisterBenchmark(("BM_Batch30Speedup/" + c).c_str(), BM_Batch30Speedup, c)
-        ->Iterations(1)
-        ->UseRealTime()
-        ->Unit(benchmark::kSecond);
+    run_once(
+        benchmark::RegisterBenchmark(("BM_Batch30Speedup/" + c).c_str(), BM_Batch30Speedup, c));
   for (const std::string& c : {std::string("ismc"), std::string("lqr")})
     benchmark::RegisterBenchmark(("BM_Batch30/" + c).c_str(), BM_Batch, c)
         ->ArgName("threads")

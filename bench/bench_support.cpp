@@ -28,6 +28,16 @@ bool has_controller(const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 
+bool skip_unless_built(benchmark::State& state, const std::string& controller) {
+  if (has_controller(controller)) return false;
+  state.SkipWithError(("controller plugin '" + controller + "' is not built").c_str());
+  return true;
+}
+
+benchmark::internal::Benchmark* run_once(benchmark::internal::Benchmark* b) {
+  return b->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
+}
+
 StepProblem make_step_problem(const std::string& controller) {
   app::ProblemSpec spec;
   spec.plant = "twsb";

@@ -34,6 +34,12 @@ const PluginRegistry& registry();
 // True if the registry has a controller of that name (the ISMC plugins may be missing).
 bool has_controller(const std::string& name);
 
+// Marks the benchmark skipped, with the reason, and returns true if `controller` is not built.
+bool skip_unless_built(benchmark::State& state, const std::string& controller);
+
+// A benchmark that is one whole measured run (a tuning, a set of pairs): once, wall time, in s.
+benchmark::internal::Benchmark* run_once(benchmark::internal::Benchmark* b);
+
 // The 1 m step of the paper (10 s, dt = 1 ms) with `controller` on the nominal twsb, built like
 // `tuner --controller NAME`; its search box is the controller's default one.
 struct StepProblem {

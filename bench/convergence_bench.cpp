@@ -12,10 +12,7 @@ namespace {
 
 void BM_Convergence(benchmark::State& state, const std::string& optimizer_name,
                     const std::string& controller) {
-  if (!has_controller(controller)) {
-    state.SkipWithError(("controller plugin '" + controller + "' is not built").c_str());
-    return;
-  }
+  if (skip_unless_built(state, controller)) return;
   const StepProblem step = make_step_problem(controller);
   const std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(settings().convergence_threads);
   std::vector<Curve> curves;
@@ -41,10 +38,8 @@ void BM_Convergence(benchmark::State& state, const std::string& optimizer_name,
 const bool registered = [] {
   for (const std::string& c : tuned_controllers())
     for (const std::string& o : our_optimizers())
-      benchmark::RegisterBenchmark(("BM_Convergence/" + c + "/" + o).c_str(), BM_Convergence, o, c)
-          ->Iterations(1)
-          ->UseRealTime()
-          ->Unit(benchmark::kSecond);
+      run_once(benchmark::RegisterBenchmark(("BM_Convergence/" + c + "/" + o).c_str(),
+                                            BM_Convergence, o, c));
   return true;
 }();
 

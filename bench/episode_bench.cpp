@@ -10,10 +10,7 @@ namespace tuner::bench {
 namespace {
 
 void BM_Episode(benchmark::State& state, const std::string& controller) {
-  if (!has_controller(controller)) {
-    state.SkipWithError(("controller plugin '" + controller + "' is not built").c_str());
-    return;
-  }
+  if (skip_unless_built(state, controller)) return;
   const StepProblem step = make_step_problem(controller);
   const EvaluationProblem& problem = step.problem.evaluation;
   const ScenarioCase& step_case = problem.cases.front();

@@ -88,10 +88,8 @@ void BM_OptimizerOverhead(benchmark::State& state, const std::string& optimizer_
 
 const bool registered = [] {
   for (const std::string& o : our_optimizers())
-    benchmark::RegisterBenchmark(("BM_OptimizerOverhead/" + o).c_str(), BM_OptimizerOverhead, o)
-        ->Iterations(1)
-        ->UseRealTime()
-        ->Unit(benchmark::kSecond);
+    run_once(benchmark::RegisterBenchmark(("BM_OptimizerOverhead/" + o).c_str(),
+                                          BM_OptimizerOverhead, o));
   return true;
 }();
 

@@ -43,10 +43,7 @@ pagmo::algorithm make_algorithm(const std::string& name, unsigned seed) {
 
 void BM_Pagmo(benchmark::State& state, const std::string& algorithm_name,
               const std::string& controller) {
-  if (!has_controller(controller)) {
-    state.SkipWithError(("controller plugin '" + controller + "' is not built").c_str());
-    return;
-  }
+  if (skip_unless_built(state, controller)) return;
   const StepProblem step = make_step_problem(controller);
   const auto shared = std::make_shared<const EvaluationProblem>(step.problem.evaluation);
   const auto steps = std::make_shared<std::atomic<std::size_t>>(0);
@@ -105,10 +102,7 @@ PagmoBatch make_pagmo_batch(const StepProblem& step) {
 }
 
 void BM_PagmoThreadBfe30(benchmark::State& state, const std::string& controller) {
-  if (!has_controller(controller)) {
-    state.SkipWithError(("controller plugin '" + controller + "' is not built").c_str());
-    return;
-  }
+  if (skip_unless_built(state, controller)) return;
   const int threads = static_cast<int>(state.range(0));
   const StepProblem step = make_step_problem(controller);
   const PagmoBatch batch = make_pagmo_batch(step);
@@ -134,10 +128,7 @@ void BM_PagmoThreadBfe30(benchmark::State& state, const std::string& controller)
 // repeated: the median of the per-pair ratios (tuner / pagmo) of wall time per batch, that is per
 // evaluation, unskewed by the machine's load changing during the run.
 void BM_TunerVsThreadBfe30(benchmark::State& state, const std::string& controller) {
-  if (!has_controller(controller)) {
-    state.SkipWithError(("controller plugin '" + controller + "' is not built").c_str());
-    return;
-  }
+  if (skip_unless_built(state, controller)) return;
   const int threads = settings().convergence_threads;
   const StepProblem step = make_step_problem(controller);
   const PagmoBatch batch = make_pagmo_batch(step);
@@ -171,10 +162,8 @@ void BM_TunerVsThreadBfe30(benchmark::State& state, const std::string& controlle
 
 const bool registered = [] {
   for (const std::string c : {"ismc", "lqr"})
-    benchmark::RegisterBenchmark(("BM_TunerVsThreadBfe30/" + c).c_str(), BM_TunerVsThreadBfe30, c)
-        ->Iterations(1)
-        ->UseRealTime()
-        ->Unit(benchmark::kSecond);
+    run_once(benchmark::RegisterBenchmark(("BM_TunerVsThreadBfe30/" + c).c_str(),
+                                          BM_TunerVsThreadBfe30, c));
   for (const std::string c : {"ismc", "lqr"})
     benchmark::RegisterBenchmark(("BM_PagmoThreadBfe30/" + c).c_str(), BM_PagmoThreadBfe30, c)
         ->ArgName("threads")
@@ -184,10 +173,7 @@ const bool registered = [] {
         ->Unit(benchmark::kMillisecond);
   for (const std::string& c : tuned_controllers())
     for (const std::string a : {"pso_gen", "sade", "cmaes"})
-      benchmark::RegisterBenchmark(("BM_Pagmo/" + c + "/" + a).c_str(), BM_Pagmo, a, c)
-          ->Iterations(1)
-          ->UseRealTime()
-          ->Unit(benchmark::kSecond);
+      run_once(benchmark::RegisterBenchmark(("BM_Pagmo/" + c + "/" + a).c_str(), BM_Pagmo, a, c));
   return true;
 }();
 

@@ -33,10 +33,7 @@ void BM_PlantCall(benchmark::State& state, const std::string& what) {
 }
 
 void BM_ControllerUpdate(benchmark::State& state, const std::string& controller) {
-  if (!has_controller(controller)) {
-    state.SkipWithError(("controller plugin '" + controller + "' is not built").c_str());
-    return;
-  }
+  if (skip_unless_built(state, controller)) return;
   const StepProblem step = make_step_problem(controller);
   const EvaluationProblem& problem = step.problem.evaluation;
   const ScenarioCase& c = problem.cases.front();
