@@ -9,14 +9,7 @@ namespace {
 using nlohmann::json;
 using testing::TunerFolder;
 
-// The reproducible part of a report: everything but wall-clock times.
-json reproducible(json report) {
-  for (auto& h : report["history"]) h.erase("wall_s");
-  return json{{"history", report["history"]},
-              {"result", report["result"]},
-              {"evaluations", report["evaluations"]},
-              {"config", report["config"]}};
-}
+using testing::reproducible;
 
 class EachOptimizer : public ::testing::TestWithParam<const char*> {};
 
@@ -131,8 +124,9 @@ TEST(Tune, ReportCarriesEveryScenariosMetricsAndTrajectory) {
 
 TEST(Simulate, TheCsvHasOneRowPerStepFromZeroToTheDuration) {
   const TunerFolder dir;
-  const auto r = dir.run("simulate --controller state-feedback --gains=-32,-40,-258,-32 "
-                         "--duration 2 --dt 0.01 --trajectory t.csv --summary s.json");
+  const auto r = dir.run(
+      "simulate --controller state-feedback --gains=-32,-40,-258,-32 "
+      "--duration 2 --dt 0.01 --trajectory t.csv --summary s.json");
   ASSERT_EQ(r.status, 0) << r.err;
   std::istringstream csv(dir.read("t.csv"));
   std::string header, line, first, last;

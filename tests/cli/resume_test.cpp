@@ -14,16 +14,8 @@ namespace tuner {
 namespace {
 
 using nlohmann::json;
+using testing::reproducible;
 using testing::TunerFolder;
-
-// What a stopped-and-resumed run must share with an uninterrupted one: all but wall-clock times.
-json search_of(json report) {
-  for (auto& h : report["history"]) h.erase("wall_s");
-  return json{{"history", report["history"]},
-              {"best", report["result"]["best"]},
-              {"metrics", report["result"]["metrics"]},
-              {"evaluations", report["evaluations"]}};
-}
 
 // A checkpoint journal's lines, and back.
 std::vector<json> journal_lines(const std::string& text) {
@@ -91,7 +83,7 @@ TEST_P(ResumeEachOptimizer, RunStoppedByItsTimeLimitAndResumedEqualsAnUninterrup
   const json full = dir.json("full.json"), res = dir.json("resumed.json");
   EXPECT_EQ(res["status"], "completed");
   EXPECT_EQ(res["history"].size(), 13u);
-  EXPECT_EQ(search_of(res).dump(), search_of(full).dump()) << GetParam();
+  EXPECT_EQ(reproducible(res).dump(), reproducible(full).dump()) << GetParam();
   // The config is the original one (the session's time limit is not carried over).
   EXPECT_EQ(res["config"], full["config"]);
   // The checkpoint kept being written: at the end it holds the whole run.
@@ -117,7 +109,7 @@ TEST(Interrupt, SigintFinishesTheBatchWritesAnInterruptedReportAndResumesToTheSa
   ASSERT_EQ(resumed.status, 0) << resumed.err;
   ASSERT_EQ(dir.run(kLongRun + " --report full.json").status, 0);
   const json full = dir.json("full.json"), res = dir.json("resumed.json");
-  EXPECT_EQ(search_of(res).dump(), search_of(full).dump());
+  EXPECT_EQ(reproducible(res).dump(), reproducible(full).dump());
   EXPECT_GE(part["result"]["best"]["cost"].get<double>(),
             full["result"]["best"]["cost"].get<double>());
 }
@@ -233,7 +225,7 @@ TEST_F(Refusal, ACheckpointWithNoCompletedIterationStartsTheRunOver) {
                     "--seed 2 --quiet --report full.json")
                 .status,
             0);
-  EXPECT_EQ(search_of(dir.json("out.json")).dump(), search_of(dir.json("full.json")).dump());
+  EXPECT_EQ(reproducible(dir.json("out.json")).dump(), reproducible(dir.json("full.json")).dump());
 }
 
 TEST_F(Refusal, ResumeWithAConfigFile) {

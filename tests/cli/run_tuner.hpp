@@ -1,16 +1,15 @@
 #pragma once
 // Runs the built tuner binary in a fresh folder and captures its exit status and output.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-#include <unistd.h>
-
-#include <nlohmann/json.hpp>
 
 namespace tuner::testing {
 
@@ -66,5 +65,15 @@ class TunerFolder {
  private:
   std::filesystem::path dir_;
 };
+
+// The reproducible part of a report: everything but wall-clock times (what two runs of the same
+// configuration and seed share at any thread count, and a resumed run with an uninterrupted one).
+inline nlohmann::json reproducible(nlohmann::json report) {
+  for (auto& h : report["history"]) h.erase("wall_s");
+  return nlohmann::json{{"history", report["history"]},
+                        {"result", report["result"]},
+                        {"evaluations", report["evaluations"]},
+                        {"config", report["config"]}};
+}
 
 }  // namespace tuner::testing
