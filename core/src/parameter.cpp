@@ -8,6 +8,10 @@
 
 namespace tuner {
 
+const char* to_string(ParameterScale scale) {
+  return scale == ParameterScale::log ? "log" : "linear";
+}
+
 std::optional<std::size_t> find_parameter(const ParameterList& params, const std::string& name) {
   for (std::size_t i = 0; i < params.size(); ++i)
     if (params[i].name == name) return i;

@@ -31,6 +31,20 @@ void sample_uniform(const Box& box, Rng& rng, std::span<double> position) {
     position[j] = rng.uniform(box.lower[j], box.upper[j]);
 }
 
+void initial_population(const Box& box, const Batch& initial, Rng& rng, Batch& population) {
+  if (initial.size() > population.size() || (initial.size() > 0 && initial.dim() != box.dim()))
+    throw RunError("the warm start holds " + std::to_string(initial.size()) + " candidates of " +
+                   std::to_string(initial.dim()) + " values for a population of " +
+                   std::to_string(population.size()) + " in " + std::to_string(box.dim()) +
+                   " dimensions");
+  for (std::size_t i = 0; i < population.size(); ++i) {
+    if (i < initial.size())
+      std::copy_n(initial.row(i).begin(), box.dim(), population.row(i).begin());
+    else
+      sample_uniform(box, rng, population.row(i));
+  }
+}
+
 bool clamp_to_box(const Box& box, std::span<double> position) {
   bool clamped = false;
   for (std::size_t j = 0; j < position.size(); ++j) {

@@ -60,11 +60,22 @@ class Batch {
 };
 
 struct OptimizerSetup {
+  // The search box. Log-scale parameters (parameter.hpp) appear here as log10 of their value:
+  // an optimizer never needs to know which dimensions they are.
   Box box;
   std::size_t population = 0;  // candidates per batch (particles, nests)
   std::size_t iterations = 0;  // T of the schedules: iteration t runs 1..T
   std::uint64_t seed = 0;
   std::vector<double> options;  // the factory's parameters(), in order
+  // Warm start: candidates the optimizer must put, in this order, as the first rows of its first
+  // batch (the controller's default gains, --initial, --initial-from), in the same coordinates as
+  // the box. Each row has the box's dimension and lies inside it; there are at most `population`
+  // rows, and none when the run asked for no warm start. The rest of the first batch is the
+  // optimizer's own choice. swarm::initial_population (swarm/bounds.hpp) does this for a
+  // population drawn uniformly. An optimizer whose first batch is smaller than the population
+  // (a single point, a model-based start) must still evaluate every row here before anything
+  // else, so that a run's best is never worse than its starting candidates.
+  Batch initial;
 };
 
 class Optimizer {

@@ -8,6 +8,14 @@
 
 namespace tuner {
 
+// How an optimizer searches a tuned parameter. A log parameter (its box must be positive) is
+// searched as log10 of its value through one transform in core, so every optimizer, bundled or a
+// user's, spends as much effort on [1, 10] as on [1000, 10000]; gains are still reported in
+// natural units. For plant parameters and optimizer options the scale is informative only.
+enum class ParameterScale { linear, log };
+
+const char* to_string(ParameterScale scale);
+
 struct ParameterSpec {
   std::string name;
   double default_value = 0.0;
@@ -15,8 +23,9 @@ struct ParameterSpec {
   // For plants: the range of values the plant accepts (a value outside is refused).
   double lower = 0.0;
   double upper = 0.0;
-  std::string unit;         // "" for dimensionless
-  std::string description;  // one line
+  std::string unit;                               // "" for dimensionless
+  std::string description;                        // one line
+  ParameterScale scale = ParameterScale::linear;  // last, so {name, ..., description} still works
 };
 
 using ParameterList = std::vector<ParameterSpec>;

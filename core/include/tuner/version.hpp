@@ -19,7 +19,7 @@
 
 namespace tuner {
 
-inline constexpr std::uint32_t kApiVersion = 1;
+inline constexpr std::uint32_t kApiVersion = 2;
 inline constexpr const char* kToolVersion = "0.1.0";
 
 }  // namespace tuner

@@ -22,6 +22,11 @@ double width(const Box& box, std::size_t dimension);
 // Every component uniform in [lower, upper).
 void sample_uniform(const Box& box, Rng& rng, std::span<double> position);
 
+// The first population of a population-based optimizer: row i < initial.size() is initial's row
+// i (the warm start of OptimizerSetup), every later row uniform in the box, drawn in row order.
+// `population` keeps its size; initial must have at most as many rows, of the box's dimension.
+void initial_population(const Box& box, const Batch& initial, Rng& rng, Batch& population);
+
 // Clamps `position` into the box. Returns true if any component was clamped.
 bool clamp_to_box(const Box& box, std::span<double> position);
 
