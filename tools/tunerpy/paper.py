@@ -1,4 +1,4 @@
-"""The numbers Karam & Mjeed 2018 print, as DESIGN.md section 7 reads them.
+"""The numbers Karam & Mjeed 2018 print, as this project reads them (docs/reproduction.md).
 
 Table 5's row labels are swapped in print (its "MISMC" row has ISMC's l values and the larger
 ISE); here each row is filed under the controller it describes. The paper gives one l for the
@@ -33,3 +33,13 @@ TABLE_NAME = {"mpso": "Table 4 (MPSO)", "mcs": "Table 5 (MCS)"}
 
 # The paper prints no boundary layer; 0.05 is the one docs/controllers.md uses for its gains.
 PAPER_PHI = 0.05
+
+# The paper gives no search boxes. Its reproduction here searched the boxes that were the
+# plugins' defaults when it was first run (docs/reproduction.md), uniformly in natural units from
+# a uniform first swarm: tools/reproduce passes them explicitly, so that later default boxes, log
+# scales and the warm start do not change the paper's set-up.
+_SMC_BOX = {"lambda_x": (0.1, 5.0), "lambda_theta": (0.1, 5.0), "k_x": (-50.0, 50.0),
+            "k_theta": (-50.0, 50.0), "l1_x": (-10.0, 10.0), "l2_x": (-10.0, 10.0),
+            "l1_theta": (-10.0, 10.0), "l2_theta": (-10.0, 10.0), "phi": (0.005, 1.0)}
+BOXES = {"ismc": dict(_SMC_BOX),
+         "mismc": dict(_SMC_BOX, gamma=(0.0, 1e-3), weight_limit=(1.0, 100.0))}
