@@ -11,6 +11,7 @@ endif()
 
 option(TUNER_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TUNER_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+# TUNER_WITH_PYTHON (AUTO, ON, OFF): the Python module, cmake/TunerPython.cmake.
 
 include(GNUInstallDirs)
 
@@ -32,11 +33,15 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 include(cmake/TunerPlugin.cmake)
+include(cmake/TunerPython.cmake)
 
 add_subdirectory(core)
 add_subdirectory(plugins)
 add_subdirectory(optimizers)
 add_subdirectory(tools)
+if(TUNER_PYTHON_MODULE)
+  add_subdirectory(python)
+endif()
 include(cmake/TunerPackage.cmake)
 
 if(TUNER_BUILD_TESTS)

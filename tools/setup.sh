@@ -9,6 +9,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev
   libbenchmark-dev libgtest-dev
   libpagmo-dev python3 python3-scipy python3-matplotlib
+  pybind11-dev python3-dev python3-numpy python3-pytest
   clang-14 libclang-rt-14-dev
 )
 

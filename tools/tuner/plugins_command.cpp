@@ -25,7 +25,10 @@ ParameterList plugin_parameters(const LoadedPlugin& plugin, std::string* extra) 
 
 }  // namespace
 
-int run_plugins(std::vector<std::string> args) {
+namespace {
+
+// With `listing`, the JSON listing goes there (as with --json) instead of stdout.
+int plugins(std::vector<std::string> args, nlohmann::json* listing) {
   CLI::App app{"List the plugins the engine finds, with their parameters.", "tuner plugins"};
   Request request;
   request.add_list(app, "plugin-dir", "also load plugins from DIR (searched first)");
@@ -34,7 +37,7 @@ int run_plugins(std::vector<std::string> args) {
   request.take_command_line();
   const PluginRegistry registry = make_registry(request);
 
-  if (request.flag("json")) {
+  if (listing || request.flag("json")) {
     nlohmann::json list = nlohmann::json::array();
     for (const auto& p : registry.plugins()) {
       nlohmann::json j = plugin_json(p.info());
@@ -48,7 +51,11 @@ int run_plugins(std::vector<std::string> args) {
       list.push_back(j);
     }
     nlohmann::json warnings = registry.warnings();
-    write_json(std::cout, {{"plugins", list}, {"warnings", warnings}});
+    nlohmann::json doc{{"plugins", list}, {"warnings", warnings}};
+    if (listing)
+      *listing = std::move(doc);
+    else
+      write_json(std::cout, doc);
     return 0;
   }
   print_registry_warnings(registry);
@@ -71,12 +78,20 @@ int run_plugins(std::vector<std::string> args) {
       const char* range_label = kind == PluginKind::controller ? "search" : "range";
       for (const auto& q : params)
         std::cout << "    " << std::left << std::setw(14) << q.name << std::setw(10)
-                  << format_number(q.default_value) << range_label << " ["
-                  << format_number(q.lower) << ", " << format_number(q.upper) << "] "
-                  << (q.unit.empty() ? "" : q.unit + "  ") << q.description << '\n';
+                  << format_number(q.default_value) << range_label << " [" << format_number(q.lower)
+                  << ", " << format_number(q.upper) << "] " << (q.unit.empty() ? "" : q.unit + "  ")
+                  << q.description << '\n';
     }
   }
   return 0;
+}
+
+}  // namespace
+
+int run_plugins(std::vector<std::string> args) { return plugins(std::move(args), nullptr); }
+
+int run_plugins(std::vector<std::string> args, nlohmann::json& listing) {
+  return plugins(std::move(args), &listing);
 }
 
 }  // namespace tuner::app

@@ -122,19 +122,40 @@ json TrajectoryRecorder::to_json() const {
     e_x.push_back(number_or_null(r.x_ref - r.s[kX]));
     force.push_back(r.force);
   }
-  return json{{"t", t},         {"x", x},         {"x_dot", x_dot},
-              {"theta", theta}, {"theta_dot", theta_dot}, {"u", u},
-              {"x_ref", x_ref}, {"e_x", e_x},     {"force", force}};
+  return json{
+      {"t", t}, {"x", x},         {"x_dot", x_dot}, {"theta", theta}, {"theta_dot", theta_dot},
+      {"u", u}, {"x_ref", x_ref}, {"e_x", e_x},     {"force", force}};
+}
+
+std::vector<std::pair<std::string, std::vector<double>>> TrajectoryRecorder::columns() const {
+  std::vector<std::pair<std::string, std::vector<double>>> out;
+  const auto column = [&](const char* name, auto value) {
+    std::vector<double> v;
+    v.reserve(rows_.size());
+    for (const Row& r : rows_) v.push_back(value(r));
+    out.emplace_back(name, std::move(v));
+  };
+  column("t", [](const Row& r) { return r.t; });
+  column("x", [](const Row& r) { return r.s[kX]; });
+  column("x_dot", [](const Row& r) { return r.s[kXDot]; });
+  column("theta", [](const Row& r) { return r.s[kTheta]; });
+  column("theta_dot", [](const Row& r) { return r.s[kThetaDot]; });
+  column("u", [](const Row& r) { return r.u; });
+  column("x_ref", [](const Row& r) { return r.x_ref; });
+  column("e_x", [](const Row& r) { return r.x_ref - r.s[kX]; });
+  column("x_ref_dot", [](const Row& r) { return r.x_ref_dot; });
+  column("force", [](const Row& r) { return r.force; });
+  return out;
 }
 
 void TrajectoryRecorder::write_csv(std::ostream& out) const {
-  out << "t,x,x_dot,theta,theta_dot,u,x_ref,e_x,x_ref_dot,force\n";
-  for (const Row& r : rows_) {
-    out << format_exact(r.t) << ',' << format_exact(r.s[kX]) << ',' << format_exact(r.s[kXDot])
-        << ',' << format_exact(r.s[kTheta]) << ',' << format_exact(r.s[kThetaDot]) << ','
-        << format_exact(r.u) << ',' << format_exact(r.x_ref) << ','
-        << format_exact(r.x_ref - r.s[kX]) << ',' << format_exact(r.x_ref_dot) << ','
-        << format_exact(r.force) << '\n';
+  const auto cols = columns();
+  for (std::size_t j = 0; j < cols.size(); ++j) out << (j ? "," : "") << cols[j].first;
+  out << '\n';
+  for (std::size_t i = 0; i < rows_.size(); ++i) {
+    for (std::size_t j = 0; j < cols.size(); ++j)
+      out << (j ? "," : "") << format_exact(cols[j].second[i]);
+    out << '\n';
   }
 }
 

@@ -2,6 +2,8 @@
 // JSON pieces shared by the tuning report and the simulation summary (docs/report.md).
 #include <cstddef>
 #include <ostream>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -29,6 +31,8 @@ class TrajectoryRecorder final : public TrajectorySink {
               double force) override;
   void finish();  // appends the last sample if the stride skipped it
   nlohmann::json to_json() const;
+  // The CSV's columns, by name, in the CSV's order.
+  std::vector<std::pair<std::string, std::vector<double>>> columns() const;
   void write_csv(std::ostream& out) const;
 
  private:

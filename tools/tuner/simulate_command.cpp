@@ -12,8 +12,12 @@
 
 namespace tuner::app {
 
-int run_simulate(std::vector<std::string> args) {
-  CLI::App app{"Simulate one closed-loop episode of a controller with given gains.", "tuner simulate"};
+namespace {
+
+// With `capture`, the outputs go there instead of the files and stdout.
+int simulate(std::vector<std::string> args, SimulateCapture* capture) {
+  CLI::App app{"Simulate one closed-loop episode of a controller with given gains.",
+               "tuner simulate"};
   app.footer(
       "Examples:\n"
       "  tuner simulate                                  # LQR on the 1 m step, defaults\n"
@@ -48,16 +52,19 @@ int run_simulate(std::vector<std::string> args) {
   }
 
   // Open both outputs before running, so a bad path fails before any work and leaves nothing.
-  AtomicFile csv(request.text("trajectory", "tuner-trajectory.csv"), "trajectory");
-  AtomicFile summary(request.text("summary", "tuner-summary.json"), "summary");
+  std::optional<AtomicFile> csv, summary;
+  if (!capture) {
+    csv.emplace(request.text("trajectory", "tuner-trajectory.csv"), "trajectory");
+    summary.emplace(request.text("summary", "tuner-summary.json"), "summary");
+  }
   // Only once the input is known good: a refused run prints its one error line and nothing else.
   print_registry_warnings(registry);
 
   const ScenarioCase& scenario_case = problem.evaluation.cases.front();
   TrajectoryRecorder recorder;
-  const EpisodeResult result = evaluate_episode(problem.evaluation, gains, scenario_case, &recorder);
+  const EpisodeResult result =
+      evaluate_episode(problem.evaluation, gains, scenario_case, &recorder);
   recorder.finish();
-  recorder.write_csv(csv.stream());
 
   nlohmann::json doc{
       {"schema_version", kReportSchemaVersion},
@@ -69,9 +76,17 @@ int run_simulate(std::vector<std::string> args) {
       {"scenario", scenario_json(scenario_case.scenario)},
       {"episode", episode_json(result)},
   };
-  write_json(summary.stream(), doc);
-  csv.commit();
-  summary.commit();
+  const std::string failure = "the episode failed: " + result.message;
+  if (capture) {
+    capture->summary = std::move(doc);
+    capture->trajectory = recorder.columns();
+    if (result.status == EpisodeStatus::failed) throw RunError(failure);
+    return 0;
+  }
+  recorder.write_csv(csv->stream());
+  write_json(summary->stream(), doc);
+  csv->commit();
+  summary->commit();
 
   const EpisodeMetrics& m = result.metrics;
   std::cout << std::setprecision(6) << spec.controller << " on " << scenario_case.scenario.name
@@ -80,12 +95,20 @@ int run_simulate(std::vector<std::string> args) {
             << "  ISE " << m.ise << " m^2 s, IAE " << m.iae << " m s, max |theta| "
             << m.max_abs_theta << " rad, max |Va| " << m.max_abs_u << " V";
   if (m.settling_time) std::cout << ", settling " << *m.settling_time << " s";
-  std::cout << "\n  wrote " << csv.target().string() << " and " << summary.target().string()
+  std::cout << "\n  wrote " << csv->target().string() << " and " << summary->target().string()
             << '\n';
   if (result.status != EpisodeStatus::failed) return 0;
   // The files hold the episode up to the fault; stderr says why it stopped.
-  std::cerr << "tuner: the episode failed: " << result.message << '\n';
+  std::cerr << "tuner: " << failure << '\n';
   return 3;
+}
+
+}  // namespace
+
+int run_simulate(std::vector<std::string> args) { return simulate(std::move(args), nullptr); }
+
+int run_simulate(std::vector<std::string> args, SimulateCapture& capture) {
+  return simulate(std::move(args), &capture);
 }
 
 }  // namespace tuner::app

@@ -173,9 +173,22 @@ json config_json(const TuneSetup& s, const ParameterList& controller_params,
   return c;
 }
 
+json history_entry_json(const HistoryEntry& h) {
+  return {{"iteration", h.iteration}, {"evaluations", h.evaluations},
+          {"best_cost", h.best_cost}, {"iteration_best_cost", h.iteration_best},
+          {"mean_cost", h.mean_cost}, {"fallen", h.fallen},
+          {"wall_s", h.wall_s}};
+}
+
 }  // namespace
 
 int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
+  TuneHooks hooks;
+  hooks.stop = stop;
+  return run_tune(std::move(args), hooks);
+}
+
+int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   CLI::App app{"Tune a controller's gains with an optimizer; write a JSON report.", "tuner"};
   app.footer(
       "Commands:\n"
@@ -213,6 +226,10 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
 
   const PluginRegistry registry = make_registry(request);
   Problem problem = build_problem(registry, s.spec);
+  if (hooks.problem_only) {
+    hooks.problem_only(problem, s.threads);
+    return 0;
+  }
   const auto optimizer_factory = registry.optimizer(s.optimizer_name);
   const ParameterList controller_params = problem.controller_factory->parameters();
   const GainLayout layout(controller_params, s.bounds, s.fixed);
@@ -244,7 +261,8 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
   const json config = config_json(s, controller_params, layout, option_params, setup.options,
                                   setup.population, setup.iterations);
 
-  AtomicFile report(s.report_path, "report");  // fails now, before any work, if unwritable
+  std::optional<AtomicFile> report;  // opened now, so an unwritable one fails before any work
+  if (!hooks.report || request.scalar("report")) report.emplace(s.report_path, "report");
   // Only now: a run refused above prints its one error line and no warnings.
   print_registry_warnings(registry);
   std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(s.threads);
@@ -275,21 +293,22 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
     check_same_run(*checkpoint, identity);
     replay(*optimizer, *checkpoint);
   }
-  if (!s.checkpoint_path.empty()) {
+  if (!s.checkpoint_path.empty())
     checkpoint_writer.emplace(s.checkpoint_path, identity, checkpoint ? &*checkpoint : nullptr);
-    callbacks.on_batch = [&](const Batch& b, std::span<const double> costs) {
-      checkpoint_writer->record(b, costs);
-    };
-  }
+  callbacks.on_batch = [&](const Batch& b, std::span<const double> costs) {
+    if (checkpoint_writer) checkpoint_writer->record(b, costs);
+    if (hooks.on_batch) hooks.on_batch();
+  };
   const TuningResult* resumed_state =
       checkpoint && !checkpoint->state.history.empty() ? &checkpoint->state : nullptr;
   ProgressLine progress(s.quiet, setup.iterations, planned, problem.evaluation.cases.size());
   callbacks.on_iteration = [&](const HistoryEntry& h, const TuningResult& state) {
     progress.update(h);
     if (checkpoint_writer) checkpoint_writer->write(state);
+    if (hooks.on_iteration) hooks.on_iteration(history_entry_json(h));
   };
-  const TuningResult result =
-      tune(*optimizer, *evaluator, problem.evaluation, budget, callbacks, stop, resumed_state);
+  const TuningResult result = tune(*optimizer, *evaluator, problem.evaluation, budget, callbacks,
+                                   hooks.stop, resumed_state);
   progress.finish();
 
   // The best candidate again, per scenario, for its metrics and time responses.
@@ -308,14 +327,7 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
   }
 
   json history = json::array();
-  for (const HistoryEntry& h : result.history)
-    history.push_back({{"iteration", h.iteration},
-                       {"evaluations", h.evaluations},
-                       {"best_cost", h.best_cost},
-                       {"iteration_best_cost", h.iteration_best},
-                       {"mean_cost", h.mean_cost},
-                       {"fallen", h.fallen},
-                       {"wall_s", h.wall_s}});
+  for (const HistoryEntry& h : result.history) history.push_back(history_entry_json(h));
   const double wall = result.wall_s > 0.0 ? result.wall_s : 1e-9;
   json doc{
       {"schema_version", kReportSchemaVersion},
@@ -346,8 +358,15 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
         {"episodes_per_s", static_cast<double>(result.episodes) / wall},
         {"steps_per_s", static_cast<double>(result.steps) / wall}}},
   };
-  write_json(report.stream(), doc);
-  report.commit();
+  if (report) {
+    write_json(report->stream(), doc);
+    report->commit();
+  }
+  const int status = result.status == TuningStatus::interrupted ? 130 : 0;
+  if (hooks.report) {
+    *hooks.report = std::move(doc);
+    return status;
+  }
 
   std::cout << s.optimizer_name << " on " << s.spec.controller << ": " << to_string(result.status)
             << " after " << result.history.size() - (result.history.empty() ? 0 : 1)
@@ -362,10 +381,10 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
               << m["ise"].get<double>() << ", max |theta| " << m["max_abs_theta"].get<double>()
               << " rad\n";
   }
-  std::cout << "  report: " << report.target().string() << '\n';
+  std::cout << "  report: " << report->target().string() << '\n';
   if (any_fell)
     std::cout << "  warning: the best gains do not keep the robot up in every scenario\n";
-  return result.status == TuningStatus::interrupted ? 130 : 0;
+  return status;
 }
 
 }  // namespace tuner::app

@@ -1,0 +1,195 @@
+// tuner._engine: the tuner command's own code run inside Python. The tuner package (tuner/) turns
+// keywords into the command's arguments, so parsing, defaults and validation are the command's.
+// UsageError becomes ValueError and RunError RuntimeError, with the command's message.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+
+#include "commands.hpp"
+#include "tuner/error.hpp"
+
+namespace py = pybind11;
+using nlohmann::json;
+
+namespace {
+
+// Through JSON text, so a value is exactly what json.load gives for the file the command writes
+// (a non-finite number is null there too).
+py::object to_python(const json& value) {
+  return py::module_::import("json").attr("loads")(value.dump());
+}
+
+// Calls into Python from the thread running the tuning loop, with the GIL held only for the call.
+// A Python exception (KeyboardInterrupt from Ctrl-C, or one the callback raises) stops the run
+// after the batch in flight; it is raised again once the run has returned.
+class TuneCalls {
+ public:
+  explicit TuneCalls(py::object callback) : callback_(std::move(callback)) {}
+
+  void between_batches() {
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) keep_error();
+  }
+
+  void after_iteration(const json& entry) {
+    if (callback_.is_none() || stop_.load()) return;
+    py::gil_scoped_acquire gil;
+    try {
+      const py::object answer = callback_(to_python(entry));
+      // None goes on; any other false value stops.
+      if (!answer.is_none() && !PyObject_IsTrue(answer.ptr())) {
+        stopped_by_callback_ = true;
+        stop_.store(true);
+      }
+    } catch (py::error_already_set& e) {
+      error_.emplace(std::move(e));
+      stop_.store(true);
+    }
+  }
+
+  const std::atomic<bool>* stop() const { return &stop_; }
+  bool stopped_by_callback() const { return stopped_by_callback_; }
+  // With the GIL held, after the run.
+  void raise_kept_error() {
+    if (error_) throw std::move(*error_);
+  }
+
+ private:
+  void keep_error() {
+    error_.emplace();  // takes the pending Python error
+    stop_.store(true);
+  }
+
+  py::object callback_;
+  std::atomic<bool> stop_{false};
+  bool stopped_by_callback_ = false;
+  std::optional<py::error_already_set> error_;
+};
+
+py::object tune(std::vector<std::string> args, py::object callback) {
+  TuneCalls calls(std::move(callback));
+  json report;
+  tuner::app::TuneHooks hooks;
+  hooks.stop = calls.stop();
+  hooks.report = &report;
+  hooks.on_batch = [&] { calls.between_batches(); };
+  hooks.on_iteration = [&](const json& entry) { calls.after_iteration(entry); };
+  {
+    py::gil_scoped_release release;
+    tuner::app::run_tune(std::move(args), hooks);
+  }
+  calls.raise_kept_error();
+  if (report.is_null()) throw tuner::RunError("the tune command wrote no report");
+  if (calls.stopped_by_callback()) report["stop_reason"] = "callback";
+  return to_python(report);
+}
+
+py::dict simulate(std::vector<std::string> args) {
+  tuner::app::SimulateCapture capture;
+  {
+    py::gil_scoped_release release;
+    tuner::app::run_simulate(std::move(args), capture);
+  }
+  py::dict columns;
+  for (const auto& [name, values] : capture.trajectory)
+    columns[py::str(name)] = py::array_t<double>(values.size(), values.data());
+  py::dict out = to_python(capture.summary);
+  out["trajectory"] = columns;
+  return out;
+}
+
+py::object plugins(std::vector<std::string> args) {
+  json listing;
+  tuner::app::run_plugins(std::move(args), listing);
+  return to_python(listing);
+}
+
+// The problem a tune command line describes, kept to evaluate many batches of full gain vectors
+// (the controller's parameters in order, as `tuner simulate --gains`) on one oneTBB arena.
+class Evaluation {
+ public:
+  explicit Evaluation(std::vector<std::string> args) {
+    tuner::app::TuneHooks hooks;
+    hooks.problem_only = [&](const tuner::app::Problem& problem, int threads) {
+      problem_ = problem.evaluation;
+      problem_.controller = problem.controller_factory;
+      controller_ = problem.controller_factory;
+      threads_ = threads;
+    };
+    py::gil_scoped_release release;
+    tuner::app::run_tune(std::move(args), hooks);
+    if (!problem_.controller) throw tuner::RunError("the tune command built no problem");
+    params_ = controller_->parameters();
+    evaluator_ = tuner::make_tbb_evaluator(threads_);
+  }
+
+  py::array_t<double> costs(
+      const py::array_t<double, py::array::c_style | py::array::forcecast>& gains) {
+    if (gains.ndim() != 2)
+      throw tuner::UsageError("gains: expected an array of shape (n, " +
+                              std::to_string(params_.size()) + "), got " +
+                              std::to_string(gains.ndim()) + " dimension(s)");
+    const auto n = static_cast<std::size_t>(gains.shape(0));
+    const auto d = static_cast<std::size_t>(gains.shape(1));
+    if (d != params_.size())
+      throw tuner::UsageError("gains: expected " + std::to_string(params_.size()) +
+                              " columns, the controller's parameters in order (" +
+                              tuner::parameter_names(params_) + "), got " + std::to_string(d));
+    tuner::Batch batch(n, d);
+    const double* data = gains.data();
+    for (std::size_t i = 0; i < n; ++i) {
+      std::copy(data + i * d, data + (i + 1) * d, batch.row(i).begin());
+      tuner::check_values(params_, batch.row(i), "gains[" + std::to_string(i) + "]");
+    }
+    tuner::BatchResult result;
+    if (n > 0) {
+      py::gil_scoped_release release;
+      const std::lock_guard<std::mutex> lock(mutex_);  // one batch at a time on the arena
+      evaluator_->evaluate_batch(problem_, batch, result);
+    }
+    return py::array_t<double>(result.costs.size(), result.costs.data());
+  }
+
+  std::vector<std::string> parameter_names() const {
+    std::vector<std::string> names;
+    for (const auto& p : params_) names.push_back(p.name);
+    return names;
+  }
+  int threads() const { return evaluator_->threads(); }
+
+ private:
+  tuner::EvaluationProblem problem_;
+  std::shared_ptr<const tuner::ControllerFactory> controller_;
+  tuner::ParameterList params_;
+  int threads_ = 0;
+  std::unique_ptr<tuner::Evaluator> evaluator_;
+  std::mutex mutex_;
+};
+
+}  // namespace
+
+PYBIND11_MODULE(_engine, m) {
+  m.doc() = "The tuner engine's commands in-process; use the tuner package, not this module.";
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const tuner::UsageError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const tuner::RunError& e) {
+      PyErr_SetString(PyExc_RuntimeError, e.what());
+    }
+  });
+  m.def("tune", &tune, py::arg("args"), py::arg("callback"));
+  m.def("simulate", &simulate, py::arg("args"));
+  m.def("plugins", &plugins, py::arg("args"));
+  py::class_<Evaluation>(m, "Evaluation")
+      .def(py::init<std::vector<std::string>>(), py::arg("args"))
+      .def("costs", &Evaluation::costs, py::arg("gains"))
+      .def_property_readonly("parameters", &Evaluation::parameter_names)
+      .def_property_readonly("threads", &Evaluation::threads);
+}
