@@ -207,5 +207,9 @@ def evaluate(gains, controller=None, scenarios=None, **problem):
 
 
 def plugins(plugin_dirs=None):
-    """The plugins the engine finds, with their parameters: ``tuner plugins --json`` as a dict."""
+    """The plugins the engine finds, with their parameters: ``tuner plugins --json`` as a dict.
+
+    plugin_dirs: folders searched before the installed plugins (each entry of "plugins" says
+    its kind, name, version, path and parameters; "warnings" lists files that were skipped).
+    """
     return _engine.plugins(_arguments(dict(plugin_dirs=plugin_dirs), lists=("plugin_dirs",)))
