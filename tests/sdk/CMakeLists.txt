@@ -20,3 +20,10 @@ foreach(example pid_controller random_search)
 endforeach()
 set_tests_properties(sdk.bundled_plugins sdk.example.pid_controller sdk.example.random_search
   PROPERTIES FIXTURES_REQUIRED tuner_sdk_prefix TIMEOUT 120)
+
+if(TUNER_PYTHON_MODULE)
+  add_test(NAME sdk.python_module COMMAND ${CMAKE_COMMAND} ${sdk_args}
+    -DSDK_PYTHON=${Python3_EXECUTABLE} -DSDK_PYTHON_DIR=${TUNER_PYTHON_INSTALL_DIR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/python_module.cmake)
+  set_tests_properties(sdk.python_module PROPERTIES FIXTURES_REQUIRED tuner_sdk_prefix TIMEOUT 120)
+endif()
