@@ -160,6 +160,11 @@ class Evaluation {
     for (const auto& p : params_) names.push_back(p.name);
     return names;
   }
+  std::vector<std::pair<double, double>> search_box() const {
+    std::vector<std::pair<double, double>> box;
+    for (const auto& p : params_) box.emplace_back(p.lower, p.upper);
+    return box;
+  }
   int threads() const { return evaluator_->threads(); }
 
  private:
@@ -191,5 +196,6 @@ PYBIND11_MODULE(_engine, m) {
       .def(py::init<std::vector<std::string>>(), py::arg("args"))
       .def("costs", &Evaluation::costs, py::arg("gains"))
       .def_property_readonly("parameters", &Evaluation::parameter_names)
+      .def_property_readonly("bounds", &Evaluation::search_box)
       .def_property_readonly("threads", &Evaluation::threads);
 }

@@ -185,6 +185,11 @@ class Evaluator:
         return self._evaluation.parameters
 
     @property
+    def bounds(self):
+        """The controller's default search box: [(lower, upper)] per parameter, in order."""
+        return self._evaluation.bounds
+
+    @property
     def threads(self):
         """The evaluator's worker threads."""
         return self._evaluation.threads
