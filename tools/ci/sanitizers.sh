@@ -30,7 +30,10 @@ configure() {
 
 run_asan() {
   echo "== sanitizers: AddressSanitizer + UndefinedBehaviorSanitizer, whole test suite"
-  configure build-asan "-fsanitize=address,undefined -fno-sanitize-recover=all"
+  # No Python module: an ASan-instrumented extension cannot load into Debian's uninstrumented
+  # python3 (the ASan runtime must come first); its C++ is tuner_app, checked through the CLI.
+  configure build-asan "-fsanitize=address,undefined -fno-sanitize-recover=all" \
+    -DTUNER_WITH_PYTHON=OFF
   cmake --build build-asan -j"$jobs"
   # The first report ends the process with a non-zero status, so its test fails. Leaks are
   # checked at exit; tools/ci/lsan.supp lists what is suppressed and why.
