@@ -10,6 +10,7 @@ set(TUNER_BENCH_SOURCES
   bench_support.cpp
   episode_bench.cpp
   step_cost_bench.cpp
+  reference_loop_bench.cpp
   batch_bench.cpp
   overhead_bench.cpp
   convergence_bench.cpp)

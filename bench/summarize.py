@@ -2,7 +2,8 @@
 """Turns one run of bench/run_benchmarks.sh into the tables of docs/benchmarks.md: reads the JSON of
 tuner_bench (--benchmark_format=json) and of bench/peers/twsb_scipy.py --json, derives what needs
 two measurements of the same run (speedup and parallel efficiency, per-evaluation ratios against
-pagmo2, per-episode ratios against Python), and says for each target of issue 6 whether it is met.
+pagmo2, per-episode ratios against Python, the engine against the plain scalar loop), and says for
+each target of issues 6 and 15 whether it is met.
 
     summarize.py --bench tuner_bench.json --peer scipy.json [--load-start "..."] [--load-end "..."]
 
@@ -128,6 +129,27 @@ def summarize(args):
                      f"{r['ise']:.6g}"])
     rep.table(["controller", "ms/episode (wall)", "ms/episode (CPU)", "Msteps/s", "episodes/s",
                "heap allocations/episode", "ISE (m^2 s)"], rows)
+
+    # The engine against a plain scalar loop of the same ISMC episode, in this one run.
+    loop = rep.get(runs, "BM_ReferenceLoop/ismc")
+    engine_vs_loop = None
+    if loop is not None and "ismc" in episode:
+        ismc = episode["ismc"]
+        engine_ns = 1e9 * seconds(ismc) / ismc["steps_per_episode"]
+        loop_ns = 1e9 * seconds(loop) / loop["steps_per_episode"]
+        engine_vs_loop = loop_ns / engine_ns
+        rep.out("The same ISMC episode as a plain scalar loop (bench/reference_loop_bench.cpp: no "
+                "engine types, RK4, analytic affine model, -O3; its ISE is checked against the "
+                "engine's):")
+        rep.out()
+        rep.table(["implementation", "ns/step (wall)", "Msteps/s", "ISE (m^2 s)",
+                   "ISE relative difference"],
+                  [["engine, BM_Episode/ismc", f"{engine_ns:.1f}", f"{1e3 / engine_ns:.2f}",
+                    f"{ismc['ise']:.12g}", ""],
+                   ["plain loop, BM_ReferenceLoop/ismc", f"{loop_ns:.1f}", f"{1e3 / loop_ns:.2f}",
+                    f"{loop['ise']:.12g}", f"{loop['ise_relative_difference']:.2g}"]])
+        rep.out(f"Engine / plain loop, steps per second: **{engine_vs_loop:.3f}** (goal >= 1.0).")
+        rep.out()
 
     rows = []
     for part in ["plant/derivative", "plant/rk4_step", "plant/affine", "update/state-feedback",
@@ -285,6 +307,14 @@ def summarize(args):
                      "<= 1 (tuner / pagmo)", f"{r:.3f} (other processes: {others:.2f} cores)",
                      verdict(r <= 1.0)])
     rep.table(["target", "goal", "measured", "verdict"], rows)
+
+    if engine_vs_loop is not None:
+        rep.out("## Target of issue 15 (scalar)")
+        rep.out()
+        rep.table(["target", "goal", "measured", "verdict"],
+                  [["engine scalar path / plain scalar loop, steps per second, twsb + ISMC, "
+                    "1 thread", ">= 1.0", f"{engine_vs_loop:.3f}",
+                    verdict(engine_vs_loop >= 1.0)]])
 
     if rep.errors:
         rep.out("## Errors")

@@ -15,6 +15,12 @@ class BoundPlant final : public Plant {
   }
   double disturbance(double t) const override { return inner_->disturbance(t); }
   double limit_voltage(double v) const override { return inner_->limit_voltage(v); }
+  AffineModel affine(const State& s, double force) const override {
+    return inner_->affine(s, force);
+  }
+  State step(const State& s, const PlantInput& in, double dt) const override {
+    return inner_->step(s, in, dt);
+  }
 
  private:
   std::shared_ptr<const PlantFactory> owner_;

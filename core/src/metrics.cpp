@@ -7,7 +7,13 @@ namespace tuner {
 
 MetricsAccumulator::MetricsAccumulator(std::optional<double> step_target,
                                        std::optional<double> step_size)
-    : step_target_(step_target), step_size_(step_size) {}
+    : step_metrics_(step_target && step_size && *step_size != 0.0) {
+  if (!step_metrics_) return;
+  step_target_ = *step_target;
+  step_abs_size_ = std::abs(*step_size);
+  step_sign_ = *step_size > 0.0 ? 1.0 : -1.0;
+  band_ = 0.02 * step_abs_size_;
+}
 
 void MetricsAccumulator::add_sample(double t, double e_x, double x, double theta) {
   const double abs_e = std::abs(e_x);
@@ -28,16 +34,15 @@ void MetricsAccumulator::add_sample(double t, double e_x, double x, double theta
   m_.max_abs_theta = std::max(m_.max_abs_theta, std::abs(theta));
   m_.final_abs_error = abs_e;
 
-  if (step_target_ && step_size_ && *step_size_ != 0.0) {
-    const double band = 0.02 * std::abs(*step_size_);
-    const double error_to_target = x - *step_target_;
-    if (std::abs(error_to_target) > band)
-      settle_candidate_.reset();
-    else if (!settle_candidate_)
+  if (step_metrics_) {
+    const double error_to_target = x - step_target_;
+    if (std::abs(error_to_target) > band_) {
+      in_band_ = false;
+    } else if (!in_band_) {
+      in_band_ = true;
       settle_candidate_ = t;
-    max_excess_ = std::max(max_excess_, error_to_target * (*step_size_ > 0.0 ? 1.0 : -1.0));
-    m_.settling_time = settle_candidate_;
-    m_.overshoot = 100.0 * max_excess_ / std::abs(*step_size_);
+    }
+    max_excess_ = std::max(max_excess_, error_to_target * step_sign_);
   }
 }
 
@@ -52,6 +57,15 @@ void MetricsAccumulator::add(double t, double dt, double e_x, double x, double t
 
 void MetricsAccumulator::finish(double t, double e_x, double x, double theta) {
   add_sample(t, e_x, x, theta);
+}
+
+EpisodeMetrics MetricsAccumulator::metrics() const {
+  EpisodeMetrics m = m_;
+  if (step_metrics_ && have_sample_) {
+    if (in_band_) m.settling_time = settle_candidate_;
+    m.overshoot = 100.0 * max_excess_ / step_abs_size_;
+  }
+  return m;
 }
 
 }  // namespace tuner

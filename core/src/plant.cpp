@@ -13,23 +13,9 @@ AffineModel Plant::affine(const State& s, double force) const {
   return m;
 }
 
-namespace {
-State axpy(const State& s, double h, const State& k) {
-  State r;
-  for (std::size_t i = 0; i < r.size(); ++i) r[i] = s[i] + h * k[i];
-  return r;
-}
-}  // namespace
-
 State Plant::step(const State& s, const PlantInput& in, double dt) const {
-  const State k1 = derivative(s, in);
-  const State k2 = derivative(axpy(s, 0.5 * dt, k1), in);
-  const State k3 = derivative(axpy(s, 0.5 * dt, k2), in);
-  const State k4 = derivative(axpy(s, dt, k3), in);
-  State next;
-  for (std::size_t i = 0; i < next.size(); ++i)
-    next[i] = s[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-  return next;
+  return rk4_step([this](const State& x, const PlantInput& u) { return derivative(x, u); }, s, in,
+                  dt);
 }
 
 }  // namespace tuner

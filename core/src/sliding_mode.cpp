@@ -66,6 +66,11 @@ IntegralSlidingMode::IntegralSlidingMode(const IntegralSlidingModeOptions& optio
     : options_(options) {
   std::string why;
   if (!options_.IsValid(&why)) throw UsageError("integral sliding mode: " + why);
+  for (std::size_t q = 0; q < kLoopCount; ++q) {
+    const SlidingLoopGains& g = options_.loops[q];
+    z_rate_gain_[q] = g.l2 - g.lambda;
+    z_euler_gain_[q] = options_.dt * g.l1;
+  }
 }
 
 const SlidingTerms& IntegralSlidingMode::update(const State& s, const Reference& ref,
@@ -84,8 +89,8 @@ const SlidingTerms& IntegralSlidingMode::update(const State& s, const Reference&
       z_[q] = -(g.lambda * e.error + e.error_rate);
     } else {
       // Exact for the e_dot terms, forward Euler for l1 e (see the header).
-      z_[q] += (g.l2 - g.lambda) * (e.error - previous_error_[q]) +
-               options_.dt * g.l1 * previous_error_[q];
+      z_[q] +=
+          z_rate_gain_[q] * (e.error - previous_error_[q]) + z_euler_gain_[q] * previous_error_[q];
     }
     previous_error_[q] = e.error;
     terms_[q] = sliding_loop_terms(g, options_.phi, e, z_[q], model.f[q], b);

@@ -73,26 +73,59 @@ TwsbPlant::TwsbPlant(const TwsbParameters& params) : p_(params) {
                      ", l = " + format_number(p_.l) + ", M = " + format_number(p_.M));
 }
 
-State TwsbPlant::derivative(const State& s, const PlantInput& in) const {
-  const double x_dot = s[kXDot];
-  const double sin_t = std::sin(s[kTheta]);
-  const double cos_t = std::cos(s[kTheta]);
-  const double theta_dot = s[kThetaDot];
-
-  // Torque of both motors on the wheels; its reaction acts on the body.
-  const double tau = torque_gain_ * (in.voltage - p_.Ke * x_dot / p_.r);
+inline TwsbPlant::MassMatrix TwsbPlant::mass_matrix(double cos_t) const {
   const double coupling = m_ * lg_ * cos_t;
+  // >= a11*a22 - (m Lg)^2 > 0 for every theta.
+  return {coupling, a11_ * a22_ - coupling * coupling};
+}
 
-  // [a11 coupling; coupling a22] [x_dd; theta_dd] = [rhs_x; rhs_theta]  (Lagrange, theta from
-  // upright: gravity enters with +sin, the paper's Eq. 6 has the hanging pendulum's sign).
+inline TwsbPlant::Accelerations TwsbPlant::solve(const MassMatrix& mm, double rhs_x,
+                                                 double rhs_theta) const {
+  // [a11 coupling; coupling a22] [x_dd; theta_dd] = [rhs_x; rhs_theta], by Cramer's rule.
+  return {(rhs_x * a22_ - mm.coupling * rhs_theta) / mm.det,
+          (a11_ * rhs_theta - mm.coupling * rhs_x) / mm.det};
+}
+
+inline TwsbPlant::Accelerations TwsbPlant::accelerations(const State& s, const PlantInput& in,
+                                                         double sin_t, double cos_t,
+                                                         const MassMatrix& mm) const {
+  const double theta_dot = s[kThetaDot];
+  // Torque of both motors on the wheels; its reaction acts on the body.
+  const double tau = torque_gain_ * (in.voltage - p_.Ke * s[kXDot] / p_.r);
+  // Lagrange, theta from upright: gravity enters with +sin, the paper's Eq. 6 has the hanging
+  // pendulum's sign.
   const double rhs_x = tau / p_.r + m_ * lg_ * theta_dot * theta_dot * sin_t + in.force;
   const double rhs_theta = -tau + m_ * p_.g * lg_ * sin_t + in.force * p_.Z * cos_t;
+  return solve(mm, rhs_x, rhs_theta);
+}
 
-  // Cramer's rule; det >= a11*a22 - (m Lg)^2 > 0 for every theta.
-  const double det = a11_ * a22_ - coupling * coupling;
-  const double x_dd = (rhs_x * a22_ - coupling * rhs_theta) / det;
-  const double theta_dd = (a11_ * rhs_theta - coupling * rhs_x) / det;
-  return {x_dot, x_dd, theta_dot, theta_dd};
+inline State TwsbPlant::rates(const State& s, const PlantInput& in) const {
+  const double sin_t = std::sin(s[kTheta]);
+  const double cos_t = std::cos(s[kTheta]);
+  const Accelerations a = accelerations(s, in, sin_t, cos_t, mass_matrix(cos_t));
+  return {s[kXDot], a.x_dd, s[kThetaDot], a.theta_dd};
+}
+
+State TwsbPlant::derivative(const State& s, const PlantInput& in) const { return rates(s, in); }
+
+State TwsbPlant::step(const State& s, const PlantInput& in, double dt) const {
+  return rk4_step([this](const State& x, const PlantInput& u) { return rates(x, u); }, s, in, dt);
+}
+
+AffineModel TwsbPlant::affine(const State& s, double force) const {
+  // The voltage enters only through tau, linearly: f is the solution at Va = 0 (the same
+  // expressions as derivative(), so the same bits as the default's f) and b the solution for the
+  // voltage's own column of the right-hand side, d(rhs)/dVa = [torque_gain/r; -torque_gain]
+  // (exact, where the default's difference of the solutions at Va = 1 and 0 rounds).
+  const double sin_t = std::sin(s[kTheta]);
+  const double cos_t = std::cos(s[kTheta]);
+  const MassMatrix mm = mass_matrix(cos_t);
+  const Accelerations f = accelerations(s, {0.0, force}, sin_t, cos_t, mm);
+  const Accelerations b = solve(mm, torque_gain_ / p_.r, -torque_gain_);
+  AffineModel m;
+  m.f = {f.x_dd, f.theta_dd};
+  m.b = {b.x_dd, b.theta_dd};
+  return m;
 }
 
 double TwsbPlant::disturbance(double t) const {

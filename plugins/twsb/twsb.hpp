@@ -42,12 +42,18 @@ struct TwsbParameters {
 // Name, default, accepted range, unit and description of every parameter, in order.
 ParameterList twsb_parameters();
 
-class TwsbPlant : public Plant {
+// Final, so that step() and affine() inline the derivative (rates()) instead of calling it.
+class TwsbPlant final : public Plant {
  public:
   // Throws UsageError naming the offending value if a parameter is out of range.
   explicit TwsbPlant(const TwsbParameters& params);
 
   State derivative(const State& s, const PlantInput& in) const override;
+  // rk4_step() over the inlined derivative: the same arithmetic as Plant::step, bit for bit.
+  State step(const State& s, const PlantInput& in, double dt) const override;
+  // Analytic: one evaluation of the equations, b from the voltage's column of the right-hand
+  // side (docs/plant.md). f is bit for bit the default's; b agrees with it to rounding.
+  AffineModel affine(const State& s, double force) const override;
   // F while F_start <= t < F_start + F_duration, 0 otherwise (see kTimeTolerance).
   double disturbance(double t) const override;
   double limit_voltage(double commanded) const override;
@@ -65,6 +71,20 @@ class TwsbPlant : public Plant {
   static constexpr double kTimeTolerance = 1e-9;
 
  private:
+  // The equations of motion (the body of derivative()), non-virtual so that step() inlines them,
+  // in pieces that affine() shares.
+  struct MassMatrix {
+    double coupling, det;  // m Lg cos(theta), and the matrix's determinant
+  };
+  struct Accelerations {
+    double x_dd, theta_dd;
+  };
+  MassMatrix mass_matrix(double cos_t) const;
+  Accelerations solve(const MassMatrix& mm, double rhs_x, double rhs_theta) const;
+  Accelerations accelerations(const State& s, const PlantInput& in, double sin_t, double cos_t,
+                              const MassMatrix& mm) const;
+  State rates(const State& s, const PlantInput& in) const;
+
   TwsbParameters p_;
   double m_ = 0.0, lg_ = 0.0, ig_ = 0.0, a11_ = 0.0, a22_ = 0.0;
   double torque_gain_ = 0.0;  // 2*Km/R (N m/V)

@@ -4,6 +4,7 @@ set(plugins ${PROJECT_SOURCE_DIR}/plugins)
 tuner_add_gtest(plant_tests
   plant_physics_test.cpp
   plant_inputs_test.cpp
+  plant_overrides_test.cpp
   linear_model_test.cpp
   controllers_test.cpp
   ${plugins}/twsb/twsb.cpp

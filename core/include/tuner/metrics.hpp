@@ -35,19 +35,22 @@ class MetricsAccumulator {
   // The last sample (t = end of the episode); its voltage is not held over any step.
   void finish(double t, double e_x, double x, double theta);
 
-  const EpisodeMetrics& metrics() const { return m_; }
+  // The metrics of the samples so far (settling time and overshoot are made here, not per sample).
+  EpisodeMetrics metrics() const;
 
  private:
   void add_sample(double t, double e_x, double x, double theta);
   EpisodeMetrics m_;
-  std::optional<double> step_target_;
-  std::optional<double> step_size_;
+  // The step reference, decided once: per sample only plain doubles are read.
+  bool step_metrics_ = false;  // a step reference of non-zero size
+  double step_target_ = 0.0, step_abs_size_ = 0.0, step_sign_ = 0.0, band_ = 0.0;
   bool have_sample_ = false;
   double t_prev_ = 0.0, abs_e_prev_ = 0.0, e2_prev_ = 0.0, theta2_prev_ = 0.0;
   bool have_u_ = false;
   double u_prev_ = 0.0;
-  double max_excess_ = 0.0;                // largest (x - target) * sign(step size)
-  std::optional<double> settle_candidate_;  // first sample time of the current in-band run
+  double max_excess_ = 0.0;        // largest (x - target) * sign(step size)
+  bool in_band_ = false;           // the last sample was within the settling band
+  double settle_candidate_ = 0.0;  // if so: the first sample time of the current in-band run
 };
 
 }  // namespace tuner

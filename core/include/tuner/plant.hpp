@@ -9,13 +9,14 @@
 // - Plant members: from every worker thread at once, for the whole run; the model plant also
 //   from controllers (Plant::affine). A Plant is immutable after creation and shared read-only,
 //   so every member function is const and must be safe to call concurrently (no caches, no
-//   mutable members). Per step the runner calls limit_voltage() and disturbance() once and
-//   derivative() four times (step()).
+//   mutable members). Per step the runner calls limit_voltage(), disturbance() and step() once;
+//   model-based controllers call affine() on their model plant once per step.
 // What may throw, and what happens:
 // - create(): UsageError for values it refuses (exit 2, naming the value), RunError for a
 //   failure to build (exit 3); returning nullptr is a run-time error too. Nothing is written.
 // - The per-step functions must not throw: an exception there marks the episode failed. A
 //   non-finite state is not an error: the episode runner counts it as a fall.
+#include <cstddef>
 #include <memory>
 #include <span>
 
@@ -43,13 +44,36 @@ class Plant {
   // The voltage actually applied for a commanded one (the optional actuator limit).
   virtual double limit_voltage(double commanded) const = 0;
 
-  // Accelerations as f + b*Va: f is the solution at Va = 0, b the solution at Va = 1 minus f.
-  // Exact for plants affine in the voltage, which is what model-based controllers assume.
-  AffineModel affine(const State& s, double force) const;
+  // Accelerations as f + b*Va. The default evaluates derivative() twice: f is the solution at
+  // Va = 0, b the solution at Va = 1 minus f, which is exact (up to rounding) for plants affine
+  // in the voltage, what model-based controllers assume. A plant with an analytic form
+  // overrides it (one evaluation instead of two, and b without the cancellation of f).
+  virtual AffineModel affine(const State& s, double force) const;
 
-  // One classic fourth-order Runge-Kutta step of length dt with `in` held over it.
-  State step(const State& s, const PlantInput& in, double dt) const;
+  // One classic fourth-order Runge-Kutta step of length dt with `in` held over it. The default is
+  // rk4_step() over derivative() (four virtual calls); a plant overrides it with the same
+  // rk4_step() over a derivative the compiler can inline.
+  virtual State step(const State& s, const PlantInput& in, double dt) const;
 };
+
+// The classic fourth-order Runge-Kutta step of ds/dt = derivative(s, in), `in` held over the step:
+// the one formula behind Plant::step and the plants that override it with an inlined derivative.
+template <class Derivative>
+State rk4_step(const Derivative& derivative, const State& s, const PlantInput& in, double dt) {
+  const auto axpy = [&s](double h, const State& k) {
+    State r;
+    for (std::size_t i = 0; i < r.size(); ++i) r[i] = s[i] + h * k[i];
+    return r;
+  };
+  const State k1 = derivative(s, in);
+  const State k2 = derivative(axpy(0.5 * dt, k1), in);
+  const State k3 = derivative(axpy(0.5 * dt, k2), in);
+  const State k4 = derivative(axpy(dt, k3), in);
+  State next;
+  for (std::size_t i = 0; i < next.size(); ++i)
+    next[i] = s[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+  return next;
+}
 
 class PlantFactory : public PluginFactory {
  public:

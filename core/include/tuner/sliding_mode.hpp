@@ -108,6 +108,10 @@ class IntegralSlidingMode {
   SlidingTerms terms_{};
   std::array<double, kLoopCount> z_{};
   std::array<double, kLoopCount> previous_error_{};
+  // The constant factors of z's update, (l2 - lambda) and dt*l1, made once (the same products
+  // the update would form each step, so the same bits).
+  std::array<double, kLoopCount> z_rate_gain_{};
+  std::array<double, kLoopCount> z_euler_gain_{};
   bool started_ = false;
 };
 
