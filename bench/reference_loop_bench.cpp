@@ -25,11 +25,13 @@ namespace {
 // keeps the check meaningful should either side reassociate a sum.
 constexpr double kIseTolerance = 1e-12;
 
-// The nominal robot's parameters (twsb's defaults) and what the plant derives from them.
+// The nominal robot's parameters (twsb's defaults) and the constant factors of its equations.
 struct Robot {
   double Mp = 6.0, Mw = 0.3, Ke = 0.0458, Km = 0.0458, l = 0.2, R = 2.49, r = 0.077, g = 9.81,
          Iw = 0.0017, Z = 0.4;
   double m = 0.0, lg = 0.0, a11 = 0.0, a22 = 0.0, torque_gain = 0.0;
+  double back_emf_rate = 0.0, wheel_force_gain = 0.0, m_lg = 0.0, gravity_torque = 0.0,
+         a11_a22 = 0.0;
   Robot() {
     m = Mp;  // no payload
     lg = Mp * l / m;
@@ -37,6 +39,11 @@ struct Robot {
     a11 = 2.0 * Mw + 2.0 * Iw / (r * r) + m;
     a22 = ig + m * lg * lg;
     torque_gain = 2.0 * Km / R;
+    back_emf_rate = Ke / r;
+    wheel_force_gain = torque_gain / r;
+    m_lg = m * lg;
+    gravity_torque = m * g * lg;
+    a11_a22 = a11 * a22;
   }
 };
 
@@ -54,13 +61,13 @@ struct LoopResult {
 // x_dd, theta_dd of the robot at (x_dot, theta, theta_dot) for voltage va (no force).
 inline void accelerations(const Robot& p, double x_dot, double sin_t, double cos_t,
                           double theta_dot, double va, double& x_dd, double& theta_dd) {
-  const double tau = p.torque_gain * (va - p.Ke * x_dot / p.r);
-  const double coupling = p.m * p.lg * cos_t;
-  const double rhs_x = tau / p.r + p.m * p.lg * theta_dot * theta_dot * sin_t + 0.0;
-  const double rhs_theta = -tau + p.m * p.g * p.lg * sin_t + 0.0 * p.Z * cos_t;
-  const double det = p.a11 * p.a22 - coupling * coupling;
-  x_dd = (rhs_x * p.a22 - coupling * rhs_theta) / det;
-  theta_dd = (p.a11 * rhs_theta - coupling * rhs_x) / det;
+  const double drive = va - p.back_emf_rate * x_dot;
+  const double coupling = p.m_lg * cos_t;
+  const double rhs_x = p.wheel_force_gain * drive + p.m_lg * theta_dot * theta_dot * sin_t + 0.0;
+  const double rhs_theta = -(p.torque_gain * drive) + p.gravity_torque * sin_t + 0.0 * p.Z * cos_t;
+  const double inverse_det = 1.0 / (p.a11_a22 - coupling * coupling);
+  x_dd = (rhs_x * p.a22 - coupling * rhs_theta) * inverse_det;
+  theta_dd = (p.a11 * rhs_theta - coupling * rhs_x) * inverse_det;
 }
 
 LoopResult reference_episode(const Robot& p, const Gains& g, double duration, double dt,
@@ -77,11 +84,11 @@ LoopResult reference_episode(const Robot& p, const Gains& g, double duration, do
     double f[2], b[2];
     accelerations(p, s[1], sin_t, cos_t, s[3], 0.0, f[0], f[1]);
     {
-      const double coupling = p.m * p.lg * cos_t;
-      const double det = p.a11 * p.a22 - coupling * coupling;
-      const double rx = p.torque_gain / p.r, rt = -p.torque_gain;
-      b[0] = (rx * p.a22 - coupling * rt) / det;
-      b[1] = (p.a11 * rt - coupling * rx) / det;
+      const double coupling = p.m_lg * cos_t;
+      const double inverse_det = 1.0 / (p.a11_a22 - coupling * coupling);
+      const double rx = p.wheel_force_gain, rt = -p.torque_gain;
+      b[0] = (rx * p.a22 - coupling * rt) * inverse_det;
+      b[1] = (p.a11 * rt - coupling * rx) * inverse_det;
     }
     const double e[2] = {x_target - s[0], 0.0 - s[2]};
     const double e_dot[2] = {0.0 - s[1], 0.0 - s[3]};

@@ -1,7 +1,8 @@
 // The per-step cost of an episode, piece by piece, to see where the time of the ISMC episode goes
-// and what speed work could gain: the plant's derivative (4 per RK4 step), the RK4 step, the
-// affine model (2 derivatives, computed by the model-based controllers every step) and each
-// controller's update. Single calls on one thread at a state of a typical episode.
+// and what speed work could gain: the plant's derivative, the RK4 step (twsb's own, with the
+// derivative inlined), the affine model (twsb's analytic one, computed by the model-based
+// controllers every step) and each controller's update. Single calls on one thread at a state of
+// a typical episode, through the loaded plugins as the engine calls them.
 #include <benchmark/benchmark.h>
 
 #include "bench_support.hpp"

@@ -17,5 +17,11 @@ set_target_properties(tuner_core PROPERTIES OUTPUT_NAME tuner-core EXPORT_NAME c
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(tuner_core PRIVATE -Wall -Wextra -Wpedantic)
 endif()
+# The library's own calls to its exported functions (the episode loop's metrics, the sliding-mode
+# law's pieces) bind inside it, so GCC may inline them; nothing here is meant to be interposed.
+# Clang does this by default.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(tuner_core PRIVATE -fno-semantic-interposition)
+endif()
 install(TARGETS tuner_core EXPORT tunerTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/tuner DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

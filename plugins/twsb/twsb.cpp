@@ -63,6 +63,12 @@ TwsbPlant::TwsbPlant(const TwsbParameters& params) : p_(params) {
   a11_ = 2.0 * p_.Mw + 2.0 * p_.Iw / (p_.r * p_.r) + m_;
   a22_ = ig_ + m_ * lg_ * lg_;
   torque_gain_ = 2.0 * p_.Km / p_.R;
+  // Constant factors of the equations, made once so that a derivative has one division.
+  back_emf_rate_ = p_.Ke / p_.r;
+  wheel_force_gain_ = torque_gain_ / p_.r;
+  m_lg_ = m_ * lg_;
+  gravity_torque_ = m_ * p_.g * lg_;
+  a11_a22_ = a11_ * a22_;
 
   // The mass matrix's determinant is >= m*Ig > 0 (a11 >= m) for accepted values; this only guards
   // against values so extreme that it underflows or overflows.
@@ -74,28 +80,30 @@ TwsbPlant::TwsbPlant(const TwsbParameters& params) : p_(params) {
 }
 
 inline TwsbPlant::MassMatrix TwsbPlant::mass_matrix(double cos_t) const {
-  const double coupling = m_ * lg_ * cos_t;
-  // >= a11*a22 - (m Lg)^2 > 0 for every theta.
-  return {coupling, a11_ * a22_ - coupling * coupling};
+  const double coupling = m_lg_ * cos_t;
+  // det >= a11*a22 - (m Lg)^2 > 0 for every theta.
+  return {coupling, 1.0 / (a11_a22_ - coupling * coupling)};
 }
 
 inline TwsbPlant::Accelerations TwsbPlant::solve(const MassMatrix& mm, double rhs_x,
                                                  double rhs_theta) const {
   // [a11 coupling; coupling a22] [x_dd; theta_dd] = [rhs_x; rhs_theta], by Cramer's rule.
-  return {(rhs_x * a22_ - mm.coupling * rhs_theta) / mm.det,
-          (a11_ * rhs_theta - mm.coupling * rhs_x) / mm.det};
+  return {(rhs_x * a22_ - mm.coupling * rhs_theta) * mm.inverse_det,
+          (a11_ * rhs_theta - mm.coupling * rhs_x) * mm.inverse_det};
 }
 
 inline TwsbPlant::Accelerations TwsbPlant::accelerations(const State& s, const PlantInput& in,
                                                          double sin_t, double cos_t,
                                                          const MassMatrix& mm) const {
   const double theta_dot = s[kThetaDot];
-  // Torque of both motors on the wheels; its reaction acts on the body.
-  const double tau = torque_gain_ * (in.voltage - p_.Ke * s[kXDot] / p_.r);
+  // The motors' voltage minus their back-EMF (V); the torque of both on the wheels is
+  // torque_gain times it, and its reaction acts on the body.
+  const double drive = in.voltage - back_emf_rate_ * s[kXDot];
   // Lagrange, theta from upright: gravity enters with +sin, the paper's Eq. 6 has the hanging
   // pendulum's sign.
-  const double rhs_x = tau / p_.r + m_ * lg_ * theta_dot * theta_dot * sin_t + in.force;
-  const double rhs_theta = -tau + m_ * p_.g * lg_ * sin_t + in.force * p_.Z * cos_t;
+  const double rhs_x = wheel_force_gain_ * drive + m_lg_ * theta_dot * theta_dot * sin_t + in.force;
+  const double rhs_theta =
+      -(torque_gain_ * drive) + gravity_torque_ * sin_t + in.force * p_.Z * cos_t;
   return solve(mm, rhs_x, rhs_theta);
 }
 
@@ -121,7 +129,7 @@ AffineModel TwsbPlant::affine(const State& s, double force) const {
   const double cos_t = std::cos(s[kTheta]);
   const MassMatrix mm = mass_matrix(cos_t);
   const Accelerations f = accelerations(s, {0.0, force}, sin_t, cos_t, mm);
-  const Accelerations b = solve(mm, torque_gain_ / p_.r, -torque_gain_);
+  const Accelerations b = solve(mm, wheel_force_gain_, -torque_gain_);
   AffineModel m;
   m.f = {f.x_dd, f.theta_dd};
   m.b = {b.x_dd, b.theta_dd};

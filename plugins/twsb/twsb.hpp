@@ -74,7 +74,7 @@ class TwsbPlant final : public Plant {
   // The equations of motion (the body of derivative()), non-virtual so that step() inlines them,
   // in pieces that affine() shares.
   struct MassMatrix {
-    double coupling, det;  // m Lg cos(theta), and the matrix's determinant
+    double coupling, inverse_det;  // m Lg cos(theta), and 1 / the matrix's determinant
   };
   struct Accelerations {
     double x_dd, theta_dd;
@@ -87,7 +87,10 @@ class TwsbPlant final : public Plant {
 
   TwsbParameters p_;
   double m_ = 0.0, lg_ = 0.0, ig_ = 0.0, a11_ = 0.0, a22_ = 0.0;
-  double torque_gain_ = 0.0;  // 2*Km/R (N m/V)
+  double torque_gain_ = 0.0;                                  // 2*Km/R (N m/V)
+  double back_emf_rate_ = 0.0;                                // Ke/r (V s/m)
+  double wheel_force_gain_ = 0.0;                             // torque_gain/r (N/V)
+  double m_lg_ = 0.0, gravity_torque_ = 0.0, a11_a22_ = 0.0;  // m Lg, m g Lg, a11 a22
 };
 
 class TwsbFactory : public PlantFactory {
