@@ -70,6 +70,18 @@ inline void accelerations(const Robot& p, double x_dot, double sin_t, double cos
   theta_dd = (p.a11 * rhs_theta - coupling * rhs_x) * inverse_det;
 }
 
+// sin and cos of the model's tilt in a function of its own, which the compiler may not merge
+// with the plant's sin and cos of the same tilt (as the engine cannot: its model and its plant are
+// two objects behind two calls).
+[[gnu::noinline]] void separate_sin_cos(double theta, double& sin_t, double& cos_t) {
+  sin_t = std::sin(theta);
+  cos_t = std::cos(theta);
+}
+
+// kSeparateModel: false is the plain loop, where GCC computes sin and cos of theta_k once for the
+// model and the first RK4 stage (4 sincos calls per step); true keeps them apart (5, as the
+// engine), to show what that one call costs.
+template <bool kSeparateModel>
 LoopResult reference_episode(const Robot& p, const Gains& g, double duration, double dt,
                              double x_target, double theta_fall) {
   const std::size_t n = static_cast<std::size_t>(std::llround(duration / dt));
@@ -80,7 +92,13 @@ LoopResult reference_episode(const Robot& p, const Gains& g, double duration, do
   for (std::size_t k = 0;; ++k) {
     const double t = static_cast<double>(k) * dt;
     // ISMC on the analytic affine model f + b Va of the nominal robot (force 0).
-    const double sin_t = std::sin(s[2]), cos_t = std::cos(s[2]);
+    double sin_t, cos_t;
+    if constexpr (kSeparateModel) {
+      separate_sin_cos(s[2], sin_t, cos_t);
+    } else {
+      sin_t = std::sin(s[2]);
+      cos_t = std::cos(s[2]);
+    }
     double f[2], b[2];
     accelerations(p, s[1], sin_t, cos_t, s[3], 0.0, f[0], f[1]);
     {
@@ -138,6 +156,7 @@ LoopResult reference_episode(const Robot& p, const Gains& g, double duration, do
   return out;
 }
 
+template <bool kSeparateModel>
 void BM_ReferenceLoop(benchmark::State& state) {
   if (skip_unless_built(state, "ismc")) return;
   const StepProblem step = make_step_problem("ismc");
@@ -149,7 +168,8 @@ void BM_ReferenceLoop(benchmark::State& state) {
   const double target = c.scenario.reference.amplitude, fall = c.scenario.theta_fall;
 
   const double engine_ise = evaluate_episode(step.problem.evaluation, v, c).metrics.ise;
-  const LoopResult check = reference_episode(robot, gains, duration, dt, target, fall);
+  const LoopResult check =
+      reference_episode<kSeparateModel>(robot, gains, duration, dt, target, fall);
   const double difference = std::abs(check.ise - engine_ise) / std::abs(engine_ise);
   if (check.fell || !(difference <= kIseTolerance)) {
     state.SkipWithError(("the loop's ISE " + std::to_string(check.ise) + " is not the engine's " +
@@ -160,7 +180,8 @@ void BM_ReferenceLoop(benchmark::State& state) {
   std::size_t steps = 0;
   const std::size_t allocations_before = allocation_count();
   for (auto _ : state) {
-    const LoopResult r = reference_episode(robot, gains, duration, dt, target, fall);
+    const LoopResult r =
+        reference_episode<kSeparateModel>(robot, gains, duration, dt, target, fall);
     benchmark::DoNotOptimize(r.ise);
     steps += r.steps;
   }
@@ -173,7 +194,9 @@ void BM_ReferenceLoop(benchmark::State& state) {
 }
 
 const bool registered = [] {
-  benchmark::RegisterBenchmark("BM_ReferenceLoop/ismc", BM_ReferenceLoop)
+  benchmark::RegisterBenchmark("BM_ReferenceLoop/ismc", BM_ReferenceLoop<false>)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_ReferenceLoop/ismc_separate_model", BM_ReferenceLoop<true>)
       ->Unit(benchmark::kMillisecond);
   return true;
 }();

@@ -135,20 +135,32 @@ def summarize(args):
     engine_vs_loop = None
     if loop is not None and "ismc" in episode:
         ismc = episode["ismc"]
-        engine_ns = 1e9 * seconds(ismc) / ismc["steps_per_episode"]
-        loop_ns = 1e9 * seconds(loop) / loop["steps_per_episode"]
-        engine_vs_loop = loop_ns / engine_ns
+
+        def per_step(r, field):
+            return 1e9 * seconds(r, field) / r["steps_per_episode"]
+
+        engine_ns = per_step(ismc, "real_time")
+        engine_cpu_ns = per_step(ismc, "cpu_time")
+        engine_vs_loop = per_step(loop, "real_time") / engine_ns
         rep.out("The same ISMC episode as a plain scalar loop (bench/reference_loop_bench.cpp: no "
                 "engine types, RK4, analytic affine model, -O3; its ISE is checked against the "
                 "engine's):")
         rep.out()
-        rep.table(["implementation", "ns/step (wall)", "Msteps/s", "ISE (m^2 s)",
-                   "ISE relative difference"],
-                  [["engine, BM_Episode/ismc", f"{engine_ns:.1f}", f"{1e3 / engine_ns:.2f}",
-                    f"{ismc['ise']:.12g}", ""],
-                   ["plain loop, BM_ReferenceLoop/ismc", f"{loop_ns:.1f}", f"{1e3 / loop_ns:.2f}",
-                    f"{loop['ise']:.12g}", f"{loop['ise_relative_difference']:.2g}"]])
-        rep.out(f"Engine / plain loop, steps per second: **{engine_vs_loop:.3f}** (goal >= 1.0).")
+        rows = [["engine, BM_Episode/ismc", f"{engine_ns:.1f}", f"{engine_cpu_ns:.1f}",
+                 f"{ismc['ise']:.12g}", "", "1", "1"]]
+        for name, what in [("ismc", "plain loop"),
+                           ("ismc_separate_model", "plain loop, model's sin/cos kept apart")]:
+            r = rep.get(runs, f"BM_ReferenceLoop/{name}")
+            if r is None:
+                continue
+            ns, cpu_ns = per_step(r, "real_time"), per_step(r, "cpu_time")
+            rows.append([f"{what}, BM_ReferenceLoop/{name}", f"{ns:.1f}", f"{cpu_ns:.1f}",
+                         f"{r['ise']:.12g}", f"{r['ise_relative_difference']:.2g}",
+                         f"{ns / engine_ns:.3f}", f"{cpu_ns / engine_cpu_ns:.3f}"])
+        rep.table(["implementation", "ns/step (wall)", "ns/step (CPU)", "ISE (m^2 s)",
+                   "ISE relative difference", "engine / this (wall)", "engine / this (CPU)"], rows)
+        rep.out(f"Engine / plain loop, steps per second (wall): **{engine_vs_loop:.3f}** "
+                "(goal >= 1.0).")
         rep.out()
 
     rows = []
