@@ -16,6 +16,7 @@
 #include "allocation_counter.hpp"
 #include "bench_support.hpp"
 #include "tuner/evaluator.hpp"
+#include "tuner/format.hpp"
 
 namespace tuner::bench {
 namespace {
@@ -172,8 +173,9 @@ void BM_ReferenceLoop(benchmark::State& state) {
       reference_episode<kSeparateModel>(robot, gains, duration, dt, target, fall);
   const double difference = std::abs(check.ise - engine_ise) / std::abs(engine_ise);
   if (check.fell || !(difference <= kIseTolerance)) {
-    state.SkipWithError(("the loop's ISE " + std::to_string(check.ise) + " is not the engine's " +
-                         std::to_string(engine_ise))
+    state.SkipWithError(("the loop's ISE " + format_number(check.ise) + " is not the engine's " +
+                         format_number(engine_ise) + " (relative difference " +
+                         format_number(difference) + ")")
                             .c_str());
     return;
   }
