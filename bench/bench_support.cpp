@@ -73,8 +73,19 @@ const std::vector<std::string>& tuned_controllers() {
 }
 
 const std::vector<std::string>& our_optimizers() {
-  static const std::vector<std::string> names{"mpso", "mcs", "pso", "cs"};
+  static const std::vector<std::string> names{"mpso", "mcs", "pso", "cs", "cmaes", "de", "random"};
   return names;
+}
+
+std::size_t iterations_for_budget(std::size_t budget, std::size_t initial,
+                                  std::size_t per_iteration) {
+  return budget > initial + per_iteration ? (budget - initial) / per_iteration : 1;
+}
+
+TuningBudget convergence_budget() {
+  TuningBudget budget;
+  budget.max_evaluations = settings().max_evaluations;
+  return budget;
 }
 
 std::unique_ptr<Optimizer> make_optimizer(const std::string& name, const Box& box,
@@ -83,8 +94,14 @@ std::unique_ptr<Optimizer> make_optimizer(const std::string& name, const Box& bo
   OptimizerSetup setup;
   setup.box = box;
   setup.population = factory->default_population();
-  setup.iterations =
-      settings().iterations > 0 ? settings().iterations : factory->default_iterations();
+  if (settings().iterations > 0)
+    setup.iterations = settings().iterations;
+  else if (settings().max_evaluations > 0)
+    setup.iterations = iterations_for_budget(settings().max_evaluations,
+                                             factory->initial_evaluations(setup.population),
+                                             factory->evaluations_per_iteration(setup.population));
+  else
+    setup.iterations = factory->default_iterations();
   setup.seed = seed;
   setup.options = default_values(factory->parameters());
   return factory->create(setup);
@@ -95,10 +112,14 @@ const std::vector<double>& cost_targets(const std::string& controller) {
   // MISMC), targets read off a 10-seed run of every optimizer, ours and pagmo2's, at the paper's
   // budget (docs/benchmarks.md): 2 is reached by most runs, 1 by about half the runs of the better
   // optimizers, 0.8 by few (most of pso's on ISMC). Tighter ones (0.6) were reached by none.
+  // With a budget of 5,000 evaluations or more (--tuner_max_evaluations), the targets go down to
+  // 0.6, near the best step ISE known on the default boxes (0.66).
   static const std::vector<double> targets{2.0, 1.0, 0.8};
+  static const std::vector<double> long_targets{1.0, 0.8, 0.7, 0.6};
   static const std::vector<double> none;
   const auto& tuned = tuned_controllers();
-  return std::find(tuned.begin(), tuned.end(), controller) == tuned.end() ? none : targets;
+  if (std::find(tuned.begin(), tuned.end(), controller) == tuned.end()) return none;
+  return settings().max_evaluations >= 5000 ? long_targets : targets;
 }
 
 Curve curve_from_history(const std::vector<HistoryEntry>& history) {

@@ -20,9 +20,14 @@ namespace tuner::bench {
 
 // Set once by main() from the command line, before any benchmark runs.
 struct SuiteSettings {
-  bool smoke = false;           // --tuner_smoke: a quick pass for CI
-  std::size_t seeds = 10;       // --tuner_seeds=N: seeds per convergence benchmark
-  std::size_t iterations = 0;   // --tuner_iterations=N: 0 keeps each optimizer's default (20)
+  bool smoke = false;          // --tuner_smoke: a quick pass for CI
+  std::size_t seeds = 10;      // --tuner_seeds=N: seeds per convergence benchmark
+  std::size_t iterations = 0;  // --tuner_iterations=N: 0 keeps each optimizer's default (20)
+  // --tuner_max_evaluations=N (or $TUNER_BENCH_MAX_EVALUATIONS): an evaluation budget per run of
+  // the convergence benchmarks, which then also sets each optimizer's iterations and pagmo's
+  // generations (as `tuner --max-evaluations` does) unless --tuner_iterations is given; 0 keeps
+  // the paper's budgets.
+  std::size_t max_evaluations = 0;
   int convergence_threads = 2;  // the convergence runs use two cores, as the design asks
   std::size_t pairs = 15;       // back-to-back pairs in the paired comparisons (smoke: 2)
 };
@@ -63,9 +68,18 @@ const std::vector<std::string>& tuned_controllers();
 const std::vector<std::string>& our_optimizers();
 
 // An optimizer of the build tree at its defaults (population, options; iterations from the
-// suite's settings if set there) over `box`, seeded with `seed`.
+// suite's settings if set there, else from its evaluation budget if set) over `box`, seeded with
+// `seed`.
 std::unique_ptr<Optimizer> make_optimizer(const std::string& name, const Box& box,
                                           std::uint64_t seed);
+
+// Iterations that `budget` evaluations allow an optimizer spending `initial` evaluations and then
+// `per_iteration` per iteration (at least 1), as `tuner --max-evaluations` computes them.
+std::size_t iterations_for_budget(std::size_t budget, std::size_t initial,
+                                  std::size_t per_iteration);
+
+// The budget of a convergence run: settings().max_evaluations (0: none).
+TuningBudget convergence_budget();
 
 // Cost targets for the convergence benchmarks, per tuned controller (chosen from a measurement,
 // see docs/benchmarks.md); none for the others.

@@ -1,5 +1,7 @@
 // Convergence speed on 2 cores: each of our optimizers tuning ISMC and MISMC on the 1 m step at its
-// paper settings (mpso, pso: 30 x 20; mcs, cs: 25 x 20), over several seeds. Reports the median
+// paper settings (mpso, pso: 30 x 20; mcs, cs: 25 x 20) or its defaults (cmaes 10 x 100, de
+// 30 x 33, random 25 x 40), over several seeds; or, with --tuner_max_evaluations=N, each at its
+// default population with the iterations and the evaluation budget N allows. Reports the median
 // evaluations and wall time to reach each cost target (bench_support.cpp) and the final costs.
 #include <benchmark/benchmark.h>
 
@@ -25,7 +27,8 @@ void BM_Convergence(benchmark::State& state, const std::string& optimizer_name,
     for (std::uint64_t seed = 1; seed <= settings().seeds; ++seed) {
       const std::unique_ptr<Optimizer> optimizer =
           make_optimizer(optimizer_name, step.layout->box(), seed);
-      const TuningResult r = tune(*optimizer, *evaluator, step.problem.evaluation, {});
+      const TuningResult r =
+          tune(*optimizer, *evaluator, step.problem.evaluation, convergence_budget());
       curves.push_back(curve_from_history(r.history));
       wall_s += r.wall_s;
       steps += r.steps;

@@ -1,7 +1,9 @@
 // pagmo2 as a peer, on the same problem and budget as our optimizers: the step tuning of ISMC and
-// MISMC, population 30, 20 generations (630 evaluations), the same seeds, the same cost targets.
+// MISMC, population 30, 20 generations (630 evaluations), or the generations that
+// --tuner_max_evaluations=N allows (N - 30) / 30, the same seeds, the same cost targets.
 // pso_gen evaluates its swarm through pagmo::thread_bfe, so it uses both cores as our evaluator
-// does; sade and cmaes have no batch evaluation in pagmo 2.18 and evaluate one candidate at a time.
+// does; sade, de1220 and cmaes have no batch evaluation in pagmo 2.18 and evaluate one candidate
+// at a time.
 // Each run evolves one generation per call (with memory, so the run is one continuous evolution) to
 // record the best-so-far curve against the problem's evaluation counter.
 #include <benchmark/benchmark.h>
@@ -11,6 +13,7 @@
 #include <functional>
 #include <pagmo/algorithm.hpp>
 #include <pagmo/algorithms/cmaes.hpp>
+#include <pagmo/algorithms/de1220.hpp>
 #include <pagmo/algorithms/pso_gen.hpp>
 #include <pagmo/algorithms/sade.hpp>
 #include <pagmo/batch_evaluators/thread_bfe.hpp>
@@ -36,6 +39,11 @@ pagmo::algorithm make_algorithm(const std::string& name, unsigned seed) {
     return pagmo::algorithm{pso};
   }
   if (name == "sade") return pagmo::algorithm{pagmo::sade(1u, 2u, 1u, 1e-6, 1e-6, true, seed)};
+  // de1220: pagmo's self-adaptive DE over its default set of mutation variants (jDE-style
+  // adaptation of F and CR, variant_adptv 1).
+  if (name == "de1220")
+    return pagmo::algorithm{pagmo::de1220(1u, pagmo::de1220_statics<void>::allowed_variants, 1u,
+                                          1e-6, 1e-6, /*memory=*/true, seed)};
   // cmaes: default learning rates and sigma0, bounds enforced so every candidate is in the box.
   return pagmo::algorithm{pagmo::cmaes(1u, -1, -1, -1, -1, 0.5, 1e-6, 1e-6, /*memory=*/true,
                                        /*force_bounds=*/true, seed)};
@@ -48,7 +56,11 @@ void BM_Pagmo(benchmark::State& state, const std::string& algorithm_name,
   const auto shared = std::make_shared<const EvaluationProblem>(step.problem.evaluation);
   const auto steps = std::make_shared<std::atomic<std::size_t>>(0);
   const pagmo::problem problem{PagmoEpisodeProblem(shared, step.layout->box(), steps)};
-  const unsigned generations = settings().iterations > 0 ? settings().iterations : kGenerations;
+  const std::size_t budget = settings().max_evaluations;
+  const unsigned generations =
+      settings().iterations > 0 ? static_cast<unsigned>(settings().iterations)
+      : budget > 0 ? static_cast<unsigned>(iterations_for_budget(budget, kPopulation, kPopulation))
+                   : kGenerations;
   // Both cores, the same as our evaluator's arena, whatever the machine has.
   tbb::task_arena arena(settings().convergence_threads);
   std::vector<Curve> curves;
@@ -172,7 +184,7 @@ const bool registered = [] {
         ->UseRealTime()
         ->Unit(benchmark::kMillisecond);
   for (const std::string& c : tuned_controllers())
-    for (const std::string a : {"pso_gen", "sade", "cmaes"})
+    for (const std::string a : {"pso_gen", "sade", "de1220", "cmaes"})
       run_once(benchmark::RegisterBenchmark(("BM_Pagmo/" + c + "/" + a).c_str(), BM_Pagmo, a, c));
   return true;
 }();

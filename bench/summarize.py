@@ -16,8 +16,8 @@ import re
 import sys
 
 TIME_UNITS = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
-OURS = ["mpso", "mcs", "pso", "cs"]
-PAGMO = ["pso_gen", "sade", "cmaes"]
+OURS = ["mpso", "mcs", "pso", "cs", "cmaes", "de", "random"]
+PAGMO = ["pso_gen", "sade", "de1220", "cmaes"]
 TUNED = ["ismc", "mismc"]
 
 

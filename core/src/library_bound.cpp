@@ -1,8 +1,29 @@
 #include "library_bound.hpp"
 
+#include <exception>
+
+#include "tuner/error.hpp"
+
 namespace tuner::detail {
 
 namespace {
+
+// Calls a plugin factory's create(). An exception it throws is rethrown as a copy made here:
+// the original's vtable and message may live in the plugin, which is unloaded when the registry
+// goes away, often before the error is printed (a crash in what()). UsageError and RunError keep
+// their kind (exit 2 or 3); any other exception becomes a RunError.
+template <class Create>
+auto created_by_plugin(Create&& create) {
+  try {
+    return create();
+  } catch (const UsageError& e) {
+    throw UsageError(std::string(e.what()));
+  } catch (const RunError& e) {
+    throw RunError(std::string(e.what()));
+  } catch (const std::exception& e) {
+    throw RunError(std::string(e.what()));
+  }
+}
 
 // Members are destroyed in reverse order: the object first, then the factory that holds the
 // library, so the object's destructor still has its code.
@@ -55,7 +76,7 @@ class BoundPlantFactory final : public PlantFactory {
       : inner_(std::move(inner)) {}
   ParameterList parameters() const override { return inner_->parameters(); }
   std::unique_ptr<Plant> create(std::span<const double> values) const override {
-    auto made = inner_->create(values);
+    auto made = created_by_plugin([&] { return inner_->create(values); });
     if (!made) return nullptr;
     return std::make_unique<BoundPlant>(inner_, std::move(made));
   }
@@ -71,7 +92,7 @@ class BoundControllerFactory final : public ControllerFactory {
   ParameterList parameters() const override { return inner_->parameters(); }
   std::unique_ptr<Controller> create(std::span<const double> gains,
                                      const ControllerSetup& setup) const override {
-    auto made = inner_->create(gains, setup);
+    auto made = created_by_plugin([&] { return inner_->create(gains, setup); });
     if (!made) return nullptr;
     return std::make_unique<BoundController>(inner_, std::move(made));
   }
@@ -94,7 +115,7 @@ class BoundOptimizerFactory final : public OptimizerFactory {
     return inner_->evaluations_per_iteration(p);
   }
   std::unique_ptr<Optimizer> create(const OptimizerSetup& setup) const override {
-    auto made = inner_->create(setup);
+    auto made = created_by_plugin([&] { return inner_->create(setup); });
     if (!made) return nullptr;
     return std::make_unique<BoundOptimizer>(inner_, std::move(made));
   }

@@ -56,7 +56,8 @@ TEST_P(EachOptimizer, HistoryBestNeverRisesAndEvaluationsAreCounted) {
   EXPECT_EQ(report["status"], "completed");
 }
 
-INSTANTIATE_TEST_SUITE_P(Tuner, EachOptimizer, ::testing::Values("mpso", "mcs", "pso", "cs"));
+INSTANTIATE_TEST_SUITE_P(Tuner, EachOptimizer,
+                         ::testing::Values("mpso", "mcs", "pso", "cs", "cmaes", "de", "random"));
 
 TEST(Tune, MaxEvaluationsAloneSetsTheIterations) {
   const TunerFolder dir;
@@ -159,7 +160,8 @@ TEST(Plugins, ListsEveryBundledPluginWithItsParameters) {
   const TunerFolder dir;
   const auto r = dir.run("plugins");
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* name : {"twsb", "state-feedback", "lqr", "mpso", "mcs", "pso", "cs", "k_theta"})
+  for (const char* name : {"twsb", "state-feedback", "lqr", "mpso", "mcs", "pso", "cs", "cmaes",
+                           "de", "random", "k_theta"})
     EXPECT_NE(r.out.find(name), std::string::npos) << name;
   const auto j = dir.run("plugins --json");
   ASSERT_EQ(j.status, 0);

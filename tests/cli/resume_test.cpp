@@ -91,7 +91,8 @@ TEST_P(ResumeEachOptimizer, RunStoppedByItsTimeLimitAndResumedEqualsAnUninterrup
   EXPECT_EQ(last["evaluations"], full["evaluations"]);
 }
 
-INSTANTIATE_TEST_SUITE_P(Cli, ResumeEachOptimizer, ::testing::Values("mpso", "mcs", "pso", "cs"));
+INSTANTIATE_TEST_SUITE_P(Cli, ResumeEachOptimizer,
+                         ::testing::Values("mpso", "mcs", "pso", "cs", "cmaes", "de", "random"));
 
 TEST(Interrupt, SigintFinishesTheBatchWritesAnInterruptedReportAndResumesToTheSameResult) {
   const TunerFolder dir;

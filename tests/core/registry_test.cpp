@@ -35,7 +35,8 @@ TEST(Registry, FindsTheBundledPluginsBesideTheCoreLibraryWithoutAnyEnvironment) 
   for (const char* name : {"state-feedback", "lqr"})
     EXPECT_NO_THROW(registry.controller(name)) << name;
   EXPECT_NO_THROW(registry.plant("twsb"));
-  for (const char* name : {"mpso", "mcs", "pso", "cs"}) EXPECT_NO_THROW(registry.optimizer(name));
+  for (const char* name : {"mpso", "mcs", "pso", "cs", "cmaes", "de", "random"})
+    EXPECT_NO_THROW(registry.optimizer(name)) << name;
 }
 
 TEST(Registry, AMissingFileAndAFileThatIsNoPluginAreRefusedWithTheirReason) {

@@ -10,11 +10,18 @@ tuner_add_gtest(optimizers_test
   mcs_test.cpp
   cs_test.cpp
   pso_test.cpp
+  cmaes_test.cpp
+  de_test.cpp
+  random_search_test.cpp
   contract_test.cpp
   convergence_test.cpp
   plugin_load_test.cpp
   ${optimizer_dir}/mpso/mpso.cpp
   ${optimizer_dir}/mcs/mcs.cpp
   ${optimizer_dir}/pso/pso.cpp
-  ${optimizer_dir}/cs/cs.cpp)
+  ${optimizer_dir}/cs/cs.cpp
+  ${optimizer_dir}/cmaes/cmaes.cpp
+  ${optimizer_dir}/de/de.cpp
+  ${optimizer_dir}/random/random_search.cpp)
 target_include_directories(optimizers_test PRIVATE ${optimizer_dir})
+target_link_libraries(optimizers_test PRIVATE Eigen3::Eigen)

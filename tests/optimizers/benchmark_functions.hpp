@@ -21,6 +21,15 @@ inline double sphere(std::span<const double> x) {
   return sum;
 }
 
+// Minimum 0 at c_i = 2 - 0.7 i: off the box centre and off the diagonal.
+inline double shifted_sphere_centre(std::size_t i) { return 2.0 - 0.7 * static_cast<double>(i); }
+inline double shifted_sphere(std::span<const double> x) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    sum += (x[i] - shifted_sphere_centre(i)) * (x[i] - shifted_sphere_centre(i));
+  return sum;
+}
+
 // Minimum 0 at (1, ..., 1), in a long curved valley.
 inline double rosenbrock(std::span<const double> x) {
   double sum = 0.0;

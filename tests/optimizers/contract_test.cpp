@@ -2,6 +2,7 @@
 // the evaluations its factory announces, and refusals that name the bad option.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -28,10 +29,11 @@ TEST_P(EveryOptimizer, EveryCandidateOfEveryAskIsInsideTheBox) {
   auto optimizer = factory().create({box, 12, 200, 5, {}});
   swarm::Rng cost_rng(99);
   std::vector<double> costs;
-  std::size_t asks = 0;
+  std::size_t asks = 0, evaluations = 0;
   while (!optimizer->finished()) {
     const Batch& batch = optimizer->ask();
     ++asks;
+    evaluations += batch.size();
     for (std::size_t i = 0; i < batch.size(); ++i)
       for (std::size_t j = 0; j < box.dim(); ++j) {
         ASSERT_GE(batch.row(i)[j], box.lower[j]) << "ask " << asks << " candidate " << i;
@@ -44,7 +46,9 @@ TEST_P(EveryOptimizer, EveryCandidateOfEveryAskIsInsideTheBox) {
     }
     optimizer->tell(costs);
   }
-  EXPECT_GE(asks, 201u);
+  EXPECT_GE(asks, GetParam().fixed_batch ? 201u : 2u);
+  EXPECT_EQ(evaluations,
+            factory().initial_evaluations(12) + 200 * factory().evaluations_per_iteration(12));
 }
 
 std::vector<double> all_candidates(const OptimizerFactory& factory, std::uint64_t seed) {
@@ -74,17 +78,22 @@ TEST_P(EveryOptimizer, SameSeedGivesTheSameCandidatesAnotherSeedOthers) {
 }
 
 TEST_P(EveryOptimizer, SpendsTheEvaluationsItsFactoryAnnounces) {
-  for (std::size_t population : {2u, 7u, 25u}) {
-    for (std::size_t iterations : {1u, 13u}) {
+  // Equal costs: CMA-ES meets its tolfun criterion and restarts with a doubled population, so
+  // the run with 13 iterations exercises a batch that grows and a last one cut to the budget.
+  for (std::size_t requested : {2u, 7u, 25u}) {
+    const std::size_t population = std::max(requested, GetParam().min_population);
+    for (std::size_t iterations : {1u, 13u, 40u}) {
       SCOPED_TRACE(std::to_string(population) + " x " + std::to_string(iterations));
       auto optimizer = factory().create({cube(2, -1, 1), population, iterations, 3, {}});
       std::size_t asked = 0;
       std::size_t last_iteration = 0;
       std::size_t initial = 0;
       bool initial_done = false;
+      bool batch_changed = false;
       while (!optimizer->finished()) {
         const Batch& batch = optimizer->ask();
-        EXPECT_EQ(batch.size(), population);
+        if (GetParam().fixed_batch || !initial_done) EXPECT_EQ(batch.size(), population);
+        batch_changed = batch_changed || batch.size() != population;
         EXPECT_EQ(batch.dim(), 2u);
         asked += batch.size();
         optimizer->tell(std::vector<double>(batch.size(), 1.0));
@@ -95,14 +104,22 @@ TEST_P(EveryOptimizer, SpendsTheEvaluationsItsFactoryAnnounces) {
         } else if (optimizer->iteration() != last_iteration) {
           EXPECT_EQ(optimizer->iteration(), last_iteration + 1);
           // Each completed iteration has spent exactly its announced evaluations.
-          EXPECT_EQ(asked, initial + optimizer->iteration() *
-                                         factory().evaluations_per_iteration(population));
+          if (!batch_changed)
+            EXPECT_EQ(asked, initial + optimizer->iteration() *
+                                           factory().evaluations_per_iteration(population));
           last_iteration = optimizer->iteration();
         }
       }
       EXPECT_EQ(initial, factory().initial_evaluations(population));
-      EXPECT_EQ(optimizer->iteration(), iterations);
-      EXPECT_EQ(optimizer->total_iterations(), iterations);
+      EXPECT_EQ(optimizer->iteration(), optimizer->total_iterations());
+      if (GetParam().fixed_batch) {
+        EXPECT_EQ(optimizer->iteration(), iterations);
+      } else {
+        // Larger generations after a restart: fewer of them for the same evaluations.
+        EXPECT_LE(optimizer->iteration(), iterations);
+        EXPECT_EQ(optimizer->iteration() < iterations, batch_changed);
+      }
+      // The whole run spends what the factory announces, restarts or not.
       EXPECT_EQ(asked, factory().initial_evaluations(population) +
                            iterations * factory().evaluations_per_iteration(population));
     }
@@ -158,8 +175,76 @@ TEST_P(EveryOptimizer, RefusesEachOptionOutsideItsRangeNamingIt) {
   }
 }
 
+TEST_P(EveryOptimizer, RefusesAWarmStartThatDoesNotFit) {
+  const std::string name = GetParam().name;
+  const Box box = cube(2, -1, 1);
+  OptimizerSetup setup{box, 5, 5, 1, {}};
+  setup.initial = Batch(6, 2);
+  EXPECT_NE(refusal(factory(), setup).find("more than the population of 5"), std::string::npos);
+  setup.initial = Batch(1, 3);
+  EXPECT_NE(refusal(factory(), setup).find("3 values per candidate"), std::string::npos);
+  setup.initial = Batch(2, 2);
+  setup.initial.row(1)[0] = 1.5;
+  EXPECT_EQ(refusal(factory(), setup).rfind(name + ": warm-start candidate 1 has 1.5 outside", 0),
+            0u);
+  setup.initial.row(1)[0] = 1.0;  // on the bound: inside
+  EXPECT_EQ(refusal(factory(), setup), "(accepted)");
+}
+
 INSTANTIATE_TEST_SUITE_P(Optimizers, EveryOptimizer, ::testing::ValuesIn(all_optimizers()),
                          case_name);
+
+// The optimizers that honour the warm start put its rows, in order and unchanged, first in their
+// first batch, and the rest of that batch still depends on the seed.
+class WarmStartOptimizer : public EveryOptimizer {};
+
+std::vector<OptimizerCase> warm_start_optimizers() {
+  std::vector<OptimizerCase> out;
+  for (const OptimizerCase& c : all_optimizers())
+    if (c.warm_start) out.push_back(c);
+  return out;
+}
+
+TEST_P(WarmStartOptimizer, PutsTheWarmStartRowsFirstInTheFirstBatch) {
+  const Box box = awkward_box();
+  const std::vector<std::vector<double>> rows{
+      {0.25, 1e-3, 5.5}, {-1.0, 0.0, 6.0}, {0.0, 5e-4, 5.0}};
+  for (std::size_t count = 1; count <= rows.size(); ++count) {
+    OptimizerSetup setup{box, 8, 3, 11, {}};
+    setup.initial = Batch(count, box.dim());
+    for (std::size_t i = 0; i < count; ++i)
+      std::ranges::copy(rows[i], setup.initial.row(i).begin());
+    auto optimizer = factory().create(setup);
+    const Batch first = optimizer->ask();
+    ASSERT_EQ(first.size(), 8u);
+    for (std::size_t i = 0; i < count; ++i)
+      for (std::size_t j = 0; j < box.dim(); ++j)
+        EXPECT_EQ(first.row(i)[j], rows[i][j]) << count << " rows, row " << i;
+    // The row after them is the optimizer's own, not another copy.
+    EXPECT_NE(std::vector<double>(first.row(count).begin(), first.row(count).end()),
+              std::vector<double>(first.row(count - 1).begin(), first.row(count - 1).end()));
+    setup.seed = 12;
+    const Batch other = factory().create(setup)->ask();
+    EXPECT_NE(other.row(count)[0], first.row(count)[0]);
+  }
+}
+
+TEST_P(WarmStartOptimizer, AWarmStartAsLargeAsThePopulationIsTheWholeFirstBatch) {
+  const Box box = cube(2, -1, 1);
+  OptimizerSetup setup{box, 5, 2, 3, {}};
+  setup.initial = Batch(5, 2);
+  for (std::size_t i = 0; i < 5; ++i) setup.initial.row(i)[0] = 0.1 * static_cast<double>(i);
+  auto optimizer = factory().create(setup);
+  const Batch& first = optimizer->ask();
+  ASSERT_EQ(first.size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_EQ(first.row(i)[0], 0.1 * static_cast<double>(i));
+    EXPECT_EQ(first.row(i)[1], 0.0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Optimizers, WarmStartOptimizer,
+                         ::testing::ValuesIn(warm_start_optimizers()), case_name);
 
 TEST(OptionRules, CrossChecksNameTheOption) {
   const Box box = cube(2, -1, 1);
@@ -171,6 +256,13 @@ TEST(OptionRules, CrossChecksNameTheOption) {
             std::string::npos);
   EXPECT_NE(refusal(CsFactory(), {box, 5, 5, 1, {0.25, 0.01, 2.5}}).find("beta"),
             std::string::npos);
+  EXPECT_NE(refusal(DeFactory(), {box, 5, 5, 1, {0.5, 0.5, 0.9}}).find("variant = 0.5 must be"),
+            std::string::npos);
+  EXPECT_NE(refusal(CmaesFactory(), {box, 5, 5, 1, {0.3, 0.5, 2, 1e-12, 1e-12, 1e14}})
+                .find("restarts = 0.5 must be"),
+            std::string::npos);
+  EXPECT_EQ(refusal(DeFactory(), {box, 3, 5, 1, {}}),
+            "de: population 3 is too small (DE/rand/1 needs at least 4)");
   std::string error;
   EXPECT_FALSE((CsOptions{.pa = 1.5}).IsValid(&error));
   EXPECT_EQ(error.rfind("pa = 1.5", 0), 0u) << error;

@@ -33,13 +33,17 @@ struct Problem {
 const Problem kSphere{"sphere", sphere, 5, -5.12, 5.12};
 const Problem kRosenbrock{"rosenbrock", rosenbrock, 2, -2.048, 2.048};
 const Problem kRastrigin{"rastrigin", rastrigin, 2, -5.12, 5.12};
+const Problem kShiftedSphere{"shifted sphere", shifted_sphere, 5, -5.12, 5.12};
+const Problem kRosenbrock4{"rosenbrock 4-D", rosenbrock, 4, -2.048, 2.048};
 
 struct Expectation {
   const OptimizerFactory& factory;
   const Problem& problem;
-  std::size_t iterations;  // at the factory's default population
+  std::size_t iterations;
   double median_below;
   double worst_below;
+  std::size_t population = 0;        // 0: the factory's default
+  std::vector<double> options = {};  // empty: the defaults
 };
 
 void expect_converges(const Expectation& e) {
@@ -47,10 +51,8 @@ void expect_converges(const Expectation& e) {
   std::size_t evaluations = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     auto optimizer = e.factory.create({cube(e.problem.dim, e.problem.low, e.problem.high),
-                                       e.factory.default_population(),
-                                       e.iterations,
-                                       seed,
-                                       {}});
+                                       e.population ? e.population : e.factory.default_population(),
+                                       e.iterations, seed, e.options});
     const RunResult result = run_to_end(*optimizer, e.problem.objective);
     best.push_back(result.best_cost);
     evaluations = result.evaluations;
@@ -92,6 +94,48 @@ TEST(Convergence, Cs) {
   expect_converges({f, kSphere, 300, 1e-5, 1e-5});      // 4.1e-7 / 6.9e-7
   expect_converges({f, kRosenbrock, 300, 1e-1, 1e-1});  // 1.3e-3 / 9.1e-3 (77x, 11x)
   expect_converges({f, kRastrigin, 300, 1e-3, 1e-3});   // 1.4e-5 / 8.5e-5
+}
+
+}  // namespace
+}  // namespace tuner::optimizers::testing
+
+namespace tuner::optimizers::testing {
+namespace {
+
+TEST(Convergence, Cmaes) {
+  // The tutorial's lambda for the dimension: 8 for 4-D and 5-D, 6 for 2-D. IPOP restarts are on
+  // (the default): a run that converges restarts, and the budget is spent anyway.
+  const CmaesFactory f;
+  const std::size_t l5 = cmaes_default_population(5), l4 = cmaes_default_population(4),
+                    l2 = cmaes_default_population(2);
+  expect_converges({f, kSphere, 250, 1e-8, 1e-8, l5});         // 8 x 251: 2008 evaluations
+  expect_converges({f, kShiftedSphere, 250, 1e-8, 1e-8, l5});  // 2008 evaluations
+  expect_converges({f, kRosenbrock, 250, 1e-8, 1e-8, l2});     // 6 x 251: 1506 evaluations
+  expect_converges({f, kRosenbrock4, 500, 1e-8, 1e-8, l4});    // 8 x 501: 4008 evaluations
+  expect_converges({f, kRastrigin, 1000, 1e-8, 1.5, l2});      // 6006 evaluations (IPOP)
+}
+
+TEST(Convergence, De) {
+  // DE/rand/1/bin, 30 members. At F = 0.5 the population collapses in Rosenbrock's 4-D valley
+  // before reaching (1, 1, 1, 1) (median 0.28 after 18030 evaluations, and the same after 60030:
+  // stagnation, docs/optimizers.md); F = 0.7 keeps enough spread.
+  const DeFactory f;
+  const std::vector<double> f07 = DeOptions{.F = 0.7}.Values();
+  expect_converges({f, kSphere, 200, 1e-8, 1e-8});                // 30 x 201: 6030 evaluations
+  expect_converges({f, kShiftedSphere, 200, 1e-8, 1e-8});         // 6030 evaluations
+  expect_converges({f, kRosenbrock, 200, 1e-8, 1e-8});            // 6030 evaluations
+  expect_converges({f, kRosenbrock4, 1000, 1e-8, 1e-8, 0, f07});  // 30030 evaluations
+  expect_converges({f, kRastrigin, 200, 1e-8, 1e-8});             // 6030 evaluations
+}
+
+TEST(Convergence, Jde) {
+  const DeFactory f;  // 30 members
+  const std::vector<double> jde = DeOptions{.variant = 1}.Values();
+  expect_converges({f, kSphere, 200, 1e-8, 1e-8, 0, jde});         // 6030 evaluations
+  expect_converges({f, kShiftedSphere, 200, 1e-8, 1e-8, 0, jde});  // 6030 evaluations
+  expect_converges({f, kRosenbrock, 200, 1e-8, 1e-8, 0, jde});     // 6030 evaluations
+  expect_converges({f, kRosenbrock4, 600, 1e-8, 1e-8, 0, jde});    // 18030 evaluations
+  expect_converges({f, kRastrigin, 200, 1e-8, 1e-8, 0, jde});      // 6030 evaluations
 }
 
 }  // namespace

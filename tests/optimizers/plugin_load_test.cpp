@@ -9,7 +9,7 @@ namespace {
 
 TEST(OptimizerPlugins, LoadByNameAndRunWithTheirDefaults) {
   const PluginRegistry registry({TUNER_TEST_PLUGIN_DIR});
-  for (const char* name : {"mpso", "mcs", "pso", "cs"}) {
+  for (const char* name : {"mpso", "mcs", "pso", "cs", "cmaes", "de", "random"}) {
     SCOPED_TRACE(name);
     const auto factory = registry.optimizer(name);
     ASSERT_NE(factory, nullptr);
@@ -19,10 +19,11 @@ TEST(OptimizerPlugins, LoadByNameAndRunWithTheirDefaults) {
                                       1,
                                       {}});
     const RunResult result = run_to_end(*optimizer, sphere);
-    EXPECT_EQ(result.evaluations,
-              factory->initial_evaluations(factory->default_population()) +
-                  factory->default_iterations() *
-                      factory->evaluations_per_iteration(factory->default_population()));
+    const std::size_t announced =
+        factory->initial_evaluations(factory->default_population()) +
+        factory->default_iterations() *
+            factory->evaluations_per_iteration(factory->default_population());
+    EXPECT_EQ(result.evaluations, announced);
     // The paper's budget gets well below the initial swarm's best (about 1 on this box).
     EXPECT_LT(result.best_cost, 0.1);
   }

@@ -6,7 +6,8 @@ sdk_run(OUT listing COMMAND ${SDK_PREFIX}/bin/tuner plugins --json)
 string(JSON warnings LENGTH "${listing}" warnings)
 sdk_expect("${warnings}" 0 "warnings of the installed tuner")
 foreach(plugin plant:twsb controller:state-feedback controller:lqr controller:ismc
-        controller:mismc optimizer:mpso optimizer:mcs optimizer:pso optimizer:cs)
+        controller:mismc optimizer:mpso optimizer:mcs optimizer:pso optimizer:cs
+        optimizer:cmaes optimizer:de optimizer:random)
   string(REPLACE ":" ";" plugin ${plugin})
   list(GET plugin 0 kind)
   list(GET plugin 1 name)
@@ -16,7 +17,8 @@ foreach(plugin plant:twsb controller:state-feedback controller:lqr controller:is
   file(REAL_PATH "${SDK_PREFIX}/${SDK_LIBDIR}/tuner/plugins/tuner-${name}.so" expected)
   sdk_expect("${path}" "${expected}" "path of ${name}")
   string(JSON params LENGTH "${listing}" plugins ${i} parameters)
-  if(params EQUAL 0)
+  # Uniform random search is the one bundled plugin without a parameter.
+  if(params EQUAL 0 AND NOT name STREQUAL "random")
     message(FATAL_ERROR "${name} lists no parameters")
   endif()
 endforeach()

@@ -45,13 +45,16 @@ struct TuneSetup {
 
 void add_tune_options(CLI::App& app, Request& r) {
   add_problem_options(app, r, kDefaultController);
-  r.add_scalar(app, "optimizer", "optimizer plugin: mpso, mcs, pso, cs", kDefaultOptimizer);
+  r.add_scalar(app, "optimizer", "optimizer plugin: mpso, mcs, pso, cs, cmaes, de, random",
+               kDefaultOptimizer);
   r.add_list(app, "scenario", "NAME or FILE.json: step, sine, disturbance (default: step)");
   r.add_scalar(app, "aggregate", "combine several scenarios' costs: mean or max", "mean");
   r.add_scalar(app, "cost", "ise, iae, itae, or a weighted sum like ise+0.01*control_effort",
                "ise");
   r.add_scalar(app, "iterations", "optimizer iterations T (default: the optimizer's, 20)");
-  r.add_scalar(app, "population", "particles or nests (default: the optimizer's)");
+  r.add_scalar(app, "population",
+               "candidates per batch: particles, nests, DE members, CMA-ES lambda (default: the "
+               "optimizer's)");
   r.add_scalar(app, "max-evaluations",
                "evaluation budget; alone, it also sets T to what the budget allows");
   r.add_scalar(app, "target-cost", "stop once the best cost is at or below this");

@@ -32,8 +32,9 @@ bool values_in_range(const ParameterList& specs, std::span<const double> values,
 bool value_is_integer(const ParameterList& specs, std::span<const double> values, std::size_t index,
                       std::string* error);
 
-// Throws UsageError naming `optimizer` unless population >= 2, iterations >= 1 and the box is
-// usable.
+// Throws UsageError naming `optimizer` unless population >= 2, iterations >= 1, the box is
+// usable and the warm start (setup.initial) holds at most `population` rows of the box's
+// dimension, each inside the box.
 void check_setup(const OptimizerSetup& setup, std::string_view optimizer);
 
 // The options of `setup` (its defaults when setup.options is empty), checked: throws UsageError

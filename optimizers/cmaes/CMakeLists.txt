@@ -1,0 +1,2 @@
+tuner_add_plugin(cmaes cmaes.cpp cmaes_plugin.cpp)
+target_link_libraries(cmaes PRIVATE Eigen3::Eigen)

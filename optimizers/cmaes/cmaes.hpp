@@ -1,0 +1,158 @@
+#pragma once
+// CMA-ES, the covariance matrix adaptation evolution strategy as in N. Hansen, "The CMA
+// Evolution Strategy: A Tutorial", arXiv:1604.00772 (2016), with the IPOP restarts of A. Auger
+// and N. Hansen, "A Restart CMA Evolution Strategy With Increasing Population Size", CEC 2005.
+//
+// The search runs in box-normalized coordinates: dimension j is mapped to [0, 1] by
+// (x_j - lower_j) / (upper_j - lower_j), so one sigma0 suits every box. Each generation is one
+// batch of lambda candidates x_k = m + sigma B D z_k (z_k ~ N(0, I)); the update of m, p_sigma,
+// sigma, p_c and C is the tutorial's (Fig. 6, positive recombination weights only, c_m = 1) with
+// its default strategy parameters (Table 1), from lambda and the dimension.
+//
+// Generation 0 is the initial population (iteration 0): the warm-start rows of
+// OptimizerSetup::initial first, then samples around the initial mean, which is the first
+// warm-start row when there is one, otherwise the box centre. Iteration t is generation t.
+//
+// Bound handling, resample then clamp: a sample outside the unit box is drawn again, up to
+// kCmaesResamples times; one still outside is clamped into the box. The step of a clamped sample
+// and of a warm-start row does not come from N(0, C), so before it enters the update its
+// Mahalanobis length is clipped to sqrt(n) + 2n / (n + 2) (N. Hansen, "Injecting External
+// Solutions Into CMA-ES", arXiv:1110.4181, 2011), which keeps one repaired point from inflating
+// sigma or C. The mean is a convex combination of points of the box and stays inside it.
+//
+// IPOP: when a stopping criterion of the current run holds (see CmaesStop) and restarts are on,
+// the next generation starts a new run with lambda multiplied by `increase` (2 in the paper, at
+// most kCmaesMaxPopulationFactor times the initial lambda), a mean uniform in the box, sigma0,
+// C = I. The batch size therefore grows after a restart.
+//
+// Budget: a run spends exactly what the factory announces, lambda0 (T + 1) evaluations (lambda0
+// = setup.population). Before any restart that is T + 1 generations; after one, generations are
+// larger, so the run ends earlier: the generation that reaches the budget is cut to what
+// remains, and total_iterations() then drops to the iteration it completes.
+#include <Eigen/Dense>
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "tuner/optimizer.hpp"
+#include "tuner/swarm/random.hpp"
+
+namespace tuner::optimizers {
+
+inline constexpr std::size_t kCmaesResamples = 10;
+inline constexpr std::size_t kCmaesMaxPopulationFactor = 1024;
+
+// The tutorial's default population, 4 + floor(3 ln n).
+std::size_t cmaes_default_population(std::size_t dimension);
+
+struct CmaesOptions {
+  double sigma0 = 0.3;  // initial step size, as a fraction of the box width
+  double restarts = 1;  // 1 = IPOP restarts, 0 = one run
+  double increase = 2.0;
+  double tolfun = 1e-12;
+  double tolx = 1e-12;  // times sigma0
+  double max_condition = 1e14;
+
+  static ParameterList Parameters();
+  static CmaesOptions FromValues(std::span<const double> values);
+  std::vector<double> Values() const;
+  bool IsValid(std::string* error) const;
+};
+
+// Why a run ended (Auger & Hansen 2005 and the tutorial's Appendix B).
+enum class CmaesStop {
+  none,
+  tolfun,      // the best costs of the last 10 + ceil(30n/lambda) generations and all costs
+               // of the current one lie within tolfun
+  tolx,        // sigma * max(|p_c,i|, sqrt(C_ii)) < tolx * sigma0 for every i
+  stagnation,  // over the last max(120 + 30n/lambda, 20 % of the run) generations, the medians
+               // of the newest 30 % of both the best and the median costs are no better than
+               // those of the oldest 30 %
+  condition,   // the condition number of C exceeds max_condition
+  no_effect,   // adding 0.1 sigma along a principal axis, or 0.2 sigma in a coordinate,
+               // leaves the mean unchanged
+  numerical,   // C lost positive definiteness or a value is not finite
+};
+
+const char* to_string(CmaesStop stop);
+
+class Cmaes : public Optimizer {
+ public:
+  // setup must have passed swarm::check_setup().
+  Cmaes(const OptimizerSetup& setup, const CmaesOptions& options);
+
+  const Batch& ask() override;
+  void tell(std::span<const double> costs) override;
+  std::size_t iteration() const override { return iteration_; }
+  // T, or the last iteration when restarts have spent the evaluation budget earlier.
+  std::size_t total_iterations() const override { return total_iterations_; }
+
+  // In box-normalized coordinates.
+  const Eigen::VectorXd& mean() const { return mean_; }
+  double sigma() const { return sigma_; }
+  std::size_t population() const { return lambda_; }
+  std::size_t restarts() const { return restarts_; }
+  // Why the last run ended (none before the first restart).
+  CmaesStop last_stop() const { return last_stop_; }
+
+ private:
+  void start_run(const Eigen::VectorXd& mean);
+  void sample_generation();
+  void update(std::span<const std::size_t> order);
+  bool decompose();
+  CmaesStop stop_criterion(std::span<const double> costs, std::span<const std::size_t> order);
+  double to_unit(std::size_t j, double x) const;
+  double to_natural(std::size_t j, double z) const;
+
+  Box box_;
+  Batch initial_;
+  std::size_t total_iterations_;
+  CmaesOptions options_;
+  swarm::Rng rng_;
+  std::size_t n_;
+  std::size_t initial_lambda_;
+  std::size_t evaluation_budget_;  // lambda0 (T + 1)
+  std::size_t evaluations_ = 0;
+
+  // The strategy parameters of the current lambda (the tutorial's Table 1).
+  std::size_t lambda_ = 0, mu_ = 0;
+  Eigen::VectorXd weights_;
+  double mueff_ = 0, cs_ = 0, ds_ = 0, cc_ = 0, c1_ = 0, cmu_ = 0, chi_n_ = 0;
+
+  // The state of the current run.
+  Eigen::VectorXd mean_, ps_, pc_, D_;
+  Eigen::MatrixXd C_, B_, inv_sqrt_C_;
+  double sigma_ = 0;
+  std::size_t run_generation_ = 0;
+  std::vector<double> best_history_, median_history_;
+
+  Batch batch_;
+  Eigen::MatrixXd steps_;       // column k: (z_k - m) / sigma of candidate k
+  std::vector<bool> repaired_;  // candidate k's step is clipped before the update
+  std::size_t iteration_ = 0;
+  std::size_t restarts_ = 0;
+  CmaesStop last_stop_ = CmaesStop::none;
+  bool first_told_ = false;
+  bool restart_pending_ = false;
+  bool awaiting_costs_ = false;  // ask() was called and tell() has not yet been
+};
+
+class CmaesFactory : public OptimizerFactory {
+ public:
+  ParameterList parameters() const override { return CmaesOptions::Parameters(); }
+  // cmaes_default_population(n) for n = 8..10: ISMC's 9 gains (MISMC's 11 would get 11). The
+  // interface asks for a default before the box is known; pass --population for another.
+  std::size_t default_population() const override { return 10; }
+  std::size_t default_iterations() const override { return 100; }
+  std::size_t initial_evaluations(std::size_t population) const override { return population; }
+  // Until the first restart; the population grows by `increase` at each one, and the run then
+  // has fewer iterations for the same evaluations.
+  std::size_t evaluations_per_iteration(std::size_t population) const override {
+    return population;
+  }
+  std::unique_ptr<Optimizer> create(const OptimizerSetup& setup) const override;
+};
+
+}  // namespace tuner::optimizers

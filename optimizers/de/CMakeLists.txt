@@ -1,0 +1,1 @@
+tuner_add_plugin(de de.cpp de_plugin.cpp)

@@ -1,0 +1,135 @@
+#include "de.hpp"
+
+#include <algorithm>
+
+#include "tuner/error.hpp"
+#include "tuner/swarm/best.hpp"
+#include "tuner/swarm/bounds.hpp"
+#include "tuner/swarm/options.hpp"
+
+namespace tuner::optimizers {
+
+ParameterList DeOptions::Parameters() {
+  const DeOptions d;
+  return {
+      {"variant", d.variant, 0.0, 1.0, "", "0 = DE/rand/1/bin (Storn-Price), 1 = jDE (Brest)"},
+      {"F", d.F, 0.0, 2.0, "", "differential weight (jDE: the initial F of every member)"},
+      {"CR", d.CR, 0.0, 1.0, "", "crossover rate (jDE: the initial CR of every member)"},
+  };
+}
+
+DeOptions DeOptions::FromValues(std::span<const double> values) {
+  return {.variant = values[0], .F = values[1], .CR = values[2]};
+}
+
+std::vector<double> DeOptions::Values() const { return {variant, F, CR}; }
+
+bool DeOptions::IsValid(std::string* error) const {
+  const ParameterList specs = Parameters();
+  const std::vector<double> values = Values();
+  return swarm::values_in_range(specs, values, error) &&
+         swarm::value_is_integer(specs, values, 0, error);
+}
+
+De::De(const OptimizerSetup& setup, const DeOptions& options)
+    : box_(setup.box),
+      initial_(setup.initial),
+      total_iterations_(setup.iterations),
+      options_(options),
+      rng_(setup.seed),
+      population_(setup.population, setup.box.dim()),
+      costs_(setup.population),
+      F_(setup.population, options.F),
+      CR_(setup.population, options.CR),
+      trial_F_(F_),
+      trial_CR_(CR_),
+      trials_(setup.population, setup.box.dim()) {}
+
+const Batch& De::ask() {
+  if (!awaiting_costs_) {
+    if (initial_told_)
+      make_trials();
+    else
+      swarm::initial_population(box_, initial_, rng_, population_);
+    awaiting_costs_ = true;
+  }
+  return initial_told_ ? trials_ : population_;
+}
+
+void De::make_trials() {
+  for (std::size_t i = 0; i < trials_.size(); ++i) {
+    trial_F_[i] = F_[i];
+    trial_CR_[i] = CR_[i];
+    if (options_.self_adaptive()) {
+      // Brest et al. 2006, Eq. 10-11: four draws per target, in this order.
+      const double r1 = rng_.uniform01(), r2 = rng_.uniform01();
+      const double r3 = rng_.uniform01(), r4 = rng_.uniform01();
+      if (r2 < kJdeTau1) trial_F_[i] = kJdeFLower + r1 * kJdeFRange;
+      if (r4 < kJdeTau2) trial_CR_[i] = r3;
+    }
+    make_trial(i, trials_.row(i));
+  }
+}
+
+void De::make_trial(std::size_t i, std::span<double> trial) {
+  const std::size_t n = population_.size();
+  // Three distinct members other than i: draw among the n - 1 others, skipping i.
+  auto other = [&] {
+    const std::size_t k = rng_.below(n - 1);
+    return k >= i ? k + 1 : k;
+  };
+  const std::size_t r1 = other();
+  std::size_t r2, r3;
+  do r2 = other();
+  while (r2 == r1);
+  do r3 = other();
+  while (r3 == r1 || r3 == r2);
+
+  const std::span<const double> x = population_.row(i);
+  const std::span<const double> a = population_.row(r1), b = population_.row(r2),
+                                c = population_.row(r3);
+  const std::size_t j_rand = rng_.below(box_.dim());
+  for (std::size_t j = 0; j < box_.dim(); ++j) {
+    const bool crossed = rng_.uniform01() < trial_CR_[i] || j == j_rand;
+    if (!crossed) {
+      trial[j] = x[j];
+      continue;
+    }
+    const double v = a[j] + trial_F_[i] * (b[j] - c[j]);
+    if (v < box_.lower[j])
+      trial[j] = 0.5 * (box_.lower[j] + x[j]);
+    else if (v > box_.upper[j])
+      trial[j] = 0.5 * (box_.upper[j] + x[j]);
+    else
+      trial[j] = v;
+  }
+}
+
+void De::tell(std::span<const double> costs) {
+  awaiting_costs_ = false;
+  if (!initial_told_) {
+    for (std::size_t i = 0; i < costs_.size(); ++i) costs_[i] = swarm::comparable_cost(costs[i]);
+    initial_told_ = true;
+    return;
+  }
+  for (std::size_t i = 0; i < costs_.size(); ++i) {
+    const double cost = swarm::comparable_cost(costs[i]);
+    if (!(cost <= costs_[i])) continue;
+    std::ranges::copy(trials_.row(i), population_.row(i).begin());
+    costs_[i] = cost;
+    F_[i] = trial_F_[i];
+    CR_[i] = trial_CR_[i];
+  }
+  ++iteration_;
+}
+
+std::unique_ptr<Optimizer> DeFactory::create(const OptimizerSetup& setup) const {
+  swarm::check_setup(setup, "de");
+  if (setup.population < kDeMinPopulation)
+    throw UsageError("de: population " + std::to_string(setup.population) +
+                     " is too small (DE/rand/1 needs at least " + std::to_string(kDeMinPopulation) +
+                     ")");
+  return std::make_unique<De>(setup, swarm::build_options<DeOptions>(setup, "de"));
+}
+
+}  // namespace tuner::optimizers

@@ -1,0 +1,1 @@
+tuner_add_plugin(random random_search.cpp random_plugin.cpp)

@@ -1,0 +1,129 @@
+// CMA-ES: the tutorial's defaults, the initial mean, the bound handling and the IPOP restarts.
+#include "cmaes/cmaes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "benchmark_functions.hpp"
+
+namespace tuner::optimizers {
+namespace {
+
+using testing::cube;
+
+TEST(Cmaes, DefaultPopulationIsTheTutorials) {
+  // 4 + floor(3 ln n).
+  EXPECT_EQ(cmaes_default_population(1), 4u);
+  EXPECT_EQ(cmaes_default_population(2), 6u);
+  EXPECT_EQ(cmaes_default_population(5), 8u);
+  EXPECT_EQ(cmaes_default_population(9), 10u);
+  EXPECT_EQ(cmaes_default_population(20), 12u);
+  // The factory's default is that of the 9 gains of ISMC and MISMC, and of 8 and 10.
+  for (std::size_t n = 8; n <= 10; ++n)
+    EXPECT_EQ(cmaes_default_population(n), CmaesFactory().default_population());
+}
+
+TEST(Cmaes, StartsAtTheFirstWarmStartRowOrElseAtTheBoxCentre) {
+  const Box box{{-1.0, 10.0}, {3.0, 20.0}};
+  const Cmaes centred({box, 6, 5, 1, {}}, {});
+  EXPECT_EQ(centred.mean()[0], 0.5);
+  EXPECT_EQ(centred.mean()[1], 0.5);
+  OptimizerSetup setup{box, 6, 5, 1, {}};
+  setup.initial = Batch(2, 2);
+  setup.initial.row(0)[0] = 0.0;
+  setup.initial.row(0)[1] = 19.0;
+  setup.initial.row(1)[0] = 3.0;
+  setup.initial.row(1)[1] = 10.0;
+  const Cmaes warm(setup, {});
+  EXPECT_DOUBLE_EQ(warm.mean()[0], 0.25);
+  EXPECT_DOUBLE_EQ(warm.mean()[1], 0.9);
+  EXPECT_EQ(warm.sigma(), CmaesOptions{}.sigma0);
+}
+
+TEST(Cmaes, FindsAMinimumInACornerOfTheBox) {
+  // sum (x_i - 3)^2 on [-1, 1]^3: the minimum of the box is the corner (1, 1, 1), cost 12.
+  // Resampling alone never reaches a bound; the clamp does, and the clipped steps still let
+  // the mean converge there.
+  auto cmaes = CmaesFactory().create({cube(3, -1, 1), 8, 100, 2, {}});
+  const auto result = testing::run_to_end(*cmaes, [](std::span<const double> x) {
+    double sum = 0.0;
+    for (double xi : x) sum += (xi - 3.0) * (xi - 3.0);
+    return sum;
+  });
+  EXPECT_LT(result.best_cost - 12.0, 1e-9);
+}
+
+TEST(Cmaes, AFlatCostRestartsWithADoubledPopulation) {
+  // Equal costs meet tolfun after 10 + ceil(30 n / lambda) generations; IPOP then doubles
+  // lambda: 6, 12, 24, 48, and the last generation is cut to the 6 x 201 evaluations' rest.
+  Cmaes cmaes({cube(2, -1, 1), 6, 200, 3, {}}, {});
+  std::vector<std::size_t> sizes;
+  std::size_t evaluations = 0;
+  while (!cmaes.finished()) {
+    const Batch& b = cmaes.ask();
+    if (sizes.empty() || sizes.back() != b.size()) sizes.push_back(b.size());
+    evaluations += b.size();
+    cmaes.tell(std::vector<double>(b.size(), 1.0));
+  }
+  EXPECT_EQ(sizes, (std::vector<std::size_t>{6, 12, 24, 48, 18}));
+  EXPECT_EQ(evaluations, 6u * 201u);
+  EXPECT_EQ(cmaes.restarts(), 4u);
+  EXPECT_EQ(cmaes.last_stop(), CmaesStop::tolfun);
+  EXPECT_LT(cmaes.total_iterations(), 200u);
+  EXPECT_EQ(cmaes.iteration(), cmaes.total_iterations());
+
+  Cmaes single({cube(2, -1, 1), 6, 200, 3, {}}, {.restarts = 0});
+  while (!single.finished()) {
+    const Batch& b = single.ask();
+    EXPECT_EQ(b.size(), 6u);
+    single.tell(std::vector<double>(b.size(), 1.0));
+  }
+  EXPECT_EQ(single.restarts(), 0u);
+}
+
+TEST(Cmaes, AConvergedRunRestartsOnTolfunOrTolxAndSearchesAgain) {
+  // The sphere converges within a few hundred generations; the restart then starts from a new
+  // mean with sigma0 and a larger population.
+  Cmaes cmaes({cube(3, -5, 5), 7, 600, 4, {}}, {});
+  std::size_t generations_to_restart = 0;
+  while (!cmaes.finished() && cmaes.restarts() == 0) {
+    cmaes.tell([&] {
+      const Batch& b = cmaes.ask();
+      std::vector<double> costs(b.size());
+      for (std::size_t i = 0; i < b.size(); ++i) costs[i] = testing::sphere(b.row(i));
+      return costs;
+    }());
+    ++generations_to_restart;
+    if (cmaes.last_stop() != CmaesStop::none) break;
+  }
+  ASSERT_NE(cmaes.last_stop(), CmaesStop::none);
+  EXPECT_TRUE(cmaes.last_stop() == CmaesStop::tolfun || cmaes.last_stop() == CmaesStop::tolx)
+      << to_string(cmaes.last_stop());
+  EXPECT_LT(generations_to_restart, 600u);
+  cmaes.ask();
+  EXPECT_EQ(cmaes.restarts(), 1u);
+  EXPECT_EQ(cmaes.population(), 14u);
+  EXPECT_EQ(cmaes.sigma(), CmaesOptions{}.sigma0);
+}
+
+TEST(Cmaes, SigmaShrinksOnTheSphere) {
+  // Step-size control: converging on the sphere, sigma falls by orders of magnitude; a broken
+  // p_sigma or d_sigma keeps it near sigma0 or lets it grow.
+  Cmaes cmaes({cube(4, -5, 5), 8, 60, 5, {}}, {});
+  while (!cmaes.finished()) {
+    const Batch& b = cmaes.ask();
+    std::vector<double> costs(b.size());
+    for (std::size_t i = 0; i < b.size(); ++i) costs[i] = testing::shifted_sphere(b.row(i));
+    cmaes.tell(costs);
+  }
+  EXPECT_EQ(cmaes.restarts(), 0u);
+  EXPECT_LT(cmaes.sigma(), 1e-2 * CmaesOptions{}.sigma0);
+  // And the mean sits at the minimum, (2, 1.3, 0.6, -0.1) in [-5, 5]^4.
+  for (std::size_t j = 0; j < 4; ++j)
+    EXPECT_NEAR(-5.0 + 10.0 * cmaes.mean()[static_cast<Eigen::Index>(j)],
+                testing::shifted_sphere_centre(j), 1e-2);
+}
+
+}  // namespace
+}  // namespace tuner::optimizers
