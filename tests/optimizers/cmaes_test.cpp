@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "benchmark_functions.hpp"
@@ -39,6 +40,28 @@ TEST(Cmaes, StartsAtTheFirstWarmStartRowOrElseAtTheBoxCentre) {
   EXPECT_DOUBLE_EQ(warm.mean()[0], 0.25);
   EXPECT_DOUBLE_EQ(warm.mean()[1], 0.9);
   EXPECT_EQ(warm.sigma(), CmaesOptions{}.sigma0);
+}
+
+TEST(Cmaes, AFarWarmStartRowMovesTheMeanByAClippedStepOnly) {
+  // Rows 1..3 of the warm start sit in a corner, 10 sigma0 per coordinate from the mean (row 0,
+  // the box centre), and are the best: unclipped they would pull the mean about 0.45 per
+  // coordinate; clipped, each step's Mahalanobis length (C = I) is at most sqrt(n) + 2n/(n + 2),
+  // so the mean moves by at most sigma0 times that.
+  const std::size_t n = 4;
+  OptimizerSetup setup{cube(n, 0, 1), 8, 5, 1, {}};
+  setup.initial = Batch(4, n);
+  for (std::size_t j = 0; j < n; ++j) setup.initial.row(0)[j] = 0.5;
+  const CmaesOptions options{.sigma0 = 0.05};
+  Cmaes cmaes(setup, options);
+  const Batch& first = cmaes.ask();
+  std::vector<double> costs(first.size(), 10.0);
+  costs[1] = costs[2] = costs[3] = 0.0;
+  costs[0] = 5.0;
+  cmaes.tell(costs);
+  const double clip = std::sqrt(double(n)) + 2.0 * double(n) / (double(n) + 2.0);
+  const Eigen::VectorXd centre = Eigen::VectorXd::Constant(n, 0.5);
+  EXPECT_LE((cmaes.mean() - centre).norm(), options.sigma0 * clip * (1 + 1e-12));
+  EXPECT_GT((cmaes.mean() - centre).norm(), 0.5 * options.sigma0 * clip);
 }
 
 TEST(Cmaes, FindsAMinimumInACornerOfTheBox) {

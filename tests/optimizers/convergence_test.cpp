@@ -102,40 +102,42 @@ TEST(Convergence, Cs) {
 namespace tuner::optimizers::testing {
 namespace {
 
+// cmaes, de and jDE: the minimum is "found" below 1e-8 on every seed (measured median / worst
+// in the comments, far below it), except the worst Rastrigin seed of cmaes (one ring, 1.5).
 TEST(Convergence, Cmaes) {
   // The tutorial's lambda for the dimension: 8 for 4-D and 5-D, 6 for 2-D. IPOP restarts are on
-  // (the default): a run that converges restarts, and the budget is spent anyway.
+  // (the default): a run that converges restarts, within the same evaluations.
   const CmaesFactory f;
   const std::size_t l5 = cmaes_default_population(5), l4 = cmaes_default_population(4),
                     l2 = cmaes_default_population(2);
-  expect_converges({f, kSphere, 250, 1e-8, 1e-8, l5});         // 8 x 251: 2008 evaluations
-  expect_converges({f, kShiftedSphere, 250, 1e-8, 1e-8, l5});  // 2008 evaluations
-  expect_converges({f, kRosenbrock, 250, 1e-8, 1e-8, l2});     // 6 x 251: 1506 evaluations
-  expect_converges({f, kRosenbrock4, 500, 1e-8, 1e-8, l4});    // 8 x 501: 4008 evaluations
-  expect_converges({f, kRastrigin, 1000, 1e-8, 1.5, l2});      // 6006 evaluations (IPOP)
+  expect_converges({f, kSphere, 250, 1e-8, 1e-8, l5});         // 2008 ev.: 7.6e-16 / 1.9e-15
+  expect_converges({f, kShiftedSphere, 250, 1e-8, 1e-8, l5});  // 2008 ev.: 1.0e-15 / 3.1e-15
+  expect_converges({f, kRosenbrock, 250, 1e-8, 1e-8, l2});     // 1506 ev.: 1.9e-17 / 6.1e-16
+  expect_converges({f, kRosenbrock4, 500, 1e-8, 1e-8, l4});    // 4008 ev.: 5.6e-16 / 1.2e-15
+  expect_converges({f, kRastrigin, 1000, 1e-8, 1.5, l2});      // 6006 ev.: 0 / 0.38
 }
 
 TEST(Convergence, De) {
   // DE/rand/1/bin, 30 members. At F = 0.5 the population collapses in Rosenbrock's 4-D valley
   // before reaching (1, 1, 1, 1) (median 0.28 after 18030 evaluations, and the same after 60030:
-  // stagnation, docs/optimizers.md); F = 0.7 keeps enough spread.
+  // premature convergence, docs/optimizers.md); F = 0.7 keeps enough spread.
   const DeFactory f;
   const std::vector<double> f07 = DeOptions{.F = 0.7}.Values();
-  expect_converges({f, kSphere, 200, 1e-8, 1e-8});                // 30 x 201: 6030 evaluations
-  expect_converges({f, kShiftedSphere, 200, 1e-8, 1e-8});         // 6030 evaluations
-  expect_converges({f, kRosenbrock, 200, 1e-8, 1e-8});            // 6030 evaluations
-  expect_converges({f, kRosenbrock4, 1000, 1e-8, 1e-8, 0, f07});  // 30030 evaluations
-  expect_converges({f, kRastrigin, 200, 1e-8, 1e-8});             // 6030 evaluations
+  expect_converges({f, kSphere, 200, 1e-8, 1e-8});                // 6030 ev.: 7.3e-18 / 5.0e-17
+  expect_converges({f, kShiftedSphere, 200, 1e-8, 1e-8});         // 6030 ev.: 9.1e-18 / 4.6e-17
+  expect_converges({f, kRosenbrock, 200, 1e-8, 1e-8});            // 6030 ev.: 0 / 0
+  expect_converges({f, kRosenbrock4, 1000, 1e-8, 1e-8, 0, f07});  // 30030 ev.: 0 / 0
+  expect_converges({f, kRastrigin, 200, 1e-8, 1e-8});             // 6030 ev.: 0 / 0
 }
 
 TEST(Convergence, Jde) {
   const DeFactory f;  // 30 members
   const std::vector<double> jde = DeOptions{.variant = 1}.Values();
-  expect_converges({f, kSphere, 200, 1e-8, 1e-8, 0, jde});         // 6030 evaluations
-  expect_converges({f, kShiftedSphere, 200, 1e-8, 1e-8, 0, jde});  // 6030 evaluations
-  expect_converges({f, kRosenbrock, 200, 1e-8, 1e-8, 0, jde});     // 6030 evaluations
-  expect_converges({f, kRosenbrock4, 600, 1e-8, 1e-8, 0, jde});    // 18030 evaluations
-  expect_converges({f, kRastrigin, 200, 1e-8, 1e-8, 0, jde});      // 6030 evaluations
+  expect_converges({f, kSphere, 200, 1e-8, 1e-8, 0, jde});         // 6030 ev.: 6.7e-18 / 2.2e-16
+  expect_converges({f, kShiftedSphere, 200, 1e-8, 1e-8, 0, jde});  // 6030 ev.: 2.0e-17 / 8.6e-17
+  expect_converges({f, kRosenbrock, 200, 1e-8, 1e-8, 0, jde});     // 6030 ev.: 1.2e-32 / 1.1e-27
+  expect_converges({f, kRosenbrock4, 600, 1e-8, 1e-8, 0, jde});    // 18030 ev.: 5.9e-27 / 3.2e-19
+  expect_converges({f, kRastrigin, 200, 1e-8, 1e-8, 0, jde});      // 6030 ev.: 0 / 0
 }
 
 }  // namespace
