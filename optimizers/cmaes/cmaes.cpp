@@ -146,9 +146,10 @@ const Batch& Cmaes::ask() {
   if (restart_pending_) {
     restart_pending_ = false;
     ++restarts_;
-    lambda_ = std::min(
-        static_cast<std::size_t>(std::ceil(static_cast<double>(lambda_) * options_.increase)),
-        initial_lambda_ * kCmaesMaxPopulationFactor);
+    if (options_.restarts == 1)
+      lambda_ = std::min(
+          static_cast<std::size_t>(std::ceil(static_cast<double>(lambda_) * options_.increase)),
+          initial_lambda_ * kCmaesMaxPopulationFactor);
     Eigen::VectorXd mean(static_cast<Eigen::Index>(n_));
     for (std::size_t j = 0; j < n_; ++j) mean[static_cast<Eigen::Index>(j)] = rng_.uniform01();
     start_run(mean);
@@ -210,7 +211,8 @@ void Cmaes::tell(std::span<const double> costs) {
                            [&](std::size_t a, std::size_t b) { return ranked[a] < ranked[b]; });
   update(order);
   const CmaesStop stop = decompose() ? stop_criterion(ranked, order) : CmaesStop::numerical;
-  if (stop != CmaesStop::none && options_.restarts == 1) {
+  // A numerical failure restarts even without IPOP (at the same lambda): the run cannot go on.
+  if (stop != CmaesStop::none && (options_.restarts == 1 || stop == CmaesStop::numerical)) {
     last_stop_ = stop;
     restart_pending_ = true;
   }

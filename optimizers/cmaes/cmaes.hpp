@@ -73,7 +73,8 @@ enum class CmaesStop {
   condition,   // the condition number of C exceeds max_condition
   no_effect,   // adding 0.1 sigma along a principal axis, or 0.2 sigma in a coordinate,
                // leaves the mean unchanged
-  numerical,   // C lost positive definiteness or a value is not finite
+  numerical,   // C lost positive definiteness or a value is not finite (restarts even with
+               // restarts = 0, at the same lambda: the run cannot go on)
 };
 
 const char* to_string(CmaesStop stop);

@@ -1,6 +1,8 @@
 // The tuner command end to end: reproducibility, budgets, config files, the simulation CSV.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "run_tuner.hpp"
 
 namespace tuner {
@@ -58,6 +60,31 @@ TEST_P(EachOptimizer, HistoryBestNeverRisesAndEvaluationsAreCounted) {
 
 INSTANTIATE_TEST_SUITE_P(Tuner, EachOptimizer,
                          ::testing::Values("mpso", "mcs", "pso", "cs", "cmaes", "de", "random"));
+
+TEST(Tuner, CmaesRestartsSpendExactlyTheBudgetAndGiveTheSameReportAtOneAndTwoThreads) {
+  // A loose tolfun makes CMA-ES restart within the budget (IPOP: lambda 8, then 16); the restart
+  // draws its new mean from the seed, so the report is still the same at any thread count.
+  const TunerFolder dir;
+  const std::string base =
+      "--controller state-feedback --optimizer cmaes --population 8 --max-evaluations 600 "
+      "--duration 3 --seed 4 --opt tolfun=1e-2 --quiet";
+  ASSERT_EQ(dir.run(base + " --threads 1 --report one.json").status, 0);
+  ASSERT_EQ(dir.run(base + " --threads 2 --report two.json").status, 0);
+  const json one = dir.json("one.json");
+  EXPECT_EQ(reproducible(one).dump(), reproducible(dir.json("two.json")).dump());
+  EXPECT_EQ(one["evaluations"], 600);
+  EXPECT_EQ(one["stop_reason"], "iterations");
+  const auto& history = one["history"];
+  std::size_t previous = 0, largest = 0;
+  for (const auto& h : history) {
+    largest = std::max<std::size_t>(largest, h["evaluations"].get<std::size_t>() - previous);
+    previous = h["evaluations"];
+  }
+  EXPECT_EQ(largest, 16u);  // one restart at least, with a doubled population
+  // Fewer generations than the 74 that 600 evaluations allow at lambda 8.
+  EXPECT_EQ(one["config"]["iterations"], 74);
+  EXPECT_LT(history.back()["iteration"].get<std::size_t>(), 74u);
+}
 
 TEST(Tune, MaxEvaluationsAloneSetsTheIterations) {
   const TunerFolder dir;
