@@ -48,7 +48,11 @@ StepProblem make_step_problem(const std::string& controller) {
   const ParameterList params = out.problem.controller_factory->parameters();
   out.layout = std::make_unique<app::GainLayout>(params, std::vector<app::BoundSetting>{},
                                                  std::vector<app::FixSetting>{});
-  out.default_gains = default_values(params);
+  // Candidates are in search coordinates (log10 for a log-scale gain): map them back per episode.
+  out.problem.evaluation.controller =
+      app::restrict_to_free(out.problem.controller_factory, *out.layout);
+  out.default_gains.resize(params.size());
+  out.layout->space().to_search(default_values(params), out.default_gains);
   return out;
 }
 

@@ -41,7 +41,9 @@ bool skip_unless_built(benchmark::State& state, const std::string& controller);
 benchmark::internal::Benchmark* run_once(benchmark::internal::Benchmark* b);
 
 // The 1 m step of the paper (10 s, dt = 1 ms) with `controller` on the nominal twsb, built like
-// `tuner --controller NAME`; its search box is the controller's default one.
+// `tuner --controller NAME`; its search box is the controller's default one. Gains are in search
+// coordinates (log10 for a log-scale gain), as an optimizer sees them; the problem's controller
+// maps them back.
 struct StepProblem {
   app::Problem problem;
   std::unique_ptr<app::GainLayout> layout;

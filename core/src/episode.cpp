@@ -29,11 +29,9 @@ bool finite(const State& s) {
 }
 
 MetricsAccumulator make_accumulator(const ReferenceProfile& ref) {
-  if (ref.kind != ReferenceProfile::Kind::step) return {std::nullopt, std::nullopt};
-  // The step's size as seen by the robot: from x_d before the step (or the start, x = 0, when
-  // the step is at t = 0) to its final value.
-  const double before = ref.start > 0.0 ? ref.offset : 0.0;
-  return {ref.amplitude, ref.amplitude - before};
+  const std::optional<double> size = step_size(ref);
+  if (!size) return {std::nullopt, std::nullopt};
+  return {ref.amplitude, *size};
 }
 
 }  // namespace
@@ -66,6 +64,7 @@ EpisodeResult run_episode(const Plant& plant, Controller& controller, const Scen
         metrics.finish(t, e_x, s[kX], s[kTheta]);
         break;
       }
+      metrics.command(commanded);
       metrics.add(t, dt, e_x, s[kX], s[kTheta], u);
       s = plant.step(s, {u, force}, dt);
       if (!finite(s) || std::abs(s[kTheta]) >= scenario.theta_fall) {
@@ -85,8 +84,8 @@ EpisodeResult run_episode(const Plant& plant, Controller& controller, const Scen
     result.message = "at t = " + format_number(static_cast<double>(k) * dt) + " s: " + e.what();
   } catch (...) {
     result.status = EpisodeStatus::failed;
-    result.message = "at t = " + format_number(static_cast<double>(k) * dt) +
-                     " s: unknown exception";
+    result.message =
+        "at t = " + format_number(static_cast<double>(k) * dt) + " s: unknown exception";
   }
   result.steps = k;
   result.end_time = static_cast<double>(k) * dt;

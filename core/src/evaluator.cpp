@@ -10,7 +10,7 @@ namespace tuner {
 namespace {
 bool metrics_finite(const EpisodeMetrics& m) {
   for (double v : {m.ise, m.iae, m.itae, m.ise_theta, m.max_abs_theta, m.control_effort,
-                   m.max_abs_u, m.total_variation_u, m.final_abs_error})
+                   m.max_abs_u, m.max_abs_u_commanded, m.total_variation_u, m.final_abs_error})
     if (!std::isfinite(v)) return false;
   return true;
 }
@@ -55,12 +55,19 @@ void combine_costs(const EvaluationProblem& problem, BatchResult& result) {
       many.resize(cases);
       costs = many.data();
     }
+    CandidateStanding standing;
     for (std::size_t j = 0; j < cases; ++j) {
       const EpisodeResult& e = result.episodes[i * cases + j];
-      costs[j] = problem.objective.episode_cost(e, problem.cases[j].scenario.duration);
+      const Scenario& scenario = problem.cases[j].scenario;
+      costs[j] = problem.objective.episode_cost(e, scenario.duration);
       result.steps += e.steps;
+      standing.failed = standing.failed || e.status == EpisodeStatus::failed;
+      standing.fell = standing.fell || e.status == EpisodeStatus::fell;
+      standing.violation += total_violation(problem.objective.constraints, e, scenario);
     }
-    result.costs[i] = problem.objective.combine({costs, cases});
+    standing.objective_cost = problem.objective.combine({costs, cases});
+    result.costs[i] = problem.objective.constraints.empty() ? standing.objective_cost
+                                                            : constrained_cost(standing);
   }
 }
 

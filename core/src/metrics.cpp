@@ -50,6 +50,10 @@ void MetricsAccumulator::add(double t, double dt, double e_x, double x, double t
   u_prev_ = u;
 }
 
+void MetricsAccumulator::command(double commanded) {
+  m_.max_abs_u_commanded = std::max(m_.max_abs_u_commanded, std::abs(commanded));
+}
+
 void MetricsAccumulator::finish(double t, double e_x, double x, double theta) {
   add_sample(t, e_x, x, theta);
 }

@@ -9,10 +9,18 @@
 namespace tuner {
 
 const std::vector<std::string>& cost_metric_names() {
-  static const std::vector<std::string> names{
-      "ise",       "iae",         "itae",          "ise_theta",         "max_abs_theta",
-      "control_effort", "max_abs_u", "total_variation_u", "final_abs_error", "settling_time",
-      "overshoot"};
+  static const std::vector<std::string> names{"ise",
+                                              "iae",
+                                              "itae",
+                                              "ise_theta",
+                                              "max_abs_theta",
+                                              "control_effort",
+                                              "max_abs_u",
+                                              "max_abs_u_commanded",
+                                              "total_variation_u",
+                                              "final_abs_error",
+                                              "settling_time",
+                                              "overshoot"};
   return names;
 }
 
@@ -24,6 +32,7 @@ double metric_value(const EpisodeMetrics& m, const std::string& name) {
   if (name == "max_abs_theta") return m.max_abs_theta;
   if (name == "control_effort") return m.control_effort;
   if (name == "max_abs_u") return m.max_abs_u;
+  if (name == "max_abs_u_commanded") return m.max_abs_u_commanded;
   if (name == "total_variation_u") return m.total_variation_u;
   if (name == "final_abs_error") return m.final_abs_error;
   // A step that never settles counts as settling at +inf for ranking; callers cap it.
@@ -67,9 +76,10 @@ std::vector<std::pair<std::string, double>> parse_cost(const std::string& text,
     const std::string term = text.substr(start, plus == std::string::npos ? plus : plus - start);
     const std::size_t star = term.find('*');
     const std::string name = star == std::string::npos ? term : term.substr(star + 1);
-    const double weight = star == std::string::npos
-                              ? 1.0
-                              : parse_number(term.substr(0, star), where + " (weight of " + name + ")");
+    const double weight =
+        star == std::string::npos
+            ? 1.0
+            : parse_number(term.substr(0, star), where + " (weight of " + name + ")");
     if (weight < 0.0)
       throw UsageError(where + ": weight " + format_number(weight) + " of " + name +
                        " is negative");

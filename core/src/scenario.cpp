@@ -21,6 +21,12 @@ Reference ReferenceProfile::at(double t) const {
   return {};
 }
 
+std::optional<double> step_size(const ReferenceProfile& reference) {
+  if (reference.kind != ReferenceProfile::Kind::step) return std::nullopt;
+  const double before = reference.start > 0.0 ? reference.offset : 0.0;
+  return reference.amplitude - before;
+}
+
 std::size_t Scenario::steps() const { return static_cast<std::size_t>(std::llround(duration / dt)); }
 
 const std::vector<Scenario>& builtin_scenarios() {

@@ -117,7 +117,7 @@ ParameterList sliding_mode_parameters() {
       {"l2_x", -9.4, -10.0, 10.0, "1/s", "x error dynamics: l2"},
       {"l1_theta", 3.5, -10.0, 10.0, "1/s^2", "theta error dynamics: l1"},
       {"l2_theta", 1.9, -10.0, 10.0, "1/s", "theta error dynamics: l2"},
-      {"phi", 0.98, 0.005, 1.0, "", "boundary layer of sat(s/phi), > 0"},
+      {"phi", 0.98, 0.005, 1.0, "", "boundary layer of sat(s/phi), > 0", ParameterScale::log},
   };
 }
 

@@ -14,8 +14,7 @@ CuckooNests::CuckooNests(const OptimizerSetup& setup, double discovery_rate)
       nests_(setup.population, setup.box.dim()),
       nest_costs_(setup.population, std::numeric_limits<double>::infinity()),
       candidates_(setup.population, setup.box.dim()) {
-  for (std::size_t i = 0; i < candidates_.size(); ++i)
-    sample_uniform(box_, rng_, candidates_.row(i));
+  initial_population(box_, setup.initial, rng_, candidates_);
 }
 
 const Batch& CuckooNests::ask() {

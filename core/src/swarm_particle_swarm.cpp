@@ -15,7 +15,7 @@ ParticleSwarm::ParticleSwarm(const OptimizerSetup& setup, const ParticleSwarmSet
       personal_best_(setup.population, setup.box.dim()),
       personal_best_cost_(setup.population, 0.0) {
   const std::size_t dim = box_.dim();
-  for (std::size_t i = 0; i < positions_.size(); ++i) sample_uniform(box_, rng_, positions_.row(i));
+  initial_population(box_, setup.initial, rng_, positions_);
   if (settings_.initial_velocity_fraction > 0.0) {
     for (std::size_t i = 0; i < positions_.size(); ++i)
       for (std::size_t j = 0; j < dim; ++j) {

@@ -1,6 +1,7 @@
 // An out-of-tree optimizer: local random search with a shrinking step.
 //
-// The initial population is uniform in the box. Every iteration then draws `population`
+// The initial population is the warm start (OptimizerSetup::initial: the engine's starting
+// candidates, which must come first), then uniform in the box. Every iteration then draws `population`
 // candidates around the best point so far, best + sigma * width * N(0, 1) per component (clamped
 // into the box), and multiplies sigma by `shrink` after an iteration that found nothing better.
 // One ask/tell round per iteration; all random draws come from the seed, on the engine's thread,
@@ -31,12 +32,12 @@ class RandomSearch final : public tuner::Optimizer {
         batch_(setup.population, setup.box.dim()) {}
 
   const tuner::Batch& ask() override {
+    if (!told_once_) {
+      tuner::swarm::initial_population(setup_.box, setup_.initial, rng_, batch_);
+      return batch_;
+    }
     for (std::size_t i = 0; i < batch_.size(); ++i) {
       std::span<double> c = batch_.row(i);
-      if (!told_once_) {
-        tuner::swarm::sample_uniform(setup_.box, rng_, c);
-        continue;
-      }
       for (std::size_t d = 0; d < c.size(); ++d)
         c[d] = best_[d] + sigma_ * tuner::swarm::width(setup_.box, d) * rng_.normal();
       tuner::swarm::clamp_to_box(setup_.box, c);

@@ -35,14 +35,17 @@ StateGain upright_lqr_gain(const Plant& model, const LqrWeights& weights) {
 
 ParameterList LqrFactory::parameters() const {
   // Only ratios matter (scaling Q and R together leaves K unchanged); the box spans four decades
-  // around the defaults, which give a 1 m step a 4.1 s settling time, a 32 V peak, 0.17 rad tilt.
+  // around the defaults, searched on a log scale (each decade as likely), which give a 1 m step
+  // a 4.1 s settling time, a 32 V peak, 0.17 rad tilt.
   const LqrWeights d;
   return {
-      {"q_x", d.q_x, 0.1, 1e4, "1/m^2", "weight on the position error"},
-      {"q_x_dot", d.q_x_dot, 1e-3, 1e3, "s^2/m^2", "weight on the velocity error"},
-      {"q_theta", d.q_theta, 1e-3, 1e3, "1/rad^2", "weight on the tilt"},
-      {"q_theta_dot", d.q_theta_dot, 1e-3, 1e3, "s^2/rad^2", "weight on the tilt rate"},
-      {"r", d.r, 1e-3, 10.0, "1/V^2", "weight on the voltage"},
+      {"q_x", d.q_x, 0.1, 1e4, "1/m^2", "weight on the position error", ParameterScale::log},
+      {"q_x_dot", d.q_x_dot, 1e-3, 1e3, "s^2/m^2", "weight on the velocity error",
+       ParameterScale::log},
+      {"q_theta", d.q_theta, 1e-3, 1e3, "1/rad^2", "weight on the tilt", ParameterScale::log},
+      {"q_theta_dot", d.q_theta_dot, 1e-3, 1e3, "s^2/rad^2", "weight on the tilt rate",
+       ParameterScale::log},
+      {"r", d.r, 1e-3, 10.0, "1/V^2", "weight on the voltage", ParameterScale::log},
   };
 }
 

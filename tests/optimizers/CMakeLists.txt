@@ -13,6 +13,7 @@ tuner_add_gtest(optimizers_test
   contract_test.cpp
   convergence_test.cpp
   plugin_load_test.cpp
+  warm_start_test.cpp
   ${optimizer_dir}/mpso/mpso.cpp
   ${optimizer_dir}/mcs/mcs.cpp
   ${optimizer_dir}/pso/pso.cpp

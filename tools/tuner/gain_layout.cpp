@@ -19,8 +19,13 @@ std::size_t index_of(const ParameterList& params, const std::string& name,
 }  // namespace
 
 GainLayout::GainLayout(const ParameterList& params, const std::vector<BoundSetting>& bounds,
-                       const std::vector<FixSetting>& fixed)
+                       const std::vector<FixSetting>& fixed, const std::string& controller)
     : params_(params), full_(default_values(params)) {
+  for (const ParameterSpec& p : params)
+    if (p.scale == ParameterScale::log && !(p.lower > 0.0))
+      throw RunError(controller + ": parameter " + p.name +
+                     " is declared log-scale but its lower bound " + format_number(p.lower) +
+                     " is not > 0 (a log-scale box must be positive)");
   std::vector<double> lower(params.size()), upper(params.size());
   std::vector<bool> is_fixed(params.size(), false);
   for (std::size_t i = 0; i < params.size(); ++i) {
@@ -40,14 +45,17 @@ GainLayout::GainLayout(const ParameterList& params, const std::vector<BoundSetti
     if (!std::isfinite(b.upper - b.lower))
       throw UsageError(b.where + ": bounds of " + b.name + " [" + format_number(b.lower) + ", " +
                        format_number(b.upper) + "] are too wide (upper - lower is not finite)");
+    if (params[i].scale == ParameterScale::log && !(b.lower > 0.0))
+      throw UsageError(b.where + ": " + b.name + " is searched on a log scale, so its bounds [" +
+                       format_number(b.lower) + ", " + format_number(b.upper) +
+                       "] must be positive");
     lower[i] = b.lower;
     upper[i] = b.upper;
   }
   for (const FixSetting& f : fixed) {
     const std::size_t i = index_of(params, f.name, f.where);
     if (!std::isfinite(f.value))
-      throw UsageError(f.where + ": " + f.name + " = " + format_number(f.value) +
-                       " is not finite");
+      throw UsageError(f.where + ": " + f.name + " = " + format_number(f.value) + " is not finite");
     for (const BoundSetting& b : bounds)
       if (b.name == f.name)
         throw UsageError(f.where + ": " + f.name + " is both fixed and given bounds (" + b.where +
@@ -55,13 +63,20 @@ GainLayout::GainLayout(const ParameterList& params, const std::vector<BoundSetti
     is_fixed[i] = true;
     full_[i] = f.value;
   }
+  Box natural;
+  std::vector<ParameterScale> scales;
+  std::vector<std::string> names;
   for (std::size_t i = 0; i < params.size(); ++i)
     if (!is_fixed[i]) {
       free_.push_back(i);
-      box_.lower.push_back(lower[i]);
-      box_.upper.push_back(upper[i]);
+      natural.lower.push_back(lower[i]);
+      natural.upper.push_back(upper[i]);
+      scales.push_back(params[i].scale);
+      names.push_back(params[i].name);
     }
-  if (free_.empty()) throw UsageError("--fix: every controller parameter is fixed; nothing to tune");
+  if (free_.empty())
+    throw UsageError("--fix: every controller parameter is fixed; nothing to tune");
+  space_ = SearchSpace(natural, std::move(scales), names, controller);
 }
 
 bool GainLayout::is_fixed(std::size_t index) const {
@@ -72,7 +87,8 @@ bool GainLayout::is_fixed(std::size_t index) const {
 
 std::vector<double> GainLayout::expand(std::span<const double> free_values) const {
   std::vector<double> full = full_;
-  for (std::size_t j = 0; j < free_.size(); ++j) full[free_[j]] = free_values[j];
+  for (std::size_t j = 0; j < free_.size(); ++j)
+    full[free_[j]] = space_.to_natural(j, free_values[j]);
   return full;
 }
 
@@ -91,7 +107,8 @@ class FreeGainsFactory final : public ControllerFactory {
 
   std::unique_ptr<Controller> create(std::span<const double> gains,
                                      const ControllerSetup& setup) const override {
-    if (layout_.free_indices().size() == layout_.all().size()) return inner_->create(gains, setup);
+    if (layout_.free_indices().size() == layout_.all().size() && !layout_.space().any_log())
+      return inner_->create(gains, setup);
     // One small allocation per episode, not per step.
     const std::vector<double> full = layout_.expand(gains);
     return inner_->create(full, setup);

@@ -1,6 +1,7 @@
 #pragma once
 // The tuner's search space: which controller parameters are searched, in which box, and which are
-// held fixed. The optimizer sees only the free ones; the controller always gets the full vector.
+// held fixed. The optimizer sees only the free ones, in search coordinates (log10 for a log-scale
+// parameter: tuner/search_space.hpp); the controller always gets the full vector in natural units.
 #include <memory>
 #include <span>
 #include <string>
@@ -8,6 +9,7 @@
 
 #include "tuner/controller.hpp"
 #include "tuner/optimizer.hpp"
+#include "tuner/search_space.hpp"
 
 namespace tuner::app {
 
@@ -24,14 +26,21 @@ struct FixSetting {
 
 class GainLayout {
  public:
-  // Throws UsageError for an unknown name, inverted or empty bounds, a parameter both bounded and
-  // fixed, or every parameter fixed.
+  // Throws UsageError for an unknown name, inverted or empty bounds, non-positive bounds of a
+  // log-scale parameter, a parameter both bounded and fixed, or every parameter fixed; RunError
+  // when the plugin itself declares a log-scale parameter whose lower bound is not > 0
+  // (`controller` names it).
   GainLayout(const ParameterList& params, const std::vector<BoundSetting>& bounds,
-             const std::vector<FixSetting>& fixed);
+             const std::vector<FixSetting>& fixed, const std::string& controller = "controller");
 
-  const Box& box() const { return box_; }
+  // The box the optimizer searches (search coordinates).
+  const Box& box() const { return space_.search_box(); }
+  // The same box in natural units.
+  const Box& natural_box() const { return space_.natural_box(); }
+  const SearchSpace& space() const { return space_; }
   const ParameterList& all() const { return params_; }
   const std::vector<std::size_t>& free_indices() const { return free_; }
+  // Free values in search coordinates to the full vector in natural units.
   std::vector<double> expand(std::span<const double> free_values) const;
   bool is_fixed(std::size_t index) const;
 
@@ -39,7 +48,7 @@ class GainLayout {
   ParameterList params_;
   std::vector<std::size_t> free_;
   std::vector<double> full_;  // defaults with fixed values in place
-  Box box_;
+  SearchSpace space_;
 };
 
 // A controller factory over the free parameters only, expanding them to the full vector.

@@ -71,8 +71,9 @@ int run_plugins(std::vector<std::string> args) {
       const char* range_label = kind == PluginKind::controller ? "search" : "range";
       for (const auto& q : params)
         std::cout << "    " << std::left << std::setw(14) << q.name << std::setw(10)
-                  << format_number(q.default_value) << range_label << " ["
-                  << format_number(q.lower) << ", " << format_number(q.upper) << "] "
+                  << format_number(q.default_value) << range_label << " [" << format_number(q.lower)
+                  << ", " << format_number(q.upper) << "] "
+                  << (q.scale == ParameterScale::log ? "log  " : "")
                   << (q.unit.empty() ? "" : q.unit + "  ") << q.description << '\n';
     }
   }

@@ -23,6 +23,7 @@ json metrics_json(const EpisodeMetrics& m) {
               {"max_abs_theta", m.max_abs_theta},
               {"control_effort", m.control_effort},
               {"max_abs_u", m.max_abs_u},
+              {"max_abs_u_commanded", m.max_abs_u_commanded},
               {"total_variation_u", m.total_variation_u},
               {"final_abs_error", m.final_abs_error}};
 }
@@ -81,7 +82,8 @@ json parameters_json(const ParameterList& params) {
                  {"lower", number_or_null(p.lower)},
                  {"upper", number_or_null(p.upper)},
                  {"unit", p.unit},
-                 {"description", p.description}});
+                 {"description", p.description},
+                 {"scale", to_string(p.scale)}});
   return j;
 }
 
@@ -91,6 +93,24 @@ json plugin_json(const PluginInfo& info) {
               {"version", info.version},
               {"api_version", info.api_version},
               {"path", info.path.string()}};
+}
+
+json constraints_json(std::span<const Constraint> constraints, const EpisodeResult& episode,
+                      const Scenario& scenario) {
+  json out = json::array();
+  for (const Constraint& c : constraints) {
+    if (!constraint_applies(c, scenario)) continue;
+    const ConstraintCheck check = check_constraint(c, episode, scenario);
+    const bool up = episode.status == EpisodeStatus::completed;
+    out.push_back({{"constraint", c.text},
+                   {"metric", c.metric},
+                   {"bound", c.bound},
+                   {"value", number_or_null(check.value)},
+                   {"counted", number_or_null(check.counted)},
+                   {"violation", number_or_null(check.violation)},
+                   {"holds", up && check.holds}});
+  }
+  return out;
 }
 
 void TrajectoryRecorder::record(double t, const State& s, double voltage, const Reference& ref,
@@ -122,9 +142,9 @@ json TrajectoryRecorder::to_json() const {
     e_x.push_back(number_or_null(r.x_ref - r.s[kX]));
     force.push_back(r.force);
   }
-  return json{{"t", t},         {"x", x},         {"x_dot", x_dot},
-              {"theta", theta}, {"theta_dot", theta_dot}, {"u", u},
-              {"x_ref", x_ref}, {"e_x", e_x},     {"force", force}};
+  return json{
+      {"t", t}, {"x", x},         {"x_dot", x_dot}, {"theta", theta}, {"theta_dot", theta_dot},
+      {"u", u}, {"x_ref", x_ref}, {"e_x", e_x},     {"force", force}};
 }
 
 void TrajectoryRecorder::write_csv(std::ostream& out) const {

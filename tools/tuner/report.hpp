@@ -1,11 +1,11 @@
 #pragma once
 // JSON pieces shared by the tuning report and the simulation summary (docs/report.md).
 #include <cstddef>
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "tuner/constraint.hpp"
 #include "tuner/episode.hpp"
 #include "tuner/parameter.hpp"
 #include "tuner/registry.hpp"
@@ -20,6 +20,11 @@ nlohmann::json scenario_json(const Scenario& scenario);
 nlohmann::json gains_json(const ParameterList& params, std::span<const double> values);
 nlohmann::json parameters_json(const ParameterList& params);
 nlohmann::json plugin_json(const PluginInfo& info);
+// Each constraint that applies to the scenario, on this episode: text, value (null for a step
+// that never settled), counted value, violation and whether it holds. An episode that fell
+// holds none.
+nlohmann::json constraints_json(std::span<const Constraint> constraints,
+                                const EpisodeResult& episode, const Scenario& scenario);
 
 // Keeps every `stride`-th sample of an episode, and always the last one.
 class TrajectoryRecorder final : public TrajectorySink {

@@ -9,10 +9,12 @@
 #include "gain_layout.hpp"
 #include "progress_line.hpp"
 #include "report.hpp"
+#include "run_warnings.hpp"
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
 #include "tuner/tuning.hpp"
 #include "tuner/version.hpp"
+#include "warm_start.hpp"
 
 namespace tuner::app {
 
@@ -32,6 +34,10 @@ struct TuneSetup {
   std::vector<BoundSetting> bounds;
   std::vector<FixSetting> fixed;
   std::vector<NamedNumber> options;
+  std::vector<std::string> constraint_sources;  // where each objective constraint came from
+  bool warm_start = true;                       // the defaults are a starting candidate
+  std::vector<Given> initial;
+  std::optional<Given> initial_from;
   std::optional<std::uint64_t> iterations, population, max_evaluations;
   std::optional<double> target_cost;
   double time_limit = 0.0;
@@ -50,6 +56,12 @@ void add_tune_options(CLI::App& app, Request& r) {
   r.add_scalar(app, "aggregate", "combine several scenarios' costs: mean or max", "mean");
   r.add_scalar(app, "cost", "ise, iae, itae, or a weighted sum like ise+0.01*control_effort",
                "ise");
+  r.add_list(app, "constraint",
+             "METRIC<=VALUE, METRIC>=VALUE or SCENARIO:METRIC<=VALUE: ranked feasibility first");
+  r.add_flag(app, "no-warm-start", "do not put the controller's default gains in the first batch");
+  r.add_list(app, "initial",
+             "V1,V2,... (every tuned gain, in order) or NAME=V,...: a starting candidate");
+  r.add_scalar(app, "initial-from", "REPORT.json: its best gains are a starting candidate");
   r.add_scalar(app, "iterations", "optimizer iterations T (default: the optimizer's, 20)");
   r.add_scalar(app, "population", "particles or nests (default: the optimizer's)");
   r.add_scalar(app, "max-evaluations",
@@ -86,6 +98,13 @@ TuneSetup resolve(const Request& r) {
   s.spec.objective.weights = parse_cost(s.cost_text, cost_where ? cost_where->where : "--cost");
   if (const auto a = r.scalar("aggregate"))
     s.spec.objective.aggregate = parse_aggregate(a->text, a->where);
+  for (const Given& g : r.list("constraint")) {
+    s.spec.objective.constraints.push_back(parse_constraint(g.text, g.where));
+    s.constraint_sources.push_back(g.where);
+  }
+  s.warm_start = !r.flag("no-warm-start");
+  s.initial = r.list("initial");
+  s.initial_from = r.scalar("initial-from");
   for (const Given& g : r.list("bounds")) {
     const auto [name, range] = split_assignment(g.text, g.where);
     const std::size_t colon = range.find(':');
@@ -141,7 +160,7 @@ std::vector<double> optimizer_options(const ParameterList& params,
 json config_json(const TuneSetup& s, const ParameterList& controller_params,
                  const GainLayout& layout, const ParameterList& option_params,
                  const std::vector<double>& option_values, std::size_t population,
-                 std::size_t iterations) {
+                 std::size_t iterations, const std::vector<StartRow>& user_rows) {
   json set = json::object();
   for (const Setting& v : s.spec.settings) set[v.key] = v.value;
   json bounds = json::object();
@@ -166,6 +185,15 @@ json config_json(const TuneSetup& s, const ParameterList& controller_params,
          {"bounds", bounds},
          {"fix", fix},
          {"opt", opt}};
+  json constraints = json::array();
+  for (const Constraint& k : s.spec.objective.constraints) constraints.push_back(k.text);
+  if (!constraints.empty()) c["constraint"] = constraints;
+  // The starting candidates are part of the run: resolved to values (an --initial-from report
+  // becomes its row), so a resume needs neither the report nor the same defaults.
+  if (!s.warm_start) c["no-warm-start"] = true;
+  json initial = json::array();
+  for (const StartRow& row : user_rows) initial.push_back(row_text(row.values));
+  if (!initial.empty()) c["initial"] = initial;
   if (s.max_evaluations) c["max-evaluations"] = *s.max_evaluations;
   if (s.target_cost) c["target-cost"] = *s.target_cost;
   if (s.time_limit > 0.0) c["time-limit"] = s.time_limit;
@@ -215,7 +243,13 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
   Problem problem = build_problem(registry, s.spec);
   const auto optimizer_factory = registry.optimizer(s.optimizer_name);
   const ParameterList controller_params = problem.controller_factory->parameters();
-  const GainLayout layout(controller_params, s.bounds, s.fixed);
+  const GainLayout layout(controller_params, s.bounds, s.fixed,
+                          "controller '" + s.spec.controller + "'");
+  std::vector<Scenario> run_scenarios;
+  for (const ScenarioCase& c : problem.evaluation.cases) run_scenarios.push_back(c.scenario);
+  for (std::size_t i = 0; i < s.spec.objective.constraints.size(); ++i)
+    check_constraint_targets(s.spec.objective.constraints[i], run_scenarios,
+                             s.constraint_sources[i]);
   problem.evaluation.controller = restrict_to_free(problem.controller_factory, layout);
 
   const ParameterList option_params = optimizer_factory->parameters();
@@ -224,6 +258,19 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
   setup.options = optimizer_options(option_params, s.options, s.optimizer_name);
   setup.seed = s.seed;
   setup.population = s.population ? *s.population : optimizer_factory->default_population();
+  const std::vector<StartRow> user_rows =
+      user_start_rows(s.initial, s.initial_from, layout, s.spec.controller);
+  std::vector<StartRow> start_rows;
+  std::vector<std::string> warnings;
+  if (s.warm_start) {
+    std::string skipped;
+    if (auto defaults = default_start_row(layout, skipped))
+      start_rows.push_back(std::move(*defaults));
+    else
+      warnings.push_back(skipped);
+  }
+  start_rows.insert(start_rows.end(), user_rows.begin(), user_rows.end());
+  setup.initial = start_batch(start_rows, layout, setup.population);
   const std::size_t init = optimizer_factory->initial_evaluations(setup.population);
   const std::size_t per_iteration = optimizer_factory->evaluations_per_iteration(setup.population);
   if (s.iterations) {
@@ -242,7 +289,7 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
   std::unique_ptr<Optimizer> optimizer = optimizer_factory->create(setup);
   if (!optimizer) throw RunError("optimizer '" + s.optimizer_name + "' created nothing");
   const json config = config_json(s, controller_params, layout, option_params, setup.options,
-                                  setup.population, setup.iterations);
+                                  setup.population, setup.iterations, user_rows);
 
   AtomicFile report(s.report_path, "report");  // fails now, before any work, if unwritable
   // Only now: a run refused above prints its one error line and no warnings.
@@ -298,14 +345,37 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
   EvaluationProblem full = problem.evaluation;
   full.controller = problem.controller_factory;
   bool any_fell = false;
+  const std::vector<Constraint>& constraints = full.objective.constraints;
+  std::vector<EpisodeResult> best_episodes;
   for (const ScenarioCase& c : full.cases) {
     TrajectoryRecorder recorder(decimation_stride(c.scenario.steps(), kReportTrajectoryPoints));
     const EpisodeResult e = evaluate_episode(full, best, c, &recorder);
     recorder.finish();
     any_fell = any_fell || e.status != EpisodeStatus::completed;
     metrics[c.scenario.name] = episode_json(e);
+    if (!constraints.empty())
+      metrics[c.scenario.name]["constraints"] = constraints_json(constraints, e, c.scenario);
     trajectories[c.scenario.name] = recorder.to_json();
+    best_episodes.push_back(e);
   }
+  // Feasible: upright everywhere and every constraint holds (the same test the cost bands use).
+  std::vector<std::string> broken;
+  for (std::size_t j = 0; j < full.cases.size(); ++j)
+    for (const json& k : metrics[full.cases[j].scenario.name].value("constraints", json::array()))
+      if (!k["holds"].get<bool>())
+        broken.push_back(full.cases[j].scenario.name + ": " + k["constraint"].get<std::string>() +
+                         " has " + k["metric"].get<std::string>() + " " +
+                         (k["value"].is_null() ? std::string("never settled (counted ") +
+                                                     format_number(k["counted"].get<double>()) + ")"
+                                               : format_number(k["value"].get<double>())) +
+                         (any_fell && best_episodes[j].status != EpisodeStatus::completed
+                              ? " (it fell)"
+                              : ", violation " + format_number(k["violation"].get<double>())));
+  const bool feasible = !any_fell && broken.empty();
+  if (any_fell) warnings.push_back("the best gains do not keep the robot up in every scenario");
+  for (std::string& w : edge_warnings(layout, result.best_gains)) warnings.push_back(std::move(w));
+  for (std::string& w : near_fall_warnings(run_scenarios, best_episodes))
+    warnings.push_back(std::move(w));
 
   json history = json::array();
   for (const HistoryEntry& h : result.history)
@@ -331,8 +401,11 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
       {"history", history},
       {"result",
        {{"best", {{"cost", result.best_cost}, {"gains", gains_json(controller_params, best)}}},
+        {"feasible", feasible},
         {"metrics", metrics},
         {"trajectory", trajectories}}},
+      {"warm_start", {{"defaults", s.warm_start}, {"rows", start_rows.size()}}},
+      {"warnings", warnings},
       {"status", to_string(result.status)},
       {"stop_reason", result.stop_reason},
       {"evaluations", result.evaluations},
@@ -362,9 +435,16 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
               << m["ise"].get<double>() << ", max |theta| " << m["max_abs_theta"].get<double>()
               << " rad\n";
   }
+  if (!constraints.empty() && !feasible) {
+    std::cout << "  infeasible: nothing found meets every constraint; the best candidate breaks";
+    if (broken.empty()) std::cout << " none, but it falls";
+    for (const std::string& b : broken) std::cout << "\n    " << b;
+    std::cout << '\n';
+  } else if (!constraints.empty()) {
+    std::cout << "  feasible: every constraint holds in every scenario\n";
+  }
   std::cout << "  report: " << report.target().string() << '\n';
-  if (any_fell)
-    std::cout << "  warning: the best gains do not keep the robot up in every scenario\n";
+  for (const std::string& w : warnings) std::cout << "  warning: " << w << '\n';
   return result.status == TuningStatus::interrupted ? 130 : 0;
 }
 

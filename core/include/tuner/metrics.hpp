@@ -17,7 +17,8 @@ struct EpisodeMetrics {
   std::optional<double> overshoot;      // %
   double max_abs_theta = 0.0;           // rad
   double control_effort = 0.0;          // integral of Va^2 dt (V^2 s)
-  double max_abs_u = 0.0;               // V
+  double max_abs_u = 0.0;               // V applied: after the plant's limit (Vmax)
+  double max_abs_u_commanded = 0.0;     // V the controller asked for, before the limit
   double total_variation_u = 0.0;       // sum |Va_k - Va_{k-1}| (V): chattering
   double final_abs_error = 0.0;         // |e_x| at the last sample (m)
 };
@@ -32,6 +33,8 @@ class MetricsAccumulator {
 
   // One sample at t_k: position error, position, tilt and the voltage held from t_k to t_k + dt.
   void add(double t, double dt, double e_x, double x, double theta, double u);
+  // The voltage the controller commanded for the step add() holds (before the plant's limit).
+  void command(double commanded);
   // The last sample (t = end of the episode); its voltage is not held over any step.
   void finish(double t, double e_x, double x, double theta);
 
@@ -46,7 +49,7 @@ class MetricsAccumulator {
   double t_prev_ = 0.0, abs_e_prev_ = 0.0, e2_prev_ = 0.0, theta2_prev_ = 0.0;
   bool have_u_ = false;
   double u_prev_ = 0.0;
-  double max_excess_ = 0.0;                // largest (x - target) * sign(step size)
+  double max_excess_ = 0.0;                 // largest (x - target) * sign(step size)
   std::optional<double> settle_candidate_;  // first sample time of the current in-band run
 };
 

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "tuner/constraint.hpp"
 #include "tuner/episode.hpp"
 
 namespace tuner {
@@ -21,6 +22,8 @@ struct Objective {
   // Weighted sum of metrics; the default is the paper's cost, ISE alone.
   std::vector<std::pair<std::string, double>> weights{{"ise", 1.0}};
   Aggregate aggregate = Aggregate::mean;
+  // Feasibility first when there are any: the cost bands of constraint.hpp.
+  std::vector<Constraint> constraints;
 
   // The cost of one episode of a scenario of the given duration.
   double episode_cost(const EpisodeResult& result, double duration) const;

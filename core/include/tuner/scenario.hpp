@@ -1,5 +1,6 @@
 #pragma once
 // A scenario: what the robot is asked to do, under which plant conditions, for how long.
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,6 +22,10 @@ struct ReferenceProfile {
 
   Reference at(double t) const;
 };
+
+// For a step: its size as the robot sees it, from x_d before the step (or the start, x = 0, when
+// the step is at t = 0) to its final value; nullopt for a sine.
+std::optional<double> step_size(const ReferenceProfile& reference);
 
 struct Scenario {
   std::string name;

@@ -1,0 +1,30 @@
+#pragma once
+// What a finished run warns about, one line each (printed and in the report's `warnings`): a
+// tuned gain at the edge of its box, a response that nearly falls.
+#include <span>
+#include <string>
+#include <vector>
+
+#include "gain_layout.hpp"
+#include "tuner/episode.hpp"
+#include "tuner/scenario.hpp"
+
+namespace tuner::app {
+
+// Within this fraction of the box's width (in search coordinates, so of the decades for a
+// log-scale gain) of a bound, a gain is "at the edge": the optimum may lie outside.
+inline constexpr double kEdgeFraction = 0.005;
+// A max |theta| at or above this fraction of the fall angle is "near the fall".
+inline constexpr double kNearFallFraction = 0.9;
+
+// For each free gain of `best_search` (search coordinates) within kEdgeFraction of a bound: its
+// name, value, the bound, and a --bounds that widens that side (by the box's width, or by one
+// decade for a log-scale gain).
+std::vector<std::string> edge_warnings(const GainLayout& layout,
+                                       std::span<const double> best_search);
+
+// For each scenario whose episode stayed up with max |theta| within 10 % of its fall angle.
+std::vector<std::string> near_fall_warnings(std::span<const Scenario> scenarios,
+                                            std::span<const EpisodeResult> episodes);
+
+}  // namespace tuner::app
