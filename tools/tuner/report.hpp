@@ -25,6 +25,9 @@ nlohmann::json plugin_json(const PluginInfo& info);
 // holds none.
 nlohmann::json constraints_json(std::span<const Constraint> constraints,
                                 const EpisodeResult& episode, const Scenario& scenario);
+// One line of the run's summary for an entry of constraints_json: "step: max_abs_theta 0.41
+// breaks max_abs_theta<=0.3 by 0.11 (37 % of the bound)", or "... holds (bound 0.3)".
+std::string constraint_line(const nlohmann::json& entry, const std::string& scenario, bool upright);
 
 // Keeps every `stride`-th sample of an episode, and always the last one.
 class TrajectoryRecorder final : public TrajectorySink {

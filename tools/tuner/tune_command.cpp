@@ -359,18 +359,14 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
     best_episodes.push_back(e);
   }
   // Feasible: upright everywhere and every constraint holds (the same test the cost bands use).
-  std::vector<std::string> broken;
+  std::vector<std::string> constraint_lines, broken;
   for (std::size_t j = 0; j < full.cases.size(); ++j)
-    for (const json& k : metrics[full.cases[j].scenario.name].value("constraints", json::array()))
-      if (!k["holds"].get<bool>())
-        broken.push_back(full.cases[j].scenario.name + ": " + k["constraint"].get<std::string>() +
-                         " has " + k["metric"].get<std::string>() + " " +
-                         (k["value"].is_null() ? std::string("never settled (counted ") +
-                                                     format_number(k["counted"].get<double>()) + ")"
-                                               : format_number(k["value"].get<double>())) +
-                         (any_fell && best_episodes[j].status != EpisodeStatus::completed
-                              ? " (it fell)"
-                              : ", violation " + format_number(k["violation"].get<double>())));
+    for (const json& k : metrics[full.cases[j].scenario.name].value("constraints", json::array())) {
+      const std::string line = constraint_line(k, full.cases[j].scenario.name,
+                                               best_episodes[j].status == EpisodeStatus::completed);
+      constraint_lines.push_back(line);
+      if (!k["holds"].get<bool>()) broken.push_back(line);
+    }
   const bool feasible = !any_fell && broken.empty();
   if (any_fell) warnings.push_back("the best gains do not keep the robot up in every scenario");
   for (std::string& w : edge_warnings(layout, result.best_gains)) warnings.push_back(std::move(w));
@@ -436,12 +432,12 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
               << " rad\n";
   }
   if (!constraints.empty() && !feasible) {
-    std::cout << "  infeasible: nothing found meets every constraint; the best candidate breaks";
-    if (broken.empty()) std::cout << " none, but it falls";
-    for (const std::string& b : broken) std::cout << "\n    " << b;
-    std::cout << '\n';
+    std::cout << "  infeasible: nothing found meets every constraint; the best candidate "
+              << (broken.empty() ? "meets them but falls" : "breaks") << '\n';
+    for (const std::string& b : broken) std::cout << "    " << b << '\n';
   } else if (!constraints.empty()) {
     std::cout << "  feasible: every constraint holds in every scenario\n";
+    for (const std::string& b : constraint_lines) std::cout << "    " << b << '\n';
   }
   std::cout << "  report: " << report.target().string() << '\n';
   for (const std::string& w : warnings) std::cout << "  warning: " << w << '\n';

@@ -1,0 +1,70 @@
+// The one transform between natural units and search coordinates: a log-scale dimension is
+// sampled uniformly in log space (each decade as often), candidates map back inside the box.
+#include "tuner/search_space.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gain_layout.hpp"
+#include "tuner/error.hpp"
+#include "tuner/swarm/bounds.hpp"
+
+namespace tuner {
+namespace {
+
+ParameterList weights() {
+  return {{"q", 1.0, 1e-3, 1e3, "", "a log-scale weight", ParameterScale::log},
+          {"k", 0.0, -2.0, 2.0, "", "a linear gain"}};
+}
+
+TEST(SearchSpace, ALogDimensionIsSampledUniformlyInLogSpace) {
+  const app::GainLayout layout(weights(), {}, {});
+  EXPECT_DOUBLE_EQ(layout.box().lower[0], -3.0);
+  EXPECT_DOUBLE_EQ(layout.box().upper[0], 3.0);
+  EXPECT_EQ(layout.box().lower[1], -2.0);  // a linear one is its own coordinate
+  swarm::Rng rng(11);
+  std::vector<double> x(2);
+  int per_decade[6] = {};
+  int linear_halves[2] = {};
+  const int n = 60000;
+  for (int i = 0; i < n; ++i) {
+    swarm::sample_uniform(layout.box(), rng, x);
+    const std::vector<double> natural = layout.expand(x);  // what the controller gets
+    ASSERT_GE(natural[0], 1e-3);
+    ASSERT_LE(natural[0], 1e3);
+    ++per_decade[std::min(5, static_cast<int>(std::floor(std::log10(natural[0]) + 3.0)))];
+    ++linear_halves[natural[1] < 0.0 ? 0 : 1];
+  }
+  // Each of the six decades gets a sixth (a uniform draw in [1e-3, 1e3] would put 90 % in the
+  // top decade); 4 sigma of a binomial is about 0.6 %.
+  for (int d = 0; d < 6; ++d) EXPECT_NEAR(per_decade[d] / double(n), 1.0 / 6.0, 0.01) << d;
+  EXPECT_NEAR(linear_halves[0] / double(n), 0.5, 0.01);
+}
+
+TEST(SearchSpace, RoundTripsAndPinsTheEnds) {
+  const app::GainLayout layout(weights(), {}, {});
+  const SearchSpace& space = layout.space();
+  EXPECT_DOUBLE_EQ(space.to_natural(0, space.to_search(0, 42.0)), 42.0);
+  EXPECT_EQ(space.to_natural(0, layout.box().upper[0]), 1e3);
+  EXPECT_EQ(space.to_natural(0, layout.box().lower[0]), 1e-3);
+  EXPECT_EQ(space.to_natural(1, -1.5), -1.5);
+}
+
+TEST(SearchSpace, ALogParameterNeedsAPositiveBox) {
+  // --bounds that reach zero: a usage error naming the option.
+  EXPECT_THROW(app::GainLayout(weights(), {{"q", 0.0, 10.0, "--bounds q=0:10"}}, {}), UsageError);
+  EXPECT_NO_THROW(app::GainLayout(weights(), {{"q", 1e-6, 10.0, "--bounds q=1e-6:10"}}, {}));
+  // A plugin that declares one itself: a run-time error naming the plugin and the parameter.
+  ParameterList broken = weights();
+  broken[0].lower = 0.0;
+  try {
+    app::GainLayout(broken, {}, {}, "controller 'bad'");
+    FAIL() << "accepted a log parameter with lower bound 0";
+  } catch (const RunError& e) {
+    EXPECT_NE(std::string(e.what()).find("controller 'bad': parameter q"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace tuner
