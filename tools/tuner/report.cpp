@@ -1,6 +1,8 @@
 #include "report.hpp"
 
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 #include "tuner/format.hpp"
 
@@ -113,20 +115,29 @@ json constraints_json(std::span<const Constraint> constraints, const EpisodeResu
   return out;
 }
 
+namespace {
+// Four significant digits: a summary line for a person (the report keeps every digit).
+std::string short_number(double v) {
+  std::ostringstream out;
+  out << std::setprecision(4) << v;
+  return out.str();
+}
+}  // namespace
+
 std::string constraint_line(const json& entry, const std::string& scenario, bool upright) {
   const std::string metric = entry["metric"].get<std::string>();
   const std::string text = entry["constraint"].get<std::string>();
   const double bound = entry["bound"].get<double>();
   const double counted = entry["counted"].get<double>();
   std::string value = entry["value"].is_null()
-                          ? "never settles (counted as " + format_number(counted) + " s)"
-                          : format_number(entry["value"].get<double>());
+                          ? "never settles (counted as " + short_number(counted) + " s)"
+                          : short_number(entry["value"].get<double>());
   std::string line = scenario + ": " + metric + " " + value;
   if (!upright) return line + ": the robot falls, so " + text + " does not hold";
   if (entry["holds"].get<bool>()) return line + " holds " + text;
   const double excess = std::abs(counted - bound);
-  return line + " breaks " + text + " by " + format_number(excess) + " (" +
-         format_number(100.0 * entry["violation"].get<double>()) + " % of the bound)";
+  return line + " breaks " + text + " by " + short_number(excess) + " (" +
+         short_number(100.0 * entry["violation"].get<double>()) + " % of the bound)";
 }
 
 void TrajectoryRecorder::record(double t, const State& s, double voltage, const Reference& ref,

@@ -165,8 +165,8 @@ json config_json(const TuneSetup& s, const ParameterList& controller_params,
   for (const Setting& v : s.spec.settings) set[v.key] = v.value;
   json bounds = json::object();
   for (std::size_t j = 0; j < layout.free_indices().size(); ++j)
-    bounds[controller_params[layout.free_indices()[j]].name] = {layout.box().lower[j],
-                                                                layout.box().upper[j]};
+    bounds[controller_params[layout.free_indices()[j]].name] = {layout.natural_box().lower[j],
+                                                                layout.natural_box().upper[j]};
   json fix = json::object();
   for (const FixSetting& f : s.fixed) fix[f.name] = f.value;
   json opt = json::object();
