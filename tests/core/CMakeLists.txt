@@ -9,6 +9,7 @@ tuner_test_plugin(mislabelled folder_bad test_plugins/mislabelled.cpp)
 tuner_test_plugin(no-entry folder_bad test_plugins/no_entry.cpp)
 tuner_test_plugin(empty-factory folder_bad test_plugins/empty_factory.cpp)
 tuner_test_plugin(no-controller folder_bad test_plugins/no_controller.cpp)
+tuner_test_plugin(log-zero folder_bad test_plugins/log_zero.cpp)
 
 tuner_add_gtest(core_tests
   metrics_test.cpp episode_test.cpp objective_test.cpp registry_test.cpp evaluator_test.cpp
