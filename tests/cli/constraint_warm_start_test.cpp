@@ -15,7 +15,7 @@ TEST(Constraints, TheReportHoldsEachConstraintsValuePerScenarioAndFeasibility) {
   const auto r = dir.run(
       "--controller state-feedback --optimizer pso --iterations 2 --scenario step --scenario sine "
       "--constraint 'max_abs_u<=30' --constraint 'step:settling_time<=4' "
-      "--constraint 'max_abs_theta>=0' --quiet");
+      "--constraint 'max_abs_theta>=0' --quiet --threads 1");
   ASSERT_EQ(r.status, 0) << r.err;
   const json report = dir.json("tuner-report.json");
   EXPECT_EQ(report["config"]["constraint"],
@@ -47,6 +47,13 @@ TEST(Constraints, TheReportHoldsEachConstraintsValuePerScenarioAndFeasibility) {
     any_fell = any_fell || m["fell"].get<bool>();
   }
   EXPECT_EQ(report["result"]["feasible"].get<bool>(), all_hold && !any_fell);
+  // Ranked serially after the parallel episodes: the same report at another thread count.
+  const auto two = dir.run(
+      "--controller state-feedback --optimizer pso --iterations 2 --scenario step --scenario sine "
+      "--constraint 'max_abs_u<=30' --constraint 'step:settling_time<=4' "
+      "--constraint 'max_abs_theta>=0' --quiet --threads 2 --report two.json");
+  ASSERT_EQ(two.status, 0) << two.err;
+  EXPECT_EQ(reproducible(dir.json("two.json")).dump(), reproducible(report).dump());
   EXPECT_NE(r.out.find(all_hold ? "feasible: every constraint holds" : "infeasible:"),
             std::string::npos)
       << r.out;
