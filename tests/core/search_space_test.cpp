@@ -59,11 +59,22 @@ TEST(SearchSpace, ALogParameterNeedsAPositiveBox) {
   ParameterList broken = weights();
   broken[0].lower = 0.0;
   try {
-    app::GainLayout(broken, {}, {}, "controller 'bad'");
+    app::check_declared_scales(broken, "controller 'bad'");
     FAIL() << "accepted a log parameter with lower bound 0";
   } catch (const RunError& e) {
     EXPECT_NE(std::string(e.what()).find("controller 'bad': parameter q"), std::string::npos);
   }
+  // --scale turns a plugin's log scale off (the paper's uniform search), or on where the box
+  // allows it.
+  const ParameterList linear =
+      app::with_scales(weights(), {{"q", ParameterScale::linear, "--scale q=linear"}}, {});
+  EXPECT_EQ(app::GainLayout(linear, {}, {}).box().lower[0], 1e-3);
+  EXPECT_THROW(app::with_scales(weights(), {{"k", ParameterScale::log, "--scale k=log"}}, {}),
+               UsageError);
+  const std::vector<app::BoundSetting> positive{{"k", 0.5, 2.0, "--bounds k=0.5:2"}};
+  const ParameterList k_log =
+      app::with_scales(weights(), {{"k", ParameterScale::log, "--scale k=log"}}, positive);
+  EXPECT_DOUBLE_EQ(app::GainLayout(k_log, positive, {}).box().upper[1], std::log10(2.0));
 }
 
 }  // namespace

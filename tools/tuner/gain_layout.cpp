@@ -1,5 +1,6 @@
 #include "gain_layout.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "tuner/error.hpp"
@@ -18,14 +19,40 @@ std::size_t index_of(const ParameterList& params, const std::string& name,
 }
 }  // namespace
 
-GainLayout::GainLayout(const ParameterList& params, const std::vector<BoundSetting>& bounds,
-                       const std::vector<FixSetting>& fixed, const std::string& controller)
-    : params_(params), full_(default_values(params)) {
+ScaleSetting parse_scale_setting(const std::string& text, const std::string& where) {
+  const auto [name, value] = split_assignment(text, where);
+  if (value != "linear" && value != "log")
+    throw UsageError(where + ": scale '" + value + "' of " + name + " is neither linear nor log");
+  return {name, value == "log" ? ParameterScale::log : ParameterScale::linear, where};
+}
+
+void check_declared_scales(const ParameterList& params, const std::string& controller) {
   for (const ParameterSpec& p : params)
     if (p.scale == ParameterScale::log && !(p.lower > 0.0))
       throw RunError(controller + ": parameter " + p.name +
                      " is declared log-scale but its lower bound " + format_number(p.lower) +
                      " is not > 0 (a log-scale box must be positive)");
+}
+
+ParameterList with_scales(ParameterList params, const std::vector<ScaleSetting>& scales,
+                          const std::vector<BoundSetting>& bounds) {
+  for (const ScaleSetting& s : scales) {
+    ParameterSpec& p = params[index_of(params, s.name, s.where)];
+    p.scale = s.scale;
+    const bool bounded =
+        std::ranges::any_of(bounds, [&](const auto& b) { return b.name == s.name; });
+    if (s.scale == ParameterScale::log && !bounded && !(p.lower > 0.0))
+      throw UsageError(s.where + ": the default box of " + s.name + " [" + format_number(p.lower) +
+                       ", " + format_number(p.upper) +
+                       "] is not positive, as a log scale needs; give --bounds " + s.name +
+                       "=LO:HI with LO > 0");
+  }
+  return params;
+}
+
+GainLayout::GainLayout(const ParameterList& params, const std::vector<BoundSetting>& bounds,
+                       const std::vector<FixSetting>& fixed, const std::string& controller)
+    : params_(params), full_(default_values(params)) {
   std::vector<double> lower(params.size()), upper(params.size());
   std::vector<bool> is_fixed(params.size(), false);
   for (std::size_t i = 0; i < params.size(); ++i) {

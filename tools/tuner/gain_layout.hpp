@@ -24,12 +24,30 @@ struct FixSetting {
   std::string where;
 };
 
+struct ScaleSetting {
+  std::string name;
+  ParameterScale scale = ParameterScale::linear;
+  std::string where;
+};
+
+// "NAME=linear" or "NAME=log" (--scale); throws UsageError naming `where`.
+ScaleSetting parse_scale_setting(const std::string& text, const std::string& where);
+
+// Throws RunError naming `controller` when the plugin declares a log-scale parameter whose lower
+// bound is not > 0.
+void check_declared_scales(const ParameterList& params, const std::string& controller);
+
+// The controller's parameters with the scales --scale asks for (the paper's uniform search of a
+// gain the plugin declares log-scale, say); throws UsageError for an unknown name, or a log
+// scale on a default box that is not positive and no --bounds for it.
+ParameterList with_scales(ParameterList params, const std::vector<ScaleSetting>& scales,
+                          const std::vector<BoundSetting>& bounds);
+
 class GainLayout {
  public:
   // Throws UsageError for an unknown name, inverted or empty bounds, non-positive bounds of a
-  // log-scale parameter, a parameter both bounded and fixed, or every parameter fixed; RunError
-  // when the plugin itself declares a log-scale parameter whose lower bound is not > 0
-  // (`controller` names it).
+  // log-scale parameter, a parameter both bounded and fixed, or every parameter fixed
+  // (`controller` names the source of a non-positive log-scale box that no --bounds gave).
   GainLayout(const ParameterList& params, const std::vector<BoundSetting>& bounds,
              const std::vector<FixSetting>& fixed, const std::string& controller = "controller");
 

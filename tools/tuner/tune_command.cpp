@@ -33,6 +33,7 @@ struct TuneSetup {
   std::string cost_text;
   std::vector<BoundSetting> bounds;
   std::vector<FixSetting> fixed;
+  std::vector<ScaleSetting> scales;
   std::vector<NamedNumber> options;
   std::vector<std::string> constraint_sources;  // where each objective constraint came from
   bool warm_start = true;                       // the defaults are a starting candidate
@@ -73,6 +74,9 @@ void add_tune_options(CLI::App& app, Request& r) {
   r.add_scalar(app, "threads", "worker threads (default: all cores)");
   r.add_list(app, "bounds", "NAME=LO:HI: the search box of a controller parameter");
   r.add_list(app, "fix", "NAME=VALUE: hold a controller parameter out of the search");
+  r.add_list(app, "scale",
+             "NAME=linear or NAME=log: search a controller parameter on this scale instead of "
+             "the plugin's (tuner plugins marks log ones)");
   r.add_list(app, "opt", "KEY=VALUE: an optimizer option (tuner plugins lists them)");
   r.add_scalar(app, "report", "the JSON report", "tuner-report.json");
   r.add_scalar(app, "config",
@@ -113,6 +117,7 @@ TuneSetup resolve(const Request& r) {
     s.bounds.push_back({name, parse_number(range.substr(0, colon), g.where),
                         parse_number(range.substr(colon + 1), g.where), g.where});
   }
+  for (const Given& g : r.list("scale")) s.scales.push_back(parse_scale_setting(g.text, g.where));
   for (const NamedNumber& n : named_numbers(r.list("fix")))
     s.fixed.push_back({n.name, n.value, n.where});
   s.options = named_numbers(r.list("opt"));
@@ -169,6 +174,8 @@ json config_json(const TuneSetup& s, const ParameterList& controller_params,
                                                                 layout.natural_box().upper[j]};
   json fix = json::object();
   for (const FixSetting& f : s.fixed) fix[f.name] = f.value;
+  json scale = json::object();
+  for (const ScaleSetting& k : s.scales) scale[k.name] = to_string(k.scale);
   json opt = json::object();
   for (std::size_t i = 0; i < option_params.size(); ++i)
     opt[option_params[i].name] = option_values[i];
@@ -184,6 +191,7 @@ json config_json(const TuneSetup& s, const ParameterList& controller_params,
          {"set", set},
          {"bounds", bounds},
          {"fix", fix},
+         {"scale", scale},
          {"opt", opt}};
   json constraints = json::array();
   for (const Constraint& k : s.spec.objective.constraints) constraints.push_back(k.text);
@@ -243,7 +251,8 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
   Problem problem = build_problem(registry, s.spec);
   const auto optimizer_factory = registry.optimizer(s.optimizer_name);
   const ParameterList controller_params = problem.controller_factory->parameters();
-  const GainLayout layout(controller_params, s.bounds, s.fixed,
+  check_declared_scales(controller_params, "controller '" + s.spec.controller + "'");
+  const GainLayout layout(with_scales(controller_params, s.scales, s.bounds), s.bounds, s.fixed,
                           "controller '" + s.spec.controller + "'");
   std::vector<Scenario> run_scenarios;
   for (const ScenarioCase& c : problem.evaluation.cases) run_scenarios.push_back(c.scenario);
