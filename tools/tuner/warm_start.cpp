@@ -12,7 +12,7 @@ namespace {
 
 using nlohmann::json;
 
-// The free gains' values with fixed values in place: what a row starts from.
+// The free gains' defaults: what a row starts from.
 std::vector<double> free_defaults(const GainLayout& layout) {
   std::vector<double> values;
   for (std::size_t i : layout.free_indices()) values.push_back(layout.all()[i].default_value);

@@ -19,8 +19,8 @@ struct StartRow {
 // The rows the user asked for, resolved and checked against the box (throws UsageError naming
 // the value and its source). An --initial item is either every free gain's value in order
 // ("1.5,0.3,...") or NAME=VALUE pairs ("phi=0.5,k_x=2"), the gains not named keeping their
-// defaults (or --fix values). `controller` names the run's controller, which an --initial-from
-// report must have tuned.
+// defaults (fixed gains are no part of a row). `controller` names the run's controller, which an
+// --initial-from report must have tuned.
 std::vector<StartRow> user_start_rows(const std::vector<Given>& initial,
                                       const std::optional<Given>& initial_from,
                                       const GainLayout& layout, const std::string& controller);

@@ -69,12 +69,13 @@ struct OptimizerSetup {
   std::vector<double> options;  // the factory's parameters(), in order
   // Warm start: candidates the optimizer must put, in this order, as the first rows of its first
   // batch (the controller's default gains, --initial, --initial-from), in the same coordinates as
-  // the box. Each row has the box's dimension and lies inside it; there are at most `population`
-  // rows, and none when the run asked for no warm start. The rest of the first batch is the
-  // optimizer's own choice. swarm::initial_population (swarm/bounds.hpp) does this for a
-  // population drawn uniformly. An optimizer whose first batch is smaller than the population
-  // (a single point, a model-based start) must still evaluate every row here before anything
-  // else, so that a run's best is never worse than its starting candidates.
+  // the box. The engine has checked every row: it has the box's dimension and lies inside it,
+  // and there are at most `population` rows (none with --no-warm-start and no --initial). The
+  // rest of the first batch is the optimizer's own choice. swarm::initial_population
+  // (swarm/bounds.hpp) does this for a population drawn uniformly. An optimizer whose first batch
+  // is smaller than the population (a single point, a model-based start) must still evaluate every
+  // row here before anything else, so that a run's best is never worse than its starting
+  // candidates.
   Batch initial;
 };
 
