@@ -1,6 +1,8 @@
 // Constraints, warm start and run warnings end to end through the built tuner binary.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include "run_tuner.hpp"
 
 namespace tuner {
@@ -86,6 +88,32 @@ TEST(WarmStart, TheDefaultsAreInTheFirstBatchSoTheRunIsNoWorseThanThem) {
   EXPECT_LE(warm["history"][0]["best_cost"].get<double>(), defaults_ise);
   EXPECT_LE(warm["result"]["best"]["cost"].get<double>(), defaults_ise);
   EXPECT_EQ(warm["warm_start"]["rows"], 1);
+}
+
+TEST(WarmStart, EveryOptimizerPluginsFirstBatchBeginsWithTheDefaultGains) {
+  const TunerFolder dir;
+  ASSERT_EQ(dir.run("simulate --controller ismc").status, 0);
+  const double defaults_ise = dir.json("tuner-summary.json")["episode"]["ise"];
+  const auto listing = dir.run("plugins --json");
+  ASSERT_EQ(listing.status, 0);
+  std::vector<std::string> optimizers;
+  const json doc = json::parse(listing.out);
+  for (const json& p : doc["plugins"])
+    if (p["kind"] == "optimizer") optimizers.push_back(p["name"]);
+  ASSERT_GE(optimizers.size(), 4u);  // mpso, mcs, pso, cs and whatever else the build has
+  for (const std::string& name : optimizers) {
+    SCOPED_TRACE(name);
+    const auto r = dir.run("--controller ismc --optimizer " + name +
+                           " --iterations 1 --checkpoint ck.json --quiet");
+    ASSERT_EQ(r.status, 0) << r.err;
+    // The journal's first batch: its first cost is the defaults' episode, bit for bit.
+    std::istringstream journal(dir.read("ck.json"));
+    std::string header, batch;
+    std::getline(journal, header);
+    std::getline(journal, batch);
+    EXPECT_EQ(json::parse(batch)["costs"][0].get<double>(), defaults_ise);
+    EXPECT_LE(dir.json("tuner-report.json")["result"]["best"]["cost"].get<double>(), defaults_ise);
+  }
 }
 
 TEST(WarmStart, InitialRowsAndAReportsBestGainsStartTheRunAndResumeWithoutTheReport) {
