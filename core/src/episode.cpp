@@ -29,11 +29,9 @@ bool finite(const State& s) {
 }
 
 MetricsAccumulator make_accumulator(const ReferenceProfile& ref) {
-  if (ref.kind != ReferenceProfile::Kind::step) return {std::nullopt, std::nullopt};
-  // The step's size as seen by the robot: from x_d before the step (or the start, x = 0, when
-  // the step is at t = 0) to its final value.
-  const double before = ref.start > 0.0 ? ref.offset : 0.0;
-  return {ref.amplitude, ref.amplitude - before};
+  const std::optional<double> size = step_size(ref);
+  if (!size) return {std::nullopt, std::nullopt};
+  return {ref.amplitude, *size};
 }
 
 // The step loop, compiled once with a sink and once without, so that an episode that records
@@ -66,6 +64,7 @@ void run_steps(const Plant& plant, Controller& controller, const Scenario& scena
       metrics.finish(t, e_x, s[kX], s[kTheta]);
       return;
     }
+    metrics.command(commanded);
     metrics.add(t, dt, e_x, s[kX], s[kTheta], u);
     s = plant.step(s, {u, force}, dt);
     if (!finite(s) || std::abs(s[kTheta]) >= theta_fall) {

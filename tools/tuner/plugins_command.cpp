@@ -79,8 +79,9 @@ int plugins(std::vector<std::string> args, nlohmann::json* listing) {
       for (const auto& q : params)
         std::cout << "    " << std::left << std::setw(14) << q.name << std::setw(10)
                   << format_number(q.default_value) << range_label << " [" << format_number(q.lower)
-                  << ", " << format_number(q.upper) << "] " << (q.unit.empty() ? "" : q.unit + "  ")
-                  << q.description << '\n';
+                  << ", " << format_number(q.upper) << "] "
+                  << (q.scale == ParameterScale::log ? "log  " : "")
+                  << (q.unit.empty() ? "" : q.unit + "  ") << q.description << '\n';
     }
   }
   return 0;

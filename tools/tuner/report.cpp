@@ -1,6 +1,8 @@
 #include "report.hpp"
 
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 #include "tuner/format.hpp"
 
@@ -23,6 +25,7 @@ json metrics_json(const EpisodeMetrics& m) {
               {"max_abs_theta", m.max_abs_theta},
               {"control_effort", m.control_effort},
               {"max_abs_u", m.max_abs_u},
+              {"max_abs_u_commanded", m.max_abs_u_commanded},
               {"total_variation_u", m.total_variation_u},
               {"final_abs_error", m.final_abs_error}};
 }
@@ -81,7 +84,8 @@ json parameters_json(const ParameterList& params) {
                  {"lower", number_or_null(p.lower)},
                  {"upper", number_or_null(p.upper)},
                  {"unit", p.unit},
-                 {"description", p.description}});
+                 {"description", p.description},
+                 {"scale", to_string(p.scale)}});
   return j;
 }
 
@@ -91,6 +95,49 @@ json plugin_json(const PluginInfo& info) {
               {"version", info.version},
               {"api_version", info.api_version},
               {"path", info.path.string()}};
+}
+
+json constraints_json(std::span<const Constraint> constraints, const EpisodeResult& episode,
+                      const Scenario& scenario) {
+  json out = json::array();
+  for (const Constraint& c : constraints) {
+    if (!constraint_applies(c, scenario)) continue;
+    const ConstraintCheck check = check_constraint(c, episode, scenario);
+    const bool up = episode.status == EpisodeStatus::completed;
+    out.push_back({{"constraint", c.text},
+                   {"metric", c.metric},
+                   {"bound", c.bound},
+                   {"value", number_or_null(check.value)},
+                   {"counted", number_or_null(check.counted)},
+                   {"violation", number_or_null(check.violation)},
+                   {"holds", up && check.holds}});
+  }
+  return out;
+}
+
+namespace {
+// Four significant digits: a summary line for a person (the report keeps every digit).
+std::string short_number(double v) {
+  std::ostringstream out;
+  out << std::setprecision(4) << v;
+  return out.str();
+}
+}  // namespace
+
+std::string constraint_line(const json& entry, const std::string& scenario, bool upright) {
+  const std::string metric = entry["metric"].get<std::string>();
+  const std::string text = entry["constraint"].get<std::string>();
+  const double bound = entry["bound"].get<double>();
+  const double counted = entry["counted"].get<double>();
+  std::string value = entry["value"].is_null()
+                          ? "never settles (counted as " + short_number(counted) + " s)"
+                          : short_number(entry["value"].get<double>());
+  std::string line = scenario + ": " + metric + " " + value;
+  if (!upright) return line + ": the robot falls, so " + text + " does not hold";
+  if (entry["holds"].get<bool>()) return line + " holds " + text;
+  const double excess = std::abs(counted - bound);
+  return line + " breaks " + text + " by " + short_number(excess) + " (" +
+         short_number(100.0 * entry["violation"].get<double>()) + " % of the bound)";
 }
 
 void TrajectoryRecorder::record(double t, const State& s, double voltage, const Reference& ref,
