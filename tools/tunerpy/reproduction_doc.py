@@ -131,6 +131,10 @@ def _git_commit(repo):
 
 # ---- sections -------------------------------------------------------------------------------
 
+def _box(box):
+    return "" if box is None else f"[{box[0]:g}, {box[1]:g}]"
+
+
 def section_settings(data):
     rows = []
     for o in data.d["optimizers"]:
@@ -142,8 +146,14 @@ def section_settings(data):
             "MPSO and MCS at the paper's Tables 2 and 3; PSO and CS, the standard algorithms, "
             "with the population and iterations (so the evaluations) of the modified one they "
             "are compared with. Cost: ISE of the position error on the 1 m step over 10 s "
-            "(Eq. 50), falls ranked worse than any stand. Default search boxes "
-            "(`tuner plugins`).\n\n"
+            "(Eq. 50), falls ranked worse than any stand. The paper gives no search box: every run "
+            "searches the boxes below (the plugins' default boxes when this reproduction was "
+            "first made, passed explicitly with `--bounds`), uniformly in natural units "
+            "(`--scale phi=linear`, and gamma for MISMC), from a first swarm drawn uniformly "
+            "(`--no-warm-start`), whatever the plugins' defaults now are.\n\n"
+            + _table(("gain", "ISMC box", "MISMC box"),
+                     [(k, _box(paper.BOXES["ismc"].get(k)), _box(paper.BOXES["mismc"].get(k)))
+                      for k in paper.BOXES["mismc"]]) + "\n\n"
             + _table(("optimizer", "population", "iterations", "evaluations per run",
                       "options (defaults)"), rows))
 
