@@ -11,6 +11,7 @@
 #include <boost/dll/shared_library.hpp>
 
 #include "library_bound.hpp"
+#include "plugin_permissions.hpp"
 #include "tuner/error.hpp"
 
 namespace tuner {
@@ -147,6 +148,7 @@ PluginRegistry::PluginRegistry(std::vector<fs::path> folders) {
     for (const auto& entry : fs::directory_iterator(folder, ec))
       if (entry.path().extension() == ".so") files.push_back(entry.path());
     std::sort(files.begin(), files.end());  // a stable order whatever the file system says
+    detail::warn_if_writable_by_others(folder, files, warnings_);
     for (const fs::path& file : files) {
       try {
         LoadedPlugin plugin = LoadedPlugin::load(file);

@@ -2,3 +2,8 @@
 tuner_add_gtest(cli_tests cli_test.cpp resume_test.cpp)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests tuner)
+
+# Output files safe in a shared folder, and plugin permission warnings (issue 18).
+tuner_add_gtest(output_file_tests output_files_test.cpp)
+target_link_libraries(output_file_tests PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(output_file_tests tuner)

@@ -15,7 +15,9 @@ namespace {
 
 using nlohmann::json;
 using testing::reproducible;
+using testing::start_tuner;
 using testing::TunerFolder;
+using testing::wait_status;
 
 // A checkpoint journal's lines, and back.
 std::vector<json> journal_lines(const std::string& text) {
@@ -29,25 +31,6 @@ std::string journal_text(const std::vector<json>& lines) {
   std::string text;
   for (const json& line : lines) text += line.dump() + "\n";
   return text;
-}
-
-// Starts tuner in `dir` (output to files there) and returns its pid.
-pid_t start_tuner(const TunerFolder& dir, const std::string& args) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    if (::chdir(dir.path().c_str()) != 0) _exit(120);
-    const std::string cmd = std::string("exec ") + TUNER_TEST_BIN + " " + args +
-                            " > stdout.txt 2> stderr.txt < /dev/null";
-    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-    _exit(121);
-  }
-  return pid;
-}
-
-int wait_status(pid_t pid) {
-  int raw = 0;
-  ::waitpid(pid, &raw, 0);
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
 }
 
 // Waits until the checkpoint `name` in `dir` holds a completed iteration: the run is under way.

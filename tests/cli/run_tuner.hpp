@@ -66,6 +66,26 @@ class TunerFolder {
   std::filesystem::path dir_;
 };
 
+// Starts tuner in `dir` (output to files there) and returns its pid, without waiting for it.
+inline pid_t start_tuner(const TunerFolder& dir, const std::string& args) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (::chdir(dir.path().c_str()) != 0) _exit(120);
+    const std::string cmd = std::string("exec ") + TUNER_TEST_BIN + " " + args +
+                            " > stdout.txt 2> stderr.txt < /dev/null";
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(121);
+  }
+  return pid;
+}
+
+// The exit status of a started tuner, 128 + N if signal N ended it.
+inline int wait_status(pid_t pid) {
+  int raw = 0;
+  ::waitpid(pid, &raw, 0);
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+}
+
 // The reproducible part of a report: everything but wall-clock times (what two runs of the same
 // configuration and seed share at any thread count, and a resumed run with an uninterrupted one).
 inline nlohmann::json reproducible(nlohmann::json report) {

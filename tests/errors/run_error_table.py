@@ -17,6 +17,7 @@ import os
 import re
 import shlex
 import shutil
+import stat
 import subprocess
 import sys
 import tempfile
@@ -90,6 +91,16 @@ class Fixtures:
             os.chmod(path, 0o555)
         elif name == "dir.json":
             os.mkdir(path)
+        elif name == "fifo.json":
+            os.mkfifo(path)
+        elif name == "locked-report.json":
+            with open(path, "w") as f:
+                f.write("a report its owner made read-only\n")
+            os.chmod(path, 0o444)
+        elif name == "link.json":
+            with open(os.path.join(os.path.dirname(path), "link-target.json"), "w") as f:
+                f.write('{"iterations": 3}')
+            os.symlink("link-target.json", path)
         elif name == "no-entry/tuner-core.so":
             # An ELF shared object that is no plugin: the engine's own library.
             shutil.copy(os.path.join(self.build, "lib", "libtuner-core.so"), path)
@@ -113,8 +124,9 @@ class Fixtures:
                 self.generated(name, path)
 
 
-GENERATED = {"huge.json", "nul.json", "unreadable.json", "readonly", "dir.json",
-             "no-entry/tuner-core.so", "an-executable/tuner-exe.so"}
+GENERATED = {"huge.json", "nul.json", "unreadable.json", "readonly", "dir.json", "fifo.json",
+             "locked-report.json", "link.json", "no-entry/tuner-core.so",
+             "an-executable/tuner-exe.so"}
 
 
 def snapshot(folder):
@@ -128,6 +140,10 @@ def snapshot(folder):
             rel = os.path.relpath(p, folder)
             if os.path.islink(p):
                 state[rel] = "link:" + os.readlink(p)
+            elif stat.S_ISFIFO(os.lstat(p).st_mode):
+                state[rel] = "fifo"  # not opened: that would wait for a writer
+            elif stat.S_ISCHR(os.lstat(p).st_mode):
+                state[rel] = "device:%d" % os.lstat(p).st_rdev
             elif not os.access(p, os.R_OK):
                 state[rel] = "unreadable:%d" % os.stat(p).st_size
             else:
@@ -143,6 +159,20 @@ def skip_reason(command):
     return None
 
 
+def device_path(folder):
+    """What {device} stands for: a device node of the row's own (a copy of /dev/null's), so that
+    a tuner that wrongly renamed a file over it would not replace the machine's /dev/null, as root
+    could. Without root no node can be made, and /dev/null is safe: its folder is not writable."""
+    if os.geteuid() != 0:
+        return "/dev/null"
+    path = os.path.join(folder, "device")
+    try:
+        os.mknod(path, 0o666 | stat.S_IFCHR, os.makedev(1, 3))
+    except OSError:
+        return None
+    return "device"
+
+
 def run_row(row, tuner, build, fixtures, scratch):
     number, _, command, expected_exit, expected_text = row
     command = command.replace("{build}", build)
@@ -150,6 +180,12 @@ def run_row(row, tuner, build, fixtures, scratch):
     if reason:
         return number, None, f"skipped: {reason}"
     folder = tempfile.mkdtemp(prefix=f"row{number}-", dir=scratch)
+    if "{device}" in command:
+        device = device_path(folder)
+        if device is None:
+            return number, None, "skipped: no device node can be made here"
+        command = command.replace("{device}", device)
+        expected_text = expected_text.replace("{device}", device)
     for name in EARLIER_OUTPUTS:
         with open(os.path.join(folder, name), "w") as f:
             f.write("an earlier run's output\n")

@@ -1,52 +1,141 @@
 #include "atomic_file.hpp"
 
-#include <system_error>
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+
+#include "file_kind.hpp"
+#include "live_temporaries.hpp"
 #include "tuner/error.hpp"
 
 namespace tuner::app {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+constexpr int kNameAttempts = 100;
+
+std::string reason(int error) { return std::strerror(error); }
+
+// The n-th name tried for the temporary file of `target`: random letters from the kernel's
+// generator, or, under the test hook TUNER_TEST_PREDICTABLE_TEMPORARY, a known sequence so a
+// test can plant links at the names (docs/reliability.md).
+fs::path temporary_name(const fs::path& target, int attempt) {
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::string suffix;
+  if (std::getenv("TUNER_TEST_PREDICTABLE_TEMPORARY") != nullptr) {
+    suffix = "test" + std::to_string(attempt);
+  } else {
+    static constexpr char kLetters[] =
+        "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
+    std::random_device entropy;  // getrandom(2) on Linux
+    std::uniform_int_distribution<std::size_t> pick(0, sizeof kLetters - 2);
+    for (int i = 0; i < 12; ++i) suffix += kLetters[pick(entropy)];  // 62^12, about 2^71
+  }
+  return dir / ("." + target.filename().string() + ".tmp-" + suffix);
+}
+
+// An existing file the user may not write is not replaced, though the folder would allow the
+// rename. Root may write anything, so a file with no write bit at all counts as read-only too.
+bool read_only(const fs::path& target) {
+  struct stat st {};
+  if (::stat(target.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return false;
+  return ::access(target.c_str(), W_OK) != 0 || (st.st_mode & 0222) == 0;
+}
+
+}  // namespace
+
 AtomicFile::AtomicFile(fs::path target, const std::string& what)
     : target_(std::move(target)), what_(what) {
-  std::error_code ec;
   // A path that cannot be written is bad input (exit 2), found before any work is done.
-  if (fs::is_directory(target_, ec))
-    throw UsageError(what_ + " '" + target_.string() + "' is a directory");
-  const fs::path dir = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
-  temporary_ = dir / ("." + target_.filename().string() + ".tmp." + std::to_string(::getpid()));
-  out_.open(temporary_, std::ios::binary | std::ios::trunc);
-  if (!out_)
-    throw UsageError("cannot write " + what_ + " '" + target_.string() + "' (" +
-                   std::error_code(errno, std::generic_category()).message() + ")");
+  const std::string where = what_ + " '" + target_.string() + "'";
+  const auto special = special_file_at(target_);
+  if (special == "a directory") throw UsageError(where + " is a directory");
+  if (special && special != "a symbolic link")
+    throw UsageError(where + " is " + *special + ", not a regular file");
+  if (!special && read_only(target_))
+    throw UsageError(where + " is read-only (it is left as it is)");
+  int fd = -1;
+  int error = 0;
+  for (int attempt = 0; attempt < kNameAttempts && fd < 0; ++attempt) {
+    temporary_ = temporary_name(target_, attempt);
+    fd = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+    error = fd < 0 ? errno : 0;
+    if (fd < 0 && error != EEXIST) break;  // only a name in use is worth another try
+  }
+  if (fd < 0)
+    throw UsageError(
+        "cannot write " + where + " (" + reason(error) +
+        (error == EEXIST ? ": no free temporary name in " + std::to_string(kNameAttempts) + " tries"
+                         : "") +
+        ")");
+  live_slot_ = add_live_temporary(temporary_.string());
+  out_ = std::make_unique<FdStream>(fd);
 }
 
 AtomicFile::~AtomicFile() {
-  if (!committed_) {
-    out_.close();
-    std::error_code ec;
-    fs::remove(temporary_, ec);
+  if (!committed_) abandon();
+}
+
+void AtomicFile::abandon() {
+  if (out_) out_->close();
+  ::unlink(temporary_.c_str());
+  remove_live_temporary(live_slot_);
+  live_slot_ = -1;
+}
+
+void AtomicFile::finish() {
+  const std::string where = what_ + " '" + target_.string() + "'";
+  // On disk before the rename: after a crash the target is the old file or the new one whole.
+  struct stat written {};
+  if (!out_->sync_to_disk() || ::fstat(out_->fd(), &written) != 0) {
+    const int error = errno;
+    abandon();
+    throw RunError("writing " + where + " failed (" + reason(error) + ")");
+  }
+  // Still our file under its name? (In a folder without the sticky bit another user may have
+  // swapped it; then it is not ours to move over the target, nor to delete.)
+  struct stat named {};
+  if (::lstat(temporary_.c_str(), &named) != 0 || named.st_dev != written.st_dev ||
+      named.st_ino != written.st_ino) {
+    out_->close();
+    remove_live_temporary(live_slot_);
+    temporary_.clear();  // so the destructor leaves the other file alone
+    throw RunError("cannot write " + where + ": its temporary file '" + temporary_.string() +
+                   "' was replaced by another file while it was written");
+  }
+  if (::rename(temporary_.c_str(), target_.c_str()) != 0) {
+    const int error = errno;
+    abandon();
+    throw RunError("cannot write " + where + " (" + reason(error) + ")");
+  }
+  committed_ = true;
+  remove_live_temporary(live_slot_);
+  // The rename itself on disk; a folder that cannot be synced is no error.
+  const fs::path dir = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
+  const int dir_fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir_fd >= 0) {
+    ::fsync(dir_fd);
+    ::close(dir_fd);
   }
 }
 
 void AtomicFile::commit() {
-  out_.flush();
-  const bool ok = static_cast<bool>(out_);
-  out_.close();
-  std::error_code ec;
-  if (!ok) {
-    fs::remove(temporary_, ec);
-    throw RunError("writing " + what_ + " '" + target_.string() + "' failed");
-  }
-  fs::rename(temporary_, target_, ec);
-  if (ec) {
-    fs::remove(temporary_, ec);
-    throw RunError("cannot write " + what_ + " '" + target_.string() + "' (" + ec.message() +
+  finish();
+  if (!out_->close())
+    throw RunError("writing " + what_ + " '" + target_.string() + "' failed (" + reason(errno) +
                    ")");
-  }
-  committed_ = true;
+}
+
+std::unique_ptr<FdStream> AtomicFile::commit_and_keep_open() {
+  finish();
+  return std::move(out_);
 }
 
 }  // namespace tuner::app

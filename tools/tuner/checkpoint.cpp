@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "atomic_file.hpp"
+#include "file_kind.hpp"
 #include "input_file.hpp"
 #include "report.hpp"
 #include "tuner/error.hpp"
@@ -126,6 +127,10 @@ Checkpoint read_checkpoint(const std::string& path) {
   Checkpoint c;
   c.source = "checkpoint '" + path + "'";
   c.state.best_cost = std::numeric_limits<double>::infinity();
+  // A resumed run rewrites its checkpoint: only a plain file is read (a FIFO would block the
+  // read, a device never ends, a symbolic link may lead a shared folder's run anywhere).
+  if (const auto special = special_file_at(path); special && special != "a directory")
+    throw UsageError(c.source + " is " + *special + ", not a regular file");
   // A checkpoint holds every cost of the run: 10^6 evaluations are some 25 MB of text.
   const std::string text = read_input_file(path, c.source, std::size_t{1} << 30);
   std::vector<std::string> lines;
@@ -226,10 +231,8 @@ CheckpointWriter::CheckpointWriter(std::filesystem::path path, const json& ident
     // The resumed record rewritten whole: its unfinished iteration and torn line are dropped.
     if (resumed)
       for (const std::string& line : resumed->record_lines) file.stream() << line << '\n';
-    file.commit();
+    out_ = file.commit_and_keep_open();
   }
-  out_.open(path_, std::ios::binary | std::ios::app);
-  if (!out_) throw RunError("cannot append to checkpoint '" + path_.string() + "'");
 }
 
 void CheckpointWriter::record(const Batch& batch, std::span<const double> costs) {
@@ -241,10 +244,10 @@ void CheckpointWriter::write(const TuningResult& state) {
   // One write of whole lines, then a flush: a kill leaves at worst a torn last line.
   pending_ += iteration_line(state).dump();
   pending_ += '\n';
-  out_ << pending_;
-  out_.flush();
+  *out_ << pending_;
+  out_->flush();
   pending_.clear();
-  if (!out_) throw RunError("cannot append to checkpoint '" + path_.string() + "'");
+  if (!*out_) throw RunError("cannot append to checkpoint '" + path_.string() + "'");
 }
 
 }  // namespace tuner::app

@@ -16,13 +16,14 @@
 // an unfinished iteration.
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "fd_stream.hpp"
 #include "tuner/optimizer.hpp"
 #include "tuner/tuning.hpp"
 
@@ -44,7 +45,8 @@ struct Checkpoint {
 };
 
 // Reads and checks a checkpoint file; throws UsageError naming the file and what is wrong
-// (unreadable, not a checkpoint, another format or tool version, inconsistent counts).
+// (unreadable, a symbolic link, FIFO or device, not a checkpoint, another format or tool
+// version, inconsistent counts).
 Checkpoint read_checkpoint(const std::string& path);
 
 // Refuses (UsageError) a checkpoint whose run differs from the one configured now, naming the
@@ -59,7 +61,8 @@ void replay(Optimizer& optimizer, const Checkpoint& checkpoint);
 class CheckpointWriter {
  public:
   // Creates the file (header, and the records of a resumed checkpoint); throws UsageError if it
-  // cannot be written, before any work is done.
+  // cannot be written, before any work is done. Appends go to the file created, kept open: they
+  // never follow what is at the path later (a symbolic link put there, another file).
   CheckpointWriter(std::filesystem::path path, const nlohmann::json& identity,
                    const Checkpoint* resumed = nullptr);
   void record(const Batch& batch, std::span<const double> costs);
@@ -68,7 +71,7 @@ class CheckpointWriter {
 
  private:
   std::filesystem::path path_;
-  std::ofstream out_;
+  std::unique_ptr<FdStream> out_;
   std::string pending_;  // batch lines of the iteration in progress
 };
 

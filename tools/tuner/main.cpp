@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "commands.hpp"
+#include "live_temporaries.hpp"
 #include "tuner/error.hpp"
 
 namespace {
@@ -15,7 +16,10 @@ std::atomic<bool> g_stop{false};
 volatile std::sig_atomic_t g_signal = 0;
 
 extern "C" void on_signal(int signal) {
-  if (g_signal != 0) _exit(128 + signal);  // a second signal stops at once, touching nothing
+  if (g_signal != 0) {  // a second signal stops at once, touching nothing but its temporaries
+    tuner::app::unlink_live_temporaries();
+    _exit(128 + signal);
+  }
   g_signal = signal;
   g_stop.store(true);
 }
