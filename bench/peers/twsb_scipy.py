@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""The benchmark episode as a researcher would write it in Python: the twsb robot (DESIGN.md
-section 2) under the state-feedback controller with its default gains, on the 1 m step, dt = 1 ms,
+"""The benchmark episode as a researcher would write it in Python: the twsb robot (docs/plant.md)
+under the state-feedback controller with its default gains, on the 1 m step, dt = 1 ms,
 10 s, timed three ways:
 
   rk4          a plain fixed-step RK4 loop with a zero-order hold of the voltage: the engine's
@@ -14,7 +14,7 @@ section 2) under the state-feedback controller with its default gains, on the 1 
 Each variant also integrates the position ISE (trapezoidal rule on the 1 ms grid, as the engine
 does), so the work matches the engine's cost function and the results can be compared.
 The plant equations are imported from tests/independent/independent_twsb.py, the project's
-independent implementation of DESIGN.md section 2.
+independent implementation of the plant of docs/plant.md.
 
     /usr/bin/python3 bench/peers/twsb_scipy.py [--repeats N] [--variants rk4,...] [--json]
 """

@@ -4,7 +4,7 @@
 // A plugin's factory is wrapped once by the registry; every plant, controller and optimizer it
 // makes comes back wrapped too, holding the plugin's factory (and through it the library). So
 // whichever object is destroyed last, the plugin's code is still mapped when its destructor runs
-// (DESIGN.md section 8). The cost is one forwarding call per use.
+// (docs/design.md, plugins). The cost is one forwarding call per use.
 #include <memory>
 
 #include "tuner/controller.hpp"

@@ -51,7 +51,7 @@ SlidingLoopTerms sliding_loop_terms(const SlidingLoopGains& gains, double phi, c
   t.drift = drift;
   t.input_gain = input_gain;
   // With Va = equivalent alone, q_dd = f + b Va = q_d_ddot + l1 e + l2 e_dot, so e follows
-  // Eq. 26; the switching term then gives s_dot = -k sat(s/phi) (DESIGN.md section 3).
+  // Eq. 26; the switching term then gives s_dot = -k sat(s/phi) (docs/controllers.md).
   t.equivalent =
       (e.desired_acceleration - drift + gains.l1 * e.error + gains.l2 * e.error_rate) / input_gain;
   t.switching = gains.k / input_gain * saturate(t.s / phi);

@@ -1,6 +1,6 @@
 #pragma once
 // ISMC: the integral sliding-mode controller of Karam & Mjeed 2018 (section III, signs
-// corrected; DESIGN.md section 3, docs/controllers.md). The law itself is in
+// corrected: docs/controllers.md). The law itself is in
 // tuner/sliding_mode.hpp, shared with mismc.
 #include <memory>
 #include <span>

@@ -1,5 +1,5 @@
 #pragma once
-// The two-wheeled self-balancing robot of Karam & Mjeed 2018 (DESIGN.md section 2).
+// The two-wheeled self-balancing robot of Karam & Mjeed 2018, corrected (docs/plant.md).
 //
 // State s = [x, x_dot, theta, theta_dot]; theta from upright, positive leaning toward +x.
 // The two equations of motion are a 2x2 linear system in (x_dd, theta_dd), solved exactly
@@ -52,7 +52,7 @@ class TwsbPlant : public Plant {
   double disturbance(double t) const override;
   double limit_voltage(double commanded) const override;
 
-  // Derived quantities (DESIGN.md section 2, Eqs. 8-9).
+  // Derived quantities (the paper's Eqs. 8-9, corrected: docs/plant.md).
   double mass() const { return m_; }   // m = Mp + M (kg)
   double lg() const { return lg_; }    // height of the body+payload centre of mass (m)
   double ig() const { return ig_; }    // inertia of body+payload about that centre (kg m^2)

@@ -1,4 +1,4 @@
-# The engine against an independent Python implementation of DESIGN.md section 2.
+# The engine against an independent Python implementation of the plant model (docs/plant.md).
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME independent_twsb_check

@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
-"""An independent implementation of DESIGN.md section 2, written from the equations alone (no
+"""An independent implementation of the plant of docs/plant.md, written from its equations alone (no
 code shared with the engine), against which `tuner simulate` is checked row by row.
 
 It integrates the robot under state feedback Va = -K (s - s_ref) with classic RK4, a zero-order
-hold of the voltage and the force, and the scenarios of DESIGN.md section 4, then compares x and
+hold of the voltage and the force, and the scenarios of docs/scenarios.md, then compares x and
 theta with the CSV of `tuner simulate --controller state-feedback` at every step.
 
     python3 tests/independent/independent_twsb.py --tuner build/bin/tuner

@@ -1,4 +1,4 @@
-// The sign study of the summed ISMC law (DESIGN.md section 3, docs/controllers.md).
+// The sign study of the summed ISMC law (docs/controllers.md, section 4).
 //
 // Samples gain vectors uniformly from a box, forms the closed loop of the nominal twsb plant with
 // Va = sum over q of (equivalent_q + switching_q) and the exact model, linearizes it at the

@@ -1,4 +1,4 @@
-"""The numbers Karam & Mjeed 2018 print, as DESIGN.md section 7 reads them.
+"""The numbers Karam & Mjeed 2018 print (Tables 4 and 5), as docs/reproduction.md reads them.
 
 Table 5's row labels are swapped in print (its "MISMC" row has ISMC's l values and the larger
 ISE); here each row is filed under the controller it describes. The paper gives one l for the

@@ -500,8 +500,8 @@ def write_document(path, d):
            else "") + ". Rerun the command to regenerate this page and its figures.\n\n"
         "The paper tunes each controller once with each optimizer and prints that run. Here "
         "every combination runs over many seeds, so each number below is a median with its "
-        "interquartile range, and differences are tested. The engine follows DESIGN.md, "
-        "which corrects the paper's signs (docs/controllers.md); read the paper's numbers "
+        "interquartile range, and differences are tested. The engine implements the paper's "
+        "equations with their signs corrected (docs/plant.md, docs/controllers.md); read the paper's numbers "
         "beside ours for rankings and orders of magnitude, not digits.")
     body = [header, section_verdicts(data, tests, arts), section_settings(data),
             section_paper_tables(data), section_scenarios(data), section_median_seed(data),

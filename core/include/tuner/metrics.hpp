@@ -1,5 +1,5 @@
 #pragma once
-// Metrics of an episode (DESIGN.md section 4), accumulated sample by sample without allocating.
+// Metrics of an episode (docs/scenarios.md), accumulated sample by sample without allocating.
 #include <cstddef>
 #include <optional>
 

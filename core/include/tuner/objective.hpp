@@ -1,5 +1,5 @@
 #pragma once
-// From episode results to one cost per candidate (DESIGN.md section 4).
+// From episode results to one cost per candidate (docs/scenarios.md, the cost).
 #include <span>
 #include <string>
 #include <utility>

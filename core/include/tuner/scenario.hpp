@@ -38,7 +38,7 @@ struct Scenario {
   std::size_t steps() const;
 };
 
-// The three scenarios of the paper (DESIGN.md section 4): step, sine, disturbance.
+// The three scenarios of the paper (docs/scenarios.md): step, sine, disturbance.
 const std::vector<Scenario>& builtin_scenarios();
 
 // A built-in scenario by name; throws UsageError listing the names that exist.

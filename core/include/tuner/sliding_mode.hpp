@@ -1,6 +1,6 @@
 #pragma once
 // The integral sliding-mode law of Karam & Mjeed 2018 (section III), with the signs corrected as
-// in DESIGN.md section 3. Shared by the ismc and mismc controllers (docs/controllers.md).
+// docs/controllers.md says and why. Shared by the ismc and mismc controllers.
 //
 // For each loop q in {x, theta} (theta_d = theta_d_dot = theta_d_ddot = 0):
 //

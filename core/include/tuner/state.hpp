@@ -5,7 +5,7 @@
 
 namespace tuner {
 
-// s = [x, x_dot, theta, theta_dot] (DESIGN.md section 2).
+// s = [x, x_dot, theta, theta_dot] (conventions: docs/plant.md).
 using State = std::array<double, 4>;
 inline constexpr std::size_t kX = 0;
 inline constexpr std::size_t kXDot = 1;
