@@ -3,8 +3,12 @@
 file(GLOB TUNER_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(tuner_core SHARED ${TUNER_CORE_SOURCES})
 add_library(tuner::core ALIAS tuner_core)
+# The tool version, from the project version: the one place it is written.
+configure_file(include/tuner/tool_version.hpp.in
+  ${CMAKE_CURRENT_BINARY_DIR}/include/tuner/tool_version.hpp @ONLY)
 target_include_directories(tuner_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(tuner_core PUBLIC cxx_std_20)
 target_compile_definitions(tuner_core PRIVATE BOOST_DLL_USE_STD_FS)
@@ -18,4 +22,6 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(tuner_core PRIVATE -Wall -Wextra -Wpedantic)
 endif()
 install(TARGETS tuner_core EXPORT tunerTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/tuner DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/tuner DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN "*.in" EXCLUDE)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/tuner/tool_version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tuner)

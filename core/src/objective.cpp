@@ -1,6 +1,7 @@
 #include "tuner/objective.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "tuner/error.hpp"
@@ -60,16 +61,29 @@ double Objective::combine(std::span<const double> costs) const {
 
 std::vector<std::pair<std::string, double>> parse_cost(const std::string& text,
                                                        const std::string& where) {
+  // Terms are split at '+', except the sign of an exponent (1e+2: a digit or point, 'e', '+');
+  // spaces around terms, names and weights are allowed ("ise + 0.1 * iae").
+  const auto trimmed = [](const std::string& t) {
+    const std::size_t first = t.find_first_not_of(" \t");
+    return first == std::string::npos ? std::string()
+                                      : t.substr(first, t.find_last_not_of(" \t") - first + 1);
+  };
+  const auto is_exponent_sign = [&text](std::size_t at) {
+    return at >= 2 && (text[at - 1] == 'e' || text[at - 1] == 'E') &&
+           (std::isdigit(static_cast<unsigned char>(text[at - 2])) || text[at - 2] == '.');
+  };
   std::vector<std::pair<std::string, double>> terms;
   std::size_t start = 0;
   while (true) {
-    const std::size_t plus = text.find('+', start);
+    std::size_t plus = text.find('+', start);
+    while (plus != std::string::npos && is_exponent_sign(plus)) plus = text.find('+', plus + 1);
     const std::string term = text.substr(start, plus == std::string::npos ? plus : plus - start);
     const std::size_t star = term.find('*');
-    const std::string name = star == std::string::npos ? term : term.substr(star + 1);
-    const double weight = star == std::string::npos
-                              ? 1.0
-                              : parse_number(term.substr(0, star), where + " (weight of " + name + ")");
+    const std::string name = trimmed(star == std::string::npos ? term : term.substr(star + 1));
+    const double weight =
+        star == std::string::npos
+            ? 1.0
+            : parse_number(trimmed(term.substr(0, star)), where + " (weight of " + name + ")");
     if (weight < 0.0)
       throw UsageError(where + ": weight " + format_number(weight) + " of " + name +
                        " is negative");

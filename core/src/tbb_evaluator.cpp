@@ -4,6 +4,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
+
 #include "tuner/evaluator.hpp"
 
 // oneTBB runs a batch's tasks after parallel_for starts them and returns after they end, but
@@ -40,8 +42,12 @@ inline void happens_after([[maybe_unused]] const void* p) {
 
 class TbbEvaluator final : public Evaluator {
  public:
+  // No more threads than oneTBB will run (the cores this process may use): an arena asked for
+  // more prints a warning of its own and runs with fewer anyway.
   explicit TbbEvaluator(int threads)
-      : threads_(threads > 0 ? threads : tbb::info::default_concurrency()), arena_(threads_) {}
+      : threads_(threads > 0 ? std::min(threads, tbb::info::default_concurrency())
+                             : tbb::info::default_concurrency()),
+        arena_(threads_) {}
 
   void evaluate_batch(const EvaluationProblem& problem, const Batch& candidates,
                       BatchResult& result) override {

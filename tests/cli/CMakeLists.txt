@@ -7,3 +7,8 @@ add_dependencies(cli_tests tuner)
 tuner_add_gtest(output_file_tests output_files_test.cpp)
 target_link_libraries(output_file_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(output_file_tests tuner)
+
+# Command-line conventions (issue 17, point 1).
+tuner_add_gtest(cli_convention_tests conventions_test.cpp)
+target_link_libraries(cli_convention_tests PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(cli_convention_tests tuner)

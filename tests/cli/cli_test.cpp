@@ -22,7 +22,13 @@ TEST_P(EachOptimizer, SameSeedGivesTheSameReportAtOneTwoAndFourThreads) {
     const auto r = dir.run(base + " --seed 7 --threads " + threads + " --report r.json");
     ASSERT_EQ(r.status, 0) << r.err;
     const json report = dir.json("r.json");
-    EXPECT_EQ(report["threads"], std::stoi(threads));
+    // The report records the threads used: fewer than asked only on a machine with fewer
+    // cores, and then a warning says so.
+    const int used = report["threads"];
+    EXPECT_GE(used, 1);
+    EXPECT_LE(used, std::stoi(threads));
+    if (used < std::stoi(threads))
+      EXPECT_NE(r.err.find("tuner: warning: --threads " + std::string(threads)), std::string::npos);
     const std::string text = reproducible(report).dump();
     if (reference.empty())
       reference = text;

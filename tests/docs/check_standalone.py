@@ -12,7 +12,7 @@ import sys
 # Spelled in two parts so that this file does not match itself.
 FORBIDDEN = [
     ("the external design notes", re.compile(re.escape("DESIGN" + ".md"))),
-    ("a path in the machine's work folders", re.compile(r"(?<![\w.])/work/")),
+    ("a path in the machine's work folders", re.compile(r"(?<![\w.])/" + "work" + "/")),
 ]
 
 

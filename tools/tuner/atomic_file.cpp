@@ -38,7 +38,11 @@ fs::path temporary_name(const fs::path& target, int attempt) {
     std::uniform_int_distribution<std::size_t> pick(0, sizeof kLetters - 2);
     for (int i = 0; i < 12; ++i) suffix += kLetters[pick(entropy)];  // 62^12, about 2^71
   }
-  return dir / ("." + target.filename().string() + ".tmp-" + suffix);
+  std::string name = ".";  // appended, not a chain of operator+ (GCC 12 warns falsely on it)
+  name += target.filename().string();
+  name += ".tmp-";
+  name += suffix;
+  return dir / name;
 }
 
 // An existing file the user may not write is not replaced, though the folder would allow the

@@ -17,7 +17,8 @@ std::vector<Setting> problem_settings(const Request& request);
 // One-line warnings about skipped plugin files, on stderr.
 void print_registry_warnings(const PluginRegistry& registry);
 
-// Runs CLI11 on args; returns false after printing help (the caller exits 0).
+// Runs CLI11 on args (with --version; a negative value needs no '=': --gains -1,2); returns
+// false after printing help or the version (the caller exits 0).
 bool parse_command_line(CLI::App& app, std::vector<std::string> args);
 
 }  // namespace tuner::app

@@ -11,20 +11,51 @@ namespace tuner::app {
 
 using nlohmann::json;
 
+namespace {
+
+// What an option's value is, as --help shows it ("--seed INT=1"); TEXT for the others.
+std::string value_type(const std::string& option) {
+  static const std::map<std::string, std::string> types{
+      {"iterations", "INT"},     {"population", "INT"},     {"max-evaluations", "INT"},
+      {"seed", "INT"},           {"threads", "INT"},        {"target-cost", "NUMBER"},
+      {"time-limit", "SECONDS"}, {"duration", "SECONDS"},   {"dt", "SECONDS"},
+      {"theta0", "RAD"},         {"report", "FILE"},        {"config", "FILE"},
+      {"checkpoint", "FILE"},    {"resume", "FILE"},        {"trajectory", "FILE"},
+      {"summary", "FILE"},       {"plugin-dir", "DIR"},     {"set", "KEY=VALUE"},
+      {"opt", "KEY=VALUE"},      {"fix", "NAME=VALUE"},     {"bounds", "NAME=LO:HI"},
+      {"cost", "EXPR"},          {"aggregate", "mean|max"}, {"scenario", "NAME|FILE"},
+      {"gains", "V1,V2,..."},    {"plant", "NAME"},         {"controller", "NAME"},
+      {"optimizer", "NAME"}};
+  const auto it = types.find(option);
+  return it == types.end() ? "TEXT" : it->second;
+}
+
+// A help text that starts with the type --help shows anyway ("FILE: the run's state") without it.
+std::string without_type(const std::string& help, const std::string& option) {
+  const std::string prefix = value_type(option) + ": ";
+  return help.starts_with(prefix) ? help.substr(prefix.size()) : help;
+}
+
+}  // namespace
+
 void Request::add_scalar(CLI::App& app, const std::string& name, const std::string& help,
                          const std::string& default_text) {
   Slot& slot = slots_[name];
-  std::string description = help;
-  if (!default_text.empty()) description += " (default: " + default_text + ")";
-  slot.option = app.add_option("--" + name, slot.cli_value, description);
+  // The default is shown by --help, not used by CLI11: an option not given has no value here,
+  // so a config file's value is not overridden by it.
+  slot.option = app.add_option("--" + name, slot.cli_value, without_type(help, name))
+                    ->type_name(value_type(name));
+  if (!default_text.empty()) slot.option->default_str(default_text);
 }
 
 void Request::add_list(CLI::App& app, const std::string& name, const std::string& help) {
   Slot& slot = slots_[name];
   slot.is_list = true;
-  slot.option = app.add_option("--" + name, slot.cli_values, help + " (repeatable)")
-                    ->expected(1)
-                    ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  slot.option =
+      app.add_option("--" + name, slot.cli_values, without_type(help, name) + " (repeatable)")
+          ->type_name(value_type(name))
+          ->expected(1)
+          ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
 void Request::add_flag(CLI::App& app, const std::string& name, const std::string& help) {
@@ -149,6 +180,13 @@ std::optional<std::uint64_t> Request::count(const std::string& name, std::uint64
   const char* first = v->text.data();
   const char* last = first + v->text.size();
   const auto r = std::from_chars(first, last, value);
+  // A negative whole number is a whole number, only below the range: say so ("--seed -1").
+  std::uint64_t magnitude = 0;
+  if (v->text.size() > 1 && v->text[0] == '-') {
+    const auto m = std::from_chars(first + 1, last, magnitude);
+    if (m.ec == std::errc() && m.ptr == last && magnitude != 0)
+      throw UsageError(v->where + " " + v->text + ": must be >= " + std::to_string(min));
+  }
   if (v->text.empty() || r.ec != std::errc() || r.ptr != last)
     throw UsageError(v->where + ": '" + v->text + "' is not a whole number");
   if (value < min || value > max)

@@ -19,8 +19,8 @@ int run_simulate(std::vector<std::string> args) {
       "  tuner simulate                                  # LQR on the 1 m step, defaults\n"
       "  tuner simulate --controller state-feedback --gains=-10,-20,-90,-15 --scenario sine\n"
       "  tuner simulate --controller ismc --scenario disturbance --trajectory d.csv\n"
-      "Negative gains need the '=' form: --gains=-1,2. Gains follow the controller's parameter\n"
-      "order (tuner plugins lists it); without --gains the controller's defaults are used.\n"
+      "Gains follow the controller's parameter order (tuner plugins lists it); without --gains\n"
+      "the controller's defaults are used. Negative values need no '=': --gains -1,2.\n"
       "The CSV's row k holds t_k = k*dt, the state at t_k and the voltage applied from t_k to\n"
       "t_(k+1); the last row is t = duration.");
   Request request;

@@ -1,4 +1,5 @@
 // tuner [tune]: tune a controller's gains with an optimizer plugin and write a JSON report.
+#include <cmath>
 #include <iostream>
 #include <thread>
 
@@ -45,12 +46,12 @@ struct TuneSetup {
 
 void add_tune_options(CLI::App& app, Request& r) {
   add_problem_options(app, r, kDefaultController);
-  r.add_scalar(app, "optimizer", "optimizer plugin: mpso, mcs, pso, cs", kDefaultOptimizer);
+  r.add_scalar(app, "optimizer", "optimizer plugin", kDefaultOptimizer);
   r.add_list(app, "scenario", "NAME or FILE.json: step, sine, disturbance (default: step)");
   r.add_scalar(app, "aggregate", "combine several scenarios' costs: mean or max", "mean");
   r.add_scalar(app, "cost", "ise, iae, itae, or a weighted sum like ise+0.01*control_effort",
                "ise");
-  r.add_scalar(app, "iterations", "optimizer iterations T (default: the optimizer's, 20)");
+  r.add_scalar(app, "iterations", "optimizer iterations T (default: the optimizer's)");
   r.add_scalar(app, "population", "particles or nests (default: the optimizer's)");
   r.add_scalar(app, "max-evaluations",
                "evaluation budget; alone, it also sets T to what the budget allows");
@@ -108,6 +109,7 @@ TuneSetup resolve(const Request& r) {
   if (const auto seed = r.count("seed", 0, UINT64_MAX)) s.seed = *seed;
   if (const auto t = r.scalar("threads")) {
     const double v = parse_number(t->text, t->where);
+    if (v < 1 && v == std::floor(v)) throw UsageError(t->where + " " + t->text + ": must be >= 1");
     if (v < 1 || v > 1024 || v != static_cast<int>(v))
       throw UsageError(t->where + ": '" + t->text + "' is not a thread count from 1 to 1024");
     s.threads = static_cast<int>(v);
@@ -248,6 +250,10 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
   // Only now: a run refused above prints its one error line and no warnings.
   print_registry_warnings(registry);
   std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(s.threads);
+  if (s.threads > evaluator->threads())
+    std::cerr << "tuner: warning: --threads " << s.threads << " is more than the "
+              << evaluator->threads() << " cores this run may use; it uses " << evaluator->threads()
+              << "\n";
   TuningBudget budget;
   budget.max_evaluations = s.max_evaluations.value_or(0);
   budget.target_cost = s.target_cost;

@@ -55,7 +55,8 @@ class Evaluator {
   virtual int threads() const = 0;
 };
 
-// oneTBB backend on a task arena of `threads` threads (0: all cores).
+// oneTBB backend on a task arena of `threads` threads (0: all cores; at most all cores, and
+// threads() says how many it uses).
 std::unique_ptr<Evaluator> make_tbb_evaluator(int threads);
 
 }  // namespace tuner

@@ -14,12 +14,15 @@
 // error (exit 3) when it is the one asked for.
 //
 // kToolVersion is the version of the engine's sources and of its CMake package
-// (find_package(tuner 0.1) accepts any 0.1.x); kApiVersion is the one binaries are checked by.
+// (find_package(tuner 0.1) accepts any 0.1.x), generated from the CMake project version;
+// kApiVersion is the one binaries are checked by.
 #include <cstdint>
+
+#include "tuner/tool_version.hpp"
 
 namespace tuner {
 
 inline constexpr std::uint32_t kApiVersion = 2;
-inline constexpr const char* kToolVersion = "0.1.0";
+inline constexpr const char* kToolVersion = TUNER_TOOL_VERSION;
 
 }  // namespace tuner
