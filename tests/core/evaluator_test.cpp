@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "support/double_integrator.hpp"
@@ -66,7 +67,8 @@ TEST(TbbEvaluator, GivesBitIdenticalResultsAtOneTwoAndFourThreads) {
   for (int threads : {2, 4}) {
     BatchResult r;
     auto evaluator = make_tbb_evaluator(threads);
-    EXPECT_EQ(evaluator->threads(), threads);
+    // At most the cores this process may use (what an evaluator of "all cores" has).
+    EXPECT_EQ(evaluator->threads(), std::min(threads, make_tbb_evaluator(0)->threads()));
     evaluator->evaluate_batch(p, batch, r);
     ASSERT_EQ(r.costs.size(), 30u);
     for (std::size_t i = 0; i < r.costs.size(); ++i)
