@@ -23,11 +23,16 @@ constexpr int kNameAttempts = 100;
 
 std::string reason(int error) { return std::strerror(error); }
 
+// The folder the target is in: where its temporary file goes, so the rename stays atomic.
+fs::path folder_of(const fs::path& target) {
+  return target.has_parent_path() ? target.parent_path() : fs::path(".");
+}
+
 // The n-th name tried for the temporary file of `target`: random letters from the kernel's
 // generator, or, under the test hook TUNER_TEST_PREDICTABLE_TEMPORARY, a known sequence so a
 // test can plant links at the names (docs/reliability.md).
 fs::path temporary_name(const fs::path& target, int attempt) {
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  const fs::path dir = folder_of(target);
   std::string suffix;
   if (std::getenv("TUNER_TEST_PREDICTABLE_TEMPORARY") != nullptr) {
     suffix = "test" + std::to_string(attempt);
@@ -108,11 +113,14 @@ void AtomicFile::finish() {
   struct stat named {};
   if (::lstat(temporary_.c_str(), &named) != 0 || named.st_dev != written.st_dev ||
       named.st_ino != written.st_ino) {
+    const std::string message = "cannot write " + where + ": its temporary file '" +
+                                temporary_.string() +
+                                "' was replaced by another file while it was written";
     out_->close();
     remove_live_temporary(live_slot_);
+    live_slot_ = -1;
     temporary_.clear();  // so the destructor leaves the other file alone
-    throw RunError("cannot write " + where + ": its temporary file '" + temporary_.string() +
-                   "' was replaced by another file while it was written");
+    throw RunError(message);
   }
   if (::rename(temporary_.c_str(), target_.c_str()) != 0) {
     const int error = errno;
@@ -121,9 +129,9 @@ void AtomicFile::finish() {
   }
   committed_ = true;
   remove_live_temporary(live_slot_);
+  live_slot_ = -1;
   // The rename itself on disk; a folder that cannot be synced is no error.
-  const fs::path dir = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
-  const int dir_fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  const int dir_fd = ::open(folder_of(target_).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dir_fd >= 0) {
     ::fsync(dir_fd);
     ::close(dir_fd);
