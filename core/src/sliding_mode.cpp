@@ -108,21 +108,24 @@ double IntegralSlidingMode::ismc_voltage() const {
 
 ParameterList sliding_mode_parameters() {
   // Search boxes: signed for k, l1, l2 (with all of them positive the linearized summed law is
-  // unstable for every sampled vector; docs/controllers.md). lambda cancels out of s, so its box
-  // only matters for the split of s between s0 and z.
+  // unstable for every sampled vector; docs/controllers.md). Their extent comes from the wide-box
+  // study of docs/controllers.md (tools/box_study): the ISE-best gains found in boxes 30-300 times
+  // wider than these lie inside with margin. lambda cancels out of s, so its box only matters for
+  // the split of s between s0 and z.
   // Defaults: found by `stability_study --k-limit 50 --l-limit 10 --find-defaults 1000000`
   // (the best step ISE among the linearly stable vectors that stay up on the step and the sine),
   // rounded; lambda set to 1 since it changes nothing.
   return {
-      {"lambda_x", 1.0, 0.1, 5.0, "1/s", "slope of s0_x = lambda_x e_x + e_x_dot (cancels in s)"},
-      {"lambda_theta", 1.0, 0.1, 5.0, "1/s", "slope of s0_theta (cancels in s)"},
-      {"k_x", 0.77, -50.0, 50.0, "m/s^2", "switching gain of the x loop"},
-      {"k_theta", 36.4, -50.0, 50.0, "rad/s^2", "switching gain of the theta loop"},
-      {"l1_x", -8.9, -10.0, 10.0, "1/s^2", "x error dynamics e_dd = -l1 e - l2 e_dot: l1"},
-      {"l2_x", -9.4, -10.0, 10.0, "1/s", "x error dynamics: l2"},
-      {"l1_theta", 3.5, -10.0, 10.0, "1/s^2", "theta error dynamics: l1"},
-      {"l2_theta", 1.9, -10.0, 10.0, "1/s", "theta error dynamics: l2"},
-      {"phi", 0.98, 0.005, 1.0, "", "boundary layer of sat(s/phi), > 0", ParameterScale::log},
+      {"lambda_x", 1.0, -20.0, 20.0, "1/s",
+       "slope of s0_x = lambda_x e_x + e_x_dot (cancels in s)"},
+      {"lambda_theta", 1.0, -20.0, 20.0, "1/s", "slope of s0_theta (cancels in s)"},
+      {"k_x", 0.77, -100.0, 100.0, "m/s^2", "switching gain of the x loop"},
+      {"k_theta", 36.4, -500.0, 500.0, "rad/s^2", "switching gain of the theta loop"},
+      {"l1_x", -8.9, -500.0, 150.0, "1/s^2", "x error dynamics e_dd = -l1 e - l2 e_dot: l1"},
+      {"l2_x", -9.4, -400.0, 150.0, "1/s", "x error dynamics: l2"},
+      {"l1_theta", 3.5, -2000.0, 5000.0, "1/s^2", "theta error dynamics: l1"},
+      {"l2_theta", 1.9, -300.0, 800.0, "1/s", "theta error dynamics: l2"},
+      {"phi", 0.98, 1e-3, 100.0, "", "boundary layer of sat(s/phi), > 0", ParameterScale::log},
   };
 }
 

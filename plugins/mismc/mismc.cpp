@@ -28,10 +28,10 @@ ParameterList mismc_parameters() {
   ParameterList params = sliding_mode_parameters();
   // Log scale over five decades: the rate matters by its order of magnitude (0 would switch the
   // Adaline off, which is ISMC; a log box cannot hold it).
-  params.push_back({"gamma", 1e-5, 1e-8, 1e-3, "",
+  params.push_back({"gamma", 1e-5, 1e-7, 10.0, "",
                     "Adaline learning rate per control step (LMS error s_q/b_q in V s)",
                     ParameterScale::log});
-  params.push_back({"weight_limit", 10.0, 1.0, 100.0, "",
+  params.push_back({"weight_limit", 10.0, 1.0, 1e4, "",
                     "bound on each Adaline weight (|W_i| <= this), keeps the weights finite"});
   return params;
 }
