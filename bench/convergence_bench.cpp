@@ -25,7 +25,8 @@ void BM_Convergence(benchmark::State& state, const std::string& optimizer_name,
     for (std::uint64_t seed = 1; seed <= settings().seeds; ++seed) {
       const std::unique_ptr<Optimizer> optimizer =
           make_optimizer(optimizer_name, step.layout->box(), seed);
-      const TuningResult r = tune(*optimizer, *evaluator, step.problem.evaluation, {});
+      const TuningResult r = tune(*optimizer, {optimizer_name, step.layout->box(), {}}, *evaluator,
+                                  step.problem.evaluation, {});
       curves.push_back(curve_from_history(r.history));
       wall_s += r.wall_s;
       steps += r.steps;

@@ -70,7 +70,8 @@ void BM_OptimizerOverhead(benchmark::State& state, const std::string& optimizer_
         make_optimizer(optimizer_name, step.layout->box(), seed++);
     TimedOptimizer optimizer(*inner);
     TimedEvaluator evaluator(*tbb);
-    const TuningResult r = tune(optimizer, evaluator, step.problem.evaluation, {});
+    const TuningResult r = tune(optimizer, {optimizer_name, step.layout->box(), {}}, evaluator,
+                                step.problem.evaluation, {});
     optimizer_s += optimizer.seconds();
     evaluation_s += evaluator.seconds();
     wall_s += r.wall_s;

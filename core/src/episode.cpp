@@ -86,7 +86,7 @@ EpisodeResult run_episode(const Plant& plant, Controller& controller, const Scen
   } catch (...) {
     result.status = EpisodeStatus::failed;
     result.message = "at t = " + format_number(static_cast<double>(k) * dt) +
-                     " s: unknown exception";
+                     " s: an exception that is not a std::exception";
   }
   result.steps = k;
   result.end_time = static_cast<double>(k) * dt;

@@ -33,7 +33,7 @@ EpisodeResult evaluate_episode(const EvaluationProblem& problem, std::span<const
     result.message = std::string("creating the controller: ") + e.what();
   } catch (...) {
     result.status = EpisodeStatus::failed;
-    result.message = "creating the controller: unknown exception";
+    result.message = "creating the controller: an exception that is not a std::exception";
   }
   if (result.status == EpisodeStatus::completed && !metrics_finite(result.metrics)) {
     result.status = EpisodeStatus::failed;

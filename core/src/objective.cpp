@@ -44,7 +44,10 @@ double Objective::episode_cost(const EpisodeResult& result, double duration) con
       break;
   }
   double cost = 0.0;
-  for (const auto& [name, weight] : weights) cost += weight * metric_value(result.metrics, name);
+  // A term weighed zero is left out, not added as 0 * value: a settling time that never comes
+  // (+inf) would make the sum NaN and fail every episode.
+  for (const auto& [name, weight] : weights)
+    if (weight != 0.0) cost += weight * metric_value(result.metrics, name);
   if (std::isnan(cost)) return kFailedCost;
   // Capped so that an absurd stay-up cost still ranks better than any fall.
   return std::min(cost, std::nextafter(kFallCostBase, 0.0));

@@ -4,13 +4,15 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <mutex>
 #include <system_error>
 
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 
-#include "library_bound.hpp"
+#include "plugin_boundary.hpp"
 #include "tuner/error.hpp"
 
 namespace tuner {
@@ -56,6 +58,17 @@ std::string loader_message(const fs::path& path, const std::error_code& ec) {
   return reason != nullptr ? reason : ec.message();
 }
 
+// Every library this process loads stays mapped until it exits: the list is never destroyed and
+// nothing in it is unloaded. A plugin's exception object, its vtable and what() text, a
+// type_info, a std::function or a string literal it hands out all live in its library; with the
+// library mapped they stay valid wherever and whenever they surface (docs/design.md, "Plugins").
+void keep_loaded(std::shared_ptr<boost::dll::shared_library> library) {
+  static std::mutex mutex;
+  static auto* const kept = new std::vector<std::shared_ptr<boost::dll::shared_library>>;
+  const std::lock_guard lock(mutex);
+  kept->push_back(std::move(library));
+}
+
 }  // namespace
 
 LoadedPlugin LoadedPlugin::load(const fs::path& path) {
@@ -69,18 +82,24 @@ LoadedPlugin LoadedPlugin::load(const fs::path& path) {
   std::error_code ec;
   library->load(path, ec, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
   if (ec) throw RunError(where + ": cannot be loaded (" + loader_message(path, ec) + ")");
+  keep_loaded(library);
   if (!library->has(TUNER_PLUGIN_ENTRY_NAME))
-    throw RunError(where + ": not a tuner plugin (no '" TUNER_PLUGIN_ENTRY_NAME
-                           "' entry point)");
+    throw RunError(where + ": not a tuner plugin (no '" TUNER_PLUGIN_ENTRY_NAME "' entry point)");
 
-  using Entry = const tuner_plugin_descriptor*() noexcept;
-  const tuner_plugin_descriptor* d = library->get<Entry>(TUNER_PLUGIN_ENTRY_NAME)();
+  // Declared noexcept by TUNER_PLUGIN; a hand-written entry point may still throw.
+  using Entry = const tuner_plugin_descriptor*();
+  const tuner_plugin_descriptor* d = nullptr;
+  try {
+    d = library->get<Entry>(TUNER_PLUGIN_ENTRY_NAME)();
+  } catch (...) {
+    throw RunError(where + ": the plugin's entry point threw an exception");
+  }
   if (d == nullptr) throw RunError(where + ": the plugin's entry point returned no descriptor");
   // The API version first: nothing else in the descriptor can be trusted before it matches.
   if (d->api_version != kApiVersion)
-    throw RunError(where + ": built against engine API version " +
-                   std::to_string(d->api_version) + ", this engine has API version " +
-                   std::to_string(kApiVersion) + "; rebuild the plugin");
+    throw RunError(where + ": built against engine API version " + std::to_string(d->api_version) +
+                   ", this engine has API version " + std::to_string(kApiVersion) +
+                   "; rebuild the plugin");
   if (!known_kind(d->kind))
     throw RunError(where + ": names plugin kind " + std::to_string(d->kind) +
                    ", which this engine does not know (plant = 1, controller = 2, optimizer = 3)");
@@ -94,23 +113,27 @@ LoadedPlugin LoadedPlugin::load(const fs::path& path) {
   plugin.info_.version = d->version ? d->version : "";
   plugin.info_.description = d->description ? d->description : "";
   plugin.info_.api_version = d->api_version;
-  plugin.library_ = library;
   plugin.descriptor_ = d;
   return plugin;
 }
 
 std::shared_ptr<const PluginFactory> LoadedPlugin::make_factory() const {
   char error[512] = {};
-  void* raw = descriptor_->create(error, sizeof error);
+  void* raw = nullptr;
+  try {  // TUNER_PLUGIN's create() throws nothing; a hand-written one might
+    raw = descriptor_->create(error, sizeof error);
+  } catch (...) {
+    std::strncpy(error, "its create() threw an exception", sizeof error - 1);
+  }
   if (raw == nullptr)
-    throw RunError(info_.path.string() + ": plugin '" + info_.name +
+    throw RunError(info_.path.string() + ": " + to_string(info_.kind) + " plugin '" + info_.name +
                    "' failed to create its factory: " + (error[0] ? error : "no reason given"));
-  auto* factory = static_cast<PluginFactory*>(raw);
-  // The deleter holds the library: it is unloaded only after the factory is destroyed.
-  return std::shared_ptr<const PluginFactory>(
-      factory, [library = library_, destroy = descriptor_->destroy](const PluginFactory* f) {
+  // The library stays loaded (keep_loaded), so the deleter may run at any time, on any thread.
+  std::shared_ptr<const PluginFactory> factory(
+      static_cast<PluginFactory*>(raw), [destroy = descriptor_->destroy](const PluginFactory* f) {
         destroy(const_cast<PluginFactory*>(f));
       });
+  return detail::guard_factory(std::move(factory), info_);
 }
 
 std::vector<fs::path> PluginRegistry::default_folders(const std::vector<fs::path>& plugin_dirs) {
@@ -155,8 +178,8 @@ PluginRegistry::PluginRegistry(std::vector<fs::path> folders) {
         });
         if (same != plugins_.end()) {
           warnings_.push_back(file.string() + ": " + to_string(plugin.info().kind) + " '" +
-                              plugin.info().name + "' is also in " +
-                              same->info().path.string() + ", which is used");
+                              plugin.info().name + "' is also in " + same->info().path.string() +
+                              ", which is used");
           continue;
         }
         plugins_.push_back(std::move(plugin));
@@ -190,35 +213,28 @@ std::shared_ptr<const PluginFactory> PluginRegistry::factory(PluginKind kind,
 }
 
 namespace {
+// make_factory() has checked the kind: the cast cannot fail.
 template <class T>
-std::shared_ptr<const T> as(const std::shared_ptr<const PluginFactory>& f, PluginKind kind,
-                            const std::string& name) {
-  auto typed = std::dynamic_pointer_cast<const T>(f);
-  if (!typed)
-    throw RunError(std::string(to_string(kind)) + " plugin '" + name +
-                   "' made a factory of another kind");
-  return detail::bind_library(std::move(typed));
+std::shared_ptr<const T> as(const std::shared_ptr<const PluginFactory>& f) {
+  return std::dynamic_pointer_cast<const T>(f);
 }
 }  // namespace
 
 std::shared_ptr<const PlantFactory> PluginRegistry::plant(const std::string& name) const {
-  return as<PlantFactory>(factory(PluginKind::plant, name), PluginKind::plant, name);
+  return as<PlantFactory>(factory(PluginKind::plant, name));
 }
-std::shared_ptr<const ControllerFactory> PluginRegistry::controller(
-    const std::string& name) const {
-  return as<ControllerFactory>(factory(PluginKind::controller, name), PluginKind::controller,
-                               name);
+std::shared_ptr<const ControllerFactory> PluginRegistry::controller(const std::string& name) const {
+  return as<ControllerFactory>(factory(PluginKind::controller, name));
 }
 std::shared_ptr<const OptimizerFactory> PluginRegistry::optimizer(const std::string& name) const {
-  return as<OptimizerFactory>(factory(PluginKind::optimizer, name), PluginKind::optimizer, name);
+  return as<OptimizerFactory>(factory(PluginKind::optimizer, name));
 }
 
 std::shared_ptr<const Plant> make_plant(const std::shared_ptr<const PlantFactory>& factory,
                                         std::span<const double> values) {
   std::unique_ptr<Plant> plant = factory->create(values);
   if (!plant) throw RunError("the plant factory returned no plant");
-  return std::shared_ptr<const Plant>(plant.release(),
-                                      [factory](const Plant* p) { delete p; });
+  return plant;
 }
 
 }  // namespace tuner

@@ -4,6 +4,8 @@
 #include <ctime>
 #include <limits>
 
+#include "tuner/error.hpp"
+
 namespace tuner {
 
 const char* to_string(TuningStatus status) {
@@ -18,9 +20,12 @@ const char* to_string(TuningStatus status) {
   return "unknown";
 }
 
-TuningResult tune(Optimizer& optimizer, Evaluator& evaluator, const EvaluationProblem& problem,
-                  const TuningBudget& budget, const TuningCallbacks& callbacks,
-                  const std::atomic<bool>* stop, const TuningResult* resume) {
+TuningResult tune(Optimizer& optimizer, const SearchSpace& space, Evaluator& evaluator,
+                  const EvaluationProblem& problem, const TuningBudget& budget,
+                  const TuningCallbacks& callbacks, const std::atomic<bool>* stop,
+                  const TuningResult* resume) {
+  if (problem.cases.empty())
+    throw UsageError("tune(): the problem has no scenario to evaluate candidates in");
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   const std::clock_t cpu_start = std::clock();
@@ -30,7 +35,8 @@ TuningResult tune(Optimizer& optimizer, Evaluator& evaluator, const EvaluationPr
 
   TuningResult out;
   out.best_cost = std::numeric_limits<double>::infinity();
-  std::size_t last_iteration = std::numeric_limits<std::size_t>::max();
+  std::size_t last_iteration = kNoIteration;
+  std::size_t asks_in_iteration = 0;
   if (resume) {
     out = *resume;
     out.status = TuningStatus::completed;
@@ -46,7 +52,18 @@ TuningResult tune(Optimizer& optimizer, Evaluator& evaluator, const EvaluationPr
       out.stop_reason = "evaluations";
       break;
     }
+    check_progress(space, asks_in_iteration, last_iteration);
     const Batch& batch = optimizer.ask();
+    ++asks_in_iteration;
+    check_batch(batch, space, last_iteration == kNoIteration ? 0 : last_iteration + 1);
+    if (budget.max_evaluations != 0 && out.evaluations + batch.size() > budget.max_evaluations) {
+      if (out.evaluations == 0)
+        throw UsageError("the evaluation budget of " + std::to_string(budget.max_evaluations) +
+                         " is below the first batch of optimizer '" + space.optimizer + "' (" +
+                         std::to_string(batch.size()) + " candidates)");
+      out.stop_reason = "evaluations";  // whole batches only: short of the budget, never over
+      break;
+    }
     evaluator.evaluate_batch(problem, batch, batch_result);
     const std::size_t cases = problem.cases.size();
     // Serial bookkeeping in candidate order: the result does not depend on the thread count.
@@ -76,8 +93,10 @@ TuningResult tune(Optimizer& optimizer, Evaluator& evaluator, const EvaluationPr
     optimizer.tell(batch_result.costs);
     if (callbacks.on_batch) callbacks.on_batch(batch, batch_result.costs);
 
-    if (optimizer.iteration() != last_iteration) {
-      last_iteration = optimizer.iteration();
+    if (const std::size_t now = optimizer.iteration(); now != last_iteration) {
+      check_iteration_order(space, last_iteration, now);
+      last_iteration = now;
+      asks_in_iteration = 0;
       HistoryEntry h;
       h.iteration = last_iteration;
       h.evaluations = out.evaluations;
@@ -108,7 +127,15 @@ TuningResult tune(Optimizer& optimizer, Evaluator& evaluator, const EvaluationPr
       break;
     }
   }
+  if (out.best_gains.empty())
+    throw RunError("optimizer '" + space.optimizer +
+                   "' finished before evaluating any candidate (iteration() " +
+                   std::to_string(optimizer.iteration()) + " of total_iterations() " +
+                   std::to_string(optimizer.total_iterations()) + ")");
   if (out.stop_reason.empty()) out.stop_reason = "iterations";
+  if (out.status == TuningStatus::completed && out.episodes > 0 &&
+      out.failed_episodes == out.episodes)
+    out.status = TuningStatus::failed;
   out.wall_s = wall_before + elapsed();
   out.cpu_s = cpu_before + static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   return out;

@@ -13,6 +13,7 @@ Usage: run_error_table.py --tuner BUILD/bin/tuner --table docs/errors.md --build
 import argparse
 import concurrent.futures
 import hashlib
+import json
 import os
 import re
 import shlex
@@ -136,6 +137,33 @@ def snapshot(folder):
     return state
 
 
+WRITTEN = re.compile(r"(?<![\w/.-])(written-[\w.-]+)")
+ASSIGNMENT = re.compile(r"[A-Z_][A-Z0-9_]*=.*")
+INTERRUPT_STATUSES = (130, 143)
+
+
+def written_problems(folder, command):
+    """What is wrong with the files a row is meant to write (names starting with written-)."""
+    problems = []
+    for name in sorted(set(WRITTEN.findall(command))):
+        path = os.path.join(folder, name)
+        if not os.path.isfile(path) or os.path.getsize(path) == 0:
+            problems.append(f"{name} was not written")
+            continue
+        if not name.endswith(".json"):
+            continue
+        with open(path) as f:
+            doc = json.load(f)
+        status = doc.get("status", doc.get("episode", {}).get("status"))
+        if status != "failed":
+            problems.append(f"{name} says status {status!r}, expected 'failed'")
+    return problems
+
+
+def ended_by_signal(returncode):
+    return returncode < 0 or (returncode >= 128 and returncode not in INTERRUPT_STATUSES)
+
+
 def skip_reason(command):
     # Permission bits do not stop root: those rows cannot fail the way they mean to.
     if os.geteuid() == 0 and ("unreadable.json" in command or "readonly" in command):
@@ -146,6 +174,7 @@ def skip_reason(command):
 def run_row(row, tuner, build, fixtures, scratch):
     number, _, command, expected_exit, expected_text = row
     command = command.replace("{build}", build)
+    expected_text = expected_text.replace("{build}", build)
     reason = skip_reason(command)
     if reason:
         return number, None, f"skipped: {reason}"
@@ -156,9 +185,13 @@ def run_row(row, tuner, build, fixtures, scratch):
     fixtures.make(command, folder)
     before = snapshot(folder)
     args = shlex.split(command)
-    if args[0] != "tuner":
+    env = {k: v for k, v in os.environ.items()
+           if k not in ("TUNER_PLUGIN_PATH", "TUNER_TEST_FAULT")}
+    while args and ASSIGNMENT.fullmatch(args[0]):
+        name, value = args.pop(0).split("=", 1)
+        env[name] = value
+    if not args or args[0] != "tuner":
         return number, False, f"the command must start with 'tuner': {command}"
-    env = {k: v for k, v in os.environ.items() if k != "TUNER_PLUGIN_PATH"}
     try:
         p = subprocess.run([tuner] + args[1:], cwd=folder, env=env, stdin=subprocess.DEVNULL,
                            capture_output=True, timeout=ROW_TIMEOUT_S)
@@ -166,17 +199,21 @@ def run_row(row, tuner, build, fixtures, scratch):
         return number, False, f"no answer within {ROW_TIMEOUT_S} s: {command}"
     err = p.stderr.decode(errors="replace")
     problems = []
-    if p.returncode < 0:
-        problems.append(f"killed by signal {-p.returncode}")
+    if ended_by_signal(p.returncode):
+        signal_number = -p.returncode if p.returncode < 0 else p.returncode - 128
+        problems.append(f"ended by signal {signal_number} (return code {p.returncode})")
     elif p.returncode != int(expected_exit):
         problems.append(f"exit status {p.returncode}, expected {expected_exit}")
     if err.count("\n") != 1 or not err.endswith("\n"):
         problems.append(f"{err.count(chr(10))} lines on stderr, expected exactly one")
     if expected_text not in err:
         problems.append(f"stderr does not contain '{expected_text}'")
+    problems += written_problems(folder, command)
     after = snapshot(folder)
-    if after != before:
-        changed = sorted(k for k in set(before) | set(after) if before.get(k) != after.get(k))
+    written = set(WRITTEN.findall(command))
+    if {k: v for k, v in after.items() if k not in written} != before:
+        changed = sorted(k for k in set(before) | set(after)
+                         if before.get(k) != after.get(k) and k not in written)
         problems.append(f"files created, changed or removed: {', '.join(changed)}")
     shutil.rmtree(folder, ignore_errors=True)
     if problems:

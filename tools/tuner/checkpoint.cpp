@@ -106,6 +106,17 @@ std::optional<std::string> first_difference(const json& was, const json& now,
          now.dump() + " here";
 }
 
+// A run without what may change between it and its resume (check_same_run).
+json run_identity(json run) {
+  if (!run.is_object()) return run;
+  if (run.contains("config") && run["config"].is_object())
+    for (const char* session_only : {"time-limit", "plugin-dir"}) run["config"].erase(session_only);
+  if (run.contains("plugins") && run["plugins"].is_array())
+    for (json& p : run["plugins"])
+      if (p.is_object()) p.erase("path");
+  return run;
+}
+
 }  // namespace
 
 std::uint64_t batch_digest(const Batch& batch) {
@@ -189,8 +200,9 @@ Checkpoint read_checkpoint(const std::string& path) {
   return c;
 }
 
-void check_same_run(const Checkpoint& checkpoint, const json& identity) {
-  if (const auto d = first_difference(checkpoint.identity, identity, ""))
+void check_same_run(const Checkpoint& checkpoint, const json& run) {
+  const json was = run_identity(checkpoint.identity), now = run_identity(run);
+  if (const auto d = first_difference(was, now, ""))
     throw UsageError(checkpoint.source + " is from another run: " + *d +
                      " (a resumed run keeps the configuration it started with)");
 }

@@ -48,8 +48,12 @@ struct Checkpoint {
 Checkpoint read_checkpoint(const std::string& path);
 
 // Refuses (UsageError) a checkpoint whose run differs from the one configured now, naming the
-// first key that differs and both values.
-void check_same_run(const Checkpoint& checkpoint, const nlohmann::json& identity);
+// first key that differs and both values. A run is its report's config, scenarios and plugins
+// ({"config", "scenarios", "plugins"}, as the checkpoint's header stores it); compared is all of
+// it but what may change between a run and its resume (docs/reliability.md): the time limit (it
+// bounds a session), the plugin folders and the plugins' files. The same plugins, by kind, name,
+// version and API version, found anywhere, resume: a moved build or an install still does.
+void check_same_run(const Checkpoint& checkpoint, const nlohmann::json& run);
 
 // Brings a fresh optimizer to the checkpoint's state by asking and telling every recorded batch.
 // Throws UsageError if the optimizer asks for a batch other than the recorded one.

@@ -90,7 +90,7 @@ void refuse_a_factory_that_makes_nothing(const PluginRegistry& registry, const s
   try {
     made = problem.controller_factory->create(
                default_values(problem.controller_factory->parameters()), probe) != nullptr;
-  } catch (const std::exception&) {
+  } catch (...) {  // whatever it is, the episodes will report it
   }
   if (made) return;
   std::string file = "?";
@@ -130,13 +130,17 @@ Problem build_problem(const PluginRegistry& registry, const ProblemSpec& spec) {
   if (spec.scenarios.empty()) throw UsageError("no scenario given");
   for (const std::string& name : spec.scenarios) {
     Scenario scenario = resolve_scenario(name);
-    for (const Setting& set : scenario_settings) {
-      apply_scenario_setting(scenario, set);
-      validate(scenario, set.where);
-    }
     const std::string where =
         scenario.source == "built-in" ? "scenario '" + scenario.name + "'" : scenario.source;
+    // The scenario as given, then with every setting applied at once: whether --duration and
+    // --dt fit together does not depend on which came first, and a refusal names the settings.
     validate(scenario, where);
+    std::string settings_where;
+    for (const Setting& set : scenario_settings) {
+      apply_scenario_setting(scenario, set);
+      settings_where += (settings_where.empty() ? "" : ", ") + set.where;
+    }
+    if (!scenario_settings.empty()) validate(scenario, settings_where);
     for (const auto& c : out.evaluation.cases)
       if (c.scenario.name == scenario.name)
         throw UsageError("scenario '" + scenario.name + "' is given twice");

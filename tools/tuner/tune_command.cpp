@@ -1,4 +1,5 @@
 // tuner [tune]: tune a controller's gains with an optimizer plugin and write a JSON report.
+#include <filesystem>
 #include <iostream>
 #include <thread>
 
@@ -115,7 +116,11 @@ TuneSetup resolve(const Request& r) {
   s.report_path = r.text("report", "tuner-report.json");
   s.checkpoint_path = r.text("checkpoint", r.text("resume", ""));
   s.quiet = r.flag("quiet");
-  for (const Given& d : r.list("plugin-dir")) s.plugin_dirs.push_back(d.text);
+  // Stored resolved, so that the report names them and a resume from another working folder
+  // finds them (make_registry checks that they exist).
+  for (const Given& d : r.list("plugin-dir"))
+    s.plugin_dirs.push_back(
+        d.text.empty() ? d.text : std::filesystem::absolute(d.text).lexically_normal().string());
   return s;
 }
 
@@ -173,6 +178,34 @@ json config_json(const TuneSetup& s, const ParameterList& controller_params,
   return c;
 }
 
+// "1990 evaluations", and when whole batches stopped the run short of --max-evaluations, the
+// budget too: "1990 evaluations of a budget of 2000 (the next batch would have exceeded it)".
+std::string evaluations_text(const TuningResult& result,
+                             const std::optional<std::uint64_t>& max_evaluations) {
+  std::string text = std::to_string(result.evaluations) + " evaluations";
+  if (max_evaluations && result.stop_reason == "evaluations" &&
+      result.evaluations < *max_evaluations)
+    text += " of a budget of " + std::to_string(*max_evaluations) +
+            " (the next batch would have exceeded it)";
+  return text;
+}
+
+// One line naming every scenario the best gains do not complete: where they fall, and when, or
+// why they fail. Empty when they complete every scenario.
+std::string best_gains_warning(
+    const std::vector<std::pair<std::string, EpisodeResult>>& best_episodes) {
+  std::string line;
+  for (const auto& [scenario, e] : best_episodes) {
+    if (e.status == EpisodeStatus::completed) continue;
+    line += line.empty() ? "the best gains " : "; ";
+    if (e.status == EpisodeStatus::fell)
+      line += "fall in scenario '" + scenario + "' at t = " + format_number(e.end_time) + " s";
+    else
+      line += "fail in scenario '" + scenario + "': " + e.message;
+  }
+  return line;
+}
+
 }  // namespace
 
 int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
@@ -199,10 +232,11 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
       throw UsageError(resume->where + ": cannot be combined with --config (the checkpoint " +
                        "holds the configuration)");
     checkpoint = read_checkpoint(resume->text);
-    // A time limit bounds one session, not the search: a resumed run has none unless given again.
+    // The run's configuration, with its plugin folders (absolute: found from any working
+    // folder) unless --plugin-dir names others; a time limit bounds one session, not the search,
+    // so a resumed run has none unless given again.
     json config = checkpoint->identity.at("config");
     config.erase("time-limit");
-    checkpoint->identity["config"] = config;
     request.load_config(config, checkpoint->source);
     request.take_command_line();  // a changed setting is then refused by check_same_run
   } else if (const auto config = request.scalar("config")) {
@@ -226,6 +260,11 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
   setup.population = s.population ? *s.population : optimizer_factory->default_population();
   const std::size_t init = optimizer_factory->initial_evaluations(setup.population);
   const std::size_t per_iteration = optimizer_factory->evaluations_per_iteration(setup.population);
+  if (s.max_evaluations && *s.max_evaluations < init)
+    throw UsageError("--max-evaluations: " + std::to_string(*s.max_evaluations) +
+                     " is below the first batch of " + s.optimizer_name + " with population " +
+                     std::to_string(setup.population) + " (" + std::to_string(init) +
+                     " evaluations)");
   if (s.iterations) {
     setup.iterations = *s.iterations;
   } else if (s.max_evaluations) {
@@ -240,7 +279,8 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
     setup.iterations = optimizer_factory->default_iterations();
   }
   std::unique_ptr<Optimizer> optimizer = optimizer_factory->create(setup);
-  if (!optimizer) throw RunError("optimizer '" + s.optimizer_name + "' created nothing");
+  SearchSpace space{s.optimizer_name, setup.box, {}};
+  for (std::size_t i : layout.free_indices()) space.names.push_back(controller_params[i].name);
   const json config = config_json(s, controller_params, layout, option_params, setup.options,
                                   setup.population, setup.iterations);
 
@@ -263,20 +303,17 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
         (p.info().kind == PluginKind::controller && p.info().name == s.spec.controller) ||
         (p.info().kind == PluginKind::optimizer && p.info().name == s.optimizer_name))
       plugins.push_back(plugin_json(p.info()));
-  // What makes two runs the same run: a checkpoint of another one is refused.
-  // (Plugins by kind, name and versions, not by path: a moved build or an install still resumes.)
-  json identity{{"config", config}, {"scenarios", scenarios}, {"plugins", plugins}};
-  identity["config"].erase("time-limit");
-  for (json& p : identity["plugins"]) p.erase("path");
+  // The run as a checkpoint records it; check_same_run compares what makes two runs the same.
+  const json run{{"config", config}, {"scenarios", scenarios}, {"plugins", plugins}};
 
   TuningCallbacks callbacks;
   std::optional<CheckpointWriter> checkpoint_writer;
   if (checkpoint) {
-    check_same_run(*checkpoint, identity);
+    check_same_run(*checkpoint, run);
     replay(*optimizer, *checkpoint);
   }
   if (!s.checkpoint_path.empty()) {
-    checkpoint_writer.emplace(s.checkpoint_path, identity, checkpoint ? &*checkpoint : nullptr);
+    checkpoint_writer.emplace(s.checkpoint_path, run, checkpoint ? &*checkpoint : nullptr);
     callbacks.on_batch = [&](const Batch& b, std::span<const double> costs) {
       checkpoint_writer->record(b, costs);
     };
@@ -288,8 +325,8 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
     progress.update(h);
     if (checkpoint_writer) checkpoint_writer->write(state);
   };
-  const TuningResult result =
-      tune(*optimizer, *evaluator, problem.evaluation, budget, callbacks, stop, resumed_state);
+  const TuningResult result = tune(*optimizer, space, *evaluator, problem.evaluation, budget,
+                                   callbacks, stop, resumed_state);
   progress.finish();
 
   // The best candidate again, per scenario, for its metrics and time responses.
@@ -297,12 +334,12 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
   json metrics = json::object(), trajectories = json::object();
   EvaluationProblem full = problem.evaluation;
   full.controller = problem.controller_factory;
-  bool any_fell = false;
+  std::vector<std::pair<std::string, EpisodeResult>> best_episodes;
   for (const ScenarioCase& c : full.cases) {
     TrajectoryRecorder recorder(decimation_stride(c.scenario.steps(), kReportTrajectoryPoints));
     const EpisodeResult e = evaluate_episode(full, best, c, &recorder);
     recorder.finish();
-    any_fell = any_fell || e.status != EpisodeStatus::completed;
+    best_episodes.emplace_back(c.scenario.name, e);
     metrics[c.scenario.name] = episode_json(e);
     trajectories[c.scenario.name] = recorder.to_json();
   }
@@ -336,6 +373,7 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
       {"status", to_string(result.status)},
       {"stop_reason", result.stop_reason},
       {"evaluations", result.evaluations},
+      {"max_evaluations", s.max_evaluations ? json(*s.max_evaluations) : json(nullptr)},
       {"failed_episodes", result.failed_episodes},
       {"failures", result.failures},
       {"timing",
@@ -350,8 +388,9 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
   report.commit();
 
   std::cout << s.optimizer_name << " on " << s.spec.controller << ": " << to_string(result.status)
-            << " after " << result.history.size() - (result.history.empty() ? 0 : 1)
-            << " iterations, " << result.evaluations << " evaluations, " << result.wall_s
+            << " (stop_reason: " << result.stop_reason << ") after "
+            << result.history.size() - (result.history.empty() ? 0 : 1) << " iterations, "
+            << evaluations_text(result, s.max_evaluations) << ", " << result.wall_s
             << " s\n  best cost " << format_number(result.best_cost) << "  gains";
   for (std::size_t i = 0; i < best.size(); ++i)
     std::cout << ' ' << controller_params[i].name << '=' << format_number(best[i]);
@@ -363,8 +402,14 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
               << " rad\n";
   }
   std::cout << "  report: " << report.target().string() << '\n';
-  if (any_fell)
-    std::cout << "  warning: the best gains do not keep the robot up in every scenario\n";
+  std::cout.flush();
+  if (result.status == TuningStatus::failed) {
+    std::cerr << "tuner: every episode failed; the first: "
+              << (result.failures.empty() ? "no message" : result.failures.front()) << '\n';
+    return 3;
+  }
+  if (const std::string line = best_gains_warning(best_episodes); !line.empty())
+    std::cerr << "tuner: warning: " << line << '\n';
   return result.status == TuningStatus::interrupted ? 130 : 0;
 }
 

@@ -13,10 +13,11 @@
 //
 // FACTORY is default-constructed by the descriptor's create(), on the main thread, each time the
 // engine needs a factory (when a run starts, when `tuner plugins` lists the plugin). If its
-// constructor throws, or a hand-written create() returns null, the registry reports
-//     <file>: plugin '<name>' failed to create its factory: <message, or "no reason given">
+// constructor throws (whatever the type: it is given no input, so even a UsageError is a fault of
+// the plugin), or a hand-written create() returns null, the registry reports
+//     <file>: <kind> plugin '<name>' failed to create its factory: <message, or "no reason given">
 // and the command that asked for the plugin exits with status 3; `tuner plugins` prints it
-// under the plugin and lists the others.
+// under the plugin and lists the others. A library, once loaded, is never unloaded.
 //
 // Build a plugin with tuner_add_plugin (cmake/TunerPlugin.cmake, installed with the tuner CMake
 // package): it hides every symbol but the entry point, names the file tuner-<name>.so and
@@ -62,7 +63,7 @@ struct tuner_plugin_descriptor {
       std::strncpy(error, e.what(), error_size - 1);                                          \
       error[error_size - 1] = '\0';                                                           \
     } catch (...) {                                                                           \
-      std::strncpy(error, "unknown exception", error_size - 1);                               \
+      std::strncpy(error, "an exception that is not a std::exception", error_size - 1);       \
       error[error_size - 1] = '\0';                                                           \
     }                                                                                         \
     return nullptr;                                                                           \

@@ -9,8 +9,15 @@
 // fails with that reason. A second plugin of the same kind and name is skipped with a warning
 // naming both files. A factory that throws or returns nothing is found only when it is created
 // (RunError naming the file): `tuner plugins` prints it under the plugin, `tuner` refuses to
-// start when it is the plugin asked for. The registry must outlive nothing in particular: every
-// factory and every object made from one holds its library.
+// start when it is the plugin asked for.
+//
+// A library once loaded is never unloaded (until the process exits), so the registry, its
+// factories and the objects made from them may be destroyed in any order, and whatever a plugin
+// hands out (an exception, a type_info, a string) stays valid. Every factory the registry hands
+// out is guarded (core/src/plugin_boundary.hpp): an exception from a plugin's parameters(), a
+// plant's or optimizer's create(), the optimizer factory's defaults and every Optimizer member
+// reaches the caller as UsageError (for a UsageError) or RunError (anything else) whose one line
+// names the plugin's kind, name and file and its message.
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -42,14 +49,13 @@ class LoadedPlugin {
   static LoadedPlugin load(const std::filesystem::path& path);
 
   const PluginInfo& info() const { return info_; }
-  // A new factory from the plugin; it keeps the library loaded. Throws RunError if the plugin's
-  // create() fails or makes an object of another kind.
+  // A new, guarded factory from the plugin, of the plugin's kind. Throws RunError if the plugin's
+  // create() fails or makes a factory of another kind.
   std::shared_ptr<const PluginFactory> make_factory() const;
 
  private:
   PluginInfo info_;
-  std::shared_ptr<void> library_;  // a boost::dll::shared_library
-  const tuner_plugin_descriptor* descriptor_ = nullptr;
+  const tuner_plugin_descriptor* descriptor_ = nullptr;  // in a library that stays loaded
 };
 
 class PluginRegistry {
@@ -78,7 +84,7 @@ class PluginRegistry {
   std::vector<std::pair<std::filesystem::path, std::string>> rejected_;
 };
 
-// A plant made by a factory, holding that factory (and so its library) for as long as it lives.
+// A plant made by a factory (RunError if it makes none), shared read-only by the episodes.
 std::shared_ptr<const Plant> make_plant(const std::shared_ptr<const PlantFactory>& factory,
                                         std::span<const double> values);
 

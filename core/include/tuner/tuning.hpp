@@ -7,13 +7,16 @@
 #include <string>
 #include <vector>
 
+#include "tuner/batch_check.hpp"
 #include "tuner/evaluator.hpp"
 #include "tuner/optimizer.hpp"
 
 namespace tuner {
 
 struct TuningBudget {
-  std::size_t max_evaluations = 0;    // 0: no limit besides the optimizer's iterations
+  // 0: no limit besides the optimizer's iterations. Never exceeded: a batch that would take the
+  // count past it is not evaluated and the run stops (stop_reason "evaluations") short of it.
+  std::size_t max_evaluations = 0;
   std::optional<double> target_cost;  // stop once the best cost is at or below it
   double time_limit_s = 0.0;          // 0: none; checked at iteration boundaries
 };
@@ -28,6 +31,8 @@ struct HistoryEntry {
   double wall_s = 0.0;          // since the start of the run
 };
 
+// failed: every episode of the run failed (a plugin fault, not a fall), so the best gains are no
+// result; failures[0] says why. A run stopped by `stop` is interrupted whatever its episodes did.
 enum class TuningStatus { completed, interrupted, failed };
 const char* to_string(TuningStatus status);
 
@@ -57,8 +62,14 @@ struct TuningCallbacks {
 // thread (a signal handler), ends the run after the batch in flight with status interrupted.
 // `resume` continues a run whose optimizer has been brought to the state of its last completed
 // iteration (history, best, counters and times carry on from it).
-TuningResult tune(Optimizer& optimizer, Evaluator& evaluator, const EvaluationProblem& problem,
-                  const TuningBudget& budget, const TuningCallbacks& callbacks = {},
-                  const std::atomic<bool>* stop = nullptr, const TuningResult* resume = nullptr);
+//
+// Every batch is checked against `space` before it is evaluated, and iteration() must advance
+// (batch_check.hpp): a RunError naming the optimizer ends the run otherwise, as it does when the
+// optimizer finishes without a single candidate evaluated. A problem with no scenario, or a budget
+// below the optimizer's first batch, is a UsageError. What the optimizer throws propagates.
+TuningResult tune(Optimizer& optimizer, const SearchSpace& space, Evaluator& evaluator,
+                  const EvaluationProblem& problem, const TuningBudget& budget,
+                  const TuningCallbacks& callbacks = {}, const std::atomic<bool>* stop = nullptr,
+                  const TuningResult* resume = nullptr);
 
 }  // namespace tuner
