@@ -2,3 +2,8 @@
 tuner_add_gtest(cli_tests cli_test.cpp resume_test.cpp)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests tuner)
+# The rogue test plugins (tests/faults), which work as a plant, controller and optimizer when no
+# fault is asked for: quick runs, and plugins that live only in a folder a test names.
+target_compile_definitions(cli_tests PRIVATE
+  ROGUE_PLUGIN_FOLDER="${PROJECT_BINARY_DIR}/tests/faults/plugins")
+add_dependencies(cli_tests rogue-plant rogue-controller rogue-optimizer)

@@ -1,6 +1,8 @@
 // The tuner command end to end: reproducibility, budgets, config files, the simulation CSV.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include "run_tuner.hpp"
 
 namespace tuner {
@@ -164,6 +166,79 @@ TEST(Plugins, ListsEveryBundledPluginWithItsParameters) {
   const auto j = dir.run("plugins --json");
   ASSERT_EQ(j.status, 0);
   EXPECT_GE(json::parse(j.out)["plugins"].size(), 7u);
+}
+
+// The rogue plant and controller (tests/faults), working: quick, and the plant's tilt is
+// theta'' = a * theta, so --set a=5 with a tilt at the start falls at a known time.
+const std::string kRogue = std::string("--plugin-dir ") + ROGUE_PLUGIN_FOLDER +
+                           " --plant rogue --controller rogue --quiet";
+
+TEST(Tune, TheBudgetIsNeverExceededAndTheSummaryAndReportSayBothNumbers) {
+  const TunerFolder dir;
+  // Batches of 8: 24 fit in 30, a fourth would make 32.
+  const auto r = dir.run(kRogue +
+                         " --optimizer pso --population 8 --iterations 10 --max-evaluations 30"
+                         " --duration 0.2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json report = dir.json("tuner-report.json");
+  EXPECT_EQ(report["evaluations"], 24);
+  EXPECT_EQ(report["max_evaluations"], 30);
+  EXPECT_EQ(report["stop_reason"], "evaluations");
+  EXPECT_NE(r.out.find("completed (stop_reason: evaluations)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("24 evaluations of a budget of 30 (the next batch would have exceeded it)"),
+            std::string::npos)
+      << r.out;
+}
+
+TEST(Tune, TheSummaryLineSaysTheStopReasonTheReportHas) {
+  const TunerFolder dir;
+  for (const char* extra : {"--iterations 2", "--iterations 50 --target-cost 1e9"}) {
+    SCOPED_TRACE(extra);
+    const auto r = dir.run(kRogue + " --optimizer mpso --population 4 --duration 0.2 " + extra);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string reason = dir.json("tuner-report.json")["stop_reason"];
+    EXPECT_NE(r.out.find("(stop_reason: " + reason + ")"), std::string::npos) << r.out;
+  }
+}
+
+TEST(Tune, BestGainsThatFallExitZeroWithOneLineNamingTheScenarioAndTheFallTime) {
+  const TunerFolder dir;
+  const auto r = dir.run(kRogue +
+                         " --optimizer pso --population 4 --iterations 1 --duration 3"
+                         " --set a=5 --theta0 0.1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json step = dir.json("tuner-report.json")["result"]["metrics"]["step"];
+  ASSERT_EQ(step["status"], "fell");
+  std::ostringstream fall_time;
+  fall_time << step["end_time"].get<double>();
+  EXPECT_EQ(r.err, "tuner: warning: the best gains fall in scenario 'step' at t = " +
+                       fall_time.str() + " s\n");
+}
+
+TEST(Tune, AZeroWeightOnAnInfiniteMetricDoesNotFailTheCost) {
+  const TunerFolder dir;
+  // 0.3 s is too short for the 1 m step to settle: settling_time is infinite in every episode.
+  const auto r = dir.run(kRogue +
+                         " --optimizer pso --population 4 --iterations 1 --duration 0.3"
+                         " --cost ise+0*settling_time");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json report = dir.json("tuner-report.json");
+  EXPECT_EQ(report["failed_episodes"], 0);
+  EXPECT_LT(report["result"]["best"]["cost"].get<double>(), 1.0);
+}
+
+TEST(Simulate, DurationAndTimeStepAreCheckedTogetherWhateverTheirOrder) {
+  const TunerFolder dir;
+  for (const char* args : {"--duration 0.0005 --dt 0.0001", "--dt 0.0001 --duration 0.0005",
+                           "--set duration=0.0005 --set dt=0.0001"}) {
+    const auto r = dir.run(std::string("simulate ") + args);
+    EXPECT_EQ(r.status, 0) << args << ": " << r.err;
+  }
+  const auto r = dir.run("simulate --duration 0.001 --dt 0.005");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--duration, --dt: duration = 0.001 is shorter than one step dt"),
+            std::string::npos)
+      << r.err;
 }
 
 }  // namespace

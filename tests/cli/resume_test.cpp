@@ -93,6 +93,38 @@ TEST_P(ResumeEachOptimizer, RunStoppedByItsTimeLimitAndResumedEqualsAnUninterrup
 
 INSTANTIATE_TEST_SUITE_P(Cli, ResumeEachOptimizer, ::testing::Values("mpso", "mcs", "pso", "cs"));
 
+TEST(Resume, FromAnotherWorkingFolderAndWithOtherPluginFoldersWhenThePluginsAreTheSame) {
+  const TunerFolder first, elsewhere;
+  // The rogue plant and controller exist only in these copies: a resume must find them there.
+  std::filesystem::copy(ROGUE_PLUGIN_FOLDER, first / "plugs");
+  std::filesystem::copy(ROGUE_PLUGIN_FOLDER, elsewhere / "other");
+  const std::string base =
+      "--plugin-dir plugs --plant rogue --controller rogue --optimizer pso --population 6 "
+      "--iterations 6 --duration 0.5 --seed 3 --quiet";
+  ASSERT_EQ(first.run(base + " --report full.json").status, 0);
+  const auto part = first.run(base + " --time-limit 1e-6 --checkpoint ck.json --report part.json");
+  ASSERT_EQ(part.status, 0) << part.err;
+  ASSERT_EQ(first.json("part.json")["stop_reason"], "time_limit");
+  const json full = first.json("full.json");
+  EXPECT_EQ(full["config"]["plugin-dir"], json::array({(first.path() / "plugs").string()}));
+  const std::string checkpoint = (first / "ck.json").string();
+
+  // From another working folder: the checkpoint's folder, stored absolute, is found.
+  const auto moved =
+      elsewhere.run("--resume " + checkpoint + " --checkpoint ck2.json --report moved.json");
+  ASSERT_EQ(moved.status, 0) << moved.err;
+  EXPECT_EQ(reproducible(elsewhere.json("moved.json")).dump(), reproducible(full).dump());
+
+  // With another plugin folder holding the same plugins (kind, name, version, API version).
+  const auto other = elsewhere.run("--resume " + checkpoint +
+                                   " --plugin-dir other --checkpoint ck3.json --report other.json");
+  ASSERT_EQ(other.status, 0) << other.err;
+  const json resumed = elsewhere.json("other.json");
+  EXPECT_EQ(resumed["config"]["plugin-dir"], json::array({(elsewhere.path() / "other").string()}));
+  for (const char* key : {"history", "result", "evaluations"})
+    EXPECT_EQ(reproducible(resumed)[key].dump(), reproducible(full)[key].dump()) << key;
+}
+
 TEST(Interrupt, SigintFinishesTheBatchWritesAnInterruptedReportAndResumesToTheSameResult) {
   const TunerFolder dir;
   const pid_t pid = start_tuner(dir, kLongRun + " --checkpoint ck.json --report part.json");

@@ -4,7 +4,7 @@ tuner_add_gtest(fault_tests plugin_fault_test.cpp)
 target_link_libraries(fault_tests PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(fault_tests PRIVATE
   FAULTY_PLUGIN_FOLDER="${CMAKE_CURRENT_BINARY_DIR}/plugins")
-add_dependencies(fault_tests tuner faulty)
+add_dependencies(fault_tests tuner faulty rogue-plant rogue-controller rogue-optimizer)
 # One plugin of each kind that misbehaves where TUNER_TEST_FAULT says (rogue_fault.hpp), for the
 # plugin-boundary rows of the error table (docs/errors.md) and the tests below.
 tuner_test_plugin(rogue-plant plugins rogue_plant.cpp)

@@ -1,8 +1,11 @@
 // Faults inside a plugin, through a real `tuner` run: an exception or a non-finite voltage from
 // the controller fails that candidate with the message and the worst cost; the run goes on to
-// its full budget; the report counts the failed episodes.
+// its full budget; the report counts the failed episodes. A run whose every episode failed exits
+// 3. (Faults outside episodes, of every plugin kind and entry point, are rows of the error table,
+// docs/errors.md, with the rogue plugins of this folder.)
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <string>
 
 #include "cli/run_tuner.hpp"
@@ -38,10 +41,14 @@ TEST(PluginFault, EveryKindOfFaultFailsItsCandidateWithTheWorstCostAndTheRunGoes
   for (const Fault& f : {Fault{"1:1.9", "throws"}, Fault{"2:2.4", "non-finite voltage (nan)"},
                          Fault{"2.6:3", "non-finite voltage (inf)"}}) {
     SCOPED_TRACE(f.bounds);
+    // Every episode failed: no result, so exit 3 with the first failure; the report is written.
     const auto r = dir.run(tune_faulty(f.bounds));
-    ASSERT_EQ(r.status, 0) << r.err;
+    ASSERT_EQ(r.status, 3) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("tuner: every episode failed; the first: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(f.message), std::string::npos) << r.err;
     const auto report = dir.json("r.json");
-    EXPECT_EQ(report["status"], "completed");
+    EXPECT_EQ(report["status"], "failed");
     EXPECT_EQ(report["stop_reason"], "iterations");
     EXPECT_EQ(report["evaluations"], evaluations);  // the faults cost no part of the budget
     EXPECT_EQ(report["failed_episodes"], evaluations);
@@ -76,6 +83,20 @@ TEST(PluginFault, SimulateOfAFaultyGainExitsThreeWithTheMessageOnOneLine) {
   EXPECT_NE(r.err.find("faulty: mode 1.5 throws"), std::string::npos) << r.err;
   // The files hold the episode up to the fault and say that it failed.
   EXPECT_EQ(dir.json("tuner-summary.json")["episode"]["status"], "failed");
+}
+
+// `tuner plugins` lists every plugin whatever one of them throws, and says so under it.
+TEST(PluginFault, PluginsListsTheOthersWhenOneThrowsSomethingThatIsNoStdException) {
+  const TunerFolder dir;
+  ::setenv("TUNER_TEST_FAULT", "optimizer.parameters.foreign", 1);
+  const auto r = dir.run(std::string("plugins --plugin-dir ") + FAULTY_PLUGIN_FOLDER);
+  ::unsetenv("TUNER_TEST_FAULT");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("error: optimizer 'rogue' ("), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("parameters(): an exception that is not a std::exception"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("mpso"), std::string::npos) << r.out;
 }
 
 }  // namespace

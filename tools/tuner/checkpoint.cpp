@@ -106,15 +106,15 @@ std::optional<std::string> first_difference(const json& was, const json& now,
          now.dump() + " here";
 }
 
-// A run without what may change between it and its resume (check_same_run).
-json run_identity(json run) {
-  if (!run.is_object()) return run;
-  if (run.contains("config") && run["config"].is_object())
-    for (const char* session_only : {"time-limit", "plugin-dir"}) run["config"].erase(session_only);
-  if (run.contains("plugins") && run["plugins"].is_array())
-    for (json& p : run["plugins"])
-      if (p.is_object()) p.erase("path");
-  return run;
+// What must be the same for a checkpoint to resume: its run but the plugin folders.
+json identity_of(const json& run) {
+  if (!run.is_object() || !run.contains("config") || !run["config"].is_object() ||
+      !run.contains("plugins") || !run["plugins"].is_array())
+    return run;
+  json identity =
+      checkpoint_run(run.at("config"), run.value("scenarios", json()), run.at("plugins"));
+  identity["config"].erase("plugin-dir");
+  return identity;
 }
 
 }  // namespace
@@ -200,8 +200,15 @@ Checkpoint read_checkpoint(const std::string& path) {
   return c;
 }
 
+json checkpoint_run(json config, const json& scenarios, json plugins) {
+  config.erase("time-limit");
+  for (json& p : plugins)
+    if (p.is_object()) p.erase("path");
+  return {{"config", std::move(config)}, {"scenarios", scenarios}, {"plugins", std::move(plugins)}};
+}
+
 void check_same_run(const Checkpoint& checkpoint, const json& run) {
-  const json was = run_identity(checkpoint.identity), now = run_identity(run);
+  const json was = identity_of(checkpoint.identity), now = identity_of(run);
   if (const auto d = first_difference(was, now, ""))
     throw UsageError(checkpoint.source + " is from another run: " + *d +
                      " (a resumed run keeps the configuration it started with)");

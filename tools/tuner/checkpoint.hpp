@@ -47,12 +47,17 @@ struct Checkpoint {
 // (unreadable, not a checkpoint, another format or tool version, inconsistent counts).
 Checkpoint read_checkpoint(const std::string& path);
 
-// Refuses (UsageError) a checkpoint whose run differs from the one configured now, naming the
-// first key that differs and both values. A run is its report's config, scenarios and plugins
-// ({"config", "scenarios", "plugins"}, as the checkpoint's header stores it); compared is all of
-// it but what may change between a run and its resume (docs/reliability.md): the time limit (it
-// bounds a session), the plugin folders and the plugins' files. The same plugins, by kind, name,
-// version and API version, found anywhere, resume: a moved build or an install still does.
+// The run as a checkpoint's header records it, from the report's config, scenarios and plugins:
+// without the time limit (it bounds one session, not the search) and the plugins' files (the same
+// plugins by kind, name, version and API version resume wherever they are installed), with the
+// plugin folders (absolute: a resume uses them unless --plugin-dir names others).
+nlohmann::json checkpoint_run(nlohmann::json config, const nlohmann::json& scenarios,
+                              nlohmann::json plugins);
+
+// Refuses (UsageError) a checkpoint whose run differs from `run` (from checkpoint_run), naming
+// the first key that differs and both values. The plugin folders may differ
+// (docs/reliability.md); a checkpoint that recorded more than checkpoint_run keeps (an older
+// one) is compared as checkpoint_run would have recorded it.
 void check_same_run(const Checkpoint& checkpoint, const nlohmann::json& run);
 
 // Brings a fresh optimizer to the checkpoint's state by asking and telling every recorded batch.

@@ -1,6 +1,7 @@
 // tuner [tune]: tune a controller's gains with an optimizer plugin and write a JSON report.
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <thread>
 
 #include "atomic_file.hpp"
@@ -198,9 +199,11 @@ std::string best_gains_warning(
   for (const auto& [scenario, e] : best_episodes) {
     if (e.status == EpisodeStatus::completed) continue;
     line += line.empty() ? "the best gains " : "; ";
-    if (e.status == EpisodeStatus::fell)
-      line += "fall in scenario '" + scenario + "' at t = " + format_number(e.end_time) + " s";
-    else
+    if (e.status == EpisodeStatus::fell) {
+      std::ostringstream time;  // 6 digits, as the summary prints times
+      time << e.end_time;
+      line += "fall in scenario '" + scenario + "' at t = " + time.str() + " s";
+    } else
       line += "fail in scenario '" + scenario + "': " + e.message;
   }
   return line;
@@ -260,12 +263,12 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
   setup.population = s.population ? *s.population : optimizer_factory->default_population();
   const std::size_t init = optimizer_factory->initial_evaluations(setup.population);
   const std::size_t per_iteration = optimizer_factory->evaluations_per_iteration(setup.population);
-  if (s.max_evaluations && *s.max_evaluations < init)
-    throw UsageError("--max-evaluations: " + std::to_string(*s.max_evaluations) +
-                     " is below the first batch of " + s.optimizer_name + " with population " +
-                     std::to_string(setup.population) + " (" + std::to_string(init) +
-                     " evaluations)");
   if (s.iterations) {
+    if (s.max_evaluations && *s.max_evaluations < init)
+      throw UsageError("--max-evaluations: " + std::to_string(*s.max_evaluations) +
+                       " is below the first batch of " + s.optimizer_name + " with population " +
+                       std::to_string(setup.population) + " (" + std::to_string(init) +
+                       " evaluations)");
     setup.iterations = *s.iterations;
   } else if (s.max_evaluations) {
     // The budget alone sets T, so the schedules that depend on t/T run their whole course.
@@ -304,7 +307,7 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
         (p.info().kind == PluginKind::optimizer && p.info().name == s.optimizer_name))
       plugins.push_back(plugin_json(p.info()));
   // The run as a checkpoint records it; check_same_run compares what makes two runs the same.
-  const json run{{"config", config}, {"scenarios", scenarios}, {"plugins", plugins}};
+  const json run = checkpoint_run(config, scenarios, plugins);
 
   TuningCallbacks callbacks;
   std::optional<CheckpointWriter> checkpoint_writer;

@@ -15,15 +15,19 @@
 // - setup.model is shared read-only by all episodes at once: call only its const members.
 //   A controller must not share mutable state between instances (no mutable statics).
 // What may throw, and what happens:
-// - create(): any std::exception (UsageError for gains it refuses, by convention) marks that
-//   episode failed with "creating the controller: <message>"; so does returning nullptr (and a
-//   factory that returns nullptr for its own default parameters is refused at start). A
+// - create(): an exception of any type (UsageError for gains it refuses, by convention) marks
+//   that episode failed with "creating the controller: <message>"; so does returning nullptr
+//   (and a factory that returns nullptr for its own default parameters is refused at start). A
 //   failed episode costs kFailedCost (objective.hpp), worse than any fall; the run goes on and
-//   the report lists the first failure messages. `tuner simulate` exits 3 on a failed episode.
-// - update(): an exception marks the episode failed at that time ("at t = ... s: <message>");
-//   a non-finite voltage is treated the same way. It runs every step: allocate nothing there.
-// - parameters(): an exception ends `tuner` and `tuner simulate` with exit status 3 and the
-//   message; `tuner plugins` prints it under the plugin and lists the others.
+//   the report lists the first failure messages. A run in which every episode failed exits 3
+//   with the first message (its report says `status: failed`); `tuner simulate` exits 3 on a
+//   failed episode.
+// - update(): an exception of any type marks the episode failed at that time ("at t = ... s:
+//   <message>"); a non-finite voltage is treated the same way. It runs every step, on the
+//   plugin's object directly: allocate nothing there.
+// - parameters(): an exception ends `tuner` and `tuner simulate` with one line naming the
+//   controller (kind, name, file) and the message, exit 2 for a UsageError and 3 for anything
+//   else; `tuner plugins` prints it under the plugin and lists the others.
 // Nothing may escape a destructor.
 #include <memory>
 #include <span>

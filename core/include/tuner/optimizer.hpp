@@ -18,12 +18,19 @@
 // Determinism: all random draws happen inside the optimizer, on the engine's thread, from the
 // seed in OptimizerSetup, never from a thread id or the clock: a run is a pure function of its
 // setup (the report is the same at any --threads).
-// What may throw, and what happens:
-// - create(): UsageError for a setup or options it refuses (exit 2), RunError otherwise
-//   (exit 3); returning nullptr is a run-time error. Either way no report is written.
-// - ask() and tell() must not throw: an exception ends the run with exit status 3 and no
-//   report. Lower costs are better; falls and failures cost more than kFallCostBase
-//   (objective.hpp), so an optimizer needs no special case for them.
+// What may throw, and what happens: anything thrown from any of these functions (the factory's
+// and the optimizer's) ends the command with one line naming the optimizer (kind, name, file),
+// the function and the message, exit 2 for a UsageError and 3 for anything else (a RunError, any
+// other std::exception, a type that is no std::exception); no report is written.
+// - create(): UsageError for a setup or options it refuses, by convention ("mpso: w_min must not
+//   exceed w_max"), RunError otherwise; returning nullptr is a run-time error.
+// - ask(), tell(), iteration(), total_iterations() should not throw; if they do, as above.
+// What the engine checks (batch_check.hpp) before anything is simulated, each a RunError naming
+// the optimizer, the iteration and the first bad row and column: a batch that is empty, has rows
+// other than box.dim() wide, or holds a value that is not finite or outside the box; an
+// iteration() that goes back, or does not change within kMaxAsksPerIteration (1000) asks; a run
+// that finishes before its first tell. Lower costs are better; falls and failures cost more than
+// kFallCostBase (objective.hpp), so an optimizer needs no special case for them.
 #include <cstddef>
 #include <cstdint>
 #include <memory>

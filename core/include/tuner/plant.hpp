@@ -12,10 +12,15 @@
 //   mutable members). Per step the runner calls limit_voltage() and disturbance() once and
 //   derivative() four times (step()).
 // What may throw, and what happens:
-// - create(): UsageError for values it refuses (exit 2, naming the value), RunError for a
-//   failure to build (exit 3); returning nullptr is a run-time error too. Nothing is written.
-// - The per-step functions must not throw: an exception there marks the episode failed. A
-//   non-finite state is not an error: the episode runner counts it as a fall.
+// - PlantFactory::parameters(), create(): anything thrown ends the command with one line naming
+//   the plant (kind, name, file), the function and the message: exit 2 for a UsageError (values
+//   it refuses, by convention, naming the value), 3 for anything else (a RunError for a failure
+//   to build, any other std::exception, a type that is no std::exception); returning nullptr is
+//   a run-time error too. Nothing is written.
+// - The per-step functions (derivative(), step(), affine(), disturbance(), limit_voltage())
+//   should not throw: an exception there, of any type, marks that episode failed with its message
+//   ("at t = 0.5 s: ..."); the run goes on. They are called on the plugin's object directly, at
+//   no cost per step. A non-finite state is not an error: the episode runner counts it as a fall.
 #include <memory>
 #include <span>
 
