@@ -69,48 +69,43 @@ class GuardedOptimizer final : public Optimizer {
   std::string plugin_;
 };
 
-class GuardedPlantFactory final : public PlantFactory {
+// What every guarded factory shares: the plugin's factory, its name for messages, parameters().
+template <class Factory>
+class GuardedFactory : public Factory {
  public:
-  GuardedPlantFactory(std::shared_ptr<const PlantFactory> inner, std::string plugin)
+  GuardedFactory(std::shared_ptr<const Factory> inner, std::string plugin)
       : inner_(std::move(inner)), plugin_(std::move(plugin)) {}
   ParameterList parameters() const override {
     return guarded(plugin_, "parameters", [&] { return inner_->parameters(); });
   }
-  std::unique_ptr<Plant> create(std::span<const double> values) const override {
-    return made(guarded(plugin_, "create", [&] { return inner_->create(values); }), plugin_);
-  }
 
- private:
-  std::shared_ptr<const PlantFactory> inner_;
+ protected:
+  std::shared_ptr<const Factory> inner_;
   std::string plugin_;
 };
 
-class GuardedControllerFactory final : public ControllerFactory {
+class GuardedPlantFactory final : public GuardedFactory<PlantFactory> {
  public:
-  GuardedControllerFactory(std::shared_ptr<const ControllerFactory> inner, std::string plugin)
-      : inner_(std::move(inner)), plugin_(std::move(plugin)) {}
-  ParameterList parameters() const override {
-    return guarded(plugin_, "parameters", [&] { return inner_->parameters(); });
+  using GuardedFactory::GuardedFactory;
+  std::unique_ptr<Plant> create(std::span<const double> values) const override {
+    return made(guarded(plugin_, "create", [&] { return inner_->create(values); }), plugin_);
   }
+};
+
+class GuardedControllerFactory final : public GuardedFactory<ControllerFactory> {
+ public:
+  using GuardedFactory::GuardedFactory;
   // Once per episode, from the worker threads: whatever it throws or returns is that episode's
   // outcome (evaluate_episode), so it goes to the plugin as it is.
   std::unique_ptr<Controller> create(std::span<const double> gains,
                                      const ControllerSetup& setup) const override {
     return inner_->create(gains, setup);
   }
-
- private:
-  std::shared_ptr<const ControllerFactory> inner_;
-  std::string plugin_;
 };
 
-class GuardedOptimizerFactory final : public OptimizerFactory {
+class GuardedOptimizerFactory final : public GuardedFactory<OptimizerFactory> {
  public:
-  GuardedOptimizerFactory(std::shared_ptr<const OptimizerFactory> inner, std::string plugin)
-      : inner_(std::move(inner)), plugin_(std::move(plugin)) {}
-  ParameterList parameters() const override {
-    return guarded(plugin_, "parameters", [&] { return inner_->parameters(); });
-  }
+  using GuardedFactory::GuardedFactory;
   std::size_t default_population() const override {
     return guarded(plugin_, "default_population", [&] { return inner_->default_population(); });
   }
@@ -129,10 +124,6 @@ class GuardedOptimizerFactory final : public OptimizerFactory {
         made(guarded(plugin_, "create", [&] { return inner_->create(setup); }), plugin_);
     return std::make_unique<GuardedOptimizer>(std::move(optimizer), plugin_);
   }
-
- private:
-  std::shared_ptr<const OptimizerFactory> inner_;
-  std::string plugin_;
 };
 
 template <class Typed, class Guarded>

@@ -7,8 +7,8 @@
 namespace tuner {
 
 // A plugin's entry point creates one factory; the engine asks it for objects. The registry keeps
-// the plugin's library loaded for as long as the factory or anything it made is alive, so a
-// factory may be destroyed before or after the objects it made, on any thread. The engine may
+// the plugin's library loaded until the process exits, so a factory may be destroyed before or
+// after the objects it made, on any thread. The engine may
 // make several factories from one plugin (one per `tuner plugins` listing, one per run): keep
 // no state in a factory that one of them would need to see from another.
 class PluginFactory {
