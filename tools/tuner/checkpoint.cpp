@@ -107,6 +107,17 @@ std::optional<std::string> first_difference(const json& was, const json& now,
          now.dump() + " here";
 }
 
+// What must be the same for a checkpoint to resume: its run but the plugin folders.
+json identity_of(const json& run) {
+  if (!run.is_object() || !run.contains("config") || !run["config"].is_object() ||
+      !run.contains("plugins") || !run["plugins"].is_array())
+    return run;
+  json identity =
+      checkpoint_run(run.at("config"), run.value("scenarios", json()), run.at("plugins"));
+  identity["config"].erase("plugin-dir");
+  return identity;
+}
+
 }  // namespace
 
 std::uint64_t batch_digest(const Batch& batch) {
@@ -194,8 +205,16 @@ Checkpoint read_checkpoint(const std::string& path) {
   return c;
 }
 
-void check_same_run(const Checkpoint& checkpoint, const json& identity) {
-  if (const auto d = first_difference(checkpoint.identity, identity, ""))
+json checkpoint_run(json config, const json& scenarios, json plugins) {
+  config.erase("time-limit");
+  for (json& p : plugins)
+    if (p.is_object()) p.erase("path");
+  return {{"config", std::move(config)}, {"scenarios", scenarios}, {"plugins", std::move(plugins)}};
+}
+
+void check_same_run(const Checkpoint& checkpoint, const json& run) {
+  const json was = identity_of(checkpoint.identity), now = identity_of(run);
+  if (const auto d = first_difference(was, now, ""))
     throw UsageError(checkpoint.source + " is from another run: " + *d +
                      " (a resumed run keeps the configuration it started with)");
 }

@@ -1,6 +1,8 @@
 // tuner [tune]: tune a controller's gains with an optimizer plugin and write a JSON report.
 #include <cmath>
+#include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <thread>
 
 #include "atomic_file.hpp"
@@ -143,7 +145,11 @@ TuneSetup resolve(const Request& r) {
   s.report_path = r.text("report", "tuner-report.json");
   s.checkpoint_path = r.text("checkpoint", r.text("resume", ""));
   s.quiet = r.flag("quiet");
-  for (const Given& d : r.list("plugin-dir")) s.plugin_dirs.push_back(d.text);
+  // Stored resolved, so that the report names them and a resume from another working folder
+  // finds them (make_registry checks that they exist).
+  for (const Given& d : r.list("plugin-dir"))
+    s.plugin_dirs.push_back(
+        d.text.empty() ? d.text : std::filesystem::absolute(d.text).lexically_normal().string());
   return s;
 }
 
@@ -220,6 +226,38 @@ json history_entry_json(const HistoryEntry& h) {
           {"wall_s", h.wall_s}};
 }
 
+// "1990 evaluations", and when whole batches stopped the run short of --max-evaluations, the
+// budget too: "1990 evaluations of a budget of 2000 (the next batch would have exceeded it)".
+std::string evaluations_text(const TuningResult& result,
+                             const std::optional<std::uint64_t>& max_evaluations) {
+  std::string text = std::to_string(result.evaluations) + " evaluations";
+  if (max_evaluations && result.stop_reason == "evaluations" &&
+      result.evaluations < *max_evaluations)
+    text += " of a budget of " + std::to_string(*max_evaluations) +
+            " (the next batch would have exceeded it)";
+  return text;
+}
+
+// One line naming every scenario the best gains do not complete: where they fall, and when, or
+// why they fail. Empty when they complete every scenario.
+std::string best_gains_warning(const std::vector<ScenarioCase>& cases,
+                               const std::vector<EpisodeResult>& best_episodes) {
+  std::string line;
+  for (std::size_t j = 0; j < cases.size(); ++j) {
+    const std::string& scenario = cases[j].scenario.name;
+    const EpisodeResult& e = best_episodes[j];
+    if (e.status == EpisodeStatus::completed) continue;
+    line += line.empty() ? "the best gains " : "; ";
+    if (e.status == EpisodeStatus::fell) {
+      std::ostringstream time;  // 6 digits, as the summary prints times
+      time << e.end_time;
+      line += "fall in scenario '" + scenario + "' at t = " + time.str() + " s";
+    } else
+      line += "fail in scenario '" + scenario + "': " + e.message;
+  }
+  return line;
+}
+
 }  // namespace
 
 int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
@@ -252,10 +290,11 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
       throw UsageError(resume->where + ": cannot be combined with --config (the checkpoint " +
                        "holds the configuration)");
     checkpoint = read_checkpoint(resume->text);
-    // A time limit bounds one session, not the search: a resumed run has none unless given again.
+    // The run's configuration, with its plugin folders (absolute: found from any working
+    // folder) unless --plugin-dir names others; a time limit bounds one session, not the search,
+    // so a resumed run has none unless given again.
     json config = checkpoint->identity.at("config");
     config.erase("time-limit");
-    checkpoint->identity["config"] = config;
     request.load_config(config, checkpoint->source);
     request.take_command_line();  // a changed setting is then refused by check_same_run
   } else if (const auto config = request.scalar("config")) {
@@ -304,6 +343,11 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   const std::size_t init = optimizer_factory->initial_evaluations(setup.population);
   const std::size_t per_iteration = optimizer_factory->evaluations_per_iteration(setup.population);
   if (s.iterations) {
+    if (s.max_evaluations && *s.max_evaluations < init)
+      throw UsageError("--max-evaluations: " + std::to_string(*s.max_evaluations) +
+                       " is below the first batch of " + s.optimizer_name + " with population " +
+                       std::to_string(setup.population) + " (" + std::to_string(init) +
+                       " evaluations)");
     setup.iterations = *s.iterations;
   } else if (s.max_evaluations) {
     // The budget alone sets T, so the schedules that depend on t/T run their whole course.
@@ -317,7 +361,8 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
     setup.iterations = optimizer_factory->default_iterations();
   }
   std::unique_ptr<Optimizer> optimizer = optimizer_factory->create(setup);
-  if (!optimizer) throw RunError("optimizer '" + s.optimizer_name + "' created nothing");
+  SearchSpace space{s.optimizer_name, setup.box, {}};
+  for (std::size_t i : layout.free_indices()) space.names.push_back(controller_params[i].name);
   const json config = config_json(s, controller_params, layout, option_params, setup.options,
                                   setup.population, setup.iterations, user_rows);
 
@@ -345,20 +390,17 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
         (p.info().kind == PluginKind::controller && p.info().name == s.spec.controller) ||
         (p.info().kind == PluginKind::optimizer && p.info().name == s.optimizer_name))
       plugins.push_back(plugin_json(p.info()));
-  // What makes two runs the same run: a checkpoint of another one is refused.
-  // (Plugins by kind, name and versions, not by path: a moved build or an install still resumes.)
-  json identity{{"config", config}, {"scenarios", scenarios}, {"plugins", plugins}};
-  identity["config"].erase("time-limit");
-  for (json& p : identity["plugins"]) p.erase("path");
+  // The run as a checkpoint records it; check_same_run compares what makes two runs the same.
+  const json run = checkpoint_run(config, scenarios, plugins);
 
   TuningCallbacks callbacks;
   std::optional<CheckpointWriter> checkpoint_writer;
   if (checkpoint) {
-    check_same_run(*checkpoint, identity);
+    check_same_run(*checkpoint, run);
     replay(*optimizer, *checkpoint);
   }
   if (!s.checkpoint_path.empty())
-    checkpoint_writer.emplace(s.checkpoint_path, identity, checkpoint ? &*checkpoint : nullptr);
+    checkpoint_writer.emplace(s.checkpoint_path, run, checkpoint ? &*checkpoint : nullptr);
   callbacks.on_batch = [&](const Batch& b, std::span<const double> costs) {
     if (checkpoint_writer) checkpoint_writer->record(b, costs);
     if (hooks.on_batch) hooks.on_batch();
@@ -371,8 +413,8 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
     if (checkpoint_writer) checkpoint_writer->write(state);
     if (hooks.on_iteration) hooks.on_iteration(history_entry_json(h));
   };
-  const TuningResult result = tune(*optimizer, *evaluator, problem.evaluation, budget, callbacks,
-                                   hooks.stop, resumed_state);
+  const TuningResult result = tune(*optimizer, space, *evaluator, problem.evaluation, budget,
+                                   callbacks, hooks.stop, resumed_state);
   progress.finish();
 
   // The best candidate again, per scenario, for its metrics and time responses.
@@ -404,7 +446,9 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
       if (!k["holds"].get<bool>()) broken.push_back(line);
     }
   const bool feasible = !any_fell && broken.empty();
-  if (any_fell) warnings.push_back("the best gains do not keep the robot up in every scenario");
+  // Said on stderr too, after the summary: a run whose best gains fall is not a clean success.
+  const std::string fall_warning = best_gains_warning(full.cases, best_episodes);
+  if (!fall_warning.empty()) warnings.push_back(fall_warning);
   for (std::string& w : edge_warnings(layout, result.best_gains)) warnings.push_back(std::move(w));
   for (std::string& w : near_fall_warnings(run_scenarios, best_episodes))
     warnings.push_back(std::move(w));
@@ -434,6 +478,7 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
       {"status", to_string(result.status)},
       {"stop_reason", result.stop_reason},
       {"evaluations", result.evaluations},
+      {"max_evaluations", s.max_evaluations ? json(*s.max_evaluations) : json(nullptr)},
       {"failed_episodes", result.failed_episodes},
       {"failures", result.failures},
       {"timing",
@@ -455,8 +500,9 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   }
 
   std::cout << s.optimizer_name << " on " << s.spec.controller << ": " << to_string(result.status)
-            << " after " << result.history.size() - (result.history.empty() ? 0 : 1)
-            << " iterations, " << result.evaluations << " evaluations, " << result.wall_s
+            << " (stop_reason: " << result.stop_reason << ") after "
+            << result.history.size() - (result.history.empty() ? 0 : 1) << " iterations, "
+            << evaluations_text(result, s.max_evaluations) << ", " << result.wall_s
             << " s\n  best cost " << format_number(result.best_cost) << "  gains";
   for (std::size_t i = 0; i < best.size(); ++i)
     std::cout << ' ' << controller_params[i].name << '=' << format_number(best[i]);
@@ -475,8 +521,16 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
     std::cout << "  feasible: every constraint holds in every scenario\n";
     for (const std::string& b : constraint_lines) std::cout << "    " << b << '\n';
   }
-  std::cout << "  report: " << report->target().string() << '\n';
-  for (const std::string& w : warnings) std::cout << "  warning: " << w << '\n';
+  if (report) std::cout << "  report: " << report->target().string() << '\n';
+  for (const std::string& w : warnings)
+    if (w != fall_warning) std::cout << "  warning: " << w << '\n';
+  std::cout.flush();
+  if (result.status == TuningStatus::failed) {
+    std::cerr << "tuner: every episode failed; the first: "
+              << (result.failures.empty() ? "no message" : result.failures.front()) << '\n';
+    return 3;
+  }
+  if (!fall_warning.empty()) std::cerr << "tuner: warning: " << fall_warning << '\n';
   return status;
 }
 
