@@ -17,6 +17,7 @@
 #include "bench_support.hpp"
 #include "tuner/evaluator.hpp"
 #include "tuner/format.hpp"
+#include "tuner/parameter.hpp"
 
 namespace tuner::bench {
 namespace {
@@ -162,8 +163,10 @@ void BM_ReferenceLoop(benchmark::State& state) {
   if (skip_unless_built(state, "ismc")) return;
   const StepProblem step = make_step_problem("ismc");
   const ScenarioCase& c = step.problem.evaluation.cases.front();
+  // The engine gets its candidates in search coordinates (phi as log10); the loop, natural units.
   const std::vector<double>& v = step.default_gains;
-  const Gains gains{{v[0], v[1]}, {v[2], v[3]}, {v[4], v[6]}, {v[5], v[7]}, v[8]};
+  const std::vector<double> g = default_values(step.problem.controller_factory->parameters());
+  const Gains gains{{g[0], g[1]}, {g[2], g[3]}, {g[4], g[6]}, {g[5], g[7]}, g[8]};
   const Robot robot;
   const double duration = c.scenario.duration, dt = c.scenario.dt;
   const double target = c.scenario.reference.amplitude, fall = c.scenario.theta_fall;

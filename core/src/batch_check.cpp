@@ -9,11 +9,11 @@ namespace tuner {
 
 namespace {
 
-std::string at(const SearchSpace& space, std::size_t iteration) {
+std::string at(const BatchSpec& space, std::size_t iteration) {
   return "optimizer '" + space.optimizer + "' at iteration " + std::to_string(iteration);
 }
 
-std::string cell(const SearchSpace& space, std::size_t row, std::size_t column) {
+std::string cell(const BatchSpec& space, std::size_t row, std::size_t column) {
   std::string where = "row " + std::to_string(row) + ", column " + std::to_string(column);
   if (column < space.names.size()) where += " (" + space.names[column] + ")";
   return where;
@@ -21,7 +21,7 @@ std::string cell(const SearchSpace& space, std::size_t row, std::size_t column) 
 
 }  // namespace
 
-void check_batch(const Batch& batch, const SearchSpace& space, std::size_t iteration) {
+void check_batch(const Batch& batch, const BatchSpec& space, std::size_t iteration) {
   const Box& box = space.box;
   if (batch.size() == 0)
     throw RunError("optimizer '" + space.optimizer + "' asked for an empty batch at iteration " +
@@ -47,13 +47,13 @@ void check_batch(const Batch& batch, const SearchSpace& space, std::size_t itera
   }
 }
 
-void check_iteration_order(const SearchSpace& space, std::size_t before, std::size_t now) {
+void check_iteration_order(const BatchSpec& space, std::size_t before, std::size_t now) {
   if (before == kNoIteration || now >= before) return;
   throw RunError("optimizer '" + space.optimizer + "': iteration() went back from " +
                  std::to_string(before) + " to " + std::to_string(now));
 }
 
-void check_progress(const SearchSpace& space, std::size_t asks, std::size_t iteration) {
+void check_progress(const BatchSpec& space, std::size_t asks, std::size_t iteration) {
   if (asks < kMaxAsksPerIteration) return;
   const std::string stayed = iteration == kNoIteration
                                  ? "no iteration was ever completed"

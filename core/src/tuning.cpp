@@ -20,7 +20,7 @@ const char* to_string(TuningStatus status) {
   return "unknown";
 }
 
-TuningResult tune(Optimizer& optimizer, const SearchSpace& space, Evaluator& evaluator,
+TuningResult tune(Optimizer& optimizer, const BatchSpec& space, Evaluator& evaluator,
                   const EvaluationProblem& problem, const TuningBudget& budget,
                   const TuningCallbacks& callbacks, const std::atomic<bool>* stop,
                   const TuningResult* resume) {

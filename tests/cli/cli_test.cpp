@@ -69,12 +69,14 @@ INSTANTIATE_TEST_SUITE_P(Tuner, EachOptimizer,
                          ::testing::Values("mpso", "mcs", "pso", "cs", "cmaes", "de", "random"));
 
 TEST(Tuner, CmaesRestartsSpendExactlyTheBudgetAndGiveTheSameReportAtOneAndTwoThreads) {
-  // A loose tolfun makes CMA-ES restart within the budget (IPOP: lambda 8, then 16); the restart
+  // A loose tolfun makes CMA-ES restart within the budget (IPOP: lambda 8, then 16) in this box,
+  // from a uniform start (the box and start are given, so the default box can change); the restart
   // draws its new mean from the seed, so the report is still the same at any thread count.
   const TunerFolder dir;
   const std::string base =
       "--controller state-feedback --optimizer cmaes --population 8 --max-evaluations 600 "
-      "--duration 3 --seed 4 --opt tolfun=1e-2 --quiet";
+      "--duration 3 --seed 4 --opt tolfun=1e-2 --quiet --no-warm-start "
+      "--bounds k_x=-150:50 k_x_dot=-200:50 k_theta=-1000:300 k_theta_dot=-150:50";
   ASSERT_EQ(dir.run(base + " --threads 1 --report one.json").status, 0);
   ASSERT_EQ(dir.run(base + " --threads 2 --report two.json").status, 0);
   const json one = dir.json("one.json");

@@ -80,7 +80,7 @@ TEST(Conventions, HelpShowsTypesDefaultsAndThePluginsFound) {
   ASSERT_EQ(r.status, 0) << r.err;
   for (const char* part :
        {"--seed INT=1", "--report FILE=tuner-report.json", "--cost EXPR=ise", "--bounds NAME=LO:HI",
-        "--optimizer NAME=mcs", "optimizer plugin (found: cs, mcs, mpso, pso)",
+        "--optimizer NAME=mcs", "optimizer plugin (found: cmaes, cs, de, mcs, mpso, pso, random)",
         "--population INT=25", "--iterations INT=20", "the default is mcs's"})
     EXPECT_TRUE(has(r.out, part)) << part << " not in:\n" << r.out;
   // The chosen optimizer's own defaults (mpso: 30 particles).

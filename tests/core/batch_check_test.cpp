@@ -14,7 +14,7 @@
 namespace tuner {
 namespace {
 
-SearchSpace space() { return {"test-opt", {{0.0, -1.0}, {1.0, 1.0}}, {"kp", "kd"}}; }
+BatchSpec space() { return {"test-opt", {{0.0, -1.0}, {1.0, 1.0}}, {"kp", "kd"}}; }
 
 Batch good(std::size_t n) {
   Batch b(n, 2);
@@ -77,7 +77,7 @@ TEST(BatchCheck, TheFirstBadCellIsNamedAndColumnsWithoutNamesByNumber) {
   Batch b = good(4);
   b.row(3)[0] = 7.0;
   b.row(1)[1] = 5.0;
-  SearchSpace unnamed = space();
+  BatchSpec unnamed = space();
   unnamed.names.clear();
   const std::string m = run_error([&] { check_batch(b, unnamed, 0); });
   EXPECT_NE(m.find("row 1, column 1 = 5 is above the upper bound 1"), std::string::npos) << m;

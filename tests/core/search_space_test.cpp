@@ -51,6 +51,25 @@ TEST(SearchSpace, RoundTripsAndPinsTheEnds) {
   EXPECT_EQ(space.to_natural(1, -1.5), -1.5);
 }
 
+TEST(SearchSpace, APinnedStartingRowComesBackExactly) {
+  // log10 and 10^x do not round-trip: many values miss themselves by an ulp or more. A starting
+  // candidate is pinned, so the episode gets exactly the gains it was given.
+  app::GainLayout layout(weights(), {}, {});
+  std::size_t misses = 0;
+  for (double v = 1.0001e-3; v < 1e3; v *= 1.0137)
+    if (layout.space().to_natural(0, layout.space().to_search(0, v)) != v) ++misses;
+  EXPECT_GT(misses, 100u);  // why pin() exists
+  const std::vector<double> start{987.654321, -1.25};
+  const std::vector<double> search = layout.pin(start);
+  EXPECT_EQ(search[0], std::log10(start[0]));
+  const std::vector<double> full = layout.expand(search);
+  EXPECT_EQ(full[0], start[0]);
+  EXPECT_EQ(full[1], start[1]);
+  // Any other candidate still goes through the transform.
+  const std::vector<double> other{search[0] + 1e-9, -1.25};
+  EXPECT_EQ(layout.expand(other)[0], std::pow(10.0, other[0]));
+}
+
 TEST(SearchSpace, ALogParameterNeedsAPositiveBox) {
   // --bounds that reach zero: a usage error naming the option.
   EXPECT_THROW(app::GainLayout(weights(), {{"q", 0.0, 10.0, "--bounds q=0:10"}}, {}), UsageError);

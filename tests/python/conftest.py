@@ -24,11 +24,12 @@ def run_cli(*args, cwd=None):
     return done.returncode, done.stdout, done.stderr
 
 
-def cli_report(tmp_path, *args):
-    """The report the command writes for these arguments."""
+def cli_report(tmp_path, *args, status=0):
+    """The report the command writes for these arguments; `status` is the exit it must give (3
+    for a run in which every episode failed: its report is still written)."""
     report = tmp_path / "cli-report.json"
-    status, _, err = run_cli(*args, "--quiet", "--report", str(report))
-    assert status == 0, err
+    got, _, err = run_cli(*args, "--quiet", "--report", str(report))
+    assert got == status, err
     return json.loads(report.read_text())
 
 

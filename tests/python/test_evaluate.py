@@ -90,9 +90,11 @@ def test_a_failed_episode_costs_what_the_command_gives_it(tmp_path, in_tmp):
     # The faulty test controller throws from t = 0.5 s for mode 1.5 (tests/faults).
     report = cli_report(tmp_path, "--plugin-dir", FAULTY_PLUGINS, "--controller", "faulty",
                         "--optimizer", "pso", "--population", "4", "--iterations", "1",
-                        "--duration", "1", "--set", "Vmax=12", "--bounds", "mode=1:2")
+                        "--duration", "1", "--set", "Vmax=12", "--bounds", "mode=1:2",
+                        status=3)  # mode in [1, 2) always throws: every episode fails, exit 3
     costs = tuner.evaluate([[1.5], [0.5]], controller="faulty", plugin_dirs=[FAULTY_PLUGINS],
                            duration=1, set={"Vmax": 12})
+    assert report["status"] == "failed"
     assert costs[0] == report["result"]["best"]["cost"] == 1e10
     assert costs[1] < 1e9
 

@@ -114,9 +114,23 @@ bool GainLayout::is_fixed(std::size_t index) const {
 
 std::vector<double> GainLayout::expand(std::span<const double> free_values) const {
   std::vector<double> full = full_;
+  for (const auto& [search, natural] : pinned_)
+    if (std::ranges::equal(search, free_values)) {
+      for (std::size_t j = 0; j < free_.size(); ++j) full[free_[j]] = natural[j];
+      return full;
+    }
   for (std::size_t j = 0; j < free_.size(); ++j)
     full[free_[j]] = space_.to_natural(j, free_values[j]);
   return full;
+}
+
+std::vector<double> GainLayout::pin(std::span<const double> natural_free_values) {
+  std::vector<double> search(free_.size());
+  space_.to_search(natural_free_values, search);
+  if (space_.any_log())
+    pinned_.emplace_back(
+        search, std::vector<double>(natural_free_values.begin(), natural_free_values.end()));
+  return search;
 }
 
 namespace {

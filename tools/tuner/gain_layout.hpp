@@ -60,6 +60,11 @@ class GainLayout {
   const std::vector<std::size_t>& free_indices() const { return free_; }
   // Free values in search coordinates to the full vector in natural units.
   std::vector<double> expand(std::span<const double> free_values) const;
+  // The free values of a starting candidate, in natural units: returns them in search
+  // coordinates, and from then on expand() maps exactly those search values back to exactly these
+  // natural ones. log10 and 10^x do not round-trip (for |log10 v| > 0.4 the search grid is coarser
+  // than v's), and a warm start must simulate the gains it was given, not their neighbour.
+  std::vector<double> pin(std::span<const double> natural_free_values);
   bool is_fixed(std::size_t index) const;
 
  private:
@@ -67,6 +72,8 @@ class GainLayout {
   std::vector<std::size_t> free_;
   std::vector<double> full_;  // defaults with fixed values in place
   SearchSpace space_;
+  // pin(): search rows and the natural rows they stand for; a handful, compared per episode.
+  std::vector<std::pair<std::vector<double>, std::vector<double>>> pinned_;
 };
 
 // A controller factory over the free parameters only, expanding them to the full vector.

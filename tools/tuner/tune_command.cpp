@@ -305,21 +305,21 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
 
   const PluginRegistry registry = make_registry(request);
   Problem problem = build_problem(registry, s.spec);
-  if (hooks.problem_only) {
-    hooks.problem_only(problem, s.threads);
-    return 0;
-  }
   const auto optimizer_factory = registry.optimizer(s.optimizer_name);
   const ParameterList controller_params = problem.controller_factory->parameters();
   check_declared_scales(controller_params, "controller '" + s.spec.controller + "'");
-  const GainLayout layout(with_scales(controller_params, s.scales, s.bounds), s.bounds, s.fixed,
-                          "controller '" + s.spec.controller + "'");
+  GainLayout layout(with_scales(controller_params, s.scales, s.bounds), s.bounds, s.fixed,
+                    "controller '" + s.spec.controller + "'");
   std::vector<Scenario> run_scenarios;
   for (const ScenarioCase& c : problem.evaluation.cases) run_scenarios.push_back(c.scenario);
   for (std::size_t i = 0; i < s.spec.objective.constraints.size(); ++i)
     check_constraint_targets(s.spec.objective.constraints[i], run_scenarios,
                              s.constraint_sources[i]);
-  problem.evaluation.controller = restrict_to_free(problem.controller_factory, layout);
+  // Python's evaluate: the problem as checked, with the controller's full parameter vector.
+  if (hooks.problem_only) {
+    hooks.problem_only(problem, s.threads);
+    return 0;
+  }
 
   const ParameterList option_params = optimizer_factory->parameters();
   OptimizerSetup setup;
@@ -340,6 +340,8 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   }
   start_rows.insert(start_rows.end(), user_rows.begin(), user_rows.end());
   setup.initial = start_batch(start_rows, layout, setup.population);
+  // After start_batch: the restricted factory holds a copy of the layout and its pinned rows.
+  problem.evaluation.controller = restrict_to_free(problem.controller_factory, layout);
   const std::size_t init = optimizer_factory->initial_evaluations(setup.population);
   const std::size_t per_iteration = optimizer_factory->evaluations_per_iteration(setup.population);
   if (s.iterations) {
@@ -361,7 +363,7 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
     setup.iterations = optimizer_factory->default_iterations();
   }
   std::unique_ptr<Optimizer> optimizer = optimizer_factory->create(setup);
-  SearchSpace space{s.optimizer_name, setup.box, {}};
+  BatchSpec space{s.optimizer_name, setup.box, {}};
   for (std::size_t i : layout.free_indices()) space.names.push_back(controller_params[i].name);
   const json config = config_json(s, controller_params, layout, option_params, setup.options,
                                   setup.population, setup.iterations, user_rows);

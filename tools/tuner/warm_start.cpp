@@ -1,5 +1,6 @@
 #include "warm_start.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "input_file.hpp"
@@ -132,16 +133,17 @@ std::string row_text(const std::vector<double>& values) {
   return text;
 }
 
-Batch start_batch(const std::vector<StartRow>& rows, const GainLayout& layout,
-                  std::size_t population) {
+Batch start_batch(const std::vector<StartRow>& rows, GainLayout& layout, std::size_t population) {
   if (rows.size() > population)
     throw UsageError("--initial: " + std::to_string(rows.size()) +
                      " starting candidates (the defaults count unless --no-warm-start) for a " +
                      "population of " + std::to_string(population) +
                      "; give fewer or a larger --population");
   Batch batch(rows.size(), layout.box().dim());
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    layout.space().to_search(rows[i].values, batch.row(i));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::vector<double> search = layout.pin(rows[i].values);
+    std::ranges::copy(search, batch.row(i).begin());
+  }
   return batch;
 }
 

@@ -32,8 +32,9 @@ std::optional<StartRow> default_start_row(const GainLayout& layout, std::string&
 // "v1,v2,...": a row at full precision, as a config file's "initial" item holds it.
 std::string row_text(const std::vector<double>& values);
 
-// The rows in search coordinates; throws UsageError when there are more than `population`.
-Batch start_batch(const std::vector<StartRow>& rows, const GainLayout& layout,
-                  std::size_t population);
+// The rows in search coordinates, each pinned in `layout` (GainLayout::pin) so that it is
+// simulated at exactly its natural values; throws UsageError when there are more than
+// `population`.
+Batch start_batch(const std::vector<StartRow>& rows, GainLayout& layout, std::size_t population);
 
 }  // namespace tuner::app

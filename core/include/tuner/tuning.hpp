@@ -67,7 +67,7 @@ struct TuningCallbacks {
 // (batch_check.hpp): a RunError naming the optimizer ends the run otherwise, as it does when the
 // optimizer finishes without a single candidate evaluated. A problem with no scenario, or a budget
 // below the optimizer's first batch, is a UsageError. What the optimizer throws propagates.
-TuningResult tune(Optimizer& optimizer, const SearchSpace& space, Evaluator& evaluator,
+TuningResult tune(Optimizer& optimizer, const BatchSpec& space, Evaluator& evaluator,
                   const EvaluationProblem& problem, const TuningBudget& budget,
                   const TuningCallbacks& callbacks = {}, const std::atomic<bool>* stop = nullptr,
                   const TuningResult* resume = nullptr);
