@@ -93,9 +93,14 @@ class Optimizer {
   virtual const Batch& ask() = 0;
   // The costs of the candidates of the last ask(), in their order (lower is better).
   virtual void tell(std::span<const double> costs) = 0;
-  // Iterations completed: 0 once the initial population has been told, T at the end.
+  // Iterations completed: 0 once the initial population has been told, T at the end. Before the
+  // first tell any value below total_iterations() will do (the engine closes an iteration when
+  // the value changes after a tell); it must never decrease afterwards.
   virtual std::size_t iteration() const = 0;
+  // iteration() >= total_iterations().
   bool finished() const;
+  // T: normally setup.iterations (an optimizer whose generations grow, as CMA-ES's IPOP
+  // restarts do, may lower it so the budget still holds).
   virtual std::size_t total_iterations() const = 0;
 };
 

@@ -19,8 +19,8 @@ const char* to_string(ParameterScale scale);
 struct ParameterSpec {
   std::string name;
   double default_value = 0.0;
-  // For controllers and optimizers: the default search box of the tuner.
-  // For plants: the range of values the plant accepts (a value outside is refused).
+  // For controllers: the default search box of the tuner (--bounds overrides it).
+  // For plants and optimizer options: the range of values accepted (a value outside is refused).
   double lower = 0.0;
   double upper = 0.0;
   std::string unit;                               // "" for dimensionless
