@@ -106,12 +106,6 @@ GainLayout::GainLayout(const ParameterList& params, const std::vector<BoundSetti
   space_ = SearchSpace(natural, std::move(scales), names, controller);
 }
 
-bool GainLayout::is_fixed(std::size_t index) const {
-  for (std::size_t i : free_)
-    if (i == index) return false;
-  return true;
-}
-
 std::vector<double> GainLayout::expand(std::span<const double> free_values) const {
   std::vector<double> full = full_;
   for (const auto& [search, natural] : pinned_)

@@ -65,7 +65,6 @@ class GainLayout {
   // natural ones. log10 and 10^x do not round-trip (for |log10 v| > 0.4 the search grid is coarser
   // than v's), and a warm start must simulate the gains it was given, not their neighbour.
   std::vector<double> pin(std::span<const double> natural_free_values);
-  bool is_fixed(std::size_t index) const;
 
  private:
   ParameterList params_;

@@ -11,9 +11,6 @@ namespace tuner::swarm {
 // every comparison) ranks worst.
 double comparable_cost(double cost);
 
-// Index of the lowest cost (the first one on ties); costs must not be empty.
-std::size_t index_of_lowest(std::span<const double> costs);
-
 class BestSoFar {
  public:
   // Records (position, cost) if the cost is strictly lower than the best so far; returns whether

@@ -31,7 +31,6 @@ class CuckooNests : public Optimizer {
 
   const BestSoFar& best() const { return best_; }
   std::span<const double> nest(std::size_t i) const { return nests_.row(i); }
-  double nest_cost(std::size_t i) const { return nest_costs_[i]; }
 
  protected:
   // Writes nest i's candidate for iteration t (1..T) into `candidate`, before bound handling.

@@ -46,7 +46,6 @@ class ParticleSwarm : public Optimizer {
   std::size_t iteration() const override { return iteration_; }
   std::size_t total_iterations() const override { return total_iterations_; }
 
-  const BestSoFar& global_best() const { return global_best_; }
   std::span<const double> velocity(std::size_t particle) const;
 
   // The rule of iteration t (1..T).
