@@ -5,6 +5,7 @@
 
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
+#include "tuner/option_table.hpp"
 
 namespace tuner {
 
@@ -50,9 +51,7 @@ void check_in_range(const ParameterList& params, std::span<const double> values,
   check_values(params, values, where);
   for (std::size_t i = 0; i < values.size(); ++i)
     if (values[i] < params[i].lower || values[i] > params[i].upper)
-      throw UsageError(where + ": " + params[i].name + " = " + format_number(values[i]) +
-                       " is outside its range [" + format_number(params[i].lower) + ", " +
-                       format_number(params[i].upper) + "]");
+      throw UsageError(where + ": " + out_of_range_message(params[i], values[i]));
 }
 
 }  // namespace tuner

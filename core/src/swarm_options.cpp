@@ -6,26 +6,6 @@
 
 namespace tuner::swarm {
 
-bool values_in_range(const ParameterList& specs, std::span<const double> values,
-                     std::string* error) {
-  for (std::size_t i = 0; i < specs.size() && i < values.size(); ++i) {
-    if (values[i] >= specs[i].lower && values[i] <= specs[i].upper) continue;
-    if (error)
-      *error = specs[i].name + " = " + format_number(values[i]) + " is outside [" +
-               format_number(specs[i].lower) + ", " + format_number(specs[i].upper) + "]";
-    return false;
-  }
-  return true;
-}
-
-bool value_is_integer(const ParameterList& specs, std::span<const double> values, std::size_t index,
-                      std::string* error) {
-  if (values[index] == std::round(values[index])) return true;
-  if (error)
-    *error = specs[index].name + " = " + format_number(values[index]) + " must be an integer";
-  return false;
-}
-
 void check_setup(const OptimizerSetup& setup, std::string_view optimizer) {
   const std::string where(optimizer);
   if (setup.population < 2)

@@ -10,41 +10,25 @@
 
 namespace tuner::optimizers {
 
+const OptionTable<CmaesOptions>& CmaesOptions::table() {
+  static const OptionTable<CmaesOptions> t{
+      {{"sigma0", &CmaesOptions::sigma0, 1e-6, 1.0, "",
+        "initial step size, as a fraction of the box width"},
+       {"restarts", &CmaesOptions::restarts, 0.0, 1.0, "",
+        "1 = IPOP restarts while budget remains, 0 = one run", OptionKind::integer},
+       {"increase", &CmaesOptions::increase, 1.0, 10.0, "",
+        "factor on the population at each restart"},
+       {"tolfun", &CmaesOptions::tolfun, 0.0, 1e6, "",
+        "restart when recent costs lie within this range"},
+       {"tolx", &CmaesOptions::tolx, 0.0, 1.0, "",
+        "restart when every step is below tolx * sigma0"},
+       {"max_condition", &CmaesOptions::max_condition, 1.0, 1e15, "",
+        "restart when the condition number of C exceeds this"}}};
+  return t;
+}
+
 std::size_t cmaes_default_population(std::size_t dimension) {
   return 4 + static_cast<std::size_t>(std::floor(3.0 * std::log(static_cast<double>(dimension))));
-}
-
-ParameterList CmaesOptions::Parameters() {
-  const CmaesOptions d;
-  return {
-      {"sigma0", d.sigma0, 1e-6, 1.0, "", "initial step size, as a fraction of the box width"},
-      {"restarts", d.restarts, 0.0, 1.0, "", "1 = IPOP restarts while budget remains, 0 = one run"},
-      {"increase", d.increase, 1.0, 10.0, "", "factor on the population at each restart"},
-      {"tolfun", d.tolfun, 0.0, 1e6, "", "restart when recent costs lie within this range"},
-      {"tolx", d.tolx, 0.0, 1.0, "", "restart when every step is below tolx * sigma0"},
-      {"max_condition", d.max_condition, 1.0, 1e15, "",
-       "restart when the condition number of C exceeds this"},
-  };
-}
-
-CmaesOptions CmaesOptions::FromValues(std::span<const double> values) {
-  return {.sigma0 = values[0],
-          .restarts = values[1],
-          .increase = values[2],
-          .tolfun = values[3],
-          .tolx = values[4],
-          .max_condition = values[5]};
-}
-
-std::vector<double> CmaesOptions::Values() const {
-  return {sigma0, restarts, increase, tolfun, tolx, max_condition};
-}
-
-bool CmaesOptions::IsValid(std::string* error) const {
-  const ParameterList specs = Parameters();
-  const std::vector<double> values = Values();
-  return swarm::values_in_range(specs, values, error) &&
-         swarm::value_is_integer(specs, values, 1, error);
 }
 
 const char* to_string(CmaesStop stop) {
@@ -305,11 +289,6 @@ CmaesStop Cmaes::stop_criterion(std::span<const double> costs, std::span<const s
     if (stalled(best_history_) && stalled(median_history_)) return CmaesStop::stagnation;
   }
   return CmaesStop::none;
-}
-
-std::unique_ptr<Optimizer> CmaesFactory::create(const OptimizerSetup& setup) const {
-  swarm::check_setup(setup, "cmaes");
-  return std::make_unique<Cmaes>(setup, swarm::build_options<CmaesOptions>(setup, "cmaes"));
 }
 
 }  // namespace tuner::optimizers

@@ -37,6 +37,8 @@
 #include <vector>
 
 #include "tuner/optimizer.hpp"
+#include "tuner/option_table.hpp"
+#include "tuner/swarm/option_factory.hpp"
 #include "tuner/swarm/random.hpp"
 
 namespace tuner::optimizers {
@@ -55,10 +57,7 @@ struct CmaesOptions {
   double tolx = 1e-12;  // times sigma0
   double max_condition = 1e14;
 
-  static ParameterList Parameters();
-  static CmaesOptions FromValues(std::span<const double> values);
-  std::vector<double> Values() const;
-  bool IsValid(std::string* error) const;
+  static const OptionTable<CmaesOptions>& table();  // names, ranges, texts
 };
 
 // Why a run ended (Auger & Hansen 2005 and the tutorial's Appendix B).
@@ -140,20 +139,13 @@ class Cmaes : public Optimizer {
   bool awaiting_costs_ = false;  // ask() was called and tell() has not yet been
 };
 
-class CmaesFactory : public OptimizerFactory {
+// The default population, cmaes_default_population(n) for n = 8..10: ISMC's 9 gains (MISMC's 11
+// would get 11); the interface asks for it before the box is known, so pass --population for
+// another. The evaluations per iteration hold until the first restart; the population grows by
+// `increase` at each one, and the run then has fewer iterations for the same evaluations.
+class CmaesFactory : public swarm::OptionFactory<CmaesOptions, Cmaes> {
  public:
-  ParameterList parameters() const override { return CmaesOptions::Parameters(); }
-  // cmaes_default_population(n) for n = 8..10: ISMC's 9 gains (MISMC's 11 would get 11). The
-  // interface asks for a default before the box is known; pass --population for another.
-  std::size_t default_population() const override { return 10; }
-  std::size_t default_iterations() const override { return 100; }
-  std::size_t initial_evaluations(std::size_t population) const override { return population; }
-  // Until the first restart; the population grows by `increase` at each one, and the run then
-  // has fewer iterations for the same evaluations.
-  std::size_t evaluations_per_iteration(std::size_t population) const override {
-    return population;
-  }
-  std::unique_ptr<Optimizer> create(const OptimizerSetup& setup) const override;
+  CmaesFactory() : OptionFactory({.name = "cmaes", .population = 10, .iterations = 100}) {}
 };
 
 }  // namespace tuner::optimizers

@@ -4,24 +4,14 @@
 
 namespace tuner::optimizers {
 
-ParameterList CsOptions::Parameters() {
-  const CsOptions d;
-  return {
-      {"pa", d.pa, 0.0, 1.0, "", "discovery rate: probability that a component moves"},
-      {"alpha", d.alpha, 0.0, 1e3, "", "Levy step scale, times the distance to the best nest"},
-      {"beta", d.beta, swarm::kMantegnaBetaMin, swarm::kMantegnaBetaMax, "",
-       "Levy index of Mantegna's algorithm"},
-  };
-}
-
-CsOptions CsOptions::FromValues(std::span<const double> values) {
-  return {.pa = values[0], .alpha = values[1], .beta = values[2]};
-}
-
-std::vector<double> CsOptions::Values() const { return {pa, alpha, beta}; }
-
-bool CsOptions::IsValid(std::string* error) const {
-  return swarm::values_in_range(Parameters(), Values(), error);
+const OptionTable<CsOptions>& CsOptions::table() {
+  static const OptionTable<CsOptions> t{
+      {{"pa", &CsOptions::pa, 0.0, 1.0, "", "discovery rate: probability that a component moves"},
+       {"alpha", &CsOptions::alpha, 0.0, 1e3, "",
+        "Levy step scale, times the distance to the best nest"},
+       {"beta", &CsOptions::beta, swarm::kMantegnaBetaMin, swarm::kMantegnaBetaMax, "",
+        "Levy index of Mantegna's algorithm"}}};
+  return t;
 }
 
 Cs::Cs(const OptimizerSetup& setup, const CsOptions& options)
@@ -33,11 +23,6 @@ void Cs::propose_nest(std::size_t, std::size_t, std::span<const double> nest,
     const double step = levy_(rng);
     candidate[j] = nest[j] + options_.alpha * step * (nest[j] - best[j]) * rng.normal();
   }
-}
-
-std::unique_ptr<Optimizer> CsFactory::create(const OptimizerSetup& setup) const {
-  swarm::check_setup(setup, "cs");
-  return std::make_unique<Cs>(setup, swarm::build_options<CsOptions>(setup, "cs"));
 }
 
 }  // namespace tuner::optimizers

@@ -11,8 +11,10 @@
 #include <vector>
 
 #include "tuner/optimizer.hpp"
+#include "tuner/option_table.hpp"
 #include "tuner/swarm/cuckoo_nests.hpp"
 #include "tuner/swarm/levy.hpp"
+#include "tuner/swarm/option_factory.hpp"
 
 namespace tuner::optimizers {
 
@@ -21,10 +23,7 @@ struct CsOptions {
   double alpha = 0.01;
   double beta = 1.5;
 
-  static ParameterList Parameters();
-  static CsOptions FromValues(std::span<const double> values);
-  std::vector<double> Values() const;
-  bool IsValid(std::string* error) const;
+  static const OptionTable<CsOptions>& table();  // names, ranges, texts
 };
 
 class Cs : public swarm::CuckooNests {
@@ -41,16 +40,11 @@ class Cs : public swarm::CuckooNests {
   swarm::MantegnaSampler levy_;
 };
 
-class CsFactory : public OptimizerFactory {
+class CsFactory : public swarm::OptionFactory<CsOptions, Cs> {
  public:
-  ParameterList parameters() const override { return CsOptions::Parameters(); }
-  std::size_t default_population() const override { return 25; }
-  std::size_t default_iterations() const override { return 20; }
-  std::size_t initial_evaluations(std::size_t population) const override { return population; }
-  std::size_t evaluations_per_iteration(std::size_t population) const override {
-    return 2 * population;
-  }
-  std::unique_ptr<Optimizer> create(const OptimizerSetup& setup) const override;
+  CsFactory()
+      : OptionFactory(
+            {.name = "cs", .population = 25, .iterations = 20, .evaluations_per_member = 2}) {}
 };
 
 }  // namespace tuner::optimizers

@@ -9,26 +9,15 @@
 
 namespace tuner::optimizers {
 
-ParameterList DeOptions::Parameters() {
-  const DeOptions d;
-  return {
-      {"variant", d.variant, 0.0, 1.0, "", "0 = DE/rand/1/bin (Storn-Price), 1 = jDE (Brest)"},
-      {"F", d.F, 0.0, 2.0, "", "differential weight (jDE: the initial F of every member)"},
-      {"CR", d.CR, 0.0, 1.0, "", "crossover rate (jDE: the initial CR of every member)"},
-  };
-}
-
-DeOptions DeOptions::FromValues(std::span<const double> values) {
-  return {.variant = values[0], .F = values[1], .CR = values[2]};
-}
-
-std::vector<double> DeOptions::Values() const { return {variant, F, CR}; }
-
-bool DeOptions::IsValid(std::string* error) const {
-  const ParameterList specs = Parameters();
-  const std::vector<double> values = Values();
-  return swarm::values_in_range(specs, values, error) &&
-         swarm::value_is_integer(specs, values, 0, error);
+const OptionTable<DeOptions>& DeOptions::table() {
+  static const OptionTable<DeOptions> t{
+      {{"variant", &DeOptions::variant, 0.0, 1.0, "",
+        "0 = DE/rand/1/bin (Storn-Price), 1 = jDE (Brest)", OptionKind::integer},
+       {"F", &DeOptions::F, 0.0, 2.0, "",
+        "differential weight (jDE: the initial F of every member)"},
+       {"CR", &DeOptions::CR, 0.0, 1.0, "",
+        "crossover rate (jDE: the initial CR of every member)"}}};
+  return t;
 }
 
 De::De(const OptimizerSetup& setup, const DeOptions& options)
@@ -129,7 +118,7 @@ std::unique_ptr<Optimizer> DeFactory::create(const OptimizerSetup& setup) const 
     throw UsageError("de: population " + std::to_string(setup.population) +
                      " is too small (DE/rand/1 needs at least " + std::to_string(kDeMinPopulation) +
                      ")");
-  return std::make_unique<De>(setup, swarm::build_options<DeOptions>(setup, "de"));
+  return OptionFactory::create(setup);
 }
 
 }  // namespace tuner::optimizers

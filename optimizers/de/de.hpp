@@ -24,6 +24,8 @@
 #include <vector>
 
 #include "tuner/optimizer.hpp"
+#include "tuner/option_table.hpp"
+#include "tuner/swarm/option_factory.hpp"
 #include "tuner/swarm/random.hpp"
 
 namespace tuner::optimizers {
@@ -42,10 +44,7 @@ struct DeOptions {
   double F = 0.5;      // differential weight (jDE: every target's initial F_i)
   double CR = 0.9;     // crossover rate (jDE: every target's initial CR_i)
 
-  static ParameterList Parameters();
-  static DeOptions FromValues(std::span<const double> values);
-  std::vector<double> Values() const;
-  bool IsValid(std::string* error) const;
+  static const OptionTable<DeOptions>& table();  // names, ranges, texts
   bool self_adaptive() const { return variant == 1; }
 };
 
@@ -83,15 +82,10 @@ class De : public Optimizer {
   bool awaiting_costs_ = false;  // ask() was called and tell() has not yet been
 };
 
-class DeFactory : public OptimizerFactory {
+class DeFactory : public swarm::OptionFactory<DeOptions, De> {
  public:
-  ParameterList parameters() const override { return DeOptions::Parameters(); }
-  std::size_t default_population() const override { return 30; }
-  std::size_t default_iterations() const override { return 33; }
-  std::size_t initial_evaluations(std::size_t population) const override { return population; }
-  std::size_t evaluations_per_iteration(std::size_t population) const override {
-    return population;
-  }
+  DeFactory() : OptionFactory({.name = "de", .population = 30, .iterations = 33}) {}
+  // And a population of at least kDeMinPopulation.
   std::unique_ptr<Optimizer> create(const OptimizerSetup& setup) const override;
 };
 

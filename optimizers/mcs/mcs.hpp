@@ -13,7 +13,9 @@
 #include <vector>
 
 #include "tuner/optimizer.hpp"
+#include "tuner/option_table.hpp"
 #include "tuner/swarm/cuckoo_nests.hpp"
+#include "tuner/swarm/option_factory.hpp"
 
 namespace tuner::optimizers {
 
@@ -23,10 +25,7 @@ struct McsOptions {
   double w_max = 0.9;
   double w_min = 0.4;
 
-  static ParameterList Parameters();
-  static McsOptions FromValues(std::span<const double> values);
-  std::vector<double> Values() const;
-  bool IsValid(std::string* error) const;
+  static const OptionTable<McsOptions>& table();  // names, ranges, texts
 };
 
 class Mcs : public swarm::CuckooNests {
@@ -42,16 +41,11 @@ class Mcs : public swarm::CuckooNests {
   McsOptions options_;
 };
 
-class McsFactory : public OptimizerFactory {
+class McsFactory : public swarm::OptionFactory<McsOptions, Mcs> {
  public:
-  ParameterList parameters() const override { return McsOptions::Parameters(); }
-  std::size_t default_population() const override { return 25; }
-  std::size_t default_iterations() const override { return 20; }
-  std::size_t initial_evaluations(std::size_t population) const override { return population; }
-  std::size_t evaluations_per_iteration(std::size_t population) const override {
-    return 2 * population;
-  }
-  std::unique_ptr<Optimizer> create(const OptimizerSetup& setup) const override;
+  McsFactory()
+      : OptionFactory(
+            {.name = "mcs", .population = 25, .iterations = 20, .evaluations_per_member = 2}) {}
 };
 
 }  // namespace tuner::optimizers

@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "tuner/optimizer.hpp"
+#include "tuner/option_table.hpp"
+#include "tuner/swarm/option_factory.hpp"
 #include "tuner/swarm/particle_swarm.hpp"
 
 namespace tuner::optimizers {
@@ -22,10 +24,7 @@ struct MpsoOptions {
   // Initial velocity components uniform in [-v_init, v_init] * box width (not in the paper).
   double v_init = 0.1;
 
-  static ParameterList Parameters();
-  static MpsoOptions FromValues(std::span<const double> values);
-  std::vector<double> Values() const;
-  bool IsValid(std::string* error) const;
+  static const OptionTable<MpsoOptions>& table();  // names, ranges, texts
 };
 
 class Mpso : public swarm::ParticleSwarm {
@@ -37,16 +36,9 @@ class Mpso : public swarm::ParticleSwarm {
   MpsoOptions options_;
 };
 
-class MpsoFactory : public OptimizerFactory {
+class MpsoFactory : public swarm::OptionFactory<MpsoOptions, Mpso> {
  public:
-  ParameterList parameters() const override { return MpsoOptions::Parameters(); }
-  std::size_t default_population() const override { return 30; }
-  std::size_t default_iterations() const override { return 20; }
-  std::size_t initial_evaluations(std::size_t population) const override { return population; }
-  std::size_t evaluations_per_iteration(std::size_t population) const override {
-    return population;
-  }
-  std::unique_ptr<Optimizer> create(const OptimizerSetup& setup) const override;
+  MpsoFactory() : OptionFactory({.name = "mpso", .population = 30, .iterations = 20}) {}
 };
 
 }  // namespace tuner::optimizers

@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "tuner/optimizer.hpp"
+#include "tuner/option_table.hpp"
+#include "tuner/swarm/option_factory.hpp"
 #include "tuner/swarm/particle_swarm.hpp"
 
 namespace tuner::optimizers {
@@ -29,10 +31,7 @@ struct PsoOptions {
   double v_max = 0.2;
   double v_init = 0.1;
 
-  static ParameterList Parameters();
-  static PsoOptions FromValues(std::span<const double> values);
-  std::vector<double> Values() const;
-  bool IsValid(std::string* error) const;
+  static const OptionTable<PsoOptions>& table();  // names, ranges, texts
   bool constriction() const { return variant == 1; }
 };
 
@@ -45,16 +44,9 @@ class Pso : public swarm::ParticleSwarm {
   PsoOptions options_;
 };
 
-class PsoFactory : public OptimizerFactory {
+class PsoFactory : public swarm::OptionFactory<PsoOptions, Pso> {
  public:
-  ParameterList parameters() const override { return PsoOptions::Parameters(); }
-  std::size_t default_population() const override { return 30; }
-  std::size_t default_iterations() const override { return 20; }
-  std::size_t initial_evaluations(std::size_t population) const override { return population; }
-  std::size_t evaluations_per_iteration(std::size_t population) const override {
-    return population;
-  }
-  std::unique_ptr<Optimizer> create(const OptimizerSetup& setup) const override;
+  PsoFactory() : OptionFactory({.name = "pso", .population = 30, .iterations = 20}) {}
 };
 
 }  // namespace tuner::optimizers

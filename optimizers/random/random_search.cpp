@@ -5,7 +5,12 @@
 
 namespace tuner::optimizers {
 
-RandomSearch::RandomSearch(const OptimizerSetup& setup)
+const OptionTable<RandomSearchOptions>& RandomSearchOptions::table() {
+  static const OptionTable<RandomSearchOptions> t{{}};
+  return t;
+}
+
+RandomSearch::RandomSearch(const OptimizerSetup& setup, const RandomSearchOptions&)
     : box_(setup.box),
       initial_(setup.initial),
       total_iterations_(setup.iterations),
@@ -29,12 +34,6 @@ void RandomSearch::tell(std::span<const double>) {
   awaiting_costs_ = false;
   if (first_told_) ++iteration_;
   first_told_ = true;
-}
-
-std::unique_ptr<Optimizer> RandomSearchFactory::create(const OptimizerSetup& setup) const {
-  swarm::check_setup(setup, "random");
-  check_values(parameters(), setup.options, "random");
-  return std::make_unique<RandomSearch>(setup);
 }
 
 }  // namespace tuner::optimizers

@@ -10,14 +10,21 @@
 #include <span>
 
 #include "tuner/optimizer.hpp"
+#include "tuner/option_table.hpp"
+#include "tuner/swarm/option_factory.hpp"
 #include "tuner/swarm/random.hpp"
 
 namespace tuner::optimizers {
 
+// None: the table is empty, so any option given is refused by count.
+struct RandomSearchOptions {
+  static const OptionTable<RandomSearchOptions>& table();
+};
+
 class RandomSearch : public Optimizer {
  public:
   // setup must have passed swarm::check_setup().
-  explicit RandomSearch(const OptimizerSetup& setup);
+  RandomSearch(const OptimizerSetup& setup, const RandomSearchOptions& options);
 
   const Batch& ask() override;
   void tell(std::span<const double> costs) override;
@@ -35,16 +42,9 @@ class RandomSearch : public Optimizer {
   bool awaiting_costs_ = false;  // ask() was called and tell() has not yet been
 };
 
-class RandomSearchFactory : public OptimizerFactory {
+class RandomSearchFactory : public swarm::OptionFactory<RandomSearchOptions, RandomSearch> {
  public:
-  ParameterList parameters() const override { return {}; }
-  std::size_t default_population() const override { return 25; }
-  std::size_t default_iterations() const override { return 40; }
-  std::size_t initial_evaluations(std::size_t population) const override { return population; }
-  std::size_t evaluations_per_iteration(std::size_t population) const override {
-    return population;
-  }
-  std::unique_ptr<Optimizer> create(const OptimizerSetup& setup) const override;
+  RandomSearchFactory() : OptionFactory({.name = "random", .population = 25, .iterations = 40}) {}
 };
 
 }  // namespace tuner::optimizers

@@ -264,9 +264,9 @@ TEST(OptionRules, CrossChecksNameTheOption) {
   EXPECT_EQ(refusal(DeFactory(), {box, 3, 5, 1, {}}),
             "de: population 3 is too small (DE/rand/1 needs at least 4)");
   std::string error;
-  EXPECT_FALSE((CsOptions{.pa = 1.5}).IsValid(&error));
+  EXPECT_FALSE(CsOptions::table().is_valid(CsOptions{.pa = 1.5}, &error));
   EXPECT_EQ(error.rfind("pa = 1.5", 0), 0u) << error;
-  EXPECT_TRUE(CsOptions{}.IsValid(&error));
+  EXPECT_TRUE(CsOptions::table().is_valid(CsOptions{}, &error));
 }
 
 }  // namespace

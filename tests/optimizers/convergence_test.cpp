@@ -122,7 +122,7 @@ TEST(Convergence, De) {
   // before reaching (1, 1, 1, 1) (median 0.28 after 18030 evaluations, and the same after 60030:
   // premature convergence, docs/optimizers.md); F = 0.7 keeps enough spread.
   const DeFactory f;
-  const std::vector<double> f07 = DeOptions{.F = 0.7}.Values();
+  const std::vector<double> f07 = DeOptions::table().values({.F = 0.7});
   expect_converges({f, kSphere, 200, 1e-8, 1e-8});                // 6030 ev.: 7.3e-18 / 5.0e-17
   expect_converges({f, kShiftedSphere, 200, 1e-8, 1e-8});         // 6030 ev.: 9.1e-18 / 4.6e-17
   expect_converges({f, kRosenbrock, 200, 1e-8, 1e-8});            // 6030 ev.: 0 / 0
@@ -132,7 +132,7 @@ TEST(Convergence, De) {
 
 TEST(Convergence, Jde) {
   const DeFactory f;  // 30 members
-  const std::vector<double> jde = DeOptions{.variant = 1}.Values();
+  const std::vector<double> jde = DeOptions::table().values({.variant = 1});
   expect_converges({f, kSphere, 200, 1e-8, 1e-8, 0, jde});         // 6030 ev.: 6.7e-18 / 2.2e-16
   expect_converges({f, kShiftedSphere, 200, 1e-8, 1e-8, 0, jde});  // 6030 ev.: 2.0e-17 / 8.6e-17
   expect_converges({f, kRosenbrock, 200, 1e-8, 1e-8, 0, jde});     // 6030 ev.: 1.2e-32 / 1.1e-27

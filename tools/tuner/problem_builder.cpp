@@ -5,6 +5,7 @@
 #include "scenario_file.hpp"
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
+#include "tuner/option_table.hpp"
 
 namespace tuner::app {
 
@@ -65,9 +66,7 @@ std::vector<double> plant_values(const ParameterList& params,
                          "' (plant: " + parameter_names(params) + ")");
       const ParameterSpec& p = params[*index];
       if (!std::isfinite(set.value) || set.value < p.lower || set.value > p.upper)
-        throw UsageError(set.where + ": " + set.key + " = " + format_number(set.value) +
-                         " is outside its range [" + format_number(p.lower) + ", " +
-                         format_number(p.upper) + "]" + (p.unit.empty() ? "" : " " + p.unit));
+        throw UsageError(set.where + ": " + out_of_range_message(p, set.value));
       values[*index] = set.value;
     }
   return values;

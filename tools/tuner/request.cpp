@@ -190,8 +190,8 @@ std::optional<std::uint64_t> Request::count(const std::string& name, std::uint64
   if (v->text.empty() || r.ec != std::errc() || r.ptr != last)
     throw UsageError(v->where + ": '" + v->text + "' is not a whole number");
   if (value < min || value > max)
-    throw UsageError(v->where + ": " + v->text + " is outside [" + std::to_string(min) + ", " +
-                     std::to_string(max) + "]");
+    throw UsageError(v->where + ": " + v->text + " is outside its range [" + std::to_string(min) +
+                     ", " + std::to_string(max) + "]");
   return value;
 }
 
