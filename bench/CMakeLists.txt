@@ -21,7 +21,7 @@ else()
 endif()
 
 add_executable(tuner_bench ${TUNER_BENCH_SOURCES})
-target_link_libraries(tuner_bench PRIVATE tuner_app benchmark::benchmark TBB::tbb)
+target_link_libraries(tuner_bench PRIVATE tuner_app tuner::control benchmark::benchmark TBB::tbb)
 if(pagmo_FOUND)
   target_link_libraries(tuner_bench PRIVATE Pagmo::pagmo)
 endif()

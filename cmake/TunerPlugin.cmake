@@ -1,6 +1,7 @@
 # tuner_add_plugin(NAME name SOURCES src...), or tuner_add_plugin(name src...): a plugin .so
 # that exports only its entry point and links the shared core library, so every interface type
-# has one typeinfo across the engine and its plugins.
+# has one typeinfo across the engine and its plugins. A plugin that uses the swarm machinery or
+# the control helpers links tuner::swarm or tuner::control too (target_link_libraries).
 #
 # The same file serves the engine's own build and, installed beside tunerConfig.cmake, a plugin
 # built out of tree against an installed engine:
@@ -46,6 +47,8 @@ static_assert(tuner::kApiVersion == @TUNER_API_VERSION@,
     VISIBILITY_INLINES_HIDDEN ON)
 
   if(DEFINED TUNER_PLUGIN_OUTPUT_DIR)
+    # Held to the warnings of the code it links (cmake/TunerWarnings.cmake).
+    tuner_warnings(${name})
     # <prefix>/lib/tuner/plugins/x.so -> <prefix>/lib/libtuner-core.so, in both trees.
     set_target_properties(${name} PROPERTIES
       LIBRARY_OUTPUT_DIRECTORY ${TUNER_PLUGIN_OUTPUT_DIR}

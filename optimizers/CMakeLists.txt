@@ -1,9 +1,2 @@
 # Every sub-folder with a CMakeLists.txt is one plugin (built with tuner_add_plugin).
-file(GLOB children LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
-  ${CMAKE_CURRENT_SOURCE_DIR}/*)
-list(SORT children)
-foreach(child IN LISTS children)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${child}/CMakeLists.txt)
-    add_subdirectory(${child})
-  endif()
-endforeach()
+tuner_add_subfolders()

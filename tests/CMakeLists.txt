@@ -7,7 +7,7 @@ get_property(TUNER_ALL_PLUGINS GLOBAL PROPERTY TUNER_PLUGINS)
 # build tree's plugins through TUNER_TEST_PLUGIN_DIR and the tuner binary through TUNER_TEST_BIN.
 function(tuner_add_gtest name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE tuner::core GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE tuner::core tuner::swarm tuner::control GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     TUNER_TEST_PLUGIN_DIR="${TUNER_PLUGIN_OUTPUT_DIR}"
@@ -28,15 +28,9 @@ function(tuner_test_plugin name folder source)
   target_link_libraries(${name} PRIVATE tuner::core)
   set_target_properties(${name} PROPERTIES PREFIX "" OUTPUT_NAME "tuner-${name}"
     CXX_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${folder})
+  tuner_warnings(${name})
   list(APPEND TEST_PLUGINS ${name})
   set(TEST_PLUGINS ${TEST_PLUGINS} PARENT_SCOPE)
 endfunction()
 
-file(GLOB children LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
-  ${CMAKE_CURRENT_SOURCE_DIR}/*)
-list(SORT children)
-foreach(child IN LISTS children)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${child}/CMakeLists.txt)
-    add_subdirectory(${child})
-  endif()
-endforeach()
+tuner_add_subfolders()

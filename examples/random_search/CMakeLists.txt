@@ -11,3 +11,4 @@ endif()
 find_package(tuner 0.1 CONFIG REQUIRED)
 
 tuner_add_plugin(NAME random-search SOURCES random_search.cpp)
+target_link_libraries(random-search PRIVATE tuner::swarm)

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "tuner/export.hpp"
 #include "tuner/optimizer.hpp"
 
 namespace tuner {
@@ -32,14 +33,17 @@ inline constexpr std::size_t kNoIteration = static_cast<std::size_t>(-1);
 // Throws RunError if `batch` is empty, its rows are not space.box.dim() wide, or a value is not
 // finite or lies outside the box. `iteration` is the one the batch is for (0: the initial
 // population).
-void check_batch(const Batch& batch, const BatchSpec& space, std::size_t iteration);
+TUNER_CORE_EXPORT void check_batch(const Batch& batch, const BatchSpec& space,
+                                   std::size_t iteration);
 
 // Throws RunError if an optimizer that had completed iteration `before` (or kNoIteration) reports
 // `now` after a tell: a value below `before`.
-void check_iteration_order(const BatchSpec& space, std::size_t before, std::size_t now);
+TUNER_CORE_EXPORT void check_iteration_order(const BatchSpec& space, std::size_t before,
+                                             std::size_t now);
 
 // Throws RunError if `asks` batches have been asked for since iteration() last changed (it was
 // `iteration`, or kNoIteration) and that reaches kMaxAsksPerIteration.
-void check_progress(const BatchSpec& space, std::size_t asks, std::size_t iteration);
+TUNER_CORE_EXPORT void check_progress(const BatchSpec& space, std::size_t asks,
+                                      std::size_t iteration);
 
 }  // namespace tuner

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "tuner/episode.hpp"
+#include "tuner/export.hpp"
 #include "tuner/scenario.hpp"
 
 namespace tuner {
@@ -38,16 +39,17 @@ struct Constraint {
 
 // Parses "METRIC<=VALUE", "METRIC>=VALUE" or "SCENARIO:METRIC<=VALUE"; `where` names the source
 // for errors (throws UsageError).
-Constraint parse_constraint(const std::string& text, const std::string& where);
+TUNER_CORE_EXPORT Constraint parse_constraint(const std::string& text, const std::string& where);
 
 // settling_time and overshoot exist only for a step reference that moves; a constraint on them
 // for every scenario skips the others.
-bool constraint_applies(const Constraint& constraint, const Scenario& scenario);
+TUNER_CORE_EXPORT bool constraint_applies(const Constraint& constraint, const Scenario& scenario);
 
 // Throws UsageError when a constraint names a scenario the run does not have, or a metric that
 // scenario does not have, or applies to no scenario at all; `where` names the source.
-void check_constraint_targets(const Constraint& constraint, std::span<const Scenario> scenarios,
-                              const std::string& where);
+TUNER_CORE_EXPORT void check_constraint_targets(const Constraint& constraint,
+                                                std::span<const Scenario> scenarios,
+                                                const std::string& where);
 
 struct ConstraintCheck {
   double value = 0.0;      // the metric (+inf for a step that never settles)
@@ -61,13 +63,14 @@ struct ConstraintCheck {
 // counts its settling time as duration * (1 + final_abs_error / |step size|): later than any
 // settling, and lower for a response that ends nearer its target, so the search still has a
 // slope to follow among responses that never settle.
-ConstraintCheck check_constraint(const Constraint& constraint, const EpisodeResult& episode,
-                                 const Scenario& scenario);
+TUNER_CORE_EXPORT ConstraintCheck check_constraint(const Constraint& constraint,
+                                                   const EpisodeResult& episode,
+                                                   const Scenario& scenario);
 
 // The total normalized violation of one episode over the constraints that apply to its
 // scenario (0 for an episode that did not stay up: its band says enough). Allocates nothing.
-double total_violation(std::span<const Constraint> constraints, const EpisodeResult& episode,
-                       const Scenario& scenario);
+TUNER_CORE_EXPORT double total_violation(std::span<const Constraint> constraints,
+                                         const EpisodeResult& episode, const Scenario& scenario);
 
 // How a candidate fared in all its scenarios.
 struct CandidateStanding {
@@ -78,6 +81,6 @@ struct CandidateStanding {
 };
 
 // The cost of a candidate under constraints: the bands above.
-double constrained_cost(const CandidateStanding& standing);
+TUNER_CORE_EXPORT double constrained_cost(const CandidateStanding& standing);
 
 }  // namespace tuner

@@ -35,6 +35,7 @@
 #include "tuner/plant.hpp"
 #include "tuner/plugin_base.hpp"
 #include "tuner/state.hpp"
+#include "tuner/export.hpp"
 
 namespace tuner {
 
@@ -45,14 +46,14 @@ struct ControllerSetup {
   double dt = 0.0;  // control period = integration step (s)
 };
 
-class Controller {
+class TUNER_CORE_EXPORT Controller {
  public:
   virtual ~Controller();
   // The voltage to apply from t to t + dt, given the measured state and the reference at t.
   virtual double update(double t, const State& s, const Reference& ref) = 0;
 };
 
-class ControllerFactory : public PluginFactory {
+class TUNER_CORE_EXPORT ControllerFactory : public PluginFactory {
  public:
   // A fresh controller for one episode; gains follow parameters() order.
   virtual std::unique_ptr<Controller> create(std::span<const double> gains,

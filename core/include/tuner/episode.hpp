@@ -7,6 +7,7 @@
 #include "tuner/metrics.hpp"
 #include "tuner/plant.hpp"
 #include "tuner/scenario.hpp"
+#include "tuner/export.hpp"
 
 namespace tuner {
 
@@ -16,7 +17,7 @@ enum class EpisodeStatus {
   failed,     // the controller threw or returned a non-finite voltage
 };
 
-const char* to_string(EpisodeStatus status);
+TUNER_CORE_EXPORT const char* to_string(EpisodeStatus status);
 
 struct EpisodeResult {
   EpisodeStatus status = EpisodeStatus::completed;
@@ -29,7 +30,7 @@ struct EpisodeResult {
 // Receives every sample of an episode: row k holds t_k, the state at t_k, the voltage applied
 // from t_k to t_{k+1} and the reference at t_k. The last row (t = end) carries the voltage the
 // controller would apply next.
-class TrajectorySink {
+class TUNER_CORE_EXPORT TrajectorySink {
  public:
   virtual ~TrajectorySink();
   virtual void record(double t, const State& s, double voltage, const Reference& ref,
@@ -38,7 +39,7 @@ class TrajectorySink {
 
 // Runs one episode. The controller runs once at the start of each step; its voltage (after the
 // plant's limit) and the disturbance are held over the step. Allocates nothing unless it fails.
-EpisodeResult run_episode(const Plant& plant, Controller& controller, const Scenario& scenario,
+TUNER_CORE_EXPORT EpisodeResult run_episode(const Plant& plant, Controller& controller, const Scenario& scenario,
                           TrajectorySink* sink = nullptr);
 
 }  // namespace tuner

@@ -13,6 +13,7 @@
 
 #include "tuner/controller.hpp"
 #include "tuner/episode.hpp"
+#include "tuner/export.hpp"
 #include "tuner/objective.hpp"
 #include "tuner/optimizer.hpp"
 #include "tuner/plant.hpp"
@@ -40,13 +41,15 @@ struct BatchResult {
 };
 
 // One episode of one candidate in one scenario; exceptions become a failed result.
-EpisodeResult evaluate_episode(const EvaluationProblem& problem, std::span<const double> gains,
-                               const ScenarioCase& scenario_case, TrajectorySink* sink = nullptr);
+TUNER_CORE_EXPORT EpisodeResult evaluate_episode(const EvaluationProblem& problem,
+                                                 std::span<const double> gains,
+                                                 const ScenarioCase& scenario_case,
+                                                 TrajectorySink* sink = nullptr);
 
 // The serial reduction shared by every backend: per-candidate costs from the episodes.
-void combine_costs(const EvaluationProblem& problem, BatchResult& result);
+TUNER_CORE_EXPORT void combine_costs(const EvaluationProblem& problem, BatchResult& result);
 
-class Evaluator {
+class TUNER_CORE_EXPORT Evaluator {
  public:
   virtual ~Evaluator();
   virtual void evaluate_batch(const EvaluationProblem& problem, const Batch& candidates,
@@ -57,6 +60,6 @@ class Evaluator {
 
 // oneTBB backend on a task arena of `threads` threads (0: all cores; at most all cores, and
 // threads() says how many it uses).
-std::unique_ptr<Evaluator> make_tbb_evaluator(int threads);
+TUNER_CORE_EXPORT std::unique_ptr<Evaluator> make_tbb_evaluator(int threads);
 
 }  // namespace tuner

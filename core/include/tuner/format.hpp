@@ -4,23 +4,26 @@
 #include <string_view>
 #include <vector>
 
+#include "tuner/export.hpp"
+
 namespace tuner {
 
 // Shortest text that reads back as the same double ("0.1", "1e-06", "nan", "inf").
-std::string format_number(double value);
+TUNER_CORE_EXPORT std::string format_number(double value);
 
 // Full precision for data files (17 significant digits).
-std::string format_exact(double value);
+TUNER_CORE_EXPORT std::string format_exact(double value);
 
 // Parses a whole string as a finite double; throws UsageError "<where>: '<text>' is not a
 // number" (or "is not finite") otherwise.
-double parse_number(std::string_view text, const std::string& where);
+TUNER_CORE_EXPORT double parse_number(std::string_view text, const std::string& where);
 
 // Comma-separated finite numbers ("1,-2.5,3e-1"); empty items are refused.
-std::vector<double> parse_number_list(std::string_view text, const std::string& where);
+TUNER_CORE_EXPORT std::vector<double> parse_number_list(std::string_view text,
+                                                        const std::string& where);
 
 // Splits "key=value" (throws UsageError if there is no '=' or the key is empty).
-std::pair<std::string, std::string> split_assignment(std::string_view text,
-                                                     const std::string& where);
+TUNER_CORE_EXPORT std::pair<std::string, std::string> split_assignment(std::string_view text,
+                                                                       const std::string& where);
 
 }  // namespace tuner

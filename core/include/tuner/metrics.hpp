@@ -2,6 +2,7 @@
 // Metrics of an episode (docs/scenarios.md), accumulated sample by sample without allocating.
 #include <cstddef>
 #include <optional>
+#include "tuner/export.hpp"
 
 namespace tuner {
 
@@ -25,7 +26,7 @@ struct EpisodeMetrics {
 
 // Errors are integrated with the trapezoidal rule over the samples t_k; the voltage, held over
 // each step, exactly (Va_k^2 dt per step).
-class MetricsAccumulator {
+class TUNER_CORE_EXPORT MetricsAccumulator {
  public:
   // For a step reference: its final value and its size (final minus initial x_d), which set the
   // settling band and the overshoot; nullopt for references that are no step.

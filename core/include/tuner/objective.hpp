@@ -7,6 +7,7 @@
 
 #include "tuner/constraint.hpp"
 #include "tuner/episode.hpp"
+#include "tuner/export.hpp"
 
 namespace tuner {
 
@@ -18,7 +19,7 @@ inline constexpr double kFailedCost = 1e10;
 
 enum class Aggregate { mean, max };
 
-struct Objective {
+struct TUNER_CORE_EXPORT Objective {
   // Weighted sum of metrics; the default is the paper's cost, ISE alone.
   std::vector<std::pair<std::string, double>> weights{{"ise", 1.0}};
   Aggregate aggregate = Aggregate::mean;
@@ -32,16 +33,16 @@ struct Objective {
 };
 
 // The metric names a weighted cost may use.
-const std::vector<std::string>& cost_metric_names();
+TUNER_CORE_EXPORT const std::vector<std::string>& cost_metric_names();
 
 // The value of a named metric (throws UsageError for an unknown name).
-double metric_value(const EpisodeMetrics& metrics, const std::string& name);
+TUNER_CORE_EXPORT double metric_value(const EpisodeMetrics& metrics, const std::string& name);
 
 // Parses "ise", "iae", "itae" or a weighted sum "ise+0.1*control_effort"; `where` names the
 // source for errors.
-std::vector<std::pair<std::string, double>> parse_cost(const std::string& text,
-                                                       const std::string& where);
+TUNER_CORE_EXPORT std::vector<std::pair<std::string, double>> parse_cost(const std::string& text,
+                                                                         const std::string& where);
 
-Aggregate parse_aggregate(const std::string& text, const std::string& where);
+TUNER_CORE_EXPORT Aggregate parse_aggregate(const std::string& text, const std::string& where);
 
 }  // namespace tuner

@@ -37,6 +37,7 @@
 #include <span>
 #include <vector>
 
+#include "tuner/export.hpp"
 #include "tuner/plugin_base.hpp"
 
 namespace tuner {
@@ -86,7 +87,7 @@ struct OptimizerSetup {
   Batch initial;
 };
 
-class Optimizer {
+class TUNER_CORE_EXPORT Optimizer {
  public:
   virtual ~Optimizer();
   // The candidates to evaluate next, inside the box. Called only while !finished().
@@ -104,7 +105,7 @@ class Optimizer {
   virtual std::size_t total_iterations() const = 0;
 };
 
-class OptimizerFactory : public PluginFactory {
+class TUNER_CORE_EXPORT OptimizerFactory : public PluginFactory {
  public:
   // parameters(): the optimizer's options, with default values; lower/upper is the range it
   // accepts.

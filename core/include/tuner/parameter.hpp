@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "tuner/export.hpp"
+
 namespace tuner {
 
 // How an optimizer searches a tuned parameter. A log parameter (its box must be positive) is
@@ -14,7 +16,7 @@ namespace tuner {
 // natural units. For plant parameters and optimizer options the scale is informative only.
 enum class ParameterScale { linear, log };
 
-const char* to_string(ParameterScale scale);
+TUNER_CORE_EXPORT const char* to_string(ParameterScale scale);
 
 struct ParameterSpec {
   std::string name;
@@ -31,20 +33,21 @@ struct ParameterSpec {
 using ParameterList = std::vector<ParameterSpec>;
 
 // Index of the parameter called `name`, or nullopt.
-std::optional<std::size_t> find_parameter(const ParameterList& params, const std::string& name);
+TUNER_CORE_EXPORT std::optional<std::size_t> find_parameter(const ParameterList& params,
+                                                            const std::string& name);
 
 // "a, b, c": the names, for error messages that list what exists.
-std::string parameter_names(const ParameterList& params);
+TUNER_CORE_EXPORT std::string parameter_names(const ParameterList& params);
 
 // The default values, in declaration order.
-std::vector<double> default_values(const ParameterList& params);
+TUNER_CORE_EXPORT std::vector<double> default_values(const ParameterList& params);
 
 // Throws UsageError naming `where` if values.size() differs or a value is not finite.
-void check_values(const ParameterList& params, std::span<const double> values,
-                  const std::string& where);
+TUNER_CORE_EXPORT void check_values(const ParameterList& params, std::span<const double> values,
+                                    const std::string& where);
 
 // Throws UsageError if a value lies outside [lower, upper] (used for plant parameters).
-void check_in_range(const ParameterList& params, std::span<const double> values,
-                    const std::string& where);
+TUNER_CORE_EXPORT void check_in_range(const ParameterList& params, std::span<const double> values,
+                                      const std::string& where);
 
 }  // namespace tuner

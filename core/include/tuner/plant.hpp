@@ -27,6 +27,7 @@
 
 #include "tuner/plugin_base.hpp"
 #include "tuner/state.hpp"
+#include "tuner/export.hpp"
 
 namespace tuner {
 
@@ -36,7 +37,7 @@ struct PlantInput {
   double force = 0.0;    // N, horizontal disturbance on the body
 };
 
-class Plant {
+class TUNER_CORE_EXPORT Plant {
  public:
   virtual ~Plant();
 
@@ -80,7 +81,7 @@ State rk4_step(const Derivative& derivative, const State& s, const PlantInput& i
   return next;
 }
 
-class PlantFactory : public PluginFactory {
+class TUNER_CORE_EXPORT PlantFactory : public PluginFactory {
  public:
   // A plant with the given parameter values (in parameters() order, already range-checked).
   virtual std::unique_ptr<Plant> create(std::span<const double> values) const = 0;

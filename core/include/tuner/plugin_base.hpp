@@ -2,6 +2,7 @@
 // The common base of every factory a plugin hands to the engine.
 #include <string>
 
+#include "tuner/export.hpp"
 #include "tuner/parameter.hpp"
 
 namespace tuner {
@@ -11,7 +12,7 @@ namespace tuner {
 // after the objects it made, on any thread. The engine may
 // make several factories from one plugin (one per `tuner plugins` listing, one per run): keep
 // no state in a factory that one of them would need to see from another.
-class PluginFactory {
+class TUNER_CORE_EXPORT PluginFactory {
  public:
   virtual ~PluginFactory();
   // Parameters in their fixed order: a gain vector or a value vector follows this order. Called

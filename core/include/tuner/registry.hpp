@@ -24,13 +24,14 @@
 #include <vector>
 
 #include "tuner/controller.hpp"
+#include "tuner/export.hpp"
 #include "tuner/optimizer.hpp"
 #include "tuner/plant.hpp"
 #include "tuner/plugin.hpp"
 
 namespace tuner {
 
-const char* to_string(PluginKind kind);
+TUNER_CORE_EXPORT const char* to_string(PluginKind kind);
 
 struct PluginInfo {
   std::filesystem::path path;
@@ -42,7 +43,7 @@ struct PluginInfo {
 };
 
 // One loaded shared object and its descriptor. Copies share the library.
-class LoadedPlugin {
+class TUNER_CORE_EXPORT LoadedPlugin {
  public:
   // Loads `path` and checks its descriptor; throws RunError naming the file and the reason
   // (not a shared object, no entry point, another API version, an unknown kind).
@@ -58,7 +59,7 @@ class LoadedPlugin {
   const tuner_plugin_descriptor* descriptor_ = nullptr;  // in a library that stays loaded
 };
 
-class PluginRegistry {
+class TUNER_CORE_EXPORT PluginRegistry {
  public:
   explicit PluginRegistry(std::vector<std::filesystem::path> folders);
 
@@ -85,7 +86,7 @@ class PluginRegistry {
 };
 
 // A plant made by a factory (RunError if it makes none), shared read-only by the episodes.
-std::shared_ptr<const Plant> make_plant(const std::shared_ptr<const PlantFactory>& factory,
-                                        std::span<const double> values);
+TUNER_CORE_EXPORT std::shared_ptr<const Plant> make_plant(
+    const std::shared_ptr<const PlantFactory>& factory, std::span<const double> values);
 
 }  // namespace tuner

@@ -6,12 +6,13 @@
 #include <vector>
 
 #include "tuner/state.hpp"
+#include "tuner/export.hpp"
 
 namespace tuner {
 
 // x_d(t). A step holds `amplitude` from `start` on (x_d_dot = 0: the jump itself is not
 // differentiated); a sine is amplitude*sin(omega*t + phase) + offset.
-struct ReferenceProfile {
+struct TUNER_CORE_EXPORT ReferenceProfile {
   enum class Kind { step, sine };
   Kind kind = Kind::step;
   double amplitude = 1.0;  // m
@@ -25,9 +26,9 @@ struct ReferenceProfile {
 
 // For a step: its size as the robot sees it, from x_d before the step (or the start, x = 0, when
 // the step is at t = 0) to its final value; nullopt for a sine.
-std::optional<double> step_size(const ReferenceProfile& reference);
+TUNER_CORE_EXPORT std::optional<double> step_size(const ReferenceProfile& reference);
 
-struct Scenario {
+struct TUNER_CORE_EXPORT Scenario {
   std::string name;
   std::string source = "built-in";  // where it came from, for error messages
   ReferenceProfile reference;
@@ -44,12 +45,12 @@ struct Scenario {
 };
 
 // The three scenarios of the paper (docs/scenarios.md): step, sine, disturbance.
-const std::vector<Scenario>& builtin_scenarios();
+TUNER_CORE_EXPORT const std::vector<Scenario>& builtin_scenarios();
 
 // A built-in scenario by name; throws UsageError listing the names that exist.
-Scenario builtin_scenario(const std::string& name);
+TUNER_CORE_EXPORT Scenario builtin_scenario(const std::string& name);
 
 // Throws UsageError naming `where` if a field is out of range (dt, duration, fall angle...).
-void validate(const Scenario& scenario, const std::string& where);
+TUNER_CORE_EXPORT void validate(const Scenario& scenario, const std::string& where);
 
 }  // namespace tuner

@@ -9,12 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "tuner/export.hpp"
 #include "tuner/optimizer.hpp"
 #include "tuner/parameter.hpp"
 
 namespace tuner {
 
-class SearchSpace {
+class TUNER_CORE_EXPORT SearchSpace {
  public:
   SearchSpace() = default;
   // `natural` is the box in natural units, one scale per dimension. Throws UsageError naming

@@ -16,6 +16,7 @@
 #include <span>
 #include <string>
 
+#include "tuner/control_export.hpp"
 #include "tuner/parameter.hpp"
 #include "tuner/state.hpp"
 
@@ -32,7 +33,7 @@ struct SlidingLoopGains {
   double l2 = 0.0;      // 1/s
 };
 
-struct IntegralSlidingModeOptions {
+struct TUNER_CONTROL_EXPORT IntegralSlidingModeOptions {
   std::array<SlidingLoopGains, kLoopCount> loops{};
   double phi = 0.05;  // boundary layer of sat(s/phi), > 0
   double dt = 1e-3;   // s: the control period, > 0
@@ -62,7 +63,7 @@ struct SlidingLoopTerms {
 using SlidingTerms = std::array<SlidingLoopTerms, kLoopCount>;
 
 // sat(v) = clamp(v, -1, 1).
-double saturate(double v);
+TUNER_CONTROL_EXPORT double saturate(double v);
 
 // The tracking errors of one loop: {e_q, e_q_dot, q_d_ddot}.
 struct LoopError {
@@ -70,15 +71,16 @@ struct LoopError {
   double error_rate = 0.0;
   double desired_acceleration = 0.0;
 };
-LoopError loop_error(std::size_t loop, const State& s, const Reference& ref);
+TUNER_CONTROL_EXPORT LoopError loop_error(std::size_t loop, const State& s, const Reference& ref);
 
 // The continuous-time law for one loop given its integral term z: every field of the terms.
 // Does not check b (the caller does).
-SlidingLoopTerms sliding_loop_terms(const SlidingLoopGains& gains, double phi, const LoopError& e,
-                                    double z, double drift, double input_gain);
+TUNER_CONTROL_EXPORT SlidingLoopTerms sliding_loop_terms(const SlidingLoopGains& gains, double phi,
+                                                         const LoopError& e, double z, double drift,
+                                                         double input_gain);
 
 // z_q_dot = -lambda e_dot + l1 e + l2 e_dot.
-double integral_term_rate(const SlidingLoopGains& gains, const LoopError& e);
+TUNER_CONTROL_EXPORT double integral_term_rate(const SlidingLoopGains& gains, const LoopError& e);
 
 // The discrete-time law: holds z_q between control steps.
 //
@@ -86,7 +88,7 @@ double integral_term_rate(const SlidingLoopGains& gains, const LoopError& e);
 // integral from t_{k-1} to t_k is the change of e between the two samples), the l1 e term by
 // forward Euler (e held from t_{k-1}, as the voltage is). So z_k = z_{k-1} + (l2 - lambda)
 // (e_k - e_{k-1}) + dt l1 e_{k-1}, and lambda cancels out of s exactly, as in continuous time.
-class IntegralSlidingMode {
+class TUNER_CONTROL_EXPORT IntegralSlidingMode {
  public:
   // Throws UsageError if the options are not valid.
   explicit IntegralSlidingMode(const IntegralSlidingModeOptions& options);
@@ -117,11 +119,12 @@ class IntegralSlidingMode {
 
 // The nine tunable values shared by ismc and mismc, in this order: lambda_x, lambda_theta, k_x,
 // k_theta, l1_x, l2_x, l1_theta, l2_theta, phi. Defaults and signed search boxes in the .cpp.
-ParameterList sliding_mode_parameters();
+TUNER_CONTROL_EXPORT ParameterList sliding_mode_parameters();
 inline constexpr std::size_t kSlidingModeParameterCount = 9;
 
 // Options from the first kSlidingModeParameterCount values (in sliding_mode_parameters() order).
 // Throws UsageError if there are too few values or the options are not valid.
-IntegralSlidingModeOptions sliding_mode_options(std::span<const double> values, double dt);
+TUNER_CONTROL_EXPORT IntegralSlidingModeOptions sliding_mode_options(std::span<const double> values,
+                                                                     double dt);
 
 }  // namespace tuner

@@ -9,6 +9,7 @@
 
 #include "tuner/batch_check.hpp"
 #include "tuner/evaluator.hpp"
+#include "tuner/export.hpp"
 #include "tuner/optimizer.hpp"
 
 namespace tuner {
@@ -34,7 +35,7 @@ struct HistoryEntry {
 // failed: every episode of the run failed (a plugin fault, not a fall), so the best gains are no
 // result; failures[0] says why. A run stopped by `stop` is interrupted whatever its episodes did.
 enum class TuningStatus { completed, interrupted, failed };
-const char* to_string(TuningStatus status);
+TUNER_CORE_EXPORT const char* to_string(TuningStatus status);
 
 struct TuningResult {
   TuningStatus status = TuningStatus::completed;
@@ -67,9 +68,11 @@ struct TuningCallbacks {
 // (batch_check.hpp): a RunError naming the optimizer ends the run otherwise, as it does when the
 // optimizer finishes without a single candidate evaluated. A problem with no scenario, or a budget
 // below the optimizer's first batch, is a UsageError. What the optimizer throws propagates.
-TuningResult tune(Optimizer& optimizer, const BatchSpec& space, Evaluator& evaluator,
-                  const EvaluationProblem& problem, const TuningBudget& budget,
-                  const TuningCallbacks& callbacks = {}, const std::atomic<bool>* stop = nullptr,
-                  const TuningResult* resume = nullptr);
+TUNER_CORE_EXPORT TuningResult tune(Optimizer& optimizer, const BatchSpec& space,
+                                    Evaluator& evaluator, const EvaluationProblem& problem,
+                                    const TuningBudget& budget,
+                                    const TuningCallbacks& callbacks = {},
+                                    const std::atomic<bool>* stop = nullptr,
+                                    const TuningResult* resume = nullptr);
 
 }  // namespace tuner

@@ -5,13 +5,15 @@
 #include <span>
 #include <vector>
 
+#include "tuner/swarm/export.hpp"
+
 namespace tuner::swarm {
 
 // The cost an optimizer works with: a non-finite cost (never expected, but a NaN would poison
 // every comparison) ranks worst.
-double comparable_cost(double cost);
+TUNER_SWARM_EXPORT double comparable_cost(double cost);
 
-class BestSoFar {
+class TUNER_SWARM_EXPORT BestSoFar {
  public:
   // Records (position, cost) if the cost is strictly lower than the best so far; returns whether
   // it did.

@@ -8,29 +8,32 @@
 #include <string_view>
 
 #include "tuner/optimizer.hpp"
+#include "tuner/swarm/export.hpp"
 #include "tuner/swarm/random.hpp"
 
 namespace tuner::swarm {
 
 // Throws UsageError naming `optimizer` unless the box has at least one dimension, lower and
 // upper of the same size, finite bounds and lower <= upper everywhere.
-void check_box(const Box& box, std::string_view optimizer);
+TUNER_SWARM_EXPORT void check_box(const Box& box, std::string_view optimizer);
 
 // upper - lower, per dimension.
-double width(const Box& box, std::size_t dimension);
+TUNER_SWARM_EXPORT double width(const Box& box, std::size_t dimension);
 
 // Every component uniform in [lower, upper).
-void sample_uniform(const Box& box, Rng& rng, std::span<double> position);
+TUNER_SWARM_EXPORT void sample_uniform(const Box& box, Rng& rng, std::span<double> position);
 
 // The first population of a population-based optimizer: row i < initial.size() is initial's row
 // i (the warm start of OptimizerSetup), every later row uniform in the box, drawn in row order.
 // `population` keeps its size; initial must have at most as many rows, of the box's dimension.
-void initial_population(const Box& box, const Batch& initial, Rng& rng, Batch& population);
+TUNER_SWARM_EXPORT void initial_population(const Box& box, const Batch& initial, Rng& rng,
+                                           Batch& population);
 
 // Clamps `position` into the box. Returns true if any component was clamped.
-bool clamp_to_box(const Box& box, std::span<double> position);
+TUNER_SWARM_EXPORT bool clamp_to_box(const Box& box, std::span<double> position);
 
 // Clamps `position` into the box and zeroes each velocity component whose position hit a bound.
-void clamp_to_box(const Box& box, std::span<double> position, std::span<double> velocity);
+TUNER_SWARM_EXPORT void clamp_to_box(const Box& box, std::span<double> position,
+                                     std::span<double> velocity);
 
 }  // namespace tuner::swarm

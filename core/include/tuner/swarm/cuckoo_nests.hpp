@@ -15,11 +15,12 @@
 
 #include "tuner/optimizer.hpp"
 #include "tuner/swarm/best.hpp"
+#include "tuner/swarm/export.hpp"
 #include "tuner/swarm/random.hpp"
 
 namespace tuner::swarm {
 
-class CuckooNests : public Optimizer {
+class TUNER_SWARM_EXPORT CuckooNests : public Optimizer {
  public:
   // setup must have passed check_setup(); discovery_rate is pa in [0, 1].
   CuckooNests(const OptimizerSetup& setup, double discovery_rate);

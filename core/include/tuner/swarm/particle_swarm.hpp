@@ -16,6 +16,7 @@
 
 #include "tuner/optimizer.hpp"
 #include "tuner/swarm/best.hpp"
+#include "tuner/swarm/export.hpp"
 #include "tuner/swarm/random.hpp"
 
 namespace tuner::swarm {
@@ -36,7 +37,7 @@ struct ParticleSwarmSettings {
   double velocity_limit_fraction = 0.0;
 };
 
-class ParticleSwarm : public Optimizer {
+class TUNER_SWARM_EXPORT ParticleSwarm : public Optimizer {
  public:
   // setup must have passed check_setup().
   ParticleSwarm(const OptimizerSetup& setup, const ParticleSwarmSettings& settings);

@@ -8,9 +8,11 @@
 #include <cstdint>
 #include <vector>
 
+#include "tuner/swarm/export.hpp"
+
 namespace tuner::swarm {
 
-class Rng {
+class TUNER_SWARM_EXPORT Rng {
  public:
   explicit Rng(std::uint64_t seed);
 
