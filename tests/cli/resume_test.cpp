@@ -115,6 +115,11 @@ TEST(Interrupt, SigintFinishesTheBatchWritesAnInterruptedReportAndResumesToTheSa
   ASSERT_TRUE(wait_for_first_iteration(dir, "ck.json"));
   ::kill(pid, SIGINT);
   ASSERT_EQ(wait_status(pid), 130) << dir.read("stderr.txt");
+  // One line says how to go on, with the exact command (the resume below runs it).
+  const std::string hint = "tuner: interrupted; the checkpoint is kept, go on with: ";
+  const std::string err = dir.read("stderr.txt");
+  ASSERT_NE(err.find(hint + "tuner --resume ck.json\n"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   const json part = dir.json("part.json");
   EXPECT_EQ(part["status"], "interrupted");
   EXPECT_EQ(part["stop_reason"], "signal");
@@ -137,6 +142,22 @@ TEST(Interrupt, SigtermExits143WithAnInterruptedReport) {
   ::kill(pid, SIGTERM);
   ASSERT_EQ(wait_status(pid), 143);
   EXPECT_EQ(dir.json("part.json")["status"], "interrupted");
+  EXPECT_NE(dir.read("stderr.txt").find("go on with: tuner --resume ck.json\n"), std::string::npos)
+      << dir.read("stderr.txt");
+}
+
+TEST(Interrupt, TheResumeHintQuotesACheckpointPathForTheShell) {
+  const TunerFolder dir;
+  const pid_t pid = start_tuner(dir, kLongRun + " --checkpoint \"it's here.json\" --report p.json");
+  ASSERT_TRUE(wait_for_first_iteration(dir, "it's here.json"));
+  ::kill(pid, SIGINT);
+  ASSERT_EQ(wait_status(pid), 130);
+  const std::string err = dir.read("stderr.txt");
+  const std::string command = "tuner --resume 'it'\\''s here.json'";
+  ASSERT_NE(err.find("go on with: " + command + "\n"), std::string::npos) << err;
+  // The command as printed, run by a shell, finds the checkpoint and goes on to the end.
+  const auto resumed = dir.run(command.substr(std::string("tuner ").size()) + " --report r.json");
+  EXPECT_EQ(resumed.status, 0) << resumed.err;
 }
 
 TEST(Interrupt, SecondSignalStopsAtOnceWithoutTouchingTheReportOrTheCheckpoint) {

@@ -10,11 +10,13 @@
 #include "commands.hpp"
 #include "common_options.hpp"
 #include "gain_layout.hpp"
+#include "input_file.hpp"
 #include "progress_line.hpp"
 #include "report.hpp"
 #include "run_warnings.hpp"
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
+#include "tuner/option_table.hpp"
 #include "tuner/tuning.hpp"
 #include "tuner/version.hpp"
 #include "warm_start.hpp"
@@ -164,9 +166,7 @@ std::vector<double> optimizer_options(const ParameterList& params,
       throw UsageError(n.where + ": optimizer '" + optimizer + "' has no option '" + n.name +
                        "' (it has: " + (params.empty() ? "none" : parameter_names(params)) + ")");
     if (n.value < params[*i].lower || n.value > params[*i].upper)
-      throw UsageError(n.where + ": " + n.name + " = " + format_number(n.value) + " is outside [" +
-                       format_number(params[*i].lower) + ", " + format_number(params[*i].upper) +
-                       "]");
+      throw UsageError(n.where + ": " + out_of_range_message(params[*i], n.value));
     values[*i] = n.value;
   }
   return values;
@@ -258,6 +258,395 @@ std::string best_gains_warning(const std::vector<ScenarioCase>& cases,
   return line;
 }
 
+// "phi=1, k=2": gains with their names, for messages.
+std::string gains_text(const ParameterList& params, std::span<const double> values) {
+  std::string text;
+  for (std::size_t i = 0; i < params.size(); ++i)
+    text += (i ? ", " : "") + params[i].name + "=" + format_number(values[i]);
+  return text;
+}
+
+// The command that goes on with a kept checkpoint, its path quoted for a POSIX shell when it
+// holds anything but plain characters.
+std::string resume_command(const std::string& checkpoint_path) {
+  const bool plain =
+      !checkpoint_path.empty() &&
+      checkpoint_path.find_first_not_of(
+          "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._/-+=:,@") ==
+          std::string::npos;
+  if (plain) return "tuner --resume " + checkpoint_path;
+  std::string quoted = "'";
+  for (char c : checkpoint_path) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return "tuner --resume " + quoted + "'";
+}
+
+// --config FILE: a config file, or a tune report, whose "config" (the run as it was resolved:
+// docs/report.md) is then read as one. Anything else that tuner writes is refused by name.
+void load_config_or_report(Request& request, const std::string& path) {
+  const std::string file = "config file '" + path + "'";
+  const json doc = parse_input_json(read_input_file(path, file), file);
+  const bool is_output = doc.is_object() && doc.contains("schema_version") &&
+                         doc.contains("command") && doc["command"].is_string();
+  if (!is_output) return request.load_config(doc, file);
+  const std::string command = doc["command"].get<std::string>();
+  if (command != "tune")
+    throw UsageError(file + ": a '" + command +
+                     "' summary, not a config file or a tune report (its run cannot be tuned)");
+  if (!doc.contains("config") || !doc["config"].is_object())
+    throw UsageError(file + ": a tune report without a \"config\" object");
+  request.load_config(doc["config"], "report '" + path + "': config");
+}
+
+// ---- The steps of a run: parse -> problem -> plan -> tune -> best -> report ----
+
+// Step parse: the command line, over a config file, a report's configuration or a checkpoint's.
+// Returns the checkpoint a --resume names.
+std::optional<Checkpoint> load_configuration(Request& request) {
+  request.take_command_line();
+  if (const auto resume = request.scalar("resume")) {
+    if (request.scalar("config"))
+      throw UsageError(resume->where + ": cannot be combined with --config (the checkpoint " +
+                       "holds the configuration)");
+    Checkpoint checkpoint = read_checkpoint(resume->text);
+    // The run's configuration, with its plugin folders (absolute: found from any working
+    // folder) unless --plugin-dir names others; a time limit bounds one session, not the search,
+    // so a resumed run has none unless given again.
+    json config = checkpoint.identity.at("config");
+    config.erase("time-limit");
+    request.load_config(config, checkpoint.source);
+    request.take_command_line();  // a changed setting is then refused by check_same_run
+    return checkpoint;
+  }
+  if (const auto config = request.scalar("config")) {
+    load_config_or_report(request, config->text);
+    request.take_command_line();  // the command line wins over the file
+  }
+  return std::nullopt;
+}
+
+// Step problem: the plugins, the episodes, the gains searched and the constraints, checked.
+struct TuneProblem {
+  Problem problem;
+  std::shared_ptr<const OptimizerFactory> optimizer_factory;
+  ParameterList controller_params;
+  GainLayout layout;
+  std::vector<Scenario> scenarios;
+};
+
+TuneProblem build_tune_problem(const PluginRegistry& registry, const TuneSetup& s) {
+  Problem problem = build_problem(registry, s.spec);
+  auto optimizer_factory = registry.optimizer(s.optimizer_name);
+  ParameterList controller_params = problem.controller_factory->parameters();
+  const std::string controller = "controller '" + s.spec.controller + "'";
+  check_declared_scales(controller_params, controller);
+  GainLayout layout(with_scales(controller_params, s.scales, s.bounds), s.bounds, s.fixed,
+                    controller);
+  std::vector<Scenario> scenarios;
+  for (const ScenarioCase& c : problem.evaluation.cases) scenarios.push_back(c.scenario);
+  for (std::size_t i = 0; i < s.spec.objective.constraints.size(); ++i)
+    check_constraint_targets(s.spec.objective.constraints[i], scenarios, s.constraint_sources[i]);
+  return {std::move(problem), std::move(optimizer_factory), std::move(controller_params),
+          std::move(layout), std::move(scenarios)};
+}
+
+// The problem with the controller's full parameter vector (the search sees only the free ones).
+EvaluationProblem full_problem(const Problem& problem) {
+  EvaluationProblem full = problem.evaluation;
+  full.controller = problem.controller_factory;
+  return full;
+}
+
+// Refuses (UsageError) gains that the controller refuses or that fail their episode: the
+// defaults with the --fix values (the fixed ones are in every candidate, the defaults are the
+// first when the warm start holds them), one episode in the first scenario. A run from them
+// would fail every episode, or start from a candidate that cannot be simulated.
+// The episode is outside the search: it draws no random number and is in no count.
+void preflight_fixed_gains(const TuneProblem& p, const TuneSetup& s, bool defaults_start) {
+  if (!defaults_start && s.fixed.empty()) return;
+  std::vector<double> gains = default_values(p.controller_params);
+  std::string where = "the defaults of controller '" + s.spec.controller + "'";
+  for (const FixSetting& f : s.fixed) {
+    gains[*find_parameter(p.controller_params, f.name)] = f.value;
+    where += std::string(&f == &s.fixed.front() ? " with " : ", ") + f.where;
+  }
+  const EpisodeResult e =
+      evaluate_episode(full_problem(p.problem), gains, p.problem.evaluation.cases.front());
+  if (e.status != EpisodeStatus::failed) return;
+  throw UsageError(where + ": the gains " + gains_text(p.controller_params, gains) +
+                   " fail their episode in scenario '" +
+                   p.problem.evaluation.cases.front().scenario.name + "': " + e.message);
+}
+
+// Step plan: the optimizer's setup (options, population, starting batch, iterations), the
+// evaluation counts and the configuration the report and a checkpoint record.
+struct TunePlan {
+  OptimizerSetup setup;
+  ParameterList option_params;
+  std::vector<StartRow> start_rows;  // the defaults (unless skipped) and the user's
+  bool defaults_start = false;       // the defaults are the first of them
+  std::vector<std::string> warnings;
+  std::size_t planned_evaluations = 0;
+  json config;
+};
+
+TunePlan plan_run(TuneProblem& p, const TuneSetup& s) {
+  TunePlan plan;
+  const OptimizerFactory& factory = *p.optimizer_factory;
+  plan.option_params = factory.parameters();
+  OptimizerSetup& setup = plan.setup;
+  setup.box = p.layout.box();
+  setup.options = optimizer_options(plan.option_params, s.options, s.optimizer_name);
+  setup.seed = s.seed;
+  setup.population = s.population ? *s.population : factory.default_population();
+  const std::vector<StartRow> user_rows =
+      user_start_rows(s.initial, s.initial_from, p.layout, s.spec.controller);
+  if (s.warm_start) {
+    std::string skipped;
+    if (auto defaults = default_start_row(p.layout, skipped)) {
+      plan.start_rows.push_back(std::move(*defaults));
+      plan.defaults_start = true;
+    } else
+      plan.warnings.push_back(skipped);
+  }
+  plan.start_rows.insert(plan.start_rows.end(), user_rows.begin(), user_rows.end());
+  setup.initial = start_batch(plan.start_rows, p.layout, setup.population);
+  // After start_batch: the restricted factory holds a copy of the layout and its pinned rows.
+  p.problem.evaluation.controller = restrict_to_free(p.problem.controller_factory, p.layout);
+  const std::size_t init = factory.initial_evaluations(setup.population);
+  const std::size_t per_iteration = factory.evaluations_per_iteration(setup.population);
+  const auto below = [&](const char* what, std::size_t needed) {
+    return UsageError("--max-evaluations: " + std::to_string(*s.max_evaluations) + " is below " +
+                      what + s.optimizer_name + " with population " +
+                      std::to_string(setup.population) + " (" + std::to_string(needed) +
+                      " evaluations)");
+  };
+  if (s.iterations) {
+    if (s.max_evaluations && *s.max_evaluations < init) throw below("the first batch of ", init);
+    setup.iterations = *s.iterations;
+  } else if (s.max_evaluations) {
+    // The budget alone sets T, so the schedules that depend on t/T run their whole course.
+    if (*s.max_evaluations < init + per_iteration)
+      throw below("one iteration of ", init + per_iteration);
+    setup.iterations = (*s.max_evaluations - init) / per_iteration;
+  } else {
+    setup.iterations = factory.default_iterations();
+  }
+  plan.planned_evaluations = std::min<std::size_t>(
+      init + setup.iterations * per_iteration, s.max_evaluations ? *s.max_evaluations : SIZE_MAX);
+  plan.config = config_json(s, p.controller_params, p.layout, plan.option_params, setup.options,
+                            setup.population, setup.iterations, user_rows);
+  return plan;
+}
+
+// The plugins of the run, as the report and a checkpoint name them.
+json run_plugins_json(const PluginRegistry& registry, const TuneSetup& s) {
+  json plugins = json::array();
+  for (const auto& p : registry.plugins())
+    if ((p.info().kind == PluginKind::plant && p.info().name == s.spec.plant) ||
+        (p.info().kind == PluginKind::controller && p.info().name == s.spec.controller) ||
+        (p.info().kind == PluginKind::optimizer && p.info().name == s.optimizer_name))
+      plugins.push_back(plugin_json(p.info()));
+  return plugins;
+}
+
+// Integration steps of one candidate that stays up in every scenario.
+std::size_t full_candidate_steps(const std::vector<ScenarioCase>& cases) {
+  std::size_t steps = 0;
+  for (const ScenarioCase& c : cases) steps += c.scenario.steps();
+  return steps;
+}
+
+// Step tune: the search, with the progress line, the checkpoint and the caller's hooks.
+struct SearchRun {
+  TuningResult result;
+  int threads = 0;
+  std::string backend;
+};
+
+SearchRun run_search(TuneProblem& p, const TunePlan& plan, Optimizer& optimizer, const TuneSetup& s,
+                     const json& run, const std::optional<Checkpoint>& checkpoint,
+                     const TuneHooks& hooks) {
+  BatchSpec space{s.optimizer_name, plan.setup.box, {}};
+  for (std::size_t i : p.layout.free_indices()) space.names.push_back(p.controller_params[i].name);
+  std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(s.threads);
+  if (s.threads > evaluator->threads())
+    std::cerr << "tuner: warning: --threads " << s.threads << " is more than the "
+              << evaluator->threads() << " cores this run may use; it uses " << evaluator->threads()
+              << "\n";
+  TuningBudget budget;
+  budget.max_evaluations = s.max_evaluations.value_or(0);
+  budget.target_cost = s.target_cost;
+  budget.time_limit_s = s.time_limit;
+
+  std::optional<CheckpointWriter> checkpoint_writer;
+  if (checkpoint) {
+    check_same_run(*checkpoint, run);
+    replay(optimizer, *checkpoint);
+  }
+  if (!s.checkpoint_path.empty())
+    checkpoint_writer.emplace(s.checkpoint_path, run, checkpoint ? &*checkpoint : nullptr);
+  TuningCallbacks callbacks;
+  callbacks.on_batch = [&](const Batch& b, std::span<const double> costs) {
+    if (checkpoint_writer) checkpoint_writer->record(b, costs);
+    if (hooks.on_batch) hooks.on_batch();
+  };
+  const TuningResult* resumed_state =
+      checkpoint && !checkpoint->state.history.empty() ? &checkpoint->state : nullptr;
+  ProgressLine progress(s.quiet, plan.setup.iterations, plan.planned_evaluations,
+                        p.problem.evaluation.cases.size(),
+                        full_candidate_steps(p.problem.evaluation.cases));
+  callbacks.on_iteration = [&](const HistoryEntry& h, const TuningResult& state) {
+    progress.update(h, state.steps);
+    if (checkpoint_writer) checkpoint_writer->write(state);
+    if (hooks.on_iteration) hooks.on_iteration(history_entry_json(h));
+  };
+  SearchRun out;
+  out.result = tune(optimizer, space, *evaluator, p.problem.evaluation, budget, callbacks,
+                    hooks.stop, resumed_state);
+  progress.finish();
+  out.threads = evaluator->threads();
+  out.backend = evaluator->backend();
+  return out;
+}
+
+// Step best: the best candidate again, per scenario, for its metrics, constraints and time
+// responses, and the warnings about it.
+struct BestRun {
+  std::vector<double> gains;  // every controller parameter
+  json metrics = json::object();
+  json trajectories = json::object();
+  std::vector<std::string> constraint_lines, broken;
+  bool feasible = false;
+  std::string fall_warning;  // also said on stderr: a run whose best gains fall is no clean success
+};
+
+BestRun simulate_best(const TuneProblem& p, const TuningResult& result,
+                      std::vector<std::string>& warnings) {
+  BestRun best;
+  best.gains = p.layout.expand(result.best_gains);
+  const EvaluationProblem full = full_problem(p.problem);
+  const std::vector<Constraint>& constraints = full.objective.constraints;
+  bool any_fell = false;
+  std::vector<EpisodeResult> episodes;
+  for (const ScenarioCase& c : full.cases) {
+    TrajectoryRecorder recorder(decimation_stride(c.scenario.steps(), kReportTrajectoryPoints));
+    const EpisodeResult e = evaluate_episode(full, best.gains, c, &recorder);
+    recorder.finish();
+    any_fell = any_fell || e.status != EpisodeStatus::completed;
+    best.metrics[c.scenario.name] = episode_json(e);
+    if (!constraints.empty())
+      best.metrics[c.scenario.name]["constraints"] = constraints_json(constraints, e, c.scenario);
+    best.trajectories[c.scenario.name] = recorder.to_json();
+    episodes.push_back(e);
+  }
+  // Feasible: upright everywhere and every constraint holds (the same test the cost bands use).
+  for (std::size_t j = 0; j < full.cases.size(); ++j)
+    for (const json& k :
+         best.metrics[full.cases[j].scenario.name].value("constraints", json::array())) {
+      const std::string line = constraint_line(k, full.cases[j].scenario.name,
+                                               episodes[j].status == EpisodeStatus::completed);
+      best.constraint_lines.push_back(line);
+      if (!k["holds"].get<bool>()) best.broken.push_back(line);
+    }
+  best.feasible = !any_fell && best.broken.empty();
+  best.fall_warning = best_gains_warning(full.cases, episodes);
+  if (!best.fall_warning.empty()) warnings.push_back(best.fall_warning);
+  for (std::string& w : edge_warnings(p.layout, result.best_gains))
+    warnings.push_back(std::move(w));
+  for (std::string& w : near_fall_warnings(p.scenarios, episodes)) warnings.push_back(std::move(w));
+  return best;
+}
+
+// Step report: the JSON document of the run.
+json report_json(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
+                 const SearchRun& search, const BestRun& best, const json& scenarios,
+                 const json& plugins) {
+  const TuningResult& result = search.result;
+  json history = json::array();
+  for (const HistoryEntry& h : result.history) history.push_back(history_entry_json(h));
+  const double wall = result.wall_s > 0.0 ? result.wall_s : 1e-9;
+  return {
+      {"schema_version", kReportSchemaVersion},
+      {"tool_version", kToolVersion},
+      {"command", "tune"},
+      {"config", plan.config},
+      {"seed", s.seed},
+      {"threads", search.threads},
+      {"backend", search.backend},
+      {"plugins", plugins},
+      {"parameters", parameters_json(p.controller_params)},
+      {"scenarios", scenarios},
+      {"history", history},
+      {"result",
+       {{"best",
+         {{"cost", result.best_cost}, {"gains", gains_json(p.controller_params, best.gains)}}},
+        {"feasible", best.feasible},
+        {"metrics", best.metrics},
+        {"trajectory", best.trajectories}}},
+      {"warm_start", {{"defaults", s.warm_start}, {"rows", plan.start_rows.size()}}},
+      {"warnings", plan.warnings},
+      {"status", to_string(result.status)},
+      {"stop_reason", result.stop_reason},
+      {"evaluations", result.evaluations},
+      {"max_evaluations", s.max_evaluations ? json(*s.max_evaluations) : json(nullptr)},
+      {"failed_episodes", result.failed_episodes},
+      {"failures", result.failures},
+      {"timing",
+       {{"wall_s", result.wall_s},
+        {"cpu_s", result.cpu_s},
+        {"episodes", result.episodes},
+        {"steps", result.steps},
+        {"episodes_per_s", static_cast<double>(result.episodes) / wall},
+        {"steps_per_s", static_cast<double>(result.steps) / wall}}},
+  };
+}
+
+// The summary on stdout and the closing lines on stderr; returns the exit status.
+int print_summary(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
+                  const TuningResult& result, const BestRun& best,
+                  const std::optional<AtomicFile>& report) {
+  std::cout << s.optimizer_name << " on " << s.spec.controller << ": " << to_string(result.status)
+            << " (stop_reason: " << result.stop_reason << ") after "
+            << result.history.size() - (result.history.empty() ? 0 : 1) << " iterations, "
+            << evaluations_text(result, s.max_evaluations) << ", " << result.wall_s
+            << " s\n  best cost " << format_number(result.best_cost) << "  gains";
+  for (std::size_t i = 0; i < best.gains.size(); ++i)
+    std::cout << ' ' << p.controller_params[i].name << '=' << format_number(best.gains[i]);
+  std::cout << '\n';
+  for (const ScenarioCase& c : p.problem.evaluation.cases) {
+    const json& m = best.metrics[c.scenario.name];
+    std::cout << "  " << c.scenario.name << ": " << m["status"].get<std::string>() << ", ISE "
+              << m["ise"].get<double>() << ", max |theta| " << m["max_abs_theta"].get<double>()
+              << " rad\n";
+  }
+  const bool constrained = !p.problem.evaluation.objective.constraints.empty();
+  if (constrained && !best.feasible) {
+    std::cout << "  infeasible: nothing found meets every constraint; the best candidate "
+              << (best.broken.empty() ? "meets them but falls" : "breaks") << '\n';
+    for (const std::string& b : best.broken) std::cout << "    " << b << '\n';
+  } else if (constrained) {
+    std::cout << "  feasible: every constraint holds in every scenario\n";
+    for (const std::string& b : best.constraint_lines) std::cout << "    " << b << '\n';
+  }
+  if (report) std::cout << "  report: " << report->target().string() << '\n';
+  for (const std::string& w : plan.warnings)
+    if (w != best.fall_warning) std::cout << "  warning: " << w << '\n';
+  std::cout.flush();
+  if (result.status == TuningStatus::failed) {
+    std::cerr << "tuner: every episode failed; the first: "
+              << (result.failures.empty() ? "no message" : result.failures.front()) << '\n';
+    return 3;
+  }
+  if (!best.fall_warning.empty()) std::cerr << "tuner: warning: " << best.fall_warning << '\n';
+  if (result.status == TuningStatus::interrupted) {
+    if (!s.checkpoint_path.empty())
+      std::cerr << "tuner: interrupted; the checkpoint is kept, go on with: "
+                << resume_command(s.checkpoint_path) << '\n';
+    return 130;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
@@ -278,262 +667,48 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
       "  tuner --optimizer mpso --controller ismc --scenario step --scenario disturbance \\\n"
       "        --scenario sine --aggregate max --max-evaluations 3000 --seed 7\n"
       "  tuner --controller state-feedback --bounds k_x=-100:0 --fix k_x_dot=-20 --threads 2\n"
+      "  tuner --config tuner-report.json --report rerun.json   (a report's run again)\n"
       "Plugins are found in --plugin-dir folders, then $TUNER_PLUGIN_PATH (colon-separated),\n"
       "then the plugin folder of this installation.");
   Request request;
   add_tune_options(app, request);
   if (!parse_command_line(app, std::move(args))) return 0;
-  request.take_command_line();
-  std::optional<Checkpoint> checkpoint;
-  if (const auto resume = request.scalar("resume")) {
-    if (request.scalar("config"))
-      throw UsageError(resume->where + ": cannot be combined with --config (the checkpoint " +
-                       "holds the configuration)");
-    checkpoint = read_checkpoint(resume->text);
-    // The run's configuration, with its plugin folders (absolute: found from any working
-    // folder) unless --plugin-dir names others; a time limit bounds one session, not the search,
-    // so a resumed run has none unless given again.
-    json config = checkpoint->identity.at("config");
-    config.erase("time-limit");
-    request.load_config(config, checkpoint->source);
-    request.take_command_line();  // a changed setting is then refused by check_same_run
-  } else if (const auto config = request.scalar("config")) {
-    request.load_config(config->text);
-    request.take_command_line();  // the command line wins over the file
-  }
+  const std::optional<Checkpoint> checkpoint = load_configuration(request);
   const TuneSetup s = resolve(request);
 
   const PluginRegistry registry = make_registry(request);
-  Problem problem = build_problem(registry, s.spec);
-  const auto optimizer_factory = registry.optimizer(s.optimizer_name);
-  const ParameterList controller_params = problem.controller_factory->parameters();
-  check_declared_scales(controller_params, "controller '" + s.spec.controller + "'");
-  GainLayout layout(with_scales(controller_params, s.scales, s.bounds), s.bounds, s.fixed,
-                    "controller '" + s.spec.controller + "'");
-  std::vector<Scenario> run_scenarios;
-  for (const ScenarioCase& c : problem.evaluation.cases) run_scenarios.push_back(c.scenario);
-  for (std::size_t i = 0; i < s.spec.objective.constraints.size(); ++i)
-    check_constraint_targets(s.spec.objective.constraints[i], run_scenarios,
-                             s.constraint_sources[i]);
+  TuneProblem p = build_tune_problem(registry, s);
   // Python's evaluate: the problem as checked, with the controller's full parameter vector.
   if (hooks.problem_only) {
-    hooks.problem_only(problem, s.threads);
+    hooks.problem_only(p.problem, s.threads);
     return 0;
   }
-
-  const ParameterList option_params = optimizer_factory->parameters();
-  OptimizerSetup setup;
-  setup.box = layout.box();
-  setup.options = optimizer_options(option_params, s.options, s.optimizer_name);
-  setup.seed = s.seed;
-  setup.population = s.population ? *s.population : optimizer_factory->default_population();
-  const std::vector<StartRow> user_rows =
-      user_start_rows(s.initial, s.initial_from, layout, s.spec.controller);
-  std::vector<StartRow> start_rows;
-  std::vector<std::string> warnings;
-  if (s.warm_start) {
-    std::string skipped;
-    if (auto defaults = default_start_row(layout, skipped))
-      start_rows.push_back(std::move(*defaults));
-    else
-      warnings.push_back(skipped);
-  }
-  start_rows.insert(start_rows.end(), user_rows.begin(), user_rows.end());
-  setup.initial = start_batch(start_rows, layout, setup.population);
-  // After start_batch: the restricted factory holds a copy of the layout and its pinned rows.
-  problem.evaluation.controller = restrict_to_free(problem.controller_factory, layout);
-  const std::size_t init = optimizer_factory->initial_evaluations(setup.population);
-  const std::size_t per_iteration = optimizer_factory->evaluations_per_iteration(setup.population);
-  if (s.iterations) {
-    if (s.max_evaluations && *s.max_evaluations < init)
-      throw UsageError("--max-evaluations: " + std::to_string(*s.max_evaluations) +
-                       " is below the first batch of " + s.optimizer_name + " with population " +
-                       std::to_string(setup.population) + " (" + std::to_string(init) +
-                       " evaluations)");
-    setup.iterations = *s.iterations;
-  } else if (s.max_evaluations) {
-    // The budget alone sets T, so the schedules that depend on t/T run their whole course.
-    if (*s.max_evaluations < init + per_iteration)
-      throw UsageError("--max-evaluations: " + std::to_string(*s.max_evaluations) +
-                       " is below one iteration of " + s.optimizer_name + " with population " +
-                       std::to_string(setup.population) + " (" +
-                       std::to_string(init + per_iteration) + " evaluations)");
-    setup.iterations = (*s.max_evaluations - init) / per_iteration;
-  } else {
-    setup.iterations = optimizer_factory->default_iterations();
-  }
-  std::unique_ptr<Optimizer> optimizer = optimizer_factory->create(setup);
-  BatchSpec space{s.optimizer_name, setup.box, {}};
-  for (std::size_t i : layout.free_indices()) space.names.push_back(controller_params[i].name);
-  const json config = config_json(s, controller_params, layout, option_params, setup.options,
-                                  setup.population, setup.iterations, user_rows);
+  TunePlan plan = plan_run(p, s);
+  std::unique_ptr<Optimizer> optimizer = p.optimizer_factory->create(plan.setup);
+  preflight_fixed_gains(p, s, plan.defaults_start);
 
   std::optional<AtomicFile> report;  // opened now, so an unwritable one fails before any work
   if (!hooks.report || request.scalar("report")) report.emplace(s.report_path, "report");
   // Only now: a run refused above prints its one error line and no warnings.
   print_registry_warnings(registry);
-  std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(s.threads);
-  if (s.threads > evaluator->threads())
-    std::cerr << "tuner: warning: --threads " << s.threads << " is more than the "
-              << evaluator->threads() << " cores this run may use; it uses " << evaluator->threads()
-              << "\n";
-  TuningBudget budget;
-  budget.max_evaluations = s.max_evaluations.value_or(0);
-  budget.target_cost = s.target_cost;
-  budget.time_limit_s = s.time_limit;
-  const std::size_t planned = std::min<std::size_t>(
-      init + setup.iterations * per_iteration, s.max_evaluations ? *s.max_evaluations : SIZE_MAX);
   json scenarios = json::array();
-  for (const ScenarioCase& c : problem.evaluation.cases)
-    scenarios.push_back(scenario_json(c.scenario));
-  json plugins = json::array();
-  for (const auto& p : registry.plugins())
-    if ((p.info().kind == PluginKind::plant && p.info().name == s.spec.plant) ||
-        (p.info().kind == PluginKind::controller && p.info().name == s.spec.controller) ||
-        (p.info().kind == PluginKind::optimizer && p.info().name == s.optimizer_name))
-      plugins.push_back(plugin_json(p.info()));
+  for (const Scenario& scenario : p.scenarios) scenarios.push_back(scenario_json(scenario));
+  const json plugins = run_plugins_json(registry, s);
   // The run as a checkpoint records it; check_same_run compares what makes two runs the same.
-  const json run = checkpoint_run(config, scenarios, plugins);
+  const json run = checkpoint_run(plan.config, scenarios, plugins);
 
-  TuningCallbacks callbacks;
-  std::optional<CheckpointWriter> checkpoint_writer;
-  if (checkpoint) {
-    check_same_run(*checkpoint, run);
-    replay(*optimizer, *checkpoint);
-  }
-  if (!s.checkpoint_path.empty())
-    checkpoint_writer.emplace(s.checkpoint_path, run, checkpoint ? &*checkpoint : nullptr);
-  callbacks.on_batch = [&](const Batch& b, std::span<const double> costs) {
-    if (checkpoint_writer) checkpoint_writer->record(b, costs);
-    if (hooks.on_batch) hooks.on_batch();
-  };
-  const TuningResult* resumed_state =
-      checkpoint && !checkpoint->state.history.empty() ? &checkpoint->state : nullptr;
-  ProgressLine progress(s.quiet, setup.iterations, planned, problem.evaluation.cases.size());
-  callbacks.on_iteration = [&](const HistoryEntry& h, const TuningResult& state) {
-    progress.update(h);
-    if (checkpoint_writer) checkpoint_writer->write(state);
-    if (hooks.on_iteration) hooks.on_iteration(history_entry_json(h));
-  };
-  const TuningResult result = tune(*optimizer, space, *evaluator, problem.evaluation, budget,
-                                   callbacks, hooks.stop, resumed_state);
-  progress.finish();
-
-  // The best candidate again, per scenario, for its metrics and time responses.
-  const std::vector<double> best = layout.expand(result.best_gains);
-  json metrics = json::object(), trajectories = json::object();
-  EvaluationProblem full = problem.evaluation;
-  full.controller = problem.controller_factory;
-  bool any_fell = false;
-  const std::vector<Constraint>& constraints = full.objective.constraints;
-  std::vector<EpisodeResult> best_episodes;
-  for (const ScenarioCase& c : full.cases) {
-    TrajectoryRecorder recorder(decimation_stride(c.scenario.steps(), kReportTrajectoryPoints));
-    const EpisodeResult e = evaluate_episode(full, best, c, &recorder);
-    recorder.finish();
-    any_fell = any_fell || e.status != EpisodeStatus::completed;
-    metrics[c.scenario.name] = episode_json(e);
-    if (!constraints.empty())
-      metrics[c.scenario.name]["constraints"] = constraints_json(constraints, e, c.scenario);
-    trajectories[c.scenario.name] = recorder.to_json();
-    best_episodes.push_back(e);
-  }
-  // Feasible: upright everywhere and every constraint holds (the same test the cost bands use).
-  std::vector<std::string> constraint_lines, broken;
-  for (std::size_t j = 0; j < full.cases.size(); ++j)
-    for (const json& k : metrics[full.cases[j].scenario.name].value("constraints", json::array())) {
-      const std::string line = constraint_line(k, full.cases[j].scenario.name,
-                                               best_episodes[j].status == EpisodeStatus::completed);
-      constraint_lines.push_back(line);
-      if (!k["holds"].get<bool>()) broken.push_back(line);
-    }
-  const bool feasible = !any_fell && broken.empty();
-  // Said on stderr too, after the summary: a run whose best gains fall is not a clean success.
-  const std::string fall_warning = best_gains_warning(full.cases, best_episodes);
-  if (!fall_warning.empty()) warnings.push_back(fall_warning);
-  for (std::string& w : edge_warnings(layout, result.best_gains)) warnings.push_back(std::move(w));
-  for (std::string& w : near_fall_warnings(run_scenarios, best_episodes))
-    warnings.push_back(std::move(w));
-
-  json history = json::array();
-  for (const HistoryEntry& h : result.history) history.push_back(history_entry_json(h));
-  const double wall = result.wall_s > 0.0 ? result.wall_s : 1e-9;
-  json doc{
-      {"schema_version", kReportSchemaVersion},
-      {"tool_version", kToolVersion},
-      {"command", "tune"},
-      {"config", config},
-      {"seed", s.seed},
-      {"threads", evaluator->threads()},
-      {"backend", evaluator->backend()},
-      {"plugins", plugins},
-      {"parameters", parameters_json(controller_params)},
-      {"scenarios", scenarios},
-      {"history", history},
-      {"result",
-       {{"best", {{"cost", result.best_cost}, {"gains", gains_json(controller_params, best)}}},
-        {"feasible", feasible},
-        {"metrics", metrics},
-        {"trajectory", trajectories}}},
-      {"warm_start", {{"defaults", s.warm_start}, {"rows", start_rows.size()}}},
-      {"warnings", warnings},
-      {"status", to_string(result.status)},
-      {"stop_reason", result.stop_reason},
-      {"evaluations", result.evaluations},
-      {"max_evaluations", s.max_evaluations ? json(*s.max_evaluations) : json(nullptr)},
-      {"failed_episodes", result.failed_episodes},
-      {"failures", result.failures},
-      {"timing",
-       {{"wall_s", result.wall_s},
-        {"cpu_s", result.cpu_s},
-        {"episodes", result.episodes},
-        {"steps", result.steps},
-        {"episodes_per_s", static_cast<double>(result.episodes) / wall},
-        {"steps_per_s", static_cast<double>(result.steps) / wall}}},
-  };
+  const SearchRun search = run_search(p, plan, *optimizer, s, run, checkpoint, hooks);
+  const BestRun best = simulate_best(p, search.result, plan.warnings);
+  json doc = report_json(s, p, plan, search, best, scenarios, plugins);
   if (report) {
     write_json(report->stream(), doc);
     report->commit();
   }
-  const int status = result.status == TuningStatus::interrupted ? 130 : 0;
   if (hooks.report) {
     *hooks.report = std::move(doc);
-    return status;
+    return search.result.status == TuningStatus::interrupted ? 130 : 0;
   }
-
-  std::cout << s.optimizer_name << " on " << s.spec.controller << ": " << to_string(result.status)
-            << " (stop_reason: " << result.stop_reason << ") after "
-            << result.history.size() - (result.history.empty() ? 0 : 1) << " iterations, "
-            << evaluations_text(result, s.max_evaluations) << ", " << result.wall_s
-            << " s\n  best cost " << format_number(result.best_cost) << "  gains";
-  for (std::size_t i = 0; i < best.size(); ++i)
-    std::cout << ' ' << controller_params[i].name << '=' << format_number(best[i]);
-  std::cout << '\n';
-  for (const ScenarioCase& c : full.cases) {
-    const json& m = metrics[c.scenario.name];
-    std::cout << "  " << c.scenario.name << ": " << m["status"].get<std::string>() << ", ISE "
-              << m["ise"].get<double>() << ", max |theta| " << m["max_abs_theta"].get<double>()
-              << " rad\n";
-  }
-  if (!constraints.empty() && !feasible) {
-    std::cout << "  infeasible: nothing found meets every constraint; the best candidate "
-              << (broken.empty() ? "meets them but falls" : "breaks") << '\n';
-    for (const std::string& b : broken) std::cout << "    " << b << '\n';
-  } else if (!constraints.empty()) {
-    std::cout << "  feasible: every constraint holds in every scenario\n";
-    for (const std::string& b : constraint_lines) std::cout << "    " << b << '\n';
-  }
-  if (report) std::cout << "  report: " << report->target().string() << '\n';
-  for (const std::string& w : warnings)
-    if (w != fall_warning) std::cout << "  warning: " << w << '\n';
-  std::cout.flush();
-  if (result.status == TuningStatus::failed) {
-    std::cerr << "tuner: every episode failed; the first: "
-              << (result.failures.empty() ? "no message" : result.failures.front()) << '\n';
-    return 3;
-  }
-  if (!fall_warning.empty()) std::cerr << "tuner: warning: " << fall_warning << '\n';
-  return status;
+  return print_summary(s, p, plan, search.result, best, report);
 }
 
 }  // namespace tuner::app
