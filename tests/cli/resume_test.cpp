@@ -135,12 +135,19 @@ TEST(Interrupt, SigintFinishesTheBatchWritesAnInterruptedReportAndResumesToTheSa
             full["result"]["best"]["cost"].get<double>());
 }
 
+// kLongRun with `checkpoint` (as the shell reads it) and `more`, sent `signal` once its first
+// iteration is recorded; its exit status (-1 if the run never got there).
+int interrupted_run(const TunerFolder& dir, const std::string& checkpoint, const std::string& file,
+                    const std::string& more, int signal) {
+  const pid_t pid = start_tuner(dir, kLongRun + " --checkpoint " + checkpoint + " " + more);
+  if (!wait_for_first_iteration(dir, file)) return -1;
+  ::kill(pid, signal);
+  return wait_status(pid);
+}
+
 TEST(Interrupt, SigtermExits143WithAnInterruptedReport) {
   const TunerFolder dir;
-  const pid_t pid = start_tuner(dir, kLongRun + " --checkpoint ck.json --report part.json");
-  ASSERT_TRUE(wait_for_first_iteration(dir, "ck.json"));
-  ::kill(pid, SIGTERM);
-  ASSERT_EQ(wait_status(pid), 143);
+  ASSERT_EQ(interrupted_run(dir, "ck.json", "ck.json", "--report part.json", SIGTERM), 143);
   EXPECT_EQ(dir.json("part.json")["status"], "interrupted");
   EXPECT_NE(dir.read("stderr.txt").find("go on with: tuner --resume ck.json\n"), std::string::npos)
       << dir.read("stderr.txt");
@@ -148,10 +155,8 @@ TEST(Interrupt, SigtermExits143WithAnInterruptedReport) {
 
 TEST(Interrupt, TheResumeHintQuotesACheckpointPathForTheShell) {
   const TunerFolder dir;
-  const pid_t pid = start_tuner(dir, kLongRun + " --checkpoint \"it's here.json\" --report p.json");
-  ASSERT_TRUE(wait_for_first_iteration(dir, "it's here.json"));
-  ::kill(pid, SIGINT);
-  ASSERT_EQ(wait_status(pid), 130);
+  ASSERT_EQ(interrupted_run(dir, "\"it's here.json\"", "it's here.json", "--report p.json", SIGINT),
+            130);
   const std::string err = dir.read("stderr.txt");
   const std::string command = "tuner --resume 'it'\\''s here.json'";
   ASSERT_NE(err.find("go on with: " + command + "\n"), std::string::npos) << err;
