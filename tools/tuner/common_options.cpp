@@ -22,9 +22,11 @@ void add_problem_options(CLI::App& app, Request& request, const std::string& def
   request.add_scalar(app, "theta0", "initial tilt in rad (0)");
 }
 
-PluginRegistry make_registry(const Request& request) {
+PluginRegistry make_registry(const Request& request, const std::vector<Given>& more_dirs) {
   std::vector<std::filesystem::path> dirs;
-  for (const Given& d : request.list("plugin-dir")) {
+  std::vector<Given> given = request.list("plugin-dir");
+  given.insert(given.end(), more_dirs.begin(), more_dirs.end());
+  for (const Given& d : given) {
     std::error_code ec;
     if (!std::filesystem::is_directory(d.text, ec))
       throw UsageError(d.where + ": '" + d.text + "' is not a folder");

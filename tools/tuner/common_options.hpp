@@ -9,7 +9,8 @@ namespace tuner::app {
 // --plugin-dir, --plant, --controller, --set, --duration, --dt, --theta0.
 void add_problem_options(CLI::App& app, Request& request, const std::string& default_controller);
 
-PluginRegistry make_registry(const Request& request);
+// The --plugin-dir folders, then `more_dirs` (a report's), then the default ones.
+PluginRegistry make_registry(const Request& request, const std::vector<Given>& more_dirs = {});
 
 // The settings from --set and the --duration/--dt/--theta0 shorthands, in that order.
 std::vector<Setting> problem_settings(const Request& request);

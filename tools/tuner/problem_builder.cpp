@@ -1,5 +1,6 @@
 #include "problem_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "scenario_file.hpp"
@@ -148,7 +149,18 @@ Problem build_problem(const PluginRegistry& registry, const ProblemSpec& spec) {
     for (const auto& [key, value] : scenario.plant_overrides)
       overrides.push_back({key, value, where + ": plant"});
     const std::vector<double> values = plant_values(plant_params, {overrides, plant_settings});
+    // The scenario as run: its plant values are its own with --set's over them, so that the
+    // report's copy of it (a scenario file) simulates the same plant.
+    for (const Setting& set : plant_settings) {
+      auto& own = scenario.plant_overrides;
+      const auto it = std::ranges::find(own, set.key, &std::pair<std::string, double>::first);
+      if (it != own.end())
+        it->second = set.value;
+      else
+        own.emplace_back(set.key, set.value);
+    }
     out.evaluation.cases.push_back({scenario, make_plant(out.plant_factory, values)});
+    out.plant_values.push_back(values);
   }
   refuse_a_factory_that_makes_nothing(registry, spec.controller, out);
   return out;

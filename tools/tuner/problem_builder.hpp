@@ -32,6 +32,9 @@ struct Problem {
   std::shared_ptr<const ControllerFactory> controller_factory;
   EvaluationProblem evaluation;
   std::vector<double> model_values;  // the controller model's plant parameters
+  // Per case, in the order of evaluation.cases: every plant parameter as simulated (the plant's
+  // defaults, then the scenario's plant values, then --set), in the plant's parameter order.
+  std::vector<std::vector<double>> plant_values;
 };
 
 // Throws UsageError naming the bad value and its source.

@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "common_options.hpp"
 #include "report.hpp"
+#include "report_run.hpp"
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
 #include "tuner/version.hpp"
@@ -23,6 +24,7 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
       "  tuner simulate                                  # LQR on the 1 m step, defaults\n"
       "  tuner simulate --controller state-feedback --gains=-10,-20,-90,-15 --scenario sine\n"
       "  tuner simulate --controller ismc --scenario disturbance --trajectory d.csv\n"
+      "  tuner simulate --from-report tuner-report.json --scenario sine\n"
       "Gains follow the controller's parameter order (tuner plugins lists it); without --gains\n"
       "the controller's defaults are used. Negative values need no '=': --gains -1,2.\n"
       "The CSV's row k holds t_k = k*dt, the state at t_k and the voltage applied from t_k to\n"
@@ -30,26 +32,64 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
   Request request;
   add_problem_options(app, request, "lqr");
   request.add_scalar(app, "gains", "V1,V2,...: the controller's parameters in order");
-  request.add_scalar(app, "scenario", "step, sine, disturbance or a scenario file .json", "step");
+  request.add_scalar(app, "scenario",
+                     "step, sine, disturbance or a scenario file .json; with --from-report, one "
+                     "of the report's scenarios (default: its first)",
+                     "step");
+  request.add_scalar(app, "from-report",
+                     "REPORT.json: simulate a tune report's best gains with its plant, "
+                     "controller, settings and scenario (the episode of its time response)");
   request.add_scalar(app, "trajectory", "CSV time response", "tuner-trajectory.csv");
   request.add_scalar(app, "summary", "JSON summary of the episode's metrics", "tuner-summary.json");
   if (!parse_command_line(app, std::move(args))) return 0;
   request.take_command_line();
 
-  const PluginRegistry registry = make_registry(request);
+  std::optional<ReportRun> from;
+  if (const auto r = request.scalar("from-report")) {
+    for (const char* key : {"plant", "controller", "gains"})
+      if (const auto g = request.scalar(key))
+        throw UsageError(g->where + ": cannot be combined with --from-report (the report gives " +
+                         (std::string(key) == "gains" ? "the gains" : "the " + std::string(key)) +
+                         ")");
+    from = read_report_run(r->text);
+  }
+  const PluginRegistry registry =
+      make_registry(request, from ? from->plugin_dirs : std::vector<Given>{});
   ProblemSpec spec;
-  spec.plant = request.text("plant", "twsb");
-  spec.controller = request.text("controller", "lqr");
-  spec.scenarios = {request.text("scenario", "step")};
-  spec.settings = problem_settings(request);
+  std::size_t report_index = 0;
+  if (from) {
+    check_report_plugins(*from, registry);
+    report_index = report_scenario_index(*from, request.scalar("scenario"));
+    spec.plant = from->plant;
+    spec.controller = from->controller;
+    spec.scenarios = {from->scenario_sources[report_index]};
+    spec.settings = from->settings;  // the report's, then the command line's over them
+  } else {
+    spec.plant = request.text("plant", "twsb");
+    spec.controller = request.text("controller", "lqr");
+    spec.scenarios = {request.text("scenario", "step")};
+  }
+  const std::vector<Setting> given_settings = problem_settings(request);
+  spec.settings.insert(spec.settings.end(), given_settings.begin(), given_settings.end());
   const Problem problem = build_problem(registry, spec);
+  if (from && given_settings.empty()) check_same_scenario(*from, report_index, problem);
 
   const ParameterList params = problem.controller_factory->parameters();
   std::vector<double> gains = default_values(params);
-  if (const auto g = request.scalar("gains")) {
+  if (from) {
+    gains = report_gains(*from, params);
+    check_values(params, gains, from->what + ": result.best.gains");
+  } else if (const auto g = request.scalar("gains")) {
     gains = parse_number_list(g->text, g->where);
     check_values(params, gains, g->where + " (" + spec.controller + ")");
   }
+  const ScenarioCase& scenario_case = problem.evaluation.cases.front();
+  std::vector<Constraint> constraints;
+  if (from)
+    for (std::size_t i = 0; i < from->constraints.size(); ++i) {
+      const std::string where = from->what + ": config.constraint[" + std::to_string(i) + "]";
+      constraints.push_back(parse_constraint(from->constraints[i], where));
+    }
 
   // Open both outputs before running, so a bad path fails before any work and leaves nothing.
   std::optional<AtomicFile> csv, summary;
@@ -60,7 +100,6 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
   // Only once the input is known good: a refused run prints its one error line and nothing else.
   print_registry_warnings(registry);
 
-  const ScenarioCase& scenario_case = problem.evaluation.cases.front();
   TrajectoryRecorder recorder;
   const EpisodeResult result =
       evaluate_episode(problem.evaluation, gains, scenario_case, &recorder);
@@ -74,8 +113,17 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
       {"controller", spec.controller},
       {"gains", gains_json(params, gains)},
       {"scenario", scenario_json(scenario_case.scenario)},
+      {"plant_values",
+       gains_json(problem.plant_factory->parameters(), problem.plant_values.front())},
+      {"model_values", gains_json(problem.plant_factory->parameters(), problem.model_values)},
       {"episode", episode_json(result)},
   };
+  if (from) {
+    doc["from_report"] = {{"report", request.scalar("from-report")->text},
+                          {"scenario", from->scenario_names[report_index]}};
+    if (!constraints.empty())
+      doc["episode"]["constraints"] = constraints_json(constraints, result, scenario_case.scenario);
+  }
   const std::string failure = "the episode failed: " + result.message;
   if (capture) {
     capture->summary = std::move(doc);
@@ -95,6 +143,10 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
             << "  ISE " << m.ise << " m^2 s, IAE " << m.iae << " m s, max |theta| "
             << m.max_abs_theta << " rad, max |Va| " << m.max_abs_u << " V";
   if (m.settling_time) std::cout << ", settling " << *m.settling_time << " s";
+  for (const nlohmann::json& k : doc["episode"].value("constraints", nlohmann::json::array()))
+    std::cout << "\n  "
+              << constraint_line(k, scenario_case.scenario.name,
+                                 result.status == EpisodeStatus::completed);
   std::cout << "\n  wrote " << csv->target().string() << " and " << summary->target().string()
             << '\n';
   if (result.status != EpisodeStatus::failed) return 0;

@@ -51,6 +51,8 @@ struct TuneSetup {
   std::string checkpoint_path;  // empty: none
   bool quiet = false;
   std::vector<std::string> plugin_dirs;
+  std::optional<std::string> samples;                       // as given: a count, or "all"
+  std::size_t trajectory_points = kReportTrajectoryPoints;  // 0: every step
 };
 
 void add_tune_options(CLI::App& app, Request& r) {
@@ -91,6 +93,9 @@ void add_tune_options(CLI::App& app, Request& r) {
                "FILE: go on with the run a checkpoint holds, to its original budget (it keeps "
                "checkpointing there unless --checkpoint says otherwise)");
   r.add_flag(app, "quiet", "no progress line");
+  r.add_scalar(app, "samples",
+               "N or all: time-response samples the report keeps per scenario (all: every step)",
+               std::to_string(kReportTrajectoryPoints));
 }
 
 TuneSetup resolve(const Request& r) {
@@ -145,6 +150,10 @@ TuneSetup resolve(const Request& r) {
   s.report_path = r.text("report", "tuner-report.json");
   s.checkpoint_path = r.text("checkpoint", r.text("resume", ""));
   s.quiet = r.flag("quiet");
+  if (const auto n = r.scalar("samples")) {
+    s.samples = n->text;
+    s.trajectory_points = n->text == "all" ? 0 : *r.count("samples", 2, 1'000'000'000);
+  }
   // Stored resolved, so that the report names them and a resume from another working folder
   // finds them (make_registry checks that they exist).
   for (const Given& d : r.list("plugin-dir"))
@@ -216,7 +225,17 @@ json config_json(const TuneSetup& s, const ParameterList& controller_params,
   if (s.target_cost) c["target-cost"] = *s.target_cost;
   if (s.time_limit > 0.0) c["time-limit"] = s.time_limit;
   if (!s.plugin_dirs.empty()) c["plugin-dir"] = s.plugin_dirs;
+  if (s.samples) c["samples"] = *s.samples;
   return c;
+}
+
+// Scenario name -> every plant parameter as that scenario simulates it.
+json plant_values_json(const Problem& problem) {
+  json out = json::object();
+  for (std::size_t j = 0; j < problem.evaluation.cases.size(); ++j)
+    out[problem.evaluation.cases[j].scenario.name] =
+        gains_json(problem.plant_factory->parameters(), problem.plant_values[j]);
+  return out;
 }
 
 json history_entry_json(const HistoryEntry& h) {
@@ -428,7 +447,8 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   const std::vector<Constraint>& constraints = full.objective.constraints;
   std::vector<EpisodeResult> best_episodes;
   for (const ScenarioCase& c : full.cases) {
-    TrajectoryRecorder recorder(decimation_stride(c.scenario.steps(), kReportTrajectoryPoints));
+    TrajectoryRecorder recorder(
+        s.trajectory_points == 0 ? 1 : decimation_stride(c.scenario.steps(), s.trajectory_points));
     const EpisodeResult e = evaluate_episode(full, best, c, &recorder);
     recorder.finish();
     any_fell = any_fell || e.status != EpisodeStatus::completed;
@@ -469,6 +489,8 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
       {"plugins", plugins},
       {"parameters", parameters_json(controller_params)},
       {"scenarios", scenarios},
+      {"plant_values", plant_values_json(problem)},
+      {"model_values", gains_json(problem.plant_factory->parameters(), problem.model_values)},
       {"history", history},
       {"result",
        {{"best", {{"cost", result.best_cost}, {"gains", gains_json(controller_params, best)}}},
