@@ -1,4 +1,5 @@
 // tuner simulate: one episode, a CSV time response and a JSON summary.
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 
@@ -118,6 +119,12 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
       {"model_values", gains_json(problem.plant_factory->parameters(), problem.model_values)},
       {"episode", episode_json(result)},
   };
+  // The CSV relative to the summary's folder, so that tools/plot finds it from anywhere.
+  if (csv)
+    doc["trajectory"] =
+        std::filesystem::absolute(csv->target())
+            .lexically_relative(std::filesystem::absolute(summary->target()).parent_path())
+            .string();
   if (from) {
     doc["from_report"] = {{"report", request.scalar("from-report")->text},
                           {"scenario", from->scenario_names[report_index]}};

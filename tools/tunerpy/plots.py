@@ -2,12 +2,14 @@
 of runtimes. Each figure is written as SVG and PNG."""
 import math
 import os
+import textwrap
 
 import matplotlib
 
 matplotlib.use("Agg")  # files only, no display
 matplotlib.rcParams["svg.hashsalt"] = "tuner"  # stable element ids: a rerun gives the same SVG
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib import transforms  # noqa: E402
 
 from . import reports, stats  # noqa: E402
 
@@ -57,32 +59,13 @@ def convergence_band(curves):
     return grid, medians, lows, highs
 
 
-def convergence_figure(groups, title):
-    """groups: [(label, [curve, ...])], a curve [(evaluations, best_cost)]. One line per group:
-    the median over its runs, with the interquartile band when it has several."""
-    figure, axes = plt.subplots(figsize=(7.0, 4.2), constrained_layout=True)
-    for label, curves in groups:
-        grid, med, q1, q3 = convergence_band(curves)
-        (line,) = axes.step(grid, med, where="post", label=f"{label} (n={len(curves)})")
-        if len(curves) > 1:
-            axes.fill_between(grid, q1, q3, step="post", alpha=0.2, color=line.get_color())
-    axes.set_yscale("log")
-    # Falls cost 1e9 and more; drawn to scale they would squash the ISE range into a sliver.
-    standing = [c for _, curves in groups for curve in curves for _, c in curve
-                if c < reports.FALL_COST]
-    if standing:
-        top = max(standing)
-        axes.set_ylim(min(standing) / 1.5, top * 3)
-        axes.annotate("curves leaving the top: best gains still fall (cost >= 1e9, off scale)",
-                      (0.01, 0.99), xycoords="axes fraction", va="top", fontsize=8, color="0.4")
-    axes.set_xlabel("evaluations")
-    axes.set_ylabel("best cost so far (ISE, m$^2$ s)")
-    axes.set_title(title)
-    axes.grid(True, which="major", alpha=0.3)
-    axes.legend(fontsize=8)
-    return figure
-
-
+# Where a history entry whose best candidate does not stay up is drawn: a marker in a strip at
+# the top of the axes (axes fraction), not a cost 1e9 times the others.
+_BAND_MARKERS = {"fell": ("v", 0.95, "best so far falls"),
+                 "infeasible": ("x", 0.89, "best so far breaks a constraint"),
+                 "failed": ("X", 0.83, "best so far fails (plugin fault)")}
+ISE_OBJECTIVE = ("ise (m$^2$ s)", (1, "mean", False))
+# twsb's panels, as the paper's Figures 5-8 label them.
 _PANELS = (
     ("x", "(a) position x (m)"),
     ("theta", "(b) tilt $\\theta$ (rad)"),
@@ -91,23 +74,225 @@ _PANELS = (
 )
 
 
+def convergence_figure(groups, title, objective=ISE_OBJECTIVE):
+    """groups: [(label, [curve, ...])], a curve [(evaluations, best_cost)]; objective: (the cost
+    as the y axis names it, its band kind, see reports.cost_kind). One line per group: the median
+    over its runs, with the interquartile band when it has several, where the median candidate
+    stays up (feasible); elsewhere a marker per entry in the strip at the top, one kind for each
+    band (falls, infeasible, failures), so a penalty is never drawn as a cost."""
+    text, kind = objective
+    figure, axes = plt.subplots(figsize=(7.0, 4.2), constrained_layout=True)
+    strip = transforms.blended_transform_factory(axes.transData, axes.transAxes)
+    standing, marked = [], set()
+    for label, curves in groups:
+        grid, med, q1, q3 = convergence_band(curves)
+        bands = [reports.cost_band(m, kind) if not math.isnan(m) else "up" for m in med]
+        up = [m if b == "up" else math.nan for m, b in zip(med, bands)]
+        (line,) = axes.step(grid, up, where="post", label=f"{label} (n={len(curves)})")
+        standing += [v for v in up if not math.isnan(v)]
+        if len(curves) > 1:
+            low = [v if b == "up" else math.nan for v, b in zip(q1, bands)]
+            high = [min(v, reports.FALL_COST) if b == "up" else math.nan
+                    for v, b in zip(q3, bands)]
+            axes.fill_between(grid, low, high, step="post", alpha=0.2, color=line.get_color())
+        for band, (marker, y, text_band) in _BAND_MARKERS.items():
+            xs = [e for e, b in zip(grid, bands) if b == band]
+            if not xs:
+                continue
+            axes.plot(xs, [y] * len(xs), linestyle="none", marker=marker, markersize=5,
+                      color=line.get_color(), transform=strip, gid=f"band-{band}",
+                      label=None if band in marked else text_band)
+            marked.add(band)
+    axes.set_yscale("log")
+    if standing:
+        axes.set_ylim(min(standing) / 1.5, max(standing) * 4)
+    else:
+        axes.annotate("the best candidate never stays up: every entry is a marker", (0.5, 0.5),
+                      xycoords="axes fraction", ha="center", fontsize=9, color="0.4")
+    axes.set_xlabel("evaluations")
+    axes.set_ylabel(textwrap.fill(f"best cost so far: {text}", 48), fontsize=9)
+    axes.set_title(title)
+    axes.grid(True, which="major", alpha=0.3)
+    axes.legend(fontsize=8, loc="center right")
+    return figure
+
+
+def _once(ax, label):
+    """label, or None when the axes has it already (several responses share a limit)."""
+    return None if label in ax.get_legend_handles_labels()[1] else label
+
+
+def _first(names, columns):
+    return next((n for n in names if n in columns), None)
+
+
+def response_layout(response):
+    """The four panels of a response: [(column, y label, role)], role one of tracked, terminal,
+    input, error. Names and units come from the report's `shape` where it has one (a plant of
+    another shape), else twsb's: x, theta, u, e_x."""
+    columns = response["columns"]
+    shape = response.get("shape") or {}
+    states = shape.get("states") or []
+    tracked = states[shape.get("tracked_state", 0)] if states else {"name": "x", "unit": "m"}
+    terminal = shape.get("terminal") or {}
+    tilt = states[terminal["state"]] if states and "state" in terminal else \
+        {"name": "theta", "unit": "rad"}
+    drive = shape.get("input") or {"name": "u", "unit": "V"}
+    drive_column = _first((drive["name"], "u"), columns)
+    error_column = _first((f"e_{tracked['name']}", "e_x", "error"), columns)
+    panels = [(tracked["name"], f"(a) {tracked['name']} ({tracked['unit']})", "tracked"),
+              (tilt["name"], f"(b) {tilt['name']} ({tilt['unit']})", "terminal"),
+              (drive_column, f"(c) {drive['name']} ({drive['unit']})", "input"),
+              (error_column, f"(d) error {error_column} ({tracked['unit']})", "error")]
+    if tracked["name"] == "x" and tilt["name"] == "theta":  # the paper's labels
+        panels = [(column, label, role) for (column, _, role), (_, label) in zip(panels, _PANELS)]
+    return panels
+
+
+def _reference(response, tracked):
+    columns = response["columns"]
+    return _first((f"{tracked}_ref", "x_ref", "reference"), columns)
+
+
+def _pulses(columns):
+    """[(start, end)] of the spans where the disturbance column is nonzero."""
+    force = columns.get("force") or columns.get("disturbance")
+    if not force:
+        return []
+    spans, start = [], None
+    for t, f in zip(columns["t"], force):
+        if f and not math.isnan(f) and start is None:
+            start = t
+        elif (not f or math.isnan(f)) and start is not None:
+            spans.append((start, t))
+            start = None
+    if start is not None:
+        spans.append((start, columns["t"][-1]))
+    return spans
+
+
+def _terminal_limit(response):
+    """The fall angle (twsb's theta_fall, or the plant's terminal limit parameter), if known."""
+    scenario = response.get("scenario") or {}
+    values = response.get("plant_values") or {}
+    terminal = (response.get("shape") or {}).get("terminal") or {}
+    if terminal.get("limit_parameter") in values:
+        return values[terminal["limit_parameter"]]
+    return scenario.get("theta_fall")
+
+
+def _input_limit(response):
+    values = response.get("plant_values") or {}
+    name = (response.get("shape") or {}).get("input_limit_parameter") or "Vmax"
+    limit = values.get(name)
+    return limit if limit and limit > 0 else None
+
+
+def _constraint_target(metric, panels):
+    """(role, how) a constraint on `metric` is drawn in: a ±bound band, a vertical line..."""
+    names = {role: column for column, _, role in panels}
+    if metric in ("max_abs_u", "max_abs_u_commanded"):
+        return "input", "band"
+    if metric == f"max_abs_{names['terminal']}":
+        return "terminal", "band"
+    if metric == f"max_abs_{names['tracked']}":
+        return "tracked", "band"
+    if metric == "settling_time":
+        return "tracked", "time"
+    if metric == "final_abs_error":
+        return "error", "band"
+    return None, None
+
+
+def _mark(axes_by_role, panels, response, color):
+    """The fall, fall angle, pulse, input limit and constraints of one response."""
+    columns = response["columns"]
+    episode = response.get("episode") or {}
+    every = axes_by_role.values()
+    for start, end in _pulses(columns):
+        for ax in every:
+            ax.axvspan(start, end, color="tab:orange", alpha=0.15, gid="pulse",
+                       label=_once(ax, "disturbance pulse") if ax is axes_by_role["tracked"] else None)
+    tilt = axes_by_role["terminal"]
+    limit = _terminal_limit(response)
+    if limit:
+        for sign in (1, -1):
+            tilt.axhline(sign * limit, color="0.35", linestyle="--", linewidth=0.8,
+                         gid="fall-angle", label=_once(tilt, f"fall angle ±{limit:g}") if sign > 0 else None)
+    drive_limit = _input_limit(response)
+    if drive_limit:
+        for sign in (1, -1):
+            axes_by_role["input"].axhline(sign * drive_limit, color="0.35", linestyle="--",
+                                          linewidth=0.8, gid="input-limit",
+                                          label=_once(axes_by_role["input"], f"limit ±{drive_limit:g}")
+                                          if sign > 0 else None)
+    if episode.get("status") == "fell":
+        end = episode["end_time"]
+        for ax in every:
+            ax.axvline(end, color=color, linestyle=":", linewidth=1.0, gid="fall-time")
+        terminal_column = next(c for c, _, role in panels if role == "terminal")
+        angle = next((v for v in reversed(columns.get(terminal_column, [])) if not math.isnan(v)),
+                     None)
+        if angle is not None:
+            tilt.plot([end], [angle], marker="X", markersize=8, color=color, linestyle="none",
+                      gid="fall-marker", label=f"fell at t = {end:.4g} s, {angle:.3g}")
+    notes = []
+    for k in episode.get("constraints", []):
+        role, how = _constraint_target(k["metric"], panels)
+        style = {"color": "tab:green" if k["holds"] else "tab:red", "linestyle": "-.",
+                 "linewidth": 0.9, "gid": "constraint"}
+        verdict = "holds" if k["holds"] else "broken"
+        if role is None:
+            notes.append(f"{k['constraint']} {verdict}")
+            continue
+        ax = axes_by_role[role]
+        if how == "time":
+            ax.axvline(k["bound"], label=_once(ax, f"{k['constraint']} ({verdict})"), **style)
+        else:
+            ax.axhline(k["bound"], label=_once(ax, f"{k['constraint']} ({verdict})"), **style)
+            ax.axhline(-k["bound"], **style)
+    return notes
+
+
 def response_figure(responses, title):
-    """responses: [(label, {column: [floats]})] with columns t, x, theta, u, e_x, x_ref. The
-    paper's Figures 5-8: position (with the reference), tilt, voltage, error."""
+    """responses: [(label, response)], a response as reports.report_responses gives it or just
+    the {column: [floats]} of a CSV. The paper's Figures 5-8, position (with the reference),
+    tilt, voltage, error, marking where the robot fell (time and angle), the fall angle, the
+    disturbance pulse, the voltage limit and the constraints, as far as each response says."""
+    responses = [(label, r if "columns" in r else {"columns": r}) for label, r in responses]
     figure, axes = plt.subplots(2, 2, figsize=(9.0, 6.0), sharex=True, constrained_layout=True)
-    for (column, ylabel), ax in zip(_PANELS, axes.flat):
-        if column == "x" and responses:
-            # The reference of the longest response: a response that falls stops early.
-            longest = max((columns for _, columns in responses), key=lambda c: len(c["t"]))
-            ax.plot(longest["t"], longest["x_ref"], color="k", linestyle="--", linewidth=1,
-                    label="reference")
-        for label, columns in responses:
-            ax.plot(columns["t"], columns[column], linewidth=1.1, label=label)
+    panels = response_layout(responses[0][1]) if responses else \
+        [(c, l, r) for (c, l), r in zip(_PANELS, ("tracked", "terminal", "input", "error"))]
+    axes_by_role = {role: ax for (_, _, role), ax in zip(panels, axes.flat)}
+    tracked = panels[0][0]
+    if responses:
+        # The reference of the longest response: a response that falls stops early.
+        longest = max((r for _, r in responses), key=lambda r: len(r["columns"]["t"]))
+        reference = _reference(longest, tracked)
+        if reference:
+            axes_by_role["tracked"].plot(longest["columns"]["t"], longest["columns"][reference],
+                                         color="k", linestyle="--", linewidth=1,
+                                         label="reference")
+    notes = []
+    for label, response in responses:
+        columns = response["columns"]
+        color = None
+        for (column, _, role) in panels:
+            if column in columns:
+                (line,) = axes_by_role[role].plot(columns["t"], columns[column], linewidth=1.1,
+                                                  label=label if role == "tracked" else None,
+                                                  color=color)
+                color = line.get_color()
+        notes += _mark(axes_by_role, panels, response, color)
+    for (_, ylabel, role), ax in zip(panels, axes.flat):
         ax.set_ylabel(ylabel)
         ax.grid(True, alpha=0.3)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=7)
     for ax in axes[1]:
         ax.set_xlabel("t (s)")
-    axes[0][0].legend(fontsize=8)
+    if notes:
+        figure.text(0.01, 0.005, "constraints: " + "; ".join(dict.fromkeys(notes)), fontsize=7)
     figure.suptitle(title)
     return figure
 

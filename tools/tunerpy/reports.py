@@ -2,30 +2,122 @@
 import csv
 import json
 import math
+import os
 
 # The cost tuner gives a fall (docs/report.md, "Cost and ranking"): every fall costs at least
 # this, every episode that stays up less.
 FALL_COST = 1e9
+# A failed episode (a plugin fault) costs this (core/include/tuner/objective.hpp).
+FAILED_COST = 1e10
+# With --constraint the candidate's cost is banded (core/include/tuner/constraint.hpp): feasible
+# below 1e9, infeasible from 1e9, fallen from 2e9, failed at 1e10.
+CONSTRAINED_FALL_COST = 2e9
+
+# Units of the cost metrics the plot names when a report gives none (docs/report.md).
+_METRIC_UNITS = {"ise": "m$^2$ s", "iae": "m s", "itae": "m s$^2$", "ise_theta": "rad$^2$ s",
+                 "control_effort": "V$^2$ s"}
 
 
 class ReportError(Exception):
     """A file that is not a readable tuner report; the message names the file."""
 
 
-def load_report(path):
+def _load_json(path):
     try:
         with open(path, encoding="utf-8") as f:
-            report = json.load(f)
+            return json.load(f)
     except OSError as e:
         raise ReportError(f"{path}: cannot read ({e.strerror})") from None
     except json.JSONDecodeError as e:
         raise ReportError(f"{path}: not JSON ({e.msg} at line {e.lineno})") from None
+    except UnicodeDecodeError:
+        raise ReportError(f"{path}: not JSON (not UTF-8 text)") from None
+
+
+def _check_keys(path, doc, keys, what):
+    for key in keys:
+        if key not in doc:
+            raise ReportError(f"{path}: the {what} has no \"{key}\"")
+
+
+def load_report(path):
+    report = _load_json(path)
     if not isinstance(report, dict) or report.get("command") != "tune":
         raise ReportError(f"{path}: not a tuner tune report (no \"command\": \"tune\")")
-    for key in ("config", "history", "result", "parameters", "evaluations"):
-        if key not in report:
-            raise ReportError(f"{path}: the report has no \"{key}\"")
+    _check_keys(path, report, ("config", "history", "result", "parameters", "evaluations"),
+                "report")
     return report
+
+
+def load_input(path):
+    """What tools/plot reads: ("tune", report), ("simulate", summary, columns) for a simulate
+    summary with its CSV (the summary's `trajectory`, found beside the summary or from the
+    working folder), or ("csv", columns) for a simulate CSV alone."""
+    if path.endswith(".csv"):
+        try:
+            return "csv", read_trajectory_csv(path)
+        except OSError as e:
+            raise ReportError(f"{path}: cannot read ({e.strerror})") from None
+    doc = _load_json(path)
+    command = doc.get("command") if isinstance(doc, dict) else None
+    if command == "tune":
+        return "tune", load_report(path)
+    if command != "simulate":
+        raise ReportError(f"{path}: not a tuner report, simulate summary or CSV (no \"command\": "
+                          f"\"tune\" or \"simulate\")")
+    _check_keys(path, doc, ("scenario", "episode"), "simulate summary")
+    csv_path = doc.get("trajectory")
+    if not isinstance(csv_path, str):
+        raise ReportError(f"{path}: the summary names no trajectory CSV; plot the CSV itself")
+    beside = os.path.join(os.path.dirname(path), csv_path)
+    found = csv_path if os.path.isabs(csv_path) or not os.path.exists(beside) else beside
+    try:
+        return "simulate", doc, read_trajectory_csv(found)
+    except OSError as e:
+        raise ReportError(f"{path}: its trajectory {csv_path} cannot be read ({e.strerror})") \
+            from None
+
+
+def objective_text(report):
+    """The cost a report's history holds, as the axis names it: "ise+0.01*control_effort, max
+    over 3 scenarios, feasibility first (2 constraints)"."""
+    config = report["config"]
+    cost = config.get("cost", "ise")
+    unit = _METRIC_UNITS.get(cost)
+    text = f"{cost} ({unit})" if unit else cost
+    scenarios = config.get("scenario", ["step"])
+    if len(scenarios) > 1:
+        text += f", {config.get('aggregate', 'mean')} over {len(scenarios)} scenarios"
+    constraints = config.get("constraint", [])
+    if constraints:
+        text += f", feasibility first ({len(constraints)} constraint" + \
+            ("s" if len(constraints) > 1 else "") + ")"
+    return text
+
+
+def cost_kind(report):
+    """What decides a history cost's band: (scenarios, aggregate, constrained)."""
+    config = report["config"]
+    return (len(config.get("scenario", ["step"])), config.get("aggregate", "mean"),
+            bool(config.get("constraint")))
+
+
+def cost_band(cost, kind):
+    """"up" (every scenario stayed up; with constraints, feasible), "infeasible", "fell" or
+    "failed" for a candidate's cost. Under --aggregate mean over n scenarios a fall adds at least
+    1e9/n and a failure 1e10/n, while every scenario that stays up costs less than 1e9: so a mean
+    of n at least 1e9/n is read as a fall (a stay-up mean that high would need an ISE near 1e9/n)."""
+    scenarios, aggregate, constrained = kind
+    if constrained:  # banded after aggregation
+        if cost >= FAILED_COST:
+            return "failed"
+        if cost >= CONSTRAINED_FALL_COST:
+            return "fell"
+        return "infeasible" if cost >= FALL_COST else "up"
+    share = 1 if aggregate == "max" else scenarios
+    if cost >= FAILED_COST / share:
+        return "failed"
+    return "fell" if cost >= FALL_COST / share else "up"
 
 
 def group_key(report):
@@ -63,8 +155,32 @@ def read_trajectory_csv(path):
     if len(rows) < 2:
         raise ReportError(f"{path}: no samples in the trajectory")
     header, body = rows[0], rows[1:]
+    if "t" not in header:
+        raise ReportError(f"{path}: not a simulate trajectory (no column t)")
     columns = {name: [] for name in header}
-    for row in body:
+    for number, row in enumerate(body, start=2):
         for name, value in zip(header, row):
-            columns[name].append(float(value) if value not in ("", "nan") else math.nan)
+            try:
+                columns[name].append(float(value) if value not in ("", "nan") else math.nan)
+            except ValueError:
+                raise ReportError(f"{path}: line {number}: {name} = '{value}' is not a number") \
+                    from None
     return columns
+
+
+def report_responses(report):
+    """scenario name -> the response of the report's best gains there, with what the figure
+    marks: {"columns", "scenario", "episode", "plant_values", "shape"} (see response_context)."""
+    scenarios = {s["name"]: s for s in report.get("scenarios", [])}
+    metrics = report["result"].get("metrics", {})
+    values = report.get("plant_values", {})
+    return {name: {"columns": columns, "scenario": scenarios.get(name),
+                   "episode": metrics.get(name), "plant_values": values.get(name),
+                   "shape": report.get("shape")}
+            for name, columns in report_trajectories(report).items()}
+
+
+def simulate_response(summary, columns):
+    """A simulate summary's episode with its CSV, in report_responses' form."""
+    return {"columns": columns, "scenario": summary["scenario"], "episode": summary["episode"],
+            "plant_values": summary.get("plant_values"), "shape": summary.get("shape")}
