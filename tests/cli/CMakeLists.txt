@@ -17,3 +17,10 @@ add_dependencies(output_file_tests tuner)
 tuner_add_gtest(cli_convention_tests conventions_test.cpp)
 target_link_libraries(cli_convention_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_convention_tests tuner)
+
+# tuner simulate --from-report and the plant values in the report and summary (issue 17, point 2).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME cli_from_report
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/from_report_test.py -v
+          --tuner $<TARGET_FILE:tuner> --work-dir ${CMAKE_CURRENT_BINARY_DIR}/from_report_test)
+set_tests_properties(cli_from_report PROPERTIES TIMEOUT 300)

@@ -20,3 +20,8 @@ add_test(NAME repro_plot
   COMMAND ${TUNER_REPRO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py -v
           --tuner $<TARGET_FILE:tuner> --work-dir ${CMAKE_CURRENT_BINARY_DIR}/plot_test)
 set_tests_properties(repro_stats repro_plot PROPERTIES TIMEOUT 120)
+# Figures that say what they show (issue 17, point 3), on the figures' matplotlib objects.
+add_test(NAME repro_plot_marks
+  COMMAND ${TUNER_REPRO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plot_marks_test.py -v
+          --tuner $<TARGET_FILE:tuner> --work-dir ${CMAKE_CURRENT_BINARY_DIR}/plot_marks_test)
+set_tests_properties(repro_plot_marks PROPERTIES TIMEOUT 300)

@@ -152,7 +152,11 @@ TuneSetup resolve(const Request& r) {
   s.quiet = r.flag("quiet");
   if (const auto n = r.scalar("samples")) {
     s.samples = n->text;
-    s.trajectory_points = n->text == "all" ? 0 : *r.count("samples", 2, 1'000'000'000);
+    try {
+      s.trajectory_points = n->text == "all" ? 0 : *r.count("samples", 2, 1'000'000'000);
+    } catch (const UsageError& e) {
+      throw UsageError(std::string(e.what()) + " (a count of samples, or all)");
+    }
   }
   // Stored resolved, so that the report names them and a resume from another working folder
   // finds them (make_registry checks that they exist).
