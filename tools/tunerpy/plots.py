@@ -235,7 +235,7 @@ def _mark(axes_by_role, panels, response, color):
                      None)
         if angle is not None:
             tilt.plot([end], [angle], marker="X", markersize=8, color=color, linestyle="none",
-                      gid="fall-marker", label=f"fell at t = {end:.4g} s, {angle:.3g}")
+                      gid="fall-marker", label=f"fell at t = {end:.4g} s, {terminal_column} = {angle:.3g}")
     notes = []
     for k in episode.get("constraints", []):
         role, how = _constraint_target(k["metric"], panels)
