@@ -134,14 +134,15 @@ def tune(controller=None, optimizer=None, scenarios=None, *, plant=None, cost=No
 
 
 def simulate(controller=None, gains=None, scenario=None, *, plant=None, set=None, duration=None,
-             dt=None, theta0=None, plugin_dirs=None):
+             dt=None, theta0=None, plugin_dirs=None, from_report=None):
     """Simulate one closed-loop episode; return its summary and time response.
 
     As ``tuner simulate``, whose defaults apply to a keyword left at None: controller "lqr",
     scenario "step", plant "twsb", gains the controller's defaults.
     gains: the controller's parameters in order (``tuner.plugins()`` lists them).
     scenario: one built-in name or scenario file. set, duration, dt, theta0, plugin_dirs: as
-    for ``tune``.
+    for ``tune``. from_report: a tune report's path: its best gains with its plant, controller,
+    settings and scenario (``scenario`` picks one of the report's), as ``--from-report``.
 
     Returns a dict equal to the summary JSON the command writes (its "episode" holds the
     metrics), plus "trajectory": {column: numpy array}, the columns of the command's CSV (t, x,
@@ -154,7 +155,7 @@ def simulate(controller=None, gains=None, scenario=None, *, plant=None, set=None
         gains = ",".join(_text(float(g), "gains") for g in np.asarray(gains, dtype=float).ravel())
     args = _arguments(dict(controller=controller, gains=gains, scenario=scenario, plant=plant,
                            set=set, duration=duration, dt=dt, theta0=theta0,
-                           plugin_dirs=plugin_dirs),
+                           plugin_dirs=plugin_dirs, from_report=from_report),
                       lists=("plugin_dirs",), assignments=("set",))
     return _engine.simulate(args)
 

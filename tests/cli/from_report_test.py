@@ -1,13 +1,14 @@
 """tuner simulate --from-report against real reports: the same episode as the report's time
 response, the plant values recorded after --set, tune --samples (issue 17, points 2 and 3)."""
-import argparse
 import csv
 import json
 import os
-import shutil
 import subprocess
 import sys
 import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+import tool_test  # noqa: E402
 
 ARGS = None  # --tuner, --work-dir
 
@@ -31,8 +32,7 @@ class FromReportTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.work = ARGS.work_dir
-        shutil.rmtree(cls.work, ignore_errors=True)
-        os.makedirs(cls.work)
+        tool_test.fresh_folder(cls.work)
         # Two scenarios with a plant --set that the disturbance scenario also sets (M), a
         # constraint, every step kept: the report's responses are the full episodes.
         cls.report_path = os.path.join(cls.work, "report.json")
@@ -113,7 +113,7 @@ class FromReportTest(unittest.TestCase):
         out = os.path.join(self.work, "step")
         self.simulate("step")
         with open(os.path.join(out, "s.json")) as f:
-            self.assertEqual(json.load(f)["trajectory"], "t.csv")
+            self.assertEqual(json.load(f)["trajectory_csv"], "t.csv")
 
     def test_default_report_keeps_at_most_2001_samples(self):
         path = os.path.join(self.work, "default.json")
@@ -150,8 +150,4 @@ class FromReportTest(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--tuner", required=True)
-    parser.add_argument("--work-dir", required=True)
-    ARGS, rest = parser.parse_known_args()
-    unittest.main(argv=[sys.argv[0]] + rest)
+    tool_test.run_tests(sys.modules[__name__])

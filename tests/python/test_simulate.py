@@ -22,7 +22,9 @@ def test_the_summary_and_the_time_response_equal_the_commands_files(tmp_path, in
                              "--trajectory", str(tmp_path / "t.csv"))
     assert status == 0, err
     trajectory = result.pop("trajectory")
-    assert result == json.loads((tmp_path / "s.json").read_text())
+    written = json.loads((tmp_path / "s.json").read_text())
+    assert written.pop("trajectory_csv") == "t.csv"  # the file beside it; in memory there is none
+    assert result == written
     with open(tmp_path / "t.csv") as f:
         rows = list(csv.reader(f))
     assert list(trajectory) == rows[0]
@@ -31,6 +33,19 @@ def test_the_summary_and_the_time_response_equal_the_commands_files(tmp_path, in
         assert isinstance(column, np.ndarray) and column.dtype == np.float64
         assert np.array_equal(column, [float(r[j]) for r in rows[1:]], equal_nan=True)
     assert sorted(in_tmp.iterdir()) == sorted([tmp_path / "s.json", tmp_path / "t.csv"])
+
+
+def test_from_report_is_the_reports_episode(tmp_path):
+    report_path = tmp_path / "r.json"
+    status, _, err = run_cli("--controller", "lqr", "--optimizer", "random", "--population", "4",
+                             "--iterations", "1", "--scenario", "step", "--scenario", "sine",
+                             "--set", "M=2", "--quiet", "--report", str(report_path))
+    assert status == 0, err
+    report = json.loads(report_path.read_text())
+    result = tuner.simulate(from_report=str(report_path), scenario="sine")
+    assert result["episode"] == report["result"]["metrics"]["sine"]
+    assert result["plant_values"] == report["plant_values"]["sine"]
+    assert result["from_report"] == {"report": str(report_path), "scenario": "sine"}
 
 
 def test_defaults_are_the_commands():

@@ -3,19 +3,20 @@ objects (Agg backend) of figures made from real reports and simulate outputs of 
 the convergence axis names the run's cost and aggregate, penalties are markers and not costs,
 responses mark the fall, the fall angle, the disturbance pulse, the voltage limit and the
 constraints."""
-import argparse
 import importlib.machinery
 import importlib.util
 import json
 import math
 import os
-import shutil
 import subprocess
 import sys
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOOLS = os.path.join(HERE, "..", "..", "tools")
+sys.path.insert(0, os.path.join(HERE, "..", "support"))
+import tool_test  # noqa: E402
+
 ARGS = None  # --tuner, --work-dir
 
 
@@ -47,8 +48,7 @@ class PlotMarksTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.work = ARGS.work_dir
-        shutil.rmtree(cls.work, ignore_errors=True)
-        os.makedirs(cls.work)
+        tool_test.fresh_folder(cls.work)
         w = cls.work
         # A run whose best gains still fall in the disturbance scenario at every entry (6
         # candidates, 3 iterations; the default M = 10 kg payload of that scenario knocks it).
@@ -165,8 +165,4 @@ class PlotMarksTest(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--tuner", required=True)
-    parser.add_argument("--work-dir", required=True)
-    ARGS, rest = parser.parse_known_args()
-    unittest.main(argv=[sys.argv[0]] + rest)
+    tool_test.run_tests(sys.modules[__name__])

@@ -1,7 +1,5 @@
 """tools/plot on small real reports from the built tuner; tools/reproduce's refusals."""
-import argparse
 import os
-import shutil
 import subprocess
 import sys
 import unittest
@@ -9,6 +7,9 @@ import xml.etree.ElementTree as ElementTree
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOOLS = os.path.join(HERE, "..", "..", "tools")
+sys.path.insert(0, os.path.join(HERE, "..", "support"))
+import tool_test  # noqa: E402
+
 ARGS = None  # --tuner, --work-dir
 
 
@@ -20,8 +21,7 @@ class PlotTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.work = ARGS.work_dir
-        shutil.rmtree(cls.work, ignore_errors=True)
-        os.makedirs(cls.work)
+        tool_test.fresh_folder(cls.work)
         # Two seeds of one combination (an IQR band) and one of another, tiny budgets, two
         # scenarios so there are two response figures.
         cls.reports = []
@@ -98,8 +98,4 @@ class PlotTest(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--tuner", required=True)
-    parser.add_argument("--work-dir", required=True)
-    ARGS, rest = parser.parse_known_args()
-    unittest.main(argv=[sys.argv[0]] + rest)
+    tool_test.run_tests(sys.modules[__name__])

@@ -108,6 +108,14 @@ std::vector<double> report_gains(const ReportRun& run, const ParameterList& para
   return values;
 }
 
+std::vector<Constraint> report_constraints(const ReportRun& run) {
+  std::vector<Constraint> constraints;
+  for (std::size_t i = 0; i < run.constraints.size(); ++i)
+    constraints.push_back(parse_constraint(
+        run.constraints[i], run.what + ": config.constraint[" + std::to_string(i) + "]"));
+  return constraints;
+}
+
 void check_report_plugins(const ReportRun& run, const PluginRegistry& registry) {
   try {
     registry.plant(run.plant);

@@ -8,6 +8,7 @@
 
 #include "problem_builder.hpp"
 #include "request.hpp"
+#include "tuner/constraint.hpp"
 
 namespace tuner::app {
 
@@ -32,6 +33,9 @@ std::size_t report_scenario_index(const ReportRun& run, const std::optional<Give
 
 // The report's best gains in the order of `params`; throws UsageError for a missing one.
 std::vector<double> report_gains(const ReportRun& run, const ParameterList& params);
+
+// The report's constraints (config.constraint), parsed; an error names the report's key.
+std::vector<Constraint> report_constraints(const ReportRun& run);
 
 // Throws UsageError, naming the report's key, when its plant or controller is not installed.
 void check_report_plugins(const ReportRun& run, const PluginRegistry& registry);

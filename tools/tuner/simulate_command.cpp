@@ -16,6 +16,40 @@ namespace tuner::app {
 
 namespace {
 
+// The problem: the report's (its scenario `report_index`) or the options', with `given` (the
+// settings of the command line) last, over the report's.
+ProblemSpec simulate_spec(const Request& request, const std::optional<ReportRun>& from,
+                          std::size_t report_index, const std::vector<Setting>& given) {
+  ProblemSpec spec;
+  if (from) {
+    spec.plant = from->plant;
+    spec.controller = from->controller;
+    spec.scenarios = {from->scenario_sources[report_index]};
+    spec.settings = from->settings;
+  } else {
+    spec.plant = request.text("plant", "twsb");
+    spec.controller = request.text("controller", "lqr");
+    spec.scenarios = {request.text("scenario", "step")};
+  }
+  spec.settings.insert(spec.settings.end(), given.begin(), given.end());
+  return spec;
+}
+
+// The report's best gains, --gains, or the controller's defaults, checked against `params`.
+std::vector<double> simulate_gains(const Request& request, const std::optional<ReportRun>& from,
+                                   const ParameterList& params, const std::string& controller) {
+  if (from) {
+    const std::vector<double> gains = report_gains(*from, params);
+    check_values(params, gains, from->what + ": result.best.gains");
+    return gains;
+  }
+  const auto g = request.scalar("gains");
+  if (!g) return default_values(params);
+  const std::vector<double> gains = parse_number_list(g->text, g->where);
+  check_values(params, gains, g->where + " (" + controller + ")");
+  return gains;
+}
+
 // With `capture`, the outputs go there instead of the files and stdout.
 int simulate(std::vector<std::string> args, SimulateCapture* capture) {
   CLI::App app{"Simulate one closed-loop episode of a controller with given gains.",
@@ -50,47 +84,24 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
     for (const char* key : {"plant", "controller", "gains"})
       if (const auto g = request.scalar(key))
         throw UsageError(g->where + ": cannot be combined with --from-report (the report gives " +
-                         (std::string(key) == "gains" ? "the gains" : "the " + std::string(key)) +
-                         ")");
+                         "its " + key + ")");
     from = read_report_run(r->text);
   }
   const PluginRegistry registry =
       make_registry(request, from ? from->plugin_dirs : std::vector<Given>{});
-  ProblemSpec spec;
-  std::size_t report_index = 0;
-  if (from) {
-    check_report_plugins(*from, registry);
-    report_index = report_scenario_index(*from, request.scalar("scenario"));
-    spec.plant = from->plant;
-    spec.controller = from->controller;
-    spec.scenarios = {from->scenario_sources[report_index]};
-    spec.settings = from->settings;  // the report's, then the command line's over them
-  } else {
-    spec.plant = request.text("plant", "twsb");
-    spec.controller = request.text("controller", "lqr");
-    spec.scenarios = {request.text("scenario", "step")};
-  }
+  if (from) check_report_plugins(*from, registry);
+  const std::size_t report_index =
+      from ? report_scenario_index(*from, request.scalar("scenario")) : 0;
   const std::vector<Setting> given_settings = problem_settings(request);
-  spec.settings.insert(spec.settings.end(), given_settings.begin(), given_settings.end());
+  const ProblemSpec spec = simulate_spec(request, from, report_index, given_settings);
   const Problem problem = build_problem(registry, spec);
+  // Settings given over the report's make another episode: nothing to compare it with.
   if (from && given_settings.empty()) check_same_scenario(*from, report_index, problem);
-
   const ParameterList params = problem.controller_factory->parameters();
-  std::vector<double> gains = default_values(params);
-  if (from) {
-    gains = report_gains(*from, params);
-    check_values(params, gains, from->what + ": result.best.gains");
-  } else if (const auto g = request.scalar("gains")) {
-    gains = parse_number_list(g->text, g->where);
-    check_values(params, gains, g->where + " (" + spec.controller + ")");
-  }
+  const std::vector<double> gains = simulate_gains(request, from, params, spec.controller);
   const ScenarioCase& scenario_case = problem.evaluation.cases.front();
-  std::vector<Constraint> constraints;
-  if (from)
-    for (std::size_t i = 0; i < from->constraints.size(); ++i) {
-      const std::string where = from->what + ": config.constraint[" + std::to_string(i) + "]";
-      constraints.push_back(parse_constraint(from->constraints[i], where));
-    }
+  const std::vector<Constraint> constraints =
+      from ? report_constraints(*from) : std::vector<Constraint>{};
 
   // Open both outputs before running, so a bad path fails before any work and leaves nothing.
   std::optional<AtomicFile> csv, summary;
@@ -121,7 +132,7 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
   };
   // The CSV relative to the summary's folder, so that tools/plot finds it from anywhere.
   if (csv)
-    doc["trajectory"] =
+    doc["trajectory_csv"] =
         std::filesystem::absolute(csv->target())
             .lexically_relative(std::filesystem::absolute(summary->target()).parent_path())
             .string();

@@ -83,7 +83,7 @@ def convergence_figure(groups, title, objective=ISE_OBJECTIVE):
     text, kind = objective
     figure, axes = plt.subplots(figsize=(7.0, 4.2), constrained_layout=True)
     strip = transforms.blended_transform_factory(axes.transData, axes.transAxes)
-    standing, marked = [], set()
+    standing = []
     for label, curves in groups:
         grid, med, q1, q3 = convergence_band(curves)
         bands = [reports.cost_band(m, kind) if not math.isnan(m) else "up" for m in med]
@@ -101,8 +101,7 @@ def convergence_figure(groups, title, objective=ISE_OBJECTIVE):
                 continue
             axes.plot(xs, [y] * len(xs), linestyle="none", marker=marker, markersize=5,
                       color=line.get_color(), transform=strip, gid=f"band-{band}",
-                      label=None if band in marked else text_band)
-            marked.add(band)
+                      label=_once(axes, text_band))
     axes.set_yscale("log")
     if standing:
         axes.set_ylim(min(standing) / 1.5, max(standing) * 4)

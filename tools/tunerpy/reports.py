@@ -51,7 +51,7 @@ def load_report(path):
 
 def load_input(path):
     """What tools/plot reads: ("tune", report), ("simulate", summary, columns) for a simulate
-    summary with its CSV (the summary's `trajectory`, found beside the summary or from the
+    summary with its CSV (the summary's `trajectory_csv`, found beside the summary or from the
     working folder), or ("csv", columns) for a simulate CSV alone."""
     if path.endswith(".csv"):
         try:
@@ -66,7 +66,7 @@ def load_input(path):
         raise ReportError(f"{path}: not a tuner report, simulate summary or CSV (no \"command\": "
                           f"\"tune\" or \"simulate\")")
     _check_keys(path, doc, ("scenario", "episode"), "simulate summary")
-    csv_path = doc.get("trajectory")
+    csv_path = doc.get("trajectory_csv")
     if not isinstance(csv_path, str):
         raise ReportError(f"{path}: the summary names no trajectory CSV; plot the CSV itself")
     beside = os.path.join(os.path.dirname(path), csv_path)
