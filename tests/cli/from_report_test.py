@@ -139,6 +139,11 @@ class FromReportTest(unittest.TestCase):
         self.assertEqual(done.returncode, 0, done.stderr)
         same = run("simulate", "--from-report", "r.json", cwd=folder)
         self.assertEqual(same.returncode, 0, same.stderr)
+        # From another folder, the relative scenario file is found beside the report.
+        elsewhere = run("simulate", "--from-report", os.path.join(folder, "r.json"),
+                        "--summary", os.path.join(folder, "elsewhere.json"),
+                        "--trajectory", os.path.join(folder, "elsewhere.csv"), cwd=self.work)
+        self.assertEqual(elsewhere.returncode, 0, elsewhere.stderr)
         with open(scenario, "w") as f:
             json.dump({"reference": {"kind": "step", "amplitude": 0.7}, "duration": 2}, f)
         os.remove(os.path.join(folder, "tuner-summary.json"))

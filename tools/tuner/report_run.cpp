@@ -1,5 +1,7 @@
 #include "report_run.hpp"
 
+#include <filesystem>
+
 #include "common_options.hpp"
 #include "input_file.hpp"
 #include "report.hpp"
@@ -67,6 +69,16 @@ ReportRun read_report_run(const std::string& path) {
   run.scenario_sources =
       strings(field(config, "scenario", json::value_t::array, run.what + ": config"),
               run.what + ": config.scenario");
+  // A scenario file given relative to the folder the run started in: found from there, or
+  // else beside the report (where a run writes it by default).
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  for (std::string& source : run.scenario_sources) {
+    const std::filesystem::path file(source);
+    std::error_code ec;
+    if (source.ends_with(".json") && file.is_relative() && !std::filesystem::exists(file, ec) &&
+        std::filesystem::exists(folder / file, ec))
+      source = (folder / file).string();
+  }
   if (config.contains("constraint"))
     run.constraints = strings(field(config, "constraint", json::value_t::array, run.what),
                               run.what + ": config.constraint");
