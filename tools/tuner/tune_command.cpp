@@ -53,6 +53,8 @@ struct TuneSetup {
   std::string checkpoint_path;  // empty: none
   bool quiet = false;
   std::vector<std::string> plugin_dirs;
+  std::optional<std::string> samples;                       // as given: a count, or "all"
+  std::size_t trajectory_points = kReportTrajectoryPoints;  // 0: every step
 };
 
 void add_tune_options(CLI::App& app, Request& r) {
@@ -93,6 +95,9 @@ void add_tune_options(CLI::App& app, Request& r) {
                "FILE: go on with the run a checkpoint holds, to its original budget (it keeps "
                "checkpointing there unless --checkpoint says otherwise)");
   r.add_flag(app, "quiet", "no progress line");
+  r.add_scalar(app, "samples",
+               "N or all: time-response samples the report keeps per scenario (all: every step)",
+               std::to_string(kReportTrajectoryPoints));
 }
 
 TuneSetup resolve(const Request& r) {
@@ -147,6 +152,14 @@ TuneSetup resolve(const Request& r) {
   s.report_path = r.text("report", "tuner-report.json");
   s.checkpoint_path = r.text("checkpoint", r.text("resume", ""));
   s.quiet = r.flag("quiet");
+  if (const auto n = r.scalar("samples")) {
+    s.samples = n->text;
+    try {
+      s.trajectory_points = n->text == "all" ? 0 : *r.count("samples", 2, 1'000'000'000);
+    } catch (const UsageError& e) {
+      throw UsageError(std::string(e.what()) + " (a count of samples, or all)");
+    }
+  }
   // Stored resolved, so that the report names them and a resume from another working folder
   // finds them (make_registry checks that they exist).
   for (const Given& d : r.list("plugin-dir"))
@@ -216,7 +229,17 @@ json config_json(const TuneSetup& s, const ParameterList& controller_params,
   if (s.target_cost) c["target-cost"] = *s.target_cost;
   if (s.time_limit > 0.0) c["time-limit"] = s.time_limit;
   if (!s.plugin_dirs.empty()) c["plugin-dir"] = s.plugin_dirs;
+  if (s.samples) c["samples"] = *s.samples;
   return c;
+}
+
+// Scenario name -> every plant parameter as that scenario simulates it.
+json plant_values_json(const Problem& problem) {
+  json out = json::object();
+  for (std::size_t j = 0; j < problem.evaluation.cases.size(); ++j)
+    out[problem.evaluation.cases[j].scenario.name] =
+        gains_json(problem.plant_factory->parameters(), problem.plant_values[j]);
+  return out;
 }
 
 json history_entry_json(const HistoryEntry& h) {
@@ -520,7 +543,7 @@ struct BestRun {
   std::string fall_warning;  // also said on stderr: a run whose best gains fall is no clean success
 };
 
-BestRun simulate_best(const TuneProblem& p, const TuningResult& result,
+BestRun simulate_best(const TuneProblem& p, const TuneSetup& s, const TuningResult& result,
                       std::vector<std::string>& warnings) {
   BestRun best;
   best.gains = p.layout.expand(result.best_gains);
@@ -529,7 +552,8 @@ BestRun simulate_best(const TuneProblem& p, const TuningResult& result,
   bool any_fell = false;
   std::vector<EpisodeResult> episodes;
   for (const ScenarioCase& c : full.cases) {
-    TrajectoryRecorder recorder(decimation_stride(c.scenario.steps(), kReportTrajectoryPoints));
+    TrajectoryRecorder recorder(
+        s.trajectory_points == 0 ? 1 : decimation_stride(c.scenario.steps(), s.trajectory_points));
     const EpisodeResult e = evaluate_episode(full, best.gains, c, &recorder);
     recorder.finish();
     any_fell = any_fell || e.status != EpisodeStatus::completed;
@@ -576,6 +600,8 @@ json report_json(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
       {"plugins", plugins},
       {"parameters", parameters_json(p.controller_params)},
       {"scenarios", scenarios},
+      {"plant_values", plant_values_json(p.problem)},
+      {"model_values", gains_json(p.problem.plant_factory->parameters(), p.problem.model_values)},
       {"history", history},
       {"result",
        {{"best",
@@ -698,7 +724,7 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   const json run = checkpoint_run(plan.config, scenarios, plugins);
 
   const SearchRun search = run_search(p, plan, *optimizer, s, run, checkpoint, hooks);
-  const BestRun best = simulate_best(p, search.result, plan.warnings);
+  const BestRun best = simulate_best(p, s, search.result, plan.warnings);
   json doc = report_json(s, p, plan, search, best, scenarios, plugins);
   if (report) {
     write_json(report->stream(), doc);
