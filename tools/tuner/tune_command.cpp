@@ -87,7 +87,8 @@ void add_tune_options(CLI::App& app, Request& r) {
   r.add_list(app, "opt", "KEY=VALUE: an optimizer option (tuner plugins lists them)");
   r.add_scalar(app, "report", "the JSON report", "tuner-report.json");
   r.add_scalar(app, "config",
-               "FILE.json with the same keys as these options; the command line wins");
+               "FILE.json with the same keys as these options, or a tune report (its run again); "
+               "the command line wins");
   r.add_scalar(app, "checkpoint", "FILE: the run's state, written after every iteration");
   r.add_scalar(app, "resume",
                "FILE: go on with the run a checkpoint holds, to its original budget (it keeps "
