@@ -7,6 +7,7 @@
 //   --tuner_max_evaluations=N  an evaluation budget per convergence run, which also sets the
 //                          iterations and generations (default: $TUNER_BENCH_MAX_EVALUATIONS, or
 //                          none); the smoke pass ignores the environment variable
+//   --tuner_threads=N      threads of the convergence runs, ours and pagmo2's (default 2)
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -37,13 +38,14 @@ bool take_count(const char* arg, const char* prefix, std::size_t& out) {
 int main(int argc, char** argv) {
   auto& s = tuner::bench::settings();
   std::vector<char*> rest{argv[0]};
-  std::size_t seeds = 0, iterations = 0, max_evaluations = 0;
+  std::size_t seeds = 0, iterations = 0, max_evaluations = 0, threads = 0;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--tuner_smoke") == 0) {
       s.smoke = true;
     } else if (!take_count(argv[i], "--tuner_seeds=", seeds) &&
                !take_count(argv[i], "--tuner_iterations=", iterations) &&
-               !take_count(argv[i], "--tuner_max_evaluations=", max_evaluations)) {
+               !take_count(argv[i], "--tuner_max_evaluations=", max_evaluations) &&
+               !take_count(argv[i], "--tuner_threads=", threads)) {
       rest.push_back(argv[i]);
     }
   }
@@ -59,6 +61,7 @@ int main(int argc, char** argv) {
   if (max_evaluations) s.max_evaluations = max_evaluations;
   if (seeds) s.seeds = seeds;
   if (iterations) s.iterations = iterations;
+  if (threads) s.convergence_threads = static_cast<int>(threads);
   int rest_count = static_cast<int>(rest.size());
   rest.push_back(nullptr);
 
@@ -68,6 +71,7 @@ int main(int argc, char** argv) {
                               s.iterations ? std::to_string(s.iterations) : "optimizer default");
   benchmark::AddCustomContext("tuner_max_evaluations",
                               s.max_evaluations ? std::to_string(s.max_evaluations) : "none");
+  benchmark::AddCustomContext("tuner_threads", std::to_string(s.convergence_threads));
   benchmark::Initialize(&rest_count, rest.data());
   if (benchmark::ReportUnrecognizedArguments(rest_count, rest.data())) return 1;
   benchmark::RunSpecifiedBenchmarks();

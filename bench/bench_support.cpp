@@ -117,21 +117,17 @@ const std::vector<double>& cost_targets(const std::string& controller) {
   // budget (docs/benchmarks.md): 2 is reached by most runs, 1 by about half the runs of the better
   // optimizers, 0.8 by few (most of pso's on ISMC). Tighter ones (0.6) were reached by none.
   // With a budget of 5,000 evaluations or more (--tuner_max_evaluations), the targets go down to
-  // 0.6, near the best step ISE known on the default boxes (0.66).
+  // 0.5: 0.556 is issue 12's goal for the best step ISE, and the best single runs on the default
+  // boxes reach 0.46-0.54 in 10,000 evaluations (docs/tuning.md, part a).
   static const std::vector<double> targets{2.0, 1.0, 0.8};
-  static const std::vector<double> long_targets{1.0, 0.8, 0.7, 0.6};
+  static const std::vector<double> long_targets{1.0, 0.7, 0.6, 0.556, 0.5};
   static const std::vector<double> none;
   const auto& tuned = tuned_controllers();
   if (std::find(tuned.begin(), tuned.end(), controller) == tuned.end()) return none;
   return settings().max_evaluations >= 5000 ? long_targets : targets;
 }
 
-Curve curve_from_history(const std::vector<HistoryEntry>& history) {
-  Curve curve;
-  curve.reserve(history.size());
-  for (const HistoryEntry& h : history) curve.push_back({h.evaluations, h.wall_s, h.best_cost});
-  return curve;
-}
+double process_cpu_s() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 const CurvePoint* first_reaching(const Curve& curve, double target) {
   for (const CurvePoint& p : curve)
@@ -204,11 +200,13 @@ void report_convergence(benchmark::State& state, const std::vector<Curve>& curve
                         std::size_t total_steps) {
   constexpr double kNever = std::numeric_limits<double>::infinity();
   std::vector<double> finals;
-  double evaluations = 0.0;
-  for (const Curve& c : curves) {
-    if (c.empty()) continue;
-    finals.push_back(c.back().best_cost);
-    evaluations += static_cast<double>(c.back().evaluations);
+  double evaluations = 0.0, cpu_s = 0.0;
+  for (std::size_t k = 0; k < curves.size(); ++k) {
+    if (curves[k].empty()) continue;
+    finals.push_back(curves[k].back().best_cost);
+    evaluations += static_cast<double>(curves[k].back().evaluations);
+    cpu_s += curves[k].back().cpu_s;
+    state.counters["final_cost@seed" + std::to_string(k + 1)] = curves[k].back().best_cost;
   }
   state.counters["seeds"] = static_cast<double>(curves.size());
   state.counters["final_cost_median"] = median(finals);
@@ -218,6 +216,7 @@ void report_convergence(benchmark::State& state, const std::vector<Curve>& curve
       finals.empty() ? 0.0 : *std::max_element(finals.begin(), finals.end());
   state.counters["evaluations_per_run"] = curves.empty() ? 0.0 : evaluations / curves.size();
   state.counters["wall_s_per_evaluation"] = evaluations > 0 ? total_wall_s / evaluations : 0.0;
+  state.counters["cpu_s_per_evaluation"] = evaluations > 0 ? cpu_s / evaluations : 0.0;
   // Evaluations end early when a candidate falls, and optimizers differ in how many of theirs
   // fall: wall time per integration step compares the evaluators' speed despite that.
   state.counters["wall_ns_per_step"] =
@@ -225,18 +224,20 @@ void report_convergence(benchmark::State& state, const std::vector<Curve>& curve
   state.counters["steps_per_evaluation"] =
       evaluations > 0 ? static_cast<double>(total_steps) / evaluations : 0.0;
   for (double target : targets) {
-    std::vector<double> evals, walls;
+    std::vector<double> evals, walls, cpus;
     double reached = 0;
     for (const Curve& c : curves) {
       const CurvePoint* p = first_reaching(c, target);
       evals.push_back(p ? static_cast<double>(p->evaluations) : kNever);
       walls.push_back(p ? p->wall_s : kNever);
+      cpus.push_back(p ? p->cpu_s : kNever);
       if (p) ++reached;
     }
     const std::string t = target_label(target);
     state.counters["reached@" + t] = reached;
     state.counters["evals_to@" + t] = finite_or_minus_one(median(evals));
     state.counters["wall_s_to@" + t] = finite_or_minus_one(median(walls));
+    state.counters["cpu_s_to@" + t] = finite_or_minus_one(median(cpus));
   }
 }
 

@@ -28,8 +28,10 @@ struct SuiteSettings {
   // generations (as `tuner --max-evaluations` does) unless --tuner_iterations is given; 0 keeps
   // the paper's budgets.
   std::size_t max_evaluations = 0;
-  int convergence_threads = 2;  // the convergence runs use two cores, as the design asks
-  std::size_t pairs = 15;       // back-to-back pairs in the paired comparisons (smoke: 2)
+  // --tuner_threads=N: threads of the convergence runs, ours and pagmo2's (default two cores, as
+  // the design asks; 1 for a long comparison on a shared machine, where CPU time then counts).
+  int convergence_threads = 2;
+  std::size_t pairs = 15;  // back-to-back pairs in the paired comparisons (smoke: 2)
 };
 SuiteSettings& settings();
 
@@ -87,15 +89,18 @@ TuningBudget convergence_budget();
 // see docs/benchmarks.md); none for the others.
 const std::vector<double>& cost_targets(const std::string& controller);
 
-// A run's best-so-far curve: after `evaluations` candidates and `wall_s` seconds, `best_cost`.
+// A run's best-so-far curve: after `evaluations` candidates, `wall_s` seconds and `cpu_s` seconds
+// of the process's CPU time (all its threads), `best_cost`.
 struct CurvePoint {
   std::size_t evaluations = 0;
   double wall_s = 0.0;
   double best_cost = 0.0;
+  double cpu_s = 0.0;
 };
 using Curve = std::vector<CurvePoint>;
 
-Curve curve_from_history(const std::vector<HistoryEntry>& history);
+// The process's CPU time so far (all threads), in s: std::clock, as tune() measures its cpu_s.
+double process_cpu_s();
 
 // The first point of `curve` at or below `target`, or nullptr.
 const CurvePoint* first_reaching(const Curve& curve, double target);
@@ -131,10 +136,11 @@ void report_pairs(benchmark::State& state, const std::vector<double>& a_s,
                   const std::vector<double>& b_s, const std::string& a_name,
                   const std::string& b_name, const std::string& ratio_name);
 
-// Publishes, for curves of several seeds on one problem: median final cost, median evaluations and
-// wall time to each target (-1 when the median seed does not reach it), how many seeds reached
-// each target, total evaluations, wall time per evaluation and per integration step (`total_steps`
-// over all the runs' episodes).
+// Publishes, for curves of several seeds on one problem: median, best and worst final cost and each
+// seed's (final_cost@seed<k>), median evaluations, wall and CPU time to each target (-1 when the
+// median seed does not reach it), how many seeds reached each target, total evaluations, wall and
+// CPU time per evaluation, wall time per integration step (`total_steps` over all the runs'
+// episodes).
 void report_convergence(benchmark::State& state, const std::vector<Curve>& curves,
                         const std::vector<double>& targets, double total_wall_s,
                         std::size_t total_steps);

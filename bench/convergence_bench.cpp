@@ -27,9 +27,15 @@ void BM_Convergence(benchmark::State& state, const std::string& optimizer_name,
     for (std::uint64_t seed = 1; seed <= settings().seeds; ++seed) {
       const std::unique_ptr<Optimizer> optimizer =
           make_optimizer(optimizer_name, step.layout->box(), seed);
+      // The curve from the history as each iteration ends, with the run's CPU time then.
+      Curve curve;
+      TuningCallbacks record;
+      record.on_iteration = [&curve](const HistoryEntry& h, const TuningResult& so_far) {
+        curve.push_back({h.evaluations, h.wall_s, h.best_cost, so_far.cpu_s});
+      };
       const TuningResult r = tune(*optimizer, {optimizer_name, step.layout->box(), {}}, *evaluator,
-                                  step.problem.evaluation, convergence_budget());
-      curves.push_back(curve_from_history(r.history));
+                                  step.problem.evaluation, convergence_budget(), record);
+      curves.push_back(std::move(curve));
       wall_s += r.wall_s;
       steps += r.steps;
     }

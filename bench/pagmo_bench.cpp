@@ -73,14 +73,19 @@ void BM_Pagmo(benchmark::State& state, const std::string& algorithm_name,
       arena.execute([&] {
         using Clock = std::chrono::steady_clock;
         const auto start = Clock::now();
+        const double cpu_start = process_cpu_s();
         auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+        auto point = [&](const pagmo::population& p) {
+          return CurvePoint{p.get_problem().get_fevals(), elapsed(), p.champion_f()[0],
+                            process_cpu_s() - cpu_start};
+        };
         // The initial population is evaluated in parallel for every algorithm.
         pagmo::population pop(problem, pagmo::bfe{pagmo::thread_bfe{}}, kPopulation, seed);
-        Curve curve{{pop.get_problem().get_fevals(), elapsed(), pop.champion_f()[0]}};
+        Curve curve{point(pop)};
         pagmo::algorithm algorithm = make_algorithm(algorithm_name, seed);
         for (unsigned g = 0; g < generations; ++g) {
           pop = algorithm.evolve(pop);
-          curve.push_back({pop.get_problem().get_fevals(), elapsed(), pop.champion_f()[0]});
+          curve.push_back(point(pop));
         }
         wall_s += curve.back().wall_s;
         curves.push_back(std::move(curve));

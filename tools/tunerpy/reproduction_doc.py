@@ -1,6 +1,8 @@
-"""docs/reproduction.md from the runs of tools/reproduce: the tables, the tests, the verdicts."""
+"""docs/reproduction.md from the runs of tools/reproduce: the tables, the tests, the verdicts, and
+the same verdicts in the plugins' default boxes beside uniform random search."""
 import math
 import os
+import re
 import subprocess
 
 from . import paper, reports, stats
@@ -16,7 +18,8 @@ SIGNIFICANCE = 0.05
 GAIN_ROWS = ("lambda_x", "lambda_theta", "k_x", "k_theta", "l1_x", "l2_x", "l1_theta",
              "l2_theta", "phi", "gamma", "weight_limit")
 
-NAME = {"ismc": "ISMC", "mismc": "MISMC", "mpso": "MPSO", "mcs": "MCS", "pso": "PSO", "cs": "CS"}
+NAME = {"ismc": "ISMC", "mismc": "MISMC", "mpso": "MPSO", "mcs": "MCS", "pso": "PSO", "cs": "CS",
+        "random": "random"}
 
 
 def target_runtimes(group, target):
@@ -378,8 +381,13 @@ def _count_readings(tests, claim, a):
 
 
 def section_verdicts(data, tests, arts):
+    return "\n".join(["## What reproduced and what did not\n"] + verdict_lines(data, tests, arts))
+
+
+def verdict_lines(data, tests, arts):
+    """One line per claim of the paper: '- *claim* **verdict** evidence'."""
     C = data.d["controllers"]
-    lines = ["## What reproduced and what did not\n"]
+    lines = []
 
     # Claim 1: MCS converges faster (to an acceptable solution, in fewer iterations) than MPSO.
     detail, mcs_ahead, mpso_ahead = [], 0, 0
@@ -487,13 +495,95 @@ def section_verdicts(data, tests, arts):
                  "gains run here\"; docs/controllers.md section 4 explains why no all-positive "
                  "gain vector is stable), so the tuned gains cannot be compared value by value "
                  "either: compare the rankings, the settling times and the falls.")
-    return "\n".join(lines)
+    return lines
+
+
+# ---- the second comparison: the default boxes, and random search ----------------------------
+
+_VERDICT = re.compile(r"^- \*(.+?)\*.*?\*\*(.+?)\*\*")
+
+
+def _verdicts(lines):
+    """{claim: verdict} of verdict_lines' output (the lines without a bold verdict skipped)."""
+    out = {}
+    for line in lines:
+        m = _VERDICT.match(line)
+        if m:
+            out[m.group(1)] = m.group(2)
+    return out
+
+
+def _analyse(data):
+    tests = [(row, stats.RankSum(row[4], row[5])) for row in rank_sum_rows(data)]
+    return tests, art_table(data)
+
+
+def section_default_box(paper_data, paper_lines, d):
+    """The paper's claims again in the plugins' default boxes, and each optimizer against
+    uniform random search at the same budget."""
+    data = Data(d)
+    tests, arts = _analyse(data)
+    lines = verdict_lines(data, tests, arts)
+    before, after = _verdicts(paper_lines), _verdicts(lines)
+    changed = [c for c in before if c in after and before[c] != after[c]]
+    kept = [c for c in before if c in after and before[c] == after[c]]
+    C, base = d["controllers"], d["baseline"]
+    any_report = data.group(C[-1], base)[0]
+    box_rows = [(p["name"], f"[{p['lower']:g}, {p['upper']:g}]", p["scale"])
+                for p in any_report["parameters"]]
+    out = ["## The same comparison in the default boxes, beside random search\n\n"
+           "The paper gives no search box, and its claims are about its optimizers, so they "
+           "should not depend on the box. Here the whole grid is run again, the same seeds, "
+           "populations and iterations, in the plugins' default boxes (`tuner plugins`, derived "
+           "from a study of where the optima lie, docs/controllers.md) with their scales (phi "
+           "and gamma searched in log10), still from a uniform first swarm (`--no-warm-start`), "
+           f"and `{base}` (uniform random search in the box, population "
+           f"{d['settings'][base]['population']}, {d['settings'][base]['iterations']} "
+           f"iterations, {any_report['evaluations']} evaluations, the MCS budget) beside them. "
+           "The MISMC box (ISMC's is the same without gamma and weight_limit):\n\n"
+           + _table(("gain", "default box", "scale"), box_rows),
+           "### Verdicts in the default boxes\n\n"
+           + (("**Changed with the box:** " + "; ".join(
+               f"*{c}* {before[c]} (paper box) becomes {after[c]} (default box)"
+               for c in changed) + ".") if changed else "**No verdict changes with the box.**")
+           + (" Unchanged: " + "; ".join(f"*{c}*" for c in kept) + "." if kept else "")
+           + "\n\n" + "\n".join(lines[:-1])]  # the printed-numbers note holds for both boxes
+    rows, beats, loses = [], {c: [] for c in C}, {c: [] for c in C}
+    paper_costs = {(c, o): paper_data.costs(c, o) for c in C for o in d["optimizers"]}
+    for c in C:
+        for o in d["optimizers"]:
+            budget = data.group(c, o)[0]["evaluations"]
+            ours, rnd = data.costs(c, o), data.cost_at(c, base, budget)
+            rnd_evals = max(e for e, _ in reports.convergence(data.group(c, base)[0])
+                            if e <= budget)
+            t = stats.RankSum(ours, rnd)
+            if t.p < SIGNIFICANCE:
+                (beats if t.a_lower > 0.5 else loses)[c].append(NAME[o])
+            rows.append((f"{NAME[c]}-{NAME[o]}", budget, miq(paper_costs[(c, o)], "fell"),
+                         miq(ours, "fell"), f"{miq(rnd, 'fell')} (at {rnd_evals})",
+                         fmt_p(t.p), f"{t.a_lower:.2f}", reading(NAME[o], base, t)))
+        rows.append((f"{NAME[c]}-{base}", any_report["evaluations"], "-",
+                     miq(data.costs(c, base), "fell"), "", "", "", ""))
+    summary = " ".join(
+        f"With {NAME[c]}, significantly better than random search: "
+        f"{', '.join(beats[c]) or 'none'}; significantly worse: {', '.join(loses[c]) or 'none'}."
+        for c in C)
+    out.append("### Against random search\n\n"
+               f"Step cost of each run's best gains, median [IQR] over {data.n} seeds, in the "
+               "paper's box (the tables above) and in the default box; random search in the "
+               "default box stopped at the same budget (read from its history, so at the last "
+               "multiple of its population of 25 within the budget, in brackets); the "
+               "two-sided rank-sum test of the optimizer against random search in the default "
+               f"box, and P(optimizer lower). {summary}\n\n"
+               + _table(("combination", "evaluations", "paper box", "default box",
+                         f"{base}, default box, same budget", "p", "P(optimizer lower)",
+                         "reading"), rows))
+    return "\n\n".join(out)
 
 
 def write_document(path, d):
     data = Data(d)
-    tests = [(row, stats.RankSum(row[4], row[5])) for row in rank_sum_rows(data)]
-    arts = art_table(data)
+    tests, arts = _analyse(data)
     minutes = d["wall_s"] / 60
     header = (
         "# Reproducing Karam & Mjeed 2018: Tables 4-5 and Figures 5-8\n\n"
@@ -512,10 +602,17 @@ def write_document(path, d):
         "every combination runs over many seeds, so each number below is a median with its "
         "interquartile range, and differences are tested. The engine implements the paper's "
         "equations with their signs corrected (docs/plant.md, docs/controllers.md); read the paper's numbers "
-        "beside ours for rankings and orders of magnitude, not digits.")
+        "beside ours for rankings and orders of magnitude, not digits.\n\n"
+        "**Which box.** Every table up to the figures uses the paper's set-up: the boxes of "
+        "the Settings section (the plugins' default boxes when this reproduction was first "
+        "made), linear scales, a uniform first swarm. The last section runs the same grid in "
+        "the plugins' current default boxes, with `random` search beside the paper's four "
+        "optimizers, and says which verdicts change with the box.")
     body = [header, section_verdicts(data, tests, arts), section_settings(data),
             section_paper_tables(data), section_scenarios(data), section_median_seed(data),
             section_rank_sum(tests), section_art(data, arts), section_figures(data)]
+    if d.get("default_box"):
+        body.append(section_default_box(data, verdict_lines(data, tests, arts), d["default_box"]))
     text = "\n\n".join(body) + "\n"
     os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
     tmp = path + ".tmp"
