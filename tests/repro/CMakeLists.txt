@@ -20,3 +20,6 @@ add_test(NAME repro_plot
   COMMAND ${TUNER_REPRO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py -v
           --tuner $<TARGET_FILE:tuner> --work-dir ${CMAKE_CURRENT_BINARY_DIR}/plot_test)
 set_tests_properties(repro_stats repro_plot PROPERTIES TIMEOUT 120)
+add_test(NAME repro_docs
+  COMMAND ${TUNER_REPRO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.py -v)
+set_tests_properties(repro_docs PROPERTIES TIMEOUT 60)

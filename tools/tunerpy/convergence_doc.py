@@ -53,13 +53,15 @@ def _load(path, name, evaluations, seeds):
 
 
 def run_benchmarks(bench, work_dir, controllers, evaluations, seeds, reuse):
-    """{(controller, label): benchmark entry}; runs what --reuse cannot keep, one at a time."""
+    """({(controller, label): benchmark entry}, how many were reused); runs what --reuse cannot
+    keep, one at a time."""
     os.makedirs(work_dir, exist_ok=True)
-    out = {}
+    out, reused = {}, 0
     for c in controllers:
         for label, name in benchmarks(c):
             path = os.path.join(work_dir, name.replace("/", "_") + ".json")
             entry = _load(path, name, evaluations, seeds) if reuse else None
+            reused += entry is not None
             if entry is None:
                 started = time.monotonic()
                 with open(path + ".tmp", "w", encoding="utf-8") as f:
@@ -75,7 +77,7 @@ def run_benchmarks(bench, work_dir, controllers, evaluations, seeds, reuse):
                     raise BenchFailed(f"{path}: no result for {name} (did it report an error?)")
                 print(f"[convergence] {name} {time.monotonic() - started:.0f} s", flush=True)
             out[(c, label)] = entry
-    return out
+    return out, reused
 
 
 def targets(entry):
@@ -97,7 +99,7 @@ def _to(entry, what, t, digits):
 
 
 def part_c(bench, work_dir, controllers, evaluations, seeds, reuse, command):
-    results = run_benchmarks(bench, work_dir, controllers, evaluations, seeds, reuse)
+    results, reused = run_benchmarks(bench, work_dir, controllers, evaluations, seeds, reuse)
     labels = [label for label, _ in benchmarks(controllers[0])]
     loads = [e["load_avg"] for e in results.values()]
     out = [HEADING, "",
@@ -105,7 +107,9 @@ def part_c(bench, work_dir, controllers, evaluations, seeds, reuse, command):
            f" `build/bin/tuner_bench` process per benchmark (the exact command:"
            f" `{' '.join(bench_args('build/bin/tuner_bench', 'NAME', evaluations, seeds))}`,"
            " NAME one of `BM_Convergence/C/{" + ",".join(OURS) + "}` and `BM_Pagmo/C/{"
-           + ",".join(PAGMO) + "}`), its JSON kept in the work folder. The problem: the step"
+           + ",".join(PAGMO) + "}`), its JSON kept in the work folder"
+           + (f" ({reused} of {len(results)} reused from an earlier run of the same commands)"
+              if reused else "") + ". The problem: the step"
            " tuning of the controller on its default box (bench/convergence_bench.cpp,"
            f" bench/pagmo_bench.cpp), a budget of {evaluations} evaluations, seeds 1 to {seeds},"
            " every run from a uniform first population (no warm start, for ours and pagmo2's"

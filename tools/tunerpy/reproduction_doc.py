@@ -513,6 +513,11 @@ def _verdicts(lines):
     return out
 
 
+def _coarse(verdict):
+    """Supported, Partly supported or Not supported: a verdict without its reason."""
+    return verdict.split(":")[0].rstrip(".")
+
+
 def _analyse(data):
     tests = [(row, stats.RankSum(row[4], row[5])) for row in rank_sum_rows(data)]
     return tests, art_table(data)
@@ -525,12 +530,19 @@ def section_default_box(paper_data, paper_lines, d):
     tests, arts = _analyse(data)
     lines = verdict_lines(data, tests, arts)
     before, after = _verdicts(paper_lines), _verdicts(lines)
-    changed = [c for c in before if c in after and before[c] != after[c]]
-    kept = [c for c in before if c in after and before[c] == after[c]]
+    claims = [c for c in before if c in after]
+    flipped = [c for c in claims if _coarse(before[c]) != _coarse(after[c])]
+    reworded = [c for c in claims if c not in flipped and before[c] != after[c]]
+    kept = [c for c in claims if before[c] == after[c]]
     C, base = d["controllers"], d["baseline"]
     any_report = data.group(C[-1], base)[0]
-    box_rows = [(p["name"], f"[{p['lower']:g}, {p['upper']:g}]", p["scale"])
-                for p in any_report["parameters"]]
+    boxes = {c: {p["name"]: p for p in data.group(c, base)[0]["parameters"]} for c in C}
+    box_rows = [(name,) + tuple(f"[{boxes[c][name]['lower']:g}, {boxes[c][name]['upper']:g}]"
+                                f" {boxes[c][name]['scale']}" if name in boxes[c] else "-"
+                                for c in C)
+                for name in dict.fromkeys(n for c in C for n in boxes[c])]
+    change = lambda c: (f"*{c.rstrip('.')}*: {before[c]} (paper box) becomes {after[c]}"  # noqa
+                        " (default box)")
     out = ["## The same comparison in the default boxes, beside random search\n\n"
            "The paper gives no search box, and its claims are about its optimizers, so they "
            "should not depend on the box. Here the whole grid is run again, the same seeds, "
@@ -540,13 +552,15 @@ def section_default_box(paper_data, paper_lines, d):
            f"and `{base}` (uniform random search in the box, population "
            f"{d['settings'][base]['population']}, {d['settings'][base]['iterations']} "
            f"iterations, {any_report['evaluations']} evaluations, the MCS budget) beside them. "
-           "The MISMC box (ISMC's is the same without gamma and weight_limit):\n\n"
-           + _table(("gain", "default box", "scale"), box_rows),
+           "The boxes:\n\n"
+           + _table(("gain",) + tuple(f"{NAME[c]} default box, scale" for c in C), box_rows),
            "### Verdicts in the default boxes\n\n"
-           + (("**Changed with the box:** " + "; ".join(
-               f"*{c}* {before[c]} (paper box) becomes {after[c]} (default box)"
-               for c in changed) + ".") if changed else "**No verdict changes with the box.**")
-           + (" Unchanged: " + "; ".join(f"*{c}*" for c in kept) + "." if kept else "")
+           + ("**Verdicts that change with the box:** " + "; ".join(map(change, flipped)) + "."
+              if flipped else "**No verdict changes with the box.**")
+           + (" Same verdict, other evidence: " + "; ".join(map(change, reworded)) + "."
+              if reworded else "")
+           + (" Unchanged: " + "; ".join(f"*{c.rstrip('.')}*" for c in kept) + "."
+              if kept else "")
            + "\n\n" + "\n".join(lines[:-1])]  # the printed-numbers note holds for both boxes
     rows, beats, loses = [], {c: [] for c in C}, {c: [] for c in C}
     paper_costs = {(c, o): paper_data.costs(c, o) for c in C for o in d["optimizers"]}
