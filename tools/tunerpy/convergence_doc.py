@@ -98,6 +98,16 @@ def _to(entry, what, t, digits):
     return "never" if v < 0 else f"{v:.{digits}f}"
 
 
+def _per_target(title, first, labels, rs, ts, first_cell, cell):
+    """A table of one row per optimizer: `first` column, then one cell per target."""
+    out = ["", f"### {title}", "", f"| optimizer | {first} | "
+           + " | ".join(f"to {_key(t)}" for t in ts) + " |", "|---|---|" + "---|" * len(ts)]
+    for label in labels:
+        e = rs[label]
+        out.append(f"| {label} | {first_cell(e)} | " + " | ".join(cell(e, t) for t in ts) + " |")
+    return out
+
+
 def part_c(bench, work_dir, controllers, evaluations, seeds, reuse, command):
     results, reused = run_benchmarks(bench, work_dir, controllers, evaluations, seeds, reuse)
     labels = [label for label, _ in benchmarks(controllers[0])]
@@ -135,21 +145,15 @@ def part_c(bench, work_dir, controllers, evaluations, seeds, reuse, command):
     for c in controllers:
         rs = {label: results[(c, label)] for label in labels}
         ts = targets(rs[labels[0]])
-        out += ["", f"### {c}: evaluations to each target (step ISE, m^2 s)", "",
-                "| optimizer | evaluations per run | " + " | ".join(f"to {_key(t)}" for t in ts)
-                + " |", "|---|---|" + "---|" * len(ts)]
-        for label in labels:
-            e = rs[label]
-            out.append(f"| {label} | {e['evaluations_per_run']:.0f} | " + " | ".join(
-                f"{_to(e, 'evals', t, 0)} ({e['reached@' + _key(t)]:.0f}/{seeds})" for t in ts)
-                + " |")
-        out += ["", f"### {c}: CPU and wall time to each target, s (CPU / wall)", "",
-                "| optimizer | CPU ms per evaluation | " + " | ".join(f"to {_key(t)}" for t in ts)
-                + " |", "|---|---|" + "---|" * len(ts)]
-        for label in labels:
-            e = rs[label]
-            out.append(f"| {label} | {1e3 * e['cpu_s_per_evaluation']:.2f} | " + " | ".join(
-                f"{_to(e, 'cpu_s', t, 2)} / {_to(e, 'wall_s', t, 2)}" for t in ts) + " |")
+        out += _per_target(f"{c}: evaluations to each target (step ISE, m^2 s)",
+                           "evaluations per run", labels, rs, ts,
+                           lambda e: f"{e['evaluations_per_run']:.0f}",
+                           lambda e, t: f"{_to(e, 'evals', t, 0)}"
+                                        f" ({e['reached@' + _key(t)]:.0f}/{seeds})")
+        out += _per_target(f"{c}: CPU and wall time to each target, s (CPU / wall)",
+                           "CPU ms per evaluation", labels, rs, ts,
+                           lambda e: f"{1e3 * e['cpu_s_per_evaluation']:.2f}",
+                           lambda e, t: f"{_to(e, 'cpu_s', t, 2)} / {_to(e, 'wall_s', t, 2)}")
         out += ["", f"### {c}: final cost over {seeds} seeds", "",
                 "| optimizer | median | best | worst |", "|---|---|---|---|"]
         for label in labels:
