@@ -545,8 +545,8 @@ def section_default_box(paper_data, paper_lines, d):
                         " (default box)")
     out = ["## The same comparison in the default boxes, beside random search\n\n"
            "The paper gives no search box, and its claims are about its optimizers, so they "
-           "should not depend on the box. Here the whole grid is run again, the same seeds, "
-           "populations and iterations, in the plugins' default boxes (`tuner plugins`, derived "
+           "should not depend on the box. Here the whole grid is run again, seeds 1 to "
+           f"{data.n}, the same populations and iterations, in the plugins' default boxes (`tuner plugins`, derived "
            "from a study of where the optima lie, docs/controllers.md) with their scales (phi "
            "and gamma searched in log10), still from a uniform first swarm (`--no-warm-start`), "
            f"and `{base}` (uniform random search in the box, population "
@@ -583,8 +583,8 @@ def section_default_box(paper_data, paper_lines, d):
         f"{', '.join(beats[c]) or 'none'}; significantly worse: {', '.join(loses[c]) or 'none'}."
         for c in C)
     out.append("### Against random search\n\n"
-               f"Step cost of each run's best gains, median [IQR] over {data.n} seeds, in the "
-               "paper's box (the tables above) and in the default box; random search in the "
+               "Step cost of each run's best gains, median [IQR], in the paper's box (the "
+               f"tables above, {paper_data.n} seeds) and in the default box ({data.n} seeds); random search in the "
                "default box stopped at the same budget (read from its history, so at the last "
                "multiple of its population of 25 within the budget, in brackets); the "
                "two-sided rank-sum test of the optimizer against random search in the default "
