@@ -53,6 +53,8 @@ class ConvergencePartTest(unittest.TestCase):
         self.assertIn("ismc: met.** Best of ours: `de`, median 0.55", text)
         self.assertIn("| de | 1000 | 60 (3/3) | never (1/3) |", text)
         self.assertIn("| de | 1.00 | 0.06 / 0.60 | never / never |", text)
+        self.assertIn("(median seed): 1: `cmaes`, `pagmo cmaes`, `de`", text)
+        self.assertIn("; 0.6: none.", text)
 
     def test_target_not_met_when_pagmo_has_the_lower_median(self):
         with tempfile.TemporaryDirectory() as folder:

@@ -98,6 +98,16 @@ def _to(entry, what, t, digits):
     return "never" if v < 0 else f"{v:.{digits}f}"
 
 
+def _fastest(rs, labels, t):
+    reached = [(rs[label][f"evals_to@{_key(t)}"], label) for label in labels
+               if rs[label][f"evals_to@{_key(t)}"] >= 0]
+    if not reached:
+        return f"{_key(t)}: none"
+    best = min(v for v, _ in reached)
+    return f"{_key(t)}: " + ", ".join(f"`{label}`" for v, label in reached if v == best) + \
+        f" ({best:.0f})"
+
+
 def _per_target(title, first, labels, rs, ts, first_cell, cell):
     """A table of one row per optimizer: `first` column, then one cell per target."""
     out = ["", f"### {title}", "", f"| optimizer | {first} | "
@@ -154,6 +164,8 @@ def part_c(bench, work_dir, controllers, evaluations, seeds, reuse, command):
                            "CPU ms per evaluation", labels, rs, ts,
                            lambda e: f"{1e3 * e['cpu_s_per_evaluation']:.2f}",
                            lambda e, t: f"{_to(e, 'cpu_s', t, 2)} / {_to(e, 'wall_s', t, 2)}")
+        out += ["", "Fewest evaluations to each target (median seed): " + "; ".join(
+            _fastest(rs, labels, t) for t in ts) + "."]
         out += ["", f"### {c}: final cost over {seeds} seeds", "",
                 "| optimizer | median | best | worst |", "|---|---|---|---|"]
         for label in labels:
