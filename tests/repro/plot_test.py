@@ -87,7 +87,8 @@ class PlotTest(unittest.TestCase):
         script = os.path.join(TOOLS, "reproduce")
         for args, word in ((["--seeds", "0"], "--seeds 0"),
                            (["--tuner", "/nonexistent/tuner"], "/nonexistent/tuner"),
-                           (["--jobs", "-1"], "--jobs -1")):
+                           (["--jobs", "-1"], "--jobs -1"),
+                           (["--default-box-seeds", "0"], "--default-box-seeds 0")):
             done = run([sys.executable, script, "--out-dir", os.path.join(self.work, "r"),
                         "--work-dir", os.path.join(self.work, "rw"), "--tuner", ARGS.tuner]
                        + args)
@@ -95,6 +96,21 @@ class PlotTest(unittest.TestCase):
             self.assertIn(word, done.stderr)
             self.assertEqual(len(done.stderr.strip().splitlines()), 1, done.stderr)
         self.assertFalse(os.path.exists(os.path.join(self.work, "r")))
+
+    def test_tuning_report_refuses_bad_options(self):
+        script = os.path.join(TOOLS, "tuning_report")
+        out = os.path.join(self.work, "tuning.md")
+        for args, word in ((["--part", "c"], "does not exist"),
+                           (["--part", "all", "--convergence-controllers", "lqr"], "'lqr'"),
+                           (["--part", "all", "--convergence-seeds", "0"], "--convergence-seeds"),
+                           (["--part", "c", "--bench", "/nonexistent/tuner_bench"],
+                            "/nonexistent/tuner_bench")):
+            done = run([sys.executable, script, "--out", out, "--tuner", ARGS.tuner,
+                        "--work-dir", os.path.join(self.work, "tw")] + args)
+            self.assertEqual(done.returncode, 2, args)
+            self.assertIn(word, done.stderr)
+            self.assertEqual(len(done.stderr.strip().splitlines()), 1, done.stderr)
+        self.assertFalse(os.path.exists(out))
 
 
 if __name__ == "__main__":
