@@ -91,6 +91,7 @@ class VerdictTest(unittest.TestCase):
         coarse = reproduction_doc._coarse
         self.assertEqual(coarse("Not supported: MPSO reaches the targets first."), "Not supported")
         self.assertEqual(coarse("Supported."), "Supported")
+        self.assertEqual(coarse("Not supported in general."), "Not supported")
         self.assertNotEqual(coarse("Partly supported: MISMC is better on sine."),
                             coarse("Not supported: no consistent difference."))
 

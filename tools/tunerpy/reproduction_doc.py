@@ -515,7 +515,10 @@ def _verdicts(lines):
 
 def _coarse(verdict):
     """Supported, Partly supported or Not supported: a verdict without its reason."""
-    return verdict.split(":")[0].rstrip(".")
+    for word in ("Partly supported", "Not supported", "Supported"):
+        if verdict.startswith(word):
+            return word
+    return verdict
 
 
 def _analyse(data):
