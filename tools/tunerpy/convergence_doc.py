@@ -143,9 +143,8 @@ def part_c(bench, work_dir, controllers, evaluations, seeds, reuse, command):
            f" benchmark process ({seeds} runs) took {min(walls) / 60:.0f}-{max(walls) / 60:.0f}"
            f" min of wall time for {min(cpus):.0f}-{max(cpus):.0f} s of CPU, that is"
            f" {100 * min(shares):.0f}-{100 * max(shares):.0f} % of a core"
-           + ("; at that share 10 seeds of both controllers did not fit the time available,"
-              f" hence {seeds} seeds of {', '.join(controllers)} (`--convergence-seeds`,"
-              " `--convergence-controllers ismc,mismc` for more)."
+           + ("; at that share more did not fit the time available"
+              " (`--convergence-seeds`, `--convergence-controllers ismc,mismc` for more)."
               if seeds < 10 or len(controllers) < 2 else "."), "",
            "**How it was measured.** Everything runs on one thread (`--tuner_threads=1`), ours"
            " and pagmo2's, so pagmo2's serial `cmaes`, `sade` and `de1220` are not at a"
