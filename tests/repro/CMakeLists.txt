@@ -19,7 +19,10 @@ add_test(NAME repro_stats
 add_test(NAME repro_plot
   COMMAND ${TUNER_REPRO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py -v
           --tuner $<TARGET_FILE:tuner> --work-dir ${CMAKE_CURRENT_BINARY_DIR}/plot_test)
-set_tests_properties(repro_stats repro_plot PROPERTIES TIMEOUT 120)
+set_tests_properties(repro_stats PROPERTIES TIMEOUT 120)
+# repro_plot starts about 20 Python processes that import SciPy and matplotlib, and tunes small
+# reports: 70 s alone on a loaded 2-core machine, over 120 s beside the rest of the suite at -j2.
+set_tests_properties(repro_plot PROPERTIES TIMEOUT 300)
 add_test(NAME repro_docs
   COMMAND ${TUNER_REPRO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.py -v)
 set_tests_properties(repro_docs PROPERTIES TIMEOUT 60)
