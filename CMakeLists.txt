@@ -16,7 +16,7 @@ option(TUNER_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 include(GNUInstallDirs)
 
 # The engine API version: a plugin built against another one is refused at load time.
-set(TUNER_API_VERSION 2)
+set(TUNER_API_VERSION 3)
 
 # Build-tree layout mirrors the install tree, so the binary finds its plugins the same way in both:
 # <prefix>/bin/tuner and <prefix>/lib/tuner/plugins/*.so.

@@ -45,7 +45,7 @@ StepProblem make_step_problem(const std::string& controller) {
   spec.scenarios = {"step"};
   StepProblem out;
   out.problem = app::build_problem(registry(), spec);
-  const ParameterList params = out.problem.controller_factory->parameters();
+  const ParameterList params = out.problem.controller_parameters;
   out.layout = std::make_unique<app::GainLayout>(params, std::vector<app::BoundSetting>{},
                                                  std::vector<app::FixSetting>{});
   // Candidates are in search coordinates (log10 for a log-scale gain): map them back per episode.

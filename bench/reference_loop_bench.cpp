@@ -165,11 +165,11 @@ void BM_ReferenceLoop(benchmark::State& state) {
   const ScenarioCase& c = step.problem.evaluation.cases.front();
   // The engine gets its candidates in search coordinates (phi as log10); the loop, natural units.
   const std::vector<double>& v = step.default_gains;
-  const std::vector<double> g = default_values(step.problem.controller_factory->parameters());
+  const std::vector<double> g = default_values(step.problem.controller_parameters);
   const Gains gains{{g[0], g[1]}, {g[2], g[3]}, {g[4], g[6]}, {g[5], g[7]}, g[8]};
   const Robot robot;
   const double duration = c.scenario.duration, dt = c.scenario.dt;
-  const double target = c.scenario.reference.amplitude, fall = c.scenario.theta_fall;
+  const double target = c.scenario.reference.amplitude, fall = c.scenario.terminal_limit;
 
   const double engine_ise = evaluate_episode(step.problem.evaluation, v, c).metrics.ise;
   const LoopResult check =

@@ -38,7 +38,7 @@ void BM_ControllerUpdate(benchmark::State& state, const std::string& controller)
   const StepProblem step = make_step_problem(controller);
   const EvaluationProblem& problem = step.problem.evaluation;
   const ScenarioCase& c = problem.cases.front();
-  const ControllerSetup setup{problem.model.get(), c.scenario.dt};
+  const ControllerSetup setup{problem.model.get(), c.scenario.dt, &problem.model->shape()};
   const std::unique_ptr<Controller> ctl = problem.controller->create(step.default_gains, setup);
   const Reference ref = c.scenario.reference.at(0.0);
   State s = kTypical;

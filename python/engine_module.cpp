@@ -119,12 +119,12 @@ class Evaluation {
       problem_ = problem.evaluation;
       problem_.controller = problem.controller_factory;
       controller_ = problem.controller_factory;
+      params_ = problem.controller_parameters;  // for this plant (parameters_for)
       threads_ = threads;
     };
     py::gil_scoped_release release;
     tuner::app::run_tune(std::move(args), hooks);
     if (!problem_.controller) throw tuner::RunError("the tune command built no problem");
-    params_ = controller_->parameters();
     evaluator_ = tuner::make_tbb_evaluator(threads_);
   }
 

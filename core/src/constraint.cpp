@@ -22,7 +22,8 @@ bool has_step(const Scenario& scenario) {
 
 }  // namespace
 
-Constraint parse_constraint(const std::string& text, const std::string& where) {
+Constraint parse_constraint(const std::string& text, const std::string& where,
+                            const std::string& watched) {
   Constraint c;
   c.text = text;
   const std::size_t op = text.find_first_of("<>");
@@ -41,7 +42,7 @@ Constraint parse_constraint(const std::string& text, const std::string& where) {
   }
   c.metric = left;
   try {
-    metric_value(EpisodeMetrics{}, c.metric);
+    check_metric_name(c.metric, watched);
   } catch (const UsageError& e) {
     throw UsageError(where + ": " + e.what());
   }

@@ -4,6 +4,7 @@
 #include <exception>
 #include <limits>
 
+#include "tuner/error.hpp"
 #include "tuner/format.hpp"
 
 namespace tuner {
@@ -34,6 +35,17 @@ MetricsAccumulator make_accumulator(const ReferenceProfile& ref) {
   return {ref.amplitude, *size};
 }
 
+// Where the loop reads the state: the tracked output and the watched (terminal) state.
+struct StateIndices {
+  std::size_t tracked = 0;
+  std::size_t watched = 0;
+};
+
+StateIndices state_indices(const PlantShape& shape) {
+  const std::size_t tracked = shape.tracked_state;
+  return {tracked, shape.terminal ? shape.terminal->state : tracked};
+}
+
 // The step loop, compiled once with a sink and once without, so that an episode that records
 // nothing tests for a sink nowhere. Leaves the steps taken in k; throws what the plugins throw.
 template <bool kRecording>
@@ -42,40 +54,47 @@ void run_steps(const Plant& plant, Controller& controller, const Scenario& scena
                std::size_t& k) {
   const std::size_t n = scenario.steps();
   const double dt = scenario.dt;
-  const double theta_fall = scenario.theta_fall;
+  const StateIndices at = state_indices(plant.shape());
+  const double limit = scenario.terminal_limit;  // +inf without a terminal condition
   const ReferenceProfile& reference = scenario.reference;
-  State s = scenario.initial;
+  // An empty initial state is the plant's zero state (a scenario not fitted to the plant).
+  State s = scenario.initial.empty() ? State(plant.shape().size()) : scenario.initial;
+  if (s.size() != plant.shape().size())
+    throw UsageError("the initial state has " + std::to_string(s.size()) +
+                     " values, the plant has " + std::to_string(plant.shape().size()) +
+                     " states");
   for (;; ++k) {
     const double t = static_cast<double>(k) * dt;  // a product, never accumulated
     const Reference ref = reference.at(t);
-    // Checked before the plant's limit, which would clamp an infinite voltage to Vmax.
+    // Checked before the plant's limit, which would clamp an infinite input to its bound.
     const double commanded = controller.update(t, s, ref);
     if (!std::isfinite(commanded)) {
       result.status = EpisodeStatus::failed;
-      result.message = "controller returned a non-finite voltage (" + format_number(commanded) +
+      result.message = "controller returned a non-finite input (" + format_number(commanded) +
                        ") at t = " + format_number(t) + " s";
       return;
     }
-    const double u = plant.limit_voltage(commanded);
-    const double force = plant.disturbance(t);
-    if constexpr (kRecording) sink->record(t, s, u, ref, force);
-    const double e_x = ref.x - s[kX];
+    const double u = plant.limit_input(commanded);
+    const double disturbance = plant.disturbance(t);
+    if constexpr (kRecording) sink->record(t, s, u, ref, disturbance);
+    const double e = ref.value - s[at.tracked];
     if (k == n) {
-      metrics.finish(t, e_x, s[kX], s[kTheta]);
+      metrics.finish(t, e, s[at.tracked], s[at.watched]);
       return;
     }
     metrics.command(commanded);
-    metrics.add(t, dt, e_x, s[kX], s[kTheta], u);
-    s = plant.step(s, {u, force}, dt);
-    if (!finite(s) || std::abs(s[kTheta]) >= theta_fall) {
+    metrics.add(t, dt, e, s[at.tracked], s[at.watched], u);
+    s = plant.step(s, {u, disturbance}, dt);
+    if (!finite(s) || std::abs(s[at.watched]) >= limit) {
       result.status = EpisodeStatus::fell;
       ++k;
-      const double t_fall = static_cast<double>(k) * dt;
-      const Reference ref_fall = reference.at(t_fall);
-      if (finite(s)) metrics.finish(t_fall, ref_fall.x - s[kX], s[kX], s[kTheta]);
+      const double t_end = static_cast<double>(k) * dt;
+      const Reference ref_end = reference.at(t_end);
+      if (finite(s))
+        metrics.finish(t_end, ref_end.value - s[at.tracked], s[at.tracked], s[at.watched]);
       if constexpr (kRecording)
-        sink->record(t_fall, s, std::numeric_limits<double>::quiet_NaN(), ref_fall,
-                     plant.disturbance(t_fall));
+        sink->record(t_end, s, std::numeric_limits<double>::quiet_NaN(), ref_end,
+                     plant.disturbance(t_end));
       return;
     }
   }

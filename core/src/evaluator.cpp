@@ -9,7 +9,7 @@ namespace tuner {
 
 namespace {
 bool metrics_finite(const EpisodeMetrics& m) {
-  for (double v : {m.ise, m.iae, m.itae, m.ise_theta, m.max_abs_theta, m.control_effort,
+  for (double v : {m.ise, m.iae, m.itae, m.ise_watched, m.max_abs_watched, m.control_effort,
                    m.max_abs_u, m.max_abs_u_commanded, m.total_variation_u, m.final_abs_error})
     if (!std::isfinite(v)) return false;
   return true;
@@ -20,7 +20,8 @@ EpisodeResult evaluate_episode(const EvaluationProblem& problem, std::span<const
                                const ScenarioCase& scenario_case, TrajectorySink* sink) {
   EpisodeResult result;
   try {
-    const ControllerSetup setup{problem.model.get(), scenario_case.scenario.dt};
+    const ControllerSetup setup{problem.model.get(), scenario_case.scenario.dt,
+                                &problem.model->shape()};
     const std::unique_ptr<Controller> controller = problem.controller->create(gains, setup);
     if (!controller) {
       result.status = EpisodeStatus::failed;

@@ -14,6 +14,11 @@ Optimizer::~Optimizer() = default;
 TrajectorySink::~TrajectorySink() = default;
 Evaluator::~Evaluator() = default;
 
+void ControllerFactory::check_plant(const PlantShape& /*shape*/) const {}
+ParameterList ControllerFactory::parameters_for(const PlantShape& /*shape*/) const {
+  return parameters();
+}
+
 bool Optimizer::finished() const { return iteration() >= total_iterations(); }
 
 }  // namespace tuner

@@ -14,7 +14,9 @@ namespace tuner {
 
 namespace {
 
-Eigen::Vector4d to_vector(const State& s) { return {s[0], s[1], s[2], s[3]}; }
+Eigen::VectorXd to_vector(const State& s) {
+  return Eigen::Map<const Eigen::VectorXd>(s.data(), static_cast<Eigen::Index>(s.size()));
+}
 
 double difference_step(double value) { return 1e-6 * std::max(1.0, std::abs(value)); }
 
@@ -43,7 +45,8 @@ double relative_residual(const Eigen::MatrixXd& A, const Eigen::MatrixXd& G,
 }  // namespace
 
 LinearModel linearize(const Plant& plant, const State& s0, double u0) {
-  LinearModel model;
+  const auto n = static_cast<Eigen::Index>(s0.size());
+  LinearModel model{Eigen::MatrixXd::Zero(n, n), Eigen::VectorXd::Zero(n)};
   for (std::size_t j = 0; j < s0.size(); ++j) {
     const double h = difference_step(s0[j]);
     State plus = s0, minus = s0;
@@ -150,13 +153,28 @@ double spectral_abscissa(const Eigen::MatrixXd& M) {
   return solver.eigenvalues().real().maxCoeff();
 }
 
-double state_feedback_voltage(const StateGain& K, const State& s, const Reference& ref) {
-  return -(K[0] * (s[kX] - ref.x) + K[1] * (s[kXDot] - ref.x_dot) + K[2] * s[kTheta] +
-           K[3] * s[kThetaDot]);
+ReferenceSlots reference_slots(const PlantShape& shape) {
+  ReferenceSlots slots;
+  slots.value = shape.tracked_state;
+  if (shape.position_tilt && shape.position_tilt->position == shape.tracked_state)
+    slots.rate = shape.position_tilt->velocity;
+  return slots;
+}
+
+double state_feedback_input(const StateGain& K, const State& s, const State& s0,
+                            const ReferenceSlots& slots, const Reference& ref) {
+  double u = 0.0;
+  for (std::size_t i = 0; i < K.size(); ++i) {
+    double target = s0[i];
+    if (i == slots.value) target = ref.value;
+    if (slots.rate && i == *slots.rate) target = ref.rate;
+    u -= K[i] * (s[i] - target);
+  }
+  return u;
 }
 
 double StateFeedbackController::update(double /*t*/, const State& s, const Reference& ref) {
-  return state_feedback_voltage(gain_, s, ref);
+  return u0_ + state_feedback_input(gain_, s, s0_, slots_, ref);
 }
 
 }  // namespace tuner

@@ -9,28 +9,31 @@
 
 namespace tuner {
 
-const std::vector<std::string>& cost_metric_names() {
-  static const std::vector<std::string> names{"ise",
-                                              "iae",
-                                              "itae",
-                                              "ise_theta",
-                                              "max_abs_theta",
-                                              "control_effort",
-                                              "max_abs_u",
-                                              "max_abs_u_commanded",
-                                              "total_variation_u",
-                                              "final_abs_error",
-                                              "settling_time",
-                                              "overshoot"};
-  return names;
+const std::string& watched_state_name(const PlantShape& shape) {
+  return shape.states.at(shape.terminal ? shape.terminal->state : shape.tracked_state).name;
 }
 
-double metric_value(const EpisodeMetrics& m, const std::string& name) {
+std::vector<std::string> cost_metric_names(const std::string& watched) {
+  return {"ise",
+          "iae",
+          "itae",
+          "ise_" + watched,
+          "max_abs_" + watched,
+          "control_effort",
+          "max_abs_u",
+          "max_abs_u_commanded",
+          "total_variation_u",
+          "final_abs_error",
+          "settling_time",
+          "overshoot"};
+}
+
+namespace {
+
+std::optional<double> find_metric(const EpisodeMetrics& m, std::string_view name) {
   if (name == "ise") return m.ise;
   if (name == "iae") return m.iae;
   if (name == "itae") return m.itae;
-  if (name == "ise_theta") return m.ise_theta;
-  if (name == "max_abs_theta") return m.max_abs_theta;
   if (name == "control_effort") return m.control_effort;
   if (name == "max_abs_u") return m.max_abs_u;
   if (name == "max_abs_u_commanded") return m.max_abs_u_commanded;
@@ -39,9 +42,27 @@ double metric_value(const EpisodeMetrics& m, const std::string& name) {
   // A step that never settles counts as settling at +inf for ranking; callers cap it.
   if (name == "settling_time") return m.settling_time.value_or(HUGE_VAL);
   if (name == "overshoot") return m.overshoot.value_or(0.0);
-  std::string names;
-  for (const auto& n : cost_metric_names()) names += (names.empty() ? "" : ", ") + n;
-  throw UsageError("unknown metric '" + name + "' (known: " + names + ")");
+  // The watched state's, whatever its name: check_metric_name() checked it against the plant.
+  if (name.starts_with("ise_") && name.size() > 4) return m.ise_watched;
+  if (name.starts_with("max_abs_") && name.size() > 8) return m.max_abs_watched;
+  return std::nullopt;
+}
+
+}  // namespace
+
+void check_metric_name(const std::string& name, const std::string& watched) {
+  // No plant known yet: any ise_<state> or max_abs_<state> may be the watched state's.
+  if (watched.empty() && find_metric(EpisodeMetrics{}, name)) return;
+  const std::vector<std::string> names = cost_metric_names(watched);
+  if (std::find(names.begin(), names.end(), name) != names.end()) return;
+  std::string known;
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  throw UsageError("unknown metric '" + name + "' (known for this plant: " + known + ")");
+}
+
+double metric_value(const EpisodeMetrics& m, std::string_view name) {
+  if (const std::optional<double> v = find_metric(m, name)) return *v;
+  throw UsageError("unknown metric '" + std::string(name) + "'");
 }
 
 double Objective::episode_cost(const EpisodeResult& result, double duration) const {
@@ -72,7 +93,8 @@ double Objective::combine(std::span<const double> costs) const {
 }
 
 std::vector<std::pair<std::string, double>> parse_cost(const std::string& text,
-                                                       const std::string& where) {
+                                                       const std::string& where,
+                                                       const std::string& watched) {
   // Terms are split at '+', except the sign of an exponent (1e+2: a digit or point, 'e', '+');
   // spaces around terms, names and weights are allowed ("ise + 0.1 * iae").
   const auto trimmed = [](const std::string& t) {
@@ -100,7 +122,7 @@ std::vector<std::pair<std::string, double>> parse_cost(const std::string& text,
       throw UsageError(where + ": weight " + format_number(weight) + " of " + name +
                        " is negative");
     try {
-      metric_value(EpisodeMetrics{}, name);
+      check_metric_name(name, watched);
     } catch (const UsageError& e) {
       throw UsageError(where + ": " + e.what());
     }

@@ -1,21 +1,57 @@
 #include "tuner/plant.hpp"
 
+#include <set>
+
+#include "tuner/error.hpp"
+
 namespace tuner {
 
 Plant::~Plant() = default;
 
-AffineModel Plant::affine(const State& s, double force) const {
-  const State at_zero = derivative(s, {0.0, force});
-  const State at_one = derivative(s, {1.0, force});
-  AffineModel m;
-  m.f = {at_zero[kXDot], at_zero[kThetaDot]};
-  m.b = {at_one[kXDot] - at_zero[kXDot], at_one[kThetaDot] - at_zero[kThetaDot]};
+AffineModel Plant::affine(const State& s, double disturbance) const {
+  const State at_zero = derivative(s, {0.0, disturbance});
+  const State at_one = derivative(s, {1.0, disturbance});
+  AffineModel m{at_zero, at_one};
+  for (std::size_t i = 0; i < m.b.size(); ++i) m.b[i] = at_one[i] - at_zero[i];
   return m;
 }
 
 State Plant::step(const State& s, const PlantInput& in, double dt) const {
   return rk4_step([this](const State& x, const PlantInput& u) { return derivative(x, u); }, s, in,
                   dt);
+}
+
+void validate(const PlantShape& shape, const std::string& where) {
+  const std::size_t n = shape.states.size();
+  if (n == 0 || n > kMaxStateDim)
+    throw UsageError(where + ": declares " + std::to_string(n) + " states (a plant has 1 to " +
+                     std::to_string(kMaxStateDim) + ")");
+  const auto index = [&](const std::string& what, std::size_t i) {
+    if (i >= n)
+      throw UsageError(where + ": " + what + " = " + std::to_string(i) +
+                       " is out of range for its " + std::to_string(n) + " states (0 to " +
+                       std::to_string(n - 1) + ")");
+  };
+  index("tracked_state", shape.tracked_state);
+  if (shape.terminal) index("terminal state", shape.terminal->state);
+  if (shape.position_tilt) {
+    const PositionTiltIndices& p = *shape.position_tilt;
+    index("position_tilt.position", p.position);
+    index("position_tilt.velocity", p.velocity);
+    index("position_tilt.tilt", p.tilt);
+    index("position_tilt.tilt_rate", p.tilt_rate);
+  }
+  std::set<std::string> names;
+  for (const Quantity& q : shape.states) {
+    if (q.name.empty()) throw UsageError(where + ": a state has an empty name");
+    if (!names.insert(q.name).second)
+      throw UsageError(where + ": two states are named '" + q.name + "'");
+  }
+  if (shape.input.name.empty()) throw UsageError(where + ": the input has an empty name");
+  if (shape.operating_point.size() != n)
+    throw UsageError(where + ": the operating point has " +
+                     std::to_string(shape.operating_point.size()) + " elements for " +
+                     std::to_string(n) + " states");
 }
 
 }  // namespace tuner

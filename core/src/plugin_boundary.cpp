@@ -87,6 +87,15 @@ class GuardedFactory : public Factory {
 class GuardedPlantFactory final : public GuardedFactory<PlantFactory> {
  public:
   using GuardedFactory::GuardedFactory;
+  // Checked here, once for every caller: a shape the engine cannot simulate (n = 0 or more than
+  // kMaxStateDim, an index out of range) is refused before anything runs.
+  PlantShape shape() const override {
+    return guarded(plugin_, "shape", [&] {
+      PlantShape s = inner_->shape();
+      validate(s, "the shape");
+      return s;
+    });
+  }
   std::unique_ptr<Plant> create(std::span<const double> values) const override {
     return made(guarded(plugin_, "create", [&] { return inner_->create(values); }), plugin_);
   }
@@ -95,6 +104,12 @@ class GuardedPlantFactory final : public GuardedFactory<PlantFactory> {
 class GuardedControllerFactory final : public GuardedFactory<ControllerFactory> {
  public:
   using GuardedFactory::GuardedFactory;
+  void check_plant(const PlantShape& shape) const override {
+    guarded(plugin_, "check_plant", [&] { inner_->check_plant(shape); });
+  }
+  ParameterList parameters_for(const PlantShape& shape) const override {
+    return guarded(plugin_, "parameters_for", [&] { return inner_->parameters_for(shape); });
+  }
   // Once per episode, from the worker threads: whatever it throws or returns is that episode's
   // outcome (evaluate_episode), so it goes to the plugin as it is.
   std::unique_ptr<Controller> create(std::span<const double> gains,

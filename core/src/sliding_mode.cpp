@@ -35,9 +35,14 @@ bool IntegralSlidingModeOptions::IsValid(std::string* error) const {
 
 double saturate(double v) { return std::clamp(v, -1.0, 1.0); }
 
-LoopError loop_error(std::size_t loop, const State& s, const Reference& ref) {
-  if (loop == kLoopX) return {ref.x - s[kX], ref.x_dot - s[kXDot], ref.x_ddot};
-  return {0.0 - s[kTheta], 0.0 - s[kThetaDot], 0.0};
+std::size_t loop_rate_index(std::size_t loop, const PositionTiltIndices& at) {
+  return loop == kLoopX ? at.velocity : at.tilt_rate;
+}
+
+LoopError loop_error(std::size_t loop, const State& s, const Reference& ref,
+                     const PositionTiltIndices& at) {
+  if (loop == kLoopX) return {ref.value - s[at.position], ref.rate - s[at.velocity], ref.acceleration};
+  return {0.0 - s[at.tilt], 0.0 - s[at.tilt_rate], 0.0};
 }
 
 SlidingLoopTerms sliding_loop_terms(const SlidingLoopGains& gains, double phi, const LoopError& e,
@@ -77,14 +82,16 @@ const SlidingTerms& IntegralSlidingMode::update(const State& s, const Reference&
                                                 const AffineModel& model) {
   for (std::size_t q = 0; q < kLoopCount; ++q) {
     if (!options_.enabled[q]) continue;
-    const double b = model.b[q];
+    const std::size_t rate = loop_rate_index(q, options_.indices);
+    const double b = model.b[rate];
     if (!(std::abs(b) >= options_.min_input_gain) || !std::isfinite(b))
       throw RunError(std::string("integral sliding mode: the model's input gain b_") +
                      loop_name(q) + " = " + format_number(b) + " is too close to 0 (|b| < " +
-                     format_number(options_.min_input_gain) + ") at x = " + format_number(s[kX]) +
-                     ", theta = " + format_number(s[kTheta]));
+                     format_number(options_.min_input_gain) + ") at x = " +
+                     format_number(s[options_.indices.position]) +
+                     ", theta = " + format_number(s[options_.indices.tilt]));
     const SlidingLoopGains& g = options_.loops[q];
-    const LoopError e = loop_error(q, s, ref);
+    const LoopError e = loop_error(q, s, ref, options_.indices);
     if (!started_) {
       z_[q] = -(g.lambda * e.error + e.error_rate);
     } else {
@@ -93,7 +100,7 @@ const SlidingTerms& IntegralSlidingMode::update(const State& s, const Reference&
           z_rate_gain_[q] * (e.error - previous_error_[q]) + z_euler_gain_[q] * previous_error_[q];
     }
     previous_error_[q] = e.error;
-    terms_[q] = sliding_loop_terms(g, options_.phi, e, z_[q], model.f[q], b);
+    terms_[q] = sliding_loop_terms(g, options_.phi, e, z_[q], model.f[rate], b);
   }
   started_ = true;
   return terms_;
@@ -129,7 +136,17 @@ ParameterList sliding_mode_parameters() {
   };
 }
 
-IntegralSlidingModeOptions sliding_mode_options(std::span<const double> values, double dt) {
+PositionTiltIndices position_tilt_indices(const ControllerSetup& setup,
+                                          const std::string& controller) {
+  const PlantShape* shape = plant_shape(setup);
+  if (shape == nullptr || !shape->position_tilt)
+    throw UsageError(controller +
+                     ": needs a position-and-tilt plant (one whose shape declares position_tilt)");
+  return *shape->position_tilt;
+}
+
+IntegralSlidingModeOptions sliding_mode_options(std::span<const double> values, double dt,
+                                                const PositionTiltIndices& indices) {
   if (values.size() < kSlidingModeParameterCount)
     throw UsageError("integral sliding mode: expected at least " +
                      std::to_string(kSlidingModeParameterCount) + " values, got " +
@@ -139,6 +156,7 @@ IntegralSlidingModeOptions sliding_mode_options(std::span<const double> values, 
   o.loops[kLoopTheta] = {values[1], values[3], values[6], values[7]};
   o.phi = values[8];
   o.dt = dt;
+  o.indices = indices;
   std::string why;
   if (!o.IsValid(&why)) throw UsageError("integral sliding mode: " + why);
   return o;

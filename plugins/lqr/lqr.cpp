@@ -24,7 +24,8 @@ void LqrWeights::validate(const std::string& where) const {
 
 StateGain upright_lqr_gain(const Plant& model, const LqrWeights& weights) {
   weights.validate("lqr");
-  const LinearModel lin = linearize(model, State{0.0, 0.0, 0.0, 0.0}, 0.0);
+  const PlantShape& shape = model.shape();
+  const LinearModel lin = linearize(model, shape.operating_point, shape.operating_input);
   const Eigen::Matrix4d Q =
       Eigen::Vector4d(weights.q_x, weights.q_x_dot, weights.q_theta, weights.q_theta_dot)
           .asDiagonal();
@@ -54,7 +55,7 @@ std::unique_ptr<Controller> LqrFactory::create(std::span<const double> weights,
   check_values(parameters(), weights, "lqr");
   if (setup.model == nullptr) throw UsageError("lqr: needs a model plant to linearize");
   return std::make_unique<StateFeedbackController>(
-      upright_lqr_gain(*setup.model, LqrWeights::from_values(weights)));
+      upright_lqr_gain(*setup.model, LqrWeights::from_values(weights)), *plant_shape(setup));
 }
 
 }  // namespace tuner::lqr

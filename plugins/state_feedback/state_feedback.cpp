@@ -1,5 +1,6 @@
 #include "state_feedback.hpp"
 
+#include "tuner/error.hpp"
 #include "tuner/linear_model.hpp"
 
 namespace tuner::state_feedback {
@@ -16,10 +17,12 @@ ParameterList StateFeedbackFactory::parameters() const {
 }
 
 std::unique_ptr<Controller> StateFeedbackFactory::create(std::span<const double> gains,
-                                                         const ControllerSetup& /*setup*/) const {
+                                                         const ControllerSetup& setup) const {
   check_values(parameters(), gains, "state-feedback");
+  const PlantShape* shape = plant_shape(setup);
+  if (shape == nullptr) throw UsageError("state-feedback: needs the plant's shape (none was given)");
   return std::make_unique<StateFeedbackController>(
-      StateGain{gains[0], gains[1], gains[2], gains[3]});
+      StateGain{gains[0], gains[1], gains[2], gains[3]}, *shape);
 }
 
 }  // namespace tuner::state_feedback

@@ -12,6 +12,10 @@ namespace {
 // Strictly positive physical quantities get this lower bound: zero would divide by zero.
 constexpr double kTiny = 1e-9;
 constexpr double kHuge = TwsbParameters::kConstantForce;
+// The largest fall angle: just below pi/2, where the robot lies flat.
+constexpr double kBelowQuarterTurn = 1.5707963267948;
+// Where the robot's quantities sit in its state.
+constexpr std::size_t kX = 0, kXDot = 1, kTheta = 2, kThetaDot = 3;
 }  // namespace
 
 ParameterList twsb_parameters() {
@@ -34,20 +38,49 @@ ParameterList twsb_parameters() {
       {"F_duration", d.F_duration, 0.0, kHuge, "s",
        "how long the force lasts (1e300: constant from F_start)"},
       {"Vmax", d.Vmax, 0.0, 1e6, "V", "motor voltage limit |Va| <= Vmax (0: no limit)"},
+      {"theta_fall", d.theta_fall, kTiny, kBelowQuarterTurn, "rad",
+       "fall angle: |theta| >= theta_fall ends an episode as a fall"},
   };
+}
+
+const PlantShape& twsb_shape() {
+  static const PlantShape shape = [] {
+    PlantShape s;
+    s.states = {{"x", "m", "wheel position"},
+                {"x_dot", "m/s", "wheel velocity"},
+                {"theta", "rad", "tilt from upright, positive leaning toward +x"},
+                {"theta_dot", "rad/s", "tilt rate"}};
+    s.input = {"Va", "V", "motor voltage"};
+    s.input_limit_parameter = "Vmax";
+    s.tracked_state = kX;
+    s.terminal = TerminalCondition{kTheta, "theta_fall", "fell"};
+    s.position_tilt = PositionTiltIndices{kX, kXDot, kTheta, kThetaDot};
+    s.operating_point = State(4);  // upright at rest, Va = 0
+    // The paper gives the force's size and height but not its duration: a 0.1 s pulse at 2 s,
+    // on a 10 kg payload at 2 l, during the unit step.
+    PlantScenario disturbance;
+    disturbance.name = "disturbance";
+    disturbance.description = "the unit step with a 10 kg payload at y = 2 and a 30 N, 0.1 s push at 2 s";
+    disturbance.plant_overrides = {{"M", 10.0}, {"y", 2.0},       {"F", 30.0},
+                                   {"Z", 0.4},  {"F_start", 2.0}, {"F_duration", 0.1}};
+    s.scenarios = {disturbance};
+    return s;
+  }();
+  return shape;
 }
 
 TwsbParameters TwsbParameters::from_values(std::span<const double> v) {
   TwsbParameters p;
-  double* fields[] = {&p.Mp, &p.Mw, &p.Ke, &p.Km, &p.l, &p.R,       &p.r,          &p.g,
-                      &p.Iw, &p.M,  &p.y,  &p.F,  &p.Z, &p.F_start, &p.F_duration, &p.Vmax};
-  static_assert(std::size(fields) == 16);
+  double* fields[] = {&p.Mp, &p.Mw,      &p.Ke,         &p.Km,   &p.l,         &p.R,
+                      &p.r,  &p.g,       &p.Iw,         &p.M,    &p.y,         &p.F,
+                      &p.Z,  &p.F_start, &p.F_duration, &p.Vmax, &p.theta_fall};
+  static_assert(std::size(fields) == 17);
   for (std::size_t i = 0; i < std::size(fields) && i < v.size(); ++i) *fields[i] = v[i];
   return p;
 }
 
 std::vector<double> TwsbParameters::values() const {
-  return {Mp, Mw, Ke, Km, l, R, r, g, Iw, M, y, F, Z, F_start, F_duration, Vmax};
+  return {Mp, Mw, Ke, Km, l, R, r, g, Iw, M, y, F, Z, F_start, F_duration, Vmax, theta_fall};
 }
 
 TwsbPlant::TwsbPlant(const TwsbParameters& params) : p_(params) {
@@ -92,32 +125,38 @@ inline TwsbPlant::Accelerations TwsbPlant::solve(const MassMatrix& mm, double rh
           (a11_ * rhs_theta - mm.coupling * rhs_x) * mm.inverse_det};
 }
 
-inline TwsbPlant::Accelerations TwsbPlant::accelerations(const State& s, const PlantInput& in,
+inline TwsbPlant::Accelerations TwsbPlant::accelerations(const Vector& s, const PlantInput& in,
                                                          double sin_t, double cos_t,
                                                          const MassMatrix& mm) const {
   const double theta_dot = s[kThetaDot];
   // The motors' voltage minus their back-EMF (V); the torque of both on the wheels is
   // torque_gain times it, and its reaction acts on the body.
-  const double drive = in.voltage - back_emf_rate_ * s[kXDot];
+  const double drive = in.u - back_emf_rate_ * s[kXDot];
   // Lagrange, theta from upright: gravity enters with +sin, the paper's Eq. 6 has the hanging
   // pendulum's sign.
-  const double rhs_x = wheel_force_gain_ * drive + m_lg_ * theta_dot * theta_dot * sin_t + in.force;
-  const double rhs_theta =
-      -(torque_gain_ * drive) + gravity_torque_ * sin_t + in.force * p_.Z * cos_t;
+  // The disturbance is the horizontal force on the body (N), Z above the axle.
+  const double force = in.disturbance;
+  const double rhs_x = wheel_force_gain_ * drive + m_lg_ * theta_dot * theta_dot * sin_t + force;
+  const double rhs_theta = -(torque_gain_ * drive) + gravity_torque_ * sin_t + force * p_.Z * cos_t;
   return solve(mm, rhs_x, rhs_theta);
 }
 
-inline State TwsbPlant::rates(const State& s, const PlantInput& in) const {
+inline TwsbPlant::Vector TwsbPlant::rates(const Vector& s, const PlantInput& in) const {
   const double sin_t = std::sin(s[kTheta]);
   const double cos_t = std::cos(s[kTheta]);
   const Accelerations a = accelerations(s, in, sin_t, cos_t, mass_matrix(cos_t));
   return {s[kXDot], a.x_dd, s[kThetaDot], a.theta_dd};
 }
 
-State TwsbPlant::derivative(const State& s, const PlantInput& in) const { return rates(s, in); }
+State TwsbPlant::derivative(const State& s, const PlantInput& in) const {
+  const Vector d = rates({s[0], s[1], s[2], s[3]}, in);
+  return {d[0], d[1], d[2], d[3]};
+}
 
 State TwsbPlant::step(const State& s, const PlantInput& in, double dt) const {
-  return rk4_step([this](const State& x, const PlantInput& u) { return rates(x, u); }, s, in, dt);
+  const Vector next = rk4_step([this](const Vector& x, const PlantInput& u) { return rates(x, u); },
+                               Vector{s[0], s[1], s[2], s[3]}, in, dt);
+  return {next[0], next[1], next[2], next[3]};
 }
 
 AffineModel TwsbPlant::affine(const State& s, double force) const {
@@ -125,15 +164,13 @@ AffineModel TwsbPlant::affine(const State& s, double force) const {
   // expressions as derivative(), so the same bits as the default's f) and b the solution for the
   // voltage's own column of the right-hand side, d(rhs)/dVa = [torque_gain/r; -torque_gain]
   // (exact, where the default's difference of the solutions at Va = 1 and 0 rounds).
-  const double sin_t = std::sin(s[kTheta]);
-  const double cos_t = std::cos(s[kTheta]);
+  const Vector v{s[0], s[1], s[2], s[3]};
+  const double sin_t = std::sin(v[kTheta]);
+  const double cos_t = std::cos(v[kTheta]);
   const MassMatrix mm = mass_matrix(cos_t);
-  const Accelerations f = accelerations(s, {0.0, force}, sin_t, cos_t, mm);
+  const Accelerations f = accelerations(v, {0.0, force}, sin_t, cos_t, mm);
   const Accelerations b = solve(mm, wheel_force_gain_, -torque_gain_);
-  AffineModel m;
-  m.f = {f.x_dd, f.theta_dd};
-  m.b = {b.x_dd, b.theta_dd};
-  return m;
+  return {{v[kXDot], f.x_dd, v[kThetaDot], f.theta_dd}, {0.0, b.x_dd, 0.0, b.theta_dd}};
 }
 
 double TwsbPlant::disturbance(double t) const {
@@ -143,7 +180,7 @@ double TwsbPlant::disturbance(double t) const {
   return started && !ended ? p_.F : 0.0;
 }
 
-double TwsbPlant::limit_voltage(double commanded) const {
+double TwsbPlant::limit_input(double commanded) const {
   if (p_.Vmax <= 0.0) return commanded;
   return std::clamp(commanded, -p_.Vmax, p_.Vmax);
 }

@@ -4,6 +4,7 @@
 // State s = [x, x_dot, theta, theta_dot]; theta from upright, positive leaning toward +x.
 // The two equations of motion are a 2x2 linear system in (x_dd, theta_dd), solved exactly
 // at every evaluation (the paper's Eqs. 5-6 each contain the other's acceleration).
+#include <array>
 #include <span>
 #include <vector>
 
@@ -30,6 +31,7 @@ struct TwsbParameters {
   double F_start = 0.0;  // s
   double F_duration = kConstantForce;  // s
   double Vmax = 0.0;                   // |Va| limit (V); 0: no limit
+  double theta_fall = 0.5;             // |theta| >= this is a fall (rad): the terminal limit
 
   // F_duration meaning "from F_start on, for ever".
   static constexpr double kConstantForce = 1e300;
@@ -42,21 +44,29 @@ struct TwsbParameters {
 // Name, default, accepted range, unit and description of every parameter, in order.
 ParameterList twsb_parameters();
 
+// The robot's shape: s = [x, x_dot, theta, theta_dot], input Va limited by Vmax, tracks x, falls
+// at |theta| >= theta_fall, a position-and-tilt plant, upright at rest as operating point, and
+// the `disturbance` scenario (payload and a force pulse, Karam & Mjeed 2018).
+const PlantShape& twsb_shape();
+
 // Final, so that step() and affine() inline the derivative (rates()) instead of calling it.
 class TwsbPlant final : public Plant {
  public:
   // Throws UsageError naming the offending value if a parameter is out of range.
   explicit TwsbPlant(const TwsbParameters& params);
 
+  const PlantShape& shape() const override { return twsb_shape(); }
   State derivative(const State& s, const PlantInput& in) const override;
-  // rk4_step() over the inlined derivative: the same arithmetic as Plant::step, bit for bit.
+  // rk4_step() over the inlined derivative on a fixed 4-vector (the compiler unrolls it): the
+  // same arithmetic as Plant::step, bit for bit, at the cost of a 4-state plant.
   State step(const State& s, const PlantInput& in, double dt) const override;
   // Analytic: one evaluation of the equations, b from the voltage's column of the right-hand
   // side (docs/plant.md). f is bit for bit the default's; b agrees with it to rounding.
   AffineModel affine(const State& s, double force) const override;
   // F while F_start <= t < F_start + F_duration, 0 otherwise (see kTimeTolerance).
   double disturbance(double t) const override;
-  double limit_voltage(double commanded) const override;
+  // Va clamped to [-Vmax, Vmax] (Vmax = 0: not limited).
+  double limit_input(double commanded) const override;
 
   // Derived quantities (the paper's Eqs. 8-9, corrected: docs/plant.md).
   double mass() const { return m_; }   // m = Mp + M (kg)
@@ -81,9 +91,10 @@ class TwsbPlant final : public Plant {
   };
   MassMatrix mass_matrix(double cos_t) const;
   Accelerations solve(const MassMatrix& mm, double rhs_x, double rhs_theta) const;
-  Accelerations accelerations(const State& s, const PlantInput& in, double sin_t, double cos_t,
+  using Vector = std::array<double, 4>;  // [x, x_dot, theta, theta_dot]
+  Accelerations accelerations(const Vector& s, const PlantInput& in, double sin_t, double cos_t,
                               const MassMatrix& mm) const;
-  State rates(const State& s, const PlantInput& in) const;
+  Vector rates(const Vector& s, const PlantInput& in) const;
 
   TwsbParameters p_;
   double m_ = 0.0, lg_ = 0.0, ig_ = 0.0, a11_ = 0.0, a22_ = 0.0;
@@ -96,6 +107,7 @@ class TwsbPlant final : public Plant {
 class TwsbFactory : public PlantFactory {
  public:
   ParameterList parameters() const override;
+  PlantShape shape() const override { return twsb_shape(); }
   std::unique_ptr<Plant> create(std::span<const double> values) const override;
 };
 

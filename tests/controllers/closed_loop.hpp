@@ -7,6 +7,7 @@
 
 #include "tuner/controller.hpp"
 #include "tuner/plant.hpp"
+#include "../support/position_tilt.hpp"
 
 namespace tuner::test {
 
@@ -17,11 +18,12 @@ class SingleAxisPlant : public Plant {
  public:
   SingleAxisPlant(double damping, double gain, double push = 0.0)
       : damping_(damping), gain_(gain), push_(push) {}
+  const PlantShape& shape() const override { return testing::shared_position_tilt_shape(); }
   State derivative(const State& s, const PlantInput& in) const override {
-    return {s[kXDot], -damping_ * s[kXDot] + gain_ * in.voltage + push_, 0.0, 0.0};
+    return {s[kXDot], -damping_ * s[kXDot] + gain_ * in.u + push_, 0.0, 0.0};
   }
   double disturbance(double) const override { return 0.0; }
-  double limit_voltage(double v) const override { return v; }
+  double limit_input(double v) const override { return v; }
 
  private:
   double damping_, gain_, push_;
@@ -42,14 +44,14 @@ inline Reference paper_sine(double t) {
 // at t_k and the voltage held from t_k. Returns the last state (the fallen one on a fall).
 inline State run_closed_loop(
     const Plant& plant, Controller& controller, const std::function<Reference(double)>& reference,
-    long steps, double dt, State initial = {},
+    long steps, double dt, State initial = State(4),
     const std::function<void(long, double, const State&, double)>& observe = {}) {
   State s = initial;
   for (long k = 0; k < steps; ++k) {
     const double t = k * dt;
     const double va = controller.update(t, s, reference(t));
     if (observe) observe(k, t, s, va);
-    s = plant.step(s, {plant.limit_voltage(va), plant.disturbance(t)}, dt);
+    s = plant.step(s, {plant.limit_input(va), plant.disturbance(t)}, dt);
     if (!(std::abs(s[kTheta]) < kThetaFall) || !std::isfinite(s[kX])) break;
   }
   return s;

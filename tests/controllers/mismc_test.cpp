@@ -44,7 +44,7 @@ TEST(Mismc, WeightsMoveByTheLmsRuleOneStepByHand) {
   mismc::MismcController c(x_loop(1.0, 2.0, 0.0, 0.0, 0.5), adaline, model);
 
   // Step 0 at rest on x_d = 0: s = 0, nothing to learn; W = [1, 0].
-  EXPECT_DOUBLE_EQ(c.update(0.0, State{}, Reference{}), 0.0);
+  EXPECT_DOUBLE_EQ(c.update(0.0, State(4), Reference{}), 0.0);
   EXPECT_EQ(c.weights(kLoopX)[0], 1.0);
   EXPECT_EQ(c.weights(kLoopX)[1], 0.0);
 

@@ -18,13 +18,15 @@ TEST(ControllerPlugins, DefaultsCompleteTheStepAndSineEpisodesThroughTheEngine) 
     const auto factory = registry.controller(name);
     ASSERT_TRUE(factory) << name;
     for (const char* scenario_name : {"step", "sine"}) {
-      const Scenario scenario = builtin_scenario(scenario_name);
+      Scenario scenario = named_scenario(scenario_name, plant->shape());
+      fit_to_plant(scenario, plant->shape(), scenario_name);
+      scenario.terminal_limit = 0.5;  // twsb's default theta_fall
       auto controller =
           factory->create(default_values(factory->parameters()), {plant.get(), scenario.dt});
       const EpisodeResult result = run_episode(*plant, *controller, scenario);
       EXPECT_EQ(result.status, EpisodeStatus::completed)
           << name << " on " << scenario_name << ": " << result.message;
-      EXPECT_LT(result.metrics.max_abs_theta, 0.5) << name << " on " << scenario_name;
+      EXPECT_LT(result.metrics.max_abs_watched, 0.5) << name << " on " << scenario_name;
     }
   }
 }

@@ -72,7 +72,7 @@ TEST(SlidingMode, InputGainNearZeroIsAnError) {
   IntegralSlidingModeOptions both = x_loop_only(1.0, 1.0, 1.0, 1.0, 0.1);
   both.enabled = {true, true};
   IntegralSlidingMode law(both);
-  const State s{};
+  const State s(4);
   EXPECT_THROW(law.update(s, {}, model.affine(s, 0.0)), RunError);
 
   IntegralSlidingMode x_only(x_loop_only(1.0, 1.0, 1.0, 1.0, 0.1));

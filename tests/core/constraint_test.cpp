@@ -10,16 +10,24 @@
 
 #include "tuner/error.hpp"
 #include "tuner/evaluator.hpp"
+#include "support/position_tilt.hpp"
 
 namespace tuner {
 namespace {
+
+// A copy of `s` under another name (a third scenario for the per-scenario tests).
+Scenario renamed(Scenario s, const std::string& name) {
+  s.name = name;
+  return s;
+}
+
 
 EpisodeResult upright(double ise, double tilt, std::optional<double> settling = 2.0,
                       double final_error = 0.0) {
   EpisodeResult r;
   r.end_time = 10.0;
   r.metrics.ise = ise;
-  r.metrics.max_abs_theta = tilt;
+  r.metrics.max_abs_watched = tilt;
   r.metrics.settling_time = settling;
   r.metrics.final_abs_error = final_error;
   return r;
@@ -44,7 +52,7 @@ std::vector<double> costs(const std::vector<std::string>& constraints,
   EvaluationProblem problem;
   for (const Scenario& s : scenarios) problem.cases.push_back({s, nullptr});
   for (const std::string& c : constraints)
-    problem.objective.constraints.push_back(parse_constraint(c, "--constraint"));
+    problem.objective.constraints.push_back(parse_constraint(c, "--constraint", "theta"));
   problem.objective.aggregate = aggregate;
   BatchResult result;
   for (const auto& row : candidates)
@@ -54,7 +62,7 @@ std::vector<double> costs(const std::vector<std::string>& constraints,
 }
 
 const Scenario& step() {
-  static const Scenario s = builtin_scenario("step");
+  static const Scenario s = named_scenario("step", testing::position_tilt_shape());
   return s;
 }
 
@@ -83,7 +91,7 @@ TEST(Constraints, InfeasibleCandidatesRankByTotalNormalizedViolation) {
 }
 
 TEST(Constraints, ViolationsAddOverScenariosAndAtLeastBoundsCount) {
-  Scenario sine = builtin_scenario("sine");
+  Scenario sine = named_scenario("sine", testing::position_tilt_shape());
   const auto c = costs({"max_abs_theta<=0.2", "sine:ise>=1"}, {step(), sine},
                        {{upright(0.1, 0.3), upright(0.5, 0.1)}});
   // step tilt (0.3 - 0.2) / 0.2 = 0.5; sine tilt holds; sine ise (1 - 0.5) / 1 = 0.5.
@@ -91,8 +99,8 @@ TEST(Constraints, ViolationsAddOverScenariosAndAtLeastBoundsCount) {
 }
 
 TEST(Constraints, AnyFallRanksBelowAnyViolationAndAnyFailureBelowAnyFall) {
-  const std::vector<Scenario> three{step(), builtin_scenario("sine"),
-                                    builtin_scenario("disturbance")};
+  const std::vector<Scenario> three{step(), named_scenario("sine", testing::position_tilt_shape()),
+                                    renamed(named_scenario("step", testing::position_tilt_shape()), "disturbance")};
   const auto u = [](double tilt) { return upright(0.1, tilt); };
   const auto c = costs({"max_abs_theta<=0.1"}, three,
                        {{u(0.05), u(0.05), u(0.05)},            // feasible
@@ -110,7 +118,7 @@ TEST(Constraints, AnyFallRanksBelowAnyViolationAndAnyFailureBelowAnyFall) {
 }
 
 TEST(Constraints, WithoutConstraintsTheCostIsTheObjectivesAsBefore) {
-  const std::vector<Scenario> two{step(), builtin_scenario("sine")};
+  const std::vector<Scenario> two{step(), named_scenario("sine", testing::position_tilt_shape())};
   const auto c = costs({}, two, {{upright(0.5, 0.4), fell_at(5.0)}});
   Objective o;
   const double expected =
@@ -126,7 +134,7 @@ TEST(Constraints, AStepThatNeverSettlesCountsLaterThanAnySettlingAndNearerIsBett
   EXPECT_NEAR(c[0] - kInfeasibleCostBase, 7.0 / 3.0, 1e-6);
   EXPECT_LT(c[0], c[1]);
   EXPECT_LT(c[1], c[2]);
-  const ConstraintCheck k = check_constraint(parse_constraint("settling_time<=3", "x"),
+  const ConstraintCheck k = check_constraint(parse_constraint("settling_time<=3", "x", "theta"),
                                              upright(0, 0, std::nullopt, 0.05), step());
   EXPECT_TRUE(std::isinf(k.value));
   EXPECT_DOUBLE_EQ(k.counted, 10.0 * 1.05);  // duration x (1 + final error / step size)
@@ -134,13 +142,13 @@ TEST(Constraints, AStepThatNeverSettlesCountsLaterThanAnySettlingAndNearerIsBett
 }
 
 TEST(Constraints, StepMetricsApplyOnlyToScenariosWithAStep) {
-  const Constraint settle = parse_constraint("settling_time<=3", "x");
+  const Constraint settle = parse_constraint("settling_time<=3", "x", "theta");
   EXPECT_TRUE(constraint_applies(settle, step()));
-  EXPECT_FALSE(constraint_applies(settle, builtin_scenario("sine")));
-  const Constraint named = parse_constraint("sine:max_abs_u<=24", "x");
+  EXPECT_FALSE(constraint_applies(settle, named_scenario("sine", testing::position_tilt_shape())));
+  const Constraint named = parse_constraint("sine:max_abs_u<=24", "x", "theta");
   EXPECT_FALSE(constraint_applies(named, step()));
-  EXPECT_TRUE(constraint_applies(named, builtin_scenario("sine")));
-  const std::vector<Scenario> only_sine{builtin_scenario("sine")};
+  EXPECT_TRUE(constraint_applies(named, named_scenario("sine", testing::position_tilt_shape())));
+  const std::vector<Scenario> only_sine{named_scenario("sine", testing::position_tilt_shape())};
   EXPECT_THROW(check_constraint_targets(settle, only_sine, "--constraint"), UsageError);
   const std::vector<Scenario> only_step{step()};
   EXPECT_THROW(check_constraint_targets(named, only_step, "--constraint"), UsageError);
@@ -148,17 +156,17 @@ TEST(Constraints, StepMetricsApplyOnlyToScenariosWithAStep) {
 }
 
 TEST(Constraints, TheGrammar) {
-  const Constraint a = parse_constraint("max_abs_u>=-2.5", "w");
+  const Constraint a = parse_constraint("max_abs_u>=-2.5", "w", "theta");
   EXPECT_EQ(a.metric, "max_abs_u");
   EXPECT_EQ(a.sense, ConstraintSense::at_least);
   EXPECT_EQ(a.bound, -2.5);
   EXPECT_TRUE(a.scenario.empty());
-  const Constraint b = parse_constraint("step:settling_time<=3", "w");
+  const Constraint b = parse_constraint("step:settling_time<=3", "w", "theta");
   EXPECT_EQ(b.scenario, "step");
   EXPECT_EQ(b.sense, ConstraintSense::at_most);
   for (const char* bad : {"max_abs_u<3", "max_abs_u=3", "max_abs_u<=", "tilt<=1", ":ise<=1",
                           "ise<=nan", "ise=>1", ""})
-    EXPECT_THROW(parse_constraint(bad, "--constraint"), UsageError) << bad;
+    EXPECT_THROW(parse_constraint(bad, "--constraint", "theta"), UsageError) << bad;
 }
 
 }  // namespace

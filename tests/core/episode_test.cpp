@@ -87,8 +87,8 @@ TEST(Episode, AnUnstableTiltFallsWhenItReachesTheFallAngle) {
   EXPECT_EQ(r.status, EpisodeStatus::fell);
   EXPECT_NEAR(r.end_time, std::acosh(50.0) / 10.0, 1.5e-3);
   EXPECT_EQ(r.steps, static_cast<std::size_t>(std::llround(r.end_time / 1e-3)));
-  EXPECT_GE(r.metrics.max_abs_theta, 0.5);
-  EXPECT_LT(r.metrics.max_abs_theta, 0.52);
+  EXPECT_GE(r.metrics.max_abs_watched, 0.5);
+  EXPECT_LT(r.metrics.max_abs_watched, 0.52);
 }
 
 TEST(Episode, ANonFiniteStateIsAFallNotACrash) {

@@ -23,7 +23,7 @@ class PdFactory final : public ControllerFactory {
     struct Pd final : Controller {
       double kp, kd;
       double update(double, const State& s, const Reference& r) override {
-        return -kp * (s[kX] - r.x) - kd * s[kXDot];
+        return -kp * (s[kX] - r.value) - kd * s[kXDot];
       }
     };
     auto c = std::make_unique<Pd>();

@@ -44,7 +44,7 @@ TEST(Objective, AFallAtTheVeryEndStillRanksBelowTheWorstUprightEpisode) {
 
 TEST(Objective, WeightedSumAndAggregates) {
   Objective o;
-  o.weights = parse_cost("ise+0.01*control_effort", "--cost");
+  o.weights = parse_cost("ise+0.01*control_effort", "--cost", "theta");
   EXPECT_DOUBLE_EQ(o.episode_cost(completed(0.5), 10.0), 0.5 + 1.0);
   const double costs[] = {1.0, 4.0, 2.5};
   EXPECT_DOUBLE_EQ(o.combine(costs), 2.5);
@@ -53,11 +53,11 @@ TEST(Objective, WeightedSumAndAggregates) {
 }
 
 TEST(Objective, BadCostTextsAreRefusedWithTheirSource) {
-  EXPECT_THROW(parse_cost("isee", "--cost"), UsageError);
-  EXPECT_THROW(parse_cost("x*ise", "--cost"), UsageError);
-  EXPECT_THROW(parse_cost("-1*ise", "--cost"), UsageError);
+  EXPECT_THROW(parse_cost("isee", "--cost", "theta"), UsageError);
+  EXPECT_THROW(parse_cost("x*ise", "--cost", "theta"), UsageError);
+  EXPECT_THROW(parse_cost("-1*ise", "--cost", "theta"), UsageError);
   try {
-    parse_cost("ise+itea", "config file a.json: cost");
+    parse_cost("ise+itea", "config file a.json: cost", "theta");
     FAIL();
   } catch (const UsageError& e) {
     EXPECT_NE(std::string(e.what()).find("config file a.json: cost"), std::string::npos);

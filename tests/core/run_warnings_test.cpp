@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "support/position_tilt.hpp"
+
 namespace tuner {
 namespace {
 
@@ -31,17 +33,17 @@ TEST(RunWarnings, AGainWithinHalfAPercentOfAnEdgeIsNamedWithABoundsThatWidensIt)
 TEST(RunWarnings, AScenarioWithinTenPercentOfTheFallAngle) {
   Scenario s;
   s.name = "step";
-  s.theta_fall = 0.5;
+  s.terminal_limit = 0.5;
   const Scenario scenarios[] = {s, s, s};
   EpisodeResult near, far, fell;
-  near.metrics.max_abs_theta = 0.46;
-  far.metrics.max_abs_theta = 0.44;
+  near.metrics.max_abs_watched = 0.46;
+  far.metrics.max_abs_watched = 0.44;
   fell.status = EpisodeStatus::fell;
-  fell.metrics.max_abs_theta = 0.5;
+  fell.metrics.max_abs_watched = 0.5;
   const EpisodeResult episodes[] = {near, far, fell};
-  const auto w = app::near_fall_warnings(scenarios, episodes);
+  const auto w = app::near_fall_warnings(scenarios, episodes, testing::position_tilt_shape());
   ASSERT_EQ(w.size(), 1u);  // a fall has its own warning
-  EXPECT_NE(w[0].find("scenario step: max |theta| 0.46 rad is within 10 % of the fall angle 0.5"),
+  EXPECT_NE(w[0].find("scenario step: max |theta| 0.46 rad is within 10 % of its terminal limit theta_fall = 0.5 rad"),
             std::string::npos)
       << w[0];
 }

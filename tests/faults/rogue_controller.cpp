@@ -12,7 +12,7 @@ class RogueController final : public tuner::Controller {
       : k_x_(k_x), k_v_(k_v), fault_(std::move(fault)) {}
   double update(double, const tuner::State& s, const tuner::Reference& ref) override {
     rogue::maybe_throw(fault_, "update");
-    return k_x_ * (s[tuner::kX] - ref.x) + k_v_ * s[tuner::kXDot];
+    return k_x_ * (s[0] - ref.value) + k_v_ * s[1];  // x and x_dot
   }
 
  private:

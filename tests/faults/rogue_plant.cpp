@@ -1,30 +1,43 @@
 // A plant plugin that misbehaves where TUNER_TEST_FAULT says (rogue_fault.hpp): a double
-// integrator x'' = Va with a tilt that obeys theta'' = a * theta, otherwise.
+// integrator x'' = Va with a tilt that obeys theta'' = a * theta, otherwise; it falls at
+// |theta| >= theta_fall.
 #include "rogue_fault.hpp"
 #include "tuner/plant.hpp"
 #include "tuner/plugin.hpp"
 
 namespace {
 
+tuner::PlantShape rogue_shape() {
+  tuner::PlantShape s;
+  s.states = {{"x", "m", ""}, {"x_dot", "m/s", ""}, {"theta", "rad", ""}, {"theta_dot", "rad/s", ""}};
+  s.input = {"Va", "V", "input"};
+  s.terminal = tuner::TerminalCondition{2, "theta_fall", "fell"};
+  s.position_tilt = tuner::PositionTiltIndices{0, 1, 2, 3};
+  s.operating_point = tuner::State(4);
+  return s;
+}
+
 class RoguePlant final : public tuner::Plant {
  public:
   RoguePlant(double a, rogue::Fault fault) : a_(a), fault_(std::move(fault)) {}
+  const tuner::PlantShape& shape() const override { return shape_; }
   tuner::State derivative(const tuner::State& s, const tuner::PlantInput& in) const override {
     rogue::maybe_throw(fault_, "derivative");
-    return {s[tuner::kXDot], in.voltage, s[tuner::kThetaDot], a_ * s[tuner::kTheta]};
+    return {s[1], in.u, s[3], a_ * s[2]};
   }
   double disturbance(double) const override {
     rogue::maybe_throw(fault_, "disturbance");
     return 0.0;
   }
-  double limit_voltage(double v) const override {
-    rogue::maybe_throw(fault_, "limit_voltage");
+  double limit_input(double v) const override {
+    rogue::maybe_throw(fault_, "limit_input");
     return v;
   }
 
  private:
   double a_;
   rogue::Fault fault_;
+  tuner::PlantShape shape_ = rogue_shape();
 };
 
 class RoguePlantFactory final : public tuner::PlantFactory {
@@ -32,8 +45,10 @@ class RoguePlantFactory final : public tuner::PlantFactory {
   RoguePlantFactory() : fault_(rogue::fault_for("plant")) { rogue::maybe_throw(fault_, "factory"); }
   tuner::ParameterList parameters() const override {
     rogue::maybe_throw(fault_, "parameters");
-    return {{"a", 0.0, -10.0, 10.0, "1/s^2", "tilt stiffness: theta'' = a * theta"}};
+    return {{"a", 0.0, -10.0, 10.0, "1/s^2", "tilt stiffness: theta'' = a * theta"},
+            {"theta_fall", 0.5, 1e-9, 1.5, "rad", "|theta| >= theta_fall is a fall"}};
   }
+  tuner::PlantShape shape() const override { return rogue_shape(); }
   std::unique_ptr<tuner::Plant> create(std::span<const double> values) const override {
     rogue::maybe_throw(fault_, "create");
     return std::make_unique<RoguePlant>(values[0], fault_);

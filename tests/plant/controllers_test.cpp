@@ -28,7 +28,7 @@ TEST(Lqr, BringsTheRobotUprightFromATilt) {
   double max_tilt = 0.0;
   for (int k = 0; k < 5000; ++k) {
     const double t = k * setup.dt;
-    const double voltage = plant.limit_voltage(controller->update(t, s, hold));
+    const double voltage = plant.limit_input(controller->update(t, s, hold));
     s = plant.step(s, {voltage, plant.disturbance(t)}, setup.dt);
     max_tilt = std::max(max_tilt, std::abs(s[kTheta]));
   }

@@ -83,10 +83,15 @@ TEST(Linearize, MatchesTheHandLinearizedRobot) {
 }
 
 TEST(StateFeedbackVoltage, IsMinusGainTimesError) {
-  // Va = -(1 (1 - 0.5) + 2 (1 - 0.25) + 3 * 1 + 4 * 1) = -(0.5 + 1.5 + 3 + 4) = -9.
+  // Va = -(1 (1 - 0.5) + 2 (1 - 0.25) + 3 * 1 + 4 * 1) = -(0.5 + 1.5 + 3 + 4) = -9: the reference
+  // at the position, its rate at the velocity (a position-and-tilt plant tracking its position).
   const StateGain K{1.0, 2.0, 3.0, 4.0};
-  EXPECT_DOUBLE_EQ(state_feedback_voltage(K, State{1, 1, 1, 1}, Reference{0.5, 0.25, 7.0}), -9.0);
-  StateFeedbackController controller(K);
+  const PlantShape shape = testing::position_tilt_shape();
+  const ReferenceSlots slots = reference_slots(shape);
+  EXPECT_DOUBLE_EQ(
+      state_feedback_input(K, State{1, 1, 1, 1}, State(4), slots, Reference{0.5, 0.25, 7.0}),
+      -9.0);
+  StateFeedbackController controller(K, shape);
   EXPECT_DOUBLE_EQ(controller.update(3.0, State{0.5, 0.25, 0, 0}, Reference{0.5, 0.25, 0}), 0.0);
 }
 

@@ -63,13 +63,13 @@ TEST(TwsbDisturbance, DefaultDurationMeansConstantFromStart) {
 
 TEST(TwsbVoltageLimit, ClipsOnlyWhenSet) {
   const TwsbPlant unlimited = make_twsb();
-  EXPECT_EQ(unlimited.limit_voltage(1000.0), 1000.0);
-  EXPECT_EQ(unlimited.limit_voltage(-1000.0), -1000.0);
+  EXPECT_EQ(unlimited.limit_input(1000.0), 1000.0);
+  EXPECT_EQ(unlimited.limit_input(-1000.0), -1000.0);
   const TwsbPlant limited = make_twsb({{"Vmax", 12.0}});
-  EXPECT_EQ(limited.limit_voltage(30.0), 12.0);
-  EXPECT_EQ(limited.limit_voltage(-30.0), -12.0);
-  EXPECT_EQ(limited.limit_voltage(5.0), 5.0);
-  EXPECT_EQ(limited.limit_voltage(-12.0), -12.0);
+  EXPECT_EQ(limited.limit_input(30.0), 12.0);
+  EXPECT_EQ(limited.limit_input(-30.0), -12.0);
+  EXPECT_EQ(limited.limit_input(5.0), 5.0);
+  EXPECT_EQ(limited.limit_input(-12.0), -12.0);
 }
 
 TEST(TwsbParameters, NamesOrderAndDefaults) {

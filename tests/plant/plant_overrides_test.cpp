@@ -20,11 +20,12 @@ using testing::make_twsb;
 // so RK4 is exact on it and its affine form is known.
 class DoubleIntegrator : public Plant {
  public:
+  const PlantShape& shape() const override { return tuner::testing::shared_position_tilt_shape(); }
   State derivative(const State& s, const PlantInput& in) const override {
-    return {s[kXDot], in.voltage + in.force, s[kThetaDot], -2.0 * in.voltage};
+    return {s[kXDot], in.u + in.disturbance, s[kThetaDot], -2.0 * in.u};
   }
   double disturbance(double) const override { return 0.0; }
-  double limit_voltage(double v) const override { return v; }
+  double limit_input(double v) const override { return v; }
 };
 
 TEST(PlantDefaults, APlantWithOnlyADerivativeGetsRungeKuttaAndItsAffineModel) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "tuner/parameter.hpp"
+#include "../support/position_tilt.hpp"
 #include "twsb.hpp"
 
 namespace tuner::twsb::testing {

@@ -6,6 +6,7 @@
 
 #include "tuner/controller.hpp"
 #include "tuner/plant.hpp"
+#include "position_tilt.hpp"
 
 namespace tuner::testing {
 
@@ -14,15 +15,16 @@ class DoubleIntegrator final : public Plant {
  public:
   explicit DoubleIntegrator(double a = 0.0, double vmax = 0.0, double nan_after = 1e300)
       : a_(a), vmax_(vmax), nan_after_x_(nan_after) {}
+  const PlantShape& shape() const override { return shared_position_tilt_shape(); }
   State derivative(const State& s, const PlantInput& in) const override {
     if (s[kX] > nan_after_x_) {
       const double nan = std::numeric_limits<double>::quiet_NaN();
       return {nan, nan, nan, nan};
     }
-    return {s[kXDot], in.voltage, s[kThetaDot], a_ * s[kTheta]};
+    return {s[kXDot], in.u, s[kThetaDot], a_ * s[kTheta]};
   }
   double disturbance(double) const override { return 0.0; }
-  double limit_voltage(double v) const override {
+  double limit_input(double v) const override {
     return vmax_ > 0.0 ? std::clamp(v, -vmax_, vmax_) : v;
   }
 

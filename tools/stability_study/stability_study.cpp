@@ -90,7 +90,7 @@ double simulate(const tuner::Plant& plant, const std::vector<double>& gains, boo
                 double* ise) {
   constexpr double dt = 1e-3, duration = 10.0, pi = 3.14159265358979323846;
   tuner::IntegralSlidingMode law(tuner::sliding_mode_options(gains, dt));
-  tuner::State s{};
+  tuner::State s(4);
   double max_theta = 0.0;
   *ise = 0.0;
   const long steps = std::lround(duration / dt);
@@ -103,7 +103,7 @@ double simulate(const tuner::Plant& plant, const std::vector<double>& gains, boo
                : tuner::Reference{1.0, 0.0, 0.0};
       law.update(s, ref, plant.affine(s, 0.0));
       const double va = law.ismc_voltage();
-      *ise += (ref.x - s[0]) * (ref.x - s[0]) * dt;
+      *ise += (ref.value - s[0]) * (ref.value - s[0]) * dt;
       s = plant.step(s, {va, 0.0}, dt);
       max_theta = std::max(max_theta, std::abs(s[2]));
       if (!(max_theta < 0.5)) return std::numeric_limits<double>::infinity();

@@ -8,38 +8,27 @@
 
 namespace tuner::app {
 
-const std::vector<std::string>& scenario_setting_keys() {
-  static const std::vector<std::string> keys{"duration", "dt",     "theta_fall", "x0",
-                                             "x_dot0",   "theta0", "theta_dot0", "amplitude",
-                                             "omega",    "phase",  "offset",     "start"};
+std::vector<std::string> scenario_setting_keys(const PlantShape& shape) {
+  std::vector<std::string> keys{"duration", "dt", "amplitude", "omega", "phase", "offset", "start"};
+  for (const Quantity& q : shape.states) keys.push_back(q.name + "0");
   return keys;
 }
 
 namespace {
 
-bool is_scenario_key(const std::string& key) {
-  for (const auto& k : scenario_setting_keys())
+bool is_scenario_key(const std::string& key, const PlantShape& shape) {
+  for (const auto& k : scenario_setting_keys(shape))
     if (k == key) return true;
   return false;
 }
 
-void apply_scenario_setting(Scenario& s, const Setting& set) {
+void apply_scenario_setting(Scenario& s, const Setting& set, const PlantShape& shape) {
   const std::string& k = set.key;
   const double v = set.value;
   if (k == "duration")
     s.duration = v;
   else if (k == "dt")
     s.dt = v;
-  else if (k == "theta_fall")
-    s.theta_fall = v;
-  else if (k == "x0")
-    s.initial[kX] = v;
-  else if (k == "x_dot0")
-    s.initial[kXDot] = v;
-  else if (k == "theta0")
-    s.initial[kTheta] = v;
-  else if (k == "theta_dot0")
-    s.initial[kThetaDot] = v;
   else if (k == "amplitude")
     s.reference.amplitude = v;
   else if (k == "omega")
@@ -50,6 +39,9 @@ void apply_scenario_setting(Scenario& s, const Setting& set) {
     s.reference.offset = v;
   else if (k == "start")
     s.reference.start = v;
+  else
+    for (std::size_t i = 0; i < shape.size(); ++i)
+      if (k == shape.states[i].name + "0") s.initial[i] = v;
 }
 
 // Plant values: the plugin's defaults, then `layers` in order, each value checked against the
@@ -73,10 +65,18 @@ std::vector<double> plant_values(const ParameterList& params,
   return values;
 }
 
-std::string known_setting_keys(const ParameterList& params) {
+std::string known_setting_keys(const ParameterList& params, const PlantShape& shape) {
   std::string keys = parameter_names(params);
-  for (const auto& k : scenario_setting_keys()) keys += ", " + k;
+  for (const auto& k : scenario_setting_keys(shape)) keys += ", " + k;
   return keys + ", model.<plant parameter>";
+}
+
+// A plant whose shape() disagrees with its factory's in size would read past its state.
+void check_created_shape(const Plant& plant, const PlantShape& shape) {
+  const std::size_t n = plant.shape().size();
+  if (n != shape.size())
+    throw RunError("the plant's shape() has " + std::to_string(n) +
+                   " states, its factory's shape() " + std::to_string(shape.size()));
 }
 
 // A controller factory that makes nothing even from its own defaults is a broken plugin: refused
@@ -85,11 +85,11 @@ std::string known_setting_keys(const ParameterList& params) {
 void refuse_a_factory_that_makes_nothing(const PluginRegistry& registry, const std::string& name,
                                          const Problem& problem) {
   const ControllerSetup probe{problem.evaluation.model.get(),
-                              problem.evaluation.cases.front().scenario.dt};
+                              problem.evaluation.cases.front().scenario.dt, &problem.shape};
   bool made = true;
   try {
-    made = problem.controller_factory->create(
-               default_values(problem.controller_factory->parameters()), probe) != nullptr;
+    made = problem.controller_factory->create(default_values(problem.controller_parameters),
+                                              probe) != nullptr;
   } catch (...) {  // whatever it is, the episodes will report it
   }
   if (made) return;
@@ -106,38 +106,45 @@ Problem build_problem(const PluginRegistry& registry, const ProblemSpec& spec) {
   Problem out;
   out.plant_factory = registry.plant(spec.plant);
   out.controller_factory = registry.controller(spec.controller);
+  out.shape = out.plant_factory->shape();
+  // Once, before anything else is asked of the shape: a controller that cannot drive this plant
+  // says so in one line.
+  out.controller_factory->check_plant(out.shape);
+  out.controller_parameters = out.controller_factory->parameters_for(out.shape);
   const ParameterList plant_params = out.plant_factory->parameters();
 
   std::vector<Setting> plant_settings, model_settings, scenario_settings;
   for (const Setting& set : spec.settings) {
     if (set.key.starts_with("model.")) {
       model_settings.push_back({set.key.substr(6), set.value, set.where});
-    } else if (is_scenario_key(set.key)) {
+    } else if (is_scenario_key(set.key, out.shape)) {
       scenario_settings.push_back(set);
     } else if (find_parameter(plant_params, set.key)) {
       plant_settings.push_back(set);
     } else {
       throw UsageError(set.where + ": unknown parameter '" + set.key +
-                       "' (known: " + known_setting_keys(plant_params) + ")");
+                       "' (known: " + known_setting_keys(plant_params, out.shape) + ")");
     }
   }
 
   out.model_values = plant_values(plant_params, {model_settings});
   out.evaluation.model = make_plant(out.plant_factory, out.model_values);
+  check_created_shape(*out.evaluation.model, out.shape);
   out.evaluation.controller = out.controller_factory;
   out.evaluation.objective = spec.objective;
 
   if (spec.scenarios.empty()) throw UsageError("no scenario given");
   for (const std::string& name : spec.scenarios) {
-    Scenario scenario = resolve_scenario(name);
+    Scenario scenario = resolve_scenario(name, out.shape);
     const std::string where =
         scenario.source == "built-in" ? "scenario '" + scenario.name + "'" : scenario.source;
     // The scenario as given, then with every setting applied at once: whether --duration and
     // --dt fit together does not depend on which came first, and a refusal names the settings.
     validate(scenario, where);
+    fit_to_plant(scenario, out.shape, where);  // the initial state's size, before settings
     std::string settings_where;
     for (const Setting& set : scenario_settings) {
-      apply_scenario_setting(scenario, set);
+      apply_scenario_setting(scenario, set, out.shape);
       settings_where += (settings_where.empty() ? "" : ", ") + set.where;
     }
     if (!scenario_settings.empty()) validate(scenario, settings_where);
@@ -148,7 +155,19 @@ Problem build_problem(const PluginRegistry& registry, const ProblemSpec& spec) {
     for (const auto& [key, value] : scenario.plant_overrides)
       overrides.push_back({key, value, where + ": plant"});
     const std::vector<double> values = plant_values(plant_params, {overrides, plant_settings});
+    // The terminal limit is a plant parameter (a scenario or --set may change it).
+    if (out.shape.terminal) {
+      const auto at = find_parameter(plant_params, out.shape.terminal->limit_parameter);
+      if (!at)
+        throw UsageError("plant '" + spec.plant + "': its terminal condition names the parameter '" +
+                         out.shape.terminal->limit_parameter + "', which it does not have (it has: " +
+                         parameter_names(plant_params) + ")");
+      scenario.terminal_limit = values[*at];
+    }
+    fit_to_plant(scenario, out.shape,
+                 scenario_settings.empty() ? where : where + " with " + settings_where);
     out.evaluation.cases.push_back({scenario, make_plant(out.plant_factory, values)});
+    check_created_shape(*out.evaluation.cases.back().plant, out.shape);
   }
   refuse_a_factory_that_makes_nothing(registry, spec.controller, out);
   return out;

@@ -15,9 +15,10 @@ struct Setting {
   std::string where;
 };
 
-// Keys a Setting may name besides the plant's parameters ("model.<plant parameter>" sets the
+// Keys a Setting may name besides the plant's parameters: the scenario's times and reference,
+// and <state name>0 for each state's initial value ("model.<plant parameter>" sets the
 // controller's model instead of the simulated plant).
-const std::vector<std::string>& scenario_setting_keys();
+std::vector<std::string> scenario_setting_keys(const PlantShape& shape);
 
 struct ProblemSpec {
   std::string plant = "twsb";
@@ -30,6 +31,8 @@ struct ProblemSpec {
 struct Problem {
   std::shared_ptr<const PlantFactory> plant_factory;
   std::shared_ptr<const ControllerFactory> controller_factory;
+  PlantShape shape;                        // the plant's, checked
+  ParameterList controller_parameters;     // the controller's for this shape (parameters_for)
   EvaluationProblem evaluation;
   std::vector<double> model_values;  // the controller model's plant parameters
 };

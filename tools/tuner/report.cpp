@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "tuner/format.hpp"
+#include "tuner/objective.hpp"
 
 namespace tuner::app {
 
@@ -15,14 +16,15 @@ json optional_number(const std::optional<double>& v) { return v ? json(*v) : jso
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 }  // namespace
 
-json metrics_json(const EpisodeMetrics& m) {
+json metrics_json(const EpisodeMetrics& m, const PlantShape& shape) {
+  const std::string& watched = watched_state_name(shape);
   return json{{"ise", m.ise},
               {"iae", m.iae},
               {"itae", m.itae},
-              {"ise_theta", m.ise_theta},
+              {"ise_" + watched, m.ise_watched},
               {"settling_time", optional_number(m.settling_time)},
               {"overshoot", optional_number(m.overshoot)},
-              {"max_abs_theta", m.max_abs_theta},
+              {"max_abs_" + watched, m.max_abs_watched},
               {"control_effort", m.control_effort},
               {"max_abs_u", m.max_abs_u},
               {"max_abs_u_commanded", m.max_abs_u_commanded},
@@ -30,8 +32,8 @@ json metrics_json(const EpisodeMetrics& m) {
               {"final_abs_error", m.final_abs_error}};
 }
 
-json episode_json(const EpisodeResult& r) {
-  json j = metrics_json(r.metrics);
+json episode_json(const EpisodeResult& r, const PlantShape& shape) {
+  json j = metrics_json(r.metrics, shape);
   j["status"] = to_string(r.status);
   j["fell"] = r.status == EpisodeStatus::fell;
   j["end_time"] = r.end_time;
@@ -40,7 +42,7 @@ json episode_json(const EpisodeResult& r) {
   return j;
 }
 
-json scenario_json(const Scenario& s) {
+json scenario_json(const Scenario& s, const PlantShape& shape) {
   json ref;
   if (s.reference.kind == ReferenceProfile::Kind::step) {
     ref = {{"kind", "step"},
@@ -56,17 +58,53 @@ json scenario_json(const Scenario& s) {
   }
   json plant = json::object();
   for (const auto& [k, v] : s.plant_overrides) plant[k] = v;
-  return json{{"name", s.name},
-              {"reference", ref},
-              {"plant", plant},
-              {"duration", s.duration},
-              {"dt", s.dt},
-              {"initial",
-               {{"x", s.initial[kX]},
-                {"x_dot", s.initial[kXDot]},
-                {"theta", s.initial[kTheta]},
-                {"theta_dot", s.initial[kThetaDot]}}},
-              {"theta_fall", s.theta_fall}};
+  json initial = json::object();
+  for (std::size_t i = 0; i < shape.size() && i < s.initial.size(); ++i)
+    initial[shape.states[i].name] = s.initial[i];
+  json j{{"name", s.name}, {"reference", ref}, {"plant", plant},
+         {"duration", s.duration}, {"dt", s.dt}, {"initial", initial}};
+  // The terminal limit in force (the plant parameter's value after overrides), under its name.
+  if (shape.terminal) j[shape.terminal->limit_parameter] = s.terminal_limit;
+  return j;
+}
+
+namespace {
+json quantity_json(const Quantity& q) {
+  return json{{"name", q.name}, {"unit", q.unit}, {"description", q.description}};
+}
+}  // namespace
+
+json shape_json(const PlantShape& shape) {
+  json states = json::array();
+  for (const Quantity& q : shape.states) states.push_back(quantity_json(q));
+  const Quantity& tracked = shape.states.at(shape.tracked_state);
+  json j{{"dimension", shape.size()},
+         {"states", states},
+         {"input", quantity_json(shape.input)},
+         {"input_limit_parameter", shape.input_limit_parameter},
+         {"tracked_output", {{"state", tracked.name}, {"unit", tracked.unit}}},
+         {"terminal", nullptr},
+         {"position_tilt", shape.position_tilt.has_value()},
+         {"operating_point", std::vector<double>(shape.operating_point.begin(),
+                                                 shape.operating_point.end())},
+         {"operating_input", shape.operating_input}};
+  if (shape.terminal)
+    j["terminal"] = {{"state", shape.states.at(shape.terminal->state).name},
+                     {"limit_parameter", shape.terminal->limit_parameter},
+                     {"what", shape.terminal->what}};
+  json scenarios = json::array();
+  for (const Scenario& s : generic_scenarios())
+    scenarios.push_back({{"name", s.name}, {"generic", true}});
+  for (const PlantScenario& s : shape.scenarios) {
+    json overrides = json::object();
+    for (const auto& [k, v] : s.plant_overrides) overrides[k] = v;
+    scenarios.push_back({{"name", s.name},
+                         {"generic", false},
+                         {"description", s.description},
+                         {"plant", overrides}});
+  }
+  j["scenarios"] = scenarios;
+  return j;
 }
 
 json gains_json(const ParameterList& params, std::span<const double> values) {
@@ -124,7 +162,8 @@ std::string short_number(double v) {
 }
 }  // namespace
 
-std::string constraint_line(const json& entry, const std::string& scenario, bool upright) {
+std::string constraint_line(const json& entry, const std::string& scenario, bool completed,
+                            const PlantShape& shape) {
   const std::string metric = entry["metric"].get<std::string>();
   const std::string text = entry["constraint"].get<std::string>();
   const double bound = entry["bound"].get<double>();
@@ -133,16 +172,46 @@ std::string constraint_line(const json& entry, const std::string& scenario, bool
                           ? "never settles (counted as " + short_number(counted) + " s)"
                           : short_number(entry["value"].get<double>());
   std::string line = scenario + ": " + metric + " " + value;
-  if (!upright) return line + ": the robot falls, so " + text + " does not hold";
+  if (!completed)
+    return line + ": the plant " + (shape.terminal ? shape.terminal->what : "ended") + ", so " +
+           text + " does not hold";
   if (entry["holds"].get<bool>()) return line + " holds " + text;
   const double excess = std::abs(counted - bound);
   return line + " breaks " + text + " by " + short_number(excess) + " (" +
          short_number(100.0 * entry["violation"].get<double>()) + " % of the bound)";
 }
 
-void TrajectoryRecorder::record(double t, const State& s, double voltage, const Reference& ref,
-                                double force) {
-  const Row row{t, s, voltage, ref.x, ref.x_dot, force};
+std::string with_unit(const std::string& unit) {
+  const std::size_t first = unit.find_first_not_of(' ');
+  return first == std::string::npos ? "" : " " + unit.substr(first);
+}
+
+std::string squared(const std::string& unit) {
+  if (unit.empty()) return "";
+  const bool simple = unit.find_first_of(" /*^") == std::string::npos;
+  return (simple ? unit : "(" + unit + ")") + "^2";
+}
+
+namespace {
+std::string peak(const std::string& name, double value, const std::string& unit) {
+  std::ostringstream out;
+  out << std::setprecision(6) << "max |" << name << "| " << value << with_unit(unit);
+  return out.str();
+}
+}  // namespace
+
+std::string watched_peak(const EpisodeMetrics& m, const PlantShape& shape) {
+  const Quantity& w = shape.states.at(shape.terminal ? shape.terminal->state : shape.tracked_state);
+  return peak(w.name, m.max_abs_watched, w.unit);
+}
+
+std::string input_peak(const EpisodeMetrics& m, const PlantShape& shape) {
+  return peak(shape.input.name, m.max_abs_u, shape.input.unit);
+}
+
+void TrajectoryRecorder::record(double t, const State& s, double u, const Reference& ref,
+                                double disturbance) {
+  const Row row{t, s, u, ref.value, ref.rate, disturbance};
   last_kept_ = count_ % stride_ == 0;
   if (last_kept_) rows_.push_back(row);
   last_ = row;
@@ -155,43 +224,33 @@ void TrajectoryRecorder::finish() {
 }
 
 json TrajectoryRecorder::to_json() const {
-  json t = json::array(), x = json::array(), x_dot = json::array(), theta = json::array(),
-       theta_dot = json::array(), u = json::array(), x_ref = json::array(), e_x = json::array(),
-       force = json::array();
-  for (const Row& r : rows_) {
-    t.push_back(r.t);
-    x.push_back(number_or_null(r.s[kX]));
-    x_dot.push_back(number_or_null(r.s[kXDot]));
-    theta.push_back(number_or_null(r.s[kTheta]));
-    theta_dot.push_back(number_or_null(r.s[kThetaDot]));
-    u.push_back(number_or_null(r.u));
-    x_ref.push_back(r.x_ref);
-    e_x.push_back(number_or_null(r.x_ref - r.s[kX]));
-    force.push_back(r.force);
+  json out = json::object();
+  for (const auto& [name, values] : columns()) {
+    json column = json::array();
+    for (double v : values) column.push_back(number_or_null(v));
+    out[name] = std::move(column);
   }
-  return json{
-      {"t", t}, {"x", x},         {"x_dot", x_dot}, {"theta", theta}, {"theta_dot", theta_dot},
-      {"u", u}, {"x_ref", x_ref}, {"e_x", e_x},     {"force", force}};
+  return out;
 }
 
 std::vector<std::pair<std::string, std::vector<double>>> TrajectoryRecorder::columns() const {
   std::vector<std::pair<std::string, std::vector<double>>> out;
-  const auto column = [&](const char* name, auto value) {
+  const auto column = [&](std::string name, auto value) {
     std::vector<double> v;
     v.reserve(rows_.size());
     for (const Row& r : rows_) v.push_back(value(r));
-    out.emplace_back(name, std::move(v));
+    out.emplace_back(std::move(name), std::move(v));
   };
+  const std::size_t tracked = shape_.tracked_state;
+  const std::string& y = shape_.states[tracked].name;
   column("t", [](const Row& r) { return r.t; });
-  column("x", [](const Row& r) { return r.s[kX]; });
-  column("x_dot", [](const Row& r) { return r.s[kXDot]; });
-  column("theta", [](const Row& r) { return r.s[kTheta]; });
-  column("theta_dot", [](const Row& r) { return r.s[kThetaDot]; });
+  for (std::size_t i = 0; i < shape_.size(); ++i)
+    column(shape_.states[i].name, [i](const Row& r) { return r.s[i]; });
   column("u", [](const Row& r) { return r.u; });
-  column("x_ref", [](const Row& r) { return r.x_ref; });
-  column("e_x", [](const Row& r) { return r.x_ref - r.s[kX]; });
-  column("x_ref_dot", [](const Row& r) { return r.x_ref_dot; });
-  column("force", [](const Row& r) { return r.force; });
+  column(y + "_ref", [](const Row& r) { return r.ref; });
+  column("e_" + y, [tracked](const Row& r) { return r.ref - r.s[tracked]; });
+  column(y + "_ref_dot", [](const Row& r) { return r.ref_rate; });
+  column("disturbance", [](const Row& r) { return r.disturbance; });
   return out;
 }
 

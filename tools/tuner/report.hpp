@@ -16,9 +16,13 @@ namespace tuner::app {
 
 inline constexpr int kReportSchemaVersion = 1;
 
-nlohmann::json metrics_json(const EpisodeMetrics& metrics);
-nlohmann::json episode_json(const EpisodeResult& result);
-nlohmann::json scenario_json(const Scenario& scenario);
+// Metric names follow the plant: ise_<watched state>, max_abs_<watched state> (objective.hpp).
+nlohmann::json metrics_json(const EpisodeMetrics& metrics, const PlantShape& shape);
+nlohmann::json episode_json(const EpisodeResult& result, const PlantShape& shape);
+nlohmann::json scenario_json(const Scenario& scenario, const PlantShape& shape);
+// The plant's shape: dimension, states with units, input, tracked output, terminal condition,
+// scenarios (the generic ones and the plant's own).
+nlohmann::json shape_json(const PlantShape& shape);
 nlohmann::json gains_json(const ParameterList& params, std::span<const double> values);
 nlohmann::json parameters_json(const ParameterList& params);
 nlohmann::json plugin_json(const PluginInfo& info);
@@ -27,16 +31,28 @@ nlohmann::json plugin_json(const PluginInfo& info);
 // holds none.
 nlohmann::json constraints_json(std::span<const Constraint> constraints,
                                 const EpisodeResult& episode, const Scenario& scenario);
-// One line of the run's summary for an entry of constraints_json: "step: max_abs_theta 0.41
-// breaks max_abs_theta<=0.3 by 0.11 (37 % of the bound)", or "... holds (bound 0.3)".
-std::string constraint_line(const nlohmann::json& entry, const std::string& scenario, bool upright);
+// One line of the run's summary for an entry of constraints_json: "step: max_abs_u 41
+// breaks max_abs_u<=30 by 11 (37 % of the bound)", or "... holds (bound 30)"; for an episode
+// that did not complete, it says what the plant did (TerminalCondition::what).
+std::string constraint_line(const nlohmann::json& entry, const std::string& scenario,
+                            bool completed, const PlantShape& shape);
 
-// Keeps every `stride`-th sample of an episode, and always the last one.
+// Text for a person, units from the plant's shape: " m" (or "" for no unit), "m^2" ("" stays
+// ""; "m/s" becomes "(m/s)^2"), "max |theta| 0.375 rad", "max |Va| 12 V".
+std::string with_unit(const std::string& unit);
+std::string squared(const std::string& unit);
+std::string watched_peak(const EpisodeMetrics& metrics, const PlantShape& shape);
+std::string input_peak(const EpisodeMetrics& metrics, const PlantShape& shape);
+
+// Keeps every `stride`-th sample of an episode, and always the last one. Columns: t, the
+// plant's states by name, u (the input applied), <y>_ref, e_<y>, <y>_ref_dot for the tracked
+// state y, and the disturbance.
 class TrajectoryRecorder final : public TrajectorySink {
  public:
-  explicit TrajectoryRecorder(std::size_t stride = 1) : stride_(stride == 0 ? 1 : stride) {}
-  void record(double t, const State& s, double voltage, const Reference& ref,
-              double force) override;
+  explicit TrajectoryRecorder(const PlantShape& shape, std::size_t stride = 1)
+      : shape_(shape), stride_(stride == 0 ? 1 : stride) {}
+  void record(double t, const State& s, double u, const Reference& ref,
+              double disturbance) override;
   void finish();  // appends the last sample if the stride skipped it
   nlohmann::json to_json() const;
   // The CSV's columns, by name, in the CSV's order.
@@ -47,8 +63,9 @@ class TrajectoryRecorder final : public TrajectorySink {
   struct Row {
     double t;
     State s;
-    double u, x_ref, x_ref_dot, force;
+    double u, ref, ref_rate, disturbance;
   };
+  PlantShape shape_;
   std::size_t stride_;
   std::size_t count_ = 0;
   std::vector<Row> rows_;

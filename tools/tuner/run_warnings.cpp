@@ -31,18 +31,22 @@ std::vector<std::string> edge_warnings(const GainLayout& layout,
 }
 
 std::vector<std::string> near_fall_warnings(std::span<const Scenario> scenarios,
-                                            std::span<const EpisodeResult> episodes) {
+                                            std::span<const EpisodeResult> episodes,
+                                            const PlantShape& shape) {
   std::vector<std::string> out;
+  if (!shape.terminal) return out;
+  const Quantity& w = shape.states.at(shape.terminal->state);
+  const std::string unit = w.unit.empty() ? "" : " " + w.unit;
   for (std::size_t i = 0; i < scenarios.size() && i < episodes.size(); ++i) {
-    const double tilt = episodes[i].metrics.max_abs_theta;
-    if (episodes[i].status != EpisodeStatus::completed ||
-        tilt < kNearFallFraction * scenarios[i].theta_fall)
+    const double peak = episodes[i].metrics.max_abs_watched;
+    const double limit = scenarios[i].terminal_limit;
+    if (episodes[i].status != EpisodeStatus::completed || peak < kNearFallFraction * limit)
       continue;
-    out.push_back("scenario " + scenarios[i].name + ": max |theta| " + format_number(tilt) +
-                  " rad is within 10 % of the fall angle " +
-                  format_number(scenarios[i].theta_fall) +
-                  " rad (a constraint such as --constraint max_abs_theta<=" +
-                  format_number(0.6 * scenarios[i].theta_fall) + " keeps a margin)");
+    out.push_back("scenario " + scenarios[i].name + ": max |" + w.name + "| " +
+                  format_number(peak) + unit + " is within 10 % of its terminal limit " +
+                  shape.terminal->limit_parameter + " = " + format_number(limit) + unit +
+                  " (a constraint such as --constraint max_abs_" + w.name +
+                  "<=" + format_number(0.6 * limit) + " keeps a margin)");
   }
   return out;
 }

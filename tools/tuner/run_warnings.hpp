@@ -23,8 +23,10 @@ inline constexpr double kNearFallFraction = 0.9;
 std::vector<std::string> edge_warnings(const GainLayout& layout,
                                        std::span<const double> best_search);
 
-// For each scenario whose episode stayed up with max |theta| within 10 % of its fall angle.
+// For each scenario whose episode completed with max |w| of the terminal state w within 10 % of
+// its terminal limit (none for a plant without terminal condition).
 std::vector<std::string> near_fall_warnings(std::span<const Scenario> scenarios,
-                                            std::span<const EpisodeResult> episodes);
+                                            std::span<const EpisodeResult> episodes,
+                                            const PlantShape& shape);
 
 }  // namespace tuner::app

@@ -13,14 +13,14 @@ using nlohmann::json;
 
 namespace {
 
-void refuse_unknown_keys(const json& object, std::initializer_list<const char*> known,
+void refuse_unknown_keys(const json& object, const std::vector<std::string>& known,
                          const std::string& where) {
   for (const auto& [key, value] : object.items()) {
     bool ok = false;
     std::string names;
-    for (const char* k : known) {
+    for (const std::string& k : known) {
       ok = ok || key == k;
-      names += (names.empty() ? "" : ", ") + std::string(k);
+      names += (names.empty() ? "" : ", ") + k;
     }
     if (!ok) throw UsageError(where + ": unknown key '" + key + "' (known: " + names + ")");
   }
@@ -45,14 +45,50 @@ const json& object_field(const json& parent, const char* key, const std::string&
   return v;
 }
 
+// "initial": {"<state name>": value, ...} (missing states 0) or [s0, ..., s(n-1)] (all of them).
+State initial_state(const json& init, const PlantShape& shape, const std::string& where) {
+  const std::size_t n = shape.size();
+  State s(n);
+  if (init.is_array()) {
+    if (init.size() != n)
+      throw UsageError(where + ": has " + std::to_string(init.size()) + " values, the plant has " +
+                       std::to_string(n) + " states (" + state_names(shape) + ")");
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!init[i].is_number())
+        throw UsageError(where + ": value " + std::to_string(i) + " must be a number, not " +
+                         init[i].dump());
+      s[i] = init[i].get<double>();
+    }
+    return s;
+  }
+  if (!init.is_object())
+    throw UsageError(where + " must be an object of state values or an array of " +
+                     std::to_string(n) + " numbers, not " + init.dump());
+  std::vector<std::string> names;
+  for (const Quantity& q : shape.states) names.push_back(q.name);
+  refuse_unknown_keys(init, names, where);
+  for (std::size_t i = 0; i < n; ++i) s[i] = number(init, names[i].c_str(), where, 0.0);
+  return s;
+}
+
 }  // namespace
 
+std::string state_names(const PlantShape& shape) {
+  std::string names;
+  for (const Quantity& q : shape.states) names += (names.empty() ? "" : ", ") + q.name;
+  return names;
+}
+
 Scenario parse_scenario(const std::string& text, const std::string& where,
-                        const std::string& default_name) {
+                        const std::string& default_name, const PlantShape& shape) {
   const json doc = parse_input_json(text, where);
   if (!doc.is_object()) throw UsageError(where + ": a scenario file holds one JSON object");
-  refuse_unknown_keys(doc, {"name", "reference", "plant", "duration", "dt", "initial", "theta_fall"},
-                      where);
+  // The terminal limit parameter (twsb: theta_fall) may stand at the top level, as files written
+  // before plants declared their shape have it: it is a plant override like the others.
+  const std::string limit_key = shape.terminal ? shape.terminal->limit_parameter : "";
+  std::vector<std::string> keys{"name", "reference", "plant", "duration", "dt", "initial"};
+  if (!limit_key.empty()) keys.push_back(limit_key);
+  refuse_unknown_keys(doc, keys, where);
   Scenario s;
   s.name = default_name;
   s.source = where;
@@ -92,28 +128,23 @@ Scenario parse_scenario(const std::string& text, const std::string& where,
   }
   s.duration = number(doc, "duration", where, 0.0, true);
   s.dt = number(doc, "dt", where, s.dt);
-  s.theta_fall = number(doc, "theta_fall", where, s.theta_fall);
-  if (doc.contains("initial")) {
-    const json& init = object_field(doc, "initial", where);
-    const std::string init_where = where + ": initial";
-    refuse_unknown_keys(init, {"x", "x_dot", "theta", "theta_dot"}, init_where);
-    s.initial = {number(init, "x", init_where, 0.0), number(init, "x_dot", init_where, 0.0),
-                 number(init, "theta", init_where, 0.0),
-                 number(init, "theta_dot", init_where, 0.0)};
-  }
+  if (!limit_key.empty() && doc.contains(limit_key))
+    s.plant_overrides.emplace_back(limit_key, number(doc, limit_key.c_str(), where, 0.0));
+  s.initial = doc.contains("initial") ? initial_state(doc["initial"], shape, where + ": initial")
+                                      : State(shape.size());
   validate(s, where);
   return s;
 }
 
-Scenario load_scenario_file(const std::filesystem::path& path) {
+Scenario load_scenario_file(const std::filesystem::path& path, const PlantShape& shape) {
   const std::string where = "scenario file '" + path.string() + "'";
-  return parse_scenario(read_input_file(path, where), where, path.stem().string());
+  return parse_scenario(read_input_file(path, where), where, path.stem().string(), shape);
 }
 
-Scenario resolve_scenario(const std::string& name_or_file) {
+Scenario resolve_scenario(const std::string& name_or_file, const PlantShape& shape) {
   if (name_or_file.size() > 5 && name_or_file.ends_with(".json"))
-    return load_scenario_file(name_or_file);
-  return builtin_scenario(name_or_file);
+    return load_scenario_file(name_or_file, shape);
+  return named_scenario(name_or_file, shape);
 }
 
 }  // namespace tuner::app

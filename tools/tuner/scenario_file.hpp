@@ -7,14 +7,18 @@
 
 namespace tuner::app {
 
-// Reads and validates a scenario file; throws UsageError naming the file and the field.
-Scenario load_scenario_file(const std::filesystem::path& path);
+// Reads and validates a scenario file for a plant of this shape (its initial state has the
+// plant's size); throws UsageError naming the file and the field.
+Scenario load_scenario_file(const std::filesystem::path& path, const PlantShape& shape);
 
 // Parses scenario JSON text; `where` names its source in errors.
 Scenario parse_scenario(const std::string& text, const std::string& where,
-                        const std::string& default_name);
+                        const std::string& default_name, const PlantShape& shape);
 
-// A built-in name, or a path ending in .json.
-Scenario resolve_scenario(const std::string& name_or_file);
+// "a, b, c": the plant's state names.
+std::string state_names(const PlantShape& shape);
+
+// A generic or plant-offered scenario name, or a path ending in .json.
+Scenario resolve_scenario(const std::string& name_or_file, const PlantShape& shape);
 
 }  // namespace tuner::app

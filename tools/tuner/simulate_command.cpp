@@ -44,7 +44,7 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
   spec.settings = problem_settings(request);
   const Problem problem = build_problem(registry, spec);
 
-  const ParameterList params = problem.controller_factory->parameters();
+  const ParameterList& params = problem.controller_parameters;
   std::vector<double> gains = default_values(params);
   if (const auto g = request.scalar("gains")) {
     gains = parse_number_list(g->text, g->where);
@@ -61,7 +61,7 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
   print_registry_warnings(registry);
 
   const ScenarioCase& scenario_case = problem.evaluation.cases.front();
-  TrajectoryRecorder recorder;
+  TrajectoryRecorder recorder(problem.shape);
   const EpisodeResult result =
       evaluate_episode(problem.evaluation, gains, scenario_case, &recorder);
   recorder.finish();
@@ -73,8 +73,9 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
       {"plant", spec.plant},
       {"controller", spec.controller},
       {"gains", gains_json(params, gains)},
-      {"scenario", scenario_json(scenario_case.scenario)},
-      {"episode", episode_json(result)},
+      {"shape", shape_json(problem.shape)},
+      {"scenario", scenario_json(scenario_case.scenario, problem.shape)},
+      {"episode", episode_json(result, problem.shape)},
   };
   const std::string failure = "the episode failed: " + result.message;
   if (capture) {
@@ -89,11 +90,13 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
   summary->commit();
 
   const EpisodeMetrics& m = result.metrics;
+  const std::string y_unit = problem.shape.states[problem.shape.tracked_state].unit;
   std::cout << std::setprecision(6) << spec.controller << " on " << scenario_case.scenario.name
             << ": " << to_string(result.status) << " at t = " << result.end_time << " s"
             << (result.message.empty() ? "" : " (" + result.message + ")") << "\n"
-            << "  ISE " << m.ise << " m^2 s, IAE " << m.iae << " m s, max |theta| "
-            << m.max_abs_theta << " rad, max |Va| " << m.max_abs_u << " V";
+            << "  ISE " << m.ise << with_unit(squared(y_unit) + " s") << ", IAE " << m.iae
+            << with_unit(y_unit + (y_unit.empty() ? "" : " ") + "s") << ", "
+            << watched_peak(m, problem.shape) << ", " << input_peak(m, problem.shape);
   if (m.settling_time) std::cout << ", settling " << *m.settling_time << " s";
   std::cout << "\n  wrote " << csv->target().string() << " and " << summary->target().string()
             << '\n';

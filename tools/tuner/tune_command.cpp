@@ -39,6 +39,7 @@ struct TuneSetup {
   std::vector<ScaleSetting> scales;
   std::vector<NamedNumber> options;
   std::vector<std::string> constraint_sources;  // where each objective constraint came from
+  std::string cost_where;                       // where the cost came from
   bool warm_start = true;                       // the defaults are a starting candidate
   std::vector<Given> initial;
   std::optional<Given> initial_from;
@@ -104,11 +105,13 @@ TuneSetup resolve(const Request& r) {
   s.spec.settings = problem_settings(r);
   s.cost_text = r.text("cost", "ise");
   const auto cost_where = r.scalar("cost");
-  s.spec.objective.weights = parse_cost(s.cost_text, cost_where ? cost_where->where : "--cost");
+  s.cost_where = cost_where ? cost_where->where : "--cost";
+  // Names of the watched state's metrics (max_abs_<state>) are checked once the plant is known.
+  s.spec.objective.weights = parse_cost(s.cost_text, s.cost_where, "");
   if (const auto a = r.scalar("aggregate"))
     s.spec.objective.aggregate = parse_aggregate(a->text, a->where);
   for (const Given& g : r.list("constraint")) {
-    s.spec.objective.constraints.push_back(parse_constraint(g.text, g.where));
+    s.spec.objective.constraints.push_back(parse_constraint(g.text, g.where, ""));
     s.constraint_sources.push_back(g.where);
   }
   s.warm_start = !r.flag("no-warm-start");
@@ -240,20 +243,41 @@ std::string evaluations_text(const TuningResult& result,
 
 // One line naming every scenario the best gains do not complete: where they fall, and when, or
 // why they fail. Empty when they complete every scenario.
+// The metric names of the cost and the constraints against the plant's watched state (parsed
+// before the plant was known).
+void check_metric_names(const TuneSetup& s, const std::string& watched) {
+  for (const auto& [name, weight] : s.spec.objective.weights) {
+    try {
+      check_metric_name(name, watched);
+    } catch (const UsageError& e) {
+      throw UsageError(s.cost_where + ": " + e.what());
+    }
+  }
+  for (std::size_t i = 0; i < s.spec.objective.constraints.size(); ++i) {
+    try {
+      check_metric_name(s.spec.objective.constraints[i].metric, watched);
+    } catch (const UsageError& e) {
+      throw UsageError(s.constraint_sources[i] + ": " + e.what());
+    }
+  }
+}
+
 std::string best_gains_warning(const std::vector<ScenarioCase>& cases,
-                               const std::vector<EpisodeResult>& best_episodes) {
+                               const std::vector<EpisodeResult>& best_episodes,
+                               const PlantShape& shape) {
   std::string line;
   for (std::size_t j = 0; j < cases.size(); ++j) {
     const std::string& scenario = cases[j].scenario.name;
     const EpisodeResult& e = best_episodes[j];
     if (e.status == EpisodeStatus::completed) continue;
-    line += line.empty() ? "the best gains " : "; ";
+    line += line.empty() ? "with the best gains " : "; ";
     if (e.status == EpisodeStatus::fell) {
       std::ostringstream time;  // 6 digits, as the summary prints times
       time << e.end_time;
-      line += "fall in scenario '" + scenario + "' at t = " + time.str() + " s";
+      const std::string what = shape.terminal ? shape.terminal->what : "ended";
+      line += "the plant " + what + " in scenario '" + scenario + "' at t = " + time.str() + " s";
     } else
-      line += "fail in scenario '" + scenario + "': " + e.message;
+      line += "the episode failed in scenario '" + scenario + "': " + e.message;
   }
   return line;
 }
@@ -306,7 +330,8 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   const PluginRegistry registry = make_registry(request);
   Problem problem = build_problem(registry, s.spec);
   const auto optimizer_factory = registry.optimizer(s.optimizer_name);
-  const ParameterList controller_params = problem.controller_factory->parameters();
+  check_metric_names(s, watched_state_name(problem.shape));
+  const ParameterList& controller_params = problem.controller_parameters;
   check_declared_scales(controller_params, "controller '" + s.spec.controller + "'");
   GainLayout layout(with_scales(controller_params, s.scales, s.bounds), s.bounds, s.fixed,
                     "controller '" + s.spec.controller + "'");
@@ -385,7 +410,7 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
       init + setup.iterations * per_iteration, s.max_evaluations ? *s.max_evaluations : SIZE_MAX);
   json scenarios = json::array();
   for (const ScenarioCase& c : problem.evaluation.cases)
-    scenarios.push_back(scenario_json(c.scenario));
+    scenarios.push_back(scenario_json(c.scenario, problem.shape));
   json plugins = json::array();
   for (const auto& p : registry.plugins())
     if ((p.info().kind == PluginKind::plant && p.info().name == s.spec.plant) ||
@@ -428,11 +453,12 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   const std::vector<Constraint>& constraints = full.objective.constraints;
   std::vector<EpisodeResult> best_episodes;
   for (const ScenarioCase& c : full.cases) {
-    TrajectoryRecorder recorder(decimation_stride(c.scenario.steps(), kReportTrajectoryPoints));
+    TrajectoryRecorder recorder(problem.shape,
+                                decimation_stride(c.scenario.steps(), kReportTrajectoryPoints));
     const EpisodeResult e = evaluate_episode(full, best, c, &recorder);
     recorder.finish();
     any_fell = any_fell || e.status != EpisodeStatus::completed;
-    metrics[c.scenario.name] = episode_json(e);
+    metrics[c.scenario.name] = episode_json(e, problem.shape);
     if (!constraints.empty())
       metrics[c.scenario.name]["constraints"] = constraints_json(constraints, e, c.scenario);
     trajectories[c.scenario.name] = recorder.to_json();
@@ -442,17 +468,18 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   std::vector<std::string> constraint_lines, broken;
   for (std::size_t j = 0; j < full.cases.size(); ++j)
     for (const json& k : metrics[full.cases[j].scenario.name].value("constraints", json::array())) {
-      const std::string line = constraint_line(k, full.cases[j].scenario.name,
-                                               best_episodes[j].status == EpisodeStatus::completed);
+      const std::string line =
+          constraint_line(k, full.cases[j].scenario.name,
+                          best_episodes[j].status == EpisodeStatus::completed, problem.shape);
       constraint_lines.push_back(line);
       if (!k["holds"].get<bool>()) broken.push_back(line);
     }
   const bool feasible = !any_fell && broken.empty();
   // Said on stderr too, after the summary: a run whose best gains fall is not a clean success.
-  const std::string fall_warning = best_gains_warning(full.cases, best_episodes);
+  const std::string fall_warning = best_gains_warning(full.cases, best_episodes, problem.shape);
   if (!fall_warning.empty()) warnings.push_back(fall_warning);
   for (std::string& w : edge_warnings(layout, result.best_gains)) warnings.push_back(std::move(w));
-  for (std::string& w : near_fall_warnings(run_scenarios, best_episodes))
+  for (std::string& w : near_fall_warnings(run_scenarios, best_episodes, problem.shape))
     warnings.push_back(std::move(w));
 
   json history = json::array();
@@ -509,11 +536,12 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   for (std::size_t i = 0; i < best.size(); ++i)
     std::cout << ' ' << controller_params[i].name << '=' << format_number(best[i]);
   std::cout << '\n';
-  for (const ScenarioCase& c : full.cases) {
-    const json& m = metrics[c.scenario.name];
-    std::cout << "  " << c.scenario.name << ": " << m["status"].get<std::string>() << ", ISE "
-              << m["ise"].get<double>() << ", max |theta| " << m["max_abs_theta"].get<double>()
-              << " rad\n";
+  for (std::size_t j = 0; j < full.cases.size(); ++j) {
+    const std::string& name = full.cases[j].scenario.name;
+    const json& m = metrics[name];
+    std::cout << "  " << name << ": " << m["status"].get<std::string>() << ", ISE "
+              << m["ise"].get<double>() << ", "
+              << watched_peak(best_episodes[j].metrics, problem.shape) << "\n";
   }
   if (!constraints.empty() && !feasible) {
     std::cout << "  infeasible: nothing found meets every constraint; the best candidate "

@@ -1,16 +1,17 @@
 #pragma once
-// Constraints on an episode's metrics ("max_abs_theta<=0.3", "step:settling_time<=3") and the
+// Constraints on an episode's metrics ("max_abs_u<=24", "step:settling_time<=3") and the
 // feasibility-first ranking they bring (Deb 2000) folded into the one cost an optimizer sees.
 //
 // Without constraints a candidate's cost is the objective's (objective.hpp). With constraints,
 // the cost falls in one of four bands, each worse than the one below:
-//   feasible     [0, 1e9)          the objective's cost: every scenario upright, every constraint
+//   feasible     [0, 1e9)          the objective's cost: every scenario completed, every constraint
 //                                  holds
 //   infeasible   [1e9, 2e9)        kInfeasibleCostBase + the total normalized violation (capped
-//                                  below 2e9): every scenario upright, some constraint broken;
+//                                  below 2e9): every scenario completed, some constraint broken;
 //                                  the objective's cost plays no part (Deb's second rule)
 //   fall         [2e9, 4e9 + 1]    kConstrainedFallBase + the objective's cost, which already
-//                                  ranks an earlier fall worse: some scenario fell
+//                                  ranks an earlier end worse: some scenario met its terminal
+//                                  condition
 //   failure      1e10              kFailedCost: some episode failed
 // So an optimizer that only compares costs, bundled or a user's, ranks feasibility first.
 #include <cstddef>
@@ -37,8 +38,9 @@ struct Constraint {
 };
 
 // Parses "METRIC<=VALUE", "METRIC>=VALUE" or "SCENARIO:METRIC<=VALUE"; `where` names the source
-// for errors (throws UsageError).
-Constraint parse_constraint(const std::string& text, const std::string& where);
+// for errors, `watched` the plant's watched state (watched_state_name) (throws UsageError).
+Constraint parse_constraint(const std::string& text, const std::string& where,
+                            const std::string& watched);
 
 // settling_time and overshoot exist only for a step reference that moves; a constraint on them
 // for every scenario skips the others.

@@ -2,15 +2,17 @@
 // The controller interface.
 //
 // When the engine calls what:
-// - ControllerFactory::parameters(): on the main thread, when a command starts (to build the
-//   search box, check --fix/--bounds/--gains, list the plugin); it must return the same list
-//   every time.
+// - ControllerFactory::check_plant(), parameters_for(): on the main thread, when a command
+//   starts, check_plant() first and once, before anything else is asked of the plant's shape;
+//   parameters_for(shape) wherever the engine needs the controller's parameters (the search box,
+//   --fix/--bounds/--gains/--initial, the report). It must return the same list every time for
+//   one shape. parameters() is the shape-free default `tuner plugins` lists.
 // - ControllerFactory::create(): once per episode, that is once per (candidate, scenario) pair
 //   of every batch, so a controller may keep state (integrators, neural weights) and starts
 //   fresh every episode. Episodes run in parallel on the evaluator's worker threads, so
 //   create() is called concurrently on the one factory: it must be const in fact as in name.
 // - Controller::update(): once at the start of every integration step, in time order, on the
-//   thread that created the instance; the voltage is held over the step. The instance is used
+//   thread that created the instance; the input is held over the step. The instance is used
 //   by that one thread only and destroyed at the end of its episode (on the same thread).
 // - setup.model is shared read-only by all episodes at once: call only its const members.
 //   A controller must not share mutable state between instances (no mutable statics).
@@ -23,9 +25,11 @@
 //   with the first message (its report says `status: failed`); `tuner simulate` exits 3 on a
 //   failed episode.
 // - update(): an exception of any type marks the episode failed at that time ("at t = ... s:
-//   <message>"); a non-finite voltage is treated the same way. It runs every step, on the
+//   <message>"); a non-finite input is treated the same way. It runs every step, on the
 //   plugin's object directly: allocate nothing there.
-// - parameters(): an exception ends `tuner` and `tuner simulate` with one line naming the
+// - check_plant(): a UsageError (by convention: one line, what the controller needs and what the
+//   plant lacks) ends `tuner` and `tuner simulate` with that line, exit 2.
+// - parameters(), parameters_for(): an exception ends `tuner` and `tuner simulate` with one line naming the
 //   controller (kind, name, file) and the message, exit 2 for a UsageError and 3 for anything
 //   else; `tuner plugins` prints it under the plugin and lists the others.
 // Nothing may escape a destructor.
@@ -43,18 +47,33 @@ struct ControllerSetup {
   // the user configured it otherwise. Never the plant being simulated.
   const Plant* model = nullptr;
   double dt = 0.0;  // control period = integration step (s)
+  // The plant's shape (the same for the model and the simulated plant): state names, the
+  // tracked state, position_tilt. Set by the engine for every episode.
+  const PlantShape* shape = nullptr;
 };
+
+// The plant's shape: setup.shape, or else the model's (nullptr if neither is given).
+inline const PlantShape* plant_shape(const ControllerSetup& setup) {
+  if (setup.shape) return setup.shape;
+  return setup.model ? &setup.model->shape() : nullptr;
+}
 
 class Controller {
  public:
   virtual ~Controller();
-  // The voltage to apply from t to t + dt, given the measured state and the reference at t.
+  // The input to apply from t to t + dt, given the measured state and the reference at t.
   virtual double update(double t, const State& s, const Reference& ref) = 0;
 };
 
 class ControllerFactory : public PluginFactory {
  public:
-  // A fresh controller for one episode; gains follow parameters() order.
+  // Called once at start: throws UsageError with one line saying what the controller needs and
+  // what the plant lacks (ismc: a position-and-tilt plant). The default accepts any plant.
+  virtual void check_plant(const PlantShape& shape) const;
+  // The controller's parameters for a plant of this shape (state-feedback: one gain per state;
+  // lqr: a weight per state and r). The default: parameters().
+  virtual ParameterList parameters_for(const PlantShape& shape) const;
+  // A fresh controller for one episode; gains follow parameters_for(*setup.shape) order.
   virtual std::unique_ptr<Controller> create(std::span<const double> gains,
                                              const ControllerSetup& setup) const = 0;
 };

@@ -11,9 +11,10 @@
 namespace tuner {
 
 enum class EpisodeStatus {
-  completed,  // ran the whole duration upright
-  fell,       // |theta| reached the fall angle, or the state stopped being finite
-  failed,     // the controller threw or returned a non-finite voltage
+  completed,  // ran the whole duration inside the terminal condition
+  fell,       // met the terminal condition (PlantShape::terminal: "fell" for a robot that falls),
+              // or the state stopped being finite
+  failed,     // the controller threw or returned a non-finite input
 };
 
 const char* to_string(EpisodeStatus status);
@@ -26,18 +27,21 @@ struct EpisodeResult {
   std::string message;     // why it failed (empty otherwise)
 };
 
-// Receives every sample of an episode: row k holds t_k, the state at t_k, the voltage applied
-// from t_k to t_{k+1} and the reference at t_k. The last row (t = end) carries the voltage the
-// controller would apply next.
+// Receives every sample of an episode: row k holds t_k, the state at t_k, the input applied
+// from t_k to t_{k+1}, the reference at t_k and the plant's disturbance. The last row (t = end)
+// carries the input the controller would apply next.
 class TrajectorySink {
  public:
   virtual ~TrajectorySink();
-  virtual void record(double t, const State& s, double voltage, const Reference& ref,
-                      double force) = 0;
+  virtual void record(double t, const State& s, double u, const Reference& ref,
+                      double disturbance) = 0;
 };
 
-// Runs one episode. The controller runs once at the start of each step; its voltage (after the
-// plant's limit) and the disturbance are held over the step. Allocates nothing unless it fails.
+// Runs one episode. The controller runs once at the start of each step; its input (after the
+// plant's limit) and the disturbance are held over the step. The reference tracks
+// s[shape.tracked_state]; |s[terminal state]| >= scenario.terminal_limit ends the episode as
+// `fell`. The scenario's initial state must have the plant's size (fit_to_plant). Allocates
+// nothing unless it fails.
 EpisodeResult run_episode(const Plant& plant, Controller& controller, const Scenario& scenario,
                           TrajectorySink* sink = nullptr);
 

@@ -2,6 +2,7 @@
 // From episode results to one cost per candidate (docs/scenarios.md, the cost).
 #include <span>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -31,16 +32,28 @@ struct Objective {
   double combine(std::span<const double> scenario_costs) const;
 };
 
-// The metric names a weighted cost may use.
-const std::vector<std::string>& cost_metric_names();
+// The name of the state whose ise_<name> and max_abs_<name> metrics an episode reports: the
+// terminal state, or the tracked one for a plant without terminal condition.
+const std::string& watched_state_name(const PlantShape& shape);
 
-// The value of a named metric (throws UsageError for an unknown name).
-double metric_value(const EpisodeMetrics& metrics, const std::string& name);
+// The metric names a weighted cost or a constraint may use, for a plant whose watched state is
+// named `watched`.
+std::vector<std::string> cost_metric_names(const std::string& watched);
+
+// Throws UsageError if `name` is none of cost_metric_names(watched), listing them. An empty
+// `watched` (the plant not known yet) accepts ise_<any> and max_abs_<any>.
+void check_metric_name(const std::string& name, const std::string& watched);
+
+// The value of a named metric (ise_<w> and max_abs_<w> read the watched state's, whatever w:
+// names are checked against the plant once, by check_metric_name). Allocates nothing for a known
+// name; throws UsageError for an unknown one.
+double metric_value(const EpisodeMetrics& metrics, std::string_view name);
 
 // Parses "ise", "iae", "itae" or a weighted sum "ise+0.1*control_effort"; `where` names the
-// source for errors.
+// source for errors, `watched` the plant's watched state (watched_state_name).
 std::vector<std::pair<std::string, double>> parse_cost(const std::string& text,
-                                                       const std::string& where);
+                                                       const std::string& where,
+                                                       const std::string& watched);
 
 Aggregate parse_aggregate(const std::string& text, const std::string& where);
 

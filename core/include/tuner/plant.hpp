@@ -1,59 +1,121 @@
 #pragma once
-// The plant interface: a position-and-tilt mechanical system driven by one voltage.
+// The plant interface: a system of any state size (1 to kMaxStateDim) driven by one input,
+// declaring its shape (states, input, tracked output, terminal condition, scenarios).
 //
 // When the engine calls what:
-// - PlantFactory::parameters(), create(): on the main thread, when a command starts: once for
-//   the simulated plant of each scenario (its overrides applied) and once for the controller's
-//   model plant (ControllerSetup::model). Values come in parameters() order, already checked
-//   against each parameter's [lower, upper].
+// - PlantFactory::parameters(), shape(), create(): on the main thread, when a command starts:
+//   shape() once to check it (1 <= n <= kMaxStateDim, indices in range, names unique), create()
+//   once for the simulated plant of each scenario (its overrides applied) and once for the
+//   controller's model plant (ControllerSetup::model). Values come in parameters() order, already
+//   checked against each parameter's [lower, upper]. Every created plant's shape() must equal the
+//   factory's shape() (the engine checks the dimension).
 // - Plant members: from every worker thread at once, for the whole run; the model plant also
 //   from controllers (Plant::affine). A Plant is immutable after creation and shared read-only,
 //   so every member function is const and must be safe to call concurrently (no caches, no
-//   mutable members). Per step the runner calls limit_voltage(), disturbance() and step() once;
+//   mutable members). Per step the runner calls limit_input(), disturbance() and step() once;
 //   model-based controllers call affine() on their model plant once per step.
 // What may throw, and what happens:
-// - PlantFactory::parameters(), create(): anything thrown ends the command with one line naming
-//   the plant (kind, name, file), the function and the message: exit 2 for a UsageError (values
-//   it refuses, by convention, naming the value), 3 for anything else (a RunError for a failure
-//   to build, any other std::exception, a type that is no std::exception); returning nullptr is
-//   a run-time error too. Nothing is written.
-// - The per-step functions (derivative(), step(), affine(), disturbance(), limit_voltage())
+// - PlantFactory::parameters(), shape(), create(): anything thrown ends the command with one line
+//   naming the plant (kind, name, file), the function and the message: exit 2 for a UsageError
+//   (values it refuses, by convention, naming the value), 3 for anything else (a RunError for a
+//   failure to build, any other std::exception, a type that is no std::exception); returning
+//   nullptr is a run-time error too. Nothing is written.
+// - The per-step functions (derivative(), step(), affine(), disturbance(), limit_input())
 //   should not throw: an exception there, of any type, marks that episode failed with its message
 //   ("at t = 0.5 s: ..."); the run goes on. They are called on the plugin's object directly, at
-//   no cost per step. A non-finite state is not an error: the episode runner counts it as a fall.
+//   no cost per step. A non-finite state is not an error: the episode runner ends the episode
+//   as it ends one that meets the terminal condition.
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <span>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "tuner/plugin_base.hpp"
+#include "tuner/reference_profile.hpp"
 #include "tuner/state.hpp"
 
 namespace tuner {
 
+// A named physical quantity: a state, the input. `unit` is "" for a dimensionless one.
+struct Quantity {
+  std::string name;
+  std::string unit;
+  std::string description;
+};
+
+// Where the four quantities of a cart-and-pendulum structure sit in the state: what the
+// position-and-tilt controllers (ismc, mismc) need.
+struct PositionTiltIndices {
+  std::size_t position = 0, velocity = 1, tilt = 2, tilt_rate = 3;
+};
+
+// |s[state]| >= the value of the plant parameter `limit_parameter` ends an episode; `what` is the
+// verb the reports and messages use (twsb: "fell").
+struct TerminalCondition {
+  std::size_t state = 0;
+  std::string limit_parameter;
+  std::string what = "ended";
+};
+
+// A scenario the plant offers beyond the generic step and sine (twsb: "disturbance").
+struct PlantScenario {
+  std::string name;
+  std::string description;
+  ReferenceProfile reference;  // default: a unit step of the tracked output at t = 0
+  // Plant parameters the scenario sets over the plant's configuration (the model never sees them).
+  std::vector<std::pair<std::string, double>> plant_overrides;
+  double duration = 10.0;  // s
+};
+
+struct PlantShape {
+  std::vector<Quantity> states;       // n = states.size(), 1 <= n <= kMaxStateDim
+  Quantity input;                     // twsb: {"Va", "V", "motor voltage"}
+  std::string input_limit_parameter;  // the parameter limit_input() applies; "" if none
+  std::size_t tracked_state = 0;      // a reference tracks s[tracked_state]
+  std::optional<TerminalCondition> terminal;
+  std::optional<PositionTiltIndices> position_tilt;  // set only by position-and-tilt plants
+  State operating_point;  // where LQR linearizes (twsb: upright at rest), of size n
+  double operating_input = 0.0;
+  std::vector<PlantScenario> scenarios;
+
+  std::size_t size() const { return states.size(); }
+};
+
+// Throws UsageError naming `where` if the shape cannot be simulated: n = 0 or n > kMaxStateDim,
+// a tracked, terminal or position-tilt index out of range, an operating point of another size,
+// an empty or repeated state name.
+void validate(const PlantShape& shape, const std::string& where);
+
 // What is held constant over one integration step (zero-order hold).
 struct PlantInput {
-  double voltage = 0.0;  // V, after the plant's voltage limit
-  double force = 0.0;    // N, horizontal disturbance on the body
+  double u = 0.0;            // the input, after the plant's limit (PlantShape::input's unit)
+  double disturbance = 0.0;  // the plant's own disturbance (Plant::disturbance) at the step start
 };
 
 class Plant {
  public:
   virtual ~Plant();
 
-  // ds/dt for inputs held over the step.
+  // The plant's shape: the same as its factory's shape().
+  virtual const PlantShape& shape() const = 0;
+
+  // ds/dt for inputs held over the step; of the size of s.
   virtual State derivative(const State& s, const PlantInput& in) const = 0;
 
-  // The disturbance force at time t (sampled at the start of a step, then held).
+  // The plant's disturbance at time t (sampled at the start of a step, then held); 0 for a plant
+  // without one.
   virtual double disturbance(double t) const = 0;
 
-  // The voltage actually applied for a commanded one (the optional actuator limit).
-  virtual double limit_voltage(double commanded) const = 0;
+  // The input actually applied for a commanded one (the optional actuator limit).
+  virtual double limit_input(double commanded) const = 0;
 
-  // Accelerations as f + b*Va. The default evaluates derivative() twice: f is the solution at
-  // Va = 0, b the solution at Va = 1 minus f, which is exact (up to rounding) for plants affine
-  // in the voltage, what model-based controllers assume. A plant with an analytic form
-  // overrides it (one evaluation instead of two, and b without the cancellation of f).
-  virtual AffineModel affine(const State& s, double force) const;
+  // ds/dt as f + b*u. The default evaluates derivative() twice: f at u = 0, b at u = 1 minus f,
+  // which is exact (up to rounding) for plants affine in the input, what model-based controllers
+  // assume. A plant with an analytic form overrides it.
+  virtual AffineModel affine(const State& s, double disturbance) const;
 
   // One classic fourth-order Runge-Kutta step of length dt with `in` held over it. The default is
   // rk4_step() over derivative() (four virtual calls); a plant overrides it with the same
@@ -61,27 +123,31 @@ class Plant {
   virtual State step(const State& s, const PlantInput& in, double dt) const;
 };
 
-// The classic fourth-order Runge-Kutta step of ds/dt = derivative(s, in), `in` held over the step:
-// the one formula behind Plant::step and the plants that override it with an inlined derivative.
-template <class Derivative>
-State rk4_step(const Derivative& derivative, const State& s, const PlantInput& in, double dt) {
-  const auto axpy = [&s](double h, const State& k) {
-    State r;
-    for (std::size_t i = 0; i < r.size(); ++i) r[i] = s[i] + h * k[i];
+// The classic fourth-order Runge-Kutta step of ds/dt = derivative(s, in), `in` held over the step,
+// over s.size() elements: the one formula behind Plant::step and the plants that override it.
+// Vector is State, or any fixed-size array with size() and [] (a plant's own inlined form).
+template <class Derivative, class Vector>
+Vector rk4_step(const Derivative& derivative, const Vector& s, const PlantInput& in, double dt) {
+  const std::size_t n = s.size();
+  const auto axpy = [&s, n](double h, const Vector& k) {
+    Vector r = s;
+    for (std::size_t i = 0; i < n; ++i) r[i] = s[i] + h * k[i];
     return r;
   };
-  const State k1 = derivative(s, in);
-  const State k2 = derivative(axpy(0.5 * dt, k1), in);
-  const State k3 = derivative(axpy(0.5 * dt, k2), in);
-  const State k4 = derivative(axpy(dt, k3), in);
-  State next;
-  for (std::size_t i = 0; i < next.size(); ++i)
+  const Vector k1 = derivative(s, in);
+  const Vector k2 = derivative(axpy(0.5 * dt, k1), in);
+  const Vector k3 = derivative(axpy(0.5 * dt, k2), in);
+  const Vector k4 = derivative(axpy(dt, k3), in);
+  Vector next = s;
+  for (std::size_t i = 0; i < n; ++i)
     next[i] = s[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
   return next;
 }
 
 class PlantFactory : public PluginFactory {
  public:
+  // The shape of every plant this factory creates.
+  virtual PlantShape shape() const = 0;
   // A plant with the given parameter values (in parameters() order, already range-checked).
   virtual std::unique_ptr<Plant> create(std::span<const double> values) const = 0;
 };

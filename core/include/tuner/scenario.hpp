@@ -1,55 +1,49 @@
 #pragma once
-// A scenario: what the robot is asked to do, under which plant conditions, for how long.
-#include <optional>
+// A scenario: what the plant is asked to do, under which plant conditions, for how long.
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "tuner/plant.hpp"
+#include "tuner/reference_profile.hpp"
 #include "tuner/state.hpp"
 
 namespace tuner {
-
-// x_d(t). A step holds `amplitude` from `start` on (x_d_dot = 0: the jump itself is not
-// differentiated); a sine is amplitude*sin(omega*t + phase) + offset.
-struct ReferenceProfile {
-  enum class Kind { step, sine };
-  Kind kind = Kind::step;
-  double amplitude = 1.0;  // m
-  double omega = 0.0;      // rad/s (sine)
-  double phase = 0.0;      // rad (sine)
-  double offset = 0.0;     // m (sine; for a step, x_d before `start`)
-  double start = 0.0;      // s (step)
-
-  Reference at(double t) const;
-};
-
-// For a step: its size as the robot sees it, from x_d before the step (or the start, x = 0, when
-// the step is at t = 0) to its final value; nullopt for a sine.
-std::optional<double> step_size(const ReferenceProfile& reference);
 
 struct Scenario {
   std::string name;
   std::string source = "built-in";  // where it came from, for error messages
   ReferenceProfile reference;
-  // Plant parameters this scenario sets (payload, force pulse...), applied over the plant's
-  // configuration; the controller's model never sees them.
+  // Plant parameters this scenario sets (payload, force pulse, terminal limit...), applied over
+  // the plant's configuration; the controller's model never sees them.
   std::vector<std::pair<std::string, double>> plant_overrides;
-  double duration = 10.0;   // s
-  double dt = 1e-3;         // s
-  State initial{};          // s(0)
-  double theta_fall = 0.5;  // rad: |theta| >= this is a fall
+  double duration = 10.0;  // s
+  double dt = 1e-3;        // s
+  // s(0), of the plant's size; empty until the engine fits it to the plant (zeros).
+  State initial;
+  // |s[terminal state]| >= this ends the episode (PlantShape::terminal); the engine sets it from
+  // the plant parameter the terminal condition names, after the scenario's overrides. +inf: the
+  // plant has no terminal condition.
+  double terminal_limit = std::numeric_limits<double>::infinity();
 
   // Number of integration steps: duration / dt, rounded to the nearest integer.
   std::size_t steps() const;
 };
 
-// The three scenarios of the paper (docs/scenarios.md): step, sine, disturbance.
-const std::vector<Scenario>& builtin_scenarios();
+// The generic scenarios every plant has: a unit step and a sine of the tracked output.
+const std::vector<Scenario>& generic_scenarios();
 
-// A built-in scenario by name; throws UsageError listing the names that exist.
-Scenario builtin_scenario(const std::string& name);
+// A scenario by name: a generic one, or one the plant offers (PlantShape::scenarios); throws
+// UsageError listing the names that exist for this plant.
+Scenario named_scenario(const std::string& name, const PlantShape& shape);
 
-// Throws UsageError naming `where` if a field is out of range (dt, duration, fall angle...).
+// Throws UsageError naming `where` if a field is out of range (dt, duration, reference...).
 void validate(const Scenario& scenario, const std::string& where);
+
+// The scenario against the plant: its initial state fitted to the plant's size (zeros if none
+// was given) and checked (size, finite, inside the terminal limit). Throws UsageError naming
+// `where`.
+void fit_to_plant(Scenario& scenario, const PlantShape& shape, const std::string& where);
 
 }  // namespace tuner

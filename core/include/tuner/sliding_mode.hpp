@@ -9,14 +9,17 @@
 //     equivalent_q = (q_d_ddot - f_q + l1_q e_q + l2_q e_q_dot) / b_q
 //     switching_q  = (k_q / b_q) sat(s_q / phi)
 //
-// with [x_dd, theta_dd] = f + b Va the controller's model (Plant::affine). ISMC applies
+// with ds/dt = f + b Va the controller's model (Plant::affine), read at the velocity and tilt-rate
+// indices of the plant's PositionTiltIndices. ISMC applies
 // Va = sum over q of (equivalent_q + switching_q); MISMC replaces switching_q by an Adaline.
 #include <array>
 #include <cstddef>
 #include <span>
 #include <string>
 
+#include "tuner/controller.hpp"
 #include "tuner/parameter.hpp"
+#include "tuner/plant.hpp"
 #include "tuner/state.hpp"
 
 namespace tuner {
@@ -41,6 +44,8 @@ struct IntegralSlidingModeOptions {
   std::array<bool, kLoopCount> enabled{true, true};
   // |b_q| below this (or not finite) makes update() throw: the law would divide by ~0.
   double min_input_gain = 1e-9;
+  // Where x, x_dot, theta, theta_dot sit in the plant's state (PlantShape::position_tilt).
+  PositionTiltIndices indices{};
 
   // False, with the reason in *error (if given), for a value the law cannot run with.
   bool IsValid(std::string* error = nullptr) const;
@@ -70,7 +75,8 @@ struct LoopError {
   double error_rate = 0.0;
   double desired_acceleration = 0.0;
 };
-LoopError loop_error(std::size_t loop, const State& s, const Reference& ref);
+LoopError loop_error(std::size_t loop, const State& s, const Reference& ref,
+                     const PositionTiltIndices& indices = {});
 
 // The continuous-time law for one loop given its integral term z: every field of the terms.
 // Does not check b (the caller does).
@@ -115,6 +121,11 @@ class IntegralSlidingMode {
   bool started_ = false;
 };
 
+// Where the law reads the plant's state: the setup's shape's position_tilt. Throws UsageError
+// naming `controller` if the plant declares none (it is no position-and-tilt plant).
+PositionTiltIndices position_tilt_indices(const ControllerSetup& setup,
+                                          const std::string& controller);
+
 // The nine tunable values shared by ismc and mismc, in this order: lambda_x, lambda_theta, k_x,
 // k_theta, l1_x, l2_x, l1_theta, l2_theta, phi. Defaults and signed search boxes in the .cpp.
 ParameterList sliding_mode_parameters();
@@ -122,6 +133,8 @@ inline constexpr std::size_t kSlidingModeParameterCount = 9;
 
 // Options from the first kSlidingModeParameterCount values (in sliding_mode_parameters() order).
 // Throws UsageError if there are too few values or the options are not valid.
-IntegralSlidingModeOptions sliding_mode_options(std::span<const double> values, double dt);
+// `indices` says where the law reads the plant's state (PlantShape::position_tilt).
+IntegralSlidingModeOptions sliding_mode_options(std::span<const double> values, double dt,
+                                                const PositionTiltIndices& indices = {});
 
 }  // namespace tuner

@@ -1,0 +1,28 @@
+#pragma once
+// What a scenario asks of the plant's tracked output over time: a step or a sine.
+#include <optional>
+
+#include "tuner/state.hpp"
+
+namespace tuner {
+
+// The desired tracked output r(t), in its unit (PlantShape::states[tracked_state].unit). A step
+// holds `amplitude` from `start` on (its rate 0: the jump itself is not differentiated); a sine
+// is amplitude*sin(omega*t + phase) + offset.
+struct ReferenceProfile {
+  enum class Kind { step, sine };
+  Kind kind = Kind::step;
+  double amplitude = 1.0;
+  double omega = 0.0;   // rad/s (sine)
+  double phase = 0.0;   // rad (sine)
+  double offset = 0.0;  // sine; for a step, r before `start`
+  double start = 0.0;   // s (step)
+
+  Reference at(double t) const;
+};
+
+// For a step: its size as the plant sees it, from r before the step (or the start, 0, when the
+// step is at t = 0) to its final value; nullopt for a sine.
+std::optional<double> step_size(const ReferenceProfile& reference);
+
+}  // namespace tuner
