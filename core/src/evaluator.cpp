@@ -21,7 +21,7 @@ EpisodeResult evaluate_episode(const EvaluationProblem& problem, std::span<const
   EpisodeResult result;
   try {
     const ControllerSetup setup{problem.model.get(), scenario_case.scenario.dt,
-                                &problem.model->shape()};
+                                problem.model ? &problem.model->shape() : nullptr};
     const std::unique_ptr<Controller> controller = problem.controller->create(gains, setup);
     if (!controller) {
       result.status = EpisodeStatus::failed;

@@ -247,7 +247,7 @@ TEST(Tune, BestGainsThatFallExitZeroWithOneLineNamingTheScenarioAndTheFallTime) 
   ASSERT_EQ(step["status"], "fell");
   std::ostringstream fall_time;
   fall_time << step["end_time"].get<double>();
-  EXPECT_EQ(r.err, "tuner: warning: the best gains fall in scenario 'step' at t = " +
+  EXPECT_EQ(r.err, "tuner: warning: with the best gains the plant fell in scenario 'step' at t = " +
                        fall_time.str() + " s\n");
 }
 

@@ -46,7 +46,7 @@ inline State run_closed_loop(
     const Plant& plant, Controller& controller, const std::function<Reference(double)>& reference,
     long steps, double dt, State initial = State(4),
     const std::function<void(long, double, const State&, double)>& observe = {}) {
-  State s = initial;
+  State s = initial.empty() ? State(4) : initial;  // {}: at rest at the origin
   for (long k = 0; k < steps; ++k) {
     const double t = k * dt;
     const double va = controller.update(t, s, reference(t));

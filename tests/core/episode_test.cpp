@@ -35,6 +35,8 @@ Scenario scenario(double duration, double dt) {
   s.name = "test";
   s.duration = duration;
   s.dt = dt;
+  s.initial = State(4);    // the test plants' four states, at rest
+  s.terminal_limit = 0.5;  // the test plants' fall angle (rad)
   return s;
 }
 
@@ -117,7 +119,7 @@ TEST(Episode, ANonFiniteVoltageFailsTheEpisode) {
   OpenLoop controller([](double t) { return t > 0.5 ? std::nan("") : 0.0; });
   const EpisodeResult r = run_episode(plant, controller, scenario(1.0, 0.01));
   EXPECT_EQ(r.status, EpisodeStatus::failed);
-  EXPECT_NE(r.message.find("non-finite voltage"), std::string::npos);
+  EXPECT_NE(r.message.find("non-finite input"), std::string::npos);
 }
 
 TEST(Episode, AnInfiniteVoltageFailsEvenWhereThePlantsLimitWouldClampIt) {
@@ -126,7 +128,7 @@ TEST(Episode, AnInfiniteVoltageFailsEvenWhereThePlantsLimitWouldClampIt) {
       [](double t) { return t > 0.5 ? std::numeric_limits<double>::infinity() : 0.0; });
   const EpisodeResult r = run_episode(plant, controller, scenario(1.0, 0.01));
   EXPECT_EQ(r.status, EpisodeStatus::failed);
-  EXPECT_NE(r.message.find("non-finite voltage (inf)"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("non-finite input (inf)"), std::string::npos) << r.message;
 }
 
 TEST(Episode, ThePlantsVoltageLimitIsWhatIsAppliedAndRecorded) {

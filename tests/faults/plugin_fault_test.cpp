@@ -1,4 +1,4 @@
-// Faults inside a plugin, through a real `tuner` run: an exception or a non-finite voltage from
+// Faults inside a plugin, through a real `tuner` run: an exception or a non-finite input from
 // the controller fails that candidate with the message and the worst cost; the run goes on to
 // its full budget; the report counts the failed episodes. A run whose every episode failed exits
 // 3. (Faults outside episodes, of every plugin kind and entry point, are rows of the error table,
@@ -38,8 +38,8 @@ TEST(PluginFault, EveryKindOfFaultFailsItsCandidateWithTheWorstCostAndTheRunGoes
     const char* bounds;
     const char* message;
   };
-  for (const Fault& f : {Fault{"1:1.9", "throws"}, Fault{"2:2.4", "non-finite voltage (nan)"},
-                         Fault{"2.6:3", "non-finite voltage (inf)"}}) {
+  for (const Fault& f : {Fault{"1:1.9", "throws"}, Fault{"2:2.4", "non-finite input (nan)"},
+                         Fault{"2.6:3", "non-finite input (inf)"}}) {
     SCOPED_TRACE(f.bounds);
     // Every episode failed: no result, so exit 3 with the first failure; the report is written.
     const auto r = dir.run(tune_faulty(f.bounds));

@@ -48,7 +48,25 @@ class RoguePlantFactory final : public tuner::PlantFactory {
     return {{"a", 0.0, -10.0, 10.0, "1/s^2", "tilt stiffness: theta'' = a * theta"},
             {"theta_fall", 0.5, 1e-9, 1.5, "rad", "|theta| >= theta_fall is a fall"}};
   }
-  tuner::PlantShape shape() const override { return rogue_shape(); }
+  // TUNER_TEST_FAULT=plant.shape.<how>: a throw as elsewhere, or a shape the engine must refuse:
+  // `empty` (no state), `big` (13 states), `tracked` or `terminal` (an index out of range).
+  tuner::PlantShape shape() const override {
+    tuner::PlantShape s = rogue_shape();
+    if (fault_.entry != "shape") return s;
+    if (fault_.how == "empty") {
+      s.states.clear();
+    } else if (fault_.how == "big") {
+      s.states.resize(13);
+      for (std::size_t i = 0; i < s.states.size(); ++i) s.states[i].name = "s" + std::to_string(i);
+    } else if (fault_.how == "tracked") {
+      s.tracked_state = 7;
+    } else if (fault_.how == "terminal") {
+      s.terminal->state = 4;
+    } else {
+      rogue::maybe_throw(fault_, "shape");
+    }
+    return s;
+  }
   std::unique_ptr<tuner::Plant> create(std::span<const double> values) const override {
     rogue::maybe_throw(fault_, "create");
     return std::make_unique<RoguePlant>(values[0], fault_);

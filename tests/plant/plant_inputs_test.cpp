@@ -2,6 +2,8 @@
 // voltage limit, the parameter list and the refusal of bad values.
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include <cmath>
 #include <limits>
 #include <string>
@@ -76,9 +78,10 @@ TEST(TwsbParameters, NamesOrderAndDefaults) {
   const ParameterList params = TwsbFactory().parameters();
   const std::vector<std::string> names = {"Mp", "Mw",      "Ke",         "Km",  "l", "R",
                                           "r",  "g",       "Iw",         "M",   "y", "F",
-                                          "Z",  "F_start", "F_duration", "Vmax"};
-  const std::vector<double> defaults = {6.0,    0.3, 0.0458, 0.0458, 0.2, 2.49, 0.077, 9.81,
-                                        0.0017, 0.0, 0.0,    0.0,    0.4, 0.0,  1e300, 0.0};
+                                          "Z",  "F_start", "F_duration", "Vmax",
+                                          "theta_fall"};
+  const std::vector<double> defaults = {6.0, 0.3, 0.0458, 0.0458, 0.2,   2.49, 0.077, 9.81, 0.0017,
+                                        0.0, 0.0, 0.0,    0.4,    0.0,   1e300, 0.0,  0.5};
   ASSERT_EQ(params.size(), names.size());
   for (std::size_t i = 0; i < params.size(); ++i) {
     EXPECT_EQ(params[i].name, names[i]);
@@ -89,6 +92,7 @@ TEST(TwsbParameters, NamesOrderAndDefaults) {
   }
   EXPECT_EQ(params[10].lower, 0.0);  // y in [0, 2]
   EXPECT_EQ(params[10].upper, 2.0);
+  EXPECT_LT(params[16].upper, std::numbers::pi / 2.0);  // theta_fall below a quarter turn
 }
 
 // The UsageError message for creating a plant with one value changed.

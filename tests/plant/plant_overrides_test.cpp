@@ -39,10 +39,10 @@ TEST(PlantDefaults, APlantWithOnlyADerivativeGetsRungeKuttaAndItsAffineModel) {
   EXPECT_NEAR(next[kTheta], 0.1 - 0.25 * dt - va * dt * dt, 1e-15);
   EXPECT_NEAR(next[kThetaDot], -0.25 - 2.0 * va * dt, 1e-15);
   const AffineModel m = plant.affine(s, force);
-  EXPECT_EQ(m.f[0], force);
-  EXPECT_EQ(m.f[1], 0.0);
-  EXPECT_EQ(m.b[0], 1.0);
-  EXPECT_EQ(m.b[1], -2.0);
+  EXPECT_EQ(m.f[kXDot], force);
+  EXPECT_EQ(m.f[kThetaDot], 0.0);
+  EXPECT_EQ(m.b[kXDot], 1.0);
+  EXPECT_EQ(m.b[kThetaDot], -2.0);
 }
 
 // Random states over and beyond what episodes visit, with and without payload and force.
@@ -67,7 +67,7 @@ TEST(TwsbOverrides, AnalyticAffineModelIsTheFiniteDifferenceDefaultToRounding) {
     for (const Sample& x : samples(500)) {
       const AffineModel analytic = p.affine(x.s, x.force);
       const AffineModel difference = p.Plant::affine(x.s, x.force);  // the default
-      for (std::size_t q = 0; q < 2; ++q) {
+      for (const std::size_t q : {kXDot, kThetaDot}) {  // the acceleration rows
         // f is the same expressions at Va = 0: the same bits.
         EXPECT_EQ(analytic.f[q], difference.f[q]);
         const double relative = std::abs(analytic.b[q] - difference.b[q]) / std::abs(analytic.b[q]);
@@ -100,7 +100,7 @@ TEST(TwsbOverrides, TheLoadedPluginForwardsTheAnalyticAffineModel) {
     const AffineModel a = loaded->affine(x.s, x.force);
     const AffineModel b = direct.affine(x.s, x.force);
     const AffineModel by_default = direct.Plant::affine(x.s, x.force);
-    for (std::size_t q = 0; q < 2; ++q) {
+    for (const std::size_t q : {kXDot, kThetaDot}) {  // the acceleration rows
       EXPECT_EQ(a.b[q], b.b[q]);
       EXPECT_EQ(a.f[q], b.f[q]);
       default_differs = default_differs || by_default.b[q] != b.b[q];

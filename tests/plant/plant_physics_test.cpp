@@ -135,8 +135,8 @@ TEST(TwsbPhysics, AffineDecompositionReproducesTheDerivative) {
     const double force = 30.0 * unit(rng);
     const AffineModel model = p.affine(s, force);
     const State d = p.derivative(s, {voltage, force});
-    EXPECT_NEAR(model.f[0] + model.b[0] * voltage, d[kXDot], 1e-10 * (1.0 + std::abs(d[kXDot])));
-    EXPECT_NEAR(model.f[1] + model.b[1] * voltage, d[kThetaDot],
+    EXPECT_NEAR(model.f[kXDot] + model.b[kXDot] * voltage, d[kXDot], 1e-10 * (1.0 + std::abs(d[kXDot])));
+    EXPECT_NEAR(model.f[kThetaDot] + model.b[kThetaDot] * voltage, d[kThetaDot],
                 1e-10 * (1.0 + std::abs(d[kThetaDot])));
     EXPECT_EQ(d[kX], s[kXDot]);
     EXPECT_EQ(d[kTheta], s[kThetaDot]);

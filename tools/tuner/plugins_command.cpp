@@ -1,6 +1,7 @@
 // tuner plugins: what is installed, with parameters.
 #include <iomanip>
 #include <iostream>
+#include <optional>
 
 #include "commands.hpp"
 #include "common_options.hpp"
@@ -12,8 +13,11 @@ namespace tuner::app {
 
 namespace {
 
-ParameterList plugin_parameters(const LoadedPlugin& plugin, std::string* extra) {
+// A plant's parameters, and its shape in *shape.
+ParameterList plugin_parameters(const LoadedPlugin& plugin, std::string* extra,
+                                std::optional<PlantShape>* shape) {
   const auto factory = plugin.make_factory();
+  if (const auto* p = dynamic_cast<const PlantFactory*>(factory.get())) *shape = p->shape();
   if (const auto* o = dynamic_cast<const OptimizerFactory*>(factory.get()))
     *extra = "population " + std::to_string(o->default_population()) + ", iterations " +
              std::to_string(o->default_iterations()) + ", evaluations " +
@@ -21,6 +25,27 @@ ParameterList plugin_parameters(const LoadedPlugin& plugin, std::string* extra) 
              std::to_string(o->evaluations_per_iteration(o->default_population())) +
              " per iteration";
   return factory->parameters();
+}
+
+// One line per part of a plant's shape, for a person.
+void print_shape(const PlantShape& shape) {
+  const auto quantity = [](const Quantity& q) {
+    return q.name + (q.unit.empty() ? "" : " [" + q.unit + "]");
+  };
+  std::string states;
+  for (const Quantity& q : shape.states) states += (states.empty() ? "" : ", ") + quantity(q);
+  std::cout << "    states (" << shape.size() << "): " << states << "\n    input: "
+            << quantity(shape.input)
+            << (shape.input_limit_parameter.empty() ? ""
+                                                    : " (limit " + shape.input_limit_parameter + ")")
+            << "; tracks " << shape.states[shape.tracked_state].name;
+  if (shape.terminal)
+    std::cout << "; " << shape.terminal->what << " at |" << shape.states[shape.terminal->state].name
+              << "| >= " << shape.terminal->limit_parameter;
+  std::string scenarios;
+  for (const Scenario& s : generic_scenarios()) scenarios += (scenarios.empty() ? "" : ", ") + s.name;
+  for (const PlantScenario& s : shape.scenarios) scenarios += ", " + s.name;
+  std::cout << "\n    scenarios: " << scenarios << '\n';
 }
 
 }  // namespace
@@ -43,8 +68,10 @@ int plugins(std::vector<std::string> args, nlohmann::json* listing) {
       nlohmann::json j = plugin_json(p.info());
       j["description"] = p.info().description;
       std::string extra;
+      std::optional<PlantShape> shape;
       try {
-        j["parameters"] = parameters_json(plugin_parameters(p, &extra));
+        j["parameters"] = parameters_json(plugin_parameters(p, &extra, &shape));
+        if (shape) j["shape"] = shape_json(*shape);
       } catch (const std::exception& e) {
         j["error"] = e.what();
       }
@@ -68,12 +95,14 @@ int plugins(std::vector<std::string> args, nlohmann::json* listing) {
                 << p.info().path.string() << '\n';
       std::string extra;
       ParameterList params;
+      std::optional<PlantShape> shape;
       try {
-        params = plugin_parameters(p, &extra);
+        params = plugin_parameters(p, &extra, &shape);
       } catch (const std::exception& e) {
         std::cout << "    error: " << e.what() << '\n';
         continue;
       }
+      if (shape) print_shape(*shape);
       if (!extra.empty()) std::cout << "    defaults: " << extra << '\n';
       const char* range_label = kind == PluginKind::controller ? "search" : "range";
       for (const auto& q : params)
