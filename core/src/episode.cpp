@@ -61,8 +61,7 @@ void run_steps(const Plant& plant, Controller& controller, const Scenario& scena
   State s = scenario.initial.empty() ? State(plant.shape().size()) : scenario.initial;
   if (s.size() != plant.shape().size())
     throw UsageError("the initial state has " + std::to_string(s.size()) +
-                     " values, the plant has " + std::to_string(plant.shape().size()) +
-                     " states");
+                     " values, the plant has " + std::to_string(plant.shape().size()) + " states");
   for (;; ++k) {
     const double t = static_cast<double>(k) * dt;  // a product, never accumulated
     const Reference ref = reference.at(t);

@@ -8,7 +8,9 @@
 
 namespace tuner {
 
-std::size_t Scenario::steps() const { return static_cast<std::size_t>(std::llround(duration / dt)); }
+std::size_t Scenario::steps() const {
+  return static_cast<std::size_t>(std::llround(duration / dt));
+}
 
 const std::vector<Scenario>& generic_scenarios() {
   static const std::vector<Scenario> scenarios = [] {
@@ -93,8 +95,8 @@ void fit_to_plant(Scenario& s, const PlantShape& shape, const std::string& where
   if (!shape.terminal) return;
   const TerminalCondition& term = *shape.terminal;
   if (!(s.terminal_limit > 0.0) || std::isnan(s.terminal_limit))
-    throw UsageError(where + ": " + term.limit_parameter + " = " +
-                     format_number(s.terminal_limit) + " must be positive");
+    throw UsageError(where + ": " + term.limit_parameter + " = " + format_number(s.terminal_limit) +
+                     " must be positive");
   if (std::abs(s.initial[term.state]) >= s.terminal_limit)
     throw UsageError(where + ": initial " + shape.states[term.state].name + " = " +
                      format_number(s.initial[term.state]) + " is already at or past " +

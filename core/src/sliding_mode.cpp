@@ -41,7 +41,8 @@ std::size_t loop_rate_index(std::size_t loop, const PositionTiltIndices& at) {
 
 LoopError loop_error(std::size_t loop, const State& s, const Reference& ref,
                      const PositionTiltIndices& at) {
-  if (loop == kLoopX) return {ref.value - s[at.position], ref.rate - s[at.velocity], ref.acceleration};
+  if (loop == kLoopX)
+    return {ref.value - s[at.position], ref.rate - s[at.velocity], ref.acceleration};
   return {0.0 - s[at.tilt], 0.0 - s[at.tilt_rate], 0.0};
 }
 
@@ -87,8 +88,8 @@ const SlidingTerms& IntegralSlidingMode::update(const State& s, const Reference&
     if (!(std::abs(b) >= options_.min_input_gain) || !std::isfinite(b))
       throw RunError(std::string("integral sliding mode: the model's input gain b_") +
                      loop_name(q) + " = " + format_number(b) + " is too close to 0 (|b| < " +
-                     format_number(options_.min_input_gain) + ") at x = " +
-                     format_number(s[options_.indices.position]) +
+                     format_number(options_.min_input_gain) +
+                     ") at x = " + format_number(s[options_.indices.position]) +
                      ", theta = " + format_number(s[options_.indices.tilt]));
     const SlidingLoopGains& g = options_.loops[q];
     const LoopError e = loop_error(q, s, ref, options_.indices);

@@ -53,8 +53,9 @@ class PidFactory final : public tuner::ControllerFactory {
   // Once at start: a plant without a position and a tilt is refused with one line (exit 2).
   void check_plant(const tuner::PlantShape& shape) const override {
     if (!shape.position_tilt)
-      throw tuner::UsageError("pid: needs a position-and-tilt plant (its shape declares no "
-                              "position_tilt)");
+      throw tuner::UsageError(
+          "pid: needs a position-and-tilt plant (its shape declares no "
+          "position_tilt)");
   }
 
   // Name, default, search box [lower, upper], unit, description; the order is the gain order.

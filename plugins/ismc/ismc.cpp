@@ -20,7 +20,8 @@ std::unique_ptr<Controller> IsmcFactory::create(std::span<const double> gains,
                                                 const ControllerSetup& setup) const {
   check_values(ismc_parameters(), gains, "ismc");
   if (setup.model == nullptr) throw UsageError("ismc: needs a model plant (none was given)");
-  return std::make_unique<IsmcController>(sliding_mode_options(gains, setup.dt, position_tilt_indices(setup, "ismc")), *setup.model);
+  return std::make_unique<IsmcController>(
+      sliding_mode_options(gains, setup.dt, position_tilt_indices(setup, "ismc")), *setup.model);
 }
 
 }  // namespace tuner::ismc

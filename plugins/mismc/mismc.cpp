@@ -47,8 +47,9 @@ std::unique_ptr<Controller> MismcFactory::create(std::span<const double> gains,
   adaline.weight_limit = gains[kSlidingModeParameterCount + 1];
   std::string why;
   if (!adaline.IsValid(&why)) throw UsageError("mismc: " + why);
-  return std::make_unique<MismcController>(sliding_mode_options(gains, setup.dt, position_tilt_indices(setup, "mismc")), adaline,
-                                           *setup.model);
+  return std::make_unique<MismcController>(
+      sliding_mode_options(gains, setup.dt, position_tilt_indices(setup, "mismc")), adaline,
+      *setup.model);
 }
 
 }  // namespace tuner::mismc

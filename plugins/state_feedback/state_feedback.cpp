@@ -20,7 +20,8 @@ std::unique_ptr<Controller> StateFeedbackFactory::create(std::span<const double>
                                                          const ControllerSetup& setup) const {
   check_values(parameters(), gains, "state-feedback");
   const PlantShape* shape = plant_shape(setup);
-  if (shape == nullptr) throw UsageError("state-feedback: needs the plant's shape (none was given)");
+  if (shape == nullptr)
+    throw UsageError("state-feedback: needs the plant's shape (none was given)");
   return std::make_unique<StateFeedbackController>(
       StateGain{gains[0], gains[1], gains[2], gains[3]}, *shape);
 }

@@ -60,7 +60,8 @@ const PlantShape& twsb_shape() {
     // on a 10 kg payload at 2 l, during the unit step.
     PlantScenario disturbance;
     disturbance.name = "disturbance";
-    disturbance.description = "the unit step with a 10 kg payload at y = 2 and a 30 N, 0.1 s push at 2 s";
+    disturbance.description =
+        "the unit step with a 10 kg payload at y = 2 and a 30 N, 0.1 s push at 2 s";
     disturbance.plant_overrides = {{"M", 10.0}, {"y", 2.0},       {"F", 30.0},
                                    {"Z", 0.4},  {"F_start", 2.0}, {"F_duration", 0.1}};
     s.scenarios = {disturbance};

@@ -145,7 +145,7 @@ def simulate(controller=None, gains=None, scenario=None, *, plant=None, set=None
 
     Returns a dict equal to the summary JSON the command writes (its "episode" holds the
     metrics), plus "trajectory": {column: numpy array}, the columns of the command's CSV (t, x,
-    x_dot, theta, theta_dot, u, x_ref, e_x, x_ref_dot, force). An episode that fails (a plugin
+    x_dot, theta, theta_dot, u, x_ref, e_x, x_ref_dot, disturbance for twsb: the plant's states by name). An episode that fails (a plugin
     error, a non-finite voltage) raises RuntimeError, as the command exits 3.
     """
     if gains is not None:

@@ -9,7 +9,8 @@ namespace {
 
 tuner::PlantShape rogue_shape() {
   tuner::PlantShape s;
-  s.states = {{"x", "m", ""}, {"x_dot", "m/s", ""}, {"theta", "rad", ""}, {"theta_dot", "rad/s", ""}};
+  s.states = {
+      {"x", "m", ""}, {"x_dot", "m/s", ""}, {"theta", "rad", ""}, {"theta_dot", "rad/s", ""}};
   s.input = {"Va", "V", "input"};
   s.terminal = tuner::TerminalCondition{2, "theta_fall", "fell"};
   s.position_tilt = tuner::PositionTiltIndices{0, 1, 2, 3};

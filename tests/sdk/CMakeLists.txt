@@ -12,13 +12,14 @@ set_tests_properties(sdk.install PROPERTIES FIXTURES_SETUP tuner_sdk_prefix TIME
 add_test(NAME sdk.bundled_plugins COMMAND ${CMAKE_COMMAND} ${sdk_args}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/bundled_plugins.cmake)
 
-foreach(example pid_controller random_search)
+foreach(example pid_controller random_search mass_spring_damper)
   add_test(NAME sdk.example.${example} COMMAND ${CMAKE_COMMAND} ${sdk_args}
     -DSDK_EXAMPLE_SOURCE=${PROJECT_SOURCE_DIR}/examples/${example}
     "-DSDK_GENERATOR=${CMAKE_GENERATOR}" -DSDK_CXX_COMPILER=${CMAKE_CXX_COMPILER}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/example.cmake)
 endforeach()
 set_tests_properties(sdk.bundled_plugins sdk.example.pid_controller sdk.example.random_search
+  sdk.example.mass_spring_damper
   PROPERTIES FIXTURES_REQUIRED tuner_sdk_prefix TIMEOUT 120)
 
 if(TUNER_PYTHON_MODULE)

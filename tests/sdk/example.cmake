@@ -16,6 +16,9 @@ elseif(example STREQUAL "random_search")
   set(kind optimizer)
   set(name random-search)
   set(tune --controller state-feedback --optimizer random-search)
+elseif(example STREQUAL "mass_spring_damper")
+  set(kind plant)
+  set(name mass-spring-damper)
 else()
   message(FATAL_ERROR "no test plan for example '${example}'")
 endif()
@@ -43,6 +46,19 @@ sdk_expect("${path}" "${expected}" "path of ${name}")
 string(JSON error ERROR_VARIABLE no_error GET "${listing}" plugins ${i} error)
 if(NOT no_error)
   message(FATAL_ERROR "${name} could not be created: ${error}")
+endif()
+
+# A plant: its shape as the installed tuner lists it (two states with their units, the tracked
+# one and the terminal condition). Tuning it needs a controller for any plant (lqr, state-feedback
+# of API version 3's parameters_for), which the generic-controller change brings.
+if(kind STREQUAL "plant")
+  string(JSON dimension GET "${listing}" plugins ${i} shape dimension)
+  sdk_expect("${dimension}" 2 "dimension of ${name}")
+  string(JSON state0 GET "${listing}" plugins ${i} shape states 0 name)
+  string(JSON unit1 GET "${listing}" plugins ${i} shape states 1 unit)
+  string(JSON terminal GET "${listing}" plugins ${i} shape terminal limit_parameter)
+  sdk_expect("${state0}/${unit1}/${terminal}" "x/m/s/x_max" "states and terminal of ${name}")
+  return()
 endif()
 
 # A short tuning run: it completes and the best candidate stays up with no plugin fault.

@@ -34,16 +34,18 @@ void print_shape(const PlantShape& shape) {
   };
   std::string states;
   for (const Quantity& q : shape.states) states += (states.empty() ? "" : ", ") + quantity(q);
-  std::cout << "    states (" << shape.size() << "): " << states << "\n    input: "
-            << quantity(shape.input)
-            << (shape.input_limit_parameter.empty() ? ""
-                                                    : " (limit " + shape.input_limit_parameter + ")")
+  std::cout << "    states (" << shape.size() << "): " << states
+            << "\n    input: " << quantity(shape.input)
+            << (shape.input_limit_parameter.empty()
+                    ? ""
+                    : " (limit " + shape.input_limit_parameter + ")")
             << "; tracks " << shape.states[shape.tracked_state].name;
   if (shape.terminal)
     std::cout << "; " << shape.terminal->what << " at |" << shape.states[shape.terminal->state].name
               << "| >= " << shape.terminal->limit_parameter;
   std::string scenarios;
-  for (const Scenario& s : generic_scenarios()) scenarios += (scenarios.empty() ? "" : ", ") + s.name;
+  for (const Scenario& s : generic_scenarios())
+    scenarios += (scenarios.empty() ? "" : ", ") + s.name;
   for (const PlantScenario& s : shape.scenarios) scenarios += ", " + s.name;
   std::cout << "\n    scenarios: " << scenarios << '\n';
 }

@@ -159,9 +159,10 @@ Problem build_problem(const PluginRegistry& registry, const ProblemSpec& spec) {
     if (out.shape.terminal) {
       const auto at = find_parameter(plant_params, out.shape.terminal->limit_parameter);
       if (!at)
-        throw UsageError("plant '" + spec.plant + "': its terminal condition names the parameter '" +
-                         out.shape.terminal->limit_parameter + "', which it does not have (it has: " +
-                         parameter_names(plant_params) + ")");
+        throw UsageError(
+            "plant '" + spec.plant + "': its terminal condition names the parameter '" +
+            out.shape.terminal->limit_parameter +
+            "', which it does not have (it has: " + parameter_names(plant_params) + ")");
       scenario.terminal_limit = values[*at];
     }
     fit_to_plant(scenario, out.shape,

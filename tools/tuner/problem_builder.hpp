@@ -31,8 +31,8 @@ struct ProblemSpec {
 struct Problem {
   std::shared_ptr<const PlantFactory> plant_factory;
   std::shared_ptr<const ControllerFactory> controller_factory;
-  PlantShape shape;                        // the plant's, checked
-  ParameterList controller_parameters;     // the controller's for this shape (parameters_for)
+  PlantShape shape;                     // the plant's, checked
+  ParameterList controller_parameters;  // the controller's for this shape (parameters_for)
   EvaluationProblem evaluation;
   std::vector<double> model_values;  // the controller model's plant parameters
 };

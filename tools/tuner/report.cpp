@@ -61,8 +61,8 @@ json scenario_json(const Scenario& s, const PlantShape& shape) {
   json initial = json::object();
   for (std::size_t i = 0; i < shape.size() && i < s.initial.size(); ++i)
     initial[shape.states[i].name] = s.initial[i];
-  json j{{"name", s.name}, {"reference", ref}, {"plant", plant},
-         {"duration", s.duration}, {"dt", s.dt}, {"initial", initial}};
+  json j{{"name", s.name},         {"reference", ref}, {"plant", plant},
+         {"duration", s.duration}, {"dt", s.dt},       {"initial", initial}};
   // The terminal limit in force (the plant parameter's value after overrides), under its name.
   if (shape.terminal) j[shape.terminal->limit_parameter] = s.terminal_limit;
   return j;
@@ -85,8 +85,8 @@ json shape_json(const PlantShape& shape) {
          {"tracked_output", {{"state", tracked.name}, {"unit", tracked.unit}}},
          {"terminal", nullptr},
          {"position_tilt", shape.position_tilt.has_value()},
-         {"operating_point", std::vector<double>(shape.operating_point.begin(),
-                                                 shape.operating_point.end())},
+         {"operating_point",
+          std::vector<double>(shape.operating_point.begin(), shape.operating_point.end())},
          {"operating_input", shape.operating_input}};
   if (shape.terminal)
     j["terminal"] = {{"state", shape.states.at(shape.terminal->state).name},

@@ -1,8 +1,7 @@
 #include "scenario_file.hpp"
 
-#include <numbers>
-
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "input_file.hpp"
 #include "tuner/error.hpp"

@@ -494,6 +494,7 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
       {"threads", evaluator->threads()},
       {"backend", evaluator->backend()},
       {"plugins", plugins},
+      {"shape", shape_json(problem.shape)},
       {"parameters", parameters_json(controller_params)},
       {"scenarios", scenarios},
       {"history", history},

@@ -29,7 +29,8 @@
 //   plugin's object directly: allocate nothing there.
 // - check_plant(): a UsageError (by convention: one line, what the controller needs and what the
 //   plant lacks) ends `tuner` and `tuner simulate` with that line, exit 2.
-// - parameters(), parameters_for(): an exception ends `tuner` and `tuner simulate` with one line naming the
+// - parameters(), parameters_for(): an exception ends `tuner` and `tuner simulate` with one line
+// naming the
 //   controller (kind, name, file) and the message, exit 2 for a UsageError and 3 for anything
 //   else; `tuner plugins` prints it under the plugin and lists the others.
 // Nothing may escape a destructor.
