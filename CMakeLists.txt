@@ -16,7 +16,7 @@ option(TUNER_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 include(GNUInstallDirs)
 
 # The engine API version: a plugin built against another one is refused at load time.
-set(TUNER_API_VERSION 2)
+set(TUNER_API_VERSION 3)
 # The support libraries' own versions (core/CMakeLists.txt): a change in the swarm machinery or
 # the control helpers bumps these, not the API version. The SOVERSION is the major version.
 set(TUNER_SWARM_VERSION 1.0.0)

@@ -72,7 +72,7 @@ class FromReportTest(unittest.TestCase):
         recorded = self.report["result"]["trajectory"]["disturbance"]
         # --samples all: every step, as the CSV has them.
         self.assertEqual(len(recorded["t"]), summary["episode"]["steps"] + 1)
-        for name in ("t", "x", "theta", "u", "force"):
+        for name in ("t", "x", "theta", "u", "disturbance"):
             got = columns[name]
             want = [float("nan") if v is None else v for v in recorded[name]]
             self.assertEqual(len(got), len(want), name)

@@ -124,7 +124,8 @@ std::vector<Constraint> report_constraints(const ReportRun& run) {
   std::vector<Constraint> constraints;
   for (std::size_t i = 0; i < run.constraints.size(); ++i)
     constraints.push_back(parse_constraint(
-        run.constraints[i], run.what + ": config.constraint[" + std::to_string(i) + "]"));
+        run.constraints[i], run.what + ": config.constraint[" + std::to_string(i) + "]",
+        /*watched=*/""));  // checked against the plant when the report's run was made
   return constraints;
 }
 
@@ -144,7 +145,7 @@ void check_report_plugins(const ReportRun& run, const PluginRegistry& registry) 
 void check_same_scenario(const ReportRun& run, std::size_t index, const Problem& problem) {
   const std::string& name = run.scenario_names[index];
   const json& recorded = run.doc["scenarios"][index];
-  const json built = scenario_json(problem.evaluation.cases.front().scenario);
+  const json built = scenario_json(problem.evaluation.cases.front().scenario, problem.shape);
   std::string differs;
   for (const auto& [key, value] : built.items())
     if (recorded.value(key, json()) != value) differs += (differs.empty() ? "" : ", ") + key;

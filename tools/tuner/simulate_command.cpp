@@ -97,7 +97,7 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
   const Problem problem = build_problem(registry, spec);
   // Settings given over the report's make another episode: nothing to compare it with.
   if (from && given_settings.empty()) check_same_scenario(*from, report_index, problem);
-  const ParameterList params = problem.controller_factory->parameters();
+  const ParameterList& params = problem.controller_parameters;
   const std::vector<double> gains = simulate_gains(request, from, params, spec.controller);
   const ScenarioCase& scenario_case = problem.evaluation.cases.front();
   const std::vector<Constraint> constraints =
@@ -112,7 +112,7 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
   // Only once the input is known good: a refused run prints its one error line and nothing else.
   print_registry_warnings(registry);
 
-  TrajectoryRecorder recorder;
+  TrajectoryRecorder recorder(problem.shape);
   const EpisodeResult result =
       evaluate_episode(problem.evaluation, gains, scenario_case, &recorder);
   recorder.finish();
@@ -124,11 +124,12 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
       {"plant", spec.plant},
       {"controller", spec.controller},
       {"gains", gains_json(params, gains)},
-      {"scenario", scenario_json(scenario_case.scenario)},
+      {"shape", shape_json(problem.shape)},
+      {"scenario", scenario_json(scenario_case.scenario, problem.shape)},
       {"plant_values",
        gains_json(problem.plant_factory->parameters(), problem.plant_values.front())},
       {"model_values", gains_json(problem.plant_factory->parameters(), problem.model_values)},
-      {"episode", episode_json(result)},
+      {"episode", episode_json(result, problem.shape)},
   };
   // The CSV relative to the summary's folder, so that tools/plot finds it from anywhere.
   if (csv)
@@ -155,16 +156,18 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
   summary->commit();
 
   const EpisodeMetrics& m = result.metrics;
+  const std::string y_unit = problem.shape.states[problem.shape.tracked_state].unit;
   std::cout << std::setprecision(6) << spec.controller << " on " << scenario_case.scenario.name
             << ": " << to_string(result.status) << " at t = " << result.end_time << " s"
             << (result.message.empty() ? "" : " (" + result.message + ")") << "\n"
-            << "  ISE " << m.ise << " m^2 s, IAE " << m.iae << " m s, max |theta| "
-            << m.max_abs_theta << " rad, max |Va| " << m.max_abs_u << " V";
+            << "  ISE " << m.ise << with_unit(squared(y_unit) + " s") << ", IAE " << m.iae
+            << with_unit(y_unit + (y_unit.empty() ? "" : " ") + "s") << ", "
+            << watched_peak(m, problem.shape) << ", " << input_peak(m, problem.shape);
   if (m.settling_time) std::cout << ", settling " << *m.settling_time << " s";
   for (const nlohmann::json& k : doc["episode"].value("constraints", nlohmann::json::array()))
     std::cout << "\n  "
               << constraint_line(k, scenario_case.scenario.name,
-                                 result.status == EpisodeStatus::completed);
+                                 result.status == EpisodeStatus::completed, problem.shape);
   std::cout << "\n  wrote " << csv->target().string() << " and " << summary->target().string()
             << '\n';
   if (result.status != EpisodeStatus::failed) return 0;

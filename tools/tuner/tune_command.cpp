@@ -41,6 +41,7 @@ struct TuneSetup {
   std::vector<ScaleSetting> scales;
   std::vector<NamedNumber> options;
   std::vector<std::string> constraint_sources;  // where each objective constraint came from
+  std::string cost_where;                       // where the cost came from
   bool warm_start = true;                       // the defaults are a starting candidate
   std::vector<Given> initial;
   std::optional<Given> initial_from;
@@ -112,11 +113,13 @@ TuneSetup resolve(const Request& r) {
   s.spec.settings = problem_settings(r);
   s.cost_text = r.text("cost", "ise");
   const auto cost_where = r.scalar("cost");
-  s.spec.objective.weights = parse_cost(s.cost_text, cost_where ? cost_where->where : "--cost");
+  s.cost_where = cost_where ? cost_where->where : "--cost";
+  // Names of the watched state's metrics (max_abs_<state>) are checked once the plant is known.
+  s.spec.objective.weights = parse_cost(s.cost_text, s.cost_where, "");
   if (const auto a = r.scalar("aggregate"))
     s.spec.objective.aggregate = parse_aggregate(a->text, a->where);
   for (const Given& g : r.list("constraint")) {
-    s.spec.objective.constraints.push_back(parse_constraint(g.text, g.where));
+    s.spec.objective.constraints.push_back(parse_constraint(g.text, g.where, ""));
     s.constraint_sources.push_back(g.where);
   }
   s.warm_start = !r.flag("no-warm-start");
@@ -264,20 +267,41 @@ std::string evaluations_text(const TuningResult& result,
 
 // One line naming every scenario the best gains do not complete: where they fall, and when, or
 // why they fail. Empty when they complete every scenario.
+// The metric names of the cost and the constraints against the plant's watched state (parsed
+// before the plant was known).
+void check_metric_names(const TuneSetup& s, const std::string& watched) {
+  for (const auto& [name, weight] : s.spec.objective.weights) {
+    try {
+      check_metric_name(name, watched);
+    } catch (const UsageError& e) {
+      throw UsageError(s.cost_where + ": " + e.what());
+    }
+  }
+  for (std::size_t i = 0; i < s.spec.objective.constraints.size(); ++i) {
+    try {
+      check_metric_name(s.spec.objective.constraints[i].metric, watched);
+    } catch (const UsageError& e) {
+      throw UsageError(s.constraint_sources[i] + ": " + e.what());
+    }
+  }
+}
+
 std::string best_gains_warning(const std::vector<ScenarioCase>& cases,
-                               const std::vector<EpisodeResult>& best_episodes) {
+                               const std::vector<EpisodeResult>& best_episodes,
+                               const PlantShape& shape) {
   std::string line;
   for (std::size_t j = 0; j < cases.size(); ++j) {
     const std::string& scenario = cases[j].scenario.name;
     const EpisodeResult& e = best_episodes[j];
     if (e.status == EpisodeStatus::completed) continue;
-    line += line.empty() ? "the best gains " : "; ";
+    line += line.empty() ? "with the best gains " : "; ";
     if (e.status == EpisodeStatus::fell) {
       std::ostringstream time;  // 6 digits, as the summary prints times
       time << e.end_time;
-      line += "fall in scenario '" + scenario + "' at t = " + time.str() + " s";
+      const std::string what = shape.terminal ? shape.terminal->what : "ended";
+      line += "the plant " + what + " in scenario '" + scenario + "' at t = " + time.str() + " s";
     } else
-      line += "fail in scenario '" + scenario + "': " + e.message;
+      line += "the episode failed in scenario '" + scenario + "': " + e.message;
   }
   return line;
 }
@@ -360,7 +384,8 @@ struct TuneProblem {
 TuneProblem build_tune_problem(const PluginRegistry& registry, const TuneSetup& s) {
   Problem problem = build_problem(registry, s.spec);
   auto optimizer_factory = registry.optimizer(s.optimizer_name);
-  ParameterList controller_params = problem.controller_factory->parameters();
+  check_metric_names(s, watched_state_name(problem.shape));
+  ParameterList controller_params = problem.controller_parameters;
   const std::string controller = "controller '" + s.spec.controller + "'";
   check_declared_scales(controller_params, controller);
   GainLayout layout(with_scales(controller_params, s.scales, s.bounds), s.bounds, s.fixed,
@@ -541,6 +566,7 @@ struct BestRun {
   json trajectories = json::object();
   std::vector<std::string> constraint_lines, broken;
   bool feasible = false;
+  std::vector<std::string> peaks;  // per scenario: the watched state's peak, for the summary
   std::string fall_warning;  // also said on stderr: a run whose best gains fall is no clean success
 };
 
@@ -554,11 +580,13 @@ BestRun simulate_best(const TuneProblem& p, const TuneSetup& s, const TuningResu
   std::vector<EpisodeResult> episodes;
   for (const ScenarioCase& c : full.cases) {
     TrajectoryRecorder recorder(
+        p.problem.shape,
         s.trajectory_points == 0 ? 1 : decimation_stride(c.scenario.steps(), s.trajectory_points));
     const EpisodeResult e = evaluate_episode(full, best.gains, c, &recorder);
     recorder.finish();
     any_fell = any_fell || e.status != EpisodeStatus::completed;
-    best.metrics[c.scenario.name] = episode_json(e);
+    best.metrics[c.scenario.name] = episode_json(e, p.problem.shape);
+    best.peaks.push_back(watched_peak(e.metrics, p.problem.shape));
     if (!constraints.empty())
       best.metrics[c.scenario.name]["constraints"] = constraints_json(constraints, e, c.scenario);
     best.trajectories[c.scenario.name] = recorder.to_json();
@@ -568,17 +596,19 @@ BestRun simulate_best(const TuneProblem& p, const TuneSetup& s, const TuningResu
   for (std::size_t j = 0; j < full.cases.size(); ++j)
     for (const json& k :
          best.metrics[full.cases[j].scenario.name].value("constraints", json::array())) {
-      const std::string line = constraint_line(k, full.cases[j].scenario.name,
-                                               episodes[j].status == EpisodeStatus::completed);
+      const std::string line =
+          constraint_line(k, full.cases[j].scenario.name,
+                          episodes[j].status == EpisodeStatus::completed, p.problem.shape);
       best.constraint_lines.push_back(line);
       if (!k["holds"].get<bool>()) best.broken.push_back(line);
     }
   best.feasible = !any_fell && best.broken.empty();
-  best.fall_warning = best_gains_warning(full.cases, episodes);
+  best.fall_warning = best_gains_warning(full.cases, episodes, p.problem.shape);
   if (!best.fall_warning.empty()) warnings.push_back(best.fall_warning);
   for (std::string& w : edge_warnings(p.layout, result.best_gains))
     warnings.push_back(std::move(w));
-  for (std::string& w : near_fall_warnings(p.scenarios, episodes)) warnings.push_back(std::move(w));
+  for (std::string& w : near_fall_warnings(p.scenarios, episodes, p.problem.shape))
+    warnings.push_back(std::move(w));
   return best;
 }
 
@@ -599,6 +629,7 @@ json report_json(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
       {"threads", search.threads},
       {"backend", search.backend},
       {"plugins", plugins},
+      {"shape", shape_json(p.problem.shape)},
       {"parameters", parameters_json(p.controller_params)},
       {"scenarios", scenarios},
       {"plant_values", plant_values_json(p.problem)},
@@ -640,11 +671,11 @@ int print_summary(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan
   for (std::size_t i = 0; i < best.gains.size(); ++i)
     std::cout << ' ' << p.controller_params[i].name << '=' << format_number(best.gains[i]);
   std::cout << '\n';
-  for (const ScenarioCase& c : p.problem.evaluation.cases) {
-    const json& m = best.metrics[c.scenario.name];
-    std::cout << "  " << c.scenario.name << ": " << m["status"].get<std::string>() << ", ISE "
-              << m["ise"].get<double>() << ", max |theta| " << m["max_abs_theta"].get<double>()
-              << " rad\n";
+  for (std::size_t j = 0; j < p.problem.evaluation.cases.size(); ++j) {
+    const std::string& name = p.problem.evaluation.cases[j].scenario.name;
+    const json& m = best.metrics[name];
+    std::cout << "  " << name << ": " << m["status"].get<std::string>() << ", ISE "
+              << m["ise"].get<double>() << ", " << best.peaks[j] << "\n";
   }
   const bool constrained = !p.problem.evaluation.objective.constraints.empty();
   if (constrained && !best.feasible) {
@@ -719,7 +750,8 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   // Only now: a run refused above prints its one error line and no warnings.
   print_registry_warnings(registry);
   json scenarios = json::array();
-  for (const Scenario& scenario : p.scenarios) scenarios.push_back(scenario_json(scenario));
+  for (const Scenario& scenario : p.scenarios)
+    scenarios.push_back(scenario_json(scenario, p.problem.shape));
   const json plugins = run_plugins_json(registry, s);
   // The run as a checkpoint records it; check_same_run compares what makes two runs the same.
   const json run = checkpoint_run(plan.config, scenarios, plugins);

@@ -132,10 +132,11 @@ def response_layout(response):
     columns = response["columns"]
     shape = response.get("shape") or {}
     states = shape.get("states") or []
-    tracked = states[shape.get("tracked_state", 0)] if states else {"name": "x", "unit": "m"}
+    by_name = {s["name"]: s for s in states}
+    tracked_name = (shape.get("tracked_output") or {}).get("state")
+    tracked = by_name.get(tracked_name) or {"name": "x", "unit": "m"}
     terminal = shape.get("terminal") or {}
-    tilt = states[terminal["state"]] if states and "state" in terminal else \
-        {"name": "theta", "unit": "rad"}
+    tilt = by_name.get(terminal.get("state")) or {"name": "theta", "unit": "rad"}
     drive = shape.get("input") or {"name": "u", "unit": "V"}
     drive_column = _first((drive["name"], "u"), columns)
     error_column = _first((f"e_{tracked['name']}", "e_x", "error"), columns)
