@@ -13,3 +13,12 @@ tuner_add_gtest(plant_tests
 target_include_directories(plant_tests PRIVATE
   ${plugins}/twsb ${plugins}/lqr ${plugins}/state_feedback)
 target_link_libraries(plant_tests PRIVATE Eigen3::Eigen)
+
+# Physics of the other bundled plants' equations (docs/plant.md), from their model headers.
+tuner_add_gtest(plant_models_tests
+  cartpole_physics_test.cpp
+  dc_motor_physics_test.cpp
+  double_cartpole_physics_test.cpp)
+target_include_directories(plant_models_tests PRIVATE
+  ${plugins}/cartpole ${plugins}/dc_motor ${plugins}/double_cartpole)
+target_link_libraries(plant_models_tests PRIVATE Eigen3::Eigen)
