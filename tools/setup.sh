@@ -10,6 +10,7 @@ packages=(
   libbenchmark-dev libgtest-dev
   libpagmo-dev python3 python3-scipy python3-matplotlib
   pybind11-dev python3-dev python3-numpy python3-pytest
+  python3-sympy
   clang-14 libclang-rt-14-dev
 )
 

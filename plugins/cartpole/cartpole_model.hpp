@@ -8,10 +8,9 @@
 // +x); the armature inductance is neglected (the current follows the voltage). Disturbance: a
 // horizontal force at the pole's tip (N, toward +x).
 #include <cmath>
+#include <cstddef>
 
 namespace tuner::cartpole {
-
-inline constexpr int kStates = 4;
 
 struct CartpoleConstants {
   double M = 0.5;    // cart mass (kg)
@@ -28,6 +27,8 @@ struct CartpoleConstants {
 
 // Constant factors of the equations, made once per plant.
 struct CartpoleModel {
+  static constexpr std::size_t kStates = 4;
+
   explicit CartpoleModel(const CartpoleConstants& c)
       : c(c),
         mt(c.M + c.m + c.Jm / (c.r * c.r)),
@@ -65,6 +66,16 @@ struct CartpoleModel {
     ds[1] = (jp * rhs_x - coupling * rhs_t) * inv_det;
     ds[2] = w;
     ds[3] = (mt * rhs_t - coupling * rhs_x) * inv_det;
+  }
+
+  // d(ds)/dVa: the derivative is affine in the voltage, ds = rates(va = 0) + input_rates * va.
+  void input_rates(const double* s, double* b) const {
+    const double coupling = ml * std::cos(s[2]);
+    const double inv_det = 1.0 / (mt_jp - coupling * coupling);
+    b[0] = 0.0;
+    b[1] = jp * force_gain * inv_det;
+    b[2] = 0.0;
+    b[3] = -coupling * force_gain * inv_det;
   }
 
   // Mechanical energy, the pole's potential measured from the pivot (J).

@@ -10,10 +10,9 @@
 // positive leaning toward +x) and their rates. Input Fc (N): horizontal force on the cart.
 // Disturbance: a horizontal force at the upper link's tip (N, toward +x).
 #include <cmath>
+#include <cstddef>
 
 namespace tuner::double_cartpole {
-
-inline constexpr int kStates = 6;
 
 struct DoubleCartpoleConstants {
   double m0 = 1.5;   // cart mass (kg)
@@ -29,6 +28,8 @@ struct DoubleCartpoleConstants {
 
 // Bogdanov's constants d1..d6, f1, f2 (centres of mass at mid-link, I = m L^2 / 12).
 struct DoubleCartpoleModel {
+  static constexpr std::size_t kStates = 6;
+
   explicit DoubleCartpoleModel(const DoubleCartpoleConstants& c)
       : c(c),
         d1(c.m0 + c.m1 + c.m2),
@@ -43,11 +44,29 @@ struct DoubleCartpoleModel {
   DoubleCartpoleConstants c;
   double d1, d2, d3, d4, d5, d6, f1, f2;
 
-  // D(q) q_dd = H Fc - C(q, q_dot) q_dot - G(q) + Q_friction + Q_tip, with
-  //   D = [d1, d2 cos1, d3 cos2; d2 cos1, d4, d5 cos12; d3 cos2, d5 cos12, d6], cos12 =
-  //   cos(th1-th2) C q_dot = [-d2 sin1 w1^2 - d3 sin2 w2^2; d5 sin12 w2^2; -d5 sin12 w1^2] G = [0;
-  //   -f1 sin1; -f2 sin2],  H = [1; 0; 0] Q_friction = [-b0 x_dot; -b1 w1 + b2 (w2 - w1); -b2 (w2 -
-  //   w1)] Q_tip = F_tip [1; L1 cos1; L2 cos2]
+  // D^-1 = adjugate / det for the symmetric positive definite D (one division).
+  struct InverseInertia {
+    double a11, a12, a13, a22, a23, a33, inv_det;
+  };
+  InverseInertia inverse_inertia(double c1, double c2, double c12) const {
+    const double b = d2 * c1, c = d3 * c2, e = d5 * c12;
+    InverseInertia D;
+    D.a11 = d4 * d6 - e * e;
+    D.a12 = c * e - b * d6;
+    D.a13 = b * e - c * d4;
+    D.a22 = d1 * d6 - c * c;
+    D.a23 = b * c - d1 * e;
+    D.a33 = d1 * d4 - b * b;
+    D.inv_det = 1.0 / (d1 * D.a11 + b * D.a12 + c * D.a13);
+    return D;
+  }
+
+  // D(q) q_dd = H Fc - C(q, q_dot) q_dot - G(q) + Q_friction + Q_tip, with cos12 = cos(th1-th2),
+  //   D = [d1, d2 cos1, d3 cos2; d2 cos1, d4, d5 cos12; d3 cos2, d5 cos12, d6]
+  //   C q_dot = [-d2 sin1 w1^2 - d3 sin2 w2^2; d5 sin12 w2^2; -d5 sin12 w1^2]
+  //   G = [0; -f1 sin1; -f2 sin2],  H = [1; 0; 0]
+  //   Q_friction = [-b0 x_dot; -b1 w1 + b2 (w2 - w1); -b2 (w2 - w1)]
+  //   Q_tip = F_tip [1; L1 cos1; L2 cos2]
   void rates(const double* s, double force, double tip_force, double* ds) const {
     const double v = s[1], w1 = s[3], w2 = s[5];
     const double s1 = std::sin(s[2]), c1 = std::cos(s[2]);
@@ -58,17 +77,25 @@ struct DoubleCartpoleModel {
     const double r1 =
         -d5 * s12 * w2 * w2 + f1 * s1 - c.b1 * w1 + c.b2 * relative + tip_force * c.L1 * c1;
     const double r2 = d5 * s12 * w1 * w1 + f2 * s2 - c.b2 * relative + tip_force * c.L2 * c2;
-    // The symmetric positive definite D solved by its adjugate (one division).
-    const double a = d1, b = d2 * c1, cc = d3 * c2, d = d4, e = d5 * c12, f = d6;
-    const double A11 = d * f - e * e, A12 = cc * e - b * f, A13 = b * e - cc * d;
-    const double A22 = a * f - cc * cc, A23 = b * cc - a * e, A33 = a * d - b * b;
-    const double inv_det = 1.0 / (a * A11 + b * A12 + cc * A13);
+    const InverseInertia D = inverse_inertia(c1, c2, c12);
     ds[0] = v;
-    ds[1] = (A11 * r0 + A12 * r1 + A13 * r2) * inv_det;
+    ds[1] = (D.a11 * r0 + D.a12 * r1 + D.a13 * r2) * D.inv_det;
     ds[2] = w1;
-    ds[3] = (A12 * r0 + A22 * r1 + A23 * r2) * inv_det;
+    ds[3] = (D.a12 * r0 + D.a22 * r1 + D.a23 * r2) * D.inv_det;
     ds[4] = w2;
-    ds[5] = (A13 * r0 + A23 * r1 + A33 * r2) * inv_det;
+    ds[5] = (D.a13 * r0 + D.a23 * r1 + D.a33 * r2) * D.inv_det;
+  }
+
+  // d(ds)/dFc: the derivative is affine in the force, ds = rates(force = 0) + input_rates * Fc;
+  // the first column of D^-1.
+  void input_rates(const double* s, double* b) const {
+    const InverseInertia D = inverse_inertia(std::cos(s[2]), std::cos(s[4]), std::cos(s[2] - s[4]));
+    b[0] = 0.0;
+    b[1] = D.a11 * D.inv_det;
+    b[2] = 0.0;
+    b[3] = D.a12 * D.inv_det;
+    b[4] = 0.0;
+    b[5] = D.a13 * D.inv_det;
   }
 
   // Mechanical energy 1/2 q_dot^T D q_dot + f1 cos1 + f2 cos2 (J), potential from the cart's

@@ -22,3 +22,14 @@ tuner_add_gtest(plant_models_tests
 target_include_directories(plant_models_tests PRIVATE
   ${plugins}/cartpole ${plugins}/dc_motor ${plugins}/double_cartpole)
 target_link_libraries(plant_models_tests PRIVATE Eigen3::Eigen)
+
+# The plugins' plants themselves (API 3: plants of any shape).
+if(NOT TUNER_API_VERSION LESS 3)
+  tuner_add_gtest(bundled_plants_tests
+    bundled_plants_test.cpp
+    ${plugins}/cartpole/cartpole.cpp
+    ${plugins}/dc_motor/dc_motor.cpp
+    ${plugins}/double_cartpole/double_cartpole.cpp)
+  target_include_directories(bundled_plants_tests PRIVATE ${plugins}/shared
+    ${plugins}/cartpole ${plugins}/dc_motor ${plugins}/double_cartpole)
+endif()

@@ -13,6 +13,7 @@ namespace tuner::cartpole {
 namespace {
 
 using testing::Vec;
+constexpr std::size_t kStates = CartpoleModel::kStates;
 using S = Vec<kStates>;
 
 auto rate_of(const CartpoleModel& model, double va, double tip_force = 0.0) {

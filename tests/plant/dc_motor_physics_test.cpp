@@ -11,12 +11,13 @@ namespace tuner::dc_motor {
 namespace {
 
 using testing::Vec;
+constexpr std::size_t kStates = DcMotorModel::kStates;
 using S = Vec<kStates>;
 
 auto rate_of(const MotorConstants& c, double va, double load = 0.0) {
-  return [c, va, load](const S& s) {
+  return [model = DcMotorModel{c}, va, load](const S& s) {
     S ds;
-    motor_rates(c, s.data(), va, load, ds.data());
+    model.rates(s.data(), va, load, ds.data());
     return ds;
   };
 }
@@ -28,11 +29,11 @@ double lossless_drift(double dt) {
   c.b = 0.0;
   const auto rate = rate_of(c, 0.0);
   S s{0.0, 50.0, 3.0};
-  const double e0 = motor_energy(c, s.data());
+  const double e0 = DcMotorModel{c}.energy(s.data());
   double drift = 0.0;
   for (long k = 0; k < std::lround(20.0 / dt); ++k) {
     s = testing::rk4(rate, s, dt);
-    drift = std::max(drift, std::abs(motor_energy(c, s.data()) - e0));
+    drift = std::max(drift, std::abs(DcMotorModel{c}.energy(s.data()) - e0));
   }
   return drift / e0;
 }
@@ -57,13 +58,13 @@ double power_balance_residual(double dt) {
   using A = Vec<kStates + 1>;  // the state and the net energy delivered
   const auto rate = [&](const A& a) {
     A da{};
-    motor_rates(c, a.data(), va, load, da.data());
-    da[3] = va * a[2] - motor_dissipation(c, a.data()) - load * a[1];
+    DcMotorModel{c}.rates(a.data(), va, load, da.data());
+    da[3] = va * a[2] - DcMotorModel{c}.dissipation(a.data()) - load * a[1];
     return da;
   };
   A a{0.0, 0.0, 0.0, 0.0};
   for (long k = 0; k < std::lround(0.2 / dt); ++k) a = testing::rk4(rate, a, dt);
-  const double stored = motor_energy(c, a.data());  // 2.2 J
+  const double stored = DcMotorModel{c}.energy(a.data());  // 2.2 J
   EXPECT_GT(stored, 1.0);
   return std::abs(stored - a[3]) / stored;
 }
@@ -80,7 +81,7 @@ TEST(DcMotorPhysics, RestIsAnEquilibriumAtAnyAngle) {
   for (double theta : {0.0, 1.0, -40.0}) {
     S ds;
     const S s{theta, 0.0, 0.0};
-    motor_rates(c, s.data(), 0.0, 0.0, ds.data());
+    DcMotorModel{c}.rates(s.data(), 0.0, 0.0, ds.data());
     for (double v : ds) EXPECT_EQ(v, 0.0);
   }
 }
@@ -92,7 +93,7 @@ TEST(DcMotorPhysics, SteadySpeedUnderConstantVoltage) {
   const double omega = c.K * va / (c.R * c.b + c.K * c.K);
   S ds;
   const S s{0.0, omega, c.b * omega / c.K};
-  motor_rates(c, s.data(), va, 0.0, ds.data());
+  DcMotorModel{c}.rates(s.data(), va, 0.0, ds.data());
   EXPECT_NEAR(ds[1], 0.0, 1e-9);
   EXPECT_NEAR(ds[2], 0.0, 1e-9);
 }

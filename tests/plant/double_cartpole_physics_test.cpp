@@ -13,6 +13,7 @@ namespace tuner::double_cartpole {
 namespace {
 
 using testing::Vec;
+constexpr std::size_t kStates = DoubleCartpoleModel::kStates;
 using S = Vec<kStates>;
 constexpr double kPi = std::numbers::pi;
 

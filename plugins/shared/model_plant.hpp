@@ -1,0 +1,101 @@
+#pragma once
+// A bundled plant from its equations: the Plant and PlantFactory members that the cartpole,
+// dc-motor and double-cartpole plugins share, written once over their model classes.
+//
+// A Model has
+//   static constexpr std::size_t kStates;
+//   void rates(const double* s, double u, double disturbance, double* ds) const;
+//   void input_rates(const double* s, double* b) const;   // d(ds)/du: the plant is affine in u
+// and a Traits class names the plugin and builds one from checked parameter values:
+//   using Model = ...;  static constexpr const char* kName;
+//   static ParameterList parameters();  static PlantShape shape();
+//   static Model model(std::span<const double>);  static Pulse disturbance(...);
+//   static double input_limit(...);     // |u| <= limit, 0: no limit
+// Header only: this folder has no CMakeLists.txt, so it is no plugin of its own.
+#include <algorithm>
+#include <memory>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "pulse.hpp"
+#include "tuner/parameter.hpp"
+#include "tuner/plant.hpp"
+
+namespace tuner::plants {
+
+// Final, so that step() and affine() inline Model::rates instead of calling derivative().
+template <class Model>
+class ModelPlant final : public Plant {
+ public:
+  ModelPlant(PlantShape shape, const Model& model, const Pulse& disturbance, double input_limit)
+      : shape_(std::move(shape)), model_(model), disturbance_(disturbance), limit_(input_limit) {}
+
+  const PlantShape& shape() const override { return shape_; }
+  State derivative(const State& s, const PlantInput& in) const override { return rates(s, in); }
+  // rk4_step() over the inlined equations: the same arithmetic as Plant::step, bit for bit.
+  State step(const State& s, const PlantInput& in, double dt) const override {
+    return rk4_step([this](const State& x, const PlantInput& u) { return rates(x, u); }, s, in, dt);
+  }
+  // Analytic: f is the derivative at u = 0 (the default's f, bit for bit), b the model's exact
+  // input column (where the default's difference of two derivatives rounds).
+  AffineModel affine(const State& s, double disturbance) const override {
+    AffineModel a{rates(s, {0.0, disturbance}), State(Model::kStates)};
+    model_.input_rates(s.data(), a.b.data());
+    return a;
+  }
+  double disturbance(double t) const override { return disturbance_.at(t); }
+  double limit_input(double commanded) const override {
+    return limit_ > 0.0 ? std::clamp(commanded, -limit_, limit_) : commanded;
+  }
+
+  const Model& model() const { return model_; }
+
+ private:
+  State rates(const State& s, const PlantInput& in) const {
+    State ds(Model::kStates);
+    model_.rates(s.data(), in.u, in.disturbance, ds.data());
+    return ds;
+  }
+
+  PlantShape shape_;
+  Model model_;
+  Pulse disturbance_;
+  double limit_;
+};
+
+// A scenario with the default reference (a unit step of the tracked output) and duration that
+// sets some plant parameters.
+inline PlantScenario plant_scenario(std::string name, std::string description,
+                                    std::vector<std::pair<std::string, double>> overrides) {
+  PlantScenario sc;
+  sc.name = std::move(name);
+  sc.description = std::move(description);
+  sc.plant_overrides = std::move(overrides);
+  return sc;
+}
+
+template <class Traits>
+using PlantOf = ModelPlant<typename Traits::Model>;
+
+// The plant of Traits for values in Traits::parameters() order; throws UsageError naming a
+// value of the wrong count, not finite or out of range.
+template <class Traits>
+PlantOf<Traits> make_plant(std::span<const double> values) {
+  check_in_range(Traits::parameters(), values, Traits::kName);  // the count and finiteness too
+  return PlantOf<Traits>(Traits::shape(), Traits::model(values), Traits::disturbance(values),
+                         Traits::input_limit(values));
+}
+
+template <class Traits>
+class ModelPlantFactory : public PlantFactory {
+ public:
+  ParameterList parameters() const override { return Traits::parameters(); }
+  PlantShape shape() const override { return Traits::shape(); }
+  std::unique_ptr<Plant> create(std::span<const double> values) const override {
+    return std::make_unique<PlantOf<Traits>>(make_plant<Traits>(values));
+  }
+};
+
+}  // namespace tuner::plants
