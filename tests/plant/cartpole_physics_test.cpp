@@ -124,7 +124,7 @@ TEST(CartpolePhysics, ConservativeModesAreTheClosedForm) {
 
 TEST(CartpolePhysics, DefaultUprightHasOneUnstableRealMode) {
   // With the motor's back-EMF damping and friction the unstable mode stays (slower than the
-  // conservative w = 6.14 rad/s, as damping resists the cart's escape).
+  // conservative w = 5.56 rad/s, as damping resists the cart's escape).
   const CartpoleModel model{CartpoleConstants{}};
   const auto eig = testing::sorted_eigenvalues(testing::jacobian(rate_of(model, 0.0), S{}));
   EXPECT_GT(eig[3].real(), 1.0);
