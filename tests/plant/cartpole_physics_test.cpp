@@ -38,14 +38,8 @@ double energy_drift(double dt) {
   const CartpoleModel model(conservative());
   const auto rate = rate_of(model, 0.0);
   // From 0.3 rad the pole falls over and swings round through the bottom at ~9 rad/s.
-  S s{0.0, 0.5, 0.3, 0.0};
-  const double e0 = model.energy(s.data());
-  double drift = 0.0;
-  for (long k = 0; k < std::lround(20.0 / dt); ++k) {
-    s = testing::rk4(rate, s, dt);
-    drift = std::max(drift, std::abs(model.energy(s.data()) - e0));
-  }
-  return drift / model.mgl;
+  const auto energy = [&](const S& s) { return model.energy(s.data()); };
+  return testing::max_energy_drift(rate, energy, S{0.0, 0.5, 0.3, 0.0}, dt, 20.0) / model.mgl;
 }
 
 TEST(CartpolePhysics, EnergyIsConservedWithoutMotorAndFriction) {

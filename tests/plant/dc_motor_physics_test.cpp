@@ -27,15 +27,9 @@ double lossless_drift(double dt) {
   MotorConstants c;
   c.R = 0.0;
   c.b = 0.0;
-  const auto rate = rate_of(c, 0.0);
-  S s{0.0, 50.0, 3.0};
-  const double e0 = DcMotorModel{c}.energy(s.data());
-  double drift = 0.0;
-  for (long k = 0; k < std::lround(20.0 / dt); ++k) {
-    s = testing::rk4(rate, s, dt);
-    drift = std::max(drift, std::abs(DcMotorModel{c}.energy(s.data()) - e0));
-  }
-  return drift / e0;
+  const auto energy = [&](const S& s) { return DcMotorModel{c}.energy(s.data()); };
+  const S start{0.0, 50.0, 3.0};
+  return testing::max_energy_drift(rate_of(c, 0.0), energy, start, dt, 20.0) / energy(start);
 }
 
 TEST(DcMotorPhysics, LosslessMotorConservesItsStoredEnergy) {

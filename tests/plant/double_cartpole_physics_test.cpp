@@ -25,20 +25,24 @@ auto rate_of(const DoubleCartpoleModel& model, double force, double tip_force = 
   };
 }
 
+// The defaults with friction on the cart and both joints.
+DoubleCartpoleConstants with_friction() {
+  DoubleCartpoleConstants c;
+  c.b0 = 0.2;
+  c.b1 = 0.01;
+  c.b2 = 0.02;
+  return c;
+}
+
 // Largest |E(t) - E(0)| / E_scale over 20 s of frictionless free motion with step dt, from a
 // chaotic start (both links fall and tumble).
 double energy_drift(double dt) {
   const DoubleCartpoleModel model{DoubleCartpoleConstants{}};
   const auto rate = rate_of(model, 0.0);
-  S s{0.0, 0.3, 0.4, 0.0, -0.3, 1.0};
+  const auto energy = [&](const S& s) { return model.energy(s.data()); };
   const double scale = model.f1 + model.f2;  // the potential energy upright, 13.5 J
-  const double e0 = model.energy(s.data());
-  double drift = 0.0;
-  for (long k = 0; k < std::lround(20.0 / dt); ++k) {
-    s = testing::rk4(rate, s, dt);
-    drift = std::max(drift, std::abs(model.energy(s.data()) - e0));
-  }
-  return drift / scale;
+  return testing::max_energy_drift(rate, energy, S{0.0, 0.3, 0.4, 0.0, -0.3, 1.0}, dt, 20.0) /
+         scale;
 }
 
 TEST(DoubleCartpolePhysics, EnergyIsConservedWithoutFriction) {
@@ -51,10 +55,7 @@ TEST(DoubleCartpolePhysics, EnergyIsConservedWithoutFriction) {
 // push at the tip with every friction on; the net work, Fc x_dot + F_tip v_tip - losses, is
 // integrated alongside the state by the same RK4.
 double power_balance_residual(double dt) {
-  DoubleCartpoleConstants c;
-  c.b0 = 0.2;
-  c.b1 = 0.01;
-  c.b2 = 0.02;
+  const DoubleCartpoleConstants c = with_friction();
   const DoubleCartpoleModel model(c);
   const double force = 5.0, tip = 1.0;
   using A = Vec<kStates + 1>;
@@ -81,10 +82,7 @@ TEST(DoubleCartpolePhysics, WorkIsStoredOrDissipated) {
 }
 
 TEST(DoubleCartpolePhysics, EachLinkUpOrDownIsAnEquilibrium) {
-  DoubleCartpoleConstants c;
-  c.b0 = 0.2;
-  c.b1 = 0.01;
-  c.b2 = 0.02;
+  const DoubleCartpoleConstants c = with_friction();
   const DoubleCartpoleModel model(c);
   for (double x : {0.0, -3.0})
     for (double t1 : {0.0, kPi})
@@ -146,10 +144,7 @@ TEST(DoubleCartpolePhysics, ConservativeModesAreTheClosedForm) {
 }
 
 TEST(DoubleCartpolePhysics, RungeKuttaIsFourthOrder) {
-  DoubleCartpoleConstants c;
-  c.b0 = 0.2;
-  c.b1 = 0.01;
-  c.b2 = 0.02;
+  const DoubleCartpoleConstants c = with_friction();
   const DoubleCartpoleModel model(c);
   const auto rate = rate_of(model, 3.0, 0.2);
   const auto step = [&](const S& s, double dt) { return testing::rk4(rate, s, dt); };

@@ -56,6 +56,11 @@ Eigen::Matrix<double, int(N), int(N)> jacobian(const Rate& rate, const Vec<N>& s
   return A;
 }
 
+// Largest |energy(s(t)) - energy(s(0))| over `seconds` of RK4 steps of dt of ds/dt = rate(s).
+template <std::size_t N, class Rate, class Energy>
+double max_energy_drift(const Rate& rate, const Energy& energy, Vec<N> s, double dt,
+                        double seconds);
+
 // Eigenvalues sorted by real part, then imaginary part.
 template <class Matrix>
 std::vector<std::complex<double>> sorted_eigenvalues(const Matrix& A) {
@@ -84,6 +89,18 @@ Vec<N> rk4(const Rate& rate, const Vec<N>& s, double dt) {
   for (std::size_t i = 0; i < N; ++i)
     next[i] = s[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
   return next;
+}
+
+template <std::size_t N, class Rate, class Energy>
+double max_energy_drift(const Rate& rate, const Energy& energy, Vec<N> s, double dt,
+                        double seconds) {
+  const double e0 = energy(s);
+  double drift = 0.0;
+  for (long k = 0; k < std::lround(seconds / dt); ++k) {
+    s = rk4(rate, s, dt);
+    drift = std::max(drift, std::abs(energy(s) - e0));
+  }
+  return drift;
 }
 
 }  // namespace tuner::testing
