@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <ostream>
 #include <random>
 #include <string>
 #include <vector>
@@ -26,6 +27,8 @@ struct Case {
   std::function<void(const double*, double, double, double*)> rates;
   double input_scale;  // random inputs in +- this
 };
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 template <class Traits>
 Case make_case(double input_scale) {
