@@ -3,6 +3,6 @@
 
 #include "dc_motor.hpp"
 
-TUNER_PLUGIN(tuner::PluginKind::plant, "dc-motor", "1.0.0", "a DC motor position servo",
-             tuner::DcMotorFactory
-             : dc_motor::angle, speed and armature current(3 states))
+TUNER_PLUGIN(tuner::PluginKind::plant, "dc-motor", "1.0.0",
+             "a DC motor position servo: shaft angle, speed and armature current (3 states)",
+             tuner::dc_motor::DcMotorFactory)

@@ -1,7 +1,3 @@
-# Needs the plugin API 3 (plants of any shape); until it lands the plugin is not built.
-if(TUNER_API_VERSION LESS 3)
-  return()
-endif()
 tuner_add_plugin(double-cartpole double_cartpole.cpp plugin.cpp)
 target_include_directories(double-cartpole PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/../shared)

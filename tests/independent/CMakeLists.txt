@@ -9,11 +9,10 @@ endif()
 
 # The bundled cartpole, dc-motor and double-cartpole plants against independent sympy models
 # derived from their Lagrangians (docs/plant.md); plant_probe prints a plugin plant's derivative.
-include(${PROJECT_SOURCE_DIR}/tests/support/api3_contract/api3_contract.cmake)
 set(plugins ${PROJECT_SOURCE_DIR}/plugins)
 add_executable(plant_probe plant_probe.cpp ${plugins}/cartpole/cartpole.cpp
   ${plugins}/dc_motor/dc_motor.cpp ${plugins}/double_cartpole/double_cartpole.cpp)
-tuner_plants_link(plant_probe)
+target_link_libraries(plant_probe PRIVATE tuner::core)
 target_include_directories(plant_probe PRIVATE ${plugins}/shared ${plugins}/cartpole
   ${plugins}/dc_motor ${plugins}/double_cartpole)
 # Debian's python3 with NumPy and SymPy (tools/setup.sh); a python3 earlier on PATH may lack them.

@@ -23,14 +23,10 @@ target_include_directories(plant_models_tests PRIVATE
   ${plugins}/cartpole ${plugins}/dc_motor ${plugins}/double_cartpole)
 target_link_libraries(plant_models_tests PRIVATE Eigen3::Eigen)
 
-# The plugins' plants themselves. Built before API 3 lands too, over a copy of its contract.
-include(${PROJECT_SOURCE_DIR}/tests/support/api3_contract/api3_contract.cmake)
-add_executable(bundled_plants_tests bundled_plants_test.cpp
+# The plugins' plants themselves.
+tuner_add_gtest(bundled_plants_tests bundled_plants_test.cpp
   ${plugins}/cartpole/cartpole.cpp
   ${plugins}/dc_motor/dc_motor.cpp
   ${plugins}/double_cartpole/double_cartpole.cpp)
-tuner_plants_link(bundled_plants_tests)
-target_link_libraries(bundled_plants_tests PRIVATE GTest::gtest_main)
 target_include_directories(bundled_plants_tests PRIVATE ${plugins}/shared
   ${plugins}/cartpole ${plugins}/dc_motor ${plugins}/double_cartpole)
-gtest_discover_tests(bundled_plants_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -77,6 +77,7 @@ TEST_P(BundledPlant, ShapeNamesExistingParametersAndFitsTheState) {
   const PlantShape shape = GetParam().factory->shape();
   const ParameterList params = GetParam().factory->parameters();
   const std::size_t n = shape.states.size();
+  EXPECT_NO_THROW(validate(shape, GetParam().name));  // the engine's own check of a shape
   EXPECT_GE(n, 2u);
   EXPECT_EQ(shape.operating_point.size(), n);
   EXPECT_LT(shape.tracked_state, n);
