@@ -17,3 +17,8 @@ add_dependencies(output_file_tests tuner)
 tuner_add_gtest(cli_convention_tests conventions_test.cpp)
 target_link_libraries(cli_convention_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_convention_tests tuner)
+
+# The bundled plants of issue 14 in `tuner plugins --json`.
+tuner_add_gtest(bundled_plants_listing_tests bundled_plants_listing_test.cpp)
+target_link_libraries(bundled_plants_listing_tests PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(bundled_plants_listing_tests tuner)

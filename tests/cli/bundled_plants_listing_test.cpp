@@ -1,0 +1,65 @@
+// `tuner plugins --json` lists the cartpole, dc-motor and double-cartpole plants with their
+// dimensions, state names and units, terminal conditions and own scenarios.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "run_tuner.hpp"
+
+namespace tuner::testing {
+namespace {
+
+using json = nlohmann::json;
+
+struct Expected {
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> states;  // name, unit
+  std::string terminal_state, limit_parameter, scenario;
+};
+
+TEST(PluginsListing, ListsTheBundledPlantsWithTheirShapes) {
+  const TunerFolder dir;
+  const auto r = dir.run("plugins --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json listing = json::parse(r.out);
+  const std::vector<Expected> expected = {
+      {"cartpole",
+       {{"x", "m"}, {"x_dot", "m/s"}, {"theta", "rad"}, {"theta_dot", "rad/s"}},
+       "theta",
+       "theta_fall",
+       "push"},
+      {"dc-motor", {{"theta", "rad"}, {"omega", "rad/s"}, {"i", "A"}}, "i", "I_trip", "load"},
+      {"double-cartpole",
+       {{"x", "m"},
+        {"x_dot", "m/s"},
+        {"theta1", "rad"},
+        {"theta1_dot", "rad/s"},
+        {"theta2", "rad"},
+        {"theta2_dot", "rad/s"}},
+       "theta1",
+       "theta_fall",
+       "push"}};
+  for (const Expected& e : expected) {
+    const json* plant = nullptr;
+    for (const json& p : listing["plugins"])
+      if (p["kind"] == "plant" && p["name"] == e.name) plant = &p;
+    ASSERT_NE(plant, nullptr) << e.name << " is not listed";
+    const json& shape = (*plant)["shape"];
+    EXPECT_EQ(shape["dimension"], e.states.size()) << e.name;
+    ASSERT_EQ(shape["states"].size(), e.states.size()) << e.name;
+    for (std::size_t i = 0; i < e.states.size(); ++i) {
+      EXPECT_EQ(shape["states"][i]["name"], e.states[i].first) << e.name;
+      EXPECT_EQ(shape["states"][i]["unit"], e.states[i].second) << e.name;
+    }
+    EXPECT_EQ(shape["terminal"]["state"], e.terminal_state) << e.name;
+    EXPECT_EQ(shape["terminal"]["limit_parameter"], e.limit_parameter) << e.name;
+    bool has_scenario = false;
+    for (const json& s : shape["scenarios"]) has_scenario |= s["name"] == e.scenario;
+    EXPECT_TRUE(has_scenario) << e.name << " offers no '" << e.scenario << "'";
+  }
+}
+
+}  // namespace
+}  // namespace tuner::testing
