@@ -5,7 +5,8 @@ include(${CMAKE_CURRENT_LIST_DIR}/sdk_common.cmake)
 sdk_run(OUT listing COMMAND ${SDK_PREFIX}/bin/tuner plugins --json)
 string(JSON warnings LENGTH "${listing}" warnings)
 sdk_expect("${warnings}" 0 "warnings of the installed tuner")
-foreach(plugin plant:twsb controller:state-feedback controller:lqr controller:ismc
+foreach(plugin plant:twsb plant:cartpole plant:dc-motor plant:double-cartpole
+        controller:state-feedback controller:lqr controller:ismc
         controller:mismc optimizer:mpso optimizer:mcs optimizer:pso optimizer:cs
         optimizer:cmaes optimizer:de optimizer:random)
   string(REPLACE ":" ";" plugin ${plugin})
