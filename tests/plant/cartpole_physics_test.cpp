@@ -16,13 +16,7 @@ using testing::Vec;
 constexpr std::size_t kStates = CartpoleModel::kStates;
 using S = Vec<kStates>;
 
-auto rate_of(const CartpoleModel& model, double va, double tip_force = 0.0) {
-  return [&model, va, tip_force](const S& s) {
-    S ds;
-    model.rates(s.data(), va, tip_force, ds.data());
-    return ds;
-  };
-}
+using testing::rate_of;
 
 // No motor coupling (K = 0) and no friction: nothing but gravity does work.
 CartpoleConstants conservative() {

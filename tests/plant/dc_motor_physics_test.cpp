@@ -15,11 +15,7 @@ constexpr std::size_t kStates = DcMotorModel::kStates;
 using S = Vec<kStates>;
 
 auto rate_of(const MotorConstants& c, double va, double load = 0.0) {
-  return [model = DcMotorModel{c}, va, load](const S& s) {
-    S ds;
-    model.rates(s.data(), va, load, ds.data());
-    return ds;
-  };
+  return testing::rate_of(DcMotorModel{c}, va, load);
 }
 
 // Largest |E(t) - E(0)| over 20 s of a lossless motor (R = b = 0, Va = 0) with step dt.

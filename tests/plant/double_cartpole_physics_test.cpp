@@ -17,13 +17,7 @@ constexpr std::size_t kStates = DoubleCartpoleModel::kStates;
 using S = Vec<kStates>;
 constexpr double kPi = std::numbers::pi;
 
-auto rate_of(const DoubleCartpoleModel& model, double force, double tip_force = 0.0) {
-  return [&model, force, tip_force](const S& s) {
-    S ds;
-    model.rates(s.data(), force, tip_force, ds.data());
-    return ds;
-  };
-}
+using testing::rate_of;
 
 // The defaults with friction on the cart and both joints.
 DoubleCartpoleConstants with_friction() {

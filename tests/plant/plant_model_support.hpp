@@ -16,6 +16,17 @@ namespace tuner::testing {
 template <std::size_t N>
 using Vec = std::array<double, N>;
 
+// ds/dt = rate(s) of a model's equations for a held input u and disturbance d (a Model has
+// kStates and rates(s, u, d, ds): plugins/*/*_model.hpp).
+template <class Model>
+auto rate_of(const Model& model, double u, double d = 0.0) {
+  return [model, u, d](const Vec<Model::kStates>& s) {
+    Vec<Model::kStates> ds;
+    model.rates(s.data(), u, d, ds.data());
+    return ds;
+  };
+}
+
 // The state after `seconds` of steps of dt (seconds a multiple of dt).
 template <std::size_t N, class Step>
 Vec<N> integrate(const Step& step, Vec<N> s, double dt, double seconds) {

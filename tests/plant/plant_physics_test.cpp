@@ -135,7 +135,8 @@ TEST(TwsbPhysics, AffineDecompositionReproducesTheDerivative) {
     const double force = 30.0 * unit(rng);
     const AffineModel model = p.affine(s, force);
     const State d = p.derivative(s, {voltage, force});
-    EXPECT_NEAR(model.f[kXDot] + model.b[kXDot] * voltage, d[kXDot], 1e-10 * (1.0 + std::abs(d[kXDot])));
+    EXPECT_NEAR(model.f[kXDot] + model.b[kXDot] * voltage, d[kXDot],
+                1e-10 * (1.0 + std::abs(d[kXDot])));
     EXPECT_NEAR(model.f[kThetaDot] + model.b[kThetaDot] * voltage, d[kThetaDot],
                 1e-10 * (1.0 + std::abs(d[kThetaDot])));
     EXPECT_EQ(d[kX], s[kXDot]);

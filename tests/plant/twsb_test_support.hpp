@@ -5,8 +5,8 @@
 #include <utility>
 #include <vector>
 
-#include "tuner/parameter.hpp"
 #include "../support/position_tilt.hpp"
+#include "tuner/parameter.hpp"
 #include "twsb.hpp"
 
 namespace tuner::twsb::testing {
