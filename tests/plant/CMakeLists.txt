@@ -13,3 +13,20 @@ tuner_add_gtest(plant_tests
 target_include_directories(plant_tests PRIVATE
   ${plugins}/twsb ${plugins}/lqr ${plugins}/state_feedback)
 target_link_libraries(plant_tests PRIVATE Eigen3::Eigen)
+
+# Physics of the other bundled plants' equations (docs/plant.md), from their model headers.
+tuner_add_gtest(plant_models_tests
+  cartpole_physics_test.cpp
+  dc_motor_physics_test.cpp
+  double_cartpole_physics_test.cpp)
+target_include_directories(plant_models_tests PRIVATE
+  ${plugins}/cartpole ${plugins}/dc_motor ${plugins}/double_cartpole)
+target_link_libraries(plant_models_tests PRIVATE Eigen3::Eigen)
+
+# The plugins' plants themselves.
+tuner_add_gtest(bundled_plants_tests bundled_plants_test.cpp
+  ${plugins}/cartpole/cartpole.cpp
+  ${plugins}/dc_motor/dc_motor.cpp
+  ${plugins}/double_cartpole/double_cartpole.cpp)
+target_include_directories(bundled_plants_tests PRIVATE ${plugins}/shared
+  ${plugins}/cartpole ${plugins}/dc_motor ${plugins}/double_cartpole)
