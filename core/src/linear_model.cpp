@@ -14,7 +14,9 @@ namespace tuner {
 
 namespace {
 
-Eigen::Vector4d to_vector(const State& s) { return {s[0], s[1], s[2], s[3]}; }
+Eigen::VectorXd to_vector(const State& s) {
+  return Eigen::Map<const Eigen::VectorXd>(s.data(), static_cast<Eigen::Index>(s.size()));
+}
 
 double difference_step(double value) { return 1e-6 * std::max(1.0, std::abs(value)); }
 
@@ -43,7 +45,8 @@ double relative_residual(const Eigen::MatrixXd& A, const Eigen::MatrixXd& G,
 }  // namespace
 
 LinearModel linearize(const Plant& plant, const State& s0, double u0) {
-  LinearModel model;
+  const auto n = static_cast<Eigen::Index>(s0.size());
+  LinearModel model{Eigen::MatrixXd(n, n), Eigen::VectorXd(n)};
   for (std::size_t j = 0; j < s0.size(); ++j) {
     const double h = difference_step(s0[j]);
     State plus = s0, minus = s0;
@@ -58,6 +61,59 @@ LinearModel linearize(const Plant& plant, const State& s0, double u0) {
              to_vector(plant.derivative(s0, {u0 - h, 0.0}))) /
             (2.0 * h);
   return model;
+}
+
+LinearModel operating_point_linearization(const Plant& plant) {
+  const PlantShape& shape = plant.shape();
+  return linearize(plant, shape.operating_point, shape.operating_input);
+}
+
+std::optional<std::complex<double>> unstabilizable_eigenvalue(const Eigen::MatrixXd& A,
+                                                              const Eigen::MatrixXd& B) {
+  const Eigen::Index n = A.rows();
+  const double a = std::max(A.norm(), std::numeric_limits<double>::min());
+  const double b = B.norm();
+  const Eigen::EigenSolver<Eigen::MatrixXd> solver(A, /*computeEigenvectors=*/false);
+  if (solver.info() != Eigen::Success) throw RunError("the eigenvalues of A did not converge");
+  constexpr double kTolerance = 1e-8;
+  for (const std::complex<double>& lambda : solver.eigenvalues()) {
+    if (lambda.real() < -kTolerance * a) continue;  // a stable mode needs no input
+    if (b == 0.0) return lambda;
+    Eigen::MatrixXcd pencil(n, n + B.cols());
+    pencil << (A.cast<std::complex<double>>() - lambda * Eigen::MatrixXcd::Identity(n, n)) / a,
+        B.cast<std::complex<double>>() / b;
+    const Eigen::JacobiSVD<Eigen::MatrixXcd> svd(pencil);
+    if (svd.singularValues().minCoeff() < kTolerance) return lambda;
+  }
+  return std::nullopt;
+}
+
+void require_stabilizable(const LinearModel& model, const PlantShape& shape,
+                          const std::string& who) {
+  const auto lambda = unstabilizable_eigenvalue(model.A, model.B);
+  if (!lambda) return;
+  std::string eigenvalue = format_number(lambda->real());
+  if (lambda->imag() != 0.0)
+    eigenvalue +=
+        (lambda->imag() > 0.0 ? " + " : " - ") + format_number(std::abs(lambda->imag())) + "i";
+  throw UsageError(who +
+                   ": the plant's linearization at its operating point is not "
+                   "stabilizable: its mode at eigenvalue " +
+                   eigenvalue + " (real part >= 0) is not moved by the input " + shape.input.name);
+}
+
+std::optional<std::size_t> rate_state(const LinearModel& model, std::size_t i) {
+  const auto row = static_cast<Eigen::Index>(i);
+  if (row >= model.A.rows() || model.B(row) != 0.0) return std::nullopt;
+  std::optional<std::size_t> rate;
+  for (Eigen::Index j = 0; j < model.A.cols(); ++j) {
+    const double a = model.A(row, j);
+    if (a == 0.0) continue;
+    // Central differences of s_j reproduce 1 to rounding only; anything else is dynamics.
+    if (rate || std::abs(a - 1.0) > 1e-9) return std::nullopt;
+    rate = static_cast<std::size_t>(j);
+  }
+  return rate;
 }
 
 Eigen::MatrixXd care_residual(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
@@ -144,19 +200,46 @@ Eigen::MatrixXd lqr_gain(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
   return R.llt().solve(B.transpose() * X);
 }
 
+State diagonal_lqr_gain(const LinearModel& model, const State& q, double r) {
+  const Eigen::MatrixXd Q =
+      Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size())).asDiagonal();
+  return to_gain(lqr_gain(model.A, model.B, Q, Eigen::MatrixXd::Constant(1, 1, r)));
+}
+
 double spectral_abscissa(const Eigen::MatrixXd& M) {
   const Eigen::EigenSolver<Eigen::MatrixXd> solver(M, /*computeEigenvectors=*/false);
   if (solver.info() != Eigen::Success) return std::numeric_limits<double>::quiet_NaN();
   return solver.eigenvalues().real().maxCoeff();
 }
 
-double state_feedback_voltage(const StateGain& K, const State& s, const Reference& ref) {
-  return -(K[0] * (s[kX] - ref.x) + K[1] * (s[kXDot] - ref.x_dot) + K[2] * s[kTheta] +
-           K[3] * s[kThetaDot]);
+double StateFeedbackLaw::input(const State& s, const Reference& ref) const {
+  double feedback = 0.0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    double target = operating_point[i];
+    if (i == tracked) target = ref.value;
+    if (tracked_rate && i == *tracked_rate) target = ref.rate;
+    feedback += gain[i] * (s[i] - target);
+  }
+  return operating_input - feedback;
+}
+
+StateFeedbackLaw make_state_feedback_law(const PlantShape& shape, const LinearModel& lin,
+                                         const State& gain) {
+  if (gain.size() != shape.states.size())
+    throw UsageError("state feedback: " + std::to_string(gain.size()) + " gains for a plant of " +
+                     std::to_string(shape.states.size()) + " states");
+  return {gain, shape.operating_point, shape.operating_input, shape.tracked_state,
+          rate_state(lin, shape.tracked_state)};
+}
+
+State to_gain(const Eigen::MatrixXd& K) {
+  State gain(static_cast<std::size_t>(K.cols()));
+  for (Eigen::Index j = 0; j < K.cols(); ++j) gain[static_cast<std::size_t>(j)] = K(0, j);
+  return gain;
 }
 
 double StateFeedbackController::update(double /*t*/, const State& s, const Reference& ref) {
-  return state_feedback_voltage(gain_, s, ref);
+  return law_.input(s, ref);
 }
 
 }  // namespace tuner

@@ -7,54 +7,81 @@
 
 namespace tuner::lqr {
 
-LqrWeights LqrWeights::from_values(std::span<const double> v) {
-  return {v[0], v[1], v[2], v[3], v[4]};
-}
+namespace {
 
-void LqrWeights::validate(const std::string& where) const {
-  const std::pair<const char*, double> weights[] = {{"q_x", q_x},
-                                                    {"q_x_dot", q_x_dot},
-                                                    {"q_theta", q_theta},
-                                                    {"q_theta_dot", q_theta_dot},
-                                                    {"r", r}};
-  for (const auto& [name, value] : weights)
-    if (!(value > 0.0))
-      throw UsageError(where + ": " + name + " = " + format_number(value) + " must be positive");
-}
-
-StateGain upright_lqr_gain(const Plant& model, const LqrWeights& weights) {
-  weights.validate("lqr");
-  const LinearModel lin = linearize(model, State{0.0, 0.0, 0.0, 0.0}, 0.0);
-  const Eigen::Matrix4d Q =
-      Eigen::Vector4d(weights.q_x, weights.q_x_dot, weights.q_theta, weights.q_theta_dot)
-          .asDiagonal();
-  const Eigen::MatrixXd R = Eigen::MatrixXd::Constant(1, 1, weights.r);
-  const Eigen::MatrixXd K = lqr_gain(lin.A, lin.B, Q, R);
-  return {K(0, 0), K(0, 1), K(0, 2), K(0, 3)};
-}
-
-ParameterList LqrFactory::parameters() const {
-  // Only ratios matter (scaling Q and R together leaves K unchanged); the box spans four decades
-  // around the defaults, searched on a log scale (each decade as likely), which give a 1 m step
-  // a 4.1 s settling time, a 32 V peak, 0.17 rad tilt.
-  const LqrWeights d;
+// The hand-picked twsb weights. Only ratios matter (scaling Q and R together leaves K unchanged);
+// the box spans four decades around the defaults, searched on a log scale (each decade as
+// likely), which give a 1 m step a 4.1 s settling time, a 32 V peak, 0.17 rad tilt.
+ParameterList twsb_weights() {
   return {
-      {"q_x", d.q_x, 0.1, 1e4, "1/m^2", "weight on the position error", ParameterScale::log},
-      {"q_x_dot", d.q_x_dot, 1e-3, 1e3, "s^2/m^2", "weight on the velocity error",
-       ParameterScale::log},
-      {"q_theta", d.q_theta, 1e-3, 1e3, "1/rad^2", "weight on the tilt", ParameterScale::log},
-      {"q_theta_dot", d.q_theta_dot, 1e-3, 1e3, "s^2/rad^2", "weight on the tilt rate",
-       ParameterScale::log},
-      {"r", d.r, 1e-3, 10.0, "1/V^2", "weight on the voltage", ParameterScale::log},
+      {"q_x", 100.0, 0.1, 1e4, "1/m^2", "weight on the position error", ParameterScale::log},
+      {"q_x_dot", 10.0, 1e-3, 1e3, "s^2/m^2", "weight on the velocity error", ParameterScale::log},
+      {"q_theta", 1.0, 1e-3, 1e3, "1/rad^2", "weight on the tilt", ParameterScale::log},
+      {"q_theta_dot", 1.0, 1e-3, 1e3, "s^2/rad^2", "weight on the tilt rate", ParameterScale::log},
+      {"r", 0.1, 1e-3, 10.0, "1/V^2", "weight on the voltage", ParameterScale::log},
   };
+}
+
+std::string inverse_square(const std::string& unit) {
+  return unit.empty() ? "" : "1/(" + unit + ")^2";
+}
+
+// The derived rule: unit weights, six decades of box (only the ratios matter).
+ParameterList derived_weights(const PlantShape& shape) {
+  ParameterList list;
+  for (const Quantity& q : shape.states)
+    list.push_back({"q_" + q.name, 1.0, 1e-3, 1e3, inverse_square(q.unit),
+                    "weight on the error of " + q.name, ParameterScale::log});
+  list.push_back({"r", 1.0, 1e-3, 1e3, inverse_square(shape.input.unit),
+                  "weight on the input " + shape.input.name, ParameterScale::log});
+  return list;
+}
+
+}  // namespace
+
+LqrWeights LqrWeights::from_values(std::span<const double> v, const PlantShape& shape) {
+  const ParameterList names = lqr_parameters(shape);
+  check_values(names, v, "lqr");
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!(v[i] > 0.0))
+      throw UsageError("lqr: " + names[i].name + " = " + format_number(v[i]) + " must be positive");
+  LqrWeights w{State(shape.states.size()), v.back()};
+  for (std::size_t i = 0; i < w.q.size(); ++i) w.q[i] = v[i];
+  return w;
+}
+
+ParameterList lqr_parameters(const PlantShape& shape) {
+  ParameterList derived = derived_weights(shape);
+  const ParameterList twsb = twsb_weights();
+  return parameter_names(derived) == parameter_names(twsb) ? twsb : derived;
+}
+
+State operating_point_lqr_gain(const LinearModel& lin, const PlantShape& shape,
+                               const LqrWeights& weights) {
+  require_stabilizable(lin, shape, "lqr");
+  return diagonal_lqr_gain(lin, weights.q, weights.r);
+}
+
+ParameterList LqrFactory::parameters() const { return twsb_weights(); }
+
+ParameterList LqrFactory::parameters_for(const PlantShape& shape) const {
+  return lqr_parameters(shape);
+}
+
+ParameterList LqrFactory::parameters_for_model(const Plant& model) const {
+  const PlantShape& shape = model.shape();
+  require_stabilizable(operating_point_linearization(model), shape, "lqr");
+  return lqr_parameters(shape);
 }
 
 std::unique_ptr<Controller> LqrFactory::create(std::span<const double> weights,
                                                const ControllerSetup& setup) const {
-  check_values(parameters(), weights, "lqr");
   if (setup.model == nullptr) throw UsageError("lqr: needs a model plant to linearize");
+  const PlantShape& shape = setup.model->shape();
+  const LqrWeights w = LqrWeights::from_values(weights, shape);
+  const LinearModel lin = operating_point_linearization(*setup.model);
   return std::make_unique<StateFeedbackController>(
-      upright_lqr_gain(*setup.model, LqrWeights::from_values(weights)));
+      make_state_feedback_law(shape, lin, operating_point_lqr_gain(lin, shape, w)));
 }
 
 }  // namespace tuner::lqr

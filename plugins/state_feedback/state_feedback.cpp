@@ -1,10 +1,15 @@
 #include "state_feedback.hpp"
 
-#include "tuner/linear_model.hpp"
+#include <algorithm>
+#include <string>
+
+#include "tuner/error.hpp"
 
 namespace tuner::state_feedback {
 
-ParameterList StateFeedbackFactory::parameters() const {
+namespace {
+
+ParameterList twsb_gains() {
   // The nominal LQR gain (lqr defaults) is K = [-31.6, -40.3, -257.9, -32.3]; Va > 0 drives
   // toward +x, so a robot behind its target (x < x_d) first gets a positive voltage.
   return {
@@ -15,11 +20,65 @@ ParameterList StateFeedbackFactory::parameters() const {
   };
 }
 
+std::string gain_unit(const Quantity& input, const Quantity& state) {
+  if (state.unit.empty()) return input.unit;
+  return (input.unit.empty() ? "1" : input.unit) + "/(" + state.unit + ")";
+}
+
+// Names, units and descriptions; defaults and boxes 0 until derived.
+ParameterList gain_layout(const PlantShape& shape) {
+  ParameterList list;
+  for (const Quantity& q : shape.states)
+    list.push_back({"k_" + q.name, 0.0, 0.0, 0.0, gain_unit(shape.input, q),
+                    "gain on the error of " + q.name});
+  return list;
+}
+
+bool is_twsb_layout(const ParameterList& layout) {
+  return parameter_names(layout) == parameter_names(twsb_gains());
+}
+
+}  // namespace
+
+ParameterList state_feedback_parameters(const PlantShape& shape, const LinearModel& lin) {
+  ParameterList list = gain_layout(shape);
+  if (is_twsb_layout(list)) return twsb_gains();
+  require_stabilizable(lin, shape, "state-feedback");
+  State unit_weights(list.size());
+  for (double& q : unit_weights) q = 1.0;
+  const State K = diagonal_lqr_gain(lin, unit_weights, 1.0);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    list[i].default_value = K[i];
+    // A gain the LQR leaves at 0 still gets a box: [-1, 1] in its own units.
+    list[i].lower = K[i] == 0.0 ? -1.0 : std::min(-K[i], 10.0 * K[i]);
+    list[i].upper = K[i] == 0.0 ? 1.0 : std::max(-K[i], 10.0 * K[i]);
+  }
+  return list;
+}
+
+ParameterList StateFeedbackFactory::parameters() const { return twsb_gains(); }
+
+ParameterList StateFeedbackFactory::parameters_for(const PlantShape& shape) const {
+  const ParameterList layout = gain_layout(shape);
+  if (is_twsb_layout(layout)) return twsb_gains();
+  throw RunError(
+      "state-feedback: the default gains of a plant other than twsb come from its model "
+      "(ControllerFactory::parameters_for_model)");
+}
+
+ParameterList StateFeedbackFactory::parameters_for_model(const Plant& model) const {
+  return state_feedback_parameters(model.shape(), operating_point_linearization(model));
+}
+
 std::unique_ptr<Controller> StateFeedbackFactory::create(std::span<const double> gains,
-                                                         const ControllerSetup& /*setup*/) const {
-  check_values(parameters(), gains, "state-feedback");
+                                                         const ControllerSetup& setup) const {
+  if (setup.model == nullptr) throw UsageError("state-feedback: needs a model plant");
+  const PlantShape& shape = setup.model->shape();
+  check_values(gain_layout(shape), gains, "state-feedback");
+  State K(gains.size());
+  for (std::size_t i = 0; i < gains.size(); ++i) K[i] = gains[i];
   return std::make_unique<StateFeedbackController>(
-      StateGain{gains[0], gains[1], gains[2], gains[3]});
+      make_state_feedback_law(shape, operating_point_linearization(*setup.model), K));
 }
 
 }  // namespace tuner::state_feedback

@@ -1,11 +1,17 @@
 #pragma once
-// Linear-algebra helpers shared by the LQR controller, the tests and stability studies:
-// linearizing a plant, solving the continuous algebraic Riccati equation, LQR gains.
+// Linear-algebra helpers shared by the LQR and state-feedback controllers, the tests and
+// stability studies: linearizing a plant of any state dimension, checking that its input can
+// stabilize it, solving the continuous algebraic Riccati equation, LQR gains, and the
+// state-feedback law u = u0 - K (s - s_ref).
 //
 // This header exposes Eigen: a target that includes it must link Eigen3::Eigen itself (the core
 // library links Eigen privately).
 #include <Eigen/Core>
-#include <array>
+#include <complex>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <utility>
 
 #include "tuner/controller.hpp"
 #include "tuner/plant.hpp"
@@ -13,21 +19,42 @@
 
 namespace tuner {
 
-// ds/dt ~ A (s - s0) + B (Va - u0) around an operating point.
+// ds/dt ~ A (s - s0) + B (u - u0) around an operating point: A is n x n, B has n rows.
 struct LinearModel {
-  Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
-  Eigen::Vector4d B = Eigen::Vector4d::Zero();
+  Eigen::MatrixXd A;
+  Eigen::VectorXd B;
 };
 
-// Jacobians of Plant::derivative (force 0) at (s0, u0) by central differences. The step for
-// each variable is 1e-6 * max(1, |value|): near the optimum eps^(1/3) for a smooth derivative,
-// which gives about 10 correct digits.
+// Jacobians of Plant::derivative (disturbance 0) at (s0, u0) by central differences, for the
+// state's size n. The step for each variable is 1e-6 * max(1, |value|): near the optimum
+// eps^(1/3) for a smooth derivative, which gives about 10 correct digits.
 LinearModel linearize(const Plant& plant, const State& s0, double u0);
+
+// linearize() at the plant's PlantShape::operating_point and operating_input.
+LinearModel operating_point_linearization(const Plant& plant);
+
+// An eigenvalue of A with a real part >= 0 (to rounding) whose mode the input cannot move (the
+// Popov-Belevitch-Hautus test: [A - lambda I, B] loses rank), or nullopt when (A, B) is
+// stabilizable, which is what a stabilizing LQR gain needs. The rank is judged on A and B each
+// scaled to unit norm, with a relative tolerance of 1e-8 (the numeric Jacobians carry about 10
+// digits).
+std::optional<std::complex<double>> unstabilizable_eigenvalue(const Eigen::MatrixXd& A,
+                                                              const Eigen::MatrixXd& B);
+
+// Throws UsageError, one line naming `who`, the eigenvalue and the plant's input, if
+// unstabilizable_eigenvalue() finds a mode no feedback can stabilize.
+void require_stabilizable(const LinearModel& model, const PlantShape& shape,
+                          const std::string& who);
+
+// The state j that is exactly the rate of state i in the linear model (row i of A is the unit
+// row e_j and B_i = 0: d s_i/dt = s_j, as x_dot for x), or nullopt.
+std::optional<std::size_t> rate_state(const LinearModel& model, std::size_t i);
 
 // The stabilizing solution X = X^T >= 0 of A^T X + X A - X B R^-1 B^T X + Q = 0.
 // Matrix sign function of the Hamiltonian with determinant scaling, polished by Newton-Kleinman
-// steps. Throws UsageError for inconsistent sizes or a non-positive-definite R, RunError if the
-// iteration does not converge or the result does not stabilize A - B K.
+// steps (checked against scipy.linalg.solve_continuous_are on every bundled plant by the
+// care_vs_scipy test). Throws UsageError for inconsistent sizes or a non-positive-definite R,
+// RunError if the iteration does not converge or the result does not stabilize A - B K.
 Eigen::MatrixXd solve_care(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                            const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R);
 
@@ -41,26 +68,45 @@ Eigen::MatrixXd care_residual(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B
 Eigen::MatrixXd lqr_gain(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                          const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R);
 
+// The LQR gain (one per state) of a single-input linear model for Q = diag(q), R = r.
+State diagonal_lqr_gain(const LinearModel& model, const State& q, double r);
+
 // Largest real part of the eigenvalues of M (negative: M is Hurwitz).
 double spectral_abscissa(const Eigen::MatrixXd& M);
 
-// Gains of Va = -K (s - s_ref) in state order [x, x_dot, theta, theta_dot].
-using StateGain = std::array<double, 4>;
+// u = u0 - K (s - s_ref), K one gain per state (inline storage: nothing allocated per step).
+// s_ref is the plant's operating point with the tracked state replaced by the reference's value
+// and, if the tracked state has a rate state (rate_state()), that one by the reference's rate:
+// for twsb s_ref = [x_d, x_d_dot, 0, 0].
+struct StateFeedbackLaw {
+  State gain;
+  State operating_point;
+  double operating_input = 0.0;
+  std::size_t tracked = 0;
+  std::optional<std::size_t> tracked_rate;
 
-// The state-feedback law shared by the state-feedback and LQR controllers:
-// Va = -K (s - s_ref), s_ref = [x_d, x_d_dot, 0, 0].
-double state_feedback_voltage(const StateGain& K, const State& s, const Reference& ref);
+  double input(const State& s, const Reference& ref) const;
+};
 
-// A controller applying state_feedback_voltage with a fixed gain; stateless, so one instance
-// per episode costs nothing. Used by the state-feedback and LQR plugins.
+// The law with gain K for a plant of this shape (its operating point, operating input and
+// tracked state) and operating-point linearization (the tracked state's rate). Throws UsageError
+// if K's size is not the state's.
+StateFeedbackLaw make_state_feedback_law(const PlantShape& shape, const LinearModel& lin,
+                                         const State& gain);
+
+// K as an n-vector, from a 1 x n Eigen row (lqr_gain's result).
+State to_gain(const Eigen::MatrixXd& K);
+
+// A controller applying a StateFeedbackLaw; stateless, so one instance per episode costs
+// nothing. Used by the state-feedback and LQR plugins.
 class StateFeedbackController final : public Controller {
  public:
-  explicit StateFeedbackController(const StateGain& gain) : gain_(gain) {}
+  explicit StateFeedbackController(StateFeedbackLaw law) : law_(std::move(law)) {}
   double update(double t, const State& s, const Reference& ref) override;
-  const StateGain& gain() const { return gain_; }
+  const StateFeedbackLaw& law() const { return law_; }
 
  private:
-  StateGain gain_;
+  StateFeedbackLaw law_;
 };
 
 }  // namespace tuner
