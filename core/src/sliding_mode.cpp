@@ -139,9 +139,23 @@ IntegralSlidingModeOptions sliding_mode_options(std::span<const double> values, 
   o.loops[kLoopTheta] = {values[1], values[3], values[6], values[7]};
   o.phi = values[8];
   o.dt = dt;
+  for (std::size_t q = 0; q < kLoopCount; ++q) {
+    const SlidingLoopGains& g = o.loops[q];
+    o.enabled[q] = !(g.k == 0.0 && g.l1 == 0.0 && g.l2 == 0.0);
+  }
   std::string why;
   if (!o.IsValid(&why)) throw UsageError("integral sliding mode: " + why);
   return o;
+}
+
+void require_position_tilt(const PlantShape& shape, const std::string& who) {
+  if (shape.position_tilt) return;
+  std::string states;
+  for (const Quantity& q : shape.states) states += (states.empty() ? "" : ", ") + q.name;
+  throw UsageError(who +
+                   " needs a position-and-tilt plant (a cart-and-pendulum structure: position, "
+                   "velocity, tilt, tilt rate); this plant's states are " +
+                   states);
 }
 
 }  // namespace tuner

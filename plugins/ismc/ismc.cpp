@@ -14,6 +14,10 @@ double IsmcController::update(double /*t*/, const State& s, const Reference& ref
 
 ParameterList ismc_parameters() { return sliding_mode_parameters(); }
 
+void IsmcFactory::check_plant(const PlantShape& shape) const {
+  require_position_tilt(shape, "ismc");
+}
+
 ParameterList IsmcFactory::parameters() const { return ismc_parameters(); }
 
 std::unique_ptr<Controller> IsmcFactory::create(std::span<const double> gains,

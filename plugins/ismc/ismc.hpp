@@ -33,6 +33,8 @@ ParameterList ismc_parameters();
 
 class IsmcFactory : public ControllerFactory {
  public:
+  // Refuses, once at start, a plant without a position-and-tilt structure (require_position_tilt).
+  void check_plant(const PlantShape& shape) const override;
   ParameterList parameters() const override;
   // Throws UsageError for a wrong number of gains, phi <= 0, a missing model or dt <= 0.
   std::unique_ptr<Controller> create(std::span<const double> gains,

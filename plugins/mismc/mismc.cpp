@@ -36,6 +36,10 @@ ParameterList mismc_parameters() {
   return params;
 }
 
+void MismcFactory::check_plant(const PlantShape& shape) const {
+  require_position_tilt(shape, "mismc");
+}
+
 ParameterList MismcFactory::parameters() const { return mismc_parameters(); }
 
 std::unique_ptr<Controller> MismcFactory::create(std::span<const double> gains,

@@ -40,6 +40,8 @@ ParameterList mismc_parameters();
 
 class MismcFactory : public ControllerFactory {
  public:
+  // Refuses, once at start, a plant without a position-and-tilt structure (require_position_tilt).
+  void check_plant(const PlantShape& shape) const override;
   ParameterList parameters() const override;
   // Throws UsageError for a wrong number of gains, phi <= 0, gamma < 0, weight_limit < 1
   // (W = [1, 0] must fit), a missing model or dt <= 0.

@@ -1,7 +1,7 @@
 # The ismc and mismc controllers and the shared sliding-mode law. The plugins' classes and the
 # twsb plant are linked in directly (no dlopen): the tests drive them in a Plant::step loop.
 tuner_add_gtest(controllers_test
-  sliding_mode_test.cpp ismc_test.cpp mismc_test.cpp plugin_test.cpp
+  sliding_mode_test.cpp ismc_test.cpp mismc_test.cpp plugin_test.cpp check_plant_test.cpp
   ${PROJECT_SOURCE_DIR}/plugins/ismc/ismc.cpp
   ${PROJECT_SOURCE_DIR}/plugins/mismc/mismc.cpp
   ${PROJECT_SOURCE_DIR}/plugins/mismc/adaline.cpp

@@ -7,6 +7,7 @@ tuner_add_gtest(plant_tests
   plant_overrides_test.cpp
   linear_model_test.cpp
   controllers_test.cpp
+  any_plant_lqr_test.cpp
   ${plugins}/twsb/twsb.cpp
   ${plugins}/lqr/lqr.cpp
   ${plugins}/state_feedback/state_feedback.cpp)

@@ -16,7 +16,14 @@
 namespace tuner {
 namespace {
 
-Eigen::RowVector4d as_row(const StateGain& k) { return {k[0], k[1], k[2], k[3]}; }
+Eigen::RowVector4d as_row(const State& k) { return {k[0], k[1], k[2], k[3]}; }
+
+// The LQR gain of the robot for the lqr defaults (q_x, q_x_dot, q_theta, q_theta_dot, r).
+State twsb_lqr_gain(const Plant& plant) {
+  const std::vector<double> w = default_values(lqr::LqrFactory().parameters_for(plant.shape()));
+  return lqr::operating_point_lqr_gain(operating_point_linearization(plant), plant.shape(),
+                                       lqr::LqrWeights::from_values(w, plant.shape()));
+}
 
 TEST(Lqr, BringsTheRobotUprightFromATilt) {
   const twsb::TwsbPlant plant = twsb::testing::make_twsb();
@@ -28,28 +35,28 @@ TEST(Lqr, BringsTheRobotUprightFromATilt) {
   double max_tilt = 0.0;
   for (int k = 0; k < 5000; ++k) {
     const double t = k * setup.dt;
-    const double voltage = plant.limit_voltage(controller->update(t, s, hold));
+    const double voltage = plant.limit_input(controller->update(t, s, hold));
     s = plant.step(s, {voltage, plant.disturbance(t)}, setup.dt);
-    max_tilt = std::max(max_tilt, std::abs(s[kTheta]));
+    max_tilt = std::max(max_tilt, std::abs(s[2]));
   }
-  EXPECT_LT(std::abs(s[kTheta]), 1e-3);
-  EXPECT_LT(max_tilt, 0.5);         // never close to a fall
-  EXPECT_LT(std::abs(s[kX]), 1.0);  // and it stays near where it started
+  EXPECT_LT(std::abs(s[2]), 1e-3);
+  EXPECT_LT(max_tilt, 0.5);        // never close to a fall
+  EXPECT_LT(std::abs(s[0]), 1.0);  // and it stays near where it started
 }
 
 TEST(Lqr, GainSolvesTheRiccatiEquationAndStabilizes) {
   const twsb::TwsbPlant plant = twsb::testing::make_twsb();
   const LinearModel lin = linearize(plant, State{0, 0, 0, 0}, 0.0);
-  const lqr::LqrWeights w;
-  const Eigen::Matrix4d Q =
-      Eigen::Vector4d(w.q_x, w.q_x_dot, w.q_theta, w.q_theta_dot).asDiagonal();
-  const Eigen::MatrixXd R = Eigen::MatrixXd::Constant(1, 1, w.r);
+  const std::vector<double> w = default_values(lqr::LqrFactory().parameters_for(plant.shape()));
+  ASSERT_EQ(w, (std::vector<double>{100.0, 10.0, 1.0, 1.0, 0.1}));  // today's twsb defaults
+  const Eigen::Matrix4d Q = Eigen::Vector4d(w[0], w[1], w[2], w[3]).asDiagonal();
+  const Eigen::MatrixXd R = Eigen::MatrixXd::Constant(1, 1, w[4]);
   const Eigen::MatrixXd X = solve_care(lin.A, lin.B, Q, R);
   EXPECT_LT(care_residual(lin.A, lin.B, Q, R, X).norm(), 1e-9 * X.norm());
   EXPECT_LT((X - X.transpose()).norm(), 1e-12 * X.norm());
   EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(X).eigenvalues().minCoeff(), 0.0);
 
-  const StateGain K = lqr::upright_lqr_gain(plant, w);
+  const State K = twsb_lqr_gain(plant);
   const Eigen::Matrix4d closed = lin.A - lin.B * as_row(K);
   EXPECT_LT(spectral_abscissa(closed), -0.5);  // measured -1.097
   // A growing tilt must be met with a voltage that drives the wheels under the body.
@@ -61,8 +68,7 @@ TEST(Lqr, ReturnDifferenceIsAtLeastOne) {
   // |1 + K (jwI - A)^-1 B| >= 1 at every frequency (hence the 60 degree phase margin).
   const twsb::TwsbPlant plant = twsb::testing::make_twsb();
   const LinearModel lin = linearize(plant, State{0, 0, 0, 0}, 0.0);
-  const Eigen::RowVector4cd K =
-      as_row(lqr::upright_lqr_gain(plant, lqr::LqrWeights{})).cast<std::complex<double>>();
+  const Eigen::RowVector4cd K = as_row(twsb_lqr_gain(plant)).cast<std::complex<double>>();
   for (double w = 1e-3; w < 1e3; w *= 1.1) {
     const Eigen::Matrix4cd jw_minus_a =
         std::complex<double>(0.0, w) * Eigen::Matrix4cd::Identity() -
@@ -101,7 +107,7 @@ TEST(StateFeedback, DefaultsStabilizeAndTheBoxHoldsTheLqrGain) {
   const Eigen::RowVector4d defaults(d[0], d[1], d[2], d[3]);
   EXPECT_LT(spectral_abscissa(lin.A - lin.B * defaults), 0.0);
 
-  const StateGain K = lqr::upright_lqr_gain(plant, lqr::LqrWeights{});
+  const State K = twsb_lqr_gain(plant);
   for (std::size_t i = 0; i < 4; ++i) {
     // Both signs allowed, and the LQR gain inside with a margin of its own size on each side.
     EXPECT_LT(params[i].lower, 0.0);
@@ -109,6 +115,30 @@ TEST(StateFeedback, DefaultsStabilizeAndTheBoxHoldsTheLqrGain) {
     EXPECT_LT(params[i].lower, 2.0 * K[i]) << params[i].name;
     EXPECT_GT(params[i].upper, -K[i]) << params[i].name;
   }
+}
+
+TEST(TwsbLayout, KeepsTheHandPickedNamesDefaultsAndBoxes) {
+  // For the robot, parameters_for (and parameters_for_model) are today's lists exactly, so old
+  // configurations (--fix k_theta=...) and reports keep working.
+  const twsb::TwsbPlant plant = twsb::testing::make_twsb();
+  const lqr::LqrFactory lqr;
+  const state_feedback::StateFeedbackFactory sf;
+  for (const ControllerFactory* f :
+       {static_cast<const ControllerFactory*>(&lqr), static_cast<const ControllerFactory*>(&sf)}) {
+    const ParameterList expected = f->parameters();
+    for (const ParameterList& got :
+         {f->parameters_for(plant.shape()), f->parameters_for_model(plant)}) {
+      ASSERT_EQ(got.size(), expected.size());
+      for (std::size_t i = 0; i < got.size(); ++i) {
+        EXPECT_EQ(got[i].name, expected[i].name);
+        EXPECT_EQ(got[i].default_value, expected[i].default_value) << got[i].name;
+        EXPECT_EQ(got[i].lower, expected[i].lower) << got[i].name;
+        EXPECT_EQ(got[i].upper, expected[i].upper) << got[i].name;
+        EXPECT_EQ(got[i].scale, expected[i].scale) << got[i].name;
+      }
+    }
+  }
+  EXPECT_EQ(parameter_names(lqr.parameters()), "q_x, q_x_dot, q_theta, q_theta_dot, r");
 }
 
 TEST(StateFeedback, HoldsTheRobotAtATarget) {
@@ -119,8 +149,8 @@ TEST(StateFeedback, HoldsTheRobotAtATarget) {
   State s{0, 0, 0, 0};
   for (int k = 0; k < 10000; ++k)
     s = plant.step(s, {controller->update(k * 1e-3, s, {1.0, 0.0, 0.0}), 0.0}, 1e-3);
-  EXPECT_NEAR(s[kX], 1.0, 0.02);
-  EXPECT_NEAR(s[kTheta], 0.0, 1e-3);
+  EXPECT_NEAR(s[0], 1.0, 0.02);
+  EXPECT_NEAR(s[2], 0.0, 1e-3);
 }
 
 TEST(Plugins, LoadByTheirNames) {
@@ -128,7 +158,7 @@ TEST(Plugins, LoadByTheirNames) {
   const auto plant_factory = registry.plant("twsb");
   ASSERT_NE(plant_factory, nullptr);
   const auto plant = make_plant(plant_factory, default_values(plant_factory->parameters()));
-  EXPECT_GT(plant->derivative(State{0, 0, 0, 0}, {1.0, 0.0})[kXDot], 0.0);
+  EXPECT_GT(plant->derivative(State{0, 0, 0, 0}, {1.0, 0.0})[1], 0.0);
   for (const char* name : {"state-feedback", "lqr"}) {
     const auto controller = registry.controller(name);
     ASSERT_NE(controller, nullptr) << name;

@@ -78,15 +78,20 @@ TEST(Linearize, MatchesTheHandLinearizedRobot) {
       0, -ke / r * bt, p.a11() * m_lg * g / D, 0;
   const Eigen::Vector4d B(0, bx, 0, bt);
   const LinearModel lin = linearize(p, State{0, 0, 0, 0}, 0.0);
+  ASSERT_EQ(lin.A.rows(), 4);
   EXPECT_LT((lin.A - A).cwiseAbs().maxCoeff(), 1e-7 * A.cwiseAbs().maxCoeff()) << lin.A;
   EXPECT_LT((lin.B - B).cwiseAbs().maxCoeff(), 1e-7 * B.cwiseAbs().maxCoeff()) << lin.B;
 }
 
-TEST(StateFeedbackVoltage, IsMinusGainTimesError) {
+TEST(StateFeedbackLaw, IsMinusGainTimesErrorForTheRobot) {
+  // The twsb law: s_ref = [x_d, x_d_dot, 0, 0] (x_dot is x's rate state), u0 = 0:
   // Va = -(1 (1 - 0.5) + 2 (1 - 0.25) + 3 * 1 + 4 * 1) = -(0.5 + 1.5 + 3 + 4) = -9.
-  const StateGain K{1.0, 2.0, 3.0, 4.0};
-  EXPECT_DOUBLE_EQ(state_feedback_voltage(K, State{1, 1, 1, 1}, Reference{0.5, 0.25, 7.0}), -9.0);
-  StateFeedbackController controller(K);
+  const twsb::TwsbPlant p = twsb::testing::make_twsb();
+  const StateFeedbackLaw law =
+      make_state_feedback_law(p.shape(), operating_point_linearization(p), State{1, 2, 3, 4});
+  ASSERT_EQ(law.tracked_rate, std::optional<std::size_t>(1));
+  EXPECT_DOUBLE_EQ(law.input(State{1, 1, 1, 1}, Reference{0.5, 0.25, 7.0}), -9.0);
+  StateFeedbackController controller(law);
   EXPECT_DOUBLE_EQ(controller.update(3.0, State{0.5, 0.25, 0, 0}, Reference{0.5, 0.25, 0}), 0.0);
 }
 

@@ -17,6 +17,7 @@
 #include <string>
 
 #include "tuner/parameter.hpp"
+#include "tuner/plant.hpp"
 #include "tuner/state.hpp"
 
 namespace tuner {
@@ -121,7 +122,14 @@ ParameterList sliding_mode_parameters();
 inline constexpr std::size_t kSlidingModeParameterCount = 9;
 
 // Options from the first kSlidingModeParameterCount values (in sliding_mode_parameters() order).
-// Throws UsageError if there are too few values or the options are not valid.
+// A loop whose k, l1 and l2 are all exactly 0 is switched off (IntegralSlidingModeOptions::
+// enabled): with them, --fix k_x=0 --fix l1_x=0 --fix l2_x=0 makes a pure balance controller.
+// Throws UsageError if there are too few values or the options are not valid (both loops off).
 IntegralSlidingModeOptions sliding_mode_options(std::span<const double> values, double dt);
+
+// What ismc and mismc need of a plant (ControllerFactory::check_plant): a position-and-tilt
+// structure (PlantShape::position_tilt). Throws UsageError, one line naming `who` and the
+// plant's states, for any other plant.
+void require_position_tilt(const PlantShape& shape, const std::string& who);
 
 }  // namespace tuner
