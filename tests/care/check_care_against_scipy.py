@@ -3,8 +3,12 @@
 
 Runs care_dump (every plant plugin in the build: its operating-point linearization, the lqr
 plugin's default weights for it and seeded draws from their box, our solution X) and solves the
-same Riccati equations with SciPy. Passes when, for every case, both solutions agree to a relative
-1e-8 (Frobenius norm) and our X leaves a relative residual no worse than SciPy's plus 1e-10.
+same Riccati equations with SciPy. Passes when, for every case, our X stabilizes A - B K, leaves a
+relative residual no worse than SciPy's plus 1e-10, and agrees with SciPy's to a relative 1e-8
+(Frobenius norm) or, for an ill-conditioned equation, within what the two residuals allow: each
+solution lies within |residual| / sep of the true one, sep the smallest singular value of the
+closed loop's Lyapunov operator Y -> Ac^T Y + Y Ac, so they may differ by 10 times the sum of
+those.
 """
 import argparse
 import json
@@ -18,11 +22,21 @@ TOLERANCE = 1e-8
 
 
 def residual(A, B, Q, R, X):
+    """The absolute and relative Frobenius norms of the Riccati residual at X."""
     G = B @ np.linalg.solve(R, B.T)
-    res = A.T @ X + X @ A - X @ G @ X + Q
+    res = np.linalg.norm(A.T @ X + X @ A - X @ G @ X + Q)
     scale = np.linalg.norm(Q) + 2 * np.linalg.norm(A) * np.linalg.norm(X) + \
         np.linalg.norm(G) * np.linalg.norm(X) ** 2
-    return np.linalg.norm(res) / scale
+    return res, res / scale
+
+
+def separation(A, B, R, X):
+    """sep(Ac^T, -Ac): the smallest singular value of Y -> Ac^T Y + Y Ac, Ac = A - G X."""
+    Ac = A - B @ np.linalg.solve(R, B.T) @ X
+    n = A.shape[0]
+    identity = np.eye(n)
+    operator = np.kron(identity, Ac.T) + np.kron(Ac.T, identity)
+    return np.linalg.svd(operator, compute_uv=False).min(), Ac
 
 
 def main():
@@ -46,14 +60,20 @@ def main():
             failures.append(f"{where}: ours failed: {c['error']}")
             continue
         X = np.array(c["X"], dtype=float)
-        difference = np.linalg.norm(X - X_ref) / np.linalg.norm(X_ref)
-        ours, theirs = residual(A, B, Q, R, X), residual(A, B, Q, R, X_ref)
+        distance = np.linalg.norm(X - X_ref)
+        difference = distance / np.linalg.norm(X_ref)
+        (ours_abs, ours), (theirs_abs, theirs) = residual(A, B, Q, R, X), residual(A, B, Q, R, X_ref)
+        sep, Ac = separation(A, B, R, X)
+        allowed = 10 * (ours_abs + theirs_abs) / sep
         print(f"{where}: |X - X_scipy| / |X_scipy| = {difference:.2e}, "
-              f"residual ours {ours:.1e}, scipy {theirs:.1e}")
-        if not difference <= TOLERANCE:
-            failures.append(f"{where}: relative difference {difference:.3e} > {TOLERANCE}")
+              f"relative residual ours {ours:.1e}, scipy {theirs:.1e}, sep {sep:.1e}")
+        if not (difference <= TOLERANCE or distance <= allowed):
+            failures.append(f"{where}: relative difference {difference:.3e} > {TOLERANCE} "
+                            f"and |X - X_scipy| = {distance:.3e} > {allowed:.3e} (residuals/sep)")
         if not ours <= theirs + 1e-10:
             failures.append(f"{where}: our residual {ours:.3e} worse than scipy's {theirs:.3e}")
+        if not np.linalg.eigvals(Ac).real.max() < 0:
+            failures.append(f"{where}: our X does not stabilize A - B K")
     for name in args.expect_plant:
         if name not in plants:
             failures.append(f"plant '{name}' was not checked (found: {', '.join(plants)})")
