@@ -1,7 +1,9 @@
 #include "state_feedback.hpp"
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <string>
+#include <vector>
 
 #include "tuner/error.hpp"
 
@@ -38,11 +40,19 @@ bool is_twsb_layout(const ParameterList& layout) {
   return parameter_names(layout) == parameter_names(twsb_gains());
 }
 
+// Whether the list's default gains stabilize the linearization: the twsb values are kept only
+// for a plant they were picked for (another plant may reuse twsb's state names).
+bool stabilizes(const LinearModel& lin, const ParameterList& gains) {
+  const std::vector<double> k = default_values(gains);
+  const Eigen::Map<const Eigen::RowVectorXd> K(k.data(), static_cast<Eigen::Index>(k.size()));
+  return spectral_abscissa(lin.A - lin.B * K) < 0.0;
+}
+
 }  // namespace
 
 ParameterList state_feedback_parameters(const PlantShape& shape, const LinearModel& lin) {
   ParameterList list = gain_layout(shape);
-  if (is_twsb_layout(list)) return twsb_gains();
+  if (is_twsb_layout(list) && stabilizes(lin, twsb_gains())) return twsb_gains();
   require_stabilizable(lin, shape, "state-feedback");
   State unit_weights(list.size());
   for (double& q : unit_weights) q = 1.0;

@@ -12,7 +12,8 @@ namespace tuner::state_feedback {
 
 // The gains' parameters, k_<state name> per state, given the model's operating-point
 // linearization. The twsb layout (state names x, x_dot, theta, theta_dot) keeps its hand-picked
-// defaults and boxes (those of parameters()). Any other plant gets the derived rule of
+// defaults and boxes (those of parameters()) where their default stabilizes the linearization
+// (another plant may use the same names). Any other plant gets the derived rule of
 // docs/controllers.md: the default is the LQR gain for unit weights (Q = I, R = 1), the box runs
 // from -1 to 10 times it (the default's sign on the long side, through 0 to the other sign).
 // Throws UsageError if the linearization is not stabilizable (no default gain exists).
