@@ -4,7 +4,8 @@
 Runs care_dump (every plant plugin in the build: its operating-point linearization, the lqr
 plugin's default weights for it and seeded draws from their box, our solution X) and solves the
 same Riccati equations with SciPy. Passes when, for every case, our X stabilizes A - B K, leaves a
-relative residual no worse than SciPy's plus 1e-10, and agrees with SciPy's to a relative 1e-8
+relative residual at most 10 times SciPy's plus 1e-14 (both are near the rounding of the data),
+and agrees with SciPy's to a relative 1e-8
 (Frobenius norm) or, for an ill-conditioned equation, within what the two residuals allow: each
 solution lies within |residual| / sep of the true one, sep the smallest singular value of the
 closed loop's Lyapunov operator Y -> Ac^T Y + Y Ac, so they may differ by 10 times the sum of
@@ -70,8 +71,8 @@ def main():
         if not (difference <= TOLERANCE or distance <= allowed):
             failures.append(f"{where}: relative difference {difference:.3e} > {TOLERANCE} "
                             f"and |X - X_scipy| = {distance:.3e} > {allowed:.3e} (residuals/sep)")
-        if not ours <= theirs + 1e-10:
-            failures.append(f"{where}: our residual {ours:.3e} worse than scipy's {theirs:.3e}")
+        if not ours <= 10 * theirs + 1e-14:
+            failures.append(f"{where}: our residual {ours:.3e} > 10 x scipy's {theirs:.3e} + 1e-14")
         if not np.linalg.eigvals(Ac).real.max() < 0:
             failures.append(f"{where}: our X does not stabilize A - B K")
     for name in args.expect_plant:
