@@ -10,19 +10,12 @@
 #include "closed_loop.hpp"
 #include "ismc.hpp"
 #include "mismc.hpp"
+#include "support/position_tilt.hpp"
 #include "tuner/error.hpp"
 #include "twsb.hpp"
 
 namespace tuner {
 namespace {
-
-PlantShape position_tilt_shape() {
-  PlantShape shape;
-  shape.states = {
-      {"x", "m", ""}, {"x_dot", "m/s", ""}, {"theta", "rad", ""}, {"theta_dot", "rad/s", ""}};
-  shape.position_tilt = PositionTiltIndices{0, 1, 2, 3};
-  return shape;
-}
 
 PlantShape motor_shape() {
   PlantShape shape;
@@ -36,7 +29,7 @@ TEST(CheckPlant, SlidingModeNeedsAPositionAndTiltPlantAndSaysSoInOneLine) {
   const std::pair<const char*, const ControllerFactory*> factories[] = {{"ismc", &ismc},
                                                                         {"mismc", &mismc}};
   for (const auto& [name, factory] : factories) {
-    EXPECT_NO_THROW(factory->check_plant(position_tilt_shape())) << name;
+    EXPECT_NO_THROW(factory->check_plant(testing::position_tilt_shape())) << name;
     try {
       factory->check_plant(motor_shape());
       ADD_FAILURE() << name << " accepted a plant without position and tilt";
@@ -59,7 +52,7 @@ std::size_t ismc_index(const std::string& name) {
 // from position x0.
 std::vector<double> ismc_voltages(const std::vector<double>& gains, double x0, double x_d) {
   const twsb::TwsbPlant plant{twsb::TwsbParameters{}};
-  auto c = ismc::IsmcFactory().create(gains, {&plant, 1e-3});
+  auto c = ismc::IsmcFactory().create(gains, {&plant, 1e-3, &plant.shape()});
   std::vector<double> va;
   test::run_closed_loop(
       plant, *c,
@@ -90,7 +83,7 @@ TEST(Ismc, BothLoopsOffIsRefused) {
   for (const char* name : {"k_x", "l1_x", "l2_x", "k_theta", "l1_theta", "l2_theta"})
     gains[ismc_index(name)] = 0.0;
   const twsb::TwsbPlant plant{twsb::TwsbParameters{}};
-  EXPECT_THROW(ismc::IsmcFactory().create(gains, {&plant, 1e-3}), UsageError);
+  EXPECT_THROW(ismc::IsmcFactory().create(gains, {&plant, 1e-3, &plant.shape()}), UsageError);
 }
 
 }  // namespace
