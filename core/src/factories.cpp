@@ -18,6 +18,9 @@ void ControllerFactory::check_plant(const PlantShape& /*shape*/) const {}
 ParameterList ControllerFactory::parameters_for(const PlantShape& /*shape*/) const {
   return parameters();
 }
+ParameterList ControllerFactory::parameters_for_model(const Plant& model) const {
+  return parameters_for(model.shape());
+}
 
 bool Optimizer::finished() const { return iteration() >= total_iterations(); }
 

@@ -110,6 +110,10 @@ class GuardedControllerFactory final : public GuardedFactory<ControllerFactory> 
   ParameterList parameters_for(const PlantShape& shape) const override {
     return guarded(plugin_, "parameters_for", [&] { return inner_->parameters_for(shape); });
   }
+  ParameterList parameters_for_model(const Plant& model) const override {
+    return guarded(plugin_, "parameters_for_model",
+                   [&] { return inner_->parameters_for_model(model); });
+  }
   // Once per episode, from the worker threads: whatever it throws or returns is that episode's
   // outcome (evaluate_episode), so it goes to the plugin as it is.
   std::unique_ptr<Controller> create(std::span<const double> gains,

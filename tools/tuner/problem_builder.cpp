@@ -110,7 +110,6 @@ Problem build_problem(const PluginRegistry& registry, const ProblemSpec& spec) {
   // Once, before anything else is asked of the shape: a controller that cannot drive this plant
   // says so in one line.
   out.controller_factory->check_plant(out.shape);
-  out.controller_parameters = out.controller_factory->parameters_for(out.shape);
   const ParameterList plant_params = out.plant_factory->parameters();
 
   std::vector<Setting> plant_settings, model_settings, scenario_settings;
@@ -130,6 +129,9 @@ Problem build_problem(const PluginRegistry& registry, const ProblemSpec& spec) {
   out.model_values = plant_values(plant_params, {model_settings});
   out.evaluation.model = make_plant(out.plant_factory, out.model_values);
   check_created_shape(*out.evaluation.model, out.shape);
+  // Once, from the controller's model: defaults that depend on the dynamics (state-feedback's
+  // LQR-derived gain) and a one-line refusal of a model no input can stabilize (lqr).
+  out.controller_parameters = out.controller_factory->parameters_for_model(*out.evaluation.model);
   out.evaluation.controller = out.controller_factory;
   out.evaluation.objective = spec.objective;
 

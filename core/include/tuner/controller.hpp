@@ -2,11 +2,12 @@
 // The controller interface.
 //
 // When the engine calls what:
-// - ControllerFactory::check_plant(), parameters_for(): on the main thread, when a command
+// - ControllerFactory::check_plant(), parameters_for_model(): on the main thread, when a command
 //   starts, check_plant() first and once, before anything else is asked of the plant's shape;
-//   parameters_for(shape) wherever the engine needs the controller's parameters (the search box,
+//   then parameters_for_model(model) once (by default parameters_for(model.shape())), whose list
+//   is used wherever the engine needs the controller's parameters (the search box,
 //   --fix/--bounds/--gains/--initial, the report). It must return the same list every time for
-//   one shape. parameters() is the shape-free default `tuner plugins` lists.
+//   one model. parameters() is the shape-free default `tuner plugins` lists.
 // - ControllerFactory::create(): once per episode, that is once per (candidate, scenario) pair
 //   of every batch, so a controller may keep state (integrators, neural weights) and starts
 //   fresh every episode. Episodes run in parallel on the evaluator's worker threads, so
@@ -29,8 +30,8 @@
 //   plugin's object directly: allocate nothing there.
 // - check_plant(): a UsageError (by convention: one line, what the controller needs and what the
 //   plant lacks) ends `tuner` and `tuner simulate` with that line, exit 2.
-// - parameters(), parameters_for(): an exception ends `tuner` and `tuner simulate` with one line
-// naming the
+// - parameters(), parameters_for(), parameters_for_model(): an exception ends `tuner` and `tuner
+// simulate` with one line naming the
 //   controller (kind, name, file) and the message, exit 2 for a UsageError and 3 for anything
 //   else; `tuner plugins` prints it under the plugin and lists the others.
 // Nothing may escape a destructor.
@@ -75,6 +76,13 @@ class TUNER_CORE_EXPORT ControllerFactory : public PluginFactory {
   // The controller's parameters for a plant of this shape (state-feedback: one gain per state;
   // lqr: a weight per state and r). The default: parameters().
   virtual ParameterList parameters_for(const PlantShape& shape) const;
+  // The parameters for this plant given the controller's model plant (ControllerSetup::model),
+  // for a controller whose defaults and box depend on the plant's dynamics, not only its shape
+  // (state-feedback: the default gain is the LQR gain of the model's linearization; lqr and
+  // state-feedback refuse here, once, a linearization no input can stabilize). The engine calls
+  // it once at start, after check_plant, and uses its list wherever parameters_for's would be
+  // used. The default: parameters_for(model.shape()).
+  virtual ParameterList parameters_for_model(const Plant& model) const;
   // A fresh controller for one episode; gains follow parameters_for(*setup.shape) order.
   virtual std::unique_ptr<Controller> create(std::span<const double> gains,
                                              const ControllerSetup& setup) const = 0;

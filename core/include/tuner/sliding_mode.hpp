@@ -134,9 +134,16 @@ TUNER_CONTROL_EXPORT ParameterList sliding_mode_parameters();
 inline constexpr std::size_t kSlidingModeParameterCount = 9;
 
 // Options from the first kSlidingModeParameterCount values (in sliding_mode_parameters() order).
-// Throws UsageError if there are too few values or the options are not valid.
+// A loop whose k, l1 and l2 are all exactly 0 is switched off (IntegralSlidingModeOptions::
+// enabled): with them, --fix k_x=0 --fix l1_x=0 --fix l2_x=0 makes a pure balance controller.
+// Throws UsageError if there are too few values or the options are not valid (both loops off).
 // `indices` says where the law reads the plant's state (PlantShape::position_tilt).
 TUNER_CONTROL_EXPORT IntegralSlidingModeOptions sliding_mode_options(std::span<const double> values, double dt,
                                                 const PositionTiltIndices& indices = {});
+
+// What ismc and mismc need of a plant (ControllerFactory::check_plant): a position-and-tilt
+// structure (PlantShape::position_tilt). Throws UsageError, one line naming `who` and the
+// plant's states, for any other plant.
+TUNER_CONTROL_EXPORT void require_position_tilt(const PlantShape& shape, const std::string& who);
 
 }  // namespace tuner
