@@ -49,8 +49,8 @@ if(NOT no_error)
 endif()
 
 # A plant: its shape as the installed tuner lists it (two states with their units, the tracked
-# one and the terminal condition). Tuning it needs a controller for any plant (lqr, state-feedback
-# of API version 3's parameters_for), which the generic-controller change brings.
+# one and the terminal condition), then tuned by the bundled controllers for any plant: lqr and
+# state-feedback each complete a short run with the best gains inside the terminal condition.
 if(kind STREQUAL "plant")
   string(JSON dimension GET "${listing}" plugins ${i} shape dimension)
   sdk_expect("${dimension}" 2 "dimension of ${name}")
@@ -58,6 +58,23 @@ if(kind STREQUAL "plant")
   string(JSON unit1 GET "${listing}" plugins ${i} shape states 1 unit)
   string(JSON terminal GET "${listing}" plugins ${i} shape terminal limit_parameter)
   sdk_expect("${state0}/${unit1}/${terminal}" "x/m/s/x_max" "states and terminal of ${name}")
+  # One gain per state for state-feedback; one weight per state and r for lqr.
+  foreach(controller_gains lqr:3 state-feedback:2)
+    string(REPLACE ":" ";" pair ${controller_gains})
+    list(GET pair 0 controller)
+    list(GET pair 1 expected_gains)
+    set(report ${build}/${controller}.json)
+    sdk_run(COMMAND ${SDK_PREFIX}/bin/tuner --plugin-dir ${build} --plant ${name}
+            --controller ${controller} --max-evaluations 200 --threads 2 --quiet
+            --report ${report})
+    file(READ ${report} report_json)
+    string(JSON status GET "${report_json}" status)
+    sdk_expect("${status}" completed "status of ${controller} on ${name}")
+    string(JSON best_status GET "${report_json}" result metrics step status)
+    sdk_expect("${best_status}" completed "${controller}'s best episode on ${name}")
+    string(JSON n_gains LENGTH "${report_json}" result best gains)
+    sdk_expect("${n_gains}" ${expected_gains} "gains of ${controller} on the 2-state ${name}")
+  endforeach()
   return()
 endif()
 
