@@ -18,8 +18,13 @@ foreach(example pid_controller random_search mass_spring_damper)
     "-DSDK_GENERATOR=${CMAKE_GENERATOR}" -DSDK_CXX_COMPILER=${CMAKE_CXX_COMPILER}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/example.cmake)
 endforeach()
+# A 6-state plant of the tests' own, built and tuned as the example plant is.
+add_test(NAME sdk.six_state_plant COMMAND ${CMAKE_COMMAND} ${sdk_args}
+  -DSDK_EXAMPLE_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/six_state_plant
+  "-DSDK_GENERATOR=${CMAKE_GENERATOR}" -DSDK_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/example.cmake)
 set_tests_properties(sdk.bundled_plugins sdk.example.pid_controller sdk.example.random_search
-  sdk.example.mass_spring_damper
+  sdk.example.mass_spring_damper sdk.six_state_plant
   PROPERTIES FIXTURES_REQUIRED tuner_sdk_prefix TIMEOUT 120)
 
 if(TUNER_PYTHON_MODULE)

@@ -1,5 +1,5 @@
-# One example of examples/ built out of tree against the installed prefix only, listed by the
-# installed tuner and used in a short tuning run.
+# One example of examples/ (or the plant in tests/sdk/six_state_plant) built out of tree against
+# the installed prefix only, listed by the installed tuner and used in a short tuning run.
 include(${CMAKE_CURRENT_LIST_DIR}/sdk_common.cmake)
 
 get_filename_component(example ${SDK_EXAMPLE_SOURCE} NAME)
@@ -19,6 +19,15 @@ elseif(example STREQUAL "random_search")
 elseif(example STREQUAL "mass_spring_damper")
   set(kind plant)
   set(name mass-spring-damper)
+  set(states x x_dot)
+  set(units m m/s)
+  set(terminal x_max)
+elseif(example STREQUAL "six_state_plant")  # tests/sdk/six_state_plant: a plant of 6 states
+  set(kind plant)
+  set(name three-mass-chain)
+  set(states x1 x1_dot x2 x2_dot x3 x3_dot)
+  set(units m m/s m m/s m m/s)
+  set(terminal x_max)
 else()
   message(FATAL_ERROR "no test plan for example '${example}'")
 endif()
@@ -48,18 +57,26 @@ if(NOT no_error)
   message(FATAL_ERROR "${name} could not be created: ${error}")
 endif()
 
-# A plant: its shape as the installed tuner lists it (two states with their units, the tracked
-# one and the terminal condition), then tuned by the bundled controllers for any plant: lqr and
-# state-feedback each complete a short run with the best gains inside the terminal condition.
-if(kind STREQUAL "plant")
+# A plant: its shape as the installed tuner lists it (its states with their units and the
+# terminal limit), then tuned by the bundled controllers for any plant: lqr and state-feedback
+# each complete a short run whose best episode completes (stays inside the terminal condition),
+# with one gain per state for state-feedback and one weight per state and r for lqr.
+function(check_plant listing i name states units terminal)
+  list(LENGTH states n)
   string(JSON dimension GET "${listing}" plugins ${i} shape dimension)
-  sdk_expect("${dimension}" 2 "dimension of ${name}")
-  string(JSON state0 GET "${listing}" plugins ${i} shape states 0 name)
-  string(JSON unit1 GET "${listing}" plugins ${i} shape states 1 unit)
-  string(JSON terminal GET "${listing}" plugins ${i} shape terminal limit_parameter)
-  sdk_expect("${state0}/${unit1}/${terminal}" "x/m/s/x_max" "states and terminal of ${name}")
-  # One gain per state for state-feedback; one weight per state and r for lqr.
-  foreach(controller_gains lqr:3 state-feedback:2)
+  sdk_expect("${dimension}" ${n} "dimension of ${name}")
+  math(EXPR last "${n} - 1")
+  foreach(k RANGE ${last})
+    list(GET states ${k} want_name)
+    list(GET units ${k} want_unit)
+    string(JSON got_name GET "${listing}" plugins ${i} shape states ${k} name)
+    string(JSON got_unit GET "${listing}" plugins ${i} shape states ${k} unit)
+    sdk_expect("${got_name} [${got_unit}]" "${want_name} [${want_unit}]" "state ${k} of ${name}")
+  endforeach()
+  string(JSON got_terminal GET "${listing}" plugins ${i} shape terminal limit_parameter)
+  sdk_expect("${got_terminal}" "${terminal}" "terminal limit of ${name}")
+  math(EXPR lqr_gains "${n} + 1")
+  foreach(controller_gains lqr:${lqr_gains} state-feedback:${n})
     string(REPLACE ":" ";" pair ${controller_gains})
     list(GET pair 0 controller)
     list(GET pair 1 expected_gains)
@@ -73,8 +90,12 @@ if(kind STREQUAL "plant")
     string(JSON best_status GET "${report_json}" result metrics step status)
     sdk_expect("${best_status}" completed "${controller}'s best episode on ${name}")
     string(JSON n_gains LENGTH "${report_json}" result best gains)
-    sdk_expect("${n_gains}" ${expected_gains} "gains of ${controller} on the 2-state ${name}")
+    sdk_expect("${n_gains}" ${expected_gains} "gains of ${controller} on the ${n}-state ${name}")
   endforeach()
+endfunction()
+
+if(kind STREQUAL "plant")
+  check_plant("${listing}" ${i} ${name} "${states}" "${units}" ${terminal})
   return()
 endif()
 
