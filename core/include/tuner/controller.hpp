@@ -30,10 +30,10 @@
 //   plugin's object directly: allocate nothing there.
 // - check_plant(): a UsageError (by convention: one line, what the controller needs and what the
 //   plant lacks) ends `tuner` and `tuner simulate` with that line, exit 2.
-// - parameters(), parameters_for(), parameters_for_model(): an exception ends `tuner` and `tuner
-// simulate` with one line naming the
-//   controller (kind, name, file) and the message, exit 2 for a UsageError and 3 for anything
-//   else; `tuner plugins` prints it under the plugin and lists the others.
+// - parameters(), parameters_for(), parameters_for_model(): an exception ends `tuner` and
+//   `tuner simulate` with one line naming the controller (kind, name, file) and the message,
+//   exit 2 for a UsageError and 3 for anything else; `tuner plugins` prints it under the plugin
+//   and lists the others.
 // Nothing may escape a destructor.
 #include <memory>
 #include <span>
@@ -83,7 +83,8 @@ class TUNER_CORE_EXPORT ControllerFactory : public PluginFactory {
   // it once at start, after check_plant, and uses its list wherever parameters_for's would be
   // used. The default: parameters_for(model.shape()).
   virtual ParameterList parameters_for_model(const Plant& model) const;
-  // A fresh controller for one episode; gains follow parameters_for(*setup.shape) order.
+  // A fresh controller for one episode; gains follow the order of parameters_for_model(model),
+  // the list the engine searches (by default parameters_for(shape), by default parameters()).
   virtual std::unique_ptr<Controller> create(std::span<const double> gains,
                                              const ControllerSetup& setup) const = 0;
 };
