@@ -38,10 +38,10 @@
 #include <memory>
 #include <span>
 
+#include "tuner/export.hpp"
 #include "tuner/plant.hpp"
 #include "tuner/plugin_base.hpp"
 #include "tuner/state.hpp"
-#include "tuner/export.hpp"
 
 namespace tuner {
 

@@ -4,16 +4,16 @@
 #include <string>
 
 #include "tuner/controller.hpp"
+#include "tuner/export.hpp"
 #include "tuner/metrics.hpp"
 #include "tuner/plant.hpp"
 #include "tuner/scenario.hpp"
-#include "tuner/export.hpp"
 
 namespace tuner {
 
 enum class EpisodeStatus {
   completed,  // ran the whole duration inside the terminal condition
-  fell,       // met the terminal condition (PlantShape::terminal: "fell" for a robot that falls),
+  fell,       // met the terminal condition (PlantShape::terminal: its `what`, e.g. "fell"),
               // or the state stopped being finite
   failed,     // the controller threw or returned a non-finite input
 };
@@ -43,7 +43,8 @@ class TUNER_CORE_EXPORT TrajectorySink {
 // s[shape.tracked_state]; |s[terminal state]| >= scenario.terminal_limit ends the episode as
 // `fell`. The scenario's initial state must have the plant's size (fit_to_plant). Allocates
 // nothing unless it fails.
-TUNER_CORE_EXPORT EpisodeResult run_episode(const Plant& plant, Controller& controller, const Scenario& scenario,
-                          TrajectorySink* sink = nullptr);
+TUNER_CORE_EXPORT EpisodeResult run_episode(const Plant& plant, Controller& controller,
+                                            const Scenario& scenario,
+                                            TrajectorySink* sink = nullptr);
 
 }  // namespace tuner

@@ -39,13 +39,13 @@ TUNER_CONTROL_EXPORT LinearModel operating_point_linearization(const Plant& plan
 // stabilizable, which is what a stabilizing LQR gain needs. The rank is judged on A and B each
 // scaled to unit norm, with a relative tolerance of 1e-8 (the numeric Jacobians carry about 10
 // digits).
-TUNER_CONTROL_EXPORT std::optional<std::complex<double>> unstabilizable_eigenvalue(const Eigen::MatrixXd& A,
-                                                              const Eigen::MatrixXd& B);
+TUNER_CONTROL_EXPORT std::optional<std::complex<double>> unstabilizable_eigenvalue(
+    const Eigen::MatrixXd& A, const Eigen::MatrixXd& B);
 
 // Throws UsageError, one line naming `who`, the eigenvalue and the plant's input, if
 // unstabilizable_eigenvalue() finds a mode no feedback can stabilize.
 TUNER_CONTROL_EXPORT void require_stabilizable(const LinearModel& model, const PlantShape& shape,
-                          const std::string& who);
+                                               const std::string& who);
 
 // The state j that is exactly the rate of state i in the linear model (row i of A is the unit
 // row e_j and B_i = 0: d s_i/dt = s_j, as x_dot for x), or nullopt.
@@ -57,7 +57,7 @@ TUNER_CONTROL_EXPORT std::optional<std::size_t> rate_state(const LinearModel& mo
 // care_vs_scipy test). Throws UsageError for inconsistent sizes or a non-positive-definite R,
 // RunError if the iteration does not converge or the result does not stabilize A - B K.
 TUNER_CONTROL_EXPORT Eigen::MatrixXd solve_care(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
-                           const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R);
+                                                const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R);
 
 // The residual A^T X + X A - X B R^-1 B^T X + Q (zero for a solution).
 TUNER_CONTROL_EXPORT Eigen::MatrixXd care_residual(const Eigen::MatrixXd& A,
@@ -94,8 +94,9 @@ struct TUNER_CONTROL_EXPORT StateFeedbackLaw {
 // The law with gain K for a plant of this shape (its operating point, operating input and
 // tracked state) and operating-point linearization (the tracked state's rate). Throws UsageError
 // if K's size is not the state's.
-TUNER_CONTROL_EXPORT StateFeedbackLaw make_state_feedback_law(const PlantShape& shape, const LinearModel& lin,
-                                         const State& gain);
+TUNER_CONTROL_EXPORT StateFeedbackLaw make_state_feedback_law(const PlantShape& shape,
+                                                              const LinearModel& lin,
+                                                              const State& gain);
 
 // K as an n-vector, from a 1 x n Eigen row (lqr_gain's result).
 TUNER_CONTROL_EXPORT State to_gain(const Eigen::MatrixXd& K);

@@ -2,13 +2,15 @@
 // Metrics of an episode (docs/scenarios.md), accumulated sample by sample without allocating.
 #include <cstddef>
 #include <optional>
+
 #include "tuner/export.hpp"
 
 namespace tuner {
 
 // e is the tracking error r - y of the tracked output y = s[tracked_state], u the input; the
 // watched state w is the plant's terminal state (the tracked one for a plant without terminal
-// condition): its metrics are named ise_<name> and max_abs_<name> (a terminal state named angle: max_abs_angle).
+// condition): its metrics are named ise_<name> and max_abs_<name> (a terminal state named angle:
+// max_abs_angle).
 struct EpisodeMetrics {
   double ise = 0.0;          // integral of e^2 dt
   double iae = 0.0;          // integral of |e| dt

@@ -14,7 +14,7 @@ namespace tuner {
 
 // Every fall ranks worse than every episode that stays up, and an earlier fall worse than a later
 // one: a stay-up cost is capped below kFallCostBase, a fall costs kFallCostBase * (2 - t/T) + 1.
-// A failed episode (an exception, a non-finite voltage) costs kFailedCost, worse than any fall.
+// A failed episode (an exception, a non-finite input) costs kFailedCost, worse than any fall.
 inline constexpr double kFallCostBase = 1e9;
 inline constexpr double kFailedCost = 1e10;
 
@@ -52,9 +52,8 @@ TUNER_CORE_EXPORT double metric_value(const EpisodeMetrics& metrics, std::string
 
 // Parses "ise", "iae", "itae" or a weighted sum "ise+0.1*control_effort"; `where` names the
 // source for errors, `watched` the plant's watched state (watched_state_name).
-TUNER_CORE_EXPORT std::vector<std::pair<std::string, double>> parse_cost(const std::string& text,
-                                                       const std::string& where,
-                                                       const std::string& watched);
+TUNER_CORE_EXPORT std::vector<std::pair<std::string, double>> parse_cost(
+    const std::string& text, const std::string& where, const std::string& watched);
 
 TUNER_CORE_EXPORT Aggregate parse_aggregate(const std::string& text, const std::string& where);
 

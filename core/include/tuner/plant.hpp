@@ -33,10 +33,10 @@
 #include <utility>
 #include <vector>
 
+#include "tuner/export.hpp"
 #include "tuner/plugin_base.hpp"
 #include "tuner/reference_profile.hpp"
 #include "tuner/state.hpp"
-#include "tuner/export.hpp"
 
 namespace tuner {
 

@@ -5,10 +5,10 @@
 #include <utility>
 #include <vector>
 
+#include "tuner/export.hpp"
 #include "tuner/plant.hpp"
 #include "tuner/reference_profile.hpp"
 #include "tuner/state.hpp"
-#include "tuner/export.hpp"
 
 namespace tuner {
 
@@ -45,6 +45,7 @@ TUNER_CORE_EXPORT void validate(const Scenario& scenario, const std::string& whe
 // The scenario against the plant: its initial state fitted to the plant's size (zeros if none
 // was given) and checked (size, finite, inside the terminal limit). Throws UsageError naming
 // `where`.
-TUNER_CORE_EXPORT void fit_to_plant(Scenario& scenario, const PlantShape& shape, const std::string& where);
+TUNER_CORE_EXPORT void fit_to_plant(Scenario& scenario, const PlantShape& shape,
+                                    const std::string& where);
 
 }  // namespace tuner

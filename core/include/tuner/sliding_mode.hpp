@@ -77,7 +77,7 @@ struct LoopError {
   double desired_acceleration = 0.0;
 };
 TUNER_CONTROL_EXPORT LoopError loop_error(std::size_t loop, const State& s, const Reference& ref,
-                     const PositionTiltIndices& indices = {});
+                                          const PositionTiltIndices& indices = {});
 
 // The continuous-time law for one loop given its integral term z: every field of the terms.
 // Does not check b (the caller does).
@@ -126,7 +126,7 @@ class TUNER_CONTROL_EXPORT IntegralSlidingMode {
 // Where the law reads the plant's state: the setup's shape's position_tilt. Throws UsageError
 // naming `controller` if the plant declares none (it is no position-and-tilt plant).
 TUNER_CONTROL_EXPORT PositionTiltIndices position_tilt_indices(const ControllerSetup& setup,
-                                          const std::string& controller);
+                                                               const std::string& controller);
 
 // The nine tunable values shared by ismc and mismc, in this order: lambda_x, lambda_theta, k_x,
 // k_theta, l1_x, l2_x, l1_theta, l2_theta, phi. Defaults and signed search boxes in the .cpp.
@@ -138,8 +138,8 @@ inline constexpr std::size_t kSlidingModeParameterCount = 9;
 // enabled): with them, --fix k_x=0 --fix l1_x=0 --fix l2_x=0 makes a pure balance controller.
 // Throws UsageError if there are too few values or the options are not valid (both loops off).
 // `indices` says where the law reads the plant's state (PlantShape::position_tilt).
-TUNER_CONTROL_EXPORT IntegralSlidingModeOptions sliding_mode_options(std::span<const double> values, double dt,
-                                                const PositionTiltIndices& indices = {});
+TUNER_CONTROL_EXPORT IntegralSlidingModeOptions sliding_mode_options(
+    std::span<const double> values, double dt, const PositionTiltIndices& indices = {});
 
 // What ismc and mismc need of a plant (ControllerFactory::check_plant): a position-and-tilt
 // structure (PlantShape::position_tilt). Throws UsageError, one line naming `who` and the

@@ -20,7 +20,7 @@ class State {
   State() = default;  // size 0
   // n zeros; throws std::length_error if n > kMaxStateDim.
   explicit State(std::size_t n) : size_(checked(n)) {}
-  // State{x, x_dot, theta, theta_dot}; throws std::length_error for more than kMaxStateDim.
+  // State{1.0, 0.0, 0.2}: the values in order; throws std::length_error for more than kMaxStateDim.
   State(std::initializer_list<double> values) : size_(checked(values.size())) {
     std::copy(values.begin(), values.end(), v_.begin());
   }
