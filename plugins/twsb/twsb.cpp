@@ -175,10 +175,7 @@ AffineModel TwsbPlant::affine(const State& s, double force) const {
 }
 
 double TwsbPlant::disturbance(double t) const {
-  if (p_.F == 0.0) return 0.0;
-  const bool started = t >= p_.F_start - kTimeTolerance;
-  const bool ended = p_.F_duration < kHuge && t >= p_.F_start + p_.F_duration - kTimeTolerance;
-  return started && !ended ? p_.F : 0.0;
+  return plants::Pulse{p_.F, p_.F_start, p_.F_duration}.at(t);
 }
 
 double TwsbPlant::limit_input(double commanded) const {

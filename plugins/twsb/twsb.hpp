@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "../shared/pulse.hpp"
 #include "tuner/parameter.hpp"
 #include "tuner/plant.hpp"
 
@@ -34,7 +35,7 @@ struct TwsbParameters {
   double theta_fall = 0.5;             // |theta| >= this is a fall (rad): the terminal limit
 
   // F_duration meaning "from F_start on, for ever".
-  static constexpr double kConstantForce = 1e300;
+  static constexpr double kConstantForce = plants::Pulse::kForever;
 
   // From a value vector in twsb_parameters() order (its size is checked by the caller).
   static TwsbParameters from_values(std::span<const double> values);
@@ -78,7 +79,7 @@ class TwsbPlant final : public Plant {
 
   // Times closer than this (s) count as equal at the pulse edges, so that t_k = k*dt lands on
   // the intended side of F_start and F_start + F_duration despite rounding in k*dt.
-  static constexpr double kTimeTolerance = 1e-9;
+  static constexpr double kTimeTolerance = plants::Pulse::kTimeTolerance;
 
  private:
   // The equations of motion (the body of derivative()), non-virtual so that step() inlines them,
