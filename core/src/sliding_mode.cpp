@@ -12,7 +12,7 @@ namespace {
 const char* loop_name(std::size_t loop) { return loop == kLoopX ? "x" : "theta"; }
 }  // namespace
 
-bool IntegralSlidingModeOptions::IsValid(std::string* error) const {
+bool IntegralSlidingModeOptions::is_valid(std::string* error) const {
   auto fail = [&](const std::string& why) {
     if (error) *error = why;
     return false;
@@ -71,7 +71,7 @@ double integral_term_rate(const SlidingLoopGains& gains, const LoopError& e) {
 IntegralSlidingMode::IntegralSlidingMode(const IntegralSlidingModeOptions& options)
     : options_(options) {
   std::string why;
-  if (!options_.IsValid(&why)) throw UsageError("integral sliding mode: " + why);
+  if (!options_.is_valid(&why)) throw UsageError("integral sliding mode: " + why);
   for (std::size_t q = 0; q < kLoopCount; ++q) {
     const SlidingLoopGains& g = options_.loops[q];
     z_rate_gain_[q] = g.l2 - g.lambda;
@@ -163,7 +163,7 @@ IntegralSlidingModeOptions sliding_mode_options(std::span<const double> values, 
   }
   o.indices = indices;
   std::string why;
-  if (!o.IsValid(&why)) throw UsageError("integral sliding mode: " + why);
+  if (!o.is_valid(&why)) throw UsageError("integral sliding mode: " + why);
   return o;
 }
 

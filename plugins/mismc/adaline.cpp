@@ -8,7 +8,7 @@
 
 namespace tuner::mismc {
 
-bool AdalineOptions::IsValid(std::string* error) const {
+bool AdalineOptions::is_valid(std::string* error) const {
   auto fail = [&](const std::string& why) {
     if (error) *error = why;
     return false;
@@ -26,7 +26,7 @@ bool AdalineOptions::IsValid(std::string* error) const {
 Adaline::Adaline(const AdalineOptions& options)
     : options_(options), weights_(options.initial_weights) {
   std::string why;
-  if (!options_.IsValid(&why)) throw UsageError("adaline: " + why);
+  if (!options_.is_valid(&why)) throw UsageError("adaline: " + why);
 }
 
 double Adaline::output(double input) const { return weights_[0] * input + weights_[1]; }

@@ -11,7 +11,7 @@ struct AdalineOptions {
   double weight_limit = 10.0;                       // |W_i| <= this after every update, > 0
   std::array<double, 2> initial_weights{1.0, 0.0};  // [1, 0]: y = u, the plain ISMC term
 
-  bool IsValid(std::string* error = nullptr) const;
+  bool is_valid(std::string* error = nullptr) const;
 };
 
 class Adaline {

@@ -50,7 +50,7 @@ std::unique_ptr<Controller> MismcFactory::create(std::span<const double> gains,
   adaline.learning_rate = gains[kSlidingModeParameterCount];
   adaline.weight_limit = gains[kSlidingModeParameterCount + 1];
   std::string why;
-  if (!adaline.IsValid(&why)) throw UsageError("mismc: " + why);
+  if (!adaline.is_valid(&why)) throw UsageError("mismc: " + why);
   return std::make_unique<MismcController>(
       sliding_mode_options(gains, setup.dt, position_tilt_indices(setup, "mismc")), adaline,
       *setup.model);

@@ -83,16 +83,16 @@ TEST(SlidingMode, InputGainNearZeroIsAnError) {
 TEST(SlidingMode, OptionsRefuseWhatTheLawCannotRunWith) {
   IntegralSlidingModeOptions o;
   std::string why;
-  EXPECT_TRUE(o.IsValid(&why)) << why;
+  EXPECT_TRUE(o.is_valid(&why)) << why;
   o.phi = 0.0;
-  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_FALSE(o.is_valid(&why));
   EXPECT_NE(why.find("phi"), std::string::npos);
   o.phi = 0.1;
   o.dt = -1.0;
-  EXPECT_FALSE(o.IsValid());
+  EXPECT_FALSE(o.is_valid());
   o.dt = 1e-3;
   o.enabled = {false, false};
-  EXPECT_FALSE(o.IsValid());
+  EXPECT_FALSE(o.is_valid());
   EXPECT_THROW(IntegralSlidingMode{o}, UsageError);
   EXPECT_THROW(sliding_mode_options(std::vector<double>(8, 1.0), 1e-3), UsageError);
 }

@@ -49,7 +49,7 @@ struct TUNER_CONTROL_EXPORT IntegralSlidingModeOptions {
   PositionTiltIndices indices{};
 
   // False, with the reason in *error (if given), for a value the law cannot run with.
-  bool IsValid(std::string* error = nullptr) const;
+  bool is_valid(std::string* error = nullptr) const;
 };
 
 // Everything the law computed for one loop at one control step.
