@@ -12,7 +12,8 @@ namespace tuner {
 namespace {
 
 bool step_only(const std::string& metric) {
-  return metric == "settling_time" || metric == "overshoot";
+  const MetricInfo* info = find_metric(metric);
+  return info != nullptr && info->step_only();
 }
 
 bool has_step(const Scenario& scenario) {

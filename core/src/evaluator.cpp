@@ -4,14 +4,14 @@
 #include <exception>
 
 #include "tuner/format.hpp"
+#include "tuner/metric_table.hpp"
 
 namespace tuner {
 
 namespace {
 bool metrics_finite(const EpisodeMetrics& m) {
-  for (double v : {m.ise, m.iae, m.itae, m.ise_watched, m.max_abs_watched, m.control_effort,
-                   m.max_abs_u, m.max_abs_u_commanded, m.total_variation_u, m.final_abs_error})
-    if (!std::isfinite(v)) return false;
+  for (const MetricInfo& metric : metric_table())
+    if (!metric.step_only() && !std::isfinite(m.*metric.value)) return false;
   return true;
 }
 }  // namespace

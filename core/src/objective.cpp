@@ -9,50 +9,15 @@
 
 namespace tuner {
 
-const std::string& watched_state_name(const PlantShape& shape) {
-  return shape.states.at(shape.terminal ? shape.terminal->state : shape.tracked_state).name;
-}
-
 std::vector<std::string> cost_metric_names(const std::string& watched) {
-  return {"ise",
-          "iae",
-          "itae",
-          "ise_" + watched,
-          "max_abs_" + watched,
-          "control_effort",
-          "max_abs_u",
-          "max_abs_u_commanded",
-          "total_variation_u",
-          "final_abs_error",
-          "settling_time",
-          "overshoot"};
+  std::vector<std::string> names;
+  for (const MetricInfo& metric : metric_table()) names.push_back(metric_name(metric, watched));
+  return names;
 }
-
-namespace {
-
-std::optional<double> find_metric(const EpisodeMetrics& m, std::string_view name) {
-  if (name == "ise") return m.ise;
-  if (name == "iae") return m.iae;
-  if (name == "itae") return m.itae;
-  if (name == "control_effort") return m.control_effort;
-  if (name == "max_abs_u") return m.max_abs_u;
-  if (name == "max_abs_u_commanded") return m.max_abs_u_commanded;
-  if (name == "total_variation_u") return m.total_variation_u;
-  if (name == "final_abs_error") return m.final_abs_error;
-  // A step that never settles counts as settling at +inf for ranking; callers cap it.
-  if (name == "settling_time") return m.settling_time.value_or(HUGE_VAL);
-  if (name == "overshoot") return m.overshoot.value_or(0.0);
-  // The watched state's, whatever its name: check_metric_name() checked it against the plant.
-  if (name.starts_with("ise_") && name.size() > 4) return m.ise_watched;
-  if (name.starts_with("max_abs_") && name.size() > 8) return m.max_abs_watched;
-  return std::nullopt;
-}
-
-}  // namespace
 
 void check_metric_name(const std::string& name, const std::string& watched) {
   // No plant known yet: any ise_<state> or max_abs_<state> may be the watched state's.
-  if (watched.empty() && find_metric(EpisodeMetrics{}, name)) return;
+  if (watched.empty() && find_metric(name)) return;
   const std::vector<std::string> names = cost_metric_names(watched);
   if (std::find(names.begin(), names.end(), name) != names.end()) return;
   std::string known;
@@ -61,7 +26,8 @@ void check_metric_name(const std::string& name, const std::string& watched) {
 }
 
 double metric_value(const EpisodeMetrics& m, std::string_view name) {
-  if (const std::optional<double> v = find_metric(m, name)) return *v;
+  if (const MetricInfo* metric = find_metric(name))
+    return metric->read(m).value_or(metric->when_missing);
   throw UsageError("unknown metric '" + std::string(name) + "'");
 }
 

@@ -3,6 +3,7 @@
 #include <set>
 
 #include "tuner/error.hpp"
+#include "tuner/metric_table.hpp"
 
 namespace tuner {
 
@@ -52,6 +53,7 @@ void validate(const PlantShape& shape, const std::string& where) {
     throw UsageError(where + ": the operating point has " +
                      std::to_string(shape.operating_point.size()) + " elements for " +
                      std::to_string(n) + " states");
+  check_metric_names(shape, where);
 }
 
 }  // namespace tuner

@@ -50,7 +50,8 @@ class RoguePlantFactory final : public tuner::PlantFactory {
             {"theta_fall", 0.5, 1e-9, 1.5, "rad", "|theta| >= theta_fall is a fall"}};
   }
   // TUNER_TEST_FAULT=plant.shape.<how>: a throw as elsewhere, or a shape the engine must refuse:
-  // `empty` (no state), `big` (13 states), `tracked` or `terminal` (an index out of range).
+  // `empty` (no state), `big` (13 states), `tracked` or `terminal` (an index out of range),
+  // `metric` (the watched tilt named u, whose max_abs_u would be the input's metric).
   tuner::PlantShape shape() const override {
     tuner::PlantShape s = rogue_shape();
     if (fault_.entry != "shape") return s;
@@ -63,6 +64,8 @@ class RoguePlantFactory final : public tuner::PlantFactory {
       s.tracked_state = 7;
     } else if (fault_.how == "terminal") {
       s.terminal->state = 4;
+    } else if (fault_.how == "metric") {
+      s.states[2].name = "u";
     } else {
       rogue::maybe_throw(fault_, "shape");
     }

@@ -18,18 +18,10 @@ json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr
 
 json metrics_json(const EpisodeMetrics& m, const PlantShape& shape) {
   const std::string& watched = watched_state_name(shape);
-  return json{{"ise", m.ise},
-              {"iae", m.iae},
-              {"itae", m.itae},
-              {"ise_" + watched, m.ise_watched},
-              {"settling_time", optional_number(m.settling_time)},
-              {"overshoot", optional_number(m.overshoot)},
-              {"max_abs_" + watched, m.max_abs_watched},
-              {"control_effort", m.control_effort},
-              {"max_abs_u", m.max_abs_u},
-              {"max_abs_u_commanded", m.max_abs_u_commanded},
-              {"total_variation_u", m.total_variation_u},
-              {"final_abs_error", m.final_abs_error}};
+  json j = json::object();
+  for (const MetricInfo& metric : metric_table())
+    j[metric_name(metric, watched)] = optional_number(metric.read(m));
+  return j;
 }
 
 json episode_json(const EpisodeResult& r, const PlantShape& shape) {
@@ -104,6 +96,13 @@ json shape_json(const PlantShape& shape) {
                          {"plant", overrides}});
   }
   j["scenarios"] = scenarios;
+  // The metric table for this plant: what each metrics object holds, with the plant's units.
+  json metrics = json::array();
+  for (const MetricInfo& metric : metric_table())
+    metrics.push_back({{"name", metric_name(metric, watched_state_name(shape))},
+                       {"unit", metric_unit(metric, shape)},
+                       {"description", metric.description}});
+  j["metrics"] = metrics;
   return j;
 }
 
@@ -184,12 +183,6 @@ std::string constraint_line(const json& entry, const std::string& scenario, bool
 std::string with_unit(const std::string& unit) {
   const std::size_t first = unit.find_first_not_of(' ');
   return first == std::string::npos ? "" : " " + unit.substr(first);
-}
-
-std::string squared(const std::string& unit) {
-  if (unit.empty()) return "";
-  const bool simple = unit.find_first_of(" /*^") == std::string::npos;
-  return (simple ? unit : "(" + unit + ")") + "^2";
 }
 
 namespace {

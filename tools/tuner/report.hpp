@@ -37,10 +37,9 @@ nlohmann::json constraints_json(std::span<const Constraint> constraints,
 std::string constraint_line(const nlohmann::json& entry, const std::string& scenario,
                             bool completed, const PlantShape& shape);
 
-// Text for a person, units from the plant's shape: " m" (or "" for no unit), "m^2" ("" stays
-// ""; "m/s" becomes "(m/s)^2"), "max |theta| 0.375 rad", "max |Va| 12 V".
+// Text for a person, units from the plant's shape: " m" (or "" for no unit; squared_unit of
+// metric_table.hpp squares one), "max |theta| 0.375 rad", "max |Va| 12 V".
 std::string with_unit(const std::string& unit);
-std::string squared(const std::string& unit);
 std::string watched_peak(const EpisodeMetrics& metrics, const PlantShape& shape);
 std::string input_peak(const EpisodeMetrics& metrics, const PlantShape& shape);
 

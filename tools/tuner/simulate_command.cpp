@@ -10,6 +10,7 @@
 #include "report_run.hpp"
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
+#include "tuner/metric_table.hpp"
 #include "tuner/version.hpp"
 
 namespace tuner::app {
@@ -156,13 +157,12 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
   summary->commit();
 
   const EpisodeMetrics& m = result.metrics;
-  const std::string y_unit = problem.shape.states[problem.shape.tracked_state].unit;
   std::cout << std::setprecision(6) << spec.controller << " on " << scenario_case.scenario.name
             << ": " << to_string(result.status) << " at t = " << result.end_time << " s"
             << (result.message.empty() ? "" : " (" + result.message + ")") << "\n"
-            << "  ISE " << m.ise << with_unit(squared(y_unit) + " s") << ", IAE " << m.iae
-            << with_unit(y_unit + (y_unit.empty() ? "" : " ") + "s") << ", "
-            << watched_peak(m, problem.shape) << ", " << input_peak(m, problem.shape);
+            << "  ISE " << m.ise << with_unit(metric_unit(*find_metric("ise"), problem.shape))
+            << ", IAE " << m.iae << with_unit(metric_unit(*find_metric("iae"), problem.shape))
+            << ", " << watched_peak(m, problem.shape) << ", " << input_peak(m, problem.shape);
   if (m.settling_time) std::cout << ", settling " << *m.settling_time << " s";
   for (const nlohmann::json& k : doc["episode"].value("constraints", nlohmann::json::array()))
     std::cout << "\n  "

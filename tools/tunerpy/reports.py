@@ -3,6 +3,7 @@ import csv
 import json
 import math
 import os
+import re
 
 # The cost tuner gives a fall (docs/report.md, "Cost and ranking"): every fall costs at least
 # this, every episode that stays up less.
@@ -13,9 +14,6 @@ FAILED_COST = 1e10
 # below 1e9, infeasible from 1e9, fallen from 2e9, failed at 1e10.
 CONSTRAINED_FALL_COST = 2e9
 
-# Units of the cost metrics the plot names when a report gives none (docs/report.md).
-_METRIC_UNITS = {"ise": "m$^2$ s", "iae": "m s", "itae": "m s$^2$", "ise_theta": "rad$^2$ s",
-                 "control_effort": "V$^2$ s"}
 
 
 class ReportError(Exception):
@@ -78,12 +76,21 @@ def load_input(path):
             from None
 
 
+def metric_unit(report, name):
+    """The unit of a metric for the report's plant, from its shape's metric table (the engine's,
+    docs/report.md), exponents raised for matplotlib ("m$^2$ s"); None if the report has none."""
+    for metric in report.get("shape", {}).get("metrics", []):
+        if metric.get("name") == name and metric.get("unit"):
+            return re.sub(r"\^(\d+)", r"$^\1$", metric["unit"])
+    return None
+
+
 def objective_text(report):
     """The cost a report's history holds, as the axis names it: "ise+0.01*control_effort, max
     over 3 scenarios, feasibility first (2 constraints)"."""
     config = report["config"]
     cost = config.get("cost", "ise")
-    unit = _METRIC_UNITS.get(cost)
+    unit = metric_unit(report, cost)
     text = f"{cost} ({unit})" if unit else cost
     scenarios = config.get("scenario", ["step"])
     if len(scenarios) > 1:

@@ -9,6 +9,7 @@
 #include "tuner/constraint.hpp"
 #include "tuner/episode.hpp"
 #include "tuner/export.hpp"
+#include "tuner/metric_table.hpp"
 
 namespace tuner {
 
@@ -33,12 +34,8 @@ struct TUNER_CORE_EXPORT Objective {
   double combine(std::span<const double> scenario_costs) const;
 };
 
-// The name of the state whose ise_<name> and max_abs_<name> metrics an episode reports: the
-// terminal state, or the tracked one for a plant without terminal condition.
-TUNER_CORE_EXPORT const std::string& watched_state_name(const PlantShape& shape);
-
 // The metric names a weighted cost or a constraint may use, for a plant whose watched state is
-// named `watched`.
+// named `watched` (watched_state_name): the metric table's, in its order.
 TUNER_CORE_EXPORT std::vector<std::string> cost_metric_names(const std::string& watched);
 
 // Throws UsageError if `name` is none of cost_metric_names(watched), listing them. An empty
@@ -46,7 +43,8 @@ TUNER_CORE_EXPORT std::vector<std::string> cost_metric_names(const std::string& 
 TUNER_CORE_EXPORT void check_metric_name(const std::string& name, const std::string& watched);
 
 // The value of a named metric (ise_<w> and max_abs_<w> read the watched state's, whatever w:
-// names are checked against the plant once, by check_metric_name). Allocates nothing for a known
+// names are checked against the plant once, by check_metric_name); a missing one (a settling
+// time that never came) is its MetricInfo::when_missing. Allocates nothing for a known
 // name; throws UsageError for an unknown one.
 TUNER_CORE_EXPORT double metric_value(const EpisodeMetrics& metrics, std::string_view name);
 
