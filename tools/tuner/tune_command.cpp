@@ -345,12 +345,35 @@ void load_config_or_report(Request& request, const std::string& path) {
   request.load_config(doc["config"], "report '" + path + "': config");
 }
 
+// Whether two paths name one file: the same file if both exist, else the same absolute path.
+bool same_file(const std::string& a, const std::string& b) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
+  return fs::absolute(a, ec).lexically_normal() == fs::absolute(b, ec).lexically_normal();
+}
+
+// A run must not write its report over the file --config reads (a report's own path is the
+// default --report): refused before anything is read or run.
+void refuse_report_over_config(const Request& request, bool writes_report) {
+  const auto config = request.scalar("config");
+  if (!config || !writes_report) return;
+  const auto report = request.scalar("report");
+  if (!same_file(config->text, report ? report->text : "tuner-report.json")) return;
+  throw UsageError("--config " + config->text + ": this run would write its report over it (" +
+                   (report ? "--report " + report->text : "the default --report") +
+                   "); name another with --report FILE");
+}
+
 // ---- The steps of a run: parse -> problem -> plan -> tune -> best -> report ----
 
 // Step parse: the command line, over a config file, a report's configuration or a checkpoint's.
 // Returns the checkpoint a --resume names.
-std::optional<Checkpoint> load_configuration(Request& request) {
+std::optional<Checkpoint> load_configuration(Request& request, const TuneHooks& hooks) {
   request.take_command_line();
+  // Python's tune with no --report keeps the report in memory and writes no file.
+  const bool writes_report = !hooks.report || request.scalar("report");
+  refuse_report_over_config(request, writes_report);
   if (const auto resume = request.scalar("resume")) {
     if (request.scalar("config"))
       throw UsageError(resume->where + ": cannot be combined with --config (the checkpoint " +
@@ -367,7 +390,8 @@ std::optional<Checkpoint> load_configuration(Request& request) {
   }
   if (const auto config = request.scalar("config")) {
     load_config_or_report(request, config->text);
-    request.take_command_line();  // the command line wins over the file
+    request.take_command_line();                        // the command line wins over the file
+    refuse_report_over_config(request, writes_report);  // a config file may name the report
   }
   return std::nullopt;
 }
@@ -731,7 +755,7 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   Request request;
   add_tune_options(app, request);
   if (!parse_command_line(app, std::move(args))) return 0;
-  const std::optional<Checkpoint> checkpoint = load_configuration(request);
+  const std::optional<Checkpoint> checkpoint = load_configuration(request, hooks);
   const TuneSetup s = resolve(request);
 
   const PluginRegistry registry = make_registry(request);
