@@ -8,31 +8,30 @@ namespace {
 // Strictly positive physical quantities get this lower bound: zero would divide by zero.
 constexpr double kTiny = 1e-9;
 constexpr double kForever = plants::Pulse::kForever;
-
-// The parameters' order in CartpoleTraits::parameters().
-enum Index { M, m, l, g, K, R, r, Jm, bc, bp, F, F_start, F_duration, Vmax, theta_fall };
 }  // namespace
 
-ParameterList CartpoleTraits::parameters() {
-  const CartpoleConstants d;
-  return {
-      {"M", d.M, kTiny, 1e4, "kg", "cart mass"},
-      {"m", d.m, kTiny, 1e4, "kg", "pole mass (a uniform rod)"},
-      {"l", d.l, kTiny, 1e3, "m", "pivot to the pole's centre of mass (half the pole's length)"},
-      {"g", d.g, 0.0, 1e3, "m/s^2", "gravitational acceleration"},
-      {"K", d.K, 0.0, 1e3, "N m/A", "motor torque constant = back-EMF constant in V s/rad"},
-      {"R", d.R, kTiny, 1e6, "ohm", "motor resistance"},
-      {"r", d.r, kTiny, 1e3, "m", "radius of the motor's pulley that pulls the belt"},
-      {"Jm", d.Jm, 0.0, 1e3, "kg m^2", "motor and pulley inertia"},
-      {"bc", d.bc, 0.0, 1e6, "N s/m", "viscous friction of the cart"},
-      {"bp", d.bp, 0.0, 1e6, "N m s/rad", "viscous friction of the pivot"},
-      {"F", 0.0, -1e6, 1e6, "N", "horizontal push at the pole's tip, positive toward +x"},
-      {"F_start", 0.0, 0.0, kForever, "s", "time the push starts"},
-      {"F_duration", kForever, 0.0, kForever, "s",
+const OptionTable<CartpoleTraits::Parameters>& CartpoleTraits::table() {
+  using P = Parameters;
+  static const OptionTable<P> t{{
+      {"M", &P::M, kTiny, 1e4, "kg", "cart mass"},
+      {"m", &P::m, kTiny, 1e4, "kg", "pole mass (a uniform rod)"},
+      {"l", &P::l, kTiny, 1e3, "m", "pivot to the pole's centre of mass (half the pole's length)"},
+      {"g", &P::g, 0.0, 1e3, "m/s^2", "gravitational acceleration"},
+      {"K", &P::K, 0.0, 1e3, "N m/A", "motor torque constant = back-EMF constant in V s/rad"},
+      {"R", &P::R, kTiny, 1e6, "ohm", "motor resistance"},
+      {"r", &P::r, kTiny, 1e3, "m", "radius of the motor's pulley that pulls the belt"},
+      {"Jm", &P::Jm, 0.0, 1e3, "kg m^2", "motor and pulley inertia"},
+      {"bc", &P::bc, 0.0, 1e6, "N s/m", "viscous friction of the cart"},
+      {"bp", &P::bp, 0.0, 1e6, "N m s/rad", "viscous friction of the pivot"},
+      {"F", &P::pulse, -1e6, 1e6, "N", "horizontal push at the pole's tip, positive toward +x"},
+      {"F_start", &P::pulse_start, 0.0, kForever, "s", "time the push starts"},
+      {"F_duration", &P::pulse_duration, 0.0, kForever, "s",
        "how long the push lasts (1e300: constant from F_start)"},
-      {"Vmax", 12.0, 0.0, 1e6, "V", "motor voltage limit |Va| <= Vmax (0: no limit)"},
-      {"theta_fall", 0.5, 1e-3, std::numbers::pi, "rad", "the pole has fallen at |theta| >= this"},
-  };
+      {"Vmax", &P::input_limit, 0.0, 1e6, "V", "motor voltage limit |Va| <= Vmax (0: no limit)"},
+      {"theta_fall", &P::terminal_limit, 1e-3, std::numbers::pi, "rad",
+       "the pole has fallen at |theta| >= this"},
+  }};
+  return t;
 }
 
 PlantShape CartpoleTraits::shape() {
@@ -53,16 +52,5 @@ PlantShape CartpoleTraits::shape() {
       {{"F", 2.0}, {"F_start", 2.0}, {"F_duration", 0.1}})};
   return s;
 }
-
-CartpoleModel CartpoleTraits::model(std::span<const double> v) {
-  return CartpoleModel(
-      CartpoleConstants{v[M], v[m], v[l], v[g], v[K], v[R], v[r], v[Jm], v[bc], v[bp]});
-}
-
-plants::Pulse CartpoleTraits::disturbance(std::span<const double> v) {
-  return {v[F], v[F_start], v[F_duration]};
-}
-
-double CartpoleTraits::input_limit(std::span<const double> v) { return v[Vmax]; }
 
 }  // namespace tuner::cartpole

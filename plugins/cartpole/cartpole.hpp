@@ -1,23 +1,27 @@
 #pragma once
 // The cartpole plant: a pole on a cart driven by a DC motor through a pulley (docs/plant.md).
 // The equations are in cartpole_model.hpp; model_plant.hpp makes them a plugin plant.
-#include <span>
-
 #include "cartpole_model.hpp"
 #include "model_plant.hpp"
 
 namespace tuner::cartpole {
 
+// The plant's parameters: the model's constants, the push at the pole's tip (F, F_start,
+// F_duration), the voltage limit Vmax and the fall angle theta_fall.
+struct CartpoleParameters : plants::ModelParameters<CartpoleConstants> {
+  CartpoleParameters() {
+    input_limit = 12.0;    // Vmax (V)
+    terminal_limit = 0.5;  // theta_fall (rad)
+  }
+};
+
 struct CartpoleTraits {
   using Model = CartpoleModel;
+  using Parameters = CartpoleParameters;
   static constexpr const char* kName = "cartpole";
-  // Name, default, accepted range, unit and description of every parameter, in order.
-  static ParameterList parameters();
+  // Name, member, accepted range, unit and description of every parameter, in order.
+  static const OptionTable<Parameters>& table();
   static PlantShape shape();
-  // From values in parameters() order, already checked.
-  static Model model(std::span<const double> values);
-  static plants::Pulse disturbance(std::span<const double> values);  // the push at the tip
-  static double input_limit(std::span<const double> values);         // Vmax
 };
 
 using CartpolePlant = plants::PlantOf<CartpoleTraits>;

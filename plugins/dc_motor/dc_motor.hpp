@@ -2,23 +2,27 @@
 // The dc-motor plant: a permanent-magnet DC motor as a position servo, states shaft angle,
 // speed and armature current (docs/plant.md). The equations are in dc_motor_model.hpp;
 // model_plant.hpp makes them a plugin plant.
-#include <span>
-
 #include "dc_motor_model.hpp"
 #include "model_plant.hpp"
 
 namespace tuner::dc_motor {
 
+// The plant's parameters: the motor's constants, the load torque (T_load, T_start,
+// T_duration), the voltage limit Vmax and the overcurrent trip I_trip.
+struct DcMotorParameters : plants::ModelParameters<MotorConstants> {
+  DcMotorParameters() {
+    input_limit = 24.0;     // Vmax (V)
+    terminal_limit = 20.0;  // I_trip (A)
+  }
+};
+
 struct DcMotorTraits {
   using Model = DcMotorModel;
+  using Parameters = DcMotorParameters;
   static constexpr const char* kName = "dc-motor";
-  // Name, default, accepted range, unit and description of every parameter, in order.
-  static ParameterList parameters();
+  // Name, member, accepted range, unit and description of every parameter, in order.
+  static const OptionTable<Parameters>& table();
   static PlantShape shape();
-  // From values in parameters() order, already checked.
-  static Model model(std::span<const double> values);
-  static plants::Pulse disturbance(std::span<const double> values);  // the load torque
-  static double input_limit(std::span<const double> values);         // Vmax
 };
 
 using DcMotorPlant = plants::PlantOf<DcMotorTraits>;

@@ -2,23 +2,27 @@
 // The double-cartpole plant: a double inverted pendulum on a force-driven cart (Bogdanov 2004,
 // docs/plant.md). The equations are in double_cartpole_model.hpp; model_plant.hpp makes them a
 // plugin plant.
-#include <span>
-
 #include "double_cartpole_model.hpp"
 #include "model_plant.hpp"
 
 namespace tuner::double_cartpole {
 
+// The plant's parameters: the model's constants, the push at the upper tip (F, F_start,
+// F_duration), the force limit Fmax and the fall angle theta_fall.
+struct DoubleCartpoleParameters : plants::ModelParameters<DoubleCartpoleConstants> {
+  DoubleCartpoleParameters() {
+    input_limit = 0.0;     // Fmax (N): no limit
+    terminal_limit = 0.5;  // theta_fall (rad)
+  }
+};
+
 struct DoubleCartpoleTraits {
   using Model = DoubleCartpoleModel;
+  using Parameters = DoubleCartpoleParameters;
   static constexpr const char* kName = "double-cartpole";
-  // Name, default, accepted range, unit and description of every parameter, in order.
-  static ParameterList parameters();
+  // Name, member, accepted range, unit and description of every parameter, in order.
+  static const OptionTable<Parameters>& table();
   static PlantShape shape();
-  // From values in parameters() order, already checked.
-  static Model model(std::span<const double> values);
-  static plants::Pulse disturbance(std::span<const double> values);  // the push at the tip
-  static double input_limit(std::span<const double> values);         // Fmax
 };
 
 using DoubleCartpolePlant = plants::PlantOf<DoubleCartpoleTraits>;

@@ -4,6 +4,7 @@
 
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
+#include "tuner/option_table.hpp"
 
 namespace tuner::lqr {
 
@@ -12,15 +13,25 @@ namespace {
 // The hand-picked twsb weights. Only ratios matter (scaling Q and R together leaves K unchanged);
 // the box spans four decades around the defaults, searched on a log scale (each decade as
 // likely), which give a 1 m step a 4.1 s settling time, a 32 V peak, 0.17 rad tilt.
-ParameterList twsb_weights() {
-  return {
-      {"q_x", 100.0, 0.1, 1e4, "1/m^2", "weight on the position error", ParameterScale::log},
-      {"q_x_dot", 10.0, 1e-3, 1e3, "s^2/m^2", "weight on the velocity error", ParameterScale::log},
-      {"q_theta", 1.0, 1e-3, 1e3, "1/rad^2", "weight on the tilt", ParameterScale::log},
-      {"q_theta_dot", 1.0, 1e-3, 1e3, "s^2/rad^2", "weight on the tilt rate", ParameterScale::log},
-      {"r", 0.1, 1e-3, 10.0, "1/V^2", "weight on the voltage", ParameterScale::log},
-  };
-}
+struct TwsbWeights {
+  double q_x = 100.0, q_x_dot = 10.0, q_theta = 1.0, q_theta_dot = 1.0, r = 0.1;
+  static const OptionTable<TwsbWeights>& table() {
+    using W = TwsbWeights;
+    constexpr auto log = ParameterScale::log;
+    constexpr auto real = OptionKind::real;
+    static const OptionTable<W> t{{
+        {"q_x", &W::q_x, 0.1, 1e4, "1/m^2", "weight on the position error", real, log},
+        {"q_x_dot", &W::q_x_dot, 1e-3, 1e3, "s^2/m^2", "weight on the velocity error", real, log},
+        {"q_theta", &W::q_theta, 1e-3, 1e3, "1/rad^2", "weight on the tilt", real, log},
+        {"q_theta_dot", &W::q_theta_dot, 1e-3, 1e3, "s^2/rad^2", "weight on the tilt rate", real,
+         log},
+        {"r", &W::r, 1e-3, 10.0, "1/V^2", "weight on the voltage", real, log},
+    }};
+    return t;
+  }
+};
+
+ParameterList twsb_weights() { return TwsbWeights::table().parameters(); }
 
 std::string inverse_square(const std::string& unit) {
   return unit.empty() ? "" : "1/(" + unit + ")^2";

@@ -4,13 +4,16 @@
 //
 // A Model has
 //   static constexpr std::size_t kStates;
+//   explicit Model(const Constants&);                    // its physical constants
 //   void rates(const double* s, double u, double disturbance, double* ds) const;
 //   void input_rates(const double* s, double* b) const;   // d(ds)/du: the plant is affine in u
-// and a Traits class names the plugin and builds one from checked parameter values:
-//   using Model = ...;  static constexpr const char* kName;
-//   static ParameterList parameters();  static PlantShape shape();
-//   static Model model(std::span<const double>);  static Pulse disturbance(...);
-//   static double input_limit(...);     // |u| <= limit, 0: no limit
+// and a Traits class names the plugin and its parameters:
+//   using Model = ...;  using Parameters = ...;  // a ModelParameters<Constants>
+//   static constexpr const char* kName;
+//   static const OptionTable<Parameters>& table();  static PlantShape shape();
+// The table (name, member, range, unit, text per parameter; the default is the member's value in
+// a default-made Parameters) gives the factory's parameters() and the checked Parameters of a
+// value vector, so the list, the order and the struct cannot drift apart.
 // Header only: this folder has no CMakeLists.txt, so it is no plugin of its own.
 #include <algorithm>
 #include <memory>
@@ -20,6 +23,7 @@
 #include <vector>
 
 #include "pulse.hpp"
+#include "tuner/option_table.hpp"
 #include "tuner/parameter.hpp"
 #include "tuner/plant.hpp"
 
@@ -76,22 +80,38 @@ inline PlantScenario plant_scenario(std::string name, std::string description,
   return sc;
 }
 
+// What every model plant has beyond its model's constants: a disturbance pulse, an input limit
+// (|u| <= limit, 0: no limit) and the limit of its terminal condition (which the engine reads by
+// the parameter's name). A plant sets its own defaults in its constructor.
+template <class ConstantsT>
+struct ModelParameters : ConstantsT {
+  using Constants = ConstantsT;
+  double pulse = 0.0;  // the disturbance pulse's size, from pulse_start for pulse_duration
+  double pulse_start = 0.0;
+  double pulse_duration = Pulse::kForever;
+  double input_limit = 0.0;
+  double terminal_limit = 0.0;
+};
+
 template <class Traits>
 using PlantOf = ModelPlant<typename Traits::Model>;
 
-// The plant of Traits for values in Traits::parameters() order; throws UsageError naming a
-// value of the wrong count, not finite or out of range.
+// The plant of Traits for values in Traits::table() order; throws UsageError naming a value of
+// the wrong count, not finite or out of range.
 template <class Traits>
 PlantOf<Traits> make_plant(std::span<const double> values) {
-  check_in_range(Traits::parameters(), values, Traits::kName);  // the count and finiteness too
-  return PlantOf<Traits>(Traits::shape(), Traits::model(values), Traits::disturbance(values),
-                         Traits::input_limit(values));
+  using Parameters = typename Traits::Parameters;
+  const Parameters p = Traits::table().from_checked_values(values, Traits::kName);
+  return PlantOf<Traits>(
+      Traits::shape(),
+      typename Traits::Model(static_cast<const typename Parameters::Constants&>(p)),
+      Pulse{p.pulse, p.pulse_start, p.pulse_duration}, p.input_limit);
 }
 
 template <class Traits>
 class ModelPlantFactory : public PlantFactory {
  public:
-  ParameterList parameters() const override { return Traits::parameters(); }
+  ParameterList parameters() const override { return Traits::table().parameters(); }
   PlantShape shape() const override { return Traits::shape(); }
   std::unique_ptr<Plant> create(std::span<const double> values) const override {
     return std::make_unique<PlantOf<Traits>>(make_plant<Traits>(values));

@@ -18,30 +18,33 @@ constexpr double kBelowQuarterTurn = 1.5707963267948;
 constexpr std::size_t kX = 0, kXDot = 1, kTheta = 2, kThetaDot = 3;
 }  // namespace
 
-ParameterList twsb_parameters() {
-  const TwsbParameters d;
-  return {
-      {"Mp", d.Mp, kTiny, 1e4, "kg", "body mass"},
-      {"Mw", d.Mw, kTiny, 1e4, "kg", "mass of each wheel"},
-      {"Ke", d.Ke, 0.0, 1e3, "V s/rad", "motor back-EMF constant"},
-      {"Km", d.Km, 0.0, 1e3, "N m/A", "motor torque constant (0: no motor torque)"},
-      {"l", d.l, kTiny, 1e3, "m", "axle to the body's centre of mass (body: a rod of length 2l)"},
-      {"R", d.R, kTiny, 1e6, "ohm", "motor resistance"},
-      {"r", d.r, kTiny, 1e3, "m", "wheel radius"},
-      {"g", d.g, 0.0, 1e3, "m/s^2", "gravitational acceleration"},
-      {"Iw", d.Iw, kTiny, 1e4, "kg m^2", "inertia of each wheel about its axle"},
-      {"M", d.M, 0.0, 1e4, "kg", "payload mass"},
-      {"y", d.y, 0.0, 2.0, "", "payload position factor: the payload sits y*l above the axle"},
-      {"F", d.F, -1e6, 1e6, "N", "horizontal disturbance force on the body, positive toward +x"},
-      {"Z", d.Z, -1e3, 1e3, "m", "height above the axle where the force acts"},
-      {"F_start", d.F_start, 0.0, kHuge, "s", "time the force starts"},
-      {"F_duration", d.F_duration, 0.0, kHuge, "s",
+const OptionTable<TwsbParameters>& TwsbParameters::table() {
+  using P = TwsbParameters;
+  static const OptionTable<P> t{{
+      {"Mp", &P::Mp, kTiny, 1e4, "kg", "body mass"},
+      {"Mw", &P::Mw, kTiny, 1e4, "kg", "mass of each wheel"},
+      {"Ke", &P::Ke, 0.0, 1e3, "V s/rad", "motor back-EMF constant"},
+      {"Km", &P::Km, 0.0, 1e3, "N m/A", "motor torque constant (0: no motor torque)"},
+      {"l", &P::l, kTiny, 1e3, "m", "axle to the body's centre of mass (body: a rod of length 2l)"},
+      {"R", &P::R, kTiny, 1e6, "ohm", "motor resistance"},
+      {"r", &P::r, kTiny, 1e3, "m", "wheel radius"},
+      {"g", &P::g, 0.0, 1e3, "m/s^2", "gravitational acceleration"},
+      {"Iw", &P::Iw, kTiny, 1e4, "kg m^2", "inertia of each wheel about its axle"},
+      {"M", &P::M, 0.0, 1e4, "kg", "payload mass"},
+      {"y", &P::y, 0.0, 2.0, "", "payload position factor: the payload sits y*l above the axle"},
+      {"F", &P::F, -1e6, 1e6, "N", "horizontal disturbance force on the body, positive toward +x"},
+      {"Z", &P::Z, -1e3, 1e3, "m", "height above the axle where the force acts"},
+      {"F_start", &P::F_start, 0.0, kHuge, "s", "time the force starts"},
+      {"F_duration", &P::F_duration, 0.0, kHuge, "s",
        "how long the force lasts (1e300: constant from F_start)"},
-      {"Vmax", d.Vmax, 0.0, 1e6, "V", "motor voltage limit |Va| <= Vmax (0: no limit)"},
-      {"theta_fall", d.theta_fall, kTiny, kBelowQuarterTurn, "rad",
+      {"Vmax", &P::Vmax, 0.0, 1e6, "V", "motor voltage limit |Va| <= Vmax (0: no limit)"},
+      {"theta_fall", &P::theta_fall, kTiny, kBelowQuarterTurn, "rad",
        "fall angle: |theta| >= theta_fall ends an episode as a fall"},
-  };
+  }};
+  return t;
 }
+
+ParameterList twsb_parameters() { return TwsbParameters::table().parameters(); }
 
 const PlantShape& twsb_shape() {
   static const PlantShape shape = [] {
@@ -70,23 +73,8 @@ const PlantShape& twsb_shape() {
   return shape;
 }
 
-TwsbParameters TwsbParameters::from_values(std::span<const double> v) {
-  TwsbParameters p;
-  double* fields[] = {&p.Mp, &p.Mw,      &p.Ke,         &p.Km,   &p.l,         &p.R,
-                      &p.r,  &p.g,       &p.Iw,         &p.M,    &p.y,         &p.F,
-                      &p.Z,  &p.F_start, &p.F_duration, &p.Vmax, &p.theta_fall};
-  static_assert(std::size(fields) == 17);
-  for (std::size_t i = 0; i < std::size(fields) && i < v.size(); ++i) *fields[i] = v[i];
-  return p;
-}
-
-std::vector<double> TwsbParameters::values() const {
-  return {Mp, Mw, Ke, Km, l, R, r, g, Iw, M, y, F, Z, F_start, F_duration, Vmax, theta_fall};
-}
-
 TwsbPlant::TwsbPlant(const TwsbParameters& params) : p_(params) {
-  const std::vector<double> values = p_.values();
-  check_in_range(twsb_parameters(), values, "twsb");
+  TwsbParameters::table().validate(p_, "twsb");
 
   // Eqs. (7)-(9), with Eq. (9)'s missing factor l restored: Lg = (Mp*l + M*Q) / m.
   const double q = p_.y * p_.l;
@@ -186,8 +174,8 @@ double TwsbPlant::limit_input(double commanded) const {
 ParameterList TwsbFactory::parameters() const { return twsb_parameters(); }
 
 std::unique_ptr<Plant> TwsbFactory::create(std::span<const double> values) const {
-  check_values(twsb_parameters(), values, "twsb");
-  return std::make_unique<TwsbPlant>(TwsbParameters::from_values(values));
+  check_values(twsb_parameters(), values, "twsb");  // the constructor checks the ranges
+  return std::make_unique<TwsbPlant>(TwsbParameters::table().from_values(values));
 }
 
 }  // namespace tuner::twsb

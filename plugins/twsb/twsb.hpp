@@ -9,12 +9,13 @@
 #include <vector>
 
 #include "../shared/pulse.hpp"
+#include "tuner/option_table.hpp"
 #include "tuner/parameter.hpp"
 #include "tuner/plant.hpp"
 
 namespace tuner::twsb {
 
-// The plant's parameters, in the order of twsb_parameters().
+// The plant's parameters, in the order of table().
 struct TwsbParameters {
   double Mp = 6.0;       // body mass (kg)
   double Mw = 0.3;       // mass of each wheel (kg)
@@ -37,12 +38,12 @@ struct TwsbParameters {
   // F_duration meaning "from F_start on, for ever".
   static constexpr double kConstantForce = plants::Pulse::kForever;
 
-  // From a value vector in twsb_parameters() order (its size is checked by the caller).
-  static TwsbParameters from_values(std::span<const double> values);
-  std::vector<double> values() const;
+  // Name, member, accepted range, unit and description of every parameter, in order; the
+  // default is the member's initializer above.
+  static const OptionTable<TwsbParameters>& table();
 };
 
-// Name, default, accepted range, unit and description of every parameter, in order.
+// table().parameters(): what the plugin lists and the engine checks --set against.
 ParameterList twsb_parameters();
 
 // The robot's shape: s = [x, x_dot, theta, theta_dot], input Va limited by Vmax, tracks x, falls

@@ -33,7 +33,9 @@ void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 template <class Traits>
 Case make_case(double input_scale) {
   auto factory = std::make_shared<plants::ModelPlantFactory<Traits>>();
-  const auto model = Traits::model(default_values(Traits::parameters()));
+  using Parameters = typename Traits::Parameters;
+  const Parameters defaults;
+  const typename Traits::Model model(static_cast<const typename Parameters::Constants&>(defaults));
   return {Traits::kName, factory,
           [model](const double* s, double u, double d, double* ds) { model.rates(s, u, d, ds); },
           input_scale};

@@ -17,7 +17,7 @@ inline TwsbPlant make_twsb(std::initializer_list<std::pair<std::string, double>>
   std::vector<double> values = default_values(params);
   for (const auto& [name, value] : overrides)
     values.at(find_parameter(params, name).value()) = value;
-  return TwsbPlant(TwsbParameters::from_values(values));
+  return TwsbPlant(TwsbParameters::table().from_values(values));
 }
 
 }  // namespace tuner::twsb::testing
