@@ -19,9 +19,4 @@ if(TUNER_ALL_PLUGINS)
   add_dependencies(tuner ${TUNER_ALL_PLUGINS})
 endif()
 
-file(GLOB TUNER_TOOL_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(dir IN LISTS TUNER_TOOL_DIRS)
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+tuner_add_subfolders()  # the tools with a CMakeLists.txt of their own
