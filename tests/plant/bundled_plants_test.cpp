@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/option_table_rows.hpp"
 #include "cartpole.hpp"
 #include "dc_motor.hpp"
 #include "double_cartpole.hpp"
@@ -177,6 +178,14 @@ TEST_P(BundledPlant, RefusesOutOfRangeValuesNamingThem) {
   values = default_values(params);
   values.pop_back();
   EXPECT_THROW(GetParam().factory->create(values), UsageError);
+}
+
+// Each row of a plant's parameter table names a member of its own.
+TEST(BundledPlantTables, EveryParameterIsAMemberOfItsOwn) {
+  testing::expect_one_member_per_row(cartpole::CartpoleTraits::table(), "cartpole");
+  testing::expect_one_member_per_row(dc_motor::DcMotorTraits::table(), "dc-motor");
+  testing::expect_one_member_per_row(double_cartpole::DoubleCartpoleTraits::table(),
+                                     "double-cartpole");
 }
 
 INSTANTIATE_TEST_SUITE_P(Plants, BundledPlant, ::testing::ValuesIn(cases()), [](const auto& info) {

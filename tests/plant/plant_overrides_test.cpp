@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 
+#include "../support/option_table_rows.hpp"
 #include "tuner/parameter.hpp"
 #include "tuner/registry.hpp"
 #include "twsb_test_support.hpp"
@@ -15,6 +16,14 @@ namespace tuner::twsb {
 namespace {
 
 using testing::make_twsb;
+
+// Each row of twsb's parameter table names a member of its own, and the plugin lists the table.
+TEST(TwsbParameterTable, EveryParameterIsAMemberOfItsOwn) {
+  const auto& table = TwsbParameters::table();
+  tuner::testing::expect_one_member_per_row(table, "twsb");
+  EXPECT_EQ(parameter_names(TwsbFactory().parameters()), parameter_names(table.parameters()));
+  EXPECT_EQ(default_values(twsb_parameters()), table.values(TwsbParameters{}));
+}
 
 // A user's plant as API version 1 wrote it: derivative() only. x_dd = Va + force, theta_dd = -2 Va,
 // so RK4 is exact on it and its affine form is known.
@@ -67,7 +76,7 @@ TEST(TwsbOverrides, AnalyticAffineModelIsTheFiniteDifferenceDefaultToRounding) {
     for (const Sample& x : samples(500)) {
       const AffineModel analytic = p.affine(x.s, x.force);
       const AffineModel difference = p.Plant::affine(x.s, x.force);  // the default
-      for (const std::size_t q : {kXDot, kThetaDot}) {  // the acceleration rows
+      for (const std::size_t q : {kXDot, kThetaDot}) {               // the acceleration rows
         // f is the same expressions at Va = 0: the same bits.
         EXPECT_EQ(analytic.f[q], difference.f[q]);
         const double relative = std::abs(analytic.b[q] - difference.b[q]) / std::abs(analytic.b[q]);
