@@ -6,7 +6,7 @@ namespace tuner::optimizers {
 
 const OptionTable<CsOptions>& CsOptions::table() {
   static const OptionTable<CsOptions> t{
-      {{"pa", &CsOptions::pa, 0.0, 1.0, "", "discovery rate: probability that a component moves"},
+      {swarm::discovery_rate_option(&CsOptions::pa),
        {"alpha", &CsOptions::alpha, 0.0, 1e3, "",
         "Levy step scale, times the distance to the best nest"},
        {"beta", &CsOptions::beta, swarm::kMantegnaBetaMin, swarm::kMantegnaBetaMax, "",

@@ -8,10 +8,9 @@ namespace tuner::optimizers {
 const OptionTable<McsOptions>& McsOptions::table() {
   static const OptionTable<McsOptions> t{
       {{"st", &McsOptions::st, 0.0, 1e6, "", "step size of Eq. 49 (not scaled by the box)"},
-       {"pa", &McsOptions::pa, 0.0, 1.0, "", "discovery rate: probability that a component moves"},
-       {"w_max", &McsOptions::w_max, 0.0, 1.0, "", "inertia weight at the start (Eq. 43)"},
-       {"w_min", &McsOptions::w_min, 0.0, 1.0, "",
-        "inertia weight approached at the end (Eq. 43)"}},
+       swarm::discovery_rate_option(&McsOptions::pa),
+       swarm::inertia_start_option(&McsOptions::w_max),
+       swarm::inertia_end_option(&McsOptions::w_min)},
       {{&McsOptions::w_min, &McsOptions::w_max}}};
   return t;
 }

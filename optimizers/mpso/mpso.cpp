@@ -6,13 +6,10 @@
 namespace tuner::optimizers {
 
 const OptionTable<MpsoOptions>& MpsoOptions::table() {
-  static const OptionTable<MpsoOptions> t{
-      {{"w_max", &MpsoOptions::w_max, 0.0, 1.0, "", "inertia weight at the start (Eq. 43)"},
-       {"w_min", &MpsoOptions::w_min, 0.0, 1.0, "",
-        "inertia weight approached at the end (Eq. 43)"},
-       {"v_init", &MpsoOptions::v_init, 0.0, 1.0, "",
-        "initial velocity: uniform in +-v_init times the box width (0 = at rest)"}},
-      {{&MpsoOptions::w_min, &MpsoOptions::w_max}}};
+  static const OptionTable<MpsoOptions> t{{swarm::inertia_start_option(&MpsoOptions::w_max),
+                                           swarm::inertia_end_option(&MpsoOptions::w_min),
+                                           swarm::initial_velocity_option(&MpsoOptions::v_init)},
+                                          {{&MpsoOptions::w_min, &MpsoOptions::w_max}}};
   return t;
 }
 

@@ -15,8 +15,7 @@ const OptionTable<PsoOptions>& PsoOptions::table() {
        {"c2", &PsoOptions::c2, 0.0, 4.0, "", "social acceleration (variant 0)"},
        {"v_max", &PsoOptions::v_max, 0.0, 1.0, "",
         "velocity limit as a fraction of the box width (0 = none)"},
-       {"v_init", &PsoOptions::v_init, 0.0, 1.0, "",
-        "initial velocity: uniform in +-v_init times the box width (0 = at rest)"}},
+       swarm::initial_velocity_option(&PsoOptions::v_init)},
       {{&PsoOptions::w_min, &PsoOptions::w_max}}};
   return t;
 }

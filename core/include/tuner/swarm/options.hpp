@@ -35,4 +35,31 @@ Options build_options(const OptimizerSetup& setup, std::string_view optimizer) {
   return Options::table().from_checked_values(setup.options, std::string(optimizer));
 }
 
+// Rows that several optimizers' tables share, each meaning written once.
+
+// pa of the cuckoo searches (swarm/cuckoo_nests.hpp).
+template <class Options>
+OptionField<Options> discovery_rate_option(double Options::*pa) {
+  return {"pa", pa, 0.0, 1.0, "", "discovery rate: probability that a component moves"};
+}
+
+// w_max and w_min of the paper's exponential inertia weight (Eq. 43, swarm/schedule.hpp); the
+// table also orders them, OptionOrder{w_min, w_max}.
+template <class Options>
+OptionField<Options> inertia_start_option(double Options::*w_max) {
+  return {"w_max", w_max, 0.0, 1.0, "", "inertia weight at the start (Eq. 43)"};
+}
+template <class Options>
+OptionField<Options> inertia_end_option(double Options::*w_min) {
+  return {"w_min", w_min, 0.0, 1.0, "", "inertia weight approached at the end (Eq. 43)"};
+}
+
+// v_init of the particle swarms (swarm/particle_swarm.hpp).
+template <class Options>
+OptionField<Options> initial_velocity_option(double Options::*v_init) {
+  return {"v_init", v_init,
+          0.0,      1.0,
+          "",       "initial velocity: uniform in +-v_init times the box width (0 = at rest)"};
+}
+
 }  // namespace tuner::swarm
