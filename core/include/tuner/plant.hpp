@@ -87,7 +87,8 @@ struct PlantShape {
 
 // Throws UsageError naming `where` if the shape cannot be simulated: n = 0 or n > kMaxStateDim,
 // a tracked, terminal or position-tilt index out of range, an operating point of another size,
-// an empty or repeated state name.
+// an empty or repeated state name, a watched state whose ise_/max_abs_ metric would take a fixed
+// metric's name (check_metric_names, metric_table.hpp: a state u gives max_abs_u).
 TUNER_CORE_EXPORT void validate(const PlantShape& shape, const std::string& where);
 
 // What is held constant over one integration step (zero-order hold).
