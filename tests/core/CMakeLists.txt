@@ -26,3 +26,11 @@ add_dependencies(core_tests ${TEST_PLUGINS})
 add_executable(evaluator_tests EXCLUDE_FROM_ALL evaluator_test.cpp)
 target_link_libraries(evaluator_tests PRIVATE tuner::core GTest::gtest_main)
 target_include_directories(evaluator_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+# The core split: three libraries, each with its own version, the contract exporting none of the
+# support libraries' code (tests/core/check_library_layout.py).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME library_layout
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_library_layout.py
+          $<TARGET_FILE:tuner_core> $<TARGET_FILE:tuner_swarm> $<TARGET_FILE:tuner_control>
+          ${TUNER_API_VERSION} ${TUNER_SWARM_SOVERSION} ${TUNER_CONTROL_SOVERSION})
