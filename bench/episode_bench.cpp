@@ -14,6 +14,20 @@ void BM_Episode(benchmark::State& state, const std::string& controller) {
   const StepProblem step = make_step_problem(controller);
   const EvaluationProblem& problem = step.problem.evaluation;
   const ScenarioCase& step_case = problem.cases.front();
+  // Heap allocations per step: the allocations of this episode beyond those of the same episode
+  // cut to a tenth of its length, per extra step. Whatever an episode allocates once (creating
+  // the controller) cancels; only what the step loop allocates is left.
+  ScenarioCase short_case = step_case;
+  short_case.scenario.duration = step_case.scenario.duration / 10.0;
+  const std::size_t before_short = allocation_count();
+  const EpisodeResult short_run = evaluate_episode(problem, step.default_gains, short_case);
+  const std::size_t before_full = allocation_count();
+  const EpisodeResult full_run = evaluate_episode(problem, step.default_gains, step_case);
+  const double loop_allocations = static_cast<double>(allocation_count() - before_full) -
+                                  static_cast<double>(before_full - before_short);
+  const double allocations_per_step =
+      loop_allocations / static_cast<double>(full_run.steps - short_run.steps);
+
   std::size_t steps = 0, episodes = 0, fallen = 0;
   double ise = 0.0;
   const std::size_t allocations_before = allocation_count();
@@ -37,6 +51,7 @@ void BM_Episode(benchmark::State& state, const std::string& controller) {
   // Per episode, whatever its 10,000 steps: creating the controller, nothing in the step loop.
   state.counters["allocations_per_episode"] =
       episodes ? static_cast<double>(allocations) / episodes : 0.0;
+  state.counters["allocations_per_step"] = allocations_per_step;
 }
 
 const bool registered = [] {

@@ -23,10 +23,12 @@ const char* to_string(EpisodeStatus status) {
 
 namespace {
 
+// Every element finite, without a branch per element: the loop asks this every step, and the
+// answer is almost always yes.
 bool finite(const State& s) {
-  for (double v : s)
-    if (!std::isfinite(v)) return false;
-  return true;
+  bool all = true;
+  for (double v : s) all &= std::isfinite(v);
+  return all;
 }
 
 MetricsAccumulator make_accumulator(const ReferenceProfile& ref) {

@@ -81,6 +81,7 @@ IntegralSlidingMode::IntegralSlidingMode(const IntegralSlidingModeOptions& optio
 
 const SlidingTerms& IntegralSlidingMode::update(const State& s, const Reference& ref,
                                                 const AffineModel& model) {
+  double va = 0.0;
   for (std::size_t q = 0; q < kLoopCount; ++q) {
     if (!options_.enabled[q]) continue;
     const std::size_t rate = loop_rate_index(q, options_.indices);
@@ -102,16 +103,11 @@ const SlidingTerms& IntegralSlidingMode::update(const State& s, const Reference&
     }
     previous_error_[q] = e.error;
     terms_[q] = sliding_loop_terms(g, options_.phi, e, z_[q], model.f[rate], b);
+    va += terms_[q].equivalent + terms_[q].switching;
   }
+  ismc_voltage_ = va;
   started_ = true;
   return terms_;
-}
-
-double IntegralSlidingMode::ismc_voltage() const {
-  double va = 0.0;
-  for (std::size_t q = 0; q < kLoopCount; ++q)
-    if (options_.enabled[q]) va += terms_[q].equivalent + terms_[q].switching;
-  return va;
 }
 
 ParameterList sliding_mode_parameters() {

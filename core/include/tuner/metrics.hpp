@@ -1,5 +1,7 @@
 #pragma once
 // Metrics of an episode (docs/scenarios.md), accumulated sample by sample without allocating.
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <optional>
 
@@ -37,6 +39,9 @@ class TUNER_CORE_EXPORT MetricsAccumulator {
   // settling band and the overshoot; nullopt for references that are no step.
   MetricsAccumulator(std::optional<double> step_target, std::optional<double> step_size);
 
+  // The per-sample members are defined below, in this header, so that the episode loop inlines
+  // them (a call per sample across the library's exported symbols costs more than their work).
+
   // One sample at t_k: tracking error, tracked output, watched state and the input held from
   // t_k to t_k + dt.
   void add(double t, double dt, double e, double y, double w, double u);
@@ -62,5 +67,53 @@ class TUNER_CORE_EXPORT MetricsAccumulator {
   bool in_band_ = false;           // the last sample was within the settling band
   double settle_candidate_ = 0.0;  // if so: the first sample time of the current in-band run
 };
+
+inline void MetricsAccumulator::add_sample(double t, double e, double y, double w) {
+  const double abs_e = std::abs(e);
+  const double e2 = e * e;
+  const double w2 = w * w;
+  if (have_sample_) {
+    const double h = t - t_prev_;
+    m_.ise += 0.5 * h * (e2_prev_ + e2);
+    m_.iae += 0.5 * h * (abs_e_prev_ + abs_e);
+    m_.itae += 0.5 * h * (t_prev_ * abs_e_prev_ + t * abs_e);
+    m_.ise_watched += 0.5 * h * (w2_prev_ + w2);
+  }
+  have_sample_ = true;
+  t_prev_ = t;
+  abs_e_prev_ = abs_e;
+  e2_prev_ = e2;
+  w2_prev_ = w2;
+  m_.max_abs_watched = std::max(m_.max_abs_watched, std::abs(w));
+  m_.final_abs_error = abs_e;
+
+  if (step_metrics_) {
+    const double error_to_target = y - step_target_;
+    if (std::abs(error_to_target) > band_) {
+      in_band_ = false;
+    } else if (!in_band_) {
+      in_band_ = true;
+      settle_candidate_ = t;
+    }
+    max_excess_ = std::max(max_excess_, error_to_target * step_sign_);
+  }
+}
+
+inline void MetricsAccumulator::add(double t, double dt, double e, double y, double w, double u) {
+  add_sample(t, e, y, w);
+  m_.control_effort += u * u * dt;
+  m_.max_abs_u = std::max(m_.max_abs_u, std::abs(u));
+  if (have_u_) m_.total_variation_u += std::abs(u - u_prev_);
+  have_u_ = true;
+  u_prev_ = u;
+}
+
+inline void MetricsAccumulator::command(double commanded) {
+  m_.max_abs_u_commanded = std::max(m_.max_abs_u_commanded, std::abs(commanded));
+}
+
+inline void MetricsAccumulator::finish(double t, double e, double y, double w) {
+  add_sample(t, e, y, w);
+}
 
 }  // namespace tuner

@@ -1,5 +1,6 @@
 #pragma once
 // What a scenario asks of the plant's tracked output over time: a step or a sine.
+#include <cmath>
 #include <optional>
 
 #include "tuner/export.hpp"
@@ -19,8 +20,22 @@ struct TUNER_CORE_EXPORT ReferenceProfile {
   double offset = 0.0;  // sine; for a step, r before `start`
   double start = 0.0;   // s (step)
 
+  // Defined below, in this header: the episode loop asks for it every step.
   Reference at(double t) const;
 };
+
+inline Reference ReferenceProfile::at(double t) const {
+  switch (kind) {
+    case Kind::step:
+      return {t >= start ? amplitude : offset, 0.0, 0.0};
+    case Kind::sine: {
+      const double a = omega * t + phase;
+      return {amplitude * std::sin(a) + offset, amplitude * omega * std::cos(a),
+              -amplitude * omega * omega * std::sin(a)};
+    }
+  }
+  return {};
+}
 
 // For a step: its size as the plant sees it, from r before the step (or the start, 0, when the
 // step is at t = 0) to its final value; nullopt for a sine.

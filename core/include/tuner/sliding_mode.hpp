@@ -108,8 +108,9 @@ class TUNER_CONTROL_EXPORT IntegralSlidingMode {
   const SlidingTerms& terms() const { return terms_; }
   const IntegralSlidingModeOptions& options() const { return options_; }
 
-  // ISMC's voltage from the last update: the sum over enabled loops of equivalent + switching.
-  double ismc_voltage() const;
+  // ISMC's voltage from the last update: the sum over enabled loops of equivalent + switching
+  // (summed by update(), in loop order, so that ismc reads it without a second pass).
+  double ismc_voltage() const { return ismc_voltage_; }
 
  private:
   IntegralSlidingModeOptions options_;
@@ -120,6 +121,7 @@ class TUNER_CONTROL_EXPORT IntegralSlidingMode {
   // the update would form each step, so the same bits).
   std::array<double, kLoopCount> z_rate_gain_{};
   std::array<double, kLoopCount> z_euler_gain_{};
+  double ismc_voltage_ = 0.0;
   bool started_ = false;
 };
 
