@@ -29,14 +29,4 @@ Adaline::Adaline(const AdalineOptions& options)
   if (!options_.IsValid(&why)) throw UsageError("adaline: " + why);
 }
 
-double Adaline::output(double input) const { return weights_[0] * input + weights_[1]; }
-
-void Adaline::learn(double input, double error) {
-  if (!std::isfinite(input) || !std::isfinite(error)) return;
-  const double step = options_.learning_rate * error;
-  const double limit = options_.weight_limit;
-  weights_[0] = std::clamp(weights_[0] + step * input, -limit, limit);
-  weights_[1] = std::clamp(weights_[1] + step, -limit, limit);
-}
-
 }  // namespace tuner::mismc
