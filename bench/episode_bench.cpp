@@ -2,6 +2,8 @@
 // its default gains on the nominal twsb, on one thread, through the engine's evaluate_episode.
 #include <benchmark/benchmark.h>
 
+#include <string>
+
 #include "allocation_counter.hpp"
 #include "bench_support.hpp"
 #include "tuner/evaluator.hpp"
@@ -42,6 +44,12 @@ void BM_Episode(benchmark::State& state, const std::string& controller) {
   const std::size_t allocations = allocation_count() - allocations_before;
   // A benchmark of an episode that falls would time a shorter run: refuse it.
   if (fallen > 0) state.SkipWithError("the default gains do not keep the robot up on the step");
+  // The step loop allocates nothing (issue 15's target): a benchmark that finds otherwise fails,
+  // and with it bench_smoke.
+  if (allocations_per_step != 0.0)
+    state.SkipWithError(("the step loop allocates: " + std::to_string(allocations_per_step) +
+                         " heap allocations per step")
+                            .c_str());
   state.counters["steps/s"] =
       benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
   state.counters["episodes/s"] =

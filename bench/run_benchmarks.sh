@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # The one command behind docs/benchmarks.md: runs the whole tuner_bench suite (JSON), then the
-# Python peer of the same episode, one after the other on the same machine, and prints the tables
-# with the ratios (bench/summarize.py). Everything is kept in the output folder.
+# Python peer of the same episode and the default tuner run (bench/time_runs.sh), one after the
+# other on the same machine, and prints the tables with the ratios (bench/summarize.py).
+# Everything is kept in the output folder.
 #
 #   bash bench/run_benchmarks.sh [--build DIR] [--out DIR] [--smoke]
 #
 #   --build DIR  the build tree holding bin/tuner_bench and its plugins (default: build)
-#   --out DIR    where tuner_bench.json, scipy.json and summary.md go (default: DIR/bench-results)
+#   --out DIR    where tuner_bench.json, scipy.json, default_run.json and summary.md go
+#                (default: DIR/bench-results)
 #   --smoke      a quick pass that checks that everything runs (CI): tiny minimum time, 2 seeds,
 #                2 iterations, 0.2 s Python episodes; its numbers mean nothing
 # PYTHON overrides the interpreter (default /usr/bin/python3, the one Debian's python3-scipy serves).
@@ -42,9 +44,11 @@ mkdir -p "$out"
 if [ "$smoke" = 1 ]; then
   bench_args=(--tuner_smoke --benchmark_min_time=0.001)
   peer_args=(--repeats 1 --duration 0.2)
+  default_runs=1
 else
   bench_args=()
   peer_args=(--repeats 3)
+  default_runs=7
 fi
 
 load_start="$(cut -d' ' -f1-3 /proc/loadavg)"
@@ -53,7 +57,10 @@ echo "run_benchmarks.sh: load average $load_start; tuner_bench ..." >&2
   --benchmark_out="$out/tuner_bench.txt" >"$out/tuner_bench.json"
 echo "run_benchmarks.sh: the Python peer ..." >&2
 "$python" "$here/peers/twsb_scipy.py" "${peer_args[@]}" --json >"$out/scipy.json"
+echo "run_benchmarks.sh: the default tuner run, $default_runs times ..." >&2
+bash "$here/time_runs.sh" --build "$build" --runs "$default_runs" --json "$out/default_run.json" >&2
 load_end="$(cut -d' ' -f1-3 /proc/loadavg)"
 
 "$python" "$here/summarize.py" --bench "$out/tuner_bench.json" --peer "$out/scipy.json" \
-  --load-start "$load_start" --load-end "$load_end" | tee "$out/summary.md"
+  --default-run "$out/default_run.json" --load-start "$load_start" --load-end "$load_end" |
+  tee "$out/summary.md"

@@ -5,7 +5,11 @@ two measurements of the same run (speedup and parallel efficiency, per-evaluatio
 pagmo2, per-episode ratios against Python, the engine against the plain scalar loop), and says for
 each target of issues 6 and 15 whether it is met.
 
-    summarize.py --bench tuner_bench.json --peer scipy.json [--load-start "..."] [--load-end "..."]
+    summarize.py --bench tuner_bench.json --peer scipy.json [--default-run default_run.json]
+                 [--load-start "..."] [--load-end "..."]
+
+default_run.json is bench/time_runs.sh --json's (the default tuner run's wall time). The lanes row
+of issue 15 reads BM_EpisodeLanes/ismc's candidate_steps/s counter when the build has it.
 
 Exits 1 if a benchmark reported an error (a benchmark that could not measure what it should).
 """
@@ -119,26 +123,30 @@ def summarize(args):
     rep.out()
     rows = []
     episode = {}
+
+    def per_step(r, field):
+        return 1e9 * seconds(r, field) / r["steps_per_episode"]
+
     for c in ["state-feedback", "lqr", "ismc", "mismc"]:
         r = rep.get(runs, f"BM_Episode/{c}")
         if r is None:
             continue
         episode[c] = r
-        rows.append([c, ms(seconds(r)), ms(seconds(r, "cpu_time")), f"{r['steps/s'] / 1e6:.2f}",
-                     f"{r['episodes/s']:.0f}", f"{r['allocations_per_episode']:.0f}",
+        rows.append([c, ms(seconds(r)), ms(seconds(r, "cpu_time")),
+                     f"{per_step(r, 'real_time'):.1f}", f"{per_step(r, 'cpu_time'):.1f}",
+                     f"{r['steps/s'] / 1e6:.2f}", f"{r['episodes/s']:.0f}",
+                     f"{r['allocations_per_episode']:.0f}", f"{r['allocations_per_step']:.3g}",
                      f"{r['ise']:.6g}"])
-    rep.table(["controller", "ms/episode (wall)", "ms/episode (CPU)", "Msteps/s", "episodes/s",
-               "heap allocations/episode", "ISE (m^2 s)"], rows)
+    rep.table(["controller", "ms/episode (wall)", "ms/episode (CPU)", "ns/step (wall)",
+               "ns/step (CPU)", "Msteps/s", "episodes/s", "heap allocations/episode",
+               "heap allocations/step", "ISE (m^2 s)"], rows)
+    allocations_per_step = max((r["allocations_per_step"] for r in episode.values()), default=None)
 
     # The engine against a plain scalar loop of the same ISMC episode, in this one run.
     loop = rep.get(runs, "BM_ReferenceLoop/ismc")
     engine_vs_loop = None
     if loop is not None and "ismc" in episode:
         ismc = episode["ismc"]
-
-        def per_step(r, field):
-            return 1e9 * seconds(r, field) / r["steps_per_episode"]
-
         engine_ns = per_step(ismc, "real_time")
         engine_cpu_ns = per_step(ismc, "cpu_time")
         engine_vs_loop = per_step(loop, "real_time") / engine_ns
@@ -213,6 +221,17 @@ def summarize(args):
     rep.out()
     rep.table(["controller", "tuner 1 thr (ms/batch)", "tuner 2 thr (ms/batch)", "tuner speedup",
                "pagmo bfe 1 thr (ms/batch)", "pagmo bfe 2 thr (ms/batch)", "pagmo speedup"], rows)
+    rows = []
+    for c in ["ismc", "lqr"]:
+        one = rep.get(runs, f"BM_Batch30/{c}/threads:1")
+        two = rep.get(runs, f"BM_Batch30/{c}/threads:2")
+        if None not in (one, two):
+            rows.append([c, f"{one['episodes/s']:.0f}", f"{two['episodes/s']:.0f}",
+                         f"{two['episodes/s'] / one['episodes/s']:.3f}"])
+    if rows:
+        rep.out("Episodes per second of the engine's evaluator on the 30-candidate batch (wall time):")
+        rep.out()
+        rep.table(["controller", "1 thread (episodes/s)", "2 threads (episodes/s)", "2 / 1"], rows)
 
     # Optimizer overhead.
     rep.out("## Optimizer overhead (ISMC step tuning, 2 threads, default population x 20 iterations)")
@@ -320,13 +339,33 @@ def summarize(args):
                      verdict(r <= 1.0)])
     rep.table(["target", "goal", "measured", "verdict"], rows)
 
+    # The targets of issue 15.
+    rows = []
     if engine_vs_loop is not None:
-        rep.out("## Target of issue 15 (scalar)")
-        rep.out()
-        rep.table(["target", "goal", "measured", "verdict"],
-                  [["engine scalar path / plain scalar loop, steps per second, twsb + ISMC, "
-                    "1 thread", ">= 1.0", f"{engine_vs_loop:.3f}",
-                    verdict(engine_vs_loop >= 1.0)]])
+        rows.append(["engine scalar path / plain scalar loop, steps per second, twsb + ISMC, "
+                     "1 thread", ">= 1.0", f"{engine_vs_loop:.3f}",
+                     verdict(engine_vs_loop >= 1.0)])
+    lanes = rep.get(runs, "BM_EpisodeLanes/ismc")
+    if lanes is not None and loop is not None and "candidate_steps/s" in lanes:
+        ratio = lanes["candidate_steps/s"] / loop["steps/s"]
+        rows.append(["engine lanes / plain scalar loop, candidate-steps per second, twsb + ISMC, "
+                     "1 thread", ">= 3.0", f"{ratio:.3f}", verdict(ratio >= 3.0)])
+    else:
+        rows.append(["engine lanes / plain scalar loop, candidate-steps per second, twsb + ISMC, "
+                     "1 thread", ">= 3.0", "n/a (no lanes benchmark in this build)", "n/a"])
+    if args.default_run:
+        with open(args.default_run) as fh:
+            d = json.load(fh)
+        rows.append(["default `tuner` run (MCS on MISMC, 1,025 evaluations), wall", "<= 0.2 s",
+                     f"{d['wall_s_min']:.3f} s (min of {d['runs']}; median "
+                     f"{d['wall_s_median']:.3f} s; CPU {d['cpu_s_median']:.3f} s; load "
+                     f"{d['load_average_start']:.2f})", verdict(d["wall_s_min"] <= 0.2)])
+    if allocations_per_step is not None:
+        rows.append(["heap allocations per step (BM_Episode, every controller)", "0",
+                     f"{allocations_per_step:.3g}", verdict(allocations_per_step == 0)])
+    rep.out("## Targets of issue 15")
+    rep.out()
+    rep.table(["target", "goal", "measured", "verdict"], rows)
 
     if rep.errors:
         rep.out("## Errors")
@@ -341,10 +380,12 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--bench", required=True, help="tuner_bench --benchmark_format=json output")
     ap.add_argument("--peer", required=True, help="bench/peers/twsb_scipy.py --json output")
+    ap.add_argument("--default-run", default="",
+                    help="bench/time_runs.sh --json output (the default tuner run's wall time)")
     ap.add_argument("--load-start", default="")
     ap.add_argument("--load-end", default="")
     args = ap.parse_args()
-    for path in (args.bench, args.peer):
+    for path in (args.bench, args.peer) + ((args.default_run,) if args.default_run else ()):
         if not os.path.isfile(path):
             print(f"summarize.py: {path}: no such file", file=sys.stderr)
             return 2

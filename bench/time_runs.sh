@@ -3,12 +3,17 @@
 # cores) over N runs, min and median, and timing.steps_per_s of the report of the single-thread
 # MPSO/ISMC run; the figures of docs/benchmarks.md's episode-cost section.
 #
-#   bash bench/time_runs.sh [--build DIR] [--runs N]     (defaults: build, 7)
+#   bash bench/time_runs.sh [--build DIR] [--runs N] [--json FILE]     (defaults: build, 7)
+#
+# --json FILE also writes the figures there (bench/run_benchmarks.sh passes it on to summarize.py).
 set -euo pipefail
 build="build"
 runs=7
+json=""
 while [ $# -gt 0 ]; do
   case "$1" in
+    --json) [ $# -ge 2 ] || { echo "time_runs.sh: --json needs a file" >&2; exit 2; }
+            json="$2"; shift 2 ;;
     --build) [ $# -ge 2 ] || { echo "time_runs.sh: --build needs a folder" >&2; exit 2; }
              build="$2"; shift 2 ;;
     --runs) [ $# -ge 2 ] && [[ "$2" =~ ^[1-9][0-9]*$ ]] ||
@@ -21,9 +26,10 @@ tuner="$build/bin/tuner"
 [ -x "$tuner" ] || { echo "time_runs.sh: $tuner: not found" >&2; exit 2; }
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-python3 - "$tuner" "$runs" "$work" <<'PY'
+python3 - "$tuner" "$runs" "$work" "$json" <<'PY'
 import json, os, resource, statistics, subprocess, sys, time
-tuner, runs, work = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+tuner, runs, work, out = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4]
+load_start = os.getloadavg()[0]
 walls, cpus = [], []
 for _ in range(runs):
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -42,4 +48,10 @@ subprocess.run([tuner, "--quiet", "--optimizer", "mpso", "--controller", "ismc",
 with open(f"{work}/mpso.json") as fh:
     steps = json.load(fh)["timing"]["steps_per_s"]
 print(f"tuner --optimizer mpso --controller ismc --threads 1: timing.steps_per_s {steps / 1e6:.2f} M")
+if out:
+    with open(out, "w") as fh:
+        json.dump({"runs": runs, "wall_s_min": min(walls), "wall_s_median": statistics.median(walls),
+                   "cpu_s_min": min(cpus), "cpu_s_median": statistics.median(cpus),
+                   "load_average_start": load_start, "load_average_end": os.getloadavg()[0],
+                   "mpso_ismc_1_thread_steps_per_s": steps}, fh, indent=1)
 PY
