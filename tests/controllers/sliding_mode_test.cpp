@@ -80,6 +80,29 @@ TEST(SlidingMode, InputGainNearZeroIsAnError) {
   EXPECT_TRUE(std::isfinite(x_only.ismc_voltage()));
 }
 
+TEST(SlidingMode, IsmcVoltageIsTheSumOfTheEnabledLoopsTermsOfTheLastUpdate) {
+  // update() sums the voltage as it goes; it must be what the terms it returns add up to, in loop
+  // order, to the bit, at every step (and only over the enabled loops).
+  const twsb::TwsbPlant robot{twsb::TwsbParameters{}};
+  IntegralSlidingModeOptions both = sliding_mode_options(
+      std::vector<double>{1.0, 1.0, 0.77, 36.4, -8.9, -9.4, 3.5, 1.9, 0.98}, 1e-3);
+  IntegralSlidingModeOptions x_only = both;
+  x_only.enabled = {true, false};
+  for (const IntegralSlidingModeOptions& options : {both, x_only}) {
+    IntegralSlidingMode law(options);
+    const Reference ref{1.0, 0.0, 0.0};
+    for (const State& s :
+         {State{0.0, 0.0, 0.0, 0.0}, State{0.3, 0.4, 0.05, -0.2}, State{0.9, -0.1, -0.02, 0.3}}) {
+      const SlidingTerms& t = law.update(s, ref, robot.affine(s, 0.0));
+      double expected = 0.0;
+      for (std::size_t q = 0; q < kLoopCount; ++q)
+        if (options.enabled[q]) expected += t[q].equivalent + t[q].switching;
+      EXPECT_EQ(law.ismc_voltage(), expected);
+      EXPECT_NE(law.ismc_voltage(), 0.0);
+    }
+  }
+}
+
 TEST(SlidingMode, OptionsRefuseWhatTheLawCannotRunWith) {
   IntegralSlidingModeOptions o;
   std::string why;
