@@ -21,8 +21,8 @@ set(TUNER_API_VERSION 3)
 # the control helpers bumps these, not the API version. The SOVERSION is the major version.
 set(TUNER_SWARM_VERSION 1.0.0)
 set(TUNER_SWARM_SOVERSION 1)
-set(TUNER_CONTROL_VERSION 1.0.0)
-set(TUNER_CONTROL_SOVERSION 1)
+set(TUNER_CONTROL_VERSION 2.0.0)
+set(TUNER_CONTROL_SOVERSION 2)
 
 # Build-tree layout mirrors the install tree, so the binary finds its plugins the same way in both:
 # <prefix>/bin/tuner and <prefix>/lib/tuner/plugins/*.so.
