@@ -1,10 +1,12 @@
 #pragma once
 // Evaluating a batch of candidates: one episode per (candidate, scenario) pair.
 //
-// The evaluator is a backend behind an interface: oneTBB on one machine now, a distributed
-// backend later, taking the same batches without the optimizers knowing. Every backend must give
-// results that depend only on the inputs: each task writes its own preallocated slot, and the
-// per-candidate costs are combined serially afterwards.
+// The evaluator is a backend behind an interface: oneTBB on one machine, or several processes,
+// taking the same batches without the optimizers knowing. It is prepared once per run with the
+// problem (a ProblemDescription any process can build it from), and a batch then carries only
+// candidates. Every backend must give results that depend only on the inputs: each candidate's
+// episodes go to their own preallocated slots (evaluate_slice), and the per-candidate costs are
+// combined serially afterwards (combine_costs).
 #include <cstddef>
 #include <memory>
 #include <span>
@@ -49,17 +51,55 @@ TUNER_CORE_EXPORT EpisodeResult evaluate_episode(const EvaluationProblem& proble
 // The serial reduction shared by every backend: per-candidate costs from the episodes.
 TUNER_CORE_EXPORT void combine_costs(const EvaluationProblem& problem, BatchResult& result);
 
+// The number of consecutive candidates of a batch that are evaluated together (lanes): a backend
+// that splits a batch hands out slices whose begin is a multiple of it, so the group a candidate
+// is evaluated in depends on its index in the batch only, never on threads or processes.
+TUNER_CORE_EXPORT std::size_t lane_group_size();
+
+// Evaluates candidates [begin, end) of `candidates` in every scenario of `problem`, writing
+// episode (i - begin) * cases + j of `out` for candidate i and scenario j; `out` holds exactly
+// (end - begin) * cases episodes (std::invalid_argument otherwise). Runs its episodes in parallel
+// on the calling thread's oneTBB arena. Every backend evaluates with it, so a worker process
+// computes exactly what the one-machine backend does.
+TUNER_CORE_EXPORT void evaluate_slice(const EvaluationProblem& problem, const Batch& candidates,
+                                      std::size_t begin, std::size_t end,
+                                      std::span<EpisodeResult> out);
+
+struct ProblemDescription;  // tuner/problem_description.hpp
+class PluginRegistry;       // tuner/registry.hpp
+
 class TUNER_CORE_EXPORT Evaluator {
  public:
   virtual ~Evaluator();
-  virtual void evaluate_batch(const EvaluationProblem& problem, const Batch& candidates,
-                              BatchResult& result) = 0;
+  // Once per run, before the first batch: builds the local problem from the description
+  // (build_evaluation_problem; its errors propagate) and, for a backend of several processes,
+  // hands the description to them. A second call replaces the problem.
+  virtual void prepare(const PluginRegistry& registry, const ProblemDescription& description) = 0;
+  // The same with a problem built in this process from factories no description names (tests,
+  // benchmarks, a caller's own controller); a backend whose workers are other processes cannot
+  // send it and throws UsageError.
+  virtual void prepare_local(EvaluationProblem problem) = 0;
+  // A batch carries only candidates (search coordinates of the free parameters); `result` gets
+  // one episode per (candidate, scenario) and the combined costs. Throws std::logic_error before
+  // prepare.
+  virtual void evaluate_batch(const Batch& candidates, BatchResult& result) = 0;
+  // The local problem (a preflight episode, the best candidate again); std::logic_error before
+  // prepare.
+  const EvaluationProblem& problem() const;
+  bool prepared() const { return prepared_; }
   virtual std::string backend() const = 0;
   virtual int threads() const = 0;
+
+ protected:
+  void set_problem(EvaluationProblem problem);
+
+ private:
+  EvaluationProblem problem_;
+  bool prepared_ = false;
 };
 
 // oneTBB backend on a task arena of `threads` threads (0: all cores; at most all cores, and
-// threads() says how many it uses).
+// threads() says how many it uses). Both prepares build the problem in this process.
 TUNER_CORE_EXPORT std::unique_ptr<Evaluator> make_tbb_evaluator(int threads);
 
 }  // namespace tuner

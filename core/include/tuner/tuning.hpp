@@ -59,7 +59,8 @@ struct TuningCallbacks {
   std::function<void(const HistoryEntry&, const TuningResult&)> on_iteration;
 };
 
-// Runs the optimizer to the end of its iterations or of the budget. `stop`, when set by another
+// Runs the optimizer to the end of its iterations or of the budget, on `evaluator`'s problem
+// (prepared before: Evaluator::prepare). `stop`, when set by another
 // thread (a signal handler), ends the run after the batch in flight with status interrupted.
 // `resume` continues a run whose optimizer has been brought to the state of its last completed
 // iteration (history, best, counters and times carry on from it).
@@ -67,10 +68,10 @@ struct TuningCallbacks {
 // Every batch is checked against `space` before it is evaluated, and iteration() must advance
 // (batch_check.hpp): a RunError naming the optimizer ends the run otherwise, as it does when the
 // optimizer finishes without a single candidate evaluated. A problem with no scenario, or a budget
-// below the optimizer's first batch, is a UsageError. What the optimizer throws propagates.
+// below the optimizer's first batch, is a UsageError; an evaluator not prepared, a
+// std::logic_error. What the optimizer throws propagates.
 TUNER_CORE_EXPORT TuningResult tune(Optimizer& optimizer, const BatchSpec& space,
-                                    Evaluator& evaluator, const EvaluationProblem& problem,
-                                    const TuningBudget& budget,
+                                    Evaluator& evaluator, const TuningBudget& budget,
                                     const TuningCallbacks& callbacks = {},
                                     const std::atomic<bool>* stop = nullptr,
                                     const TuningResult* resume = nullptr);
