@@ -17,10 +17,11 @@ void BM_Batch(benchmark::State& state, const std::string& controller) {
   const EvaluationProblem& problem = step.problem.evaluation;
   const Batch candidates = swarm_near(step.default_gains, kSwarmSize);
   const std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(threads);
+  evaluator->prepare_local(problem);
   BatchResult result;
   std::size_t steps = 0, episodes = 0;
   for (auto _ : state) {
-    evaluator->evaluate_batch(problem, candidates, result);
+    evaluator->evaluate_batch(candidates, result);
     benchmark::DoNotOptimize(result.costs.data());
     steps += result.steps;
     episodes += result.episodes.size();
@@ -48,13 +49,15 @@ void BM_Batch30Speedup(benchmark::State& state, const std::string& controller) {
   const Batch candidates = swarm_near(step.default_gains, kSwarmSize);
   const std::unique_ptr<Evaluator> one = make_tbb_evaluator(1);
   const std::unique_ptr<Evaluator> two = make_tbb_evaluator(2);
+  one->prepare_local(problem);
+  two->prepare_local(problem);
   BatchResult result;
   std::vector<double> t1, t2;
   const OtherLoad others;
   for (auto _ : state) {
     for (std::size_t p = 0; p < settings().pairs; ++p) {
-      t1.push_back(wall_seconds([&] { one->evaluate_batch(problem, candidates, result); }));
-      t2.push_back(wall_seconds([&] { two->evaluate_batch(problem, candidates, result); }));
+      t1.push_back(wall_seconds([&] { one->evaluate_batch(candidates, result); }));
+      t2.push_back(wall_seconds([&] { two->evaluate_batch(candidates, result); }));
     }
   }
   state.counters["other_processes_cores"] = others.cores();

@@ -49,8 +49,8 @@ StepProblem make_step_problem(const std::string& controller) {
   out.layout = std::make_unique<app::GainLayout>(params, std::vector<app::BoundSetting>{},
                                                  std::vector<app::FixSetting>{});
   // Candidates are in search coordinates (log10 for a log-scale gain): map them back per episode.
-  out.problem.evaluation.controller =
-      app::restrict_to_free(out.problem.controller_factory, *out.layout);
+  out.description = app::describe(out.problem, out.layout->map());
+  out.problem.evaluation = build_evaluation_problem(registry(), out.description);
   out.default_gains.resize(params.size());
   out.layout->space().to_search(default_values(params), out.default_gains);
   return out;

@@ -50,9 +50,11 @@ benchmark::internal::Benchmark* run_once(benchmark::internal::Benchmark* b);
 // The 1 m step of the paper (10 s, dt = 1 ms) with `controller` on the nominal twsb, built like
 // `tuner --controller NAME`; its search box is the controller's default one. Gains are in search
 // coordinates (log10 for a log-scale gain), as an optimizer sees them; the problem's controller
-// maps them back.
+// maps them back: problem.evaluation is the one the description builds (what `tuner` searches),
+// and an evaluator is prepared with the description.
 struct StepProblem {
   app::Problem problem;
+  ProblemDescription description;
   std::unique_ptr<app::GainLayout> layout;
   std::vector<double> default_gains;  // the controller's defaults (they keep the robot up)
 };

@@ -17,6 +17,7 @@ void BM_Convergence(benchmark::State& state, const std::string& optimizer_name,
   if (skip_unless_built(state, controller)) return;
   const StepProblem step = make_step_problem(controller);
   const std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(settings().convergence_threads);
+  evaluator->prepare(registry(), step.description);
   std::vector<Curve> curves;
   double wall_s = 0.0;
   std::size_t steps = 0;
@@ -34,7 +35,7 @@ void BM_Convergence(benchmark::State& state, const std::string& optimizer_name,
         curve.push_back({h.evaluations, h.wall_s, h.best_cost, so_far.cpu_s});
       };
       const TuningResult r = tune(*optimizer, {optimizer_name, step.layout->box(), {}}, *evaluator,
-                                  step.problem.evaluation, convergence_budget(), record);
+                                  convergence_budget(), record);
       curves.push_back(std::move(curve));
       wall_s += r.wall_s;
       steps += r.steps;

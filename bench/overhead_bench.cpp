@@ -43,10 +43,17 @@ class TimedOptimizer final : public Optimizer {
 class TimedEvaluator final : public Evaluator {
  public:
   explicit TimedEvaluator(Evaluator& inner) : inner_(inner) {}
-  void evaluate_batch(const EvaluationProblem& problem, const Batch& candidates,
-                      BatchResult& result) override {
+  void prepare(const PluginRegistry& registry, const ProblemDescription& description) override {
+    inner_.prepare(registry, description);
+    set_problem(inner_.problem());
+  }
+  void prepare_local(EvaluationProblem problem) override {
+    inner_.prepare_local(problem);
+    set_problem(std::move(problem));
+  }
+  void evaluate_batch(const Batch& candidates, BatchResult& result) override {
     const auto start = Clock::now();
-    inner_.evaluate_batch(problem, candidates, result);
+    inner_.evaluate_batch(candidates, result);
     seconds_ += seconds_since(start);
   }
   std::string backend() const override { return inner_.backend(); }
@@ -70,8 +77,8 @@ void BM_OptimizerOverhead(benchmark::State& state, const std::string& optimizer_
         make_optimizer(optimizer_name, step.layout->box(), seed++);
     TimedOptimizer optimizer(*inner);
     TimedEvaluator evaluator(*tbb);
-    const TuningResult r = tune(optimizer, {optimizer_name, step.layout->box(), {}}, evaluator,
-                                step.problem.evaluation, {});
+    evaluator.prepare_local(step.problem.evaluation);
+    const TuningResult r = tune(optimizer, {optimizer_name, step.layout->box(), {}}, evaluator, {});
     optimizer_s += optimizer.seconds();
     evaluation_s += evaluator.seconds();
     wall_s += r.wall_s;

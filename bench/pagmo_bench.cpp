@@ -155,14 +155,14 @@ void BM_TunerVsThreadBfe30(benchmark::State& state, const std::string& controlle
   tbb::task_arena arena(threads);
   const pagmo::thread_bfe bfe;
   const std::unique_ptr<Evaluator> ours = make_tbb_evaluator(threads);
+  ours->prepare_local(step.problem.evaluation);
   BatchResult result;
   pagmo::vector_double costs;
   std::vector<double> t_ours, t_pagmo;
   const OtherLoad others;
   for (auto _ : state) {
     for (std::size_t p = 0; p < settings().pairs; ++p) {
-      t_ours.push_back(
-          wall_seconds([&] { ours->evaluate_batch(step.problem.evaluation, candidates, result); }));
+      t_ours.push_back(wall_seconds([&] { ours->evaluate_batch(candidates, result); }));
       t_pagmo.push_back(wall_seconds([&] { arena.execute([&] { costs = bfe(problem, flat); }); }));
     }
   }

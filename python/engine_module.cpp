@@ -126,6 +126,7 @@ class Evaluation {
     tuner::app::run_tune(std::move(args), hooks);
     if (!problem_.controller) throw tuner::RunError("the tune command built no problem");
     evaluator_ = tuner::make_tbb_evaluator(threads_);
+    evaluator_->prepare_local(std::move(problem_));
   }
 
   py::array_t<double> costs(
@@ -150,7 +151,7 @@ class Evaluation {
     if (n > 0) {
       py::gil_scoped_release release;
       const std::lock_guard<std::mutex> lock(mutex_);  // one batch at a time on the arena
-      evaluator_->evaluate_batch(problem_, batch, result);
+      evaluator_->evaluate_batch(batch, result);
     }
     return py::array_t<double>(result.costs.size(), result.costs.data());
   }

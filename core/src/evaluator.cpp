@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <exception>
+#include <stdexcept>
 
 #include "tuner/format.hpp"
 
@@ -41,6 +42,17 @@ EpisodeResult evaluate_episode(const EvaluationProblem& problem, std::span<const
     result.message = "the episode's metrics are not finite";
   }
   return result;
+}
+
+const EvaluationProblem& Evaluator::problem() const {
+  if (!prepared_)
+    throw std::logic_error("the " + backend() + " evaluator was not prepared with a problem");
+  return problem_;
+}
+
+void Evaluator::set_problem(EvaluationProblem problem) {
+  problem_ = std::move(problem);
+  prepared_ = true;
 }
 
 void combine_costs(const EvaluationProblem& problem, BatchResult& result) {

@@ -3,14 +3,13 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <boost/dll/runtime_symbol_info.hpp>
+#include <boost/dll/shared_library.hpp>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <mutex>
 #include <system_error>
-
-#include <boost/dll/runtime_symbol_info.hpp>
-#include <boost/dll/shared_library.hpp>
 
 #include "plugin_boundary.hpp"
 #include "plugin_permissions.hpp"
@@ -198,6 +197,12 @@ std::vector<std::string> PluginRegistry::names(PluginKind kind) const {
   for (const auto& p : plugins_)
     if (p.info().kind == kind) names.push_back(p.info().name);
   return names;
+}
+
+const PluginInfo* PluginRegistry::find(PluginKind kind, const std::string& name) const {
+  for (const auto& p : plugins_)
+    if (p.info().kind == kind && p.info().name == name) return &p.info();
+  return nullptr;
 }
 
 std::shared_ptr<const PluginFactory> PluginRegistry::factory(PluginKind kind,

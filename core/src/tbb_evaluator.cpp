@@ -1,44 +1,16 @@
-// The oneTBB backend: every (candidate, scenario) pair is one task on a task arena.
-#include <tbb/blocked_range.h>
+// The oneTBB backend: the whole batch is one slice (evaluate_slice), run on this evaluator's
+// task arena.
 #include <tbb/info.h>
-#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
 
 #include "tuner/evaluator.hpp"
-
-// oneTBB runs a batch's tasks after parallel_for starts them and returns after they end, but
-// that ordering lives in libtbb.so, which is not built with ThreadSanitizer: under TSan, state it
-// where the batch starts and ends, so that a real race in the evaluator is not lost among false
-// ones (tools/ci/tsan.supp covers the task objects inside TBB's headers). No cost otherwise.
-#if defined(__SANITIZE_THREAD__)
-#define TUNER_ANNOTATE_THREADS 1
-#elif defined(__has_feature)
-#if __has_feature(thread_sanitizer)
-#define TUNER_ANNOTATE_THREADS 1
-#endif
-#endif
-#ifdef TUNER_ANNOTATE_THREADS
-#include <sanitizer/tsan_interface.h>
-#endif
+#include "tuner/problem_description.hpp"
 
 namespace tuner {
 
 namespace {
-
-// Everything one thread did before happens_before(p) is visible to another after
-// happens_after(p).
-inline void happens_before([[maybe_unused]] const void* p) {
-#ifdef TUNER_ANNOTATE_THREADS
-  __tsan_release(const_cast<void*>(p));
-#endif
-}
-inline void happens_after([[maybe_unused]] const void* p) {
-#ifdef TUNER_ANNOTATE_THREADS
-  __tsan_acquire(const_cast<void*>(p));
-#endif
-}
 
 class TbbEvaluator final : public Evaluator {
  public:
@@ -49,31 +21,16 @@ class TbbEvaluator final : public Evaluator {
                              : tbb::info::default_concurrency()),
         arena_(threads_) {}
 
-  void evaluate_batch(const EvaluationProblem& problem, const Batch& candidates,
-                      BatchResult& result) override {
-    const std::size_t cases = problem.cases.size();
-    const std::size_t tasks = candidates.size() * cases;
-    result.episodes.resize(tasks);
-    // One episode per task (grain 1, simple partitioner): episodes are long (~10^4 steps) and
-    // of uneven length (falls end early), so fine-grained stealing balances the cores.
-    happens_before(&result);
-    arena_.execute([&] {
-      tbb::parallel_for(
-          tbb::blocked_range<std::size_t>(0, tasks, 1),
-          [&](const tbb::blocked_range<std::size_t>& range) {
-            happens_after(&result);
-            for (std::size_t task = range.begin(); task != range.end(); ++task) {
-              const std::size_t candidate = task / cases;
-              const std::size_t scenario = task % cases;
-              result.episodes[task] =
-                  evaluate_episode(problem, candidates.row(candidate), problem.cases[scenario]);
-            }
-            happens_before(&result);
-          },
-          tbb::simple_partitioner());
-    });
-    happens_after(&result);
-    combine_costs(problem, result);
+  void prepare(const PluginRegistry& registry, const ProblemDescription& description) override {
+    set_problem(build_evaluation_problem(registry, description));
+  }
+  void prepare_local(EvaluationProblem problem) override { set_problem(std::move(problem)); }
+
+  void evaluate_batch(const Batch& candidates, BatchResult& result) override {
+    const EvaluationProblem& p = problem();
+    result.episodes.resize(candidates.size() * p.cases.size());
+    arena_.execute([&] { evaluate_slice(p, candidates, 0, candidates.size(), result.episodes); });
+    combine_costs(p, result);
   }
 
   std::string backend() const override { return "tbb"; }

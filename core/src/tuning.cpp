@@ -21,9 +21,9 @@ const char* to_string(TuningStatus status) {
 }
 
 TuningResult tune(Optimizer& optimizer, const BatchSpec& space, Evaluator& evaluator,
-                  const EvaluationProblem& problem, const TuningBudget& budget,
-                  const TuningCallbacks& callbacks, const std::atomic<bool>* stop,
-                  const TuningResult* resume) {
+                  const TuningBudget& budget, const TuningCallbacks& callbacks,
+                  const std::atomic<bool>* stop, const TuningResult* resume) {
+  const EvaluationProblem& problem = evaluator.problem();
   if (problem.cases.empty())
     throw UsageError("tune(): the problem has no scenario to evaluate candidates in");
   using Clock = std::chrono::steady_clock;
@@ -64,7 +64,7 @@ TuningResult tune(Optimizer& optimizer, const BatchSpec& space, Evaluator& evalu
       out.stop_reason = "evaluations";  // whole batches only: short of the budget, never over
       break;
     }
-    evaluator.evaluate_batch(problem, batch, batch_result);
+    evaluator.evaluate_batch(batch, batch_result);
     const std::size_t cases = problem.cases.size();
     // Serial bookkeeping in candidate order: the result does not depend on the thread count.
     for (std::size_t i = 0; i < batch.size(); ++i) {

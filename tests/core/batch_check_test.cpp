@@ -136,8 +136,10 @@ class Tune : public ::testing::Test {
     s.duration = 0.01;
     problem_.cases = {{s, problem_.model}};
   }
+  // The problem as the test has made it so far.
   TuningResult run(Scripted& o, const TuningBudget& budget = {}) {
-    return tune(o, space(), *evaluator_, problem_, budget);
+    evaluator_->prepare_local(problem_);
+    return tune(o, space(), *evaluator_, budget);
   }
   std::unique_ptr<Evaluator> evaluator_;
   EvaluationProblem problem_;

@@ -59,17 +59,25 @@ Batch candidates(std::size_t n) {
   return b;
 }
 
+// One batch on a fresh evaluator of `threads` prepared with `p`.
+void evaluate(int threads, const EvaluationProblem& p, const Batch& batch, BatchResult& result) {
+  const auto evaluator = make_tbb_evaluator(threads);
+  evaluator->prepare_local(p);
+  evaluator->evaluate_batch(batch, result);
+}
+
 TEST(TbbEvaluator, GivesBitIdenticalResultsAtOneTwoAndFourThreads) {
   const EvaluationProblem p = problem();
   const Batch batch = candidates(30);
   BatchResult reference;
-  make_tbb_evaluator(1)->evaluate_batch(p, batch, reference);
+  evaluate(1, p, batch, reference);
   for (int threads : {2, 4}) {
     BatchResult r;
     auto evaluator = make_tbb_evaluator(threads);
     // At most the cores this process may use (what an evaluator of "all cores" has).
     EXPECT_EQ(evaluator->threads(), std::min(threads, make_tbb_evaluator(0)->threads()));
-    evaluator->evaluate_batch(p, batch, r);
+    evaluator->prepare_local(p);
+    evaluator->evaluate_batch(batch, r);
     ASSERT_EQ(r.costs.size(), 30u);
     for (std::size_t i = 0; i < r.costs.size(); ++i)
       EXPECT_EQ(r.costs[i], reference.costs[i]) << "candidate " << i << " at " << threads;
@@ -83,7 +91,7 @@ TEST(TbbEvaluator, EachSlotHoldsItsOwnCandidateAndScenario) {
   const EvaluationProblem p = problem();
   const Batch batch = candidates(8);
   BatchResult r;
-  make_tbb_evaluator(2)->evaluate_batch(p, batch, r);
+  evaluate(2, p, batch, r);
   ASSERT_EQ(r.episodes.size(), 16u);
   for (std::size_t i = 0; i < 8; ++i)
     for (std::size_t j = 0; j < 2; ++j) {
@@ -97,11 +105,49 @@ TEST(TbbEvaluator, EachSlotHoldsItsOwnCandidateAndScenario) {
 TEST(TbbEvaluator, AThrowingControllerFailsOnlyItsCandidate) {
   const EvaluationProblem p = problem();
   BatchResult r;
-  make_tbb_evaluator(2)->evaluate_batch(p, candidates(6), r);
+  evaluate(2, p, candidates(6), r);
   EXPECT_EQ(r.episodes[6].status, EpisodeStatus::failed);
   EXPECT_NE(r.episodes[6].message.find("kp must not be negative"), std::string::npos);
   EXPECT_EQ(r.costs[3], kFailedCost);
   for (std::size_t i : {0u, 1u, 2u, 4u, 5u}) EXPECT_LT(r.costs[i], kFallCostBase);
+}
+
+// A slice is what every backend evaluates: its episodes are the batch's, at the slice's offset.
+TEST(EvaluateSlice, WritesTheEpisodesOfItsCandidatesAsTheWholeBatchDoes) {
+  const EvaluationProblem p = problem();
+  const Batch batch = candidates(9);
+  BatchResult whole;
+  evaluate(2, p, batch, whole);
+  std::vector<EpisodeResult> slice(4 * 2);
+  evaluate_slice(p, batch, 3, 7, slice);
+  for (std::size_t k = 0; k < slice.size(); ++k) {
+    EXPECT_EQ(slice[k].status, whole.episodes[6 + k].status) << k;
+    EXPECT_EQ(slice[k].metrics.ise, whole.episodes[6 + k].metrics.ise) << k;
+    EXPECT_EQ(slice[k].steps, whole.episodes[6 + k].steps) << k;
+  }
+  EXPECT_EQ(slice[0].status, EpisodeStatus::failed);  // candidate 3 throws
+  EXPECT_EQ(lane_group_size(), 1u);
+}
+
+TEST(EvaluateSlice, RefusesAnOutputOfAnotherSizeOrASliceOutsideTheBatch) {
+  const EvaluationProblem p = problem();
+  const Batch batch = candidates(5);
+  std::vector<EpisodeResult> out(3);
+  EXPECT_THROW(evaluate_slice(p, batch, 0, 2, out), std::invalid_argument);
+  out.resize(4);
+  EXPECT_THROW(evaluate_slice(p, batch, 4, 6, out), std::invalid_argument);
+  EXPECT_NO_THROW(evaluate_slice(p, batch, 3, 5, out));
+}
+
+TEST(TbbEvaluator, AnUnpreparedEvaluatorRefusesABatchAndHasNoProblem) {
+  const auto evaluator = make_tbb_evaluator(1);
+  EXPECT_FALSE(evaluator->prepared());
+  BatchResult r;
+  EXPECT_THROW(evaluator->evaluate_batch(candidates(4), r), std::logic_error);
+  EXPECT_THROW(evaluator->problem(), std::logic_error);
+  evaluator->prepare_local(problem());
+  EXPECT_TRUE(evaluator->prepared());
+  EXPECT_EQ(evaluator->problem().cases.size(), 2u);
 }
 
 }  // namespace

@@ -18,7 +18,9 @@ namespace {
 
 using nlohmann::json;
 
-constexpr int kCheckpointFormat = 1;
+// Format 2 identifies the run by its problem description (format 1: by the scenarios' report
+// form and the plugins' list); a format-1 checkpoint is refused, naming both formats.
+constexpr int kCheckpointFormat = 2;
 
 std::string hex(std::uint64_t v) {
   std::ostringstream s;
@@ -109,11 +111,9 @@ std::optional<std::string> first_difference(const json& was, const json& now,
 
 // What must be the same for a checkpoint to resume: its run but the plugin folders.
 json identity_of(const json& run) {
-  if (!run.is_object() || !run.contains("config") || !run["config"].is_object() ||
-      !run.contains("plugins") || !run["plugins"].is_array())
-    return run;
-  json identity =
-      checkpoint_run(run.at("config"), run.value("scenarios", json()), run.at("plugins"));
+  if (!run.is_object() || !run.contains("config") || !run["config"].is_object()) return run;
+  json identity = checkpoint_run(run.at("config"), run.value("problem", json()),
+                                 run.value("optimizer", json()));
   identity["config"].erase("plugin-dir");
   return identity;
 }
@@ -166,7 +166,10 @@ Checkpoint read_checkpoint(const std::string& path) {
   try {
     if (header.at("checkpoint_format") != kCheckpointFormat)
       throw UsageError(c.source + ": checkpoint format " + header.at("checkpoint_format").dump() +
-                       ", this tuner reads format " + std::to_string(kCheckpointFormat));
+                       ", this tuner reads format " + std::to_string(kCheckpointFormat) +
+                       (header.at("checkpoint_format") == 1
+                            ? " (format 1 records no problem description: run it again)"
+                            : ""));
     const std::string tool = header.at("tool_version").get<std::string>();
     if (tool != kToolVersion)
       throw UsageError(c.source + ": written by tuner " + tool + ", this is tuner " + kToolVersion +
@@ -205,11 +208,11 @@ Checkpoint read_checkpoint(const std::string& path) {
   return c;
 }
 
-json checkpoint_run(json config, const json& scenarios, json plugins) {
+json checkpoint_run(json config, json problem, json optimizer) {
   config.erase("time-limit");
-  for (json& p : plugins)
-    if (p.is_object()) p.erase("path");
-  return {{"config", std::move(config)}, {"scenarios", scenarios}, {"plugins", std::move(plugins)}};
+  return {{"config", std::move(config)},
+          {"problem", std::move(problem)},
+          {"optimizer", std::move(optimizer)}};
 }
 
 void check_same_run(const Checkpoint& checkpoint, const json& run) {

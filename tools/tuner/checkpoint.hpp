@@ -38,7 +38,7 @@ std::uint64_t batch_digest(const Batch& batch);
 
 struct Checkpoint {
   std::string source;       // "checkpoint 'FILE'", for messages
-  nlohmann::json identity;  // what the run was: config, scenarios, plugins
+  nlohmann::json identity;  // what the run was: config, problem, optimizer
   std::vector<RecordedBatch> batches;
   std::vector<std::string> record_lines;  // the batch and iteration lines up to the last iteration
   TuningResult state;                     // at the end of the last recorded iteration
@@ -49,12 +49,14 @@ struct Checkpoint {
 // version, inconsistent counts).
 Checkpoint read_checkpoint(const std::string& path);
 
-// The run as a checkpoint's header records it, from the report's config, scenarios and plugins:
-// without the time limit (it bounds one session, not the search) and the plugins' files (the same
-// plugins by kind, name, version and API version resume wherever they are installed), with the
-// plugin folders (absolute: a resume uses them unless --plugin-dir names others).
-nlohmann::json checkpoint_run(nlohmann::json config, const nlohmann::json& scenarios,
-                              nlohmann::json plugins);
+// The run as a checkpoint's header records it: the report's config without the time limit (it
+// bounds one session, not the search), with the plugin folders (absolute: a resume uses them
+// unless --plugin-dir names others); the problem description (to_json: the plant and controller
+// by kind, name, version and API version, the plant values, scenarios, gain layout with its
+// pinned rows, objective), and the optimizer's identity (to_json(PluginIdentity)). No plugin
+// file is named: the same plugins resume wherever they are installed.
+nlohmann::json checkpoint_run(nlohmann::json config, nlohmann::json problem,
+                              nlohmann::json optimizer);
 
 // Refuses (UsageError) a checkpoint whose run differs from `run` (from checkpoint_run), naming
 // the first key that differs and both values. The plugin folders may differ

@@ -51,8 +51,8 @@ ParameterList with_scales(ParameterList params, const std::vector<ScaleSetting>&
 }
 
 GainLayout::GainLayout(const ParameterList& params, const std::vector<BoundSetting>& bounds,
-                       const std::vector<FixSetting>& fixed, const std::string& controller)
-    : params_(params), full_(default_values(params)) {
+                       const std::vector<FixSetting>& fixed, const std::string& controller) {
+  FreeGainLayout layout{params, default_values(params), {}, {}, {}};
   std::vector<double> lower(params.size()), upper(params.size());
   std::vector<bool> is_fixed(params.size(), false);
   for (std::size_t i = 0; i < params.size(); ++i) {
@@ -88,77 +88,17 @@ GainLayout::GainLayout(const ParameterList& params, const std::vector<BoundSetti
         throw UsageError(f.where + ": " + f.name + " is both fixed and given bounds (" + b.where +
                          ")");
     is_fixed[i] = true;
-    full_[i] = f.value;
+    layout.values[i] = f.value;
   }
-  Box natural;
-  std::vector<ParameterScale> scales;
-  std::vector<std::string> names;
   for (std::size_t i = 0; i < params.size(); ++i)
     if (!is_fixed[i]) {
-      free_.push_back(i);
-      natural.lower.push_back(lower[i]);
-      natural.upper.push_back(upper[i]);
-      scales.push_back(params[i].scale);
-      names.push_back(params[i].name);
+      layout.free.push_back(i);
+      layout.box.lower.push_back(lower[i]);
+      layout.box.upper.push_back(upper[i]);
     }
-  if (free_.empty())
+  if (layout.free.empty())
     throw UsageError("--fix: every controller parameter is fixed; nothing to tune");
-  space_ = SearchSpace(natural, std::move(scales), names, controller);
-}
-
-std::vector<double> GainLayout::expand(std::span<const double> free_values) const {
-  std::vector<double> full = full_;
-  for (const auto& [search, natural] : pinned_)
-    if (std::ranges::equal(search, free_values)) {
-      for (std::size_t j = 0; j < free_.size(); ++j) full[free_[j]] = natural[j];
-      return full;
-    }
-  for (std::size_t j = 0; j < free_.size(); ++j)
-    full[free_[j]] = space_.to_natural(j, free_values[j]);
-  return full;
-}
-
-std::vector<double> GainLayout::pin(std::span<const double> natural_free_values) {
-  std::vector<double> search(free_.size());
-  space_.to_search(natural_free_values, search);
-  if (space_.any_log())
-    pinned_.emplace_back(
-        search, std::vector<double>(natural_free_values.begin(), natural_free_values.end()));
-  return search;
-}
-
-namespace {
-
-class FreeGainsFactory final : public ControllerFactory {
- public:
-  FreeGainsFactory(std::shared_ptr<const ControllerFactory> inner, const GainLayout& layout)
-      : inner_(std::move(inner)), layout_(layout) {}
-
-  ParameterList parameters() const override {
-    ParameterList free;
-    for (std::size_t i : layout_.free_indices()) free.push_back(layout_.all()[i]);
-    return free;
-  }
-
-  std::unique_ptr<Controller> create(std::span<const double> gains,
-                                     const ControllerSetup& setup) const override {
-    if (layout_.free_indices().size() == layout_.all().size() && !layout_.space().any_log())
-      return inner_->create(gains, setup);
-    // One small allocation per episode, not per step.
-    const std::vector<double> full = layout_.expand(gains);
-    return inner_->create(full, setup);
-  }
-
- private:
-  std::shared_ptr<const ControllerFactory> inner_;
-  GainLayout layout_;
-};
-
-}  // namespace
-
-std::shared_ptr<const ControllerFactory> restrict_to_free(
-    std::shared_ptr<const ControllerFactory> inner, const GainLayout& layout) {
-  return std::make_shared<FreeGainsFactory>(std::move(inner), layout);
+  map_ = FreeGainMap(std::move(layout), controller);
 }
 
 }  // namespace tuner::app

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "tuner/controller.hpp"
+#include "tuner/free_gains.hpp"
 #include "tuner/optimizer.hpp"
 #include "tuner/search_space.hpp"
 
@@ -43,6 +44,8 @@ void check_declared_scales(const ParameterList& params, const std::string& contr
 ParameterList with_scales(ParameterList params, const std::vector<ScaleSetting>& scales,
                           const std::vector<BoundSetting>& bounds);
 
+// The search space the command line asks for, checked with the source of every setting; the
+// expansion itself is core's FreeGainMap, which the problem description carries.
 class GainLayout {
  public:
   // Throws UsageError for an unknown name, inverted or empty bounds, non-positive bounds of a
@@ -50,33 +53,29 @@ class GainLayout {
   // (`controller` names the source of a non-positive log-scale box that no --bounds gave).
   GainLayout(const ParameterList& params, const std::vector<BoundSetting>& bounds,
              const std::vector<FixSetting>& fixed, const std::string& controller = "controller");
+  // A layout a problem description recorded.
+  explicit GainLayout(FreeGainMap map) : map_(std::move(map)) {}
 
   // The box the optimizer searches (search coordinates).
-  const Box& box() const { return space_.search_box(); }
+  const Box& box() const { return map_.space().search_box(); }
   // The same box in natural units.
-  const Box& natural_box() const { return space_.natural_box(); }
-  const SearchSpace& space() const { return space_; }
-  const ParameterList& all() const { return params_; }
-  const std::vector<std::size_t>& free_indices() const { return free_; }
+  const Box& natural_box() const { return map_.space().natural_box(); }
+  const SearchSpace& space() const { return map_.space(); }
+  const ParameterList& all() const { return map_.layout().parameters; }
+  const std::vector<std::size_t>& free_indices() const { return map_.layout().free; }
+  const FreeGainMap& map() const { return map_; }
   // Free values in search coordinates to the full vector in natural units.
-  std::vector<double> expand(std::span<const double> free_values) const;
-  // The free values of a starting candidate, in natural units: returns them in search
-  // coordinates, and from then on expand() maps exactly those search values back to exactly these
-  // natural ones. log10 and 10^x do not round-trip (for |log10 v| > 0.4 the search grid is coarser
-  // than v's), and a warm start must simulate the gains it was given, not their neighbour.
-  std::vector<double> pin(std::span<const double> natural_free_values);
+  std::vector<double> expand(std::span<const double> free_values) const {
+    return map_.expand(free_values);
+  }
+  // FreeGainMap::pin: a starting candidate in natural units to the search row that expands to
+  // exactly it.
+  std::vector<double> pin(std::span<const double> natural_free_values) {
+    return map_.pin(natural_free_values);
+  }
 
  private:
-  ParameterList params_;
-  std::vector<std::size_t> free_;
-  std::vector<double> full_;  // defaults with fixed values in place
-  SearchSpace space_;
-  // pin(): search rows and the natural rows they stand for; a handful, compared per episode.
-  std::vector<std::pair<std::vector<double>, std::vector<double>>> pinned_;
+  FreeGainMap map_;
 };
-
-// A controller factory over the free parameters only, expanding them to the full vector.
-std::shared_ptr<const ControllerFactory> restrict_to_free(
-    std::shared_ptr<const ControllerFactory> inner, const GainLayout& layout);
 
 }  // namespace tuner::app

@@ -106,6 +106,8 @@ Problem build_problem(const PluginRegistry& registry, const ProblemSpec& spec) {
   Problem out;
   out.plant_factory = registry.plant(spec.plant);
   out.controller_factory = registry.controller(spec.controller);
+  out.plant = plugin_identity(*registry.find(PluginKind::plant, spec.plant));
+  out.controller = plugin_identity(*registry.find(PluginKind::controller, spec.controller));
   out.shape = out.plant_factory->shape();
   // Once, before anything else is asked of the shape: a controller that cannot drive this plant
   // says so in one line.
@@ -185,6 +187,34 @@ Problem build_problem(const PluginRegistry& registry, const ProblemSpec& spec) {
   }
   refuse_a_factory_that_makes_nothing(registry, spec.controller, out);
   return out;
+}
+
+Problem problem_from_description(const PluginRegistry& registry, const ProblemDescription& d) {
+  Problem out;
+  // First: it refuses plugins other than the recorded ones, naming them.
+  out.evaluation = build_evaluation_problem(registry, d);
+  out.plant = d.plant;
+  out.controller = d.controller;
+  out.plant_factory = registry.plant(d.plant.name);
+  out.controller_factory = registry.controller(d.controller.name);
+  out.evaluation.controller = out.controller_factory;  // the full parameter vector
+  out.shape = out.plant_factory->shape();
+  out.controller_parameters = out.controller_factory->parameters_for_model(*out.evaluation.model);
+  out.model_values = d.model_values;
+  for (const ProblemDescription::Case& c : d.cases) out.plant_values.push_back(c.plant_values);
+  return out;
+}
+
+ProblemDescription describe(const Problem& problem, const FreeGainMap& gains) {
+  ProblemDescription d;
+  d.plant = problem.plant;
+  d.controller = problem.controller;
+  d.model_values = problem.model_values;
+  for (std::size_t j = 0; j < problem.evaluation.cases.size(); ++j)
+    d.cases.push_back({problem.evaluation.cases[j].scenario, problem.plant_values[j]});
+  d.gains = gains.layout();
+  d.objective = problem.evaluation.objective;
+  return d;
 }
 
 }  // namespace tuner::app

@@ -4,6 +4,8 @@
 #include <vector>
 
 #include "tuner/evaluator.hpp"
+#include "tuner/free_gains.hpp"
+#include "tuner/problem_description.hpp"
 #include "tuner/registry.hpp"
 
 namespace tuner::app {
@@ -29,12 +31,13 @@ struct ProblemSpec {
 };
 
 struct Problem {
+  PluginIdentity plant, controller;  // the plugins the factories came from
   std::shared_ptr<const PlantFactory> plant_factory;
   std::shared_ptr<const ControllerFactory> controller_factory;
-  PlantShape shape;                        // the plant's, checked
-  ParameterList controller_parameters;     // the controller's for this model (parameters_for_model)
-  EvaluationProblem evaluation;
-  std::vector<double> model_values;  // the controller model's plant parameters
+  PlantShape shape;                     // the plant's, checked
+  ParameterList controller_parameters;  // the controller's for this model (parameters_for_model)
+  EvaluationProblem evaluation;         // with the controller's full parameter vector
+  std::vector<double> model_values;     // the controller model's plant parameters
   // Per case, in the order of evaluation.cases: every plant parameter as simulated (the plant's
   // defaults, then the scenario's plant values, then --set), in the plant's parameter order.
   std::vector<std::vector<double>> plant_values;
@@ -42,5 +45,15 @@ struct Problem {
 
 // Throws UsageError naming the bad value and its source.
 Problem build_problem(const PluginRegistry& registry, const ProblemSpec& spec);
+
+// The problem a description recorded (a checkpoint's), from the plugins of `registry`:
+// build_evaluation_problem's plants, with the controller's full parameter vector, and the
+// controller's parameters for the recorded model. Its errors propagate (RunError).
+Problem problem_from_description(const PluginRegistry& registry,
+                                 const ProblemDescription& description);
+
+// The plain-data description of `problem` searched over `gains` (free parameters, scales, fixed
+// values, pinned rows), from which any process builds the same evaluation problem.
+ProblemDescription describe(const Problem& problem, const FreeGainMap& gains);
 
 }  // namespace tuner::app

@@ -398,11 +398,26 @@ TuneProblem build_tune_problem(const PluginRegistry& registry, const TuneSetup& 
           std::move(layout), std::move(scenarios)};
 }
 
-// The problem with the controller's full parameter vector (the search sees only the free ones).
-EvaluationProblem full_problem(const Problem& problem) {
-  EvaluationProblem full = problem.evaluation;
-  full.controller = problem.controller_factory;
-  return full;
+// The same for a resumed run: the problem the checkpoint recorded, not resolved again from the
+// configuration (a scenario file or a plugin's defaults may have changed since; the plugins are
+// checked against the recorded ones). Checked when the run started, so not checked again.
+TuneProblem resumed_tune_problem(const PluginRegistry& registry, const TuneSetup& s,
+                                 const Checkpoint& checkpoint) {
+  const ProblemDescription description =
+      problem_description_from_json(checkpoint.identity.at("problem"), checkpoint.source);
+  Problem problem;
+  try {
+    problem = problem_from_description(registry, description);
+  } catch (const RunError& e) {  // the installed plugins are not the run's: a refusal
+    throw UsageError(checkpoint.source + ": " + e.what());
+  }
+  auto optimizer_factory = registry.optimizer(s.optimizer_name);
+  ParameterList controller_params = problem.controller_parameters;
+  GainLayout layout(FreeGainMap(description.gains, checkpoint.source + ": problem.gains"));
+  std::vector<Scenario> scenarios;
+  for (const ScenarioCase& c : problem.evaluation.cases) scenarios.push_back(c.scenario);
+  return {std::move(problem), std::move(optimizer_factory), std::move(controller_params),
+          std::move(layout), std::move(scenarios)};
 }
 
 // Refuses (UsageError) gains that the controller refuses or that fail their episode: the
@@ -419,7 +434,7 @@ void preflight_fixed_gains(const TuneProblem& p, const TuneSetup& s, bool defaul
     where += std::string(&f == &s.fixed.front() ? " with " : ", ") + f.where;
   }
   const EpisodeResult e =
-      evaluate_episode(full_problem(p.problem), gains, p.problem.evaluation.cases.front());
+      evaluate_episode(p.problem.evaluation, gains, p.problem.evaluation.cases.front());
   if (e.status != EpisodeStatus::failed) return;
   throw UsageError(where + ": the gains " + gains_text(p.controller_params, gains) +
                    " fail their episode in scenario '" +
@@ -436,6 +451,9 @@ struct TunePlan {
   std::vector<std::string> warnings;
   std::size_t planned_evaluations = 0;
   json config;
+  // The problem the search evaluates, with the start rows pinned: what the evaluator is prepared
+  // with and the checkpoint records.
+  ProblemDescription description;
 };
 
 TunePlan plan_run(TuneProblem& p, const TuneSetup& s) {
@@ -459,8 +477,8 @@ TunePlan plan_run(TuneProblem& p, const TuneSetup& s) {
   }
   plan.start_rows.insert(plan.start_rows.end(), user_rows.begin(), user_rows.end());
   setup.initial = start_batch(plan.start_rows, p.layout, setup.population);
-  // After start_batch: the restricted factory holds a copy of the layout and its pinned rows.
-  p.problem.evaluation.controller = restrict_to_free(p.problem.controller_factory, p.layout);
+  // After start_batch: the description holds the layout with its pinned rows.
+  plan.description = describe(p.problem, p.layout.map());
   const std::size_t init = factory.initial_evaluations(setup.population);
   const std::size_t per_iteration = factory.evaluations_per_iteration(setup.population);
   const auto below = [&](const char* what, std::size_t needed) {
@@ -498,6 +516,11 @@ json run_plugins_json(const PluginRegistry& registry, const TuneSetup& s) {
   return plugins;
 }
 
+// The optimizer as a checkpoint identifies it (the plant and controller are in the problem).
+json optimizer_identity_json(const PluginRegistry& registry, const std::string& name) {
+  return to_json(plugin_identity(*registry.find(PluginKind::optimizer, name)));
+}
+
 // Integration steps of one candidate that stays up in every scenario.
 std::size_t full_candidate_steps(const std::vector<ScenarioCase>& cases) {
   std::size_t steps = 0;
@@ -512,16 +535,23 @@ struct SearchRun {
   std::string backend;
 };
 
-SearchRun run_search(TuneProblem& p, const TunePlan& plan, Optimizer& optimizer, const TuneSetup& s,
-                     const json& run, const std::optional<Checkpoint>& checkpoint,
-                     const TuneHooks& hooks) {
-  BatchSpec space{s.optimizer_name, plan.setup.box, {}};
-  for (std::size_t i : p.layout.free_indices()) space.names.push_back(p.controller_params[i].name);
+// The evaluator of the run, prepared with its problem.
+std::unique_ptr<Evaluator> make_evaluator(const PluginRegistry& registry, const TuneSetup& s,
+                                          const ProblemDescription& description) {
   std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(s.threads);
   if (s.threads > evaluator->threads())
     std::cerr << "tuner: warning: --threads " << s.threads << " is more than the "
               << evaluator->threads() << " cores this run may use; it uses " << evaluator->threads()
               << "\n";
+  evaluator->prepare(registry, description);
+  return evaluator;
+}
+
+SearchRun run_search(TuneProblem& p, const TunePlan& plan, Optimizer& optimizer,
+                     Evaluator& evaluator, const TuneSetup& s, const json& run,
+                     const std::optional<Checkpoint>& checkpoint, const TuneHooks& hooks) {
+  BatchSpec space{s.optimizer_name, plan.setup.box, {}};
+  for (std::size_t i : p.layout.free_indices()) space.names.push_back(p.controller_params[i].name);
   TuningBudget budget;
   budget.max_evaluations = s.max_evaluations.value_or(0);
   budget.target_cost = s.target_cost;
@@ -550,11 +580,10 @@ SearchRun run_search(TuneProblem& p, const TunePlan& plan, Optimizer& optimizer,
     if (hooks.on_iteration) hooks.on_iteration(history_entry_json(h));
   };
   SearchRun out;
-  out.result = tune(optimizer, space, *evaluator, p.problem.evaluation, budget, callbacks,
-                    hooks.stop, resumed_state);
+  out.result = tune(optimizer, space, evaluator, budget, callbacks, hooks.stop, resumed_state);
   progress.finish();
-  out.threads = evaluator->threads();
-  out.backend = evaluator->backend();
+  out.threads = evaluator.threads();
+  out.backend = evaluator.backend();
   return out;
 }
 
@@ -570,19 +599,20 @@ struct BestRun {
   std::string fall_warning;  // also said on stderr: a run whose best gains fall is no clean success
 };
 
-BestRun simulate_best(const TuneProblem& p, const TuneSetup& s, const TuningResult& result,
-                      std::vector<std::string>& warnings) {
+// `searched` is the problem the search evaluated: the best candidate runs through the same
+// free-gains expansion as in the search.
+BestRun simulate_best(const TuneProblem& p, const EvaluationProblem& searched, const TuneSetup& s,
+                      const TuningResult& result, std::vector<std::string>& warnings) {
   BestRun best;
   best.gains = p.layout.expand(result.best_gains);
-  const EvaluationProblem full = full_problem(p.problem);
-  const std::vector<Constraint>& constraints = full.objective.constraints;
+  const std::vector<Constraint>& constraints = searched.objective.constraints;
   bool any_fell = false;
   std::vector<EpisodeResult> episodes;
-  for (const ScenarioCase& c : full.cases) {
+  for (const ScenarioCase& c : searched.cases) {
     TrajectoryRecorder recorder(
         p.problem.shape,
         s.trajectory_points == 0 ? 1 : decimation_stride(c.scenario.steps(), s.trajectory_points));
-    const EpisodeResult e = evaluate_episode(full, best.gains, c, &recorder);
+    const EpisodeResult e = evaluate_episode(searched, result.best_gains, c, &recorder);
     recorder.finish();
     any_fell = any_fell || e.status != EpisodeStatus::completed;
     best.metrics[c.scenario.name] = episode_json(e, p.problem.shape);
@@ -593,17 +623,17 @@ BestRun simulate_best(const TuneProblem& p, const TuneSetup& s, const TuningResu
     episodes.push_back(e);
   }
   // Feasible: upright everywhere and every constraint holds (the same test the cost bands use).
-  for (std::size_t j = 0; j < full.cases.size(); ++j)
+  for (std::size_t j = 0; j < searched.cases.size(); ++j)
     for (const json& k :
-         best.metrics[full.cases[j].scenario.name].value("constraints", json::array())) {
+         best.metrics[searched.cases[j].scenario.name].value("constraints", json::array())) {
       const std::string line =
-          constraint_line(k, full.cases[j].scenario.name,
+          constraint_line(k, searched.cases[j].scenario.name,
                           episodes[j].status == EpisodeStatus::completed, p.problem.shape);
       best.constraint_lines.push_back(line);
       if (!k["holds"].get<bool>()) best.broken.push_back(line);
     }
   best.feasible = !any_fell && best.broken.empty();
-  best.fall_warning = best_gains_warning(full.cases, episodes, p.problem.shape);
+  best.fall_warning = best_gains_warning(searched.cases, episodes, p.problem.shape);
   if (!best.fall_warning.empty()) warnings.push_back(best.fall_warning);
   for (std::string& w : edge_warnings(p.layout, result.best_gains))
     warnings.push_back(std::move(w));
@@ -735,7 +765,9 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   const TuneSetup s = resolve(request);
 
   const PluginRegistry registry = make_registry(request);
-  TuneProblem p = build_tune_problem(registry, s);
+  TuneProblem p = checkpoint && checkpoint->identity.contains("problem")
+                      ? resumed_tune_problem(registry, s, *checkpoint)
+                      : build_tune_problem(registry, s);
   // Python's evaluate: the problem as checked, with the controller's full parameter vector.
   if (hooks.problem_only) {
     hooks.problem_only(p.problem, s.threads);
@@ -754,10 +786,12 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
     scenarios.push_back(scenario_json(scenario, p.problem.shape));
   const json plugins = run_plugins_json(registry, s);
   // The run as a checkpoint records it; check_same_run compares what makes two runs the same.
-  const json run = checkpoint_run(plan.config, scenarios, plugins);
+  const json run = checkpoint_run(plan.config, to_json(plan.description),
+                                  optimizer_identity_json(registry, s.optimizer_name));
 
-  const SearchRun search = run_search(p, plan, *optimizer, s, run, checkpoint, hooks);
-  const BestRun best = simulate_best(p, s, search.result, plan.warnings);
+  const std::unique_ptr<Evaluator> evaluator = make_evaluator(registry, s, plan.description);
+  const SearchRun search = run_search(p, plan, *optimizer, *evaluator, s, run, checkpoint, hooks);
+  const BestRun best = simulate_best(p, evaluator->problem(), s, search.result, plan.warnings);
   json doc = report_json(s, p, plan, search, best, scenarios, plugins);
   if (report) {
     write_json(report->stream(), doc);

@@ -26,11 +26,11 @@ struct PinnedRow {
 };
 
 struct FreeGainLayout {
-  ParameterList parameters;        // every controller parameter, with the scale it is searched on
-  std::vector<double> values;      // every parameter's value when not searched: default or fixed
-  std::vector<std::size_t> free;   // the searched ones, ascending indices into `parameters`
-  Box box;                         // of the free ones, in natural units
-  std::vector<PinnedRow> pinned;   // filled by FreeGainMap::pin
+  ParameterList parameters;       // every controller parameter, with the scale it is searched on
+  std::vector<double> values;     // every parameter's value when not searched: default or fixed
+  std::vector<std::size_t> free;  // the searched ones, ascending indices into `parameters`
+  Box box;                        // of the free ones, in natural units
+  std::vector<PinnedRow> pinned;  // filled by FreeGainMap::pin
 };
 
 class TUNER_CORE_EXPORT FreeGainMap {

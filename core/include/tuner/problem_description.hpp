@@ -37,7 +37,7 @@ struct ProblemDescription {
   // The controller's model of the plant: every plant parameter, in the plant's order.
   std::vector<double> model_values;
   struct Case {
-    Scenario scenario;                // as run: settings applied, terminal limit set
+    Scenario scenario;                 // as run: settings applied, terminal limit set
     std::vector<double> plant_values;  // every plant parameter as this scenario simulates it
   };
   std::vector<Case> cases;  // in evaluation order
@@ -47,8 +47,10 @@ struct ProblemDescription {
   Objective objective;  // cost terms, constraints, aggregate
 };
 
-// The identity of a plugin the registry loaded.
+// The identity of a plugin the registry loaded, and its JSON form (kind, name, version,
+// api_version), as the description holds it.
 TUNER_CORE_EXPORT PluginIdentity plugin_identity(const PluginInfo& info);
+TUNER_CORE_EXPORT nlohmann::json to_json(const PluginIdentity& plugin);
 
 TUNER_CORE_EXPORT nlohmann::json to_json(const ProblemDescription& description);
 // Throws UsageError "WHERE: KEY: what is wrong" naming the first bad key (a dotted path such as
@@ -61,7 +63,7 @@ TUNER_CORE_EXPORT ProblemDescription problem_description_from_json(const nlohman
 // plugin missing), and builds the local problem: the model, one plant per case, and the
 // controller factory over the free gains (restrict_to_free). Throws RunError for a description
 // that does not fit the plugins (a plant value count or state size other than the plant's).
-TUNER_CORE_EXPORT EvaluationProblem build_evaluation_problem(
-    const PluginRegistry& registry, const ProblemDescription& description);
+TUNER_CORE_EXPORT EvaluationProblem build_evaluation_problem(const PluginRegistry& registry,
+                                                             const ProblemDescription& description);
 
 }  // namespace tuner

@@ -77,6 +77,8 @@ class TUNER_CORE_EXPORT PluginRegistry {
   std::shared_ptr<const OptimizerFactory> optimizer(const std::string& name) const;
 
   std::vector<std::string> names(PluginKind kind) const;
+  // The plugin the factories of that kind and name come from (the first one found); null if none.
+  const PluginInfo* find(PluginKind kind, const std::string& name) const;
 
  private:
   std::shared_ptr<const PluginFactory> factory(PluginKind kind, const std::string& name) const;

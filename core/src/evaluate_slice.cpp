@@ -1,0 +1,71 @@
+// The evaluation of a slice of a batch, which every backend runs: one episode per oneTBB task.
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "tuner/evaluator.hpp"
+
+// oneTBB runs a slice's tasks after parallel_for starts them and returns after they end, but
+// that ordering lives in libtbb.so, which is not built with ThreadSanitizer: under TSan, state it
+// where the slice starts and ends, so that a real race in the evaluator is not lost among false
+// ones (tools/ci/tsan.supp covers the task objects inside TBB's headers). No cost otherwise.
+#if defined(__SANITIZE_THREAD__)
+#define TUNER_ANNOTATE_THREADS 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define TUNER_ANNOTATE_THREADS 1
+#endif
+#endif
+#ifdef TUNER_ANNOTATE_THREADS
+#include <sanitizer/tsan_interface.h>
+#endif
+
+namespace tuner {
+
+namespace {
+
+// Everything one thread did before happens_before(p) is visible to another after
+// happens_after(p).
+inline void happens_before([[maybe_unused]] const void* p) {
+#ifdef TUNER_ANNOTATE_THREADS
+  __tsan_release(const_cast<void*>(p));
+#endif
+}
+inline void happens_after([[maybe_unused]] const void* p) {
+#ifdef TUNER_ANNOTATE_THREADS
+  __tsan_acquire(const_cast<void*>(p));
+#endif
+}
+
+}  // namespace
+
+std::size_t lane_group_size() { return 1; }
+
+void evaluate_slice(const EvaluationProblem& problem, const Batch& candidates, std::size_t begin,
+                    std::size_t end, std::span<EpisodeResult> out) {
+  const std::size_t cases = problem.cases.size();
+  if (begin > end || end > candidates.size() || out.size() != (end - begin) * cases)
+    throw std::invalid_argument("evaluate_slice: candidates [" + std::to_string(begin) + ", " +
+                                std::to_string(end) + ") of " + std::to_string(candidates.size()) +
+                                " with " + std::to_string(cases) + " scenarios do not fill " +
+                                std::to_string(out.size()) + " episodes");
+  const std::size_t tasks = out.size();
+  // One episode per task (grain 1, simple partitioner): episodes are long (~10^4 steps) and
+  // of uneven length (falls end early), so fine-grained stealing balances the cores.
+  happens_before(out.data());
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, tasks, 1),
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        happens_after(out.data());
+        for (std::size_t task = range.begin(); task != range.end(); ++task)
+          out[task] = evaluate_episode(problem, candidates.row(begin + task / cases),
+                                       problem.cases[task % cases]);
+        happens_before(out.data());
+      },
+      tbb::simple_partitioner());
+  happens_after(out.data());
+}
+
+}  // namespace tuner

@@ -1,0 +1,99 @@
+#include "tuner/free_gains.hpp"
+
+#include <algorithm>
+
+#include "tuner/error.hpp"
+
+namespace tuner {
+
+FreeGainMap::FreeGainMap(FreeGainLayout layout, const std::string& where)
+    : layout_(std::move(layout)) {
+  const std::size_t n = layout_.parameters.size();
+  const std::size_t free = layout_.free.size();
+  if (layout_.values.size() != n)
+    throw UsageError(where + ": " + std::to_string(layout_.values.size()) + " values for " +
+                     std::to_string(n) + " controller parameters");
+  if (free == 0) throw UsageError(where + ": no controller parameter is free; nothing to tune");
+  for (std::size_t j = 0; j < free; ++j)
+    if (layout_.free[j] >= n || (j > 0 && layout_.free[j] <= layout_.free[j - 1]))
+      throw UsageError(where + ": the free indices must be ascending and below " +
+                       std::to_string(n));
+  if (layout_.box.lower.size() != free || layout_.box.upper.size() != free)
+    throw UsageError(where + ": the box has " + std::to_string(layout_.box.lower.size()) + " and " +
+                     std::to_string(layout_.box.upper.size()) + " bounds for " +
+                     std::to_string(free) + " free parameters");
+  std::vector<ParameterScale> scales;
+  std::vector<std::string> names;
+  for (std::size_t i : layout_.free) {
+    scales.push_back(layout_.parameters[i].scale);
+    names.push_back(layout_.parameters[i].name);
+  }
+  space_ = SearchSpace(layout_.box, std::move(scales), names, where);
+  for (const PinnedRow& row : layout_.pinned)
+    if (row.search.size() != free || row.natural.size() != free)
+      throw UsageError(where + ": a pinned row does not have one value per free parameter");
+}
+
+bool FreeGainMap::is_identity() const {
+  return layout_.free.size() == layout_.parameters.size() && !space_.any_log();
+}
+
+std::vector<double> FreeGainMap::expand(std::span<const double> free_values) const {
+  std::vector<double> full = layout_.values;
+  const std::vector<std::size_t>& free = layout_.free;
+  for (const PinnedRow& row : layout_.pinned)
+    if (std::ranges::equal(row.search, free_values)) {
+      for (std::size_t j = 0; j < free.size(); ++j) full[free[j]] = row.natural[j];
+      return full;
+    }
+  for (std::size_t j = 0; j < free.size(); ++j)
+    full[free[j]] = space_.to_natural(j, free_values[j]);
+  return full;
+}
+
+std::vector<double> FreeGainMap::pin(std::span<const double> natural_free_values) {
+  std::vector<double> search(layout_.free.size());
+  space_.to_search(natural_free_values, search);
+  // Linear dimensions map back exactly: only a log-scale search needs the row remembered, and
+  // once (expand() takes the first row that matches).
+  const auto same = [&](const PinnedRow& row) { return row.search == search; };
+  if (space_.any_log() && std::ranges::none_of(layout_.pinned, same))
+    layout_.pinned.push_back(
+        {search, std::vector<double>(natural_free_values.begin(), natural_free_values.end())});
+  return search;
+}
+
+namespace {
+
+class FreeGainsFactory final : public ControllerFactory {
+ public:
+  FreeGainsFactory(std::shared_ptr<const ControllerFactory> inner, FreeGainMap map)
+      : inner_(std::move(inner)), map_(std::move(map)) {}
+
+  ParameterList parameters() const override {
+    ParameterList free;
+    for (std::size_t i : map_.layout().free) free.push_back(map_.layout().parameters[i]);
+    return free;
+  }
+
+  std::unique_ptr<Controller> create(std::span<const double> gains,
+                                     const ControllerSetup& setup) const override {
+    if (map_.is_identity()) return inner_->create(gains, setup);
+    // One small allocation per episode, not per step.
+    const std::vector<double> full = map_.expand(gains);
+    return inner_->create(full, setup);
+  }
+
+ private:
+  std::shared_ptr<const ControllerFactory> inner_;
+  FreeGainMap map_;
+};
+
+}  // namespace
+
+std::shared_ptr<const ControllerFactory> restrict_to_free(
+    std::shared_ptr<const ControllerFactory> inner, FreeGainMap map) {
+  return std::make_shared<FreeGainsFactory>(std::move(inner), std::move(map));
+}
+
+}  // namespace tuner
