@@ -77,6 +77,27 @@ TEST_P(ResumeEachOptimizer, RunStoppedByItsTimeLimitAndResumedEqualsAnUninterrup
 INSTANTIATE_TEST_SUITE_P(Cli, ResumeEachOptimizer,
                          ::testing::Values("mpso", "mcs", "pso", "cs", "cmaes", "de", "random"));
 
+TEST(Resume, BuildsTheRecordedProblemNotTheScenarioFileAsItIsNow) {
+  const TunerFolder dir;
+  const auto scenario = [&](double duration) {
+    dir.write("my.json", R"({"name": "mine", "reference": {"kind": "step", "amplitude": 0.5},
+                             "duration": )" +
+                             std::to_string(duration) + R"(, "dt": 0.001})");
+  };
+  scenario(1.5);
+  const std::string base =
+      "--controller state-feedback --optimizer pso --iterations 4 --seed 2 --quiet "
+      "--scenario my.json";
+  ASSERT_EQ(dir.run(base + " --report full.json").status, 0);
+  ASSERT_EQ(dir.run(base + " --time-limit 1e-6 --checkpoint ck.json --report part.json").status, 0);
+  scenario(3.0);  // the file changed since: the run goes on with the problem it started with
+  const auto resumed = dir.run("--resume ck.json --report resumed.json");
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  const json full = dir.json("full.json"), res = dir.json("resumed.json");
+  EXPECT_EQ(res["scenarios"][0]["duration"], 1.5);
+  EXPECT_EQ(reproducible(res).dump(), reproducible(full).dump());
+}
+
 TEST(Resume, FromAnotherWorkingFolderAndWithOtherPluginFoldersWhenThePluginsAreTheSame) {
   const TunerFolder first, elsewhere;
   // The rogue plant and controller exist only in these copies: a resume must find them there.
@@ -226,9 +247,32 @@ TEST_F(Refusal, AnotherToolVersionOrFormat) {
 TEST_F(Refusal, AnotherPluginVersion) {
   auto other = lines;
   // Plugins are the same by kind, name and versions, not by path (a moved build still resumes).
-  EXPECT_FALSE(lines[0]["run"]["plugins"][0].contains("path"));
-  other[0]["run"]["plugins"][0]["version"] = "9.9.9";
-  expect_refused(other, "", "is from another run: plugins");
+  const json& problem = lines[0]["run"]["problem"];
+  EXPECT_FALSE(problem["plant"].contains("path"));
+  EXPECT_FALSE(lines[0]["run"]["optimizer"].contains("path"));
+  // The problem is built from the recorded description: its plugins are checked by name.
+  other[0]["run"]["problem"]["controller"]["version"] = "9.9.9";
+  expect_refused(other, "",
+                 "controller 'state-feedback' is version " +
+                     problem["controller"]["version"].get<std::string>() +
+                     ", the problem needs version 9.9.9");
+  other = lines;
+  other[0]["run"]["optimizer"]["version"] = "9.9.9";
+  expect_refused(other, "", "is from another run: optimizer.version is \"9.9.9\" there");
+}
+
+TEST_F(Refusal, ACheckpointOfTheFormatBeforeProblemDescriptions) {
+  auto other = lines;
+  other[0]["checkpoint_format"] = 1;
+  expect_refused(other, "",
+                 "checkpoint format 1, this tuner reads format 2 (format 1 records no "
+                 "problem description: run it again)");
+}
+
+TEST_F(Refusal, AMalformedProblemDescriptionIsNamedByItsKey) {
+  auto other = lines;
+  other[0]["run"]["problem"]["cases"][0]["scenario"]["dt"] = "fast";
+  expect_refused(other, "", "checkpoint 'bad.json': cases[0].scenario.dt: is not a number");
 }
 
 TEST_F(Refusal, ABatchTheOptimizerDoesNotAskForAgain) {

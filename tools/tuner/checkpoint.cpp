@@ -105,6 +105,9 @@ std::optional<std::string> first_difference(const json& was, const json& now,
         return (at.empty() ? key : at + "." + key) + " is unset there but " + value.dump() +
                " here";
   }
+  if (was.is_array() && now.is_array() && was.size() == now.size())
+    for (std::size_t i = 0; i < was.size(); ++i)
+      if (auto d = first_difference(was[i], now[i], at + "[" + std::to_string(i) + "]")) return d;
   return (at.empty() ? std::string("the run") : at) + " is " + was.dump() + " there but " +
          now.dump() + " here";
 }
