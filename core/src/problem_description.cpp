@@ -222,6 +222,17 @@ FreeGainLayout gains_from(const Reader& r, const std::string& where) {
   return g;
 }
 
+// A metric name, checked as far as it can be without the plant (check_metric_name).
+std::string metric_from(const Reader& r) {
+  std::string name = r.text();
+  try {
+    check_metric_name(name, "");
+  } catch (const UsageError& e) {
+    r.fail(e.what());
+  }
+  return name;
+}
+
 Objective objective_from(const Reader& r) {
   Objective o;
   o.weights.clear();
@@ -229,12 +240,7 @@ Objective objective_from(const Reader& r) {
   for (std::size_t i = 0; i < weights.size(); ++i) {
     const Reader term = weights[i];
     if (term.size() != 2) term.fail("is not a [metric, weight] pair");
-    o.weights.emplace_back(term[0].text(), term[1].number());
-    try {
-      check_metric_name(o.weights.back().first, "");
-    } catch (const UsageError& e) {
-      term[0].fail(e.what());
-    }
+    o.weights.emplace_back(metric_from(term[0]), term[1].number());
   }
   if (o.weights.empty()) weights.fail("is empty");
   o.aggregate = r.at("aggregate").choice({"mean", "max"}) == 0 ? Aggregate::mean : Aggregate::max;
@@ -243,12 +249,7 @@ Objective objective_from(const Reader& r) {
     const Reader c = constraints[i];
     Constraint k;
     k.scenario = c.at("scenario").text();
-    k.metric = c.at("metric").text();
-    try {
-      check_metric_name(k.metric, "");
-    } catch (const UsageError& e) {
-      c.at("metric").fail(e.what());
-    }
+    k.metric = metric_from(c.at("metric"));
     k.sense = c.at("sense").choice({"<=", ">="}) == 0 ? ConstraintSense::at_most
                                                       : ConstraintSense::at_least;
     k.bound = c.at("bound").number();

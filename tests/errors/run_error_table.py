@@ -107,6 +107,11 @@ class Fixtures:
             shutil.copy(os.path.join(self.build, "lib", "libtuner-core.so"), path)
         elif name == "an-executable/tuner-exe.so":
             shutil.copy(sys.executable, path)
+        elif name == "checkpoint-format-1.json":
+            # A journal line ends in a newline (one without is a torn line, ignored).
+            with open(path, "w") as f:
+                f.write('{"checkpoint_format": 1, "tool_version": "0", "api_version": 3, '
+                        '"run": {}}\n')
         else:
             return False
         return True
@@ -127,7 +132,7 @@ class Fixtures:
 
 GENERATED = {"huge.json", "nul.json", "unreadable.json", "readonly", "dir.json", "fifo.json",
              "locked-report.json", "link.json", "no-entry/tuner-core.so",
-             "an-executable/tuner-exe.so"}
+             "an-executable/tuner-exe.so", "checkpoint-format-1.json"}
 
 
 def snapshot(folder):
