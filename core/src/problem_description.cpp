@@ -355,7 +355,11 @@ EvaluationProblem build_evaluation_problem(const PluginRegistry& registry,
   } catch (const UsageError& e) {
     throw RunError("the problem's objective: " + std::string(e.what()));
   }
-  const ParameterList declared = controller->parameters();
+  EvaluationProblem out;
+  out.model = plant_from(plant_factory, shape, d.model_values, "model");
+  // By name: the list the controller searches for this model (its defaults and box are the
+  // layout's business), so that the layout's vector is the one create() reads.
+  const ParameterList declared = controller->parameters_for_model(*out.model);
   bool same = declared.size() == d.gains.parameters.size();
   for (std::size_t i = 0; same && i < declared.size(); ++i)
     same = declared[i].name == d.gains.parameters[i].name;
@@ -363,9 +367,6 @@ EvaluationProblem build_evaluation_problem(const PluginRegistry& registry,
     throw RunError("controller '" + d.controller.name + "' has the parameters " +
                    parameter_names(declared) + ", the problem " +
                    parameter_names(d.gains.parameters));
-
-  EvaluationProblem out;
-  out.model = plant_from(plant_factory, shape, d.model_values, "model");
   for (const ProblemDescription::Case& c : d.cases) {
     if (c.scenario.initial.size() != shape.size())
       throw RunError("the problem's scenario '" + c.scenario.name + "' starts from " +

@@ -228,6 +228,14 @@ TEST_F(Description, PlantValuesThatDoNotFitThePlantAreRefused) {
       << m;
 }
 
+TEST_F(Description, AGainLayoutOfOtherParametersThanTheControllersIsRefused) {
+  ProblemDescription other = d().description;
+  other.gains.parameters[0].name = "kappa";
+  const std::string m = refusal<RunError>([&] { build_evaluation_problem(registry(), other); });
+  EXPECT_NE(m.find("controller 'mismc' has the parameters lambda_x, "), std::string::npos) << m;
+  EXPECT_NE(m.find("the problem kappa, lambda_theta"), std::string::npos) << m;
+}
+
 TEST_F(Description, AMalformedDescriptionIsRefusedNamingTheKey) {
   const json good = to_json(d().description);
   const auto refused = [&](const std::function<void(json&)>& spoil) {
