@@ -83,8 +83,8 @@ class TUNER_CORE_EXPORT Evaluator {
   // one episode per (candidate, scenario) and the combined costs. Throws std::logic_error before
   // prepare.
   virtual void evaluate_batch(const Batch& candidates, BatchResult& result) = 0;
-  // The local problem (a preflight episode, the best candidate again); std::logic_error before
-  // prepare.
+  // The local problem (the best candidate simulated again with a trajectory); std::logic_error
+  // before prepare.
   const EvaluationProblem& problem() const;
   bool prepared() const { return prepared_; }
   virtual std::string backend() const = 0;
