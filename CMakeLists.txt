@@ -12,6 +12,9 @@ endif()
 option(TUNER_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TUNER_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 # TUNER_WITH_PYTHON (AUTO, ON, OFF): the Python module, cmake/TunerPython.cmake.
+# TUNER_WITH_MPI (AUTO, ON, OFF): libtuner-mpi and `--evaluator mpi` (docs/distributed.md);
+# AUTO builds them when find_package(MPI) finds an MPI C library.
+set(TUNER_WITH_MPI AUTO CACHE STRING "Build the MPI evaluator: AUTO, ON or OFF")
 
 include(GNUInstallDirs)
 
@@ -37,6 +40,19 @@ find_package(TBB REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+if(NOT TUNER_WITH_MPI STREQUAL "OFF")
+  enable_language(C)  # FindMPI's C component probes with the C compiler
+endif()
+if(TUNER_WITH_MPI STREQUAL "ON")
+  find_package(MPI REQUIRED COMPONENTS C)
+elseif(TUNER_WITH_MPI STREQUAL "AUTO")
+  find_package(MPI QUIET COMPONENTS C)
+endif()
+set(TUNER_MPI_BUILT OFF)
+if(NOT TUNER_WITH_MPI STREQUAL "OFF" AND MPI_C_FOUND)
+  set(TUNER_MPI_BUILT ON)
+endif()
+message(STATUS "tuner: MPI evaluator ${TUNER_MPI_BUILT} (TUNER_WITH_MPI=${TUNER_WITH_MPI})")
 
 include(cmake/TunerSubfolders.cmake)
 include(cmake/TunerWarnings.cmake)
@@ -44,6 +60,9 @@ include(cmake/TunerPlugin.cmake)
 include(cmake/TunerPython.cmake)
 
 add_subdirectory(core)
+if(TUNER_MPI_BUILT)
+  add_subdirectory(mpi)
+endif()
 add_subdirectory(plugins)
 add_subdirectory(optimizers)
 add_subdirectory(tools)

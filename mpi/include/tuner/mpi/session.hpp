@@ -1,0 +1,44 @@
+#pragma once
+// The MPI process this tuner runs in: initialized once, on first use, and finalized at exit.
+//
+// Only libtuner-mpi includes <mpi.h>; libtuner-core and the plugins never link MPI.
+#include <string>
+#include <vector>
+
+namespace tuner::mpi {
+
+// True when a launcher (mpirun, mpiexec, srun) started this process as one rank of a job: its
+// environment says so. Reads only the environment; MPI is not initialized by it.
+bool started_by_launcher();
+
+class Session {
+ public:
+  // Initializes MPI (one thread calls it) on the first call and learns every rank's host.
+  static Session& get();
+
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  const std::string& host() const { return hosts_[static_cast<std::size_t>(rank_)]; }
+  const std::string& host_of(int rank) const { return hosts_[static_cast<std::size_t>(rank)]; }
+  const std::vector<std::string>& hosts() const { return hosts_; }
+  // The distinct host names, in rank order of their first rank.
+  std::vector<std::string> distinct_hosts() const;
+
+  // After a rank was lost: MPI_Finalize would wait for it for ever, so the process ends without
+  // it (the launcher sees an exit without finalize, which is what happened).
+  void abandon() { abandoned_ = true; }
+  bool abandoned() const { return abandoned_; }
+
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+ private:
+  Session();
+  int rank_ = 0;
+  int size_ = 1;
+  std::vector<std::string> hosts_;
+  bool abandoned_ = false;
+};
+
+}  // namespace tuner::mpi

@@ -1,0 +1,85 @@
+#pragma once
+// Rank 0's dynamic work queue and the workers' loop: the transport every MPI use of the tuner
+// shares (the batch evaluator hands out slices of candidates, a campaign could hand out runs).
+//
+// Rank 0 hands out task indices 0..n-1 to the workers as they become free (at most `in_flight`
+// per worker, so a worker never waits for its next task) and, when it evaluates too, runs one
+// task itself whenever none is waiting to be sent. Results come back by task index: the caller
+// stores them in their own slots, so their order of arrival never matters. A worker that
+// answers nothing for `timeout_s` while it holds a task, or whose connection fails, is lost:
+// WorkerLost names its rank and host, and the session is abandoned (no MPI_Finalize).
+//
+// Messages: setup (once per run, its payload to every worker, each answers), task ([index]
+// payload), result ([index] payload), failure (a worker's error text), quit.
+#include <cstddef>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "tuner/error.hpp"
+#include "tuner/mpi/framing.hpp"
+#include "tuner/mpi/session.hpp"
+
+namespace tuner::mpi {
+
+class WorkerLost : public RunError {
+ public:
+  WorkerLost(int rank, const std::string& host, const std::string& what);
+  int rank() const { return rank_; }
+
+ private:
+  int rank_;
+};
+
+struct QueueOptions {
+  double timeout_s = 600.0;    // a worker holding a task and silent this long is lost
+  bool root_evaluates = true;  // rank 0 runs tasks too
+  std::size_t in_flight = 2;   // tasks a worker holds at most
+  void validate() const;
+};
+
+struct QueueStats {
+  std::size_t bytes_sent = 0, bytes_received = 0;  // payloads and headers, this call
+  std::size_t tasks_local = 0, tasks_remote = 0;
+};
+
+class WorkQueue {
+ public:
+  explicit WorkQueue(Session& session, QueueOptions options);
+  // Quits every worker still served (a second call does nothing).
+  ~WorkQueue();
+
+  // Sends `payload` to every worker and returns each one's reply, by rank (index 0 empty).
+  // A failure message from a worker throws RunError "MPI rank R on host H: its text".
+  std::vector<Bytes> setup(const Bytes& payload);
+
+  // Runs tasks [0, count): task_payload(i) is what a worker receives, take_result(i, reader)
+  // reads what it sent back, run_locally(i) runs task i on rank 0 (used when root_evaluates or
+  // when there is no worker).
+  QueueStats run(std::size_t count, const std::function<Bytes(std::size_t)>& task_payload,
+                 const std::function<void(std::size_t, Reader&)>& take_result,
+                 const std::function<void(std::size_t)>& run_locally);
+
+  // Tells every worker to leave its loop. Called by the destructor.
+  void release();
+  const QueueOptions& options() const { return options_; }
+  int workers() const { return session_.size() - 1; }
+
+ private:
+  Session& session_;
+  QueueOptions options_;
+  bool released_ = false;
+};
+
+// A worker's handlers: each gets a message's payload and returns the reply's; a thrown
+// exception is sent to rank 0 as a failure, and the worker goes on waiting.
+struct WorkerHandlers {
+  std::function<Bytes(std::span<const char>)> setup;
+  std::function<Bytes(std::span<const char>)> task;
+};
+
+// The worker loop (rank > 0): serves rank 0 until it says quit. Returns normally then.
+void serve(Session& session, const WorkerHandlers& handlers);
+
+}  // namespace tuner::mpi

@@ -1,0 +1,285 @@
+#include "tuner/mpi/work_queue.hpp"
+
+#include <mpi.h>
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <list>
+#include <thread>
+
+#include "tuner/format.hpp"
+
+namespace tuner::mpi {
+
+namespace {
+
+enum Tag : int { kSetup = 11, kTask = 12, kResult = 13, kFailure = 14, kQuit = 15 };
+
+using Clock = std::chrono::steady_clock;
+
+// Between probes that found nothing: short enough to add little to a batch's latency, long
+// enough that a waiting rank leaves the core to the ranks that compute (oversubscribed hosts).
+void idle() { std::this_thread::sleep_for(std::chrono::microseconds(20)); }
+
+struct Incoming {
+  int source = 0;
+  int tag = 0;
+  Bytes payload;
+};
+
+// A message from `source` (MPI_ANY_SOURCE: any), if one has arrived. Throws on an MPI error.
+bool poll(int source, Incoming& in) {
+  int flag = 0;
+  MPI_Status status;
+  MPI_Message message;
+  if (MPI_Improbe(source, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &message, &status) != MPI_SUCCESS)
+    throw RunError("MPI_Improbe failed");
+  if (!flag) return false;
+  int count = 0;
+  MPI_Get_count(&status, MPI_BYTE, &count);
+  in.source = status.MPI_SOURCE;
+  in.tag = status.MPI_TAG;
+  in.payload.resize(static_cast<std::size_t>(count));
+  if (MPI_Mrecv(in.payload.data(), count, MPI_BYTE, &message, MPI_STATUS_IGNORE) != MPI_SUCCESS)
+    throw RunError("MPI_Mrecv from rank " + std::to_string(in.source) + " failed");
+  return true;
+}
+
+// Rank 0's sends are non-blocking: a dead peer must not stall it, and a send's buffer lives
+// until the send completes.
+class Outbox {
+ public:
+  explicit Outbox(Session& session) : session_(session) {}
+  void send(int dest, int tag, Bytes bytes) {
+    pending_.push_back({dest, std::move(bytes), MPI_REQUEST_NULL});
+    Pending& p = pending_.back();
+    if (MPI_Isend(p.bytes.data(), static_cast<int>(p.bytes.size()), MPI_BYTE, dest, tag,
+                  MPI_COMM_WORLD, &p.request) != MPI_SUCCESS)
+      lost(dest, "sending to it failed");
+    sent_ += p.bytes.size();
+  }
+  // Completes what can be completed; a failed send loses its rank.
+  void progress() {
+    for (auto it = pending_.begin(); it != pending_.end();) {
+      int done = 0;
+      if (MPI_Test(&it->request, &done, MPI_STATUS_IGNORE) != MPI_SUCCESS)
+        lost(it->dest, "its connection failed");
+      it = done ? pending_.erase(it) : std::next(it);
+    }
+  }
+  // Waits for every send, at most `timeout_s`; sends still pending then are cancelled.
+  void drain(double timeout_s) {
+    const auto until = Clock::now() + std::chrono::duration<double>(timeout_s);
+    while (!pending_.empty() && Clock::now() < until) {
+      try {
+        progress();
+      } catch (const WorkerLost&) {
+        return;
+      }
+      if (!pending_.empty()) idle();
+    }
+  }
+  std::size_t sent() const { return sent_; }
+  [[noreturn]] void lost(int rank, const std::string& what) {
+    session_.abandon();
+    throw WorkerLost(rank, session_.host_of(rank), what);
+  }
+
+ private:
+  struct Pending {
+    int dest;
+    Bytes bytes;
+    MPI_Request request;
+  };
+  Session& session_;
+  std::list<Pending> pending_;
+  std::size_t sent_ = 0;
+};
+
+Bytes framed(std::uint64_t index, const Bytes& payload) {
+  Writer w;
+  w.u64(index);
+  w.raw(payload.data(), payload.size());
+  return w.take();
+}
+
+std::string failure_text(const Incoming& in) {
+  return std::string(in.payload.begin(), in.payload.end());
+}
+
+}  // namespace
+
+WorkerLost::WorkerLost(int rank, const std::string& host, const std::string& what)
+    : RunError("MPI rank " + std::to_string(rank) + " on host " + host + ": " + what),
+      rank_(rank) {}
+
+void QueueOptions::validate() const {
+  if (!(timeout_s > 0.0) || !std::isfinite(timeout_s))
+    throw UsageError("the worker timeout must be positive seconds, not " +
+                     format_number(timeout_s));
+  if (in_flight == 0) throw UsageError("a worker must hold at least one task");
+}
+
+WorkQueue::WorkQueue(Session& session, QueueOptions options)
+    : session_(session), options_(options) {
+  options_.validate();
+  if (session_.rank() != 0) throw std::logic_error("the work queue runs on rank 0");
+  if (!options_.root_evaluates && session_.size() < 2)
+    throw UsageError("--mpi-root-evaluates false: there is no other MPI rank to evaluate (" +
+                     std::to_string(session_.size()) + " rank)");
+}
+
+WorkQueue::~WorkQueue() {
+  try {
+    release();
+  } catch (...) {
+  }
+}
+
+void WorkQueue::release() {
+  if (released_) return;
+  released_ = true;
+  Outbox out(session_);
+  try {
+    for (int r = 1; r < session_.size(); ++r) out.send(r, kQuit, {});
+  } catch (const WorkerLost&) {
+  }
+  out.drain(session_.abandoned() ? 1.0 : options_.timeout_s);
+}
+
+std::vector<Bytes> WorkQueue::setup(const Bytes& payload) {
+  Outbox out(session_);
+  for (int r = 1; r < session_.size(); ++r) out.send(r, kSetup, payload);
+  std::vector<Bytes> replies(static_cast<std::size_t>(session_.size()));
+  std::vector<bool> answered(replies.size(), false);
+  int waiting = session_.size() - 1;
+  const auto start = Clock::now();
+  Incoming in;
+  while (waiting > 0) {
+    out.progress();
+    if (poll(MPI_ANY_SOURCE, in)) {
+      const auto r = static_cast<std::size_t>(in.source);
+      if (in.tag == kFailure)
+        throw RunError("MPI rank " + std::to_string(in.source) + " on host " +
+                       session_.host_of(in.source) + ": " + failure_text(in));
+      if (in.tag != kSetup || answered[r])
+        throw RunError("MPI rank " + std::to_string(in.source) +
+                       " answered the setup out of turn (tag " + std::to_string(in.tag) + ")");
+      replies[r] = std::move(in.payload);
+      answered[r] = true;
+      --waiting;
+      continue;
+    }
+    if (std::chrono::duration<double>(Clock::now() - start).count() > options_.timeout_s)
+      for (int r = 1; r < session_.size(); ++r)
+        if (!answered[static_cast<std::size_t>(r)])
+          out.lost(r, "no answer to the setup within " + format_number(options_.timeout_s) +
+                          " s (--worker-timeout)");
+    idle();
+  }
+  out.drain(options_.timeout_s);
+  return replies;
+}
+
+QueueStats WorkQueue::run(std::size_t count, const std::function<Bytes(std::size_t)>& task_payload,
+                          const std::function<void(std::size_t, Reader&)>& take_result,
+                          const std::function<void(std::size_t)>& run_locally) {
+  QueueStats stats;
+  Outbox out(session_);
+  const int workers = session_.size() - 1;
+  const bool local = options_.root_evaluates || workers == 0;
+  struct Worker {
+    std::size_t holding = 0;
+    Clock::time_point heard;  // the last result, or the first task handed to it idle
+  };
+  std::vector<Worker> state(static_cast<std::size_t>(session_.size()));
+  std::size_t next = 0, done = 0;
+  Incoming in;
+  while (done < count) {
+    out.progress();
+    // Every result that has arrived, then the free workers' next tasks, then one task here.
+    while (poll(MPI_ANY_SOURCE, in)) {
+      Worker& w = state[static_cast<std::size_t>(in.source)];
+      if (in.tag == kFailure)
+        throw RunError("MPI rank " + std::to_string(in.source) + " on host " +
+                       session_.host_of(in.source) + ": " + failure_text(in));
+      if (in.tag != kResult || w.holding == 0)
+        throw RunError("MPI rank " + std::to_string(in.source) +
+                       " sent a message out of turn (tag " + std::to_string(in.tag) + ")");
+      stats.bytes_received += in.payload.size();
+      Reader r(in.payload, in.source);
+      const std::uint64_t index = r.u64();
+      if (index >= count)
+        throw RunError("MPI rank " + std::to_string(in.source) + " answered task " +
+                       std::to_string(index) + " of " + std::to_string(count));
+      take_result(index, r);
+      r.expect_end();
+      --w.holding;
+      w.heard = Clock::now();
+      ++done;
+    }
+    for (std::size_t k = 0; k < options_.in_flight && next < count; ++k)
+      for (int rank = 1; rank <= workers && next < count; ++rank) {
+        Worker& w = state[static_cast<std::size_t>(rank)];
+        if (w.holding > k) continue;
+        if (w.holding == 0) w.heard = Clock::now();
+        out.send(rank, kTask, framed(next, task_payload(next)));
+        ++w.holding;
+        ++next;
+        ++stats.tasks_remote;
+      }
+    if (local && next < count) {
+      run_locally(next++);
+      ++done;
+      ++stats.tasks_local;
+      continue;
+    }
+    if (done == count) break;
+    const auto now = Clock::now();
+    for (int rank = 1; rank <= workers; ++rank) {
+      const Worker& w = state[static_cast<std::size_t>(rank)];
+      if (w.holding > 0 &&
+          std::chrono::duration<double>(now - w.heard).count() > options_.timeout_s)
+        out.lost(rank, "no answer within " + format_number(options_.timeout_s) +
+                           " s (--worker-timeout); it holds " + std::to_string(w.holding) +
+                           (w.holding == 1 ? " task" : " tasks"));
+    }
+    idle();
+  }
+  out.drain(options_.timeout_s);
+  stats.bytes_sent = out.sent();
+  return stats;
+}
+
+void serve(Session& session, const WorkerHandlers& handlers) {
+  Incoming in;
+  for (;;) {
+    if (!poll(0, in)) {
+      idle();
+      continue;
+    }
+    if (in.tag == kQuit) return;
+    Bytes reply;
+    int tag = in.tag == kSetup ? kSetup : kResult;
+    try {
+      if (in.tag == kSetup) {
+        reply = handlers.setup(in.payload);
+      } else if (in.tag == kTask) {
+        Reader r(in.payload, 0);
+        const std::uint64_t index = r.u64();
+        reply = framed(index, handlers.task(std::span<const char>(in.payload).subspan(8)));
+      } else {
+        throw RunError("an unknown message (tag " + std::to_string(in.tag) + ") from rank 0");
+      }
+    } catch (const std::exception& e) {
+      const std::string text = e.what();
+      reply.assign(text.begin(), text.end());
+      tag = kFailure;
+    }
+    MPI_Send(reply.data(), static_cast<int>(reply.size()), MPI_BYTE, 0, tag, MPI_COMM_WORLD);
+    (void)session;
+  }
+}
+
+}  // namespace tuner::mpi
