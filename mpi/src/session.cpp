@@ -56,8 +56,10 @@ Session::~Session() {
   MPI_Finalized(&finalized);
   if (finalized) return;
   if (abandoned_) {
-    // The lost rank cannot take part in MPI_Finalize; the launcher ends the job.
+    // The lost rank cannot take part in MPI_Finalize. Rank 0 ends the job with the run's exit
+    // status; mpirun exits with it after its own note on the abort.
     std::fflush(nullptr);
+    if (rank_ == 0) MPI_Abort(MPI_COMM_WORLD, exit_status_);
     return;
   }
   MPI_Finalize();

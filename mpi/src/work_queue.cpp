@@ -142,7 +142,9 @@ void WorkQueue::release() {
   released_ = true;
   Outbox out(session_);
   try {
-    for (int r = 1; r < session_.size(); ++r) out.send(r, kQuit, {});
+    // After a loss, the workers leave without MPI_Finalize too: it would wait for the lost rank.
+    const Bytes quit(1, session_.abandoned() ? 1 : 0);
+    for (int r = 1; r < session_.size(); ++r) out.send(r, kQuit, quit);
   } catch (const WorkerLost&) {
   }
   out.drain(session_.abandoned() ? 1.0 : options_.timeout_s);
@@ -259,7 +261,10 @@ void serve(Session& session, const WorkerHandlers& handlers) {
       idle();
       continue;
     }
-    if (in.tag == kQuit) return;
+    if (in.tag == kQuit) {
+      if (!in.payload.empty() && in.payload[0] == 1) session.abandon();
+      return;
+    }
     Bytes reply;
     int tag = in.tag == kSetup ? kSetup : kResult;
     try {
@@ -278,7 +283,6 @@ void serve(Session& session, const WorkerHandlers& handlers) {
       tag = kFailure;
     }
     MPI_Send(reply.data(), static_cast<int>(reply.size()), MPI_BYTE, 0, tag, MPI_COMM_WORLD);
-    (void)session;
   }
 }
 

@@ -1,5 +1,6 @@
 // tuner [tune]: tune a controller's gains with an optimizer plugin and write a JSON report.
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -11,6 +12,7 @@
 #include "common_options.hpp"
 #include "gain_layout.hpp"
 #include "input_file.hpp"
+#include "mpi_run.hpp"
 #include "progress_line.hpp"
 #include "report.hpp"
 #include "run_warnings.hpp"
@@ -50,6 +52,8 @@ struct TuneSetup {
   double time_limit = 0.0;
   std::uint64_t seed = kDefaultSeed;
   int threads = 0;
+  std::string evaluator = "tbb";  // tbb or mpi
+  MpiOptions mpi;
   std::string report_path = "tuner-report.json";
   std::string checkpoint_path;  // empty: none
   bool quiet = false;
@@ -81,7 +85,15 @@ void add_tune_options(CLI::App& app, Request& r) {
   r.add_scalar(app, "time-limit", "stop at the first iteration boundary after S seconds");
   r.add_scalar(app, "seed", "random seed: the same seed gives the same report",
                std::to_string(kDefaultSeed));
-  r.add_scalar(app, "threads", "worker threads (default: all cores)");
+  r.add_scalar(app, "threads", "worker threads (default: all cores); with mpi, of every rank");
+  r.add_scalar(app, "evaluator",
+               "tbb (this machine) or mpi (every rank of an mpirun/srun job: docs/distributed.md)",
+               "tbb");
+  r.add_scalar(app, "worker-timeout",
+               "SECONDS: with mpi, a worker silent this long while it holds work is lost (default: "
+               "60 s plus 10 us per integration step of a batch)");
+  r.add_scalar(app, "mpi-root-evaluates",
+               "true or false: with mpi, rank 0 evaluates too (default: true)", "true");
   r.add_list(app, "bounds", "NAME=LO:HI: the search box of a controller parameter");
   r.add_list(app, "fix", "NAME=VALUE: hold a controller parameter out of the search");
   r.add_list(app, "scale",
@@ -152,6 +164,21 @@ TuneSetup resolve(const Request& r) {
     if (v < 1 || v > 1024 || v != static_cast<int>(v))
       throw UsageError(t->where + ": '" + t->text + "' is not a thread count from 1 to 1024");
     s.threads = static_cast<int>(v);
+  }
+  if (const auto e = r.scalar("evaluator")) {
+    if (e->text != "tbb" && e->text != "mpi")
+      throw UsageError(e->where + ": '" + e->text + "' is no evaluator (tbb or mpi)");
+    s.evaluator = e->text;
+  }
+  if (const auto t = r.number("worker-timeout")) {
+    if (!(*t > 0.0) || !std::isfinite(*t))
+      throw UsageError(r.scalar("worker-timeout")->where + ": must be positive seconds");
+    s.mpi.worker_timeout_s = *t;
+  }
+  if (const auto m = r.scalar("mpi-root-evaluates")) {
+    if (m->text != "true" && m->text != "false")
+      throw UsageError(m->where + ": '" + m->text + "' is not true or false");
+    s.mpi.root_evaluates = m->text == "true";
   }
   s.report_path = r.text("report", "tuner-report.json");
   s.checkpoint_path = r.text("checkpoint", r.text("resume", ""));
@@ -510,14 +537,27 @@ struct SearchRun {
   TuningResult result;
   int threads = 0;
   std::string backend;
+  json evaluator;  // the report's "evaluator"
 };
+
+// The evaluator the options ask for: oneTBB here, or MPI over the job's ranks.
+std::unique_ptr<Evaluator> make_evaluator(const TuneSetup& s, MpiRun* mpi, const TunePlan& plan,
+                                          const std::vector<ScenarioCase>& cases, const json& run) {
+  if (!mpi) return make_tbb_evaluator(s.threads);
+  MpiOptions options = s.mpi;
+  if (options.worker_timeout_s <= 0.0)
+    options.worker_timeout_s =
+        default_worker_timeout(full_candidate_steps(cases) * plan.setup.population);
+  return mpi->make_evaluator(s.threads, options, run);
+}
 
 SearchRun run_search(TuneProblem& p, const TunePlan& plan, Optimizer& optimizer, const TuneSetup& s,
                      const json& run, const std::optional<Checkpoint>& checkpoint,
-                     const TuneHooks& hooks) {
+                     const TuneHooks& hooks, MpiRun* mpi) {
   BatchSpec space{s.optimizer_name, plan.setup.box, {}};
   for (std::size_t i : p.layout.free_indices()) space.names.push_back(p.controller_params[i].name);
-  std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(s.threads);
+  std::unique_ptr<Evaluator> evaluator =
+      make_evaluator(s, mpi, plan, p.problem.evaluation.cases, run);
   if (s.threads > evaluator->threads())
     std::cerr << "tuner: warning: --threads " << s.threads << " is more than the "
               << evaluator->threads() << " cores this run may use; it uses " << evaluator->threads()
@@ -555,6 +595,8 @@ SearchRun run_search(TuneProblem& p, const TunePlan& plan, Optimizer& optimizer,
   progress.finish();
   out.threads = evaluator->threads();
   out.backend = evaluator->backend();
+  out.evaluator = mpi ? mpi->report_json()
+                      : json{{"backend", "tbb"}, {"ranks", 1}, {"threads_per_rank", {out.threads}}};
   return out;
 }
 
@@ -628,6 +670,7 @@ json report_json(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
       {"seed", s.seed},
       {"threads", search.threads},
       {"backend", search.backend},
+      {"evaluator", search.evaluator},
       {"plugins", plugins},
       {"shape", shape_json(p.problem.shape)},
       {"parameters", parameters_json(p.controller_params)},
@@ -713,7 +756,49 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
   return run_tune(std::move(args), hooks);
 }
 
+// A worker rank of `--evaluator mpi`: the same command line builds the same problem here, which
+// rank 0 checks (plugins first) before it hands out any work. Prints nothing: rank 0 reports,
+// a problem this rank could not build included. Signals are rank 0's to act on.
+int run_tune_worker(MpiRun& mpi, std::vector<std::string> args) {
+  std::signal(SIGINT, SIG_IGN);
+  std::signal(SIGTERM, SIG_IGN);
+  CLI::App app{"tuner", "tuner"};
+  Request request;
+  add_tune_options(app, request);
+  std::string error;
+  std::optional<PluginRegistry> registry;
+  std::optional<TuneProblem> p;
+  json run;
+  TuneSetup s;
+  try {
+    std::ostringstream quiet;
+    auto* out = std::cout.rdbuf(quiet.rdbuf());  // --help and --version print on rank 0 only
+    const bool go = parse_command_line(app, std::move(args));
+    std::cout.rdbuf(out);
+    if (!go) return 0;
+    load_configuration(request);
+    s = resolve(request);
+    registry.emplace(make_registry(request));
+    p.emplace(build_tune_problem(*registry, s));
+    TunePlan plan = plan_run(*p, s);
+    json scenarios = json::array();
+    for (const Scenario& scenario : p->scenarios)
+      scenarios.push_back(scenario_json(scenario, p->problem.shape));
+    run = checkpoint_run(plan.config, scenarios, run_plugins_json(*registry, s));
+  } catch (const std::exception& e) {
+    error = e.what();
+    p.reset();
+  }
+  mpi.serve(p ? &p->problem.evaluation : nullptr, s.threads, error, run);
+  return 0;
+}
+
 int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
+  std::unique_ptr<MpiRun> mpi;
+  if (wants_mpi(args)) {
+    mpi = MpiRun::start();
+    if (mpi->rank() > 0) return run_tune_worker(*mpi, std::move(args));
+  }
   CLI::App app{"Tune a controller's gains with an optimizer; write a JSON report.", "tuner"};
   app.footer(
       "Commands:\n"
@@ -756,7 +841,7 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   // The run as a checkpoint records it; check_same_run compares what makes two runs the same.
   const json run = checkpoint_run(plan.config, scenarios, plugins);
 
-  const SearchRun search = run_search(p, plan, *optimizer, s, run, checkpoint, hooks);
+  const SearchRun search = run_search(p, plan, *optimizer, s, run, checkpoint, hooks, mpi.get());
   const BestRun best = simulate_best(p, s, search.result, plan.warnings);
   json doc = report_json(s, p, plan, search, best, scenarios, plugins);
   if (report) {

@@ -24,10 +24,12 @@ class Session {
   // The distinct host names, in rank order of their first rank.
   std::vector<std::string> distinct_hosts() const;
 
-  // After a rank was lost: MPI_Finalize would wait for it for ever, so the process ends without
-  // it (the launcher sees an exit without finalize, which is what happened).
+  // After a rank was lost: MPI_Finalize would wait for it for ever. Rank 0 then ends the job at
+  // exit with MPI_Abort(`exit_status`), so the launcher exits with it too; a worker exits without
+  // finalizing.
   void abandon() { abandoned_ = true; }
   bool abandoned() const { return abandoned_; }
+  void set_exit_status(int status) { exit_status_ = status; }
 
   ~Session();
   Session(const Session&) = delete;
@@ -39,6 +41,7 @@ class Session {
   int size_ = 1;
   std::vector<std::string> hosts_;
   bool abandoned_ = false;
+  int exit_status_ = 3;
 };
 
 }  // namespace tuner::mpi

@@ -64,6 +64,11 @@ class WorkQueue {
   // Tells every worker to leave its loop. Called by the destructor.
   void release();
   const QueueOptions& options() const { return options_; }
+  void set_timeout(double seconds) {
+    options_.timeout_s = seconds;
+    options_.validate();
+  }
+  void set_root_evaluates(bool on) { options_.root_evaluates = on || session_.size() < 2; }
   int workers() const { return session_.size() - 1; }
 
  private:
