@@ -18,3 +18,13 @@ endforeach()
 # The timeout mode ends the job with MPI_Abort (a lost worker cannot finalize): rank 0's verdict.
 set_tests_properties(mpi_work_queue_timeout PROPERTIES PASS_REGULAR_EXPRESSION "passed timeout"
   FAIL_REGULAR_EXPRESSION "FAILED")
+
+# The tuner under mpirun against --threads 1 (tests/mpi/mpi_cli_test.py says what each mode does).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+foreach(mode identical issue killed missing interrupted)
+  add_test(NAME mpi_cli_${mode}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_cli_test.py ${mode}
+            --tuner $<TARGET_FILE:tuner> --mpirun ${MPIEXEC_EXECUTABLE}
+            --rogue ${PROJECT_BINARY_DIR}/tests/faults/plugins)
+  set_tests_properties(mpi_cli_${mode} PROPERTIES LABELS mpi TIMEOUT 120)
+endforeach()

@@ -47,9 +47,14 @@ std::string run_difference(const json& rank0, const json& here) {
     if (*it != p)
       return "plugin " + plugin_text(*it) + " is loaded here, rank 0 has " + plugin_text(p);
   }
-  if (rank0 == here) return "";
-  for (const auto& [key, value] : rank0.items())
-    if (!here.contains(key) || here[key] != value)
+  // Where a rank finds its plugins is its own business (a node-local folder): what it loaded,
+  // compared above, is what matters.
+  json a = rank0, b = here;
+  for (json* j : {&a, &b})
+    if (j->contains("config") && (*j)["config"].is_object()) (*j)["config"].erase("plugin-dir");
+  if (a == b) return "";
+  for (const auto& [key, value] : a.items())
+    if (!b.contains(key) || b[key] != value)
       return "its run differs from rank 0's in \"" + key +
              "\" (the same command line and files "
              "on every rank)";

@@ -1,0 +1,196 @@
+#!/usr/bin/env python3
+"""The tuner's --evaluator mpi under mpirun (ctest -L mpi): the same report as --threads 1.
+
+  identical      every bundled optimizer, -np 2 and -np 3, small budgets: identical result and
+                 history (wall times aside); the report's evaluator
+  issue          the issue's command: --controller ismc --optimizer pso --max-evaluations 600
+                 --seed 3, -np 3 against --threads 1
+  killed         a worker killed mid-run: one line naming rank and host, exit 3 within the
+                 timeout, the checkpoint intact; --resume on --evaluator tbb, and on -np 2,
+                 equals the uninterrupted run
+  missing        a plugin missing on one rank: one line naming the rank, host and plugin, exit 3
+  interrupted    SIGTERM to mpirun: the interrupted report (exit 143), as without MPI
+"""
+import argparse
+import json
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+
+
+def mpirun(args, np, keep_going=False):
+    """keep_going: mpirun does not abort the job when a rank dies (the fault tests), and then
+    exits 0 whatever rank 0's status; otherwise it exits with rank 0's."""
+    mca = ["--mca", "orte_abort_on_non_zero_status", "0"] if keep_going else []
+    return [ARGS.mpirun, "--oversubscribe"] + mca + ["-np", str(np)] + args
+
+
+def run(cmd, cwd, timeout=120):
+    return subprocess.run(cmd, cwd=cwd, env=ENV, capture_output=True, text=True, timeout=timeout)
+
+
+def without_wall(history):
+    return [{k: v for k, v in e.items() if k != "wall_s"} for e in history]
+
+
+def same_run(a, b, what):
+    assert a["result"] == b["result"], f"{what}: result differs"
+    assert without_wall(a["history"]) == without_wall(b["history"]), f"{what}: history differs"
+
+
+def tune(cwd, options, report, np=None, extra=()):
+    cmd = [ARGS.tuner] + options + ["--quiet", "--report", report] + list(extra)
+    if np:
+        cmd = mpirun(cmd + ["--evaluator", "mpi"], np)
+    r = run(cmd, cwd)
+    assert r.returncode == 0, f"{' '.join(cmd)}: exit {r.returncode}\n{r.stderr}"
+    with open(os.path.join(cwd, report)) as f:
+        return json.load(f)
+
+
+BUDGETS = {"mpso": 200, "mcs": 200, "pso": 200, "cs": 200, "cmaes": 200, "de": 200,
+           "random": 200}
+
+
+def test_identical(cwd):
+    for optimizer, budget in BUDGETS.items():
+        options = ["--optimizer", optimizer, "--max-evaluations", str(budget), "--seed", "5"]
+        serial = tune(cwd, options + ["--threads", "1"], f"{optimizer}-serial.json")
+        for np in (2, 3):
+            doc = tune(cwd, options + ["--threads", "1"], f"{optimizer}-{np}.json", np=np)
+            same_run(serial, doc, f"{optimizer} -np {np}")
+            ev = doc["evaluator"]
+            assert ev["backend"] == "mpi" and ev["ranks"] == np, ev
+            assert ev["threads_per_rank"] == [1] * np and len(ev["rank_hosts"]) == np, ev
+        assert serial["evaluator"] == {"backend": "tbb", "ranks": 1, "threads_per_rank": [1]}
+        print(f"{optimizer}: identical at -np 2 and -np 3")
+
+
+def test_issue(cwd):
+    options = ["--controller", "ismc", "--optimizer", "pso", "--max-evaluations", "600",
+               "--seed", "3"]
+    serial = tune(cwd, options + ["--threads", "1"], "serial.json")
+    same_run(serial, tune(cwd, options, "mpi.json", np=3), "the issue's command at -np 3")
+    # rank 0 only serving: the same again
+    same_run(serial, tune(cwd, options, "mpi-noroot.json", np=3,
+                          extra=["--mpi-root-evaluates", "false"]), "-np 3, rank 0 not evaluating")
+    print("the issue's command: identical")
+
+
+def rank_pid(tag, rank):
+    """The pid of the tuner process of MPI rank `rank` whose environment holds `tag`."""
+    for pid in os.listdir("/proc"):
+        if not pid.isdigit():
+            continue
+        try:
+            with open(f"/proc/{pid}/environ", "rb") as f:
+                env = f.read().split(b"\0")
+        except OSError:
+            continue
+        if tag.encode() in env and f"OMPI_COMM_WORLD_RANK={rank}".encode() in env:
+            return int(pid)
+    return None
+
+
+KILLED_RUN = ["--optimizer", "mcs", "--max-evaluations", "2000", "--seed", "9", "--threads", "1"]
+
+
+def test_killed(cwd):
+    tag = f"TUNER_MPI_TEST_TAG={os.getpid()}-killed"
+    name, value = tag.split("=")
+    cmd = mpirun([ARGS.tuner] + KILLED_RUN + ["--quiet", "--evaluator", "mpi", "--checkpoint",
+                                              "run.ckpt", "--report", "killed.json",
+                                              "--worker-timeout", "3"], 3, keep_going=True)
+    cmd[1:1] = ["-x", name]
+    env = dict(ENV, **{name: value})
+    proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    ckpt = os.path.join(cwd, "run.ckpt")
+    deadline = time.time() + 30
+    while not os.path.exists(ckpt) and time.time() < deadline:
+        time.sleep(0.05)
+    assert os.path.exists(ckpt), "no checkpoint before the kill"
+    pid = rank_pid(tag, 1)
+    assert pid, "rank 1 not found"
+    os.kill(pid, signal.SIGKILL)
+    killed_at = time.time()
+    out, err = proc.communicate(timeout=60)
+    took = time.time() - killed_at
+    lines = [l for l in err.splitlines() if l.startswith("tuner:")]
+    # rank 0 ends the job with MPI_Abort(3); mpirun's own status then reports the dead rank's
+    # signal (137) rather than 3 (docs/distributed.md, Faults)
+    assert proc.returncode != 0, f"exit {proc.returncode}\n{err}"
+    assert "with errorcode 3" in err, err
+    assert len(lines) == 1 and lines[0].startswith("tuner: MPI rank 1 on host "), err
+    assert took < 3 + 10, f"{took:.1f} s after the kill"
+    assert not os.path.exists(os.path.join(cwd, "killed.json")), "a report after the loss"
+    json.load(open(ckpt))  # intact
+    print(f"killed worker: '{lines[0]}' after {took:.1f} s, mpirun exit {proc.returncode}")
+    uninterrupted = tune(cwd, KILLED_RUN, "uninterrupted.json")
+    for label, extra, np in (("tbb", [], None), ("-np 2", [], 2)):
+        copy = os.path.join(cwd, f"run-{np}.ckpt")
+        with open(ckpt, "rb") as src, open(copy, "wb") as dst:
+            dst.write(src.read())
+        cmd = [ARGS.tuner, "--resume", copy, "--quiet", "--report", f"resumed-{np}.json",
+               "--threads", "1"]
+        r = run(mpirun(cmd + ["--evaluator", "mpi"], np) if np else cmd, cwd)
+        assert r.returncode == 0, r.stderr
+        same_run(uninterrupted, json.load(open(os.path.join(cwd, f"resumed-{np}.json"))),
+                 f"resumed on {label}")
+        print(f"resumed on {label}: equals the uninterrupted run")
+
+
+def test_missing(cwd):
+    empty = os.path.join(cwd, "empty")
+    os.makedirs(empty, exist_ok=True)
+    wrapper = os.path.join(cwd, "per-rank-plugins.sh")
+    with open(wrapper, "w") as f:
+        f.write("#!/bin/sh\n# rank 2 finds no rogue plugins\n"
+                f'dir="{ARGS.rogue}"; [ "$OMPI_COMM_WORLD_RANK" = 2 ] && dir="{empty}"\n'
+                f'exec "{ARGS.tuner}" --plugin-dir "$dir" "$@"\n')
+    os.chmod(wrapper, 0o755)
+    r = run(mpirun([wrapper, "--plant", "rogue", "--controller", "rogue", "--optimizer",
+                    "random", "--max-evaluations", "50", "--quiet", "--evaluator", "mpi"], 3),
+            cwd)
+    lines = [l for l in r.stderr.splitlines() if l.startswith("tuner:")]
+    assert r.returncode == 3, f"exit {r.returncode}\n{r.stderr}"
+    assert len(lines) == 1 and lines[0].startswith("tuner: MPI rank 2 on host "), r.stderr
+    assert "rogue" in lines[0], lines[0]
+    print(f"missing plugin: '{lines[0]}'")
+
+
+def test_interrupted(cwd):
+    cmd = mpirun([ARGS.tuner, "--optimizer", "mcs", "--max-evaluations", "100000", "--seed", "2",
+                  "--threads", "1", "--quiet", "--evaluator", "mpi", "--checkpoint", "i.ckpt",
+                  "--report", "interrupted.json"], 2)
+    proc = subprocess.Popen(cmd, cwd=cwd, env=ENV, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    ckpt = os.path.join(cwd, "i.ckpt")
+    deadline = time.time() + 30
+    while not os.path.exists(ckpt) and time.time() < deadline:
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGTERM)
+    out, err = proc.communicate(timeout=60)
+    doc = json.load(open(os.path.join(cwd, "interrupted.json")))
+    assert doc["status"] == "interrupted", doc["status"]
+    # rank 0 exits 143 as without MPI; mpirun, signalled itself, exits non-zero with its own status
+    assert proc.returncode != 0, f"exit {proc.returncode}\n{err}"
+    assert "tuner: interrupted; the checkpoint is kept" in err, err
+    print("SIGTERM to mpirun: the interrupted report")
+
+
+if __name__ == "__main__":
+    parser = argparse.ArgumentParser()
+    parser.add_argument("mode", choices=["identical", "issue", "killed", "missing",
+                                         "interrupted"])
+    parser.add_argument("--tuner", required=True)
+    parser.add_argument("--mpirun", required=True)
+    parser.add_argument("--rogue", default="")
+    ARGS = parser.parse_args()
+    with tempfile.TemporaryDirectory(prefix=f"tuner-mpi-{ARGS.mode}-") as cwd:
+        globals()["test_" + ARGS.mode](cwd)
