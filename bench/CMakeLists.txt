@@ -45,3 +45,14 @@ if(TUNER_BUILD_TESTS)
                    --build ${CMAKE_BINARY_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/bench-smoke)
   set_tests_properties(bench_smoke PROPERTIES TIMEOUT 120)
 endif()
+
+# The MPI evaluator's per-batch cost against oneTBB's (docs/distributed.md): its own binary, run
+# under mpirun -np 2, since every rank runs it.
+if(TUNER_MPI_BUILT)
+  add_executable(tuner_mpi_bench mpi_batch_bench.cpp bench_support.cpp allocation_counter.cpp)
+  target_link_libraries(tuner_mpi_bench PRIVATE tuner_app tuner::control tuner::mpi
+    benchmark::benchmark TBB::tbb)
+  if(TUNER_ALL_PLUGINS)
+    add_dependencies(tuner_mpi_bench ${TUNER_ALL_PLUGINS})
+  endif()
+endif()

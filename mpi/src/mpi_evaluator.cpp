@@ -32,7 +32,7 @@ constexpr std::size_t kLaneGroup = 1;
 }  // namespace
 
 std::size_t slice_size(std::size_t candidates, std::size_t evaluating_ranks) {
-  const std::size_t slices = std::max<std::size_t>(1, 4 * evaluating_ranks);
+  const std::size_t slices = std::max<std::size_t>(1, 8 * evaluating_ranks);
   const std::size_t size = std::max<std::size_t>(1, (candidates + slices - 1) / slices);
   return (size + kLaneGroup - 1) / kLaneGroup * kLaneGroup;
 }
@@ -112,13 +112,13 @@ void MpiEvaluator::evaluate_batch(const EvaluationProblem& problem, const Batch&
 }
 
 void serve_evaluations(Session& session, const EvaluationProblem* problem, int threads,
-                       const std::function<std::string(std::span<const char>)>& check_setup) {
+                       const SetupCheck& check_setup) {
   Arena arena(threads);
   std::vector<EpisodeResult> episodes;
   Batch slice;
   WorkerHandlers handlers;
   handlers.setup = [&](std::span<const char> payload) {
-    const std::string differs = check_setup(payload);
+    const std::string differs = check_setup(payload, problem);
     if (!differs.empty()) throw RunError(differs);
     Writer w;
     w.u64(static_cast<std::uint64_t>(arena.threads()));

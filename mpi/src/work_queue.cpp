@@ -18,9 +18,22 @@ enum Tag : int { kSetup = 11, kTask = 12, kResult = 13, kFailure = 14, kQuit = 1
 
 using Clock = std::chrono::steady_clock;
 
-// Between probes that found nothing: short enough to add little to a batch's latency, long
-// enough that a waiting rank leaves the core to the ranks that compute (oversubscribed hosts).
-void idle() { std::this_thread::sleep_for(std::chrono::microseconds(20)); }
+// Between probes that found nothing. For the first millisecond of waiting a rank only yields
+// its core (an answer usually comes within it, and a sleep's wake-up on a loaded host costs
+// milliseconds per message); after that it sleeps, leaving the core to the ranks that compute.
+class Idle {
+ public:
+  void operator()() {
+    if (Clock::now() - since_ < std::chrono::milliseconds(1))
+      std::this_thread::yield();
+    else
+      std::this_thread::sleep_for(std::chrono::microseconds(50));
+  }
+  void reset() { since_ = Clock::now(); }
+
+ private:
+  Clock::time_point since_ = Clock::now();
+};
 
 struct Incoming {
   int source = 0;
@@ -71,6 +84,7 @@ class Outbox {
   // Waits for every send, at most `timeout_s`; sends still pending then are cancelled.
   void drain(double timeout_s) {
     const auto until = Clock::now() + std::chrono::duration<double>(timeout_s);
+    Idle idle;
     while (!pending_.empty() && Clock::now() < until) {
       try {
         progress();
@@ -158,6 +172,7 @@ std::vector<Bytes> WorkQueue::setup(const Bytes& payload) {
   int waiting = session_.size() - 1;
   const auto start = Clock::now();
   Incoming in;
+  Idle idle;
   while (waiting > 0) {
     out.progress();
     if (poll(MPI_ANY_SOURCE, in)) {
@@ -198,6 +213,7 @@ QueueStats WorkQueue::run(std::size_t count, const std::function<Bytes(std::size
   std::vector<Worker> state(static_cast<std::size_t>(session_.size()));
   std::size_t next = 0, done = 0;
   Incoming in;
+  Idle idle;
   while (done < count) {
     out.progress();
     // Every result that has arrived, then the free workers' next tasks, then one task here.
@@ -217,6 +233,7 @@ QueueStats WorkQueue::run(std::size_t count, const std::function<Bytes(std::size
                        std::to_string(index) + " of " + std::to_string(count));
       take_result(index, r);
       r.expect_end();
+      idle.reset();
       --w.holding;
       w.heard = Clock::now();
       ++done;
@@ -235,6 +252,7 @@ QueueStats WorkQueue::run(std::size_t count, const std::function<Bytes(std::size
       run_locally(next++);
       ++done;
       ++stats.tasks_local;
+      idle.reset();
       continue;
     }
     if (done == count) break;
@@ -256,6 +274,7 @@ QueueStats WorkQueue::run(std::size_t count, const std::function<Bytes(std::size
 
 void serve(Session& session, const WorkerHandlers& handlers) {
   Incoming in;
+  Idle idle;
   for (;;) {
     if (!poll(0, in)) {
       idle();
@@ -283,6 +302,7 @@ void serve(Session& session, const WorkerHandlers& handlers) {
       tag = kFailure;
     }
     MPI_Send(reply.data(), static_cast<int>(reply.size()), MPI_BYTE, 0, tag, MPI_COMM_WORLD);
+    idle.reset();
   }
 }
 

@@ -97,10 +97,11 @@ class OpenMpiRun final : public MpiRun {
 
   void serve(const EvaluationProblem* problem, int threads, const std::string& error,
              const json& run) override {
-    mpi::serve_evaluations(session_, problem, threads, [&](std::span<const char> payload) {
-      if (!error.empty()) return error;
-      return run_difference(json::parse(payload.begin(), payload.end()), run);
-    });
+    mpi::serve_evaluations(
+        session_, problem, threads, [&](std::span<const char> payload, const EvaluationProblem*&) {
+          if (!error.empty()) return error;
+          return run_difference(json::parse(payload.begin(), payload.end()), run);
+        });
   }
 
  private:

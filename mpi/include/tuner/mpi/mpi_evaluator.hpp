@@ -16,7 +16,7 @@
 namespace tuner::mpi {
 
 // Candidates per slice: lane-group aligned so a candidate's lane group depends on its index in
-// the batch only; about four slices per evaluating rank, so that uneven episodes balance.
+// the batch only; about eight slices per evaluating rank, so that uneven episodes balance.
 std::size_t slice_size(std::size_t candidates, std::size_t evaluating_ranks);
 
 // Evaluates candidates [begin, end) in every scenario into `out` on the calling thread's arena:
@@ -51,9 +51,12 @@ class MpiEvaluator : public Evaluator {
   MpiEvaluatorInfo info_;
 };
 
-// A worker's side: `check_setup(payload)` returns an empty string when this rank's problem is
-// rank 0's, or what differs (sent back as a failure). Serves until rank 0 says quit.
+// A worker's side: `check_setup(payload, problem)` returns an empty string when this rank's
+// problem is rank 0's, or what differs (sent back as a failure); it may point `problem` at
+// another one for the batches that follow. Serves until rank 0 says quit.
+using SetupCheck =
+    std::function<std::string(std::span<const char> setup, const EvaluationProblem*& problem)>;
 void serve_evaluations(Session& session, const EvaluationProblem* problem, int threads,
-                       const std::function<std::string(std::span<const char>)>& check_setup);
+                       const SetupCheck& check_setup);
 
 }  // namespace tuner::mpi
