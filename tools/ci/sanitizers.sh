@@ -32,8 +32,12 @@ run_asan() {
   echo "== sanitizers: AddressSanitizer + UndefinedBehaviorSanitizer, whole test suite"
   # No Python module: an ASan-instrumented extension cannot load into Debian's uninstrumented
   # python3 (the ASan runtime must come first); its C++ is tuner_app, checked through the CLI.
+  # No MPI either: Open MPI's own libraries (not instrumented) leave allocations LeakSanitizer
+  # reports at every exit, and the MPI tests (ctest -L mpi, ~1 min of mpirun jobs) would take some
+  # three times as long instrumented, more than this job may grow. The MPI code is what the
+  # Release build's tests run under mpirun; the evaluation it calls is checked here.
   configure build-asan "-fsanitize=address,undefined -fno-sanitize-recover=all" \
-    -DTUNER_WITH_PYTHON=OFF
+    -DTUNER_WITH_PYTHON=OFF -DTUNER_WITH_MPI=OFF
   cmake --build build-asan -j"$jobs"
   # The first report ends the process with a non-zero status, so its test fails. Leaks are
   # checked at exit; tools/ci/lsan.supp lists what is suppressed and why.
@@ -45,7 +49,7 @@ run_asan() {
 
 run_tsan() {
   echo "== sanitizers: ThreadSanitizer, the evaluator's tests"
-  configure build-tsan "-fsanitize=thread"
+  configure build-tsan "-fsanitize=thread" -DTUNER_WITH_MPI=OFF
   cmake --build build-tsan -j"$jobs" --target evaluator_tests
   # history_size=7: enough history to restore both stacks of a report, so tsan.supp can match.
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:history_size=7:suppressions=$root/tools/ci/tsan.supp"
@@ -58,7 +62,7 @@ run_fuzz() {
   cxx=$(command -v clang++-14 || command -v clang++) ||
     { echo "fuzz: clang++ not found (tools/setup.sh installs clang-14)" >&2; return 1; }
   configure build-fuzz "-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all" \
-    -DCMAKE_CXX_COMPILER="$cxx" -DTUNER_BUILD_FUZZERS=ON
+    -DCMAKE_CXX_COMPILER="$cxx" -DTUNER_BUILD_FUZZERS=ON -DTUNER_WITH_MPI=OFF
   cmake --build build-fuzz -j"$jobs" --target fuzz_config fuzz_scenario
   export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1"
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"

@@ -1,0 +1,65 @@
+#!/usr/bin/env python3
+"""The scaling model of docs/distributed.md, from tuner_mpi_bench's JSON output.
+
+  mpirun --bind-to none -np 2 build/bin/tuner_mpi_bench --benchmark_repetitions=5 \
+      --benchmark_out=mpi-bench.json
+  /usr/bin/python3 bench/mpi_model.py mpi-bench.json
+
+Measured (medians): the batch of 30 ten-second episodes with oneTBB (1 rank x 2 threads) and
+MPI (2 ranks x 1 thread), and the same batch cut to 10-step episodes, whose time is the
+per-batch overhead. The model (one thread per rank, rank 0 evaluating):
+  c  = episode cost in core-seconds = 2 x (TBB batch time) / 30
+  s  = rank 0's cost per slice = (MPI short-batch time) / (16 slices at 2 ranks)
+  L(P, R) = s x min(P, 8 R)                 per-batch overhead, P candidates, R ranks
+  E_run(P, R) = (P c / R) / (ceil(P / R) c + L(P, R))
+  E_campaign(M, R) = M / (R ceil(M / R))    M independent runs, one per rank, no per-batch traffic
+"""
+import json
+import math
+import sys
+
+
+def medians(path):
+    with open(path) as f:
+        doc = json.load(f)
+    out = {}
+    for b in doc["benchmarks"]:
+        if b.get("aggregate_name") == "median":
+            out[b["run_name"].split("/min_time")[0]] = b
+    return out
+
+
+def seconds(b):
+    scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[b["time_unit"]]
+    return b["real_time"] * scale
+
+
+def main():
+    m = medians(sys.argv[1])
+    tbb, mpi = seconds(m["BM_TbbBatch/0"]), seconds(m["BM_MpiBatch/0"])
+    tbb_short, mpi_short = seconds(m["BM_TbbBatch/1"]), seconds(m["BM_MpiBatch/1"])
+    print(f"batch of 30: TBB 1x2 {tbb * 1e3:.1f} ms, MPI 2x1 {mpi * 1e3:.1f} ms: "
+          f"MPI/TBB throughput {tbb / mpi:.3f}")
+    print(f"bytes per batch: sent {m['BM_MpiBatch/0']['bytes_sent/batch']:.0f}, received "
+          f"{m['BM_MpiBatch/0']['bytes_received/batch']:.0f} (rank 0's share is not sent)")
+    print(f"10-step batch: TBB {tbb_short * 1e6:.0f} us, MPI {mpi_short * 1e6:.0f} us")
+    c = 2 * tbb / 30
+    s = mpi_short / 16
+    print(f"episode cost c = {c * 1e3:.2f} ms core; per-slice cost on rank 0 s = {s * 1e6:.0f} us")
+
+    def e_run(p, r):
+        return (p * c / r) / (math.ceil(p / r) * c + s * min(p, 8 * r))
+
+    print("\n| ranks | E one run, P = 30 | smallest P with E >= 0.9 | E campaign, 30 runs | "
+          "runs for E >= 0.9 |")
+    print("|---|---|---|---|---|")
+    for r in (8, 64, 512):
+        need = next((p for p in range(r, 1000 * r + 1, r) if e_run(p, r) >= 0.9), None)
+        camp = 30 / (r * math.ceil(30 / r))
+        runs = next(k for k in range(1, 100 * r) if k / (r * math.ceil(k / r)) >= 0.9)
+        print(f"| {r} | {e_run(30, r):.2f} | {need if need else '> ' + str(1000 * r)} | "
+              f"{camp:.2f} | {runs} |")
+
+
+if __name__ == "__main__":
+    main()
