@@ -45,10 +45,11 @@ void BM_TbbBatch(benchmark::State& state) {
   const StepProblem& step = step_problem(state.range(0) != 0);
   const Batch candidates = swarm_near(step.default_gains, kSwarmSize);
   const std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(2);
+  evaluator->prepare_local(step.problem.evaluation);
   BatchResult result;
   std::size_t batches = 0;
   for (auto _ : state) {
-    evaluator->evaluate_batch(step.problem.evaluation, candidates, result);
+    evaluator->evaluate_batch(candidates, result);
     benchmark::DoNotOptimize(result.costs.data());
     ++batches;
   }
@@ -60,11 +61,12 @@ void BM_TbbBatch(benchmark::State& state) {
 void BM_MpiBatch(benchmark::State& state) {
   const StepProblem& step = step_problem(state.range(0) != 0);
   const Batch candidates = swarm_near(step.default_gains, kSwarmSize);
-  mpi::MpiEvaluator evaluator(*g_queue, 1, mpi::Bytes(1, state.range(0) != 0 ? 1 : 0));
+  mpi::MpiEvaluator evaluator(*g_queue, 1);
+  evaluator.prepare_with(step.problem.evaluation, mpi::Bytes(1, state.range(0) != 0 ? 1 : 0));
   BatchResult result;
   std::size_t batches = 0;
   for (auto _ : state) {
-    evaluator.evaluate_batch(step.problem.evaluation, candidates, result);
+    evaluator.evaluate_batch(candidates, result);
     benchmark::DoNotOptimize(result.costs.data());
     ++batches;
   }
@@ -89,9 +91,8 @@ int main(int argc, char** argv) {
   if (session.rank() != 0) {
     // One MpiEvaluator per benchmark: its setup byte says which problem its batches use.
     mpi::serve_evaluations(
-        session, nullptr, 1, [](std::span<const char> setup, const EvaluationProblem*& problem) {
+        session, 1, [](std::span<const char> setup, const EvaluationProblem*& problem) {
           problem = &bench::step_problem(!setup.empty() && setup[0] == 1).problem.evaluation;
-          return std::string();
         });
     return 0;
   }

@@ -129,7 +129,8 @@ def test_killed(cwd):
     assert len(lines) == 1 and lines[0].startswith("tuner: MPI rank 1 on host "), err
     assert took < 3 + 10, f"{took:.1f} s after the kill"
     assert not os.path.exists(os.path.join(cwd, "killed.json")), "a report after the loss"
-    json.load(open(ckpt))  # intact
+    with open(ckpt) as f:  # intact: every line a JSON document
+        assert all(json.loads(line) is not None for line in f if line.strip())
     print(f"killed worker: '{lines[0]}' after {took:.1f} s, mpirun exit {proc.returncode}")
     uninterrupted = tune(cwd, KILLED_RUN, "uninterrupted.json")
     for label, extra, np in (("tbb", [], None), ("-np 2", [], 2)):

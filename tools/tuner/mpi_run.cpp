@@ -1,7 +1,5 @@
 #include "mpi_run.hpp"
 
-#include <algorithm>
-
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
 #ifdef TUNER_WITH_MPI
@@ -26,41 +24,6 @@ double default_worker_timeout(std::size_t batch_steps) {
 
 MpiRun::~MpiRun() = default;
 
-namespace {
-std::string plugin_text(const json& p) {
-  return p.value("kind", "?") + " '" + p.value("name", "?") + "' " + p.value("version", "?") +
-         " (API " + std::to_string(p.value("api_version", 0)) + ")";
-}
-}  // namespace
-
-std::string run_difference(const json& rank0, const json& here) {
-  const json none = json::array();
-  const json& theirs = rank0.contains("plugins") ? rank0["plugins"] : none;
-  const json& mine = here.contains("plugins") ? here["plugins"] : none;
-  for (const json& p : theirs) {
-    const auto same_plugin = [&](const json& q) {
-      return q.value("kind", "") == p.value("kind", "") &&
-             q.value("name", "") == p.value("name", "");
-    };
-    const auto it = std::find_if(mine.begin(), mine.end(), same_plugin);
-    if (it == mine.end()) return "plugin " + plugin_text(p) + " of rank 0 is not loaded here";
-    if (*it != p)
-      return "plugin " + plugin_text(*it) + " is loaded here, rank 0 has " + plugin_text(p);
-  }
-  // Where a rank finds its plugins is its own business (a node-local folder): what it loaded,
-  // compared above, is what matters.
-  json a = rank0, b = here;
-  for (json* j : {&a, &b})
-    if (j->contains("config") && (*j)["config"].is_object()) (*j)["config"].erase("plugin-dir");
-  if (a == b) return "";
-  for (const auto& [key, value] : a.items())
-    if (!b.contains(key) || b[key] != value)
-      return "its run differs from rank 0's in \"" + key +
-             "\" (the same command line and files "
-             "on every rank)";
-  return "its run differs from rank 0's";
-}
-
 #ifdef TUNER_WITH_MPI
 
 namespace {
@@ -72,13 +35,10 @@ class OpenMpiRun final : public MpiRun {
   }
   int rank() const override { return session_.rank(); }
 
-  std::unique_ptr<Evaluator> make_evaluator(int threads, const MpiOptions& options,
-                                            const json& setup) override {
+  std::unique_ptr<Evaluator> make_evaluator(int threads, const MpiOptions& options) override {
     queue_->set_timeout(options.worker_timeout_s);
     queue_->set_root_evaluates(options.root_evaluates);
-    const std::string text = setup.dump();
-    auto evaluator =
-        std::make_unique<mpi::MpiEvaluator>(*queue_, threads, mpi::Bytes(text.begin(), text.end()));
+    auto evaluator = std::make_unique<mpi::MpiEvaluator>(*queue_, threads);
     evaluator_ = evaluator.get();
     return evaluator;
   }
@@ -95,13 +55,8 @@ class OpenMpiRun final : public MpiRun {
             {"worker_timeout_s", queue_->options().timeout_s}};
   }
 
-  void serve(const EvaluationProblem* problem, int threads, const std::string& error,
-             const json& run) override {
-    mpi::serve_evaluations(
-        session_, problem, threads, [&](std::span<const char> payload, const EvaluationProblem*&) {
-          if (!error.empty()) return error;
-          return run_difference(json::parse(payload.begin(), payload.end()), run);
-        });
+  void serve(const PluginRegistry* registry, int threads, const std::string& error) override {
+    mpi::serve_evaluations(session_, threads, mpi::description_setup(registry, error));
   }
 
  private:

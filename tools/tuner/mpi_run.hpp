@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tuner/evaluator.hpp"
+#include "tuner/registry.hpp"
 
 namespace tuner::app {
 
@@ -34,20 +35,13 @@ class MpiRun {
   static std::unique_ptr<MpiRun> start();
   virtual ~MpiRun();
   virtual int rank() const = 0;
-  // Rank 0: the evaluator over the workers. `setup` is what every worker checks its own run
-  // against (the run identity a checkpoint records).
-  virtual std::unique_ptr<Evaluator> make_evaluator(int threads, const MpiOptions& options,
-                                                    const nlohmann::json& setup) = 0;
+  // Rank 0: the evaluator over the workers; its prepare() sends them the problem description.
+  virtual std::unique_ptr<Evaluator> make_evaluator(int threads, const MpiOptions& options) = 0;
   // The report's "evaluator" object for the evaluator made here.
   virtual nlohmann::json report_json() const = 0;
-  // Rank > 0: serves rank 0 until it says quit. `problem` null: `error` says why this rank has
-  // none (sent back at setup). `run` is this rank's run identity, compared with rank 0's.
-  virtual void serve(const EvaluationProblem* problem, int threads, const std::string& error,
-                     const nlohmann::json& run) = 0;
+  // Rank > 0: serves rank 0 until it says quit, building the problem from its description with
+  // the plugins in `registry` (null: `error` says why this rank has none, sent back at setup).
+  virtual void serve(const PluginRegistry* registry, int threads, const std::string& error) = 0;
 };
-
-// What differs between rank 0's run identity and this rank's, naming a plugin first; empty
-// when they are the same.
-std::string run_difference(const nlohmann::json& rank0, const nlohmann::json& here);
 
 }  // namespace tuner::app

@@ -425,11 +425,26 @@ TuneProblem build_tune_problem(const PluginRegistry& registry, const TuneSetup& 
           std::move(layout), std::move(scenarios)};
 }
 
-// The problem with the controller's full parameter vector (the search sees only the free ones).
-EvaluationProblem full_problem(const Problem& problem) {
-  EvaluationProblem full = problem.evaluation;
-  full.controller = problem.controller_factory;
-  return full;
+// The same for a resumed run: the problem the checkpoint recorded, not resolved again from the
+// configuration (a scenario file or a plugin's defaults may have changed since; the plugins are
+// checked against the recorded ones). Checked when the run started, so not checked again.
+TuneProblem resumed_tune_problem(const PluginRegistry& registry, const TuneSetup& s,
+                                 const Checkpoint& checkpoint) {
+  const ProblemDescription description =
+      problem_description_from_json(checkpoint.identity.at("problem"), checkpoint.source);
+  Problem problem;
+  try {
+    problem = problem_from_description(registry, description);
+  } catch (const RunError& e) {  // the installed plugins are not the run's: a refusal
+    throw UsageError(checkpoint.source + ": " + e.what());
+  }
+  auto optimizer_factory = registry.optimizer(s.optimizer_name);
+  ParameterList controller_params = problem.controller_parameters;
+  GainLayout layout(FreeGainMap(description.gains, checkpoint.source + ": problem.gains"));
+  std::vector<Scenario> scenarios;
+  for (const ScenarioCase& c : problem.evaluation.cases) scenarios.push_back(c.scenario);
+  return {std::move(problem), std::move(optimizer_factory), std::move(controller_params),
+          std::move(layout), std::move(scenarios)};
 }
 
 // Refuses (UsageError) gains that the controller refuses or that fail their episode: the
@@ -446,7 +461,7 @@ void preflight_fixed_gains(const TuneProblem& p, const TuneSetup& s, bool defaul
     where += std::string(&f == &s.fixed.front() ? " with " : ", ") + f.where;
   }
   const EpisodeResult e =
-      evaluate_episode(full_problem(p.problem), gains, p.problem.evaluation.cases.front());
+      evaluate_episode(p.problem.evaluation, gains, p.problem.evaluation.cases.front());
   if (e.status != EpisodeStatus::failed) return;
   throw UsageError(where + ": the gains " + gains_text(p.controller_params, gains) +
                    " fail their episode in scenario '" +
@@ -463,6 +478,9 @@ struct TunePlan {
   std::vector<std::string> warnings;
   std::size_t planned_evaluations = 0;
   json config;
+  // The problem the search evaluates, with the start rows pinned: what the evaluator is prepared
+  // with and the checkpoint records.
+  ProblemDescription description;
 };
 
 TunePlan plan_run(TuneProblem& p, const TuneSetup& s) {
@@ -486,8 +504,8 @@ TunePlan plan_run(TuneProblem& p, const TuneSetup& s) {
   }
   plan.start_rows.insert(plan.start_rows.end(), user_rows.begin(), user_rows.end());
   setup.initial = start_batch(plan.start_rows, p.layout, setup.population);
-  // After start_batch: the restricted factory holds a copy of the layout and its pinned rows.
-  p.problem.evaluation.controller = restrict_to_free(p.problem.controller_factory, p.layout);
+  // After start_batch: the description holds the layout with its pinned rows.
+  plan.description = describe(p.problem, p.layout.map());
   const std::size_t init = factory.initial_evaluations(setup.population);
   const std::size_t per_iteration = factory.evaluations_per_iteration(setup.population);
   const auto below = [&](const char* what, std::size_t needed) {
@@ -525,6 +543,11 @@ json run_plugins_json(const PluginRegistry& registry, const TuneSetup& s) {
   return plugins;
 }
 
+// The optimizer as a checkpoint identifies it (the plant and controller are in the problem).
+json optimizer_identity_json(const PluginRegistry& registry, const std::string& name) {
+  return to_json(plugin_identity(*registry.find(PluginKind::optimizer, name)));
+}
+
 // Integration steps of one candidate that stays up in every scenario.
 std::size_t full_candidate_steps(const std::vector<ScenarioCase>& cases) {
   std::size_t steps = 0;
@@ -540,28 +563,35 @@ struct SearchRun {
   json evaluator;  // the report's "evaluator"
 };
 
-// The evaluator the options ask for: oneTBB here, or MPI over the job's ranks.
-std::unique_ptr<Evaluator> make_evaluator(const TuneSetup& s, MpiRun* mpi, const TunePlan& plan,
-                                          const std::vector<ScenarioCase>& cases, const json& run) {
-  if (!mpi) return make_tbb_evaluator(s.threads);
-  MpiOptions options = s.mpi;
-  if (options.worker_timeout_s <= 0.0)
-    options.worker_timeout_s =
-        default_worker_timeout(full_candidate_steps(cases) * plan.setup.population);
-  return mpi->make_evaluator(s.threads, options, run);
-}
-
-SearchRun run_search(TuneProblem& p, const TunePlan& plan, Optimizer& optimizer, const TuneSetup& s,
-                     const json& run, const std::optional<Checkpoint>& checkpoint,
-                     const TuneHooks& hooks, MpiRun* mpi) {
-  BatchSpec space{s.optimizer_name, plan.setup.box, {}};
-  for (std::size_t i : p.layout.free_indices()) space.names.push_back(p.controller_params[i].name);
-  std::unique_ptr<Evaluator> evaluator =
-      make_evaluator(s, mpi, plan, p.problem.evaluation.cases, run);
+// The evaluator of the run, prepared with its problem: oneTBB here, or MPI over the job's ranks
+// (which sends the description to the workers).
+std::unique_ptr<Evaluator> make_evaluator(const PluginRegistry& registry, const TuneSetup& s,
+                                          const TunePlan& plan,
+                                          const std::vector<ScenarioCase>& cases, MpiRun* mpi) {
+  std::unique_ptr<Evaluator> evaluator;
+  if (mpi) {
+    MpiOptions options = s.mpi;
+    if (options.worker_timeout_s <= 0.0)
+      options.worker_timeout_s =
+          default_worker_timeout(full_candidate_steps(cases) * plan.setup.population);
+    evaluator = mpi->make_evaluator(s.threads, options);
+  } else {
+    evaluator = make_tbb_evaluator(s.threads);
+  }
   if (s.threads > evaluator->threads())
     std::cerr << "tuner: warning: --threads " << s.threads << " is more than the "
               << evaluator->threads() << " cores this run may use; it uses " << evaluator->threads()
               << "\n";
+  evaluator->prepare(registry, plan.description);
+  return evaluator;
+}
+
+SearchRun run_search(TuneProblem& p, const TunePlan& plan, Optimizer& optimizer,
+                     Evaluator& evaluator, const TuneSetup& s, const json& run,
+                     const std::optional<Checkpoint>& checkpoint, const TuneHooks& hooks,
+                     MpiRun* mpi) {
+  BatchSpec space{s.optimizer_name, plan.setup.box, {}};
+  for (std::size_t i : p.layout.free_indices()) space.names.push_back(p.controller_params[i].name);
   TuningBudget budget;
   budget.max_evaluations = s.max_evaluations.value_or(0);
   budget.target_cost = s.target_cost;
@@ -590,11 +620,10 @@ SearchRun run_search(TuneProblem& p, const TunePlan& plan, Optimizer& optimizer,
     if (hooks.on_iteration) hooks.on_iteration(history_entry_json(h));
   };
   SearchRun out;
-  out.result = tune(optimizer, space, *evaluator, p.problem.evaluation, budget, callbacks,
-                    hooks.stop, resumed_state);
+  out.result = tune(optimizer, space, evaluator, budget, callbacks, hooks.stop, resumed_state);
   progress.finish();
-  out.threads = evaluator->threads();
-  out.backend = evaluator->backend();
+  out.threads = evaluator.threads();
+  out.backend = evaluator.backend();
   out.evaluator = mpi ? mpi->report_json()
                       : json{{"backend", "tbb"}, {"ranks", 1}, {"threads_per_rank", {out.threads}}};
   return out;
@@ -612,19 +641,20 @@ struct BestRun {
   std::string fall_warning;  // also said on stderr: a run whose best gains fall is no clean success
 };
 
-BestRun simulate_best(const TuneProblem& p, const TuneSetup& s, const TuningResult& result,
-                      std::vector<std::string>& warnings) {
+// `searched` is the problem the search evaluated: the best candidate runs through the same
+// free-gains expansion as in the search.
+BestRun simulate_best(const TuneProblem& p, const EvaluationProblem& searched, const TuneSetup& s,
+                      const TuningResult& result, std::vector<std::string>& warnings) {
   BestRun best;
   best.gains = p.layout.expand(result.best_gains);
-  const EvaluationProblem full = full_problem(p.problem);
-  const std::vector<Constraint>& constraints = full.objective.constraints;
+  const std::vector<Constraint>& constraints = searched.objective.constraints;
   bool any_fell = false;
   std::vector<EpisodeResult> episodes;
-  for (const ScenarioCase& c : full.cases) {
+  for (const ScenarioCase& c : searched.cases) {
     TrajectoryRecorder recorder(
         p.problem.shape,
         s.trajectory_points == 0 ? 1 : decimation_stride(c.scenario.steps(), s.trajectory_points));
-    const EpisodeResult e = evaluate_episode(full, best.gains, c, &recorder);
+    const EpisodeResult e = evaluate_episode(searched, result.best_gains, c, &recorder);
     recorder.finish();
     any_fell = any_fell || e.status != EpisodeStatus::completed;
     best.metrics[c.scenario.name] = episode_json(e, p.problem.shape);
@@ -635,17 +665,17 @@ BestRun simulate_best(const TuneProblem& p, const TuneSetup& s, const TuningResu
     episodes.push_back(e);
   }
   // Feasible: upright everywhere and every constraint holds (the same test the cost bands use).
-  for (std::size_t j = 0; j < full.cases.size(); ++j)
+  for (std::size_t j = 0; j < searched.cases.size(); ++j)
     for (const json& k :
-         best.metrics[full.cases[j].scenario.name].value("constraints", json::array())) {
+         best.metrics[searched.cases[j].scenario.name].value("constraints", json::array())) {
       const std::string line =
-          constraint_line(k, full.cases[j].scenario.name,
+          constraint_line(k, searched.cases[j].scenario.name,
                           episodes[j].status == EpisodeStatus::completed, p.problem.shape);
       best.constraint_lines.push_back(line);
       if (!k["holds"].get<bool>()) best.broken.push_back(line);
     }
   best.feasible = !any_fell && best.broken.empty();
-  best.fall_warning = best_gains_warning(full.cases, episodes, p.problem.shape);
+  best.fall_warning = best_gains_warning(searched.cases, episodes, p.problem.shape);
   if (!best.fall_warning.empty()) warnings.push_back(best.fall_warning);
   for (std::string& w : edge_warnings(p.layout, result.best_gains))
     warnings.push_back(std::move(w));
@@ -756,9 +786,10 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
   return run_tune(std::move(args), hooks);
 }
 
-// A worker rank of `--evaluator mpi`: the same command line builds the same problem here, which
-// rank 0 checks (plugins first) before it hands out any work. Prints nothing: rank 0 reports,
-// a problem this rank could not build included. Signals are rank 0's to act on.
+// A worker rank of `--evaluator mpi`: loads the plugins the same command line names, then builds
+// the problem from the description rank 0 sends (build_evaluation_problem refuses other plugins
+// by name). Prints nothing: rank 0 reports, a failure on this rank included. Signals are rank 0's
+// to act on.
 int run_tune_worker(MpiRun& mpi, std::vector<std::string> args) {
   std::signal(SIGINT, SIG_IGN);
   std::signal(SIGTERM, SIG_IGN);
@@ -767,29 +798,20 @@ int run_tune_worker(MpiRun& mpi, std::vector<std::string> args) {
   add_tune_options(app, request);
   std::string error;
   std::optional<PluginRegistry> registry;
-  std::optional<TuneProblem> p;
-  json run;
-  TuneSetup s;
+  int threads = 0;
   try {
     std::ostringstream quiet;
     auto* out = std::cout.rdbuf(quiet.rdbuf());  // --help and --version print on rank 0 only
     const bool go = parse_command_line(app, std::move(args));
     std::cout.rdbuf(out);
     if (!go) return 0;
-    load_configuration(request);
-    s = resolve(request);
+    load_configuration(request);  // a --resume's plugin folders
+    threads = resolve(request).threads;
     registry.emplace(make_registry(request));
-    p.emplace(build_tune_problem(*registry, s));
-    TunePlan plan = plan_run(*p, s);
-    json scenarios = json::array();
-    for (const Scenario& scenario : p->scenarios)
-      scenarios.push_back(scenario_json(scenario, p->problem.shape));
-    run = checkpoint_run(plan.config, scenarios, run_plugins_json(*registry, s));
   } catch (const std::exception& e) {
     error = e.what();
-    p.reset();
   }
-  mpi.serve(p ? &p->problem.evaluation : nullptr, s.threads, error, run);
+  mpi.serve(registry ? &*registry : nullptr, threads, error);
   return 0;
 }
 
@@ -820,7 +842,9 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   const TuneSetup s = resolve(request);
 
   const PluginRegistry registry = make_registry(request);
-  TuneProblem p = build_tune_problem(registry, s);
+  TuneProblem p = checkpoint && checkpoint->identity.contains("problem")
+                      ? resumed_tune_problem(registry, s, *checkpoint)
+                      : build_tune_problem(registry, s);
   // Python's evaluate: the problem as checked, with the controller's full parameter vector.
   if (hooks.problem_only) {
     hooks.problem_only(p.problem, s.threads);
@@ -839,10 +863,14 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
     scenarios.push_back(scenario_json(scenario, p.problem.shape));
   const json plugins = run_plugins_json(registry, s);
   // The run as a checkpoint records it; check_same_run compares what makes two runs the same.
-  const json run = checkpoint_run(plan.config, scenarios, plugins);
+  const json run = checkpoint_run(plan.config, to_json(plan.description),
+                                  optimizer_identity_json(registry, s.optimizer_name));
 
-  const SearchRun search = run_search(p, plan, *optimizer, s, run, checkpoint, hooks, mpi.get());
-  const BestRun best = simulate_best(p, s, search.result, plan.warnings);
+  const std::unique_ptr<Evaluator> evaluator =
+      make_evaluator(registry, s, plan, p.problem.evaluation.cases, mpi.get());
+  const SearchRun search =
+      run_search(p, plan, *optimizer, *evaluator, s, run, checkpoint, hooks, mpi.get());
+  const BestRun best = simulate_best(p, evaluator->problem(), s, search.result, plan.warnings);
   json doc = report_json(s, p, plan, search, best, scenarios, plugins);
   if (report) {
     write_json(report->stream(), doc);

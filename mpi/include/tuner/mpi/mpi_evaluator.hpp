@@ -15,14 +15,10 @@
 
 namespace tuner::mpi {
 
-// Candidates per slice: lane-group aligned so a candidate's lane group depends on its index in
-// the batch only; about eight slices per evaluating rank, so that uneven episodes balance.
+// Candidates per slice: a multiple of lane_group_size() (so a candidate's lane group depends
+// on its index in the batch only); about eight slices per evaluating rank, so that uneven
+// episodes balance.
 std::size_t slice_size(std::size_t candidates, std::size_t evaluating_ranks);
-
-// Evaluates candidates [begin, end) in every scenario into `out` on the calling thread's arena:
-// what every rank runs on its slice.
-void evaluate_range(const EvaluationProblem& problem, const Batch& candidates, std::size_t begin,
-                    std::size_t end, std::span<EpisodeResult> out);
 
 struct MpiEvaluatorInfo {
   int ranks = 1;
@@ -34,15 +30,23 @@ struct MpiEvaluatorInfo {
 
 class MpiEvaluator : public Evaluator {
  public:
-  // `queue` outlives the evaluator. `setup` goes to every worker once (what it checks its own
-  // problem against); each answers with its thread count or a failure naming what differs.
-  MpiEvaluator(WorkQueue& queue, int threads, const Bytes& setup);
+  // `queue` outlives the evaluator.
+  MpiEvaluator(WorkQueue& queue, int threads);
   ~MpiEvaluator() override;
-  void evaluate_batch(const EvaluationProblem& problem, const Batch& candidates,
-                      BatchResult& result) override;
+  // Builds the local problem and sends the description's JSON to every worker, which builds its
+  // own from the plugins it loaded and answers with its thread count, or a failure (another
+  // plugin version, a plugin missing) that is thrown here as RunError naming rank and host.
+  void prepare(const PluginRegistry& registry, const ProblemDescription& description) override;
+  // Workers cannot receive a problem built from objects: UsageError.
+  void prepare_local(EvaluationProblem problem) override;
+  void evaluate_batch(const Batch& candidates, BatchResult& result) override;
   std::string backend() const override { return "mpi"; }
   int threads() const override { return threads_; }
   const MpiEvaluatorInfo& info() const { return info_; }
+
+  // For a caller whose workers hold the problem already (a benchmark): `setup` goes to them
+  // as it is, and `problem` is rank 0's copy.
+  void prepare_with(EvaluationProblem problem, const Bytes& setup);
 
  private:
   WorkQueue& queue_;
@@ -51,12 +55,15 @@ class MpiEvaluator : public Evaluator {
   MpiEvaluatorInfo info_;
 };
 
-// A worker's side: `check_setup(payload, problem)` returns an empty string when this rank's
-// problem is rank 0's, or what differs (sent back as a failure); it may point `problem` at
-// another one for the batches that follow. Serves until rank 0 says quit.
-using SetupCheck =
-    std::function<std::string(std::span<const char> setup, const EvaluationProblem*& problem)>;
-void serve_evaluations(Session& session, const EvaluationProblem* problem, int threads,
-                       const SetupCheck& check_setup);
+// A worker's side. `setup(payload, problem)` builds this rank's problem from rank 0's setup
+// payload and points `problem` at it, or throws (sent back to rank 0 as a failure). Serves
+// until rank 0 says quit.
+using SetupHandler =
+    std::function<void(std::span<const char> setup, const EvaluationProblem*& problem)>;
+void serve_evaluations(Session& session, int threads, const SetupHandler& setup);
+
+// The setup handler of a worker that builds its problem from the description's JSON with the
+// plugins in `registry` (null: `error` says why this rank has none, and every setup fails).
+SetupHandler description_setup(const PluginRegistry* registry, const std::string& error);
 
 }  // namespace tuner::mpi
