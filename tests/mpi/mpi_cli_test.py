@@ -97,6 +97,18 @@ def rank_pid(tag, rank):
     return None
 
 
+def start_until_checkpoint(cmd, cwd, env, checkpoint):
+    """Starts cmd and returns once it has written its first checkpoint (the run is under way)."""
+    proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    path = os.path.join(cwd, checkpoint)
+    deadline = time.time() + 30
+    while not os.path.exists(path) and time.time() < deadline:
+        time.sleep(0.05)
+    assert os.path.exists(path), f"no checkpoint {checkpoint} within 30 s"
+    return proc, path
+
+
 KILLED_RUN = ["--optimizer", "mcs", "--max-evaluations", "2000", "--seed", "9", "--threads", "1"]
 
 
@@ -108,13 +120,7 @@ def test_killed(cwd):
                                               "--worker-timeout", "3"], 3, keep_going=True)
     cmd[1:1] = ["-x", name]
     env = dict(ENV, **{name: value})
-    proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
-    ckpt = os.path.join(cwd, "run.ckpt")
-    deadline = time.time() + 30
-    while not os.path.exists(ckpt) and time.time() < deadline:
-        time.sleep(0.05)
-    assert os.path.exists(ckpt), "no checkpoint before the kill"
+    proc, ckpt = start_until_checkpoint(cmd, cwd, env, "run.ckpt")
     pid = rank_pid(tag, 1)
     assert pid, "rank 1 not found"
     os.kill(pid, signal.SIGKILL)
@@ -169,12 +175,7 @@ def test_interrupted(cwd):
     cmd = mpirun([ARGS.tuner, "--optimizer", "mcs", "--max-evaluations", "100000", "--seed", "2",
                   "--threads", "1", "--quiet", "--evaluator", "mpi", "--checkpoint", "i.ckpt",
                   "--report", "interrupted.json"], 2)
-    proc = subprocess.Popen(cmd, cwd=cwd, env=ENV, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
-    ckpt = os.path.join(cwd, "i.ckpt")
-    deadline = time.time() + 30
-    while not os.path.exists(ckpt) and time.time() < deadline:
-        time.sleep(0.05)
+    proc, _ = start_until_checkpoint(cmd, cwd, ENV, "i.ckpt")
     proc.send_signal(signal.SIGTERM)
     out, err = proc.communicate(timeout=60)
     doc = json.load(open(os.path.join(cwd, "interrupted.json")))
