@@ -222,6 +222,17 @@ FreeGainLayout gains_from(const Reader& r, const std::string& where) {
   return g;
 }
 
+// A metric name, checked as far as it can be without the plant (check_metric_name).
+std::string metric_from(const Reader& r) {
+  std::string name = r.text();
+  try {
+    check_metric_name(name, "");
+  } catch (const UsageError& e) {
+    r.fail(e.what());
+  }
+  return name;
+}
+
 Objective objective_from(const Reader& r) {
   Objective o;
   o.weights.clear();
@@ -229,12 +240,7 @@ Objective objective_from(const Reader& r) {
   for (std::size_t i = 0; i < weights.size(); ++i) {
     const Reader term = weights[i];
     if (term.size() != 2) term.fail("is not a [metric, weight] pair");
-    o.weights.emplace_back(term[0].text(), term[1].number());
-    try {
-      check_metric_name(o.weights.back().first, "");
-    } catch (const UsageError& e) {
-      term[0].fail(e.what());
-    }
+    o.weights.emplace_back(metric_from(term[0]), term[1].number());
   }
   if (o.weights.empty()) weights.fail("is empty");
   o.aggregate = r.at("aggregate").choice({"mean", "max"}) == 0 ? Aggregate::mean : Aggregate::max;
@@ -243,12 +249,7 @@ Objective objective_from(const Reader& r) {
     const Reader c = constraints[i];
     Constraint k;
     k.scenario = c.at("scenario").text();
-    k.metric = c.at("metric").text();
-    try {
-      check_metric_name(k.metric, "");
-    } catch (const UsageError& e) {
-      c.at("metric").fail(e.what());
-    }
+    k.metric = metric_from(c.at("metric"));
     k.sense = c.at("sense").choice({"<=", ">="}) == 0 ? ConstraintSense::at_most
                                                       : ConstraintSense::at_least;
     k.bound = c.at("bound").number();
@@ -354,7 +355,11 @@ EvaluationProblem build_evaluation_problem(const PluginRegistry& registry,
   } catch (const UsageError& e) {
     throw RunError("the problem's objective: " + std::string(e.what()));
   }
-  const ParameterList declared = controller->parameters();
+  EvaluationProblem out;
+  out.model = plant_from(plant_factory, shape, d.model_values, "model");
+  // By name: the list the controller searches for this model (its defaults and box are the
+  // layout's business), so that the layout's vector is the one create() reads.
+  const ParameterList declared = controller->parameters_for_model(*out.model);
   bool same = declared.size() == d.gains.parameters.size();
   for (std::size_t i = 0; same && i < declared.size(); ++i)
     same = declared[i].name == d.gains.parameters[i].name;
@@ -362,9 +367,6 @@ EvaluationProblem build_evaluation_problem(const PluginRegistry& registry,
     throw RunError("controller '" + d.controller.name + "' has the parameters " +
                    parameter_names(declared) + ", the problem " +
                    parameter_names(d.gains.parameters));
-
-  EvaluationProblem out;
-  out.model = plant_from(plant_factory, shape, d.model_values, "model");
   for (const ProblemDescription::Case& c : d.cases) {
     if (c.scenario.initial.size() != shape.size())
       throw RunError("the problem's scenario '" + c.scenario.name + "' starts from " +
