@@ -3,21 +3,26 @@
 if(NOT TUNER_MPI_BUILT)
   return()
 endif()
-set(TUNER_MPIRUN ${MPIEXEC_EXECUTABLE} --oversubscribe --mca orte_abort_on_non_zero_status 0)
+# mpirun exits with rank 0's status only while it aborts the job on a rank's death (its
+# default): with orte_abort_on_non_zero_status 0, which the timeout mode needs, it exits 0 whatever
+# happened, so every mode also passes by rank 0's verdict line.
+set(TUNER_MPIRUN ${MPIEXEC_EXECUTABLE} --oversubscribe)
+set(TUNER_MPIRUN_KEEP_GOING ${TUNER_MPIRUN} --mca orte_abort_on_non_zero_status 0)
 set(TUNER_MPI_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
   OMPI_MCA_rmaps_base_oversubscribe=1)
 
 add_executable(mpi_work_queue_test work_queue_test.cpp)
 target_link_libraries(mpi_work_queue_test PRIVATE tuner::mpi)
+add_test(NAME mpi_work_queue_queue COMMAND ${TUNER_MPIRUN} -np 3
+  $<TARGET_FILE:mpi_work_queue_test> queue)
+# The timeout mode ends the job with MPI_Abort (a lost worker cannot finalize).
+add_test(NAME mpi_work_queue_timeout COMMAND ${TUNER_MPIRUN_KEEP_GOING} -np 3
+  $<TARGET_FILE:mpi_work_queue_test> timeout)
 foreach(mode queue timeout)
-  add_test(NAME mpi_work_queue_${mode}
-    COMMAND ${TUNER_MPIRUN} -np 3 $<TARGET_FILE:mpi_work_queue_test> ${mode})
   set_tests_properties(mpi_work_queue_${mode} PROPERTIES LABELS mpi TIMEOUT 60
-    ENVIRONMENT "${TUNER_MPI_ENV}")
+    ENVIRONMENT "${TUNER_MPI_ENV}" PASS_REGULAR_EXPRESSION "passed ${mode}"
+    FAIL_REGULAR_EXPRESSION "FAILED")
 endforeach()
-# The timeout mode ends the job with MPI_Abort (a lost worker cannot finalize): rank 0's verdict.
-set_tests_properties(mpi_work_queue_timeout PROPERTIES PASS_REGULAR_EXPRESSION "passed timeout"
-  FAIL_REGULAR_EXPRESSION "FAILED")
 
 # The tuner under mpirun against --threads 1 (tests/mpi/mpi_cli_test.py says what each mode does).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
