@@ -1,5 +1,6 @@
 // tuner [tune]: tune a controller's gains with an optimizer plugin and write a JSON report.
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -11,6 +12,7 @@
 #include "common_options.hpp"
 #include "gain_layout.hpp"
 #include "input_file.hpp"
+#include "mpi_run.hpp"
 #include "progress_line.hpp"
 #include "report.hpp"
 #include "run_warnings.hpp"
@@ -50,6 +52,8 @@ struct TuneSetup {
   double time_limit = 0.0;
   std::uint64_t seed = kDefaultSeed;
   int threads = 0;
+  std::string evaluator = "tbb";  // tbb or mpi
+  MpiOptions mpi;
   std::string report_path = "tuner-report.json";
   std::string checkpoint_path;  // empty: none
   bool quiet = false;
@@ -81,7 +85,15 @@ void add_tune_options(CLI::App& app, Request& r) {
   r.add_scalar(app, "time-limit", "stop at the first iteration boundary after S seconds");
   r.add_scalar(app, "seed", "random seed: the same seed gives the same report",
                std::to_string(kDefaultSeed));
-  r.add_scalar(app, "threads", "worker threads (default: all cores)");
+  r.add_scalar(app, "threads", "worker threads (default: all cores); with mpi, of every rank");
+  r.add_scalar(app, "evaluator",
+               "tbb (this machine) or mpi (every rank of an mpirun/srun job: docs/distributed.md)",
+               "tbb");
+  r.add_scalar(app, "worker-timeout",
+               "SECONDS: with mpi, a worker silent this long while it holds work is lost (default: "
+               "60 s plus 10 us per integration step of a batch)");
+  r.add_scalar(app, "mpi-root-evaluates",
+               "true or false: with mpi, rank 0 evaluates too (default: true)", "true");
   r.add_list(app, "bounds", "NAME=LO:HI: the search box of a controller parameter");
   r.add_list(app, "fix", "NAME=VALUE: hold a controller parameter out of the search");
   r.add_list(app, "scale",
@@ -152,6 +164,21 @@ TuneSetup resolve(const Request& r) {
     if (v < 1 || v > 1024 || v != static_cast<int>(v))
       throw UsageError(t->where + ": '" + t->text + "' is not a thread count from 1 to 1024");
     s.threads = static_cast<int>(v);
+  }
+  if (const auto e = r.scalar("evaluator")) {
+    if (e->text != "tbb" && e->text != "mpi")
+      throw UsageError(e->where + ": '" + e->text + "' is no evaluator (tbb or mpi)");
+    s.evaluator = e->text;
+  }
+  if (const auto t = r.number("worker-timeout")) {
+    if (!(*t > 0.0) || !std::isfinite(*t))
+      throw UsageError(r.scalar("worker-timeout")->where + ": must be positive seconds");
+    s.mpi.worker_timeout_s = *t;
+  }
+  if (const auto m = r.scalar("mpi-root-evaluates")) {
+    if (m->text != "true" && m->text != "false")
+      throw UsageError(m->where + ": '" + m->text + "' is not true or false");
+    s.mpi.root_evaluates = m->text == "true";
   }
   s.report_path = r.text("report", "tuner-report.json");
   s.checkpoint_path = r.text("checkpoint", r.text("resume", ""));
@@ -557,23 +584,36 @@ struct SearchRun {
   TuningResult result;
   int threads = 0;
   std::string backend;
+  json evaluator;  // the report's "evaluator"
 };
 
-// The evaluator of the run, prepared with its problem.
+// The evaluator of the run, prepared with its problem: oneTBB here, or MPI over the job's ranks
+// (which sends the description to the workers).
 std::unique_ptr<Evaluator> make_evaluator(const PluginRegistry& registry, const TuneSetup& s,
-                                          const ProblemDescription& description) {
-  std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(s.threads);
+                                          const TunePlan& plan,
+                                          const std::vector<ScenarioCase>& cases, MpiRun* mpi) {
+  std::unique_ptr<Evaluator> evaluator;
+  if (mpi) {
+    MpiOptions options = s.mpi;
+    if (options.worker_timeout_s <= 0.0)
+      options.worker_timeout_s =
+          default_worker_timeout(full_candidate_steps(cases) * plan.setup.population);
+    evaluator = mpi->make_evaluator(s.threads, options);
+  } else {
+    evaluator = make_tbb_evaluator(s.threads);
+  }
   if (s.threads > evaluator->threads())
     std::cerr << "tuner: warning: --threads " << s.threads << " is more than the "
               << evaluator->threads() << " cores this run may use; it uses " << evaluator->threads()
               << "\n";
-  evaluator->prepare(registry, description);
+  evaluator->prepare(registry, plan.description);
   return evaluator;
 }
 
 SearchRun run_search(TuneProblem& p, const TunePlan& plan, Optimizer& optimizer,
                      Evaluator& evaluator, const TuneSetup& s, const json& run,
-                     const std::optional<Checkpoint>& checkpoint, const TuneHooks& hooks) {
+                     const std::optional<Checkpoint>& checkpoint, const TuneHooks& hooks,
+                     MpiRun* mpi) {
   BatchSpec space{s.optimizer_name, plan.setup.box, {}};
   for (std::size_t i : p.layout.free_indices()) space.names.push_back(p.controller_params[i].name);
   TuningBudget budget;
@@ -608,6 +648,8 @@ SearchRun run_search(TuneProblem& p, const TunePlan& plan, Optimizer& optimizer,
   progress.finish();
   out.threads = evaluator.threads();
   out.backend = evaluator.backend();
+  out.evaluator = mpi ? mpi->report_json()
+                      : json{{"backend", "tbb"}, {"ranks", 1}, {"threads_per_rank", {out.threads}}};
   return out;
 }
 
@@ -682,6 +724,7 @@ json report_json(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
       {"seed", s.seed},
       {"threads", search.threads},
       {"backend", search.backend},
+      {"evaluator", search.evaluator},
       {"plugins", plugins},
       {"shape", shape_json(p.problem.shape)},
       {"parameters", parameters_json(p.controller_params)},
@@ -767,7 +810,41 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
   return run_tune(std::move(args), hooks);
 }
 
+// A worker rank of `--evaluator mpi`: loads the plugins the same command line names, then builds
+// the problem from the description rank 0 sends (build_evaluation_problem refuses other plugins
+// by name). Prints nothing: rank 0 reports, a failure on this rank included. Signals are rank 0's
+// to act on.
+int run_tune_worker(MpiRun& mpi, std::vector<std::string> args) {
+  std::signal(SIGINT, SIG_IGN);
+  std::signal(SIGTERM, SIG_IGN);
+  CLI::App app{"tuner", "tuner"};
+  Request request;
+  add_tune_options(app, request);
+  std::string error;
+  std::optional<PluginRegistry> registry;
+  int threads = 0;
+  try {
+    std::ostringstream quiet;
+    auto* out = std::cout.rdbuf(quiet.rdbuf());  // --help and --version print on rank 0 only
+    const bool go = parse_command_line(app, std::move(args));
+    std::cout.rdbuf(out);
+    if (!go) return 0;
+    load_configuration(request);  // a --resume's plugin folders
+    threads = resolve(request).threads;
+    registry.emplace(make_registry(request));
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  mpi.serve(registry ? &*registry : nullptr, threads, error);
+  return 0;
+}
+
 int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
+  std::unique_ptr<MpiRun> mpi;
+  if (wants_mpi(args)) {
+    mpi = MpiRun::start();
+    if (mpi->rank() > 0) return run_tune_worker(*mpi, std::move(args));
+  }
   CLI::App app{"Tune a controller's gains with an optimizer; write a JSON report.", "tuner"};
   app.footer(
       "Commands:\n"
@@ -813,8 +890,10 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   const json run = checkpoint_run(plan.config, to_json(plan.description),
                                   optimizer_identity_json(registry, s.optimizer_name));
 
-  const std::unique_ptr<Evaluator> evaluator = make_evaluator(registry, s, plan.description);
-  const SearchRun search = run_search(p, plan, *optimizer, *evaluator, s, run, checkpoint, hooks);
+  const std::unique_ptr<Evaluator> evaluator =
+      make_evaluator(registry, s, plan, p.problem.evaluation.cases, mpi.get());
+  const SearchRun search =
+      run_search(p, plan, *optimizer, *evaluator, s, run, checkpoint, hooks, mpi.get());
   const BestRun best = simulate_best(p, evaluator->problem(), s, search.result, plan.warnings);
   json doc = report_json(s, p, plan, search, best, scenarios, plugins);
   if (report) {

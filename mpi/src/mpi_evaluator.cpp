@@ -1,0 +1,158 @@
+#include "tuner/mpi/mpi_evaluator.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+#include "tuner/problem_description.hpp"
+
+namespace tuner::mpi {
+
+class Arena {
+ public:
+  explicit Arena(int threads)
+      : threads_(threads > 0 ? std::min(threads, tbb::info::default_concurrency())
+                             : tbb::info::default_concurrency()),
+        arena_(threads_) {}
+  int threads() const { return threads_; }
+  template <class F>
+  void run(F&& f) {
+    arena_.execute(std::forward<F>(f));
+  }
+
+ private:
+  int threads_;
+  tbb::task_arena arena_;
+};
+
+std::size_t slice_size(std::size_t candidates, std::size_t evaluating_ranks) {
+  const std::size_t group = lane_group_size();
+  const std::size_t slices = std::max<std::size_t>(1, 8 * evaluating_ranks);
+  const std::size_t size = std::max<std::size_t>(1, (candidates + slices - 1) / slices);
+  return (size + group - 1) / group * group;
+}
+
+namespace {
+
+// A task: [begin][end][dim][the slice's candidates, row-major].
+Bytes slice_payload(const Batch& candidates, std::size_t begin, std::size_t end) {
+  Writer w;
+  w.u64(begin);
+  w.u64(end);
+  w.u64(candidates.dim());
+  for (std::size_t i = begin; i < end; ++i) w.f64s(candidates.row(i));
+  return w.take();
+}
+
+}  // namespace
+
+MpiEvaluator::MpiEvaluator(WorkQueue& queue, int threads)
+    : queue_(queue), arena_(std::make_unique<Arena>(threads)) {
+  threads_ = arena_->threads();
+  const Session& s = Session::get();
+  info_.ranks = s.size();
+  info_.hosts = s.hosts();
+  info_.root_evaluates = queue.options().root_evaluates;
+  info_.threads_per_rank.assign(static_cast<std::size_t>(s.size()), 0);
+  info_.threads_per_rank[0] = info_.root_evaluates ? threads_ : 0;
+}
+
+void MpiEvaluator::prepare(const PluginRegistry& registry, const ProblemDescription& description) {
+  const std::string text = to_json(description).dump();
+  prepare_with(build_evaluation_problem(registry, description), Bytes(text.begin(), text.end()));
+}
+
+void MpiEvaluator::prepare_local(EvaluationProblem) {
+  throw UsageError(
+      "the MPI evaluator sends its workers a problem description; a problem built from objects "
+      "in this process cannot be sent (use the tbb evaluator)");
+}
+
+void MpiEvaluator::prepare_with(EvaluationProblem problem, const Bytes& setup) {
+  set_problem(std::move(problem));
+  const std::vector<Bytes> replies = queue_.setup(setup);
+  for (int r = 1; r < info_.ranks; ++r) {
+    Reader reader(replies[static_cast<std::size_t>(r)], r);
+    info_.threads_per_rank[static_cast<std::size_t>(r)] = static_cast<int>(reader.u64());
+    reader.expect_end();
+  }
+}
+
+MpiEvaluator::~MpiEvaluator() = default;
+
+void MpiEvaluator::evaluate_batch(const Batch& candidates, BatchResult& result) {
+  const EvaluationProblem& problem = this->problem();
+  const std::size_t cases = problem.cases.size();
+  const std::size_t n = candidates.size();
+  result.episodes.resize(n * cases);
+  const std::size_t ranks =
+      static_cast<std::size_t>(queue_.workers()) + (queue_.options().root_evaluates ? 1 : 0);
+  const std::size_t size = slice_size(n, ranks);
+  const std::size_t tasks = (n + size - 1) / size;
+  const auto begin_of = [&](std::size_t t) { return t * size; };
+  const auto end_of = [&](std::size_t t) { return std::min(n, (t + 1) * size); };
+  const QueueStats stats = queue_.run(
+      tasks, [&](std::size_t t) { return slice_payload(candidates, begin_of(t), end_of(t)); },
+      [&](std::size_t t, Reader& r) {
+        for (std::size_t k = begin_of(t) * cases; k < end_of(t) * cases; ++k)
+          result.episodes[k] = read_episode(r);
+      },
+      [&](std::size_t t) {
+        const std::span<EpisodeResult> out(result.episodes.data() + begin_of(t) * cases,
+                                           (end_of(t) - begin_of(t)) * cases);
+        arena_->run([&] { evaluate_slice(problem, candidates, begin_of(t), end_of(t), out); });
+      });
+  info_.last_batch_bytes_sent = stats.bytes_sent;
+  info_.last_batch_bytes_received = stats.bytes_received;
+  combine_costs(problem, result);
+}
+
+void serve_evaluations(Session& session, int threads, const SetupHandler& setup) {
+  Arena arena(threads);
+  const EvaluationProblem* problem = nullptr;
+  std::vector<EpisodeResult> episodes;
+  Batch slice;
+  WorkerHandlers handlers;
+  handlers.setup = [&](std::span<const char> payload) {
+    problem = nullptr;
+    setup(payload, problem);
+    Writer w;
+    w.u64(static_cast<std::uint64_t>(arena.threads()));
+    return w.take();
+  };
+  handlers.task = [&](std::span<const char> payload) {
+    if (problem == nullptr) throw RunError("this rank has no problem to evaluate");
+    Reader r(payload, 0);
+    const std::size_t begin = r.u64(), end = r.u64(), dim = r.u64();
+    if (end < begin || dim == 0 || r.remaining() != (end - begin) * dim * sizeof(double))
+      throw RunError("a malformed slice from rank 0");
+    // The slice as a batch of its own: begin is a multiple of the lane group, so its candidates
+    // fall in the same groups as in rank 0's batch.
+    slice.resize(end - begin, dim);
+    for (std::size_t i = 0; i < end - begin; ++i) r.f64s(slice.row(i));
+    episodes.resize((end - begin) * problem->cases.size());
+    arena.run([&] { evaluate_slice(*problem, slice, 0, end - begin, episodes); });
+    Writer w;
+    for (const EpisodeResult& e : episodes) write_episode(w, e);
+    return w.take();
+  };
+  serve(session, handlers);
+}
+
+SetupHandler description_setup(const PluginRegistry* registry, const std::string& error) {
+  auto built = std::make_shared<EvaluationProblem>();
+  return
+      [registry, error, built](std::span<const char> payload, const EvaluationProblem*& problem) {
+        if (registry == nullptr) throw RunError(error);
+        const nlohmann::json doc = nlohmann::json::parse(payload.begin(), payload.end());
+        *built = build_evaluation_problem(
+            *registry, problem_description_from_json(doc, "the problem description from rank 0"));
+        problem = built.get();
+      };
+}
+
+}  // namespace tuner::mpi

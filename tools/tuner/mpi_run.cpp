@@ -1,0 +1,93 @@
+#include "mpi_run.hpp"
+
+#include "tuner/error.hpp"
+#include "tuner/format.hpp"
+#ifdef TUNER_WITH_MPI
+#include "tuner/mpi/mpi_evaluator.hpp"
+#endif
+
+namespace tuner::app {
+
+using nlohmann::json;
+
+bool wants_mpi(const std::vector<std::string>& args) {
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--evaluator=mpi") return true;
+    if (args[i] == "--evaluator" && i + 1 < args.size() && args[i + 1] == "mpi") return true;
+  }
+  return false;
+}
+
+double default_worker_timeout(std::size_t batch_steps) {
+  return 60.0 + 1e-5 * static_cast<double>(batch_steps);
+}
+
+MpiRun::~MpiRun() = default;
+
+#ifdef TUNER_WITH_MPI
+
+namespace {
+
+class OpenMpiRun final : public MpiRun {
+ public:
+  OpenMpiRun() : session_(mpi::Session::get()) {
+    if (session_.rank() == 0) queue_.emplace(session_, mpi::QueueOptions{});
+  }
+  int rank() const override { return session_.rank(); }
+
+  std::unique_ptr<Evaluator> make_evaluator(int threads, const MpiOptions& options) override {
+    queue_->set_timeout(options.worker_timeout_s);
+    queue_->set_root_evaluates(options.root_evaluates);
+    auto evaluator = std::make_unique<mpi::MpiEvaluator>(*queue_, threads);
+    evaluator_ = evaluator.get();
+    return evaluator;
+  }
+
+  json report_json() const override {
+    if (!evaluator_) return nullptr;
+    const mpi::MpiEvaluatorInfo& info = evaluator_->info();
+    return {{"backend", "mpi"},
+            {"ranks", info.ranks},
+            {"hosts", session_.distinct_hosts()},
+            {"rank_hosts", info.hosts},
+            {"threads_per_rank", info.threads_per_rank},
+            {"root_evaluates", info.root_evaluates},
+            {"worker_timeout_s", queue_->options().timeout_s}};
+  }
+
+  void serve(const PluginRegistry* registry, int threads, const std::string& error) override {
+    mpi::serve_evaluations(session_, threads, mpi::description_setup(registry, error));
+  }
+
+ private:
+  mpi::Session& session_;
+  std::optional<mpi::WorkQueue> queue_;  // rank 0; quits the workers however the run ends
+  const mpi::MpiEvaluator* evaluator_ = nullptr;
+};
+
+}  // namespace
+
+std::unique_ptr<MpiRun> MpiRun::start() {
+  if (!mpi::started_by_launcher())
+    throw UsageError(
+        "--evaluator mpi: not started by mpirun or srun (start it as mpirun -np N tuner ..., N "
+        ">= 2, or use --evaluator tbb)");
+  auto run = std::make_unique<OpenMpiRun>();
+  if (mpi::Session::get().size() < 2)
+    throw UsageError(
+        "--evaluator mpi: this job has one MPI rank (start it with mpirun -np N, N "
+        ">= 2, or use --evaluator tbb)");
+  return run;
+}
+
+#else
+
+std::unique_ptr<MpiRun> MpiRun::start() {
+  throw UsageError(
+      "--evaluator mpi: this tuner was built without MPI (install libopenmpi-dev and rebuild with "
+      "TUNER_WITH_MPI=AUTO or ON; docs/distributed.md), use --evaluator tbb");
+}
+
+#endif
+
+}  // namespace tuner::app
