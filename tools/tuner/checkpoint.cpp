@@ -88,7 +88,19 @@ json header_line(const json& identity) {
           {"run", identity}};
 }
 
-// The first path at which two JSON values differ, with both values, for the refusal message.
+// What must be the same for a checkpoint to resume: its run but the plugin folders.
+json identity_of(const json& run) {
+  if (!run.is_object() || !run.contains("config") || !run["config"].is_object() ||
+      !run.contains("plugins") || !run["plugins"].is_array())
+    return run;
+  json identity =
+      checkpoint_run(run.at("config"), run.value("scenarios", json()), run.at("plugins"));
+  identity["config"].erase("plugin-dir");
+  return identity;
+}
+
+}  // namespace
+
 std::optional<std::string> first_difference(const json& was, const json& now,
                                             const std::string& at) {
   if (was == now) return std::nullopt;
@@ -106,19 +118,6 @@ std::optional<std::string> first_difference(const json& was, const json& now,
   return (at.empty() ? std::string("the run") : at) + " is " + was.dump() + " there but " +
          now.dump() + " here";
 }
-
-// What must be the same for a checkpoint to resume: its run but the plugin folders.
-json identity_of(const json& run) {
-  if (!run.is_object() || !run.contains("config") || !run["config"].is_object() ||
-      !run.contains("plugins") || !run["plugins"].is_array())
-    return run;
-  json identity =
-      checkpoint_run(run.at("config"), run.value("scenarios", json()), run.at("plugins"));
-  identity["config"].erase("plugin-dir");
-  return identity;
-}
-
-}  // namespace
 
 std::uint64_t batch_digest(const Batch& batch) {
   // FNV-1a over the candidates' bytes: any difference in any bit of any gain changes it.

@@ -56,6 +56,11 @@ Checkpoint read_checkpoint(const std::string& path);
 nlohmann::json checkpoint_run(nlohmann::json config, const nlohmann::json& scenarios,
                               nlohmann::json plugins);
 
+// The first path at which two JSON values differ, with both values ("config.seed is 1 there but
+// 2 here"), for refusal messages; nothing when they are equal.
+std::optional<std::string> first_difference(const nlohmann::json& was, const nlohmann::json& now,
+                                            const std::string& at = "");
+
 // Refuses (UsageError) a checkpoint whose run differs from `run` (from checkpoint_run), naming
 // the first key that differs and both values. The plugin folders may differ
 // (docs/reliability.md); a checkpoint that recorded more than checkpoint_run keeps (an older

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "problem_builder.hpp"
+#include "request.hpp"
 
 namespace tuner::app {
 
@@ -28,6 +29,14 @@ struct TuneHooks {
   // Set: the problem the options describe is built (every controller parameter in it, whatever
   // --bounds and --fix say) and handed here with the thread count, and nothing is tuned.
   std::function<void(const Problem& problem, int threads)> problem_only;
+  // Set: loads the run's configuration (a campaign's run) where a --config file would be read;
+  // with --resume, over the checkpoint's, so that a different one is refused. The command line
+  // still wins.
+  std::function<void(Request& request)> configure;
+  // Set: the run is checked and planned as it would run (plugins, problem, optimizer, starting
+  // gains), handed here as a checkpoint records it (checkpoint_run), and nothing is tuned or
+  // written.
+  std::function<void(const nlohmann::json& run)> plan_only;
 };
 
 // One episode's outputs in memory: the summary JSON and the CSV's columns, by name.
@@ -42,6 +51,8 @@ int run_simulate(std::vector<std::string> args, SimulateCapture& capture);
 int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop);
 int run_tune(std::vector<std::string> args, const TuneHooks& hooks);
 int run_plugins(std::vector<std::string> args);
+// tuner campaign FILE.json: every run of a grid, in this process or over MPI ranks.
+int run_campaign(std::vector<std::string> args, const std::atomic<bool>* stop);
 // The listing `tuner plugins --json` prints, into `listing` instead.
 int run_plugins(std::vector<std::string> args, nlohmann::json& listing);
 

@@ -1,10 +1,11 @@
 // The tuner command: dispatch to a sub-command; map errors to exit statuses.
 //   0 success, 2 bad input (usage), 3 run-time failure, 130/143 interrupted by SIGINT/SIGTERM.
+#include <unistd.h>
+
 #include <atomic>
 #include <csignal>
 #include <cstring>
 #include <iostream>
-#include <unistd.h>
 
 #include "commands.hpp"
 #include "live_temporaries.hpp"
@@ -29,12 +30,13 @@ extern "C" void on_signal(int signal) {
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   std::string command = "tune";
-  if (!args.empty() && (args[0] == "tune" || args[0] == "simulate" || args[0] == "plugins")) {
+  if (!args.empty() && (args[0] == "tune" || args[0] == "simulate" || args[0] == "plugins" ||
+                        args[0] == "campaign")) {
     command = args[0];
     args.erase(args.begin());
   } else if (!args.empty() && !args[0].starts_with("-")) {
     std::cerr << "tuner: unknown command '" << args[0]
-              << "' (commands: tune, simulate, plugins; see tuner --help)\n";
+              << "' (commands: tune, simulate, plugins, campaign; see tuner --help)\n";
     return 2;
   }
   struct sigaction action {};
@@ -45,7 +47,8 @@ int main(int argc, char** argv) {
   try {
     if (command == "simulate") return tuner::app::run_simulate(args);
     if (command == "plugins") return tuner::app::run_plugins(args);
-    const int status = tuner::app::run_tune(args, &g_stop);
+    const int status = command == "campaign" ? tuner::app::run_campaign(args, &g_stop)
+                                             : tuner::app::run_tune(args, &g_stop);
     return status == 130 && g_signal == SIGTERM ? 143 : status;
   } catch (const tuner::UsageError& e) {
     std::cerr << "tuner: " << e.what() << '\n';

@@ -110,36 +110,43 @@ void Request::load_config(const nlohmann::json& doc, const std::string& file) {
         if (!chains(name)) known += (known.empty() ? "" : ", ") + name;
       throw UsageError(file + ": unknown key '" + key + "' (known: " + known + ")");
     }
-    const Slot& slot = it->second;
-    if (slot.is_flag) {
-      if (!value.is_boolean()) throw UsageError(where + " must be true or false");
-      flags_[key] = value.get<bool>();
-    } else if (!slot.is_list) {
-      scalars_[key] = {scalar_text(value, where), where};
-    } else {
-      std::vector<Given> items;
-      if (value.is_object()) {
-        // {"M": 10} -> "M=10"; bounds {"k_x": [-10, 10]} -> "k_x=-10:10".
-        for (const auto& [name, v] : value.items()) {
-          const std::string item_where = where + "." + name;
-          if (v.is_array()) {
-            if (v.size() != 2 || !v[0].is_number() || !v[1].is_number())
-              throw UsageError(item_where + " must be [lower, upper], not " + v.dump());
-            items.push_back({name + "=" + format_exact(v[0].get<double>()) + ":" +
-                                 format_exact(v[1].get<double>()),
-                             item_where});
-          } else {
-            items.push_back({name + "=" + scalar_text(v, item_where), item_where});
-          }
+    load_value(key, value, where);
+  }
+}
+
+void Request::load_value(const std::string& key, const nlohmann::json& value,
+                         const std::string& where) {
+  const auto it = slots_.find(key);
+  if (it == slots_.end()) throw UsageError(where + ": unknown key '" + key + "'");
+  const Slot& slot = it->second;
+  if (slot.is_flag) {
+    if (!value.is_boolean()) throw UsageError(where + " must be true or false");
+    flags_[key] = value.get<bool>();
+  } else if (!slot.is_list) {
+    scalars_[key] = {scalar_text(value, where), where};
+  } else {
+    std::vector<Given> items;
+    if (value.is_object()) {
+      // {"M": 10} -> "M=10"; bounds {"k_x": [-10, 10]} -> "k_x=-10:10".
+      for (const auto& [name, v] : value.items()) {
+        const std::string item_where = where + "." + name;
+        if (v.is_array()) {
+          if (v.size() != 2 || !v[0].is_number() || !v[1].is_number())
+            throw UsageError(item_where + " must be [lower, upper], not " + v.dump());
+          items.push_back({name + "=" + format_exact(v[0].get<double>()) + ":" +
+                               format_exact(v[1].get<double>()),
+                           item_where});
+        } else {
+          items.push_back({name + "=" + scalar_text(v, item_where), item_where});
         }
-      } else if (value.is_array()) {
-        for (std::size_t i = 0; i < value.size(); ++i)
-          items.push_back({scalar_text(value[i], where + "[" + std::to_string(i) + "]"), where});
-      } else {
-        items.push_back({scalar_text(value, where), where});
       }
-      lists_[key] = items;
+    } else if (value.is_array()) {
+      for (std::size_t i = 0; i < value.size(); ++i)
+        items.push_back({scalar_text(value[i], where + "[" + std::to_string(i) + "]"), where});
+    } else {
+      items.push_back({scalar_text(value, where), where});
     }
+    lists_[key] = items;
   }
 }
 

@@ -31,6 +31,8 @@ class Request {
   void load_config(const std::string& path);
   // The same from a parsed object (a checkpoint's configuration); `file` names its source.
   void load_config(const nlohmann::json& doc, const std::string& file);
+  // One key of a config object, as load_config reads it; `where` names it in errors.
+  void load_value(const std::string& key, const nlohmann::json& value, const std::string& where);
 
   std::optional<Given> scalar(const std::string& name) const;
   std::vector<Given> list(const std::string& name) const;

@@ -349,7 +349,7 @@ void load_config_or_report(Request& request, const std::string& path) {
 
 // Step parse: the command line, over a config file, a report's configuration or a checkpoint's.
 // Returns the checkpoint a --resume names.
-std::optional<Checkpoint> load_configuration(Request& request) {
+std::optional<Checkpoint> load_configuration(Request& request, const TuneHooks& hooks) {
   request.take_command_line();
   if (const auto resume = request.scalar("resume")) {
     if (request.scalar("config"))
@@ -362,10 +362,17 @@ std::optional<Checkpoint> load_configuration(Request& request) {
     json config = checkpoint.identity.at("config");
     config.erase("time-limit");
     request.load_config(config, checkpoint.source);
+    if (hooks.configure) hooks.configure(request);
     request.take_command_line();  // a changed setting is then refused by check_same_run
     return checkpoint;
   }
-  if (const auto config = request.scalar("config")) {
+  if (hooks.configure) {
+    if (const auto config = request.scalar("config"))
+      throw UsageError(config->where + ": a campaign's run takes its configuration from the " +
+                       "campaign file");
+    hooks.configure(request);
+    request.take_command_line();
+  } else if (const auto config = request.scalar("config")) {
     load_config_or_report(request, config->text);
     request.take_command_line();  // the command line wins over the file
   }
@@ -720,6 +727,7 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
       "  tuner [tune] [options]     tune (this help); the default command\n"
       "  tuner simulate [options]   one episode, a CSV time response (tuner simulate --help)\n"
       "  tuner plugins [--json]     the installed plugins and their parameters\n"
+      "  tuner campaign FILE.json   a grid of runs, one report each (tuner campaign --help)\n"
       "Examples:\n"
       "  tuner --optimizer mcs --controller mismc\n"
       "  tuner --optimizer mpso --controller ismc --scenario step --scenario disturbance \\\n"
@@ -731,7 +739,7 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   Request request;
   add_tune_options(app, request);
   if (!parse_command_line(app, std::move(args))) return 0;
-  const std::optional<Checkpoint> checkpoint = load_configuration(request);
+  const std::optional<Checkpoint> checkpoint = load_configuration(request, hooks);
   const TuneSetup s = resolve(request);
 
   const PluginRegistry registry = make_registry(request);
@@ -744,17 +752,21 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   TunePlan plan = plan_run(p, s);
   std::unique_ptr<Optimizer> optimizer = p.optimizer_factory->create(plan.setup);
   preflight_fixed_gains(p, s, plan.defaults_start);
-
-  std::optional<AtomicFile> report;  // opened now, so an unwritable one fails before any work
-  if (!hooks.report || request.scalar("report")) report.emplace(s.report_path, "report");
-  // Only now: a run refused above prints its one error line and no warnings.
-  print_registry_warnings(registry);
   json scenarios = json::array();
   for (const Scenario& scenario : p.scenarios)
     scenarios.push_back(scenario_json(scenario, p.problem.shape));
   const json plugins = run_plugins_json(registry, s);
   // The run as a checkpoint records it; check_same_run compares what makes two runs the same.
   const json run = checkpoint_run(plan.config, scenarios, plugins);
+  if (hooks.plan_only) {
+    hooks.plan_only(run);
+    return 0;
+  }
+
+  std::optional<AtomicFile> report;  // opened now, so an unwritable one fails before any work
+  if (!hooks.report || request.scalar("report")) report.emplace(s.report_path, "report");
+  // Only now: a run refused above prints its one error line and no warnings.
+  print_registry_warnings(registry);
 
   const SearchRun search = run_search(p, plan, *optimizer, s, run, checkpoint, hooks);
   const BestRun best = simulate_best(p, s, search.result, plan.warnings);

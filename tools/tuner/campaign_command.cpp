@@ -1,0 +1,296 @@
+// tuner campaign FILE.json: a grid of independent tuning runs, one report and checkpoint each in
+// the output folder, and an index of them rewritten as each run ends (docs/campaigns.md).
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "atomic_file.hpp"
+#include "campaign_file.hpp"
+#include "campaign_queue.hpp"
+#include "checkpoint.hpp"
+#include "commands.hpp"
+#include "common_options.hpp"
+#include "input_file.hpp"
+#include "report.hpp"
+#include "tuner/error.hpp"
+#include "tuner/version.hpp"
+
+namespace tuner::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr int kIndexSchemaVersion = 1;
+// Reports hold time responses: far above the 1 MiB of a config file, still a bounded read.
+constexpr std::size_t kMaxReportBytes = std::size_t{1} << 30;
+
+struct CampaignOptions {
+  std::string file;
+  std::string output;   // empty: the campaign file's
+  std::string threads;  // empty: the options' or tuner's default
+  bool quiet = false;
+};
+
+// What a run needs besides its configuration: its outputs, quiet, and the campaign's --threads.
+std::vector<std::string> run_args(const Campaign& c, const CampaignOptions& o, std::size_t i,
+                                  bool resume) {
+  std::vector<std::string> args{"--report", c.report_path(i).string(), "--checkpoint",
+                                c.checkpoint_path(i).string(), "--quiet"};
+  if (resume) args.insert(args.end(), {"--resume", c.checkpoint_path(i).string()});
+  if (!o.threads.empty()) args.insert(args.end(), {"--threads", o.threads});
+  return args;
+}
+
+// A run's error as the campaign says it: at the place of the grid value it names (an unknown
+// controller 'nope' is grid.controller[1]), else at the run; errors that already name the
+// campaign file (its options, a grid value's type) as they are.
+UsageError run_error(const Campaign& c, std::size_t i, const std::string& message) {
+  if (message.starts_with(c.source)) return UsageError(message);
+  const CampaignRun& run = c.runs[i];
+  std::size_t entry = 0;
+  for (const auto& [axis, value] : run.grid.items()) {
+    const std::string& place = run.places[entry++];
+    if (value.is_string() &&
+        message.find("'" + value.get<std::string>() + "'") != std::string::npos)
+      return UsageError(c.source + ": " + place + ": " + message);
+  }
+  return UsageError(c.source + ": run '" + run.id + "': " + message);
+}
+
+// The run as a checkpoint records it, from a tune run that plans it and stops.
+json plan_run(const Campaign& c, const CampaignOptions& o, std::size_t i) {
+  json identity;
+  TuneHooks hooks;
+  hooks.configure = [&](Request& request) { c.configure(request, i); };
+  hooks.plan_only = [&](const json& run) { identity = run; };
+  try {
+    run_tune(run_args(c, o, i, false), hooks);
+  } catch (const UsageError& e) {
+    throw run_error(c, i, e.what());
+  }
+  return identity;
+}
+
+// Where a run stands before the campaign goes on: done (its report is final), to resume from
+// its checkpoint, or to start.
+struct RunState {
+  json identity;
+  json entry;  // its line in the index
+  bool done = false;
+  bool resume = false;
+};
+
+json outcome_of_report(const json& report) {
+  json out{{"status", report.at("status")},
+           {"evaluations", report.at("evaluations")},
+           {"best_cost", report.at("result").at("best").at("cost")}};
+  return out;
+}
+
+bool final_status(const json& status) { return status == "completed" || status == "failed"; }
+
+// Reads what the output folder already holds of run `i`; refuses (UsageError) a report or
+// checkpoint of another run.
+RunState run_state(const Campaign& c, std::size_t i, json identity) {
+  RunState state;
+  state.entry = {{"id", c.runs[i].id},
+                 {"grid", c.runs[i].grid},
+                 {"config", identity.at("config")},
+                 {"status", "pending"},
+                 {"report", c.report_path(i).filename().string()},
+                 {"checkpoint", c.checkpoint_path(i).filename().string()},
+                 {"best_cost", nullptr},
+                 {"evaluations", nullptr}};
+  const fs::path report = c.report_path(i);
+  try {
+    if (fs::exists(report)) {
+      const std::string what = "report '" + report.string() + "'";
+      const json doc = parse_input_json(read_input_file(report, what, kMaxReportBytes), what);
+      if (!doc.is_object() || doc.value("command", "") != "tune" || !doc.contains("config") ||
+          !doc.contains("plugins") || !doc.contains("result"))
+        throw UsageError(what + " is not a tune report (remove it, or give another output " +
+                         "folder)");
+      Checkpoint as_run;
+      as_run.source = what;
+      as_run.identity =
+          checkpoint_run(doc.at("config"), doc.value("scenarios", json()), doc.at("plugins"));
+      check_same_run(as_run, identity);
+      if (final_status(doc.at("status"))) {
+        state.entry.update(outcome_of_report(doc));
+        state.done = true;
+      }
+    }
+    if (!state.done && fs::exists(c.checkpoint_path(i))) {
+      check_same_run(read_checkpoint(c.checkpoint_path(i).string()), identity);
+      state.resume = true;
+      state.entry["status"] = "interrupted";
+    }
+  } catch (const UsageError& e) {
+    throw UsageError(c.source + ": run '" + c.runs[i].id + "': " + e.what());
+  } catch (const json::exception& e) {
+    throw UsageError(c.source + ": run '" + c.runs[i].id + "': report '" + report.string() +
+                     "' is not a tune report (" + e.what() + ")");
+  }
+  state.identity = std::move(identity);
+  return state;
+}
+
+// Refuses an output folder that is no folder or holds the index of another campaign.
+void check_output_folder(const Campaign& c) {
+  const std::string where = c.source + ": output '" + c.output.string() + "'";
+  if (fs::exists(c.output) && !fs::is_directory(c.output))
+    throw UsageError(where + " is not a folder");
+  if (!fs::exists(c.index_path())) return;
+  const std::string what = "campaign index '" + c.index_path().string() + "'";
+  const json index = parse_input_json(read_input_file(c.index_path(), what, kMaxReportBytes), what);
+  if (!index.is_object() || index.value("command", "") != "campaign" || !index.contains("campaign"))
+    throw UsageError(where + ": " + what + " is not a campaign index");
+  if (const auto d = first_difference(index["campaign"], c.identity()))
+    throw UsageError(where + " holds another campaign: " + *d +
+                     " (give another output folder, or run that campaign's file)");
+}
+
+json index_json(const Campaign& c, const std::vector<RunState>& runs) {
+  json entries = json::array(), left = json::array();
+  json counts{{"completed", 0}, {"failed", 0}, {"interrupted", 0}, {"pending", 0}};
+  for (const RunState& r : runs) {
+    entries.push_back(r.entry);
+    const std::string status = r.entry["status"];
+    counts[status] = counts[status].get<int>() + 1;
+    if (!final_status(status)) left.push_back(r.entry["id"]);
+  }
+  return {{"schema_version", kIndexSchemaVersion},
+          {"tool_version", kToolVersion},
+          {"command", "campaign"},
+          {"campaign", c.identity()},
+          {"runs", entries},
+          {"counts", counts},
+          {"left", left}};
+}
+
+void write_index(const Campaign& c, const std::vector<RunState>& runs) {
+  AtomicFile file(c.index_path(), "campaign index");
+  write_json(file.stream(), index_json(c, runs));
+  file.commit();
+}
+
+// TUNER_TEST_CAMPAIGN_STOP_AFTER_BATCHES=N: a SIGINT to this process after its N-th evaluated
+// batch, counted over the campaign, so a test interrupts a run at a known point.
+std::uint64_t test_stop_after_batches() {
+  const char* text = std::getenv("TUNER_TEST_CAMPAIGN_STOP_AFTER_BATCHES");
+  return text ? std::strtoull(text, nullptr, 10) : 0;
+}
+
+// One run, in whichever process the hand-out gives it to: its outcome for the index.
+json run_one(const Campaign& c, const CampaignOptions& o, std::size_t i,
+             const std::atomic<bool>* stop) {
+  static std::uint64_t batches = 0;
+  static const std::uint64_t stop_after = test_stop_after_batches();
+  json report;
+  TuneHooks hooks;
+  hooks.stop = stop;
+  hooks.report = &report;
+  hooks.configure = [&](Request& request) { c.configure(request, i); };
+  if (stop_after > 0)
+    hooks.on_batch = [] {
+      if (++batches == stop_after) std::raise(SIGINT);
+    };
+  try {
+    run_tune(run_args(c, o, i, fs::exists(c.checkpoint_path(i))), hooks);
+    return outcome_of_report(report);
+  } catch (const std::exception& e) {
+    return {{"status", "failed"}, {"message", e.what()}};
+  }
+}
+
+CampaignOptions parse_campaign_args(std::vector<std::string> args, bool& help) {
+  CLI::App app{"Run a grid of independent tuning runs, one report each, and an index of them.",
+               "tuner campaign"};
+  app.footer(
+      "The campaign file gives the grid (controller, optimizer, seed, scenario), the options\n"
+      "common to every run (the keys of a tuner --config file) and the output folder. Run it\n"
+      "again to go on: completed runs are kept, interrupted ones resume from their checkpoints.\n"
+      "Under mpirun, rank 0 hands whole runs out to the ranks (docs/campaigns.md).");
+  CampaignOptions o;
+  app.add_option("FILE", o.file, "the campaign file (JSON)")->required();
+  app.add_option("--output", o.output, "the output folder, instead of the file's")
+      ->type_name("DIR");
+  app.add_option("--threads", o.threads, "worker threads of each run (default: the options')")
+      ->type_name("INT");
+  app.add_flag("--quiet", o.quiet, "no line per run");
+  help = !parse_command_line(app, std::move(args));
+  return o;
+}
+
+}  // namespace
+
+int run_campaign(std::vector<std::string> args, const std::atomic<bool>* stop) {
+  bool help = false;
+  const CampaignOptions o = parse_campaign_args(std::move(args), help);
+  if (help) return 0;
+  Campaign c = read_campaign(o.file);
+  if (!o.output.empty()) c.output = o.output;
+  check_output_folder(c);
+  // Every run checked and planned, and what the folder holds of it, before anything is written.
+  std::vector<RunState> runs;
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < c.runs.size(); ++i) {
+    runs.push_back(run_state(c, i, plan_run(c, o, i)));
+    if (!runs.back().done) todo.push_back(i);
+  }
+  const bool root = campaign_root();
+  if (root) {
+    std::error_code error;
+    fs::create_directories(c.output, error);
+    if (error)
+      throw UsageError(c.source + ": output '" + c.output.string() + "' cannot be made (" +
+                       error.message() + ")");
+    write_index(c, runs);
+    if (!o.quiet)
+      std::cout << "campaign: " << c.runs.size() << " runs, " << c.runs.size() - todo.size()
+                << " done before, " << todo.size() << " to run; index " << c.index_path().string()
+                << std::endl;
+  }
+  std::size_t ended_count = c.runs.size() - todo.size();
+  run_campaign_runs(
+      todo, [&](std::size_t i) { return run_one(c, o, i, stop); },
+      [&](std::size_t i, const json& outcome) {
+        runs[i].entry.update(outcome);
+        write_index(c, runs);
+        ++ended_count;
+        if (o.quiet) return;
+        std::cout << "campaign: [" << ended_count << "/" << c.runs.size() << "] " << c.runs[i].id
+                  << ": " << outcome["status"].get<std::string>();
+        if (outcome.contains("best_cost") && outcome["best_cost"].is_number())
+          std::cout << ", best cost " << outcome["best_cost"].get<double>();
+        if (outcome.contains("message")) std::cout << ": " << outcome["message"].get<std::string>();
+        std::cout << std::endl;
+      },
+      stop);
+  if (!root) return 0;
+  std::size_t left = 0, failed = 0;
+  for (const RunState& r : runs) {
+    left += !final_status(r.entry["status"]);
+    failed += r.entry["status"] == "failed";
+  }
+  if (left > 0) {
+    std::cerr << "tuner: campaign interrupted: " << left << " of " << c.runs.size()
+              << " runs left (listed in " << c.index_path().string()
+              << "); go on with: tuner campaign " << o.file << '\n';
+    return 130;
+  }
+  if (failed > 0) {
+    std::cerr << "tuner: campaign: " << failed << " of " << c.runs.size() << " runs failed (see "
+              << c.index_path().string() << ")\n";
+    return 3;
+  }
+  if (!o.quiet)
+    std::cout << "campaign: all " << c.runs.size() << " runs done; index "
+              << c.index_path().string() << std::endl;
+  return 0;
+}
+
+}  // namespace tuner::app
