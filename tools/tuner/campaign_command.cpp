@@ -279,7 +279,8 @@ int run_campaign(std::vector<std::string> args, const std::atomic<bool>* stop) {
   if (left > 0) {
     std::cerr << "tuner: campaign interrupted: " << left << " of " << c.runs.size()
               << " runs left (listed in " << c.index_path().string()
-              << "); go on with: tuner campaign " << o.file << '\n';
+              << "); go on with: tuner campaign " << o.file
+              << (o.output.empty() ? "" : " --output " + o.output) << '\n';
     return 130;
   }
   if (failed > 0) {

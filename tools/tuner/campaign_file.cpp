@@ -114,8 +114,10 @@ Campaign read_campaign(const std::string& path) {
       throw UsageError(c.source + ": unknown key '" + key + "' (known: " + kTopKeys + ")");
   if (!doc.contains("output") || !doc["output"].is_string() ||
       doc["output"].get<std::string>().empty())
-    throw UsageError(c.source + ": output must name the folder of the runs' reports, not " +
-                     (doc.contains("output") ? doc["output"].dump() : std::string("missing")));
+    throw UsageError(c.source + ": output " +
+                     (doc.contains("output") ? doc["output"].dump() + " is not a folder name"
+                                             : std::string("is missing")) +
+                     " (the folder of the runs' reports and the index)");
   c.output = doc["output"].get<std::string>();
   if (!doc.contains("grid") || !doc["grid"].is_object() || doc["grid"].empty())
     throw UsageError(c.source + ": grid is empty: it needs at least one of " + axis_names() +
@@ -159,9 +161,9 @@ Campaign read_campaign(const std::string& path) {
     }
     for (const CampaignRun& other : c.runs)
       if (other.id == run.id)
-        throw UsageError(c.source + ": " + run.places.back() + " gives run " + run.grid.dump() +
-                         " the id '" + run.id + "' of run " + other.grid.dump() +
-                         " (scenario files of the same name in other folders?)");
+        throw UsageError(c.source + ": grid: runs " + other.grid.dump() + " and " +
+                         run.grid.dump() + " have the same id '" + run.id +
+                         "' (scenario files of the same name in other folders?)");
     c.runs.push_back(std::move(run));
     more = false;
     for (std::size_t a = axes.size(); a-- > 0;) {

@@ -46,6 +46,7 @@ struct TuneSetup {
   std::vector<Given> initial;
   std::optional<Given> initial_from;
   std::optional<std::uint64_t> iterations, population, max_evaluations;
+  std::string max_evaluations_where = "--max-evaluations";  // or a config file's key
   std::optional<double> target_cost;
   double time_limit = 0.0;
   std::uint64_t seed = kDefaultSeed;
@@ -140,6 +141,7 @@ TuneSetup resolve(const Request& r) {
   s.iterations = r.count("iterations", 1, 1'000'000);
   s.population = r.count("population", 2, 100'000);
   s.max_evaluations = r.count("max-evaluations", 1, 1'000'000'000);
+  if (const auto m = r.scalar("max-evaluations")) s.max_evaluations_where = m->where;
   s.target_cost = r.number("target-cost");
   if (const auto t = r.number("time-limit")) {
     if (*t <= 0.0) throw UsageError(r.scalar("time-limit")->where + ": must be positive seconds");
@@ -471,8 +473,8 @@ TunePlan plan_run(TuneProblem& p, const TuneSetup& s) {
   const std::size_t init = factory.initial_evaluations(setup.population);
   const std::size_t per_iteration = factory.evaluations_per_iteration(setup.population);
   const auto below = [&](const char* what, std::size_t needed) {
-    return UsageError("--max-evaluations: " + std::to_string(*s.max_evaluations) + " is below " +
-                      what + s.optimizer_name + " with population " +
+    return UsageError(s.max_evaluations_where + ": " + std::to_string(*s.max_evaluations) +
+                      " is below " + what + s.optimizer_name + " with population " +
                       std::to_string(setup.population) + " (" + std::to_string(needed) +
                       " evaluations)");
   };
