@@ -12,3 +12,5 @@ set_target_properties(tuner_mpi PROPERTIES OUTPUT_NAME tuner-mpi VERSION ${PROJE
   SOVERSION ${TUNER_API_VERSION})
 tuner_warnings(tuner_mpi)
 install(TARGETS tuner_mpi LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# The C API only: <mpi.h> seen from C++ would pull in the deprecated C++ bindings otherwise.
+target_compile_definitions(tuner_mpi PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)

@@ -1,9 +1,17 @@
 # The tuner command: a static library with the command logic (linked by the tests too) and main().
 file(GLOB TUNER_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tuner/*.cpp)
 list(REMOVE_ITEM TUNER_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tuner/main.cpp)
+if(NOT TUNER_MPI_BUILT)
+  list(REMOVE_ITEM TUNER_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tuner/campaign_mpi.cpp)
+endif()
 add_library(tuner_app STATIC ${TUNER_APP_SOURCES})
 target_include_directories(tuner_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tuner)
 target_link_libraries(tuner_app PUBLIC tuner::core nlohmann_json::nlohmann_json CLI11::CLI11)
+if(TUNER_MPI_BUILT)
+  # tuner campaign under mpirun: whole runs handed out to the ranks (tuner/campaign_mpi.cpp).
+  target_link_libraries(tuner_app PUBLIC tuner::mpi)
+  target_compile_definitions(tuner_app PRIVATE TUNER_CAMPAIGN_MPI)
+endif()
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(tuner_app PRIVATE -Wall -Wextra)
 endif()

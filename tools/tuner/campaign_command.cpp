@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "atomic_file.hpp"
 #include "campaign_file.hpp"
@@ -225,52 +226,38 @@ CampaignOptions parse_campaign_args(std::vector<std::string> args, bool& help) {
   return o;
 }
 
-}  // namespace
+// The campaign as this process reads it, every run checked and planned, and what the output
+// folder holds of each, before anything is written.
+struct PreparedCampaign {
+  Campaign campaign;
+  std::vector<RunState> runs;
+  std::vector<std::size_t> todo;  // the runs not done
+};
 
-int run_campaign(std::vector<std::string> args, const std::atomic<bool>* stop) {
-  bool help = false;
-  const CampaignOptions o = parse_campaign_args(std::move(args), help);
-  if (help) return 0;
-  Campaign c = read_campaign(o.file);
+PreparedCampaign prepare_campaign(const CampaignOptions& o) {
+  PreparedCampaign p{read_campaign(o.file), {}, {}};
+  Campaign& c = p.campaign;
   if (!o.output.empty()) c.output = o.output;
   check_output_folder(c);
-  // Every run checked and planned, and what the folder holds of it, before anything is written.
-  std::vector<RunState> runs;
-  std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < c.runs.size(); ++i) {
-    runs.push_back(run_state(c, i, plan_run(c, o, i)));
-    if (!runs.back().done) todo.push_back(i);
+    p.runs.push_back(run_state(c, i, plan_run(c, o, i)));
+    if (!p.runs.back().done) p.todo.push_back(i);
   }
-  const bool root = campaign_root();
-  if (root) {
-    std::error_code error;
-    fs::create_directories(c.output, error);
-    if (error)
-      throw UsageError(c.source + ": output '" + c.output.string() + "' cannot be made (" +
-                       error.message() + ")");
-    write_index(c, runs);
-    if (!o.quiet)
-      std::cout << "campaign: " << c.runs.size() << " runs, " << c.runs.size() - todo.size()
-                << " done before, " << todo.size() << " to run; index " << c.index_path().string()
-                << std::endl;
-  }
-  std::size_t ended_count = c.runs.size() - todo.size();
-  run_campaign_runs(
-      todo, [&](std::size_t i) { return run_one(c, o, i, stop); },
-      [&](std::size_t i, const json& outcome) {
-        runs[i].entry.update(outcome);
-        write_index(c, runs);
-        ++ended_count;
-        if (o.quiet) return;
-        std::cout << "campaign: [" << ended_count << "/" << c.runs.size() << "] " << c.runs[i].id
-                  << ": " << outcome["status"].get<std::string>();
-        if (outcome.contains("best_cost") && outcome["best_cost"].is_number())
-          std::cout << ", best cost " << outcome["best_cost"].get<double>();
-        if (outcome.contains("message")) std::cout << ": " << outcome["message"].get<std::string>();
-        std::cout << std::endl;
-      },
-      stop);
-  if (!root) return 0;
+  return p;
+}
+
+void print_run_line(const Campaign& c, std::size_t i, const json& outcome, std::size_t ended) {
+  std::cout << "campaign: [" << ended << "/" << c.runs.size() << "] " << c.runs[i].id << ": "
+            << outcome["status"].get<std::string>();
+  if (outcome.contains("best_cost") && outcome["best_cost"].is_number())
+    std::cout << ", best cost " << outcome["best_cost"].get<double>();
+  if (outcome.contains("message")) std::cout << ": " << outcome["message"].get<std::string>();
+  std::cout << std::endl;
+}
+
+// The campaign's end on stderr and its exit status: 130 with runs left (interrupted), 3 with
+// failed runs, else 0.
+int finish(const CampaignOptions& o, const Campaign& c, const std::vector<RunState>& runs) {
   std::size_t left = 0, failed = 0;
   for (const RunState& r : runs) {
     left += !final_status(r.entry["status"]);
@@ -292,6 +279,52 @@ int run_campaign(std::vector<std::string> args, const std::atomic<bool>* stop) {
     std::cout << "campaign: all " << c.runs.size() << " runs done; index "
               << c.index_path().string() << std::endl;
   return 0;
+}
+
+}  // namespace
+
+int run_campaign(std::vector<std::string> args, const std::atomic<bool>* stop) {
+  bool help = false;
+  const CampaignOptions o = parse_campaign_args(std::move(args), help);
+  if (help) return 0;
+  const std::unique_ptr<RunHandOut> hand_out = make_run_hand_out();
+  std::optional<PreparedCampaign> p;
+  const RunOne run = [&](std::size_t i) {
+    // A run handed out after a stop is not started: it stays pending.
+    if (stop && stop->load()) return json{{"status", "pending"}};
+    return run_one(p->campaign, o, i, stop);
+  };
+  if (!hand_out->root()) {
+    hand_out->serve(
+        [&] {
+          p.emplace(prepare_campaign(o));
+          return p->campaign.identity();
+        },
+        run);
+    return 0;
+  }
+  p.emplace(prepare_campaign(o));
+  const Campaign& c = p->campaign;
+  hand_out->check_workers(c.identity());
+  std::error_code error;
+  fs::create_directories(c.output, error);
+  if (error)
+    throw UsageError(c.source + ": output '" + c.output.string() + "' cannot be made (" +
+                     error.message() + ")");
+  write_index(c, p->runs);
+  if (!o.quiet)
+    std::cout << "campaign: " << c.runs.size() << " runs, " << c.runs.size() - p->todo.size()
+              << " done before, " << p->todo.size() << " to run; index " << c.index_path().string()
+              << std::endl;
+  std::size_t ended = c.runs.size() - p->todo.size();
+  hand_out->run(p->todo, run, [&](std::size_t i, const json& outcome) {
+    if (outcome["status"] == "pending") return;  // not started: the index says so already
+    p->runs[i].entry.update(outcome);
+    write_index(c, p->runs);
+    ++ended;
+    if (!o.quiet) print_run_line(c, i, outcome, ended);
+  });
+  return finish(o, c, p->runs);
 }
 
 }  // namespace tuner::app

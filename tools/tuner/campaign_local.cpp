@@ -1,16 +1,26 @@
-// The campaign's runs in this process, one after the other: the build without MPI.
+// The campaign's runs in this process, one after the other, and the choice of hand-out.
 #include "campaign_queue.hpp"
+
+#ifdef TUNER_CAMPAIGN_MPI
+#include "tuner/mpi/session.hpp"
+#endif
 
 namespace tuner::app {
 
-bool campaign_root() { return true; }
+#ifdef TUNER_CAMPAIGN_MPI
+std::unique_ptr<RunHandOut> make_mpi_run_hand_out();  // campaign_mpi.cpp
+#endif
 
-void run_campaign_runs(const std::vector<std::size_t>& todo, const RunOne& run_one,
-                       const RunEnded& ended, const std::atomic<bool>* stop) {
-  for (std::size_t run : todo) {
-    if (stop && stop->load()) return;
-    ended(run, run_one(run));
-  }
+void RunHandOut::run(const std::vector<std::size_t>& todo, const RunOne& run_one,
+                     const RunEnded& ended) {
+  for (std::size_t run : todo) ended(run, run_one(run));
+}
+
+std::unique_ptr<RunHandOut> make_run_hand_out() {
+#ifdef TUNER_CAMPAIGN_MPI
+  if (tuner::mpi::started_by_launcher()) return make_mpi_run_hand_out();
+#endif
+  return std::make_unique<RunHandOut>();
 }
 
 }  // namespace tuner::app

@@ -1,10 +1,12 @@
 #pragma once
 // How a campaign's runs are handed out: one after the other in this process, or, under mpirun
-// with more than one rank, whole runs to the ranks as they become free (campaign_mpi.cpp). The
-// campaign's logic (what a run is, the index) stays the same either way.
+// (or srun) with MPI built, whole runs to the ranks as they become free (campaign_mpi.cpp, on
+// libtuner-mpi's work queue). The campaign's logic (what a run is, the index) is the same
+// either way.
 #include <atomic>
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -15,13 +17,29 @@ namespace tuner::app {
 using RunOne = std::function<nlohmann::json(std::size_t run)>;
 // Called as each run ends, in the process that writes the index.
 using RunEnded = std::function<void(std::size_t run, const nlohmann::json& outcome)>;
+// Reads and checks the campaign in this process; returns its identity (Campaign::identity).
+using PrepareCampaign = std::function<nlohmann::json()>;
 
-// True in the process that writes the index and prints: the only one, or MPI rank 0.
-bool campaign_root();
+// The one-process hand-out; the MPI one overrides every member.
+class RunHandOut {
+ public:
+  virtual ~RunHandOut() = default;
+  // True in the process that writes the index and prints: the only one, or MPI rank 0.
+  virtual bool root() const { return true; }
+  // A worker (not root): prepares the campaign when rank 0 asks, then runs the runs it is
+  // handed until rank 0 is done. A failed preparation is sent to rank 0, which refuses the
+  // campaign with it.
+  virtual void serve(const PrepareCampaign& /*prepare*/, const RunOne& /*run_one*/) {}
+  // Root: every worker prepared the campaign of this identity; throws RunError naming the rank
+  // and host of one that did not, or failed to.
+  virtual void check_workers(const nlohmann::json& /*identity*/) {}
+  // Root: runs `todo` (run numbers, in order) and calls `ended` as each ends. `run_one` sees the
+  // stop flag itself: once it is set, the runs not started end at once as not run.
+  virtual void run(const std::vector<std::size_t>& todo, const RunOne& run_one,
+                   const RunEnded& ended);
+};
 
-// Runs `todo` (run numbers, in order) and calls `ended` as each ends. Once `stop` is set no run
-// is started; the runs in flight end interrupted (their own stop is `stop`).
-void run_campaign_runs(const std::vector<std::size_t>& todo, const RunOne& run_one,
-                       const RunEnded& ended, const std::atomic<bool>* stop);
+// Over the MPI ranks when this build has MPI and a launcher started this process; else local.
+std::unique_ptr<RunHandOut> make_run_hand_out();
 
 }  // namespace tuner::app

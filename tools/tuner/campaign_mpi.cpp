@@ -1,0 +1,93 @@
+// The campaign's runs over MPI ranks, on libtuner-mpi's work queue: rank 0 hands out whole runs
+// (one at a time to each worker, so no run waits behind another while a rank is free) and
+// writes the index; the workers run them, each with its own oneTBB pool of --threads, and write
+// their reports and checkpoints themselves in the shared output folder (docs/campaigns.md).
+// With more than one rank, rank 0 runs no run itself: it would stop handing out runs for as long
+// as its own run took.
+#include <optional>
+#include <span>
+#include <string>
+
+#include "campaign_queue.hpp"
+#include "tuner/mpi/work_queue.hpp"
+
+namespace tuner::app {
+
+namespace {
+
+using nlohmann::json;
+
+// A run may take hours: a worker that holds one is never given up for silence (a dead one is
+// found by its lost connection). The queue wants a finite timeout: about 30 years.
+constexpr double kNoTimeout = 1e9;
+
+mpi::Bytes text_bytes(const std::string& text) {
+  mpi::Writer w;
+  w.str(text);
+  return w.take();
+}
+
+std::string bytes_text(std::span<const char> bytes, int from) {
+  mpi::Reader r(bytes, from);
+  std::string text = r.str();
+  r.expect_end();
+  return text;
+}
+
+class MpiRunHandOut : public RunHandOut {
+ public:
+  MpiRunHandOut() : session_(mpi::Session::get()) {
+    if (session_.rank() != 0) return;
+    mpi::QueueOptions options;
+    options.timeout_s = kNoTimeout;
+    options.in_flight = 1;
+    options.root_evaluates = session_.size() < 2;
+    queue_.emplace(session_, options);  // its destructor releases the workers, whatever happens
+  }
+
+  bool root() const override { return session_.rank() == 0; }
+
+  void serve(const PrepareCampaign& prepare, const RunOne& run_one) override {
+    mpi::WorkerHandlers handlers;
+    handlers.setup = [&](std::span<const char>) { return text_bytes(prepare().dump()); };
+    handlers.task = [&](std::span<const char> payload) {
+      mpi::Reader r(payload, 0);
+      const std::uint64_t run = r.u64();
+      r.expect_end();
+      return text_bytes(run_one(run).dump());
+    };
+    mpi::serve(session_, handlers);
+  }
+
+  void check_workers(const json& identity) override {
+    const std::vector<mpi::Bytes> replies = queue_->setup({});
+    for (int rank = 1; rank < session_.size(); ++rank)
+      if (json::parse(bytes_text(replies[static_cast<std::size_t>(rank)], rank)) != identity)
+        throw RunError("MPI rank " + std::to_string(rank) + " on host " + session_.host_of(rank) +
+                       " read another campaign from the campaign file (is it the same file?)");
+  }
+
+  void run(const std::vector<std::size_t>& todo, const RunOne& run_one,
+           const RunEnded& ended) override {
+    queue_->run(
+        todo.size(),
+        [&](std::size_t k) {
+          mpi::Writer w;
+          w.u64(todo[k]);
+          return w.take();
+        },
+        [&](std::size_t k, mpi::Reader& r) { ended(todo[k], json::parse(r.str())); },
+        [&](std::size_t k) { ended(todo[k], run_one(todo[k])); });
+    queue_->release();
+  }
+
+ private:
+  mpi::Session& session_;
+  std::optional<mpi::WorkQueue> queue_;
+};
+
+}  // namespace
+
+std::unique_ptr<RunHandOut> make_mpi_run_hand_out() { return std::make_unique<MpiRunHandOut>(); }
+
+}  // namespace tuner::app
