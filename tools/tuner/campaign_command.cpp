@@ -200,8 +200,11 @@ json run_one(const Campaign& c, const CampaignOptions& o, std::size_t i,
       if (++batches == stop_after) std::raise(SIGINT);
     };
   try {
-    run_tune(run_args(c, o, i, fs::exists(c.checkpoint_path(i))), hooks);
-    return outcome_of_report(report);
+    const bool resume = fs::exists(c.checkpoint_path(i));
+    run_tune(run_args(c, o, i, resume), hooks);
+    json outcome = outcome_of_report(report);
+    outcome["resumed"] = resume;  // for the line said as it ends, not for the index
+    return outcome;
   } catch (const std::exception& e) {
     return {{"status", "failed"}, {"message", e.what()}};
   }
@@ -246,8 +249,10 @@ PreparedCampaign prepare_campaign(const CampaignOptions& o) {
   return p;
 }
 
-void print_run_line(const Campaign& c, std::size_t i, const json& outcome, std::size_t ended) {
-  std::cout << "campaign: [" << ended << "/" << c.runs.size() << "] " << c.runs[i].id << ": "
+void print_run_line(const Campaign& c, std::size_t i, const json& outcome, std::size_t ended,
+                    bool resumed) {
+  std::cout << "campaign: [" << ended << "/" << c.runs.size() << "] " << c.runs[i].id
+            << (resumed ? " (from its checkpoint)" : "") << ": "
             << outcome["status"].get<std::string>();
   if (outcome.contains("best_cost") && outcome["best_cost"].is_number())
     std::cout << ", best cost " << outcome["best_cost"].get<double>();
@@ -319,10 +324,13 @@ int run_campaign(std::vector<std::string> args, const std::atomic<bool>* stop) {
   std::size_t ended = c.runs.size() - p->todo.size();
   hand_out->run(p->todo, run, [&](std::size_t i, const json& outcome) {
     if (outcome["status"] == "pending") return;  // not started: the index says so already
-    p->runs[i].entry.update(outcome);
+    json entry = outcome;
+    const bool resumed = entry.value("resumed", false);
+    entry.erase("resumed");
+    p->runs[i].entry.update(entry);
     write_index(c, p->runs);
     ++ended;
-    if (!o.quiet) print_run_line(c, i, outcome, ended);
+    if (!o.quiet) print_run_line(c, i, entry, ended, resumed);
   });
   return finish(o, c, p->runs);
 }

@@ -1,0 +1,209 @@
+"""tuner campaign: a 2x2x2 grid whose reports are byte for byte those of the same runs made by
+tuner alone (wall times aside), an interrupted campaign (a test hook's SIGINT inside a run, and a
+real SIGINT between runs) resumed to the same index and reports, a report of another run refused,
+and the same reports and index under mpirun -np 2 and -np 3."""
+import argparse
+import hashlib
+import json
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+import tool_test  # noqa: E402
+
+ARGS = None  # --tuner, --work-dir, --mpirun
+
+GRID = {"controller": ["ismc", "mismc"], "optimizer": ["pso", "mcs"], "seed": [1, 2]}
+OPTIONS = {"max-evaluations": 150, "threads": 1, "scenario": ["step"]}
+RUN_IDS = [f"{c}_{o}_s{s}" for c in GRID["controller"] for o in GRID["optimizer"]
+           for s in GRID["seed"]]
+# The fields that measure time: the only ones two runs of the same configuration may differ in.
+WALL_TIMES = re.compile(rb'("(?:wall_s|cpu_s|episodes_per_s|steps_per_s)": )[-+0-9.eE]+')
+MPI_ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+
+
+def run(*args, cwd, env=None, launcher=()):
+    return subprocess.run([*launcher, ARGS.tuner, *args], cwd=cwd, capture_output=True,
+                          text=True, timeout=120, env=env)
+
+
+def without_wall_times(path):
+    with open(path, "rb") as f:
+        return WALL_TIMES.sub(rb"\1 0", f.read())
+
+
+def read_bytes(path):
+    with open(path, "rb") as f:
+        return f.read()
+
+
+def load(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def folder_digest(folder):
+    """Every file's path and content hash: a refused campaign must leave the folder as it was."""
+    out = {}
+    for root, _, files in os.walk(folder):
+        for name in files:
+            path = os.path.join(root, name)
+            out[os.path.relpath(path, folder)] = hashlib.sha256(read_bytes(path)).hexdigest()
+    return out
+
+
+def write_campaign(folder, output, options=None):
+    path = os.path.join(folder, "campaign.json")
+    with open(path, "w") as f:
+        json.dump({"output": output, "grid": GRID, "options": options or OPTIONS}, f)
+    return path
+
+
+class CampaignCase(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.work = tool_test.fresh_folder(os.path.join(ARGS.work_dir, cls.__name__))
+        write_campaign(cls.work, "whole")
+        done = run("campaign", "campaign.json", "--quiet", cwd=cls.work)
+        if done.returncode != 0:
+            raise RuntimeError(f"tuner campaign failed: {done.stderr}")
+        cls.whole = os.path.join(cls.work, "whole")
+        cls.index = load(os.path.join(cls.whole, "campaign-index.json"))
+
+    def assert_same_as_whole(self, folder):
+        """The index byte for byte, and every report but for its wall times."""
+        self.assertEqual(read_bytes(os.path.join(folder, "campaign-index.json")),
+                         read_bytes(os.path.join(self.whole, "campaign-index.json")))
+        for run_id in RUN_IDS:
+            self.assertEqual(without_wall_times(os.path.join(folder, run_id + ".json")),
+                             without_wall_times(os.path.join(self.whole, run_id + ".json")),
+                             run_id)
+
+
+class LocalCampaignTest(CampaignCase):
+    def test_index_lists_every_run_completed_with_its_report(self):
+        self.assertEqual([r["id"] for r in self.index["runs"]], RUN_IDS)
+        self.assertEqual(self.index["left"], [])
+        self.assertEqual(self.index["counts"]["completed"], 8)
+        for entry in self.index["runs"]:
+            report = load(os.path.join(self.whole, entry["report"]))
+            self.assertEqual(entry["status"], "completed")
+            self.assertEqual(entry["best_cost"], report["result"]["best"]["cost"])
+            self.assertEqual(entry["evaluations"], report["evaluations"])
+            self.assertEqual(entry["config"], report["config"])
+            for axis, value in entry["grid"].items():
+                self.assertEqual(report["config"][axis], value)
+
+    def test_reports_are_those_of_the_runs_made_alone(self):
+        alone = tool_test.fresh_folder(os.path.join(self.work, "alone"))
+        for entry in self.index["runs"]:
+            g = entry["grid"]
+            done = run("--controller", g["controller"], "--optimizer", g["optimizer"],
+                       "--seed", str(g["seed"]), "--max-evaluations", "150", "--threads", "1",
+                       "--scenario", "step", "--quiet", "--report", entry["id"] + ".json",
+                       cwd=alone)
+            self.assertEqual(done.returncode, 0, done.stderr)
+            self.assertEqual(without_wall_times(os.path.join(alone, entry["id"] + ".json")),
+                             without_wall_times(os.path.join(self.whole, entry["report"])),
+                             entry["id"])
+
+    def test_rerun_skips_completed_runs(self):
+        again = os.path.join(self.work, "again")
+        shutil.copytree(self.whole, again)
+        before = folder_digest(again)
+        done = run("campaign", "campaign.json", "--output", "again", cwd=self.work)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertIn("8 done before, 0 to run", done.stdout)
+        self.assertEqual(folder_digest(again), before)
+
+    def test_run_interrupted_inside_resumes_from_its_checkpoint(self):
+        # The hook's SIGINT comes after the second batch of the second run (ismc_pso_s2): the
+        # first run's batches are its history's entries (pso: one batch an iteration).
+        first = load(os.path.join(self.whole, RUN_IDS[0] + ".json"))
+        env = dict(os.environ,
+                   TUNER_TEST_CAMPAIGN_STOP_AFTER_BATCHES=str(len(first["history"]) + 2))
+        cut = run("campaign", "campaign.json", "--output", "cut", cwd=self.work, env=env)
+        self.assertEqual(cut.returncode, 130, cut.stderr)
+        self.assertEqual(cut.stderr.count("\n"), 1, cut.stderr)
+        self.assertIn("campaign interrupted: 7 of 8 runs left", cut.stderr)
+        folder = os.path.join(self.work, "cut")
+        index = load(os.path.join(folder, "campaign-index.json"))
+        self.assertEqual([r["status"] for r in index["runs"]],
+                         ["completed", "interrupted"] + ["pending"] * 6)
+        self.assertEqual(index["left"], RUN_IDS[1:])
+        self.assertEqual(load(os.path.join(folder, RUN_IDS[1] + ".json"))["status"],
+                         "interrupted")
+        self.assertTrue(os.path.exists(os.path.join(folder, RUN_IDS[1] + ".checkpoint")))
+        self.assertFalse(os.path.exists(os.path.join(folder, RUN_IDS[2] + ".json")))
+        # Resumed, the second run evaluates only the batches it had left: a SIGINT after one
+        # batch more than those falls in the third run, which a restart would not reach.
+        second = load(os.path.join(self.whole, RUN_IDS[1] + ".json"))
+        env["TUNER_TEST_CAMPAIGN_STOP_AFTER_BATCHES"] = str(len(second["history"]) - 2 + 1)
+        resumed = run("campaign", "campaign.json", "--output", "cut", cwd=self.work, env=env)
+        self.assertEqual(resumed.returncode, 130, resumed.stderr)
+        self.assertIn("1 done before, 7 to run", resumed.stdout)
+        self.assertIn(RUN_IDS[1] + " (from its checkpoint): completed", resumed.stdout)
+        self.assertIn(RUN_IDS[2] + ": interrupted", resumed.stdout)
+        ended = run("campaign", "campaign.json", "--output", "cut", cwd=self.work)
+        self.assertEqual(ended.returncode, 0, ended.stderr)
+        self.assertIn("2 done before, 6 to run", ended.stdout)
+        self.assert_same_as_whole(folder)
+
+    def test_sigint_between_runs_ends_cleanly_and_resumes(self):
+        write_campaign(self.work, "sigint")
+        with subprocess.Popen([ARGS.tuner, "campaign", "campaign.json"], cwd=self.work,
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) as p:
+            for line in p.stdout:
+                if "[1/8]" in line:
+                    p.send_signal(signal.SIGINT)
+                    break
+            rest, err = p.communicate(timeout=60)
+        self.assertEqual(p.returncode, 130, err)
+        self.assertIn("runs left (listed in sigint/campaign-index.json)", err)
+        index = load(os.path.join(self.work, "sigint", "campaign-index.json"))
+        self.assertEqual(index["runs"][0]["status"], "completed")
+        self.assertGreater(len(index["left"]), 0)
+        self.assertEqual(index["left"],
+                         [r["id"] for r in index["runs"] if r["status"] != "completed"])
+        resumed = run("campaign", "campaign.json", cwd=self.work)
+        self.assertEqual(resumed.returncode, 0, resumed.stderr)
+        self.assert_same_as_whole(os.path.join(self.work, "sigint"))
+
+    def test_report_of_another_run_is_refused(self):
+        folder = os.path.join(self.work, "swapped")
+        shutil.copytree(self.whole, folder)
+        shutil.copy(os.path.join(folder, RUN_IDS[1] + ".json"),
+                    os.path.join(folder, RUN_IDS[0] + ".json"))
+        before = folder_digest(folder)
+        done = run("campaign", "campaign.json", "--output", "swapped", cwd=self.work)
+        self.assertEqual(done.returncode, 2, done.stderr)
+        self.assertEqual(done.stderr.count("\n"), 1, done.stderr)
+        self.assertIn(f"run '{RUN_IDS[0]}': report 'swapped/{RUN_IDS[0]}.json' is from another "
+                      "run: config.seed is 2 there but 1 here", done.stderr)
+        self.assertEqual(folder_digest(folder), before)
+
+
+class MpiCampaignTest(CampaignCase):
+    def test_ranks_give_the_same_reports_and_index(self):
+        for ranks in (["-np", "2"], ["-np", "3", "--oversubscribe"]):
+            output = "ranks" + ranks[1]
+            write_campaign(self.work, output)
+            done = run("campaign", "campaign.json", cwd=self.work, env=MPI_ENV,
+                       launcher=(ARGS.mpirun, *ranks))
+            self.assertEqual(done.returncode, 0, done.stderr)
+            self.assertEqual(done.stdout.count(": completed, best cost"), 8, done.stdout)
+            self.assert_same_as_whole(os.path.join(self.work, output))
+
+
+if __name__ == "__main__":
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--tuner", required=True)
+    parser.add_argument("--work-dir", required=True)
+    parser.add_argument("--mpirun", default="mpirun")
+    ARGS, rest = parser.parse_known_args()
+    unittest.main(argv=[sys.argv[0]] + rest)
