@@ -174,6 +174,20 @@ class LocalCampaignTest(CampaignCase):
         self.assertEqual(resumed.returncode, 0, resumed.stderr)
         self.assert_same_as_whole(os.path.join(self.work, "sigint"))
 
+    def test_example_file_is_a_valid_campaign(self):
+        # Every one of its 60 runs checked and planned; the hook stops the first after a batch.
+        example = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "docs",
+                               "campaign-example.json")
+        env = dict(os.environ, TUNER_TEST_CAMPAIGN_STOP_AFTER_BATCHES="1")
+        done = run("campaign", example, "--output", "example", cwd=self.work, env=env)
+        self.assertEqual(done.returncode, 130, done.stderr)
+        index = load(os.path.join(self.work, "example", "campaign-index.json"))
+        self.assertEqual(len(index["runs"]), 2 * 3 * 5 * 2)
+        self.assertEqual(index["runs"][1]["id"], "ismc_mpso_s1_step+sine+disturbance")
+        self.assertEqual(index["runs"][1]["config"]["scenario"], ["step", "sine", "disturbance"])
+        self.assertEqual(index["counts"], {"completed": 0, "failed": 0, "interrupted": 1,
+                                           "pending": 59})
+
     def test_report_of_another_run_is_refused(self):
         folder = os.path.join(self.work, "swapped")
         shutil.copytree(self.whole, folder)

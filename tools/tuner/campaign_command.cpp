@@ -91,7 +91,15 @@ json outcome_of_report(const json& report) {
   return out;
 }
 
+// A report of one of these statuses is the run's last word: a rerun keeps it (a run whose every
+// episode failed would fail again).
 bool final_status(const json& status) { return status == "completed" || status == "failed"; }
+
+// What a rerun leaves as it is: a run with a final report (not one that failed with an error
+// instead, whose `message` the index holds: a rerun tries it again).
+bool settled(const json& entry) {
+  return final_status(entry["status"]) && !entry.contains("message");
+}
 
 // Reads what the output folder already holds of run `i`; refuses (UsageError) a report or
 // checkpoint of another run.
@@ -161,7 +169,7 @@ json index_json(const Campaign& c, const std::vector<RunState>& runs) {
     entries.push_back(r.entry);
     const std::string status = r.entry["status"];
     counts[status] = counts[status].get<int>() + 1;
-    if (!final_status(status)) left.push_back(r.entry["id"]);
+    if (!settled(r.entry)) left.push_back(r.entry["id"]);
   }
   return {{"schema_version", kIndexSchemaVersion},
           {"tool_version", kToolVersion},
@@ -265,7 +273,7 @@ void print_run_line(const Campaign& c, std::size_t i, const json& outcome, std::
 int finish(const CampaignOptions& o, const Campaign& c, const std::vector<RunState>& runs) {
   std::size_t left = 0, failed = 0;
   for (const RunState& r : runs) {
-    left += !final_status(r.entry["status"]);
+    left += !final_status(r.entry["status"]);  // not run to its end: interrupted or pending
     failed += r.entry["status"] == "failed";
   }
   if (left > 0) {
@@ -327,6 +335,7 @@ int run_campaign(std::vector<std::string> args, const std::atomic<bool>* stop) {
     json entry = outcome;
     const bool resumed = entry.value("resumed", false);
     entry.erase("resumed");
+    p->runs[i].entry.erase("message");  // a failure's, from before this run
     p->runs[i].entry.update(entry);
     write_index(c, p->runs);
     ++ended;
