@@ -78,10 +78,8 @@ json plan_run(const Campaign& c, const CampaignOptions& o, std::size_t i) {
 // Where a run stands before the campaign goes on: done (its report is final), to resume from
 // its checkpoint, or to start.
 struct RunState {
-  json identity;
   json entry;  // its line in the index
   bool done = false;
-  bool resume = false;
 };
 
 json outcome_of_report(const json& report) {
@@ -103,7 +101,7 @@ bool settled(const json& entry) {
 
 // Reads what the output folder already holds of run `i`; refuses (UsageError) a report or
 // checkpoint of another run.
-RunState run_state(const Campaign& c, std::size_t i, json identity) {
+RunState run_state(const Campaign& c, std::size_t i, const json& identity) {
   RunState state;
   state.entry = {{"id", c.runs[i].id},
                  {"grid", c.runs[i].grid},
@@ -134,8 +132,7 @@ RunState run_state(const Campaign& c, std::size_t i, json identity) {
     }
     if (!state.done && fs::exists(c.checkpoint_path(i))) {
       check_same_run(read_checkpoint(c.checkpoint_path(i).string()), identity);
-      state.resume = true;
-      state.entry["status"] = "interrupted";
+      state.entry["status"] = "interrupted";  // run_one resumes it
     }
   } catch (const UsageError& e) {
     throw UsageError(c.source + ": run '" + c.runs[i].id + "': " + e.what());
@@ -143,7 +140,6 @@ RunState run_state(const Campaign& c, std::size_t i, json identity) {
     throw UsageError(c.source + ": run '" + c.runs[i].id + "': report '" + report.string() +
                      "' is not a tune report (" + e.what() + ")");
   }
-  state.identity = std::move(identity);
   return state;
 }
 
