@@ -16,6 +16,8 @@ namespace {
 constexpr const char* kTopKeys = "grid, options, output";
 // Options a campaign sets for each run itself.
 constexpr const char* kPerRunOptions[] = {"report", "checkpoint", "resume", "config"};
+// Options of the evaluator over MPI ranks: a campaign hands out whole runs instead.
+constexpr const char* kRankOptions[] = {"evaluator", "worker-timeout", "mpi-root-evaluates"};
 // Options that change no run's result: a campaign run again with other values is the same one.
 constexpr const char* kSessionOptions[] = {"threads", "time-limit", "quiet"};
 
@@ -76,6 +78,9 @@ void check_options(const json& options, const json& grid, const std::string& sou
     const std::string where = source + ": options: " + key;
     if (std::ranges::find(kPerRunOptions, key) != std::end(kPerRunOptions))
       throw UsageError(where + ": set by the campaign for each run (in its output folder)");
+    if (std::ranges::find(kRankOptions, key) != std::end(kRankOptions))
+      throw UsageError(where + ": a campaign hands out whole runs to the MPI ranks, each run " +
+                       "evaluated by oneTBB on its rank (docs/campaigns.md)");
     if (grid.contains(key))
       throw UsageError(where + ": also given in the grid (each run takes it from the grid)");
   }

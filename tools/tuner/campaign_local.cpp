@@ -1,13 +1,13 @@
 // The campaign's runs in this process, one after the other, and the choice of hand-out.
 #include "campaign_queue.hpp"
 
-#ifdef TUNER_CAMPAIGN_MPI
+#ifdef TUNER_WITH_MPI
 #include "tuner/mpi/session.hpp"
 #endif
 
 namespace tuner::app {
 
-#ifdef TUNER_CAMPAIGN_MPI
+#ifdef TUNER_WITH_MPI
 std::unique_ptr<RunHandOut> make_mpi_run_hand_out();  // campaign_mpi.cpp
 #endif
 
@@ -17,7 +17,7 @@ void RunHandOut::run(const std::vector<std::size_t>& todo, const RunOne& run_one
 }
 
 std::unique_ptr<RunHandOut> make_run_hand_out() {
-#ifdef TUNER_CAMPAIGN_MPI
+#ifdef TUNER_WITH_MPI
   if (tuner::mpi::started_by_launcher()) return make_mpi_run_hand_out();
 #endif
   return std::make_unique<RunHandOut>();

@@ -4,6 +4,7 @@
 // their reports and checkpoints themselves in the shared output folder (docs/campaigns.md).
 // With more than one rank, rank 0 runs no run itself: it would stop handing out runs for as long
 // as its own run took.
+#ifdef TUNER_WITH_MPI  // built without MPI, a campaign runs in one process (campaign_local.cpp)
 #include <optional>
 #include <span>
 #include <string>
@@ -91,3 +92,5 @@ class MpiRunHandOut : public RunHandOut {
 std::unique_ptr<RunHandOut> make_mpi_run_hand_out() { return std::make_unique<MpiRunHandOut>(); }
 
 }  // namespace tuner::app
+
+#endif  // TUNER_WITH_MPI
