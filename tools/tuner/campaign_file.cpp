@@ -1,6 +1,7 @@
 #include "campaign_file.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <iterator>
 
 #include "input_file.hpp"
