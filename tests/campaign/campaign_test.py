@@ -197,8 +197,8 @@ class LocalCampaignTest(CampaignCase):
         done = run("campaign", "campaign.json", "--output", "swapped", cwd=self.work)
         self.assertEqual(done.returncode, 2, done.stderr)
         self.assertEqual(done.stderr.count("\n"), 1, done.stderr)
-        self.assertIn(f"run '{RUN_IDS[0]}': report 'swapped/{RUN_IDS[0]}.json' is from another "
-                      "run: config.seed is 2 there but 1 here", done.stderr)
+        self.assertIn(f"run '{RUN_IDS[0]}': report 'swapped/{RUN_IDS[0]}.json' is of another run:"
+                      " config.seed is 2 there but 1 here", done.stderr)
         self.assertEqual(folder_digest(folder), before)
 
 

@@ -61,12 +61,12 @@ UsageError run_error(const Campaign& c, std::size_t i, const std::string& messag
   return UsageError(c.source + ": run '" + run.id + "': " + message);
 }
 
-// The run as a checkpoint records it, from a tune run that plans it and stops.
-json plan_run(const Campaign& c, const CampaignOptions& o, std::size_t i) {
-  json identity;
+// The run as its checkpoint and report record it, from a tune run that plans it and stops.
+PlannedRun plan_run(const Campaign& c, const CampaignOptions& o, std::size_t i) {
+  PlannedRun identity;
   TuneHooks hooks;
   hooks.configure = [&](Request& request) { c.configure(request, i); };
-  hooks.plan_only = [&](const json& run) { identity = run; };
+  hooks.plan_only = [&](const PlannedRun& planned) { identity = planned; };
   try {
     run_tune(run_args(c, o, i, false), hooks);
   } catch (const UsageError& e) {
@@ -101,11 +101,11 @@ bool settled(const json& entry) {
 
 // Reads what the output folder already holds of run `i`; refuses (UsageError) a report or
 // checkpoint of another run.
-RunState run_state(const Campaign& c, std::size_t i, const json& identity) {
+RunState run_state(const Campaign& c, std::size_t i, const PlannedRun& planned) {
   RunState state;
   state.entry = {{"id", c.runs[i].id},
                  {"grid", c.runs[i].grid},
-                 {"config", identity.at("config")},
+                 {"config", planned.report.at("config")},
                  {"status", "pending"},
                  {"report", c.report_path(i).filename().string()},
                  {"checkpoint", c.checkpoint_path(i).filename().string()},
@@ -120,18 +120,17 @@ RunState run_state(const Campaign& c, std::size_t i, const json& identity) {
           !doc.contains("plugins") || !doc.contains("result"))
         throw UsageError(what + " is not a tune report (remove it, or give another output " +
                          "folder)");
-      Checkpoint as_run;
-      as_run.source = what;
-      as_run.identity =
-          checkpoint_run(doc.at("config"), doc.value("scenarios", json()), doc.at("plugins"));
-      check_same_run(as_run, identity);
+      const json run =
+          report_run(doc.at("config"), doc.value("scenarios", json()), doc.at("plugins"));
+      if (const auto d = first_difference(run, planned.report))
+        throw UsageError(what + " is of another run: " + *d);
       if (final_status(doc.at("status"))) {
         state.entry.update(outcome_of_report(doc));
         state.done = true;
       }
     }
     if (!state.done && fs::exists(c.checkpoint_path(i))) {
-      check_same_run(read_checkpoint(c.checkpoint_path(i).string()), identity);
+      check_same_run(read_checkpoint(c.checkpoint_path(i).string()), planned.checkpoint);
       state.entry["status"] = "interrupted";  // run_one resumes it
     }
   } catch (const UsageError& e) {

@@ -16,6 +16,12 @@
 
 namespace tuner::app {
 
+// A run as tune would make it: what tells its checkpoint and its report from another run's.
+struct PlannedRun {
+  nlohmann::json checkpoint;  // as a checkpoint records it (checkpoint_run)
+  nlohmann::json report;      // as its report records it (report_run)
+};
+
 struct TuneHooks {
   // Set by another thread: the run ends after the batch in flight with status interrupted.
   const std::atomic<bool>* stop = nullptr;
@@ -34,9 +40,8 @@ struct TuneHooks {
   // still wins.
   std::function<void(Request& request)> configure;
   // Set: the run is checked and planned as it would run (plugins, problem, optimizer, starting
-  // gains), handed here as a checkpoint records it (checkpoint_run), and nothing is tuned or
-  // written.
-  std::function<void(const nlohmann::json& run)> plan_only;
+  // gains), handed here, and nothing is tuned or written.
+  std::function<void(const PlannedRun& planned)> plan_only;
 };
 
 // One episode's outputs in memory: the summary JSON and the CSV's columns, by name.

@@ -846,7 +846,7 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   // The run as a checkpoint records it; check_same_run compares what makes two runs the same.
   const json run = checkpoint_run(plan.config, scenarios, plugins);
   if (hooks.plan_only) {
-    hooks.plan_only(run);
+    hooks.plan_only({run, report_run(plan.config, scenarios, plugins)});
     return 0;
   }
 
