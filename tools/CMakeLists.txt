@@ -5,6 +5,7 @@ add_library(tuner_app STATIC ${TUNER_APP_SOURCES})
 target_include_directories(tuner_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tuner)
 target_link_libraries(tuner_app PUBLIC tuner::core nlohmann_json::nlohmann_json CLI11::CLI11)
 if(TUNER_MPI_BUILT)
+  # --evaluator mpi (tuner/mpi_run.cpp) and tuner campaign over ranks (tuner/campaign_mpi.cpp).
   target_link_libraries(tuner_app PUBLIC tuner::mpi)
   target_compile_definitions(tuner_app PRIVATE TUNER_WITH_MPI=1)
 endif()

@@ -48,6 +48,7 @@ struct TuneSetup {
   std::vector<Given> initial;
   std::optional<Given> initial_from;
   std::optional<std::uint64_t> iterations, population, max_evaluations;
+  std::string max_evaluations_where = "--max-evaluations";  // or a config file's key
   std::optional<double> target_cost;
   double time_limit = 0.0;
   std::uint64_t seed = kDefaultSeed;
@@ -152,6 +153,7 @@ TuneSetup resolve(const Request& r) {
   s.iterations = r.count("iterations", 1, 1'000'000);
   s.population = r.count("population", 2, 100'000);
   s.max_evaluations = r.count("max-evaluations", 1, 1'000'000'000);
+  if (const auto m = r.scalar("max-evaluations")) s.max_evaluations_where = m->where;
   s.target_cost = r.number("target-cost");
   if (const auto t = r.number("time-limit")) {
     if (*t <= 0.0) throw UsageError(r.scalar("time-limit")->where + ": must be positive seconds");
@@ -412,10 +414,17 @@ std::optional<Checkpoint> load_configuration(Request& request, const TuneHooks& 
     json config = checkpoint.identity.at("config");
     config.erase("time-limit");
     request.load_config(config, checkpoint.source);
+    if (hooks.configure) hooks.configure(request);
     request.take_command_line();  // a changed setting is then refused by check_same_run
     return checkpoint;
   }
-  if (const auto config = request.scalar("config")) {
+  if (hooks.configure) {
+    if (const auto config = request.scalar("config"))
+      throw UsageError(config->where + ": a campaign's run takes its configuration from the " +
+                       "campaign file");
+    hooks.configure(request);
+    request.take_command_line();
+  } else if (const auto config = request.scalar("config")) {
     load_config_or_report(request, config->text);
     request.take_command_line();                        // the command line wins over the file
     refuse_report_over_config(request, writes_report);  // a config file may name the report
@@ -533,8 +542,8 @@ TunePlan plan_run(TuneProblem& p, const TuneSetup& s) {
   const std::size_t init = factory.initial_evaluations(setup.population);
   const std::size_t per_iteration = factory.evaluations_per_iteration(setup.population);
   const auto below = [&](const char* what, std::size_t needed) {
-    return UsageError("--max-evaluations: " + std::to_string(*s.max_evaluations) + " is below " +
-                      what + s.optimizer_name + " with population " +
+    return UsageError(s.max_evaluations_where + ": " + std::to_string(*s.max_evaluations) +
+                      " is below " + what + s.optimizer_name + " with population " +
                       std::to_string(setup.population) + " (" + std::to_string(needed) +
                       " evaluations)");
   };
@@ -829,7 +838,7 @@ int run_tune_worker(MpiRun& mpi, std::vector<std::string> args) {
     const bool go = parse_command_line(app, std::move(args));
     std::cout.rdbuf(out);
     if (!go) return 0;
-    load_configuration(request);  // a --resume's plugin folders
+    load_configuration(request, TuneHooks{});  // a --resume's plugin folders
     threads = resolve(request).threads;
     registry.emplace(make_registry(request));
   } catch (const std::exception& e) {
@@ -851,6 +860,7 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
       "  tuner [tune] [options]     tune (this help); the default command\n"
       "  tuner simulate [options]   one episode, a CSV time response (tuner simulate --help)\n"
       "  tuner plugins [--json]     the installed plugins and their parameters\n"
+      "  tuner campaign FILE.json   a grid of runs, one report each (tuner campaign --help)\n"
       "Examples:\n"
       "  tuner --optimizer mcs --controller mismc\n"
       "  tuner --optimizer mpso --controller ismc --scenario step --scenario disturbance \\\n"
@@ -877,11 +887,6 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   TunePlan plan = plan_run(p, s);
   std::unique_ptr<Optimizer> optimizer = p.optimizer_factory->create(plan.setup);
   preflight_fixed_gains(p, s, plan.defaults_start);
-
-  std::optional<AtomicFile> report;  // opened now, so an unwritable one fails before any work
-  if (!hooks.report || request.scalar("report")) report.emplace(s.report_path, "report");
-  // Only now: a run refused above prints its one error line and no warnings.
-  print_registry_warnings(registry);
   json scenarios = json::array();
   for (const Scenario& scenario : p.scenarios)
     scenarios.push_back(scenario_json(scenario, p.problem.shape));
@@ -889,6 +894,15 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   // The run as a checkpoint records it; check_same_run compares what makes two runs the same.
   const json run = checkpoint_run(plan.config, to_json(plan.description),
                                   optimizer_identity_json(registry, s.optimizer_name));
+  if (hooks.plan_only) {
+    hooks.plan_only({run, report_run(plan.config, scenarios, plugins)});
+    return 0;
+  }
+
+  std::optional<AtomicFile> report;  // opened now, so an unwritable one fails before any work
+  if (!hooks.report || request.scalar("report")) report.emplace(s.report_path, "report");
+  // Only now: a run refused above prints its one error line and no warnings.
+  print_registry_warnings(registry);
 
   const std::unique_ptr<Evaluator> evaluator =
       make_evaluator(registry, s, plan, p.problem.evaluation.cases, mpi.get());
