@@ -16,12 +16,12 @@ option(TUNER_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 include(GNUInstallDirs)
 
 # The engine API version: a plugin built against another one is refused at load time.
-set(TUNER_API_VERSION 3)
+set(TUNER_API_VERSION 4)
 # The support libraries' own versions (core/CMakeLists.txt): a change in the swarm machinery or
 # the control helpers bumps these, not the API version. The SOVERSION is the major version.
 set(TUNER_SWARM_VERSION 1.0.0)
 set(TUNER_SWARM_SOVERSION 1)
-set(TUNER_CONTROL_VERSION 1.0.0)
+set(TUNER_CONTROL_VERSION 1.1.0)
 set(TUNER_CONTROL_SOVERSION 1)
 
 # Build-tree layout mirrors the install tree, so the binary finds its plugins the same way in both:
@@ -37,6 +37,8 @@ find_package(TBB REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+# SIMD across candidates in the lane kernels of the bundled plants (header-only).
+find_package(xsimd 8 REQUIRED)
 
 include(cmake/TunerSubfolders.cmake)
 include(cmake/TunerWarnings.cmake)

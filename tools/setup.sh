@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake
-  libeigen3-dev libtbb-dev libboost-dev libboost-filesystem-dev
+  libeigen3-dev libxsimd-dev libtbb-dev libboost-dev libboost-filesystem-dev
   nlohmann-json3-dev libcli11-dev
   libbenchmark-dev libgtest-dev
   libpagmo-dev python3 python3-scipy python3-matplotlib

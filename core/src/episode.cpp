@@ -4,6 +4,7 @@
 #include <exception>
 #include <limits>
 
+#include "episode_support.hpp"
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
 
@@ -29,23 +30,6 @@ bool finite(const State& s) {
   return true;
 }
 
-MetricsAccumulator make_accumulator(const ReferenceProfile& ref) {
-  const std::optional<double> size = step_size(ref);
-  if (!size) return {std::nullopt, std::nullopt};
-  return {ref.amplitude, *size};
-}
-
-// Where the loop reads the state: the tracked output and the watched (terminal) state.
-struct StateIndices {
-  std::size_t tracked = 0;
-  std::size_t watched = 0;
-};
-
-StateIndices state_indices(const PlantShape& shape) {
-  const std::size_t tracked = shape.tracked_state;
-  return {tracked, shape.terminal ? shape.terminal->state : tracked};
-}
-
 // The step loop, compiled once with a sink and once without, so that an episode that records
 // nothing tests for a sink nowhere. Leaves the steps taken in k; throws what the plugins throw.
 template <bool kRecording>
@@ -54,7 +38,7 @@ void run_steps(const Plant& plant, Controller& controller, const Scenario& scena
                std::size_t& k) {
   const std::size_t n = scenario.steps();
   const double dt = scenario.dt;
-  const StateIndices at = state_indices(plant.shape());
+  const detail::StateIndices at = detail::state_indices(plant.shape());
   const double limit = scenario.terminal_limit;  // +inf without a terminal condition
   const ReferenceProfile& reference = scenario.reference;
   // An empty initial state is the plant's zero state (a scenario not fitted to the plant).
@@ -69,8 +53,7 @@ void run_steps(const Plant& plant, Controller& controller, const Scenario& scena
     const double commanded = controller.update(t, s, ref);
     if (!std::isfinite(commanded)) {
       result.status = EpisodeStatus::failed;
-      result.message = "controller returned a non-finite input (" + format_number(commanded) +
-                       ") at t = " + format_number(t) + " s";
+      result.message = detail::non_finite_input_message(commanded, t);
       return;
     }
     const double u = plant.limit_input(commanded);
@@ -101,10 +84,30 @@ void run_steps(const Plant& plant, Controller& controller, const Scenario& scena
 
 }  // namespace
 
+namespace detail {
+
+MetricsAccumulator make_accumulator(const ReferenceProfile& ref) {
+  const std::optional<double> size = step_size(ref);
+  if (!size) return {std::nullopt, std::nullopt};
+  return {ref.amplitude, *size};
+}
+
+StateIndices state_indices(const PlantShape& shape) {
+  const std::size_t tracked = shape.tracked_state;
+  return {tracked, shape.terminal ? shape.terminal->state : tracked};
+}
+
+std::string non_finite_input_message(double commanded, double t) {
+  return "controller returned a non-finite input (" + format_number(commanded) +
+         ") at t = " + format_number(t) + " s";
+}
+
+}  // namespace detail
+
 EpisodeResult run_episode(const Plant& plant, Controller& controller, const Scenario& scenario,
                           TrajectorySink* sink) {
   EpisodeResult result;
-  MetricsAccumulator metrics = make_accumulator(scenario.reference);
+  MetricsAccumulator metrics = detail::make_accumulator(scenario.reference);
   const double dt = scenario.dt;
   std::size_t k = 0;
   try {

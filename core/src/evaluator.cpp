@@ -3,18 +3,10 @@
 #include <cmath>
 #include <exception>
 
+#include "episode_support.hpp"
 #include "tuner/format.hpp"
 
 namespace tuner {
-
-namespace {
-bool metrics_finite(const EpisodeMetrics& m) {
-  for (double v : {m.ise, m.iae, m.itae, m.ise_watched, m.max_abs_watched, m.control_effort,
-                   m.max_abs_u, m.max_abs_u_commanded, m.total_variation_u, m.final_abs_error})
-    if (!std::isfinite(v)) return false;
-  return true;
-}
-}  // namespace
 
 EpisodeResult evaluate_episode(const EvaluationProblem& problem, std::span<const double> gains,
                                const ScenarioCase& scenario_case, TrajectorySink* sink) {
@@ -36,10 +28,7 @@ EpisodeResult evaluate_episode(const EvaluationProblem& problem, std::span<const
     result.status = EpisodeStatus::failed;
     result.message = "creating the controller: an exception that is not a std::exception";
   }
-  if (result.status == EpisodeStatus::completed && !metrics_finite(result.metrics)) {
-    result.status = EpisodeStatus::failed;
-    result.message = "the episode's metrics are not finite";
-  }
+  detail::fail_if_metrics_not_finite(result);
   return result;
 }
 
@@ -71,5 +60,21 @@ void combine_costs(const EvaluationProblem& problem, BatchResult& result) {
                                                             : constrained_cost(standing);
   }
 }
+
+namespace detail {
+
+void fail_if_metrics_not_finite(EpisodeResult& result) {
+  if (result.status != EpisodeStatus::completed) return;
+  const EpisodeMetrics& m = result.metrics;
+  for (double v : {m.ise, m.iae, m.itae, m.ise_watched, m.max_abs_watched, m.control_effort,
+                   m.max_abs_u, m.max_abs_u_commanded, m.total_variation_u, m.final_abs_error})
+    if (!std::isfinite(v)) {
+      result.status = EpisodeStatus::failed;
+      result.message = "the episode's metrics are not finite";
+      return;
+    }
+}
+
+}  // namespace detail
 
 }  // namespace tuner

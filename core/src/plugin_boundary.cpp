@@ -120,6 +120,10 @@ class GuardedControllerFactory final : public GuardedFactory<ControllerFactory> 
                                      const ControllerSetup& setup) const override {
     return inner_->create(gains, setup);
   }
+  // Likewise: whatever it throws sends the group to the scalar path (evaluate_lane_group).
+  std::unique_ptr<ControllerLanes> create_lanes(const ControllerSetup& setup) const override {
+    return inner_->create_lanes(setup);
+  }
 };
 
 class GuardedOptimizerFactory final : public GuardedFactory<OptimizerFactory> {

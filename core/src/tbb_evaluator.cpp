@@ -5,6 +5,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <span>
 
 #include "tuner/evaluator.hpp"
 
@@ -52,10 +53,14 @@ class TbbEvaluator final : public Evaluator {
   void evaluate_batch(const EvaluationProblem& problem, const Batch& candidates,
                       BatchResult& result) override {
     const std::size_t cases = problem.cases.size();
-    const std::size_t tasks = candidates.size() * cases;
-    result.episodes.resize(tasks);
-    // One episode per task (grain 1, simple partitioner): episodes are long (~10^4 steps) and
-    // of uneven length (falls end early), so fine-grained stealing balances the cores.
+    result.episodes.resize(candidates.size() * cases);
+    // One task per (lane group, scenario) pair; a group is one candidate without lanes. Grain 1,
+    // simple partitioner: episodes are long (~10^4 steps) and of uneven length (falls end early),
+    // so fine-grained stealing balances the cores.
+    const std::size_t group = problem.lanes && lanes_available(problem) ? lane_group_size() : 1;
+    const std::size_t groups = (candidates.size() + group - 1) / group;
+    const std::size_t tasks = groups * cases;
+    const std::span<EpisodeResult> episodes(result.episodes);
     happens_before(&result);
     arena_.execute([&] {
       tbb::parallel_for(
@@ -63,10 +68,10 @@ class TbbEvaluator final : public Evaluator {
           [&](const tbb::blocked_range<std::size_t>& range) {
             happens_after(&result);
             for (std::size_t task = range.begin(); task != range.end(); ++task) {
-              const std::size_t candidate = task / cases;
-              const std::size_t scenario = task % cases;
-              result.episodes[task] =
-                  evaluate_episode(problem, candidates.row(candidate), problem.cases[scenario]);
+              const std::size_t begin = task / cases * group;
+              const std::size_t end = std::min(begin + group, candidates.size());
+              evaluate_lane_group(problem, candidates, begin, end, task % cases,
+                                  episodes.subspan(begin * cases));
             }
             happens_before(&result);
           },

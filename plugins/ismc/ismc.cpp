@@ -1,6 +1,7 @@
 #include "ismc.hpp"
 
 #include "tuner/error.hpp"
+#include "tuner/sliding_mode_lanes.hpp"
 
 namespace tuner::ismc {
 
@@ -26,6 +27,43 @@ std::unique_ptr<Controller> IsmcFactory::create(std::span<const double> gains,
   if (setup.model == nullptr) throw UsageError("ismc: needs a model plant (none was given)");
   return std::make_unique<IsmcController>(
       sliding_mode_options(gains, setup.dt, position_tilt_indices(setup, "ismc")), *setup.model);
+}
+
+namespace {
+
+// ISMC for a lane group: the law per lane on the model's affine form per lane.
+class IsmcLanes final : public ControllerLanes {
+ public:
+  IsmcLanes(const ControllerSetup& setup, const PlantLanes& model)
+      : dt_(setup.dt),
+        indices_(position_tilt_indices(setup, "ismc")),
+        law_(sliding_mode_options(default_values(ismc_parameters()), dt_, indices_)),
+        model_(&model),
+        affine_{LaneState(setup.model->shape().size()), LaneState(setup.model->shape().size())} {}
+
+  void set_gains(std::size_t lane, std::span<const double> gains) override {
+    check_values(ismc_parameters(), gains, "ismc");
+    law_.set_lane(lane, sliding_mode_options(gains, dt_, indices_));
+  }
+  void update(double /*t*/, const LaneState& s, const Reference& ref, const LaneMask& active,
+              LaneValues& u) override {
+    model_->affine(s, 0.0, affine_);
+    law_.ismc_voltage(s, ref, affine_, active, u);
+  }
+
+ private:
+  double dt_;
+  PositionTiltIndices indices_;
+  IntegralSlidingModeLanes law_;
+  const PlantLanes* model_;
+  LaneAffineModel affine_;
+};
+
+}  // namespace
+
+std::unique_ptr<ControllerLanes> IsmcFactory::create_lanes(const ControllerSetup& setup) const {
+  if (setup.model == nullptr || setup.model->lanes() == nullptr) return nullptr;
+  return std::make_unique<IsmcLanes>(setup, *setup.model->lanes());
 }
 
 }  // namespace tuner::ismc

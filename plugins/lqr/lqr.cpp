@@ -4,6 +4,7 @@
 
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
+#include "tuner/state_feedback_lanes.hpp"
 
 namespace tuner::lqr {
 
@@ -74,14 +75,31 @@ ParameterList LqrFactory::parameters_for_model(const Plant& model) const {
   return lqr_parameters(shape);
 }
 
+namespace {
+
+// The law of one candidate's weights for the model's shape and linearization.
+StateFeedbackLaw law_for(std::span<const double> weights, const PlantShape& shape,
+                         const LinearModel& lin) {
+  const LqrWeights w = LqrWeights::from_values(weights, shape);
+  return make_state_feedback_law(shape, lin, operating_point_lqr_gain(lin, shape, w));
+}
+
+}  // namespace
+
 std::unique_ptr<Controller> LqrFactory::create(std::span<const double> weights,
                                                const ControllerSetup& setup) const {
   if (setup.model == nullptr) throw UsageError("lqr: needs a model plant to linearize");
-  const PlantShape& shape = setup.model->shape();
-  const LqrWeights w = LqrWeights::from_values(weights, shape);
-  const LinearModel lin = operating_point_linearization(*setup.model);
   return std::make_unique<StateFeedbackController>(
-      make_state_feedback_law(shape, lin, operating_point_lqr_gain(lin, shape, w)));
+      law_for(weights, setup.model->shape(), operating_point_linearization(*setup.model)));
+}
+
+std::unique_ptr<ControllerLanes> LqrFactory::create_lanes(const ControllerSetup& setup) const {
+  if (setup.model == nullptr) return nullptr;  // create() says why, per candidate
+  const PlantShape& shape = setup.model->shape();
+  return std::make_unique<StateFeedbackLanes>(
+      [&shape, lin = operating_point_linearization(*setup.model)](std::span<const double> w) {
+        return law_for(w, shape, lin);
+      });
 }
 
 }  // namespace tuner::lqr

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "tuner/error.hpp"
+#include "tuner/state_feedback_lanes.hpp"
 
 namespace tuner::state_feedback {
 
@@ -80,15 +81,34 @@ ParameterList StateFeedbackFactory::parameters_for_model(const Plant& model) con
   return state_feedback_parameters(model.shape(), operating_point_linearization(model));
 }
 
-std::unique_ptr<Controller> StateFeedbackFactory::create(std::span<const double> gains,
-                                                         const ControllerSetup& setup) const {
-  if (setup.model == nullptr) throw UsageError("state-feedback: needs a model plant");
-  const PlantShape& shape = setup.model->shape();
+namespace {
+
+// The law of one candidate's gains for the model's shape and linearization.
+StateFeedbackLaw law_for(std::span<const double> gains, const PlantShape& shape,
+                         const LinearModel& lin) {
   check_values(gain_layout(shape), gains, "state-feedback");
   State K(gains.size());
   for (std::size_t i = 0; i < gains.size(); ++i) K[i] = gains[i];
+  return make_state_feedback_law(shape, lin, K);
+}
+
+}  // namespace
+
+std::unique_ptr<Controller> StateFeedbackFactory::create(std::span<const double> gains,
+                                                         const ControllerSetup& setup) const {
+  if (setup.model == nullptr) throw UsageError("state-feedback: needs a model plant");
   return std::make_unique<StateFeedbackController>(
-      make_state_feedback_law(shape, operating_point_linearization(*setup.model), K));
+      law_for(gains, setup.model->shape(), operating_point_linearization(*setup.model)));
+}
+
+std::unique_ptr<ControllerLanes> StateFeedbackFactory::create_lanes(
+    const ControllerSetup& setup) const {
+  if (setup.model == nullptr) return nullptr;  // create() says why, per candidate
+  const PlantShape& shape = setup.model->shape();
+  return std::make_unique<StateFeedbackLanes>(
+      [&shape, lin = operating_point_linearization(*setup.model)](std::span<const double> gains) {
+        return law_for(gains, shape, lin);
+      });
 }
 
 }  // namespace tuner::state_feedback

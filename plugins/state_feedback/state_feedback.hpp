@@ -31,6 +31,8 @@ class StateFeedbackFactory : public ControllerFactory {
   ParameterList parameters_for_model(const Plant& model) const override;
   std::unique_ptr<Controller> create(std::span<const double> gains,
                                      const ControllerSetup& setup) const override;
+  // The same law over lanes (tuner/state_feedback_lanes.hpp); nullptr without a model plant.
+  std::unique_ptr<ControllerLanes> create_lanes(const ControllerSetup& setup) const override;
 };
 
 }  // namespace tuner::state_feedback

@@ -103,6 +103,9 @@ TwsbPlant::TwsbPlant(const TwsbParameters& params) : p_(params) {
   m_lg_ = m_ * lg_;
   gravity_torque_ = m_ * p_.g * lg_;
   a11_a22_ = a11_ * a22_;
+  lanes_ = TwsbLanes({back_emf_rate_, wheel_force_gain_, torque_gain_, m_lg_, gravity_torque_, a11_,
+                      a22_, a11_a22_, p_.Z},
+                     best_twsb_lane_kernels());
 
   // The mass matrix's determinant is >= m*Ig > 0 (a11 >= m) for accepted values; this only guards
   // against values so extreme that it underflows or overflows.

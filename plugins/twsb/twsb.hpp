@@ -11,6 +11,7 @@
 #include "../shared/pulse.hpp"
 #include "tuner/parameter.hpp"
 #include "tuner/plant.hpp"
+#include "twsb_lanes.hpp"
 
 namespace tuner::twsb {
 
@@ -68,6 +69,8 @@ class TwsbPlant final : public Plant {
   double disturbance(double t) const override;
   // Va clamped to [-Vmax, Vmax] (Vmax = 0: not limited).
   double limit_input(double commanded) const override;
+  // step() and affine() over kLaneWidth lanes (twsb_lanes.hpp).
+  const PlantLanes* lanes() const override { return &lanes_; }
 
   // Derived quantities (the paper's Eqs. 8-9, corrected: docs/plant.md).
   double mass() const { return m_; }   // m = Mp + M (kg)
@@ -103,6 +106,7 @@ class TwsbPlant final : public Plant {
   double back_emf_rate_ = 0.0;                                // Ke/r (V s/m)
   double wheel_force_gain_ = 0.0;                             // torque_gain/r (N/V)
   double m_lg_ = 0.0, gravity_torque_ = 0.0, a11_a22_ = 0.0;  // m Lg, m g Lg, a11 a22
+  TwsbLanes lanes_;
 };
 
 class TwsbFactory : public PlantFactory {

@@ -9,3 +9,4 @@ tuner_add_gtest(controllers_test
 target_include_directories(controllers_test PRIVATE
   ${PROJECT_SOURCE_DIR}/plugins/ismc ${PROJECT_SOURCE_DIR}/plugins/mismc
   ${PROJECT_SOURCE_DIR}/plugins/twsb)
+target_link_libraries(controllers_test PRIVATE twsb_lanes)

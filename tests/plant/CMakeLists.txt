@@ -13,7 +13,7 @@ tuner_add_gtest(plant_tests
   ${plugins}/state_feedback/state_feedback.cpp)
 target_include_directories(plant_tests PRIVATE
   ${plugins}/twsb ${plugins}/lqr ${plugins}/state_feedback)
-target_link_libraries(plant_tests PRIVATE Eigen3::Eigen)
+target_link_libraries(plant_tests PRIVATE Eigen3::Eigen twsb_lanes)
 
 # Physics of the other bundled plants' equations (docs/plant.md), from their model headers.
 tuner_add_gtest(plant_models_tests

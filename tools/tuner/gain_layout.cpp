@@ -129,6 +129,25 @@ std::vector<double> GainLayout::pin(std::span<const double> natural_free_values)
 
 namespace {
 
+// The lanes of the inner controller, each lane's free gains expanded to every gain.
+class FreeGainsLanes final : public ControllerLanes {
+ public:
+  FreeGainsLanes(std::unique_ptr<ControllerLanes> inner, const GainLayout& layout)
+      : inner_(std::move(inner)), layout_(layout) {}
+  void set_gains(std::size_t lane, std::span<const double> gains) override {
+    const std::vector<double> full = layout_.expand(gains);
+    inner_->set_gains(lane, full);
+  }
+  void update(double t, const LaneState& s, const Reference& ref, const LaneMask& active,
+              LaneValues& u) override {
+    inner_->update(t, s, ref, active, u);
+  }
+
+ private:
+  std::unique_ptr<ControllerLanes> inner_;
+  const GainLayout& layout_;
+};
+
 class FreeGainsFactory final : public ControllerFactory {
  public:
   FreeGainsFactory(std::shared_ptr<const ControllerFactory> inner, const GainLayout& layout)
@@ -147,6 +166,12 @@ class FreeGainsFactory final : public ControllerFactory {
     // One small allocation per episode, not per step.
     const std::vector<double> full = layout_.expand(gains);
     return inner_->create(full, setup);
+  }
+
+  std::unique_ptr<ControllerLanes> create_lanes(const ControllerSetup& setup) const override {
+    std::unique_ptr<ControllerLanes> inner = inner_->create_lanes(setup);
+    if (!inner) return nullptr;
+    return std::make_unique<FreeGainsLanes>(std::move(inner), layout_);
   }
 
  private:

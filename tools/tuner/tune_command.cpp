@@ -50,6 +50,7 @@ struct TuneSetup {
   double time_limit = 0.0;
   std::uint64_t seed = kDefaultSeed;
   int threads = 0;
+  bool lanes = true;  // lane groups where the plant and the controller offer them
   std::string report_path = "tuner-report.json";
   std::string checkpoint_path;  // empty: none
   bool quiet = false;
@@ -82,6 +83,10 @@ void add_tune_options(CLI::App& app, Request& r) {
   r.add_scalar(app, "seed", "random seed: the same seed gives the same report",
                std::to_string(kDefaultSeed));
   r.add_scalar(app, "threads", "worker threads (default: all cores)");
+  r.add_scalar(app, "lanes",
+               "on or off: simulate candidates in lane groups (SIMD) where the plant and the "
+               "controller offer lanes",
+               "on");
   r.add_list(app, "bounds", "NAME=LO:HI: the search box of a controller parameter");
   r.add_list(app, "fix", "NAME=VALUE: hold a controller parameter out of the search");
   r.add_list(app, "scale",
@@ -152,6 +157,11 @@ TuneSetup resolve(const Request& r) {
     if (v < 1 || v > 1024 || v != static_cast<int>(v))
       throw UsageError(t->where + ": '" + t->text + "' is not a thread count from 1 to 1024");
     s.threads = static_cast<int>(v);
+  }
+  if (const auto l = r.scalar("lanes")) {
+    if (l->text != "on" && l->text != "off")
+      throw UsageError(l->where + ": '" + l->text + "' is not on or off");
+    s.lanes = l->text == "on";
   }
   s.report_path = r.text("report", "tuner-report.json");
   s.checkpoint_path = r.text("checkpoint", r.text("resume", ""));
@@ -234,6 +244,7 @@ json config_json(const TuneSetup& s, const ParameterList& controller_params,
   if (s.time_limit > 0.0) c["time-limit"] = s.time_limit;
   if (!s.plugin_dirs.empty()) c["plugin-dir"] = s.plugin_dirs;
   if (s.samples) c["samples"] = *s.samples;
+  if (!s.lanes) c["lanes"] = "off";
   return c;
 }
 
@@ -510,6 +521,7 @@ struct SearchRun {
   TuningResult result;
   int threads = 0;
   std::string backend;
+  bool lanes = false;  // the search ran lane groups
 };
 
 SearchRun run_search(TuneProblem& p, const TunePlan& plan, Optimizer& optimizer, const TuneSetup& s,
@@ -517,6 +529,7 @@ SearchRun run_search(TuneProblem& p, const TunePlan& plan, Optimizer& optimizer,
                      const TuneHooks& hooks) {
   BatchSpec space{s.optimizer_name, plan.setup.box, {}};
   for (std::size_t i : p.layout.free_indices()) space.names.push_back(p.controller_params[i].name);
+  p.problem.evaluation.lanes = s.lanes;
   std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(s.threads);
   if (s.threads > evaluator->threads())
     std::cerr << "tuner: warning: --threads " << s.threads << " is more than the "
@@ -555,6 +568,7 @@ SearchRun run_search(TuneProblem& p, const TunePlan& plan, Optimizer& optimizer,
   progress.finish();
   out.threads = evaluator->threads();
   out.backend = evaluator->backend();
+  out.lanes = s.lanes && lanes_available(p.problem.evaluation);
   return out;
 }
 
@@ -628,6 +642,7 @@ json report_json(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
       {"seed", s.seed},
       {"threads", search.threads},
       {"backend", search.backend},
+      {"lanes", {{"used", search.lanes}, {"width", search.lanes ? lane_group_size() : 1}}},
       {"plugins", plugins},
       {"shape", shape_json(p.problem.shape)},
       {"parameters", parameters_json(p.controller_params)},

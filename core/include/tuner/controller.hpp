@@ -39,6 +39,7 @@
 #include <span>
 
 #include "tuner/export.hpp"
+#include "tuner/lanes.hpp"
 #include "tuner/plant.hpp"
 #include "tuner/plugin_base.hpp"
 #include "tuner/state.hpp"
@@ -87,6 +88,12 @@ class TUNER_CORE_EXPORT ControllerFactory : public PluginFactory {
   // the list the engine searches (by default parameters_for(shape), by default parameters()).
   virtual std::unique_ptr<Controller> create(std::span<const double> gains,
                                              const ControllerSetup& setup) const = 0;
+  // A controller for one lane group (tuner/lanes.hpp), called like create() (once per group and
+  // scenario, concurrently), its lanes' gains set afterwards (ControllerLanes::set_gains); or
+  // nullptr (the default) when the controller offers no lanes for this setup (a model-based one
+  // also returns nullptr when setup.model->lanes() is nullptr). The engine then runs create()
+  // per candidate. An exception makes the engine do the same.
+  virtual std::unique_ptr<ControllerLanes> create_lanes(const ControllerSetup& setup) const;
 };
 
 }  // namespace tuner

@@ -14,6 +14,7 @@
 #include "tuner/controller.hpp"
 #include "tuner/episode.hpp"
 #include "tuner/export.hpp"
+#include "tuner/lanes.hpp"
 #include "tuner/objective.hpp"
 #include "tuner/optimizer.hpp"
 #include "tuner/plant.hpp"
@@ -32,6 +33,9 @@ struct EvaluationProblem {
   std::shared_ptr<const Plant> model;  // the controller's model of the plant
   std::vector<ScenarioCase> cases;
   Objective objective;
+  // Evaluate lane groups on the lane interface (tuner/lanes.hpp) wherever the plant and the
+  // controller offer it (lanes_available()); false: one candidate at a time everywhere.
+  bool lanes = false;
 };
 
 struct BatchResult {
@@ -45,6 +49,20 @@ TUNER_CORE_EXPORT EpisodeResult evaluate_episode(const EvaluationProblem& proble
                                                  std::span<const double> gains,
                                                  const ScenarioCase& scenario_case,
                                                  TrajectorySink* sink = nullptr);
+
+// Whether every scenario's plant and the controller (for the problem's model) offer lanes: what
+// `lanes = true` makes the backends use.
+TUNER_CORE_EXPORT bool lanes_available(const EvaluationProblem& problem);
+
+// The episodes of candidates [begin, end) of `candidates` in scenario case `scenario`, written to
+// out[(i - begin) * cases + scenario]: one lane group (begin a multiple of lane_group_size(),
+// end - begin at most it) on the lane interface when problem.lanes and both plugins offer it,
+// else one evaluate_episode per candidate. A lane group whose plugins throw is evaluated again
+// one candidate at a time, whose results it keeps. Runs on the calling thread.
+TUNER_CORE_EXPORT void evaluate_lane_group(const EvaluationProblem& problem,
+                                           const Batch& candidates, std::size_t begin,
+                                           std::size_t end, std::size_t scenario,
+                                           std::span<EpisodeResult> out);
 
 // The serial reduction shared by every backend: per-candidate costs from the episodes.
 TUNER_CORE_EXPORT void combine_costs(const EvaluationProblem& problem, BatchResult& result);

@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "tuner/export.hpp"
+#include "tuner/lanes.hpp"
 #include "tuner/plugin_base.hpp"
 #include "tuner/reference_profile.hpp"
 #include "tuner/state.hpp"
@@ -122,6 +123,11 @@ class TUNER_CORE_EXPORT Plant {
   // rk4_step() over derivative() (four virtual calls); a plant overrides it with the same
   // rk4_step() over a derivative the compiler can inline.
   virtual State step(const State& s, const PlantInput& in, double dt) const;
+
+  // The plant's lane interface (tuner/lanes.hpp), or nullptr (the default) for a plant that
+  // offers none: the engine then runs it one candidate at a time. The object lives as long as
+  // the plant (typically the plant itself, or a member).
+  virtual const PlantLanes* lanes() const;
 };
 
 // The classic fourth-order Runge-Kutta step of ds/dt = derivative(s, in), `in` held over the step,

@@ -1,0 +1,30 @@
+#pragma once
+// What the scalar episode runner (episode.cpp) and the lane runner (lane_evaluation.cpp) share,
+// so that a candidate's result means the same on both paths.
+#include <cstddef>
+#include <string>
+
+#include "tuner/episode.hpp"
+#include "tuner/metrics.hpp"
+#include "tuner/plant.hpp"
+#include "tuner/reference_profile.hpp"
+
+namespace tuner::detail {
+
+// The accumulator of an episode following `ref` (step metrics for a step reference).
+MetricsAccumulator make_accumulator(const ReferenceProfile& ref);
+
+// Where the loop reads the state: the tracked output and the watched (terminal) state.
+struct StateIndices {
+  std::size_t tracked = 0;
+  std::size_t watched = 0;
+};
+StateIndices state_indices(const PlantShape& shape);
+
+// The message of an episode whose controller returned `commanded` (not finite) at t.
+std::string non_finite_input_message(double commanded, double t);
+
+// A completed episode whose metrics are not all finite becomes a failed one.
+void fail_if_metrics_not_finite(EpisodeResult& result);
+
+}  // namespace tuner::detail

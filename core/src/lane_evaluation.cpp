@@ -1,0 +1,216 @@
+// The lane runner: one scenario for up to kLaneWidth candidates in lockstep, each lane's result
+// what run_episode would give it (the same order of checks, the same messages), and the lane
+// group evaluation that falls back to the scalar path.
+#include <cmath>
+#include <exception>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "episode_support.hpp"
+#include "tuner/evaluator.hpp"
+#include "tuner/lanes.hpp"
+
+namespace tuner {
+
+PlantLanes::~PlantLanes() = default;
+ControllerLanes::~ControllerLanes() = default;
+
+const PlantLanes* Plant::lanes() const { return nullptr; }
+
+std::unique_ptr<ControllerLanes> ControllerFactory::create_lanes(
+    const ControllerSetup& /*setup*/) const {
+  return nullptr;
+}
+
+std::size_t lane_group_size() { return kLaneWidth; }
+
+namespace {
+
+// The lanes of one group, with the per-lane bookkeeping of run_episode.
+class LaneRun {
+ public:
+  LaneRun(const Plant& plant, const Scenario& scenario, const LaneMask& active,
+          std::span<EpisodeResult> results)
+      : plant_(plant),
+        scenario_(scenario),
+        at_(detail::state_indices(plant.shape())),
+        active_(active),
+        results_(results),
+        s_(plant.shape().size()),
+        next_(plant.shape().size()) {
+    for (std::size_t l = 0; l < kLaneWidth; ++l)
+      metrics_[l].emplace(detail::make_accumulator(scenario.reference));
+    // An empty initial state is the plant's zero state, as in run_episode; one of another size
+    // is refused there, so here it sends the group to the scalar path.
+    if (!scenario.initial.empty() && scenario.initial.size() != s_.size())
+      throw std::length_error("the initial state does not fit the plant");
+    const State initial = scenario.initial.empty() ? State(s_.size()) : scenario.initial;
+    for (std::size_t l = 0; l < kLaneWidth; ++l)
+      s_.set_lane(l, active_[l] ? initial : plant.shape().operating_point);
+  }
+
+  // Throws what the plugins throw; the caller then discards every lane's result.
+  void run(const PlantLanes& plant_lanes, ControllerLanes& controller) {
+    const std::size_t n = scenario_.steps();
+    const double dt = scenario_.dt;
+    const double limit = scenario_.terminal_limit;
+    const ReferenceProfile& reference = scenario_.reference;
+    for (std::size_t k = 0; any_active(); ++k) {
+      const double t = static_cast<double>(k) * dt;
+      const Reference ref = reference.at(t);
+      controller.update(t, s_, ref, active_, commanded_);
+      for (std::size_t l = 0; l < kLaneWidth; ++l) {
+        u_[l] = 0.0;
+        if (!active_[l]) continue;
+        const double c = commanded_[l];
+        if (!std::isfinite(c)) {
+          EpisodeResult& r = results_[l];
+          r.status = EpisodeStatus::failed;
+          r.message = detail::non_finite_input_message(c, t);
+          end(l, k);
+          continue;
+        }
+        u_[l] = plant_.limit_input(c);
+      }
+      const double disturbance = plant_.disturbance(t);
+      for (std::size_t l = 0; l < kLaneWidth; ++l) {
+        if (!active_[l]) continue;
+        const double y = s_[at_.tracked][l], w = s_[at_.watched][l];
+        MetricsAccumulator& m = *metrics_[l];
+        if (k == n) {
+          m.finish(t, ref.value - y, y, w);
+          end(l, k);
+          continue;
+        }
+        m.command(commanded_[l]);
+        m.add(t, dt, ref.value - y, y, w, u_[l]);
+      }
+      if (!any_active()) return;
+      plant_lanes.step(s_, u_, disturbance, dt, next_);
+      std::swap(s_, next_);
+      for (std::size_t l = 0; l < kLaneWidth; ++l)
+        if (active_[l] && (!finite(l) || std::abs(s_[at_.watched][l]) >= limit)) fall(l, k);
+    }
+  }
+
+ private:
+  bool any_active() const {
+    for (bool a : active_)
+      if (a) return true;
+    return false;
+  }
+
+  bool finite(std::size_t l) const {
+    for (std::size_t i = 0; i < s_.size(); ++i)
+      if (!std::isfinite(s_[i][l])) return false;
+    return true;
+  }
+
+  // Lane l met the terminal condition (or left the finite numbers) at the end of step k.
+  void fall(std::size_t l, std::size_t k) {
+    results_[l].status = EpisodeStatus::fell;
+    const double t_end = static_cast<double>(k + 1) * scenario_.dt;
+    if (finite(l)) {
+      const double y = s_[at_.tracked][l];
+      metrics_[l]->finish(t_end, scenario_.reference.at(t_end).value - y, y, s_[at_.watched][l]);
+    }
+    end(l, k + 1);
+  }
+
+  // Lane l's episode ended after `steps` steps: its result as run_episode gives it, and a
+  // harmless state for the steps the other lanes still take.
+  void end(std::size_t l, std::size_t steps) {
+    EpisodeResult& r = results_[l];
+    r.steps = steps;
+    r.end_time = static_cast<double>(steps) * scenario_.dt;
+    r.metrics = metrics_[l]->metrics();
+    detail::fail_if_metrics_not_finite(r);
+    active_[l] = false;
+    s_.set_lane(l, plant_.shape().operating_point);
+  }
+
+  const Plant& plant_;
+  const Scenario& scenario_;
+  const detail::StateIndices at_;
+  LaneMask active_;
+  std::span<EpisodeResult> results_;
+  std::array<std::optional<MetricsAccumulator>, kLaneWidth> metrics_;
+  LaneState s_, next_;
+  LaneValues commanded_, u_;
+};
+
+// The group on the lane interface; false if the plugins offer none for it. Throws what they
+// throw.
+bool run_lane_group(const EvaluationProblem& problem, const Batch& candidates, std::size_t begin,
+                    std::size_t end, const ScenarioCase& c, std::span<EpisodeResult> results) {
+  const PlantLanes* plant_lanes = c.plant->lanes();
+  if (plant_lanes == nullptr) return false;
+  const ControllerSetup setup{problem.model.get(), c.scenario.dt,
+                              problem.model ? &problem.model->shape() : nullptr};
+  const std::unique_ptr<ControllerLanes> controller = problem.controller->create_lanes(setup);
+  if (!controller) return false;
+  LaneMask active{};
+  std::size_t accepted = kLaneWidth;  // the first lane whose gains the controller took
+  for (std::size_t l = 0; l < end - begin; ++l) {
+    try {
+      controller->set_gains(l, candidates.row(begin + l));
+      active[l] = true;
+      if (accepted == kLaneWidth) accepted = l;
+    } catch (const std::exception& e) {
+      results[l].status = EpisodeStatus::failed;
+      results[l].message = std::string("creating the controller: ") + e.what();
+    } catch (...) {
+      results[l].status = EpisodeStatus::failed;
+      results[l].message = "creating the controller: an exception that is not a std::exception";
+    }
+  }
+  if (accepted == kLaneWidth) return true;  // every candidate failed at creation
+  // The other lanes run accepted gains, so that they compute ordinary numbers.
+  for (std::size_t l = 0; l < kLaneWidth; ++l)
+    if (!active[l]) controller->set_gains(l, candidates.row(begin + accepted));
+  LaneRun(*c.plant, c.scenario, active, results).run(*plant_lanes, *controller);
+  return true;
+}
+
+}  // namespace
+
+bool lanes_available(const EvaluationProblem& problem) {
+  if (!problem.controller || problem.cases.empty()) return false;
+  for (const ScenarioCase& c : problem.cases)
+    if (!c.plant || c.plant->lanes() == nullptr) return false;
+  try {
+    const ControllerSetup setup{problem.model.get(), problem.cases.front().scenario.dt,
+                                problem.model ? &problem.model->shape() : nullptr};
+    return problem.controller->create_lanes(setup) != nullptr;
+  } catch (...) {
+    return false;
+  }
+}
+
+void evaluate_lane_group(const EvaluationProblem& problem, const Batch& candidates,
+                         std::size_t begin, std::size_t end, std::size_t scenario,
+                         std::span<EpisodeResult> out) {
+  const std::size_t cases = problem.cases.size();
+  const ScenarioCase& c = problem.cases[scenario];
+  if (problem.lanes && end > begin && end - begin <= kLaneWidth) {
+    std::array<EpisodeResult, kLaneWidth> results{};
+    bool ran = false;
+    try {
+      ran = run_lane_group(problem, candidates, begin, end, c, results);
+    } catch (...) {
+      ran = false;  // the scalar path below says what went wrong, candidate by candidate
+    }
+    if (ran) {
+      for (std::size_t i = begin; i < end; ++i)
+        out[(i - begin) * cases + scenario] = std::move(results[i - begin]);
+      return;
+    }
+  }
+  for (std::size_t i = begin; i < end; ++i)
+    out[(i - begin) * cases + scenario] = evaluate_episode(problem, candidates.row(i), c);
+}
+
+}  // namespace tuner
