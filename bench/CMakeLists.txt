@@ -11,6 +11,7 @@ set(TUNER_BENCH_SOURCES
   episode_bench.cpp
   step_cost_bench.cpp
   reference_loop_bench.cpp
+  lanes_bench.cpp
   batch_bench.cpp
   overhead_bench.cpp
   convergence_bench.cpp)

@@ -39,17 +39,16 @@ class LaneRun {
         at_(detail::state_indices(plant.shape())),
         active_(active),
         results_(results),
-        s_(plant.shape().size()),
-        next_(plant.shape().size()) {
+        states_{LaneState(plant.shape().size()), LaneState(plant.shape().size())} {
     for (std::size_t l = 0; l < kLaneWidth; ++l)
       metrics_[l].emplace(detail::make_accumulator(scenario.reference));
     // An empty initial state is the plant's zero state, as in run_episode; one of another size
     // is refused there, so here it sends the group to the scalar path.
-    if (!scenario.initial.empty() && scenario.initial.size() != s_.size())
+    if (!scenario.initial.empty() && scenario.initial.size() != s().size())
       throw std::length_error("the initial state does not fit the plant");
-    const State initial = scenario.initial.empty() ? State(s_.size()) : scenario.initial;
+    const State initial = scenario.initial.empty() ? State(s().size()) : scenario.initial;
     for (std::size_t l = 0; l < kLaneWidth; ++l)
-      s_.set_lane(l, active_[l] ? initial : plant.shape().operating_point);
+      s().set_lane(l, active_[l] ? initial : plant.shape().operating_point);
   }
 
   // Throws what the plugins throw; the caller then discards every lane's result.
@@ -61,7 +60,7 @@ class LaneRun {
     for (std::size_t k = 0; any_active(); ++k) {
       const double t = static_cast<double>(k) * dt;
       const Reference ref = reference.at(t);
-      controller.update(t, s_, ref, active_, commanded_);
+      controller.update(t, s(), ref, active_, commanded_);
       for (std::size_t l = 0; l < kLaneWidth; ++l) {
         u_[l] = 0.0;
         if (!active_[l]) continue;
@@ -78,7 +77,7 @@ class LaneRun {
       const double disturbance = plant_.disturbance(t);
       for (std::size_t l = 0; l < kLaneWidth; ++l) {
         if (!active_[l]) continue;
-        const double y = s_[at_.tracked][l], w = s_[at_.watched][l];
+        const double y = s()[at_.tracked][l], w = s()[at_.watched][l];
         MetricsAccumulator& m = *metrics_[l];
         if (k == n) {
           m.finish(t, ref.value - y, y, w);
@@ -89,14 +88,17 @@ class LaneRun {
         m.add(t, dt, ref.value - y, y, w, u_[l]);
       }
       if (!any_active()) return;
-      plant_lanes.step(s_, u_, disturbance, dt, next_);
-      std::swap(s_, next_);
+      plant_lanes.step(s(), u_, disturbance, dt, states_[1 - current_]);
+      current_ = 1 - current_;
       for (std::size_t l = 0; l < kLaneWidth; ++l)
-        if (active_[l] && (!finite(l) || std::abs(s_[at_.watched][l]) >= limit)) fall(l, k);
+        if (active_[l] && (!finite(l) || std::abs(s()[at_.watched][l]) >= limit)) fall(l, k);
     }
   }
 
  private:
+  LaneState& s() { return states_[current_]; }
+  const LaneState& s() const { return states_[current_]; }
+
   bool any_active() const {
     for (bool a : active_)
       if (a) return true;
@@ -104,8 +106,8 @@ class LaneRun {
   }
 
   bool finite(std::size_t l) const {
-    for (std::size_t i = 0; i < s_.size(); ++i)
-      if (!std::isfinite(s_[i][l])) return false;
+    for (std::size_t i = 0; i < s().size(); ++i)
+      if (!std::isfinite(s()[i][l])) return false;
     return true;
   }
 
@@ -114,8 +116,8 @@ class LaneRun {
     results_[l].status = EpisodeStatus::fell;
     const double t_end = static_cast<double>(k + 1) * scenario_.dt;
     if (finite(l)) {
-      const double y = s_[at_.tracked][l];
-      metrics_[l]->finish(t_end, scenario_.reference.at(t_end).value - y, y, s_[at_.watched][l]);
+      const double y = s()[at_.tracked][l];
+      metrics_[l]->finish(t_end, scenario_.reference.at(t_end).value - y, y, s()[at_.watched][l]);
     }
     end(l, k + 1);
   }
@@ -129,7 +131,7 @@ class LaneRun {
     r.metrics = metrics_[l]->metrics();
     detail::fail_if_metrics_not_finite(r);
     active_[l] = false;
-    s_.set_lane(l, plant_.shape().operating_point);
+    s().set_lane(l, plant_.shape().operating_point);
   }
 
   const Plant& plant_;
@@ -138,7 +140,9 @@ class LaneRun {
   LaneMask active_;
   std::span<EpisodeResult> results_;
   std::array<std::optional<MetricsAccumulator>, kLaneWidth> metrics_;
-  LaneState s_, next_;
+  // The state before and after a step, in turns (no copy of 800 bytes per step).
+  std::array<LaneState, 2> states_;
+  std::size_t current_ = 0;
   LaneValues commanded_, u_;
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "tuner/error.hpp"
 
@@ -25,49 +26,79 @@ void IntegralSlidingModeLanes::set_lane(std::size_t lane, const IntegralSlidingM
     // The products IntegralSlidingMode makes once, with the constructor's dt.
     loop.z_rate_gain[lane] = g.l2 - g.lambda;
     loop.z_euler_gain[lane] = options_.dt * g.l1;
-    loop.enabled[lane] = o.enabled[q];
+    loop.enabled[lane] = o.enabled[q] ? 1.0 : 0.0;
   }
   phi_[lane] = o.phi;
 }
 
+// GCC notes that a 64-byte vector is returned without AVX-512 in the ABI; these helpers are
+// internal and inlined, so no call passes one.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
+namespace {
+
+// kLaneWidth doubles as one GCC vector: the compiler splits its operations into the widest
+// registers the build targets (SSE2 without -march), each IEEE operation the scalar one.
+using Lanes = double __attribute__((vector_size(kLaneWidth * sizeof(double))));
+
+inline Lanes load(const LaneValues& v) {
+  Lanes r;
+  std::memcpy(&r, v.data(), sizeof r);
+  return r;
+}
+inline void store(const Lanes& r, LaneValues& v) { std::memcpy(v.data(), &r, sizeof r); }
+inline Lanes broadcast(double x) { return Lanes{} + x; }
+
+}  // namespace
+
+// Compiled for AVX-512F, AVX2 and the baseline, the widest the CPU runs picked at load time; the
+// file builds with -ffp-contract=off, so that the three give the same bits (core/CMakeLists.txt).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
 void IntegralSlidingModeLanes::ismc_voltage(const LaneState& s, const Reference& ref,
                                             const LaneAffineModel& model, const LaneMask& active,
-                                            LaneValues& va) {
+                                            LaneValues& va_out) {
   const PositionTiltIndices& at = options_.indices;
-  for (std::size_t l = 0; l < kLaneWidth; ++l) va[l] = 0.0;
+  Lanes va = broadcast(0.0);
   for (std::size_t q = 0; q < kLoopCount; ++q) {
     Loop& loop = loops_[q];
     const bool x_loop = q == kLoopX;
-    const LaneValues& position = s[x_loop ? at.position : at.tilt];
     const std::size_t rate_index = x_loop ? at.velocity : at.tilt_rate;
-    const LaneValues& rate = s[rate_index];
-    const LaneValues& f = model.f[rate_index];
-    const LaneValues& b = model.b[rate_index];
-    // loop_error(): the x loop tracks the reference, the theta loop holds 0.
-    const double target = x_loop ? ref.value : 0.0;
-    const double target_rate = x_loop ? ref.rate : 0.0;
-    const double desired_acceleration = x_loop ? ref.acceleration : 0.0;
+    const Lanes b = load(model.b[rate_index]);
+    // |b| checked as the scalar law does (the group then goes to the scalar path, which says
+    // which candidate and why).
     for (std::size_t l = 0; l < kLaneWidth; ++l)
-      if (active[l] && loop.enabled[l] &&
+      if (active[l] && loop.enabled[l] != 0.0 &&
           (!(std::abs(b[l]) >= options_.min_input_gain) || !std::isfinite(b[l])))
         throw RunError("integral sliding mode: the model's input gain is too close to 0");
-    for (std::size_t l = 0; l < kLaneWidth; ++l) {
-      const double e = target - position[l];
-      const double e_dot = target_rate - rate[l];
-      if (!started_)
-        loop.z[l] = -(loop.lambda[l] * e + e_dot);
-      else
-        loop.z[l] += loop.z_rate_gain[l] * (e - loop.previous_error[l]) +
-                     loop.z_euler_gain[l] * loop.previous_error[l];
-      loop.previous_error[l] = e;
-      // sliding_loop_terms(), operation for operation.
-      const double sliding = loop.lambda[l] * e + e_dot + loop.z[l];
-      const double equivalent =
-          (desired_acceleration - f[l] + loop.l1[l] * e + loop.l2[l] * e_dot) / b[l];
-      const double switching = loop.k[l] / b[l] * std::clamp(sliding / phi_[l], -1.0, 1.0);
-      va[l] = loop.enabled[l] ? va[l] + (equivalent + switching) : va[l];
-    }
+    // loop_error(): the x loop tracks the reference, the theta loop holds 0.
+    const Lanes e = broadcast(x_loop ? ref.value : 0.0) - load(s[x_loop ? at.position : at.tilt]);
+    const Lanes e_dot = broadcast(x_loop ? ref.rate : 0.0) - load(s[rate_index]);
+    const Lanes lambda = load(loop.lambda);
+    Lanes z = load(loop.z);
+    const Lanes previous = load(loop.previous_error);
+    if (!started_)
+      z = -(lambda * e + e_dot);
+    else
+      z += load(loop.z_rate_gain) * (e - previous) + load(loop.z_euler_gain) * previous;
+    store(z, loop.z);
+    store(e, loop.previous_error);
+    // sliding_loop_terms(), operation for operation.
+    const Lanes sliding = lambda * e + e_dot + z;
+    const Lanes equivalent =
+        (broadcast(x_loop ? ref.acceleration : 0.0) - load(model.f[rate_index]) +
+         load(loop.l1) * e + load(loop.l2) * e_dot) /
+        b;
+    const Lanes ratio = sliding / load(phi_);
+    const Lanes one = broadcast(1.0), minus_one = broadcast(-1.0);
+    const Lanes saturated = ratio < minus_one ? minus_one : (one < ratio ? one : ratio);  // clamp
+    const Lanes switching = load(loop.k) / b * saturated;
+    va = load(loop.enabled) != broadcast(0.0) ? va + (equivalent + switching) : va;
   }
+  store(va, va_out);
   started_ = true;
 }
 

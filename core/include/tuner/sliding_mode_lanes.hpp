@@ -32,7 +32,7 @@ class TUNER_CONTROL_EXPORT IntegralSlidingModeLanes {
  private:
   struct Loop {
     LaneValues lambda, k, l1, l2, z_rate_gain, z_euler_gain, z, previous_error;
-    std::array<bool, kLaneWidth> enabled{};
+    LaneValues enabled;  // 1 or 0: a double, so that the select vectorizes
   };
   IntegralSlidingModeOptions options_;
   std::array<Loop, kLoopCount> loops_{};
