@@ -194,7 +194,7 @@ bool lanes_available(const EvaluationProblem& problem) {
   }
 }
 
-void evaluate_lane_group(const EvaluationProblem& problem, const Batch& candidates,
+bool evaluate_lane_group(const EvaluationProblem& problem, const Batch& candidates,
                          std::size_t begin, std::size_t end, std::size_t scenario,
                          std::span<EpisodeResult> out) {
   const std::size_t cases = problem.cases.size();
@@ -210,11 +210,12 @@ void evaluate_lane_group(const EvaluationProblem& problem, const Batch& candidat
     if (ran) {
       for (std::size_t i = begin; i < end; ++i)
         out[(i - begin) * cases + scenario] = std::move(results[i - begin]);
-      return;
+      return true;
     }
   }
   for (std::size_t i = begin; i < end; ++i)
     out[(i - begin) * cases + scenario] = evaluate_episode(problem, candidates.row(i), c);
+  return false;
 }
 
 }  // namespace tuner

@@ -58,8 +58,9 @@ TUNER_CORE_EXPORT bool lanes_available(const EvaluationProblem& problem);
 // out[(i - begin) * cases + scenario]: one lane group (begin a multiple of lane_group_size(),
 // end - begin at most it) on the lane interface when problem.lanes and both plugins offer it,
 // else one evaluate_episode per candidate. A lane group whose plugins throw is evaluated again
-// one candidate at a time, whose results it keeps. Runs on the calling thread.
-TUNER_CORE_EXPORT void evaluate_lane_group(const EvaluationProblem& problem,
+// one candidate at a time, whose results it keeps. Runs on the calling thread. True if the
+// results came from the lane interface.
+TUNER_CORE_EXPORT bool evaluate_lane_group(const EvaluationProblem& problem,
                                            const Batch& candidates, std::size_t begin,
                                            std::size_t end, std::size_t scenario,
                                            std::span<EpisodeResult> out);

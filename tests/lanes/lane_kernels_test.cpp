@@ -1,0 +1,167 @@
+// The pieces of the lane path one by one: the twsb kernels of every instruction set give the same
+// bits; the lane step is the scalar step to rounding; the lane laws (ISMC, state feedback) give
+// the scalar laws' bits for the same states and models.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+#include <xsimd/xsimd.hpp>
+
+#include "ismc.hpp"
+#include "tuner/sliding_mode_lanes.hpp"
+#include "tuner/state_feedback_lanes.hpp"
+#include "twsb.hpp"
+#include "twsb_lanes.hpp"
+
+namespace tuner {
+namespace {
+
+// Random states over the range episodes visit (and beyond: |theta| up to the fall angle and
+// past pi/2, where sin and cos reduce their argument differently).
+LaneState random_states(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> x(-3.0, 3.0), theta(-2.0, 2.0), rate(-8.0, 8.0);
+  LaneState s(4);
+  for (std::size_t l = 0; l < kLaneWidth; ++l) {
+    s[0][l] = x(rng);
+    s[1][l] = rate(rng);
+    s[2][l] = theta(rng);
+    s[3][l] = rate(rng);
+  }
+  return s;
+}
+
+LaneValues random_inputs(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> va(-30.0, 30.0);
+  LaneValues u;
+  for (double& v : u.v) v = va(rng);
+  return u;
+}
+
+bool same_bits(const LaneState& a, const LaneState& b) {
+  return a.size() == b.size() &&
+         std::memcmp(a.rows(), b.rows(), a.size() * sizeof(LaneValues)) == 0;
+}
+
+TEST(LaneKernels, EveryInstructionSetGivesTheSameBits) {
+  const auto cpu = xsimd::available_architectures();
+  std::vector<twsb::TwsbLaneKernels> sets = {twsb::twsb_lane_kernels_sse2()};
+  if (cpu.avx2) sets.push_back(twsb::twsb_lane_kernels_avx2());
+  if (cpu.avx512f) sets.push_back(twsb::twsb_lane_kernels_avx512f());
+  if (sets.size() == 1) GTEST_SKIP() << "this CPU runs only the SSE2 kernels";
+  const twsb::TwsbLaneCoefficients c{0.59, 0.47, 0.0368, 1.2, 11.8, 6.9, 0.5, 3.4, 0.4};
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const LaneState s = random_states(rng);
+    const LaneValues u = random_inputs(rng);
+    std::vector<twsb::TwsbLanes> lanes;
+    LaneState first(4);
+    LaneAffineModel first_model{LaneState(4), LaneState(4)};
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+      const twsb::TwsbLanes plant(c, sets[k]);
+      LaneState next;
+      LaneAffineModel model;
+      plant.step(s, u, 3.0, 1e-3, next);
+      plant.affine(s, 3.0, model);
+      if (k == 0) {
+        first = next;
+        first_model = model;
+        continue;
+      }
+      ASSERT_TRUE(same_bits(next, first)) << sets[k].isa << " step differs from sse2";
+      ASSERT_TRUE(same_bits(model.f, first_model.f)) << sets[k].isa << " f differs";
+      ASSERT_TRUE(same_bits(model.b, first_model.b)) << sets[k].isa << " b differs";
+    }
+  }
+}
+
+TEST(LaneKernels, ALaneStepIsTheScalarStepToRounding) {
+  twsb::TwsbParameters p;
+  p.F = 20.0;  // the force pulse's term too
+  const twsb::TwsbPlant plant(p);
+  ASSERT_NE(plant.lanes(), nullptr);
+  std::mt19937_64 rng(11);
+  double worst = 0.0;
+  for (int trial = 0; trial < 500; ++trial) {
+    const LaneState s = random_states(rng);
+    const LaneValues u = random_inputs(rng);
+    LaneState next;
+    LaneAffineModel model;
+    plant.lanes()->step(s, u, 20.0, 1e-3, next);
+    plant.lanes()->affine(s, 20.0, model);
+    for (std::size_t l = 0; l < kLaneWidth; ++l) {
+      const State scalar = plant.step(s.lane(l), {u[l], 20.0}, 1e-3);
+      const AffineModel scalar_model = plant.affine(s.lane(l), 20.0);
+      for (std::size_t i = 0; i < 4; ++i) {
+        // A few ulps of the state (sin and cos within 1 ulp each, four stages).
+        EXPECT_NEAR(next[i][l], scalar[i], 1e-14 * std::max(1.0, std::abs(scalar[i])));
+        EXPECT_NEAR(model.f[i][l], scalar_model.f[i],
+                    1e-12 * std::max(1.0, std::abs(scalar_model.f[i])));
+        EXPECT_NEAR(model.b[i][l], scalar_model.b[i],
+                    1e-12 * std::max(1.0, std::abs(scalar_model.b[i])));
+        worst = std::max(worst, std::abs(next[i][l] - scalar[i]));
+      }
+    }
+  }
+  EXPECT_GT(worst, 0.0) << "no lane differs at all: are the lanes the scalar path?";
+}
+
+TEST(LaneKernels, TheLaneSlidingModeLawGivesTheScalarLawsBits) {
+  // Eight gain vectors (one with the x loop switched off), the same states and models for both,
+  // over several steps so that the integral terms are compared too.
+  const std::vector<double> d = default_values(ismc::ismc_parameters());
+  std::vector<IntegralSlidingMode> scalar;
+  IntegralSlidingModeLanes lanes(sliding_mode_options(d, 1e-3));
+  for (std::size_t l = 0; l < kLaneWidth; ++l) {
+    std::vector<double> g = d;
+    for (double& v : g) v *= 1.0 + 0.1 * static_cast<double>(l);
+    if (l == 3) g[2] = g[4] = g[5] = 0.0;  // k_x, l1_x, l2_x: the x loop off
+    const IntegralSlidingModeOptions o = sliding_mode_options(g, 1e-3);
+    scalar.emplace_back(o);
+    lanes.set_lane(l, o);
+  }
+  std::mt19937_64 rng(3);
+  LaneMask active;
+  active.fill(true);
+  for (int k = 0; k < 50; ++k) {
+    const LaneState s = random_states(rng);
+    LaneAffineModel model{random_states(rng), random_states(rng)};
+    for (std::size_t l = 0; l < kLaneWidth; ++l) model.b[1][l] = model.b[3][l] = 1.0 + l;
+    const Reference ref{1.0, 0.1 * k, 0.01};
+    LaneValues va;
+    lanes.ismc_voltage(s, ref, model, active, va);
+    for (std::size_t l = 0; l < kLaneWidth; ++l) {
+      scalar[l].update(s.lane(l), ref, {model.f.lane(l), model.b.lane(l)});
+      ASSERT_EQ(va[l], scalar[l].ismc_voltage()) << "lane " << l << ", step " << k;
+    }
+  }
+}
+
+TEST(LaneKernels, TheLaneStateFeedbackLawGivesTheScalarLawsBits) {
+  const PlantShape& shape = twsb::twsb_shape();
+  const twsb::TwsbPlant model{twsb::TwsbParameters{}};
+  const LinearModel lin = operating_point_linearization(model);
+  StateFeedbackLanes lanes([&](std::span<const double> g) {
+    return make_state_feedback_law(shape, lin, State{g[0], g[1], g[2], g[3]});
+  });
+  std::vector<StateFeedbackLaw> scalar;
+  for (std::size_t l = 0; l < kLaneWidth; ++l) {
+    const std::vector<double> g{-32.0 - l, -40.0 + 0.5 * l, -258.0 * (1 + 0.01 * l), -32.0};
+    lanes.set_gains(l, g);
+    scalar.push_back(make_state_feedback_law(shape, lin, State{g[0], g[1], g[2], g[3]}));
+  }
+  std::mt19937_64 rng(5);
+  LaneMask active;
+  active.fill(true);
+  for (int k = 0; k < 50; ++k) {
+    const LaneState s = random_states(rng);
+    const Reference ref{0.7, 0.2, 0.0};
+    LaneValues u;
+    lanes.update(0.0, s, ref, active, u);
+    for (std::size_t l = 0; l < kLaneWidth; ++l) ASSERT_EQ(u[l], scalar[l].input(s.lane(l), ref));
+  }
+}
+
+}  // namespace
+}  // namespace tuner

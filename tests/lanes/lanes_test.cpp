@@ -1,0 +1,305 @@
+// Lanes against the scalar path (docs/design.md, Lanes): for every bundled plant/controller pair
+// with lanes, a full and a partial lane group in which some candidates fall, one fails at
+// creation and the others run to the end; a controller without lanes beside the lane plant; a
+// group whose lane controller throws; the same batch at 1 and 2 threads.
+#include "tuner/lanes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ismc.hpp"
+#include "lqr.hpp"
+#include "state_feedback.hpp"
+#include "support/linear_plant.hpp"
+#include "tuner/evaluator.hpp"
+#include "twsb.hpp"
+
+namespace tuner {
+namespace {
+
+// How far a lane's metrics may be from the scalar episode's, relative to the metric (absolute
+// below 1e-12). The lane plant's sin and cos (xsimd) and the C library's differ by at most 1 ulp
+// in a few percent of the calls; the closed loop carries such differences along its 2000 steps
+// without amplifying them beyond a few hundred ulps for the stable candidates, and fallen ones
+// stop at the same step (their divergence is far faster than the differences grow). 1e-9 leaves
+// a margin of 10^4 over what the test sees (about 1e-13) while any real difference of the law or
+// the bookkeeping (a step missed, a sample counted twice) moves a metric by 1e-4 or more.
+constexpr double kMetricTolerance = 1e-9;
+
+void expect_near_metric(double lane, double scalar, const std::string& what) {
+  EXPECT_LE(std::abs(lane - scalar), kMetricTolerance * std::max(1e-3, std::abs(scalar)))
+      << what << ": lanes " << lane << ", scalar " << scalar;
+}
+
+void expect_same_episode(const EpisodeResult& lane, const EpisodeResult& scalar,
+                         const std::string& what) {
+  EXPECT_EQ(lane.status, scalar.status) << what << ": " << lane.message << " | " << scalar.message;
+  EXPECT_EQ(lane.steps, scalar.steps) << what;
+  EXPECT_EQ(lane.end_time, scalar.end_time) << what;
+  EXPECT_EQ(lane.message, scalar.message) << what;
+  const EpisodeMetrics& a = lane.metrics;
+  const EpisodeMetrics& b = scalar.metrics;
+  expect_near_metric(a.ise, b.ise, what + " ise");
+  expect_near_metric(a.iae, b.iae, what + " iae");
+  expect_near_metric(a.itae, b.itae, what + " itae");
+  expect_near_metric(a.ise_watched, b.ise_watched, what + " ise_watched");
+  expect_near_metric(a.max_abs_watched, b.max_abs_watched, what + " max_abs_watched");
+  expect_near_metric(a.control_effort, b.control_effort, what + " control_effort");
+  expect_near_metric(a.max_abs_u, b.max_abs_u, what + " max_abs_u");
+  expect_near_metric(a.max_abs_u_commanded, b.max_abs_u_commanded, what + " max_abs_u_commanded");
+  expect_near_metric(a.total_variation_u, b.total_variation_u, what + " total_variation_u");
+  expect_near_metric(a.final_abs_error, b.final_abs_error, what + " final_abs_error");
+  EXPECT_EQ(a.settling_time.has_value(), b.settling_time.has_value()) << what;
+  if (a.settling_time && b.settling_time) EXPECT_EQ(*a.settling_time, *b.settling_time) << what;
+  EXPECT_EQ(a.overshoot.has_value(), b.overshoot.has_value()) << what;
+  if (a.overshoot && b.overshoot) expect_near_metric(*a.overshoot, *b.overshoot, what + " os");
+}
+
+// The nominal robot with a 0.1 s push at 0.5 s and a voltage limit (0: none).
+std::shared_ptr<const Plant> twsb_plant(double force, double vmax) {
+  twsb::TwsbParameters p;
+  p.F = force;
+  p.F_start = 0.5;
+  p.F_duration = 0.1;
+  p.Vmax = vmax;
+  return std::make_shared<twsb::TwsbPlant>(p);
+}
+
+Scenario step_scenario(double amplitude) {
+  Scenario s;
+  s.name = "step";
+  s.duration = 2.0;
+  s.reference.amplitude = amplitude;
+  s.initial = State(4);
+  s.terminal_limit = 0.5;
+  return s;
+}
+
+// The 1 m step and a pushed 0.3 m step (10 N), both with the voltage limit `vmax` (0: none),
+// the nominal robot as the model.
+EvaluationProblem twsb_problem(std::shared_ptr<const ControllerFactory> controller,
+                               double vmax = 24.0) {
+  EvaluationProblem p;
+  p.controller = std::move(controller);
+  p.model = twsb_plant(0.0, 0.0);
+  p.cases = {{step_scenario(1.0), twsb_plant(0.0, vmax)},
+             {step_scenario(0.3), twsb_plant(10.0, vmax)}};
+  p.cases[1].scenario.name = "pushed";
+  p.lanes = true;
+  return p;
+}
+
+// 11 candidates, a full group and a partial one: `scale[i]` times the defaults, element by
+// element through `vary`.
+template <class Vary>
+Batch candidates(const ParameterList& params, std::size_t n, Vary vary) {
+  const std::vector<double> d = default_values(params);
+  Batch b(n, d.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<double> g = d;
+    vary(i, g);
+    for (std::size_t j = 0; j < g.size(); ++j) b.row(i)[j] = g[j];
+  }
+  return b;
+}
+
+struct Outcomes {
+  std::size_t completed = 0, fell = 0, failed = 0;
+};
+
+// Every group of every scenario on lanes and every episode on the scalar path: the same results.
+Outcomes expect_lanes_match_scalar(const EvaluationProblem& problem, const Batch& batch) {
+  if (!lanes_available(problem)) {
+    ADD_FAILURE() << "the problem offers no lanes";
+    return {};
+  }
+  const std::size_t cases = problem.cases.size();
+  std::vector<EpisodeResult> lanes(batch.size() * cases);
+  Outcomes seen;
+  for (std::size_t begin = 0; begin < batch.size(); begin += kLaneWidth) {
+    const std::size_t end = std::min(begin + kLaneWidth, batch.size());
+    for (std::size_t j = 0; j < cases; ++j)
+      EXPECT_TRUE(evaluate_lane_group(problem, batch, begin, end, j,
+                                      std::span(lanes).subspan(begin * cases)))
+          << "group at " << begin << " did not run on lanes";
+  }
+  for (std::size_t i = 0; i < batch.size(); ++i)
+    for (std::size_t j = 0; j < cases; ++j) {
+      const EpisodeResult scalar = evaluate_episode(problem, batch.row(i), problem.cases[j]);
+      expect_same_episode(lanes[i * cases + j], scalar,
+                          "candidate " + std::to_string(i) + ", " + problem.cases[j].scenario.name);
+      if (std::getenv("TUNER_LANES_TEST_VERBOSE"))
+        std::printf("%zu %s: %s at %g\n", i, problem.cases[j].scenario.name.c_str(),
+                    to_string(scalar.status), scalar.end_time);
+      seen.completed += scalar.status == EpisodeStatus::completed;
+      seen.fell += scalar.status == EpisodeStatus::fell;
+      seen.failed += scalar.status == EpisodeStatus::failed;
+    }
+  return seen;
+}
+
+TEST(Lanes, IsmcOnTwsbAgreesWithTheScalarPath) {
+  const auto factory = std::make_shared<ismc::IsmcFactory>();
+  // Every third candidate's theta loop pushes the wrong way (falls); candidate 5 has phi <= 0
+  // (refused at creation); the rest are the defaults, slightly varied.
+  const Batch batch = candidates(factory->parameters(), 11, [](std::size_t i, auto& g) {
+    for (double& v : g) v *= 1.0 + 0.01 * static_cast<double>(i % 4);
+    if (i % 3 == 1) g[6] = -400.0;  // l1_theta
+    if (i == 5) g[8] = 0.0;         // phi
+  });
+  const Outcomes seen = expect_lanes_match_scalar(twsb_problem(factory, 0.0), batch);
+  EXPECT_GT(seen.completed, 0u);
+  EXPECT_GT(seen.fell, 0u);
+  EXPECT_GT(seen.failed, 0u);
+}
+
+TEST(Lanes, StateFeedbackOnTwsbAgreesWithTheScalarPath) {
+  const auto factory = std::make_shared<state_feedback::StateFeedbackFactory>();
+  // A positive tilt gain cannot hold the robot up (falls); candidate 7 has a gain that is NaN.
+  const Batch batch = candidates(factory->parameters(), 11, [](std::size_t i, auto& g) {
+    for (double& v : g) v *= 1.0 + 0.05 * static_cast<double>(i % 5);
+    if (i % 4 == 2) g[2] = 100.0;     // k_theta
+    if (i == 7) g[0] = std::nan("");  // refused: not a finite number
+  });
+  const Outcomes seen = expect_lanes_match_scalar(twsb_problem(factory), batch);
+  EXPECT_GT(seen.completed, 0u);
+  EXPECT_GT(seen.fell, 0u);
+  EXPECT_GT(seen.failed, 0u);
+}
+
+TEST(Lanes, LqrOnTwsbAgreesWithTheScalarPath) {
+  const auto factory = std::make_shared<lqr::LqrFactory>();
+  // A cheap voltage (small r) and a heavy position weight saturate the 24 V limit and fall on
+  // the 1 m step; candidate 4 has a weight of 0 (refused).
+  const Batch batch = candidates(factory->parameters(), 11, [](std::size_t i, auto& g) {
+    g[0] *= std::pow(3.0, static_cast<double>(i % 5));  // q_x
+    if (i % 5 == 4) g[4] = 1e-3;                        // r
+    if (i == 4) g[1] = 0.0;                             // q_x_dot
+  });
+  const Outcomes seen = expect_lanes_match_scalar(twsb_problem(factory), batch);
+  EXPECT_GT(seen.completed, 0u);
+  EXPECT_GT(seen.fell, 0u);
+  EXPECT_GT(seen.failed, 0u);
+}
+
+// A user's controller with no lanes: the API 3 way of writing one, nothing about lanes.
+class PlainStateFeedbackFactory final : public ControllerFactory {
+ public:
+  ParameterList parameters() const override {
+    return state_feedback::StateFeedbackFactory().parameters();
+  }
+  std::unique_ptr<Controller> create(std::span<const double> g,
+                                     const ControllerSetup&) const override {
+    struct Plain final : Controller {
+      State k;
+      double update(double, const State& s, const Reference& r) override {
+        return -(k[0] * (s[0] - r.value) + k[1] * s[1] + k[2] * s[2] + k[3] * s[3]);
+      }
+    };
+    auto c = std::make_unique<Plain>();
+    c->k = State{g[0], g[1], g[2], g[3]};
+    return c;
+  }
+};
+
+TEST(Lanes, AControllerWithoutLanesRunsOnTheScalarPathBesideALanePlant) {
+  const EvaluationProblem problem = twsb_problem(std::make_shared<PlainStateFeedbackFactory>());
+  EXPECT_FALSE(lanes_available(problem));
+  const Batch batch = candidates(problem.controller->parameters(), 3, [](std::size_t, auto&) {});
+  std::vector<EpisodeResult> out(batch.size() * problem.cases.size());
+  EXPECT_FALSE(evaluate_lane_group(problem, batch, 0, batch.size(), 0, out));
+  const EpisodeResult scalar = evaluate_episode(problem, batch.row(2), problem.cases[0]);
+  EXPECT_EQ(out[2 * problem.cases.size()].status, EpisodeStatus::completed);
+  EXPECT_EQ(out[2 * problem.cases.size()].metrics.ise, scalar.metrics.ise);
+}
+
+TEST(Lanes, ALaneControllerRunsOnTheScalarPathBesideAPlantWithoutLanes) {
+  EvaluationProblem p;
+  p.controller = std::make_shared<state_feedback::StateFeedbackFactory>();
+  Eigen::MatrixXd A(2, 2);
+  A << 0, 1, 0, 0;
+  Eigen::VectorXd B(2);
+  B << 0, 1;
+  p.model = std::make_shared<testing::LinearPlant>(A, B);
+  Scenario s = step_scenario(1.0);
+  s.initial = State(2);
+  s.terminal_limit = std::numeric_limits<double>::infinity();  // the plant has no terminal state
+  p.cases = {{s, p.model}};
+  p.lanes = true;
+  EXPECT_FALSE(lanes_available(p));
+  const ParameterList params = p.controller->parameters_for_model(*p.model);
+  const Batch batch = candidates(params, 2, [](std::size_t, auto&) {});
+  std::vector<EpisodeResult> out(2);
+  EXPECT_FALSE(evaluate_lane_group(p, batch, 0, 2, 0, out));
+  EXPECT_EQ(out[1].status, EpisodeStatus::completed);
+  EXPECT_EQ(out[1].metrics.ise, evaluate_episode(p, batch.row(1), p.cases[0]).metrics.ise);
+}
+
+// state-feedback whose lanes throw after 0.5 s: the group is run again on the scalar path.
+class ThrowingLanesFactory final : public ControllerFactory {
+ public:
+  ParameterList parameters() const override { return inner_.parameters(); }
+  std::unique_ptr<Controller> create(std::span<const double> g,
+                                     const ControllerSetup& setup) const override {
+    return inner_.create(g, setup);
+  }
+  std::unique_ptr<ControllerLanes> create_lanes(const ControllerSetup& setup) const override {
+    struct Throwing final : ControllerLanes {
+      std::unique_ptr<ControllerLanes> inner;
+      void set_gains(std::size_t l, std::span<const double> g) override { inner->set_gains(l, g); }
+      void update(double t, const LaneState& s, const Reference& r, const LaneMask& a,
+                  LaneValues& u) override {
+        if (t > 0.5) throw std::runtime_error("lanes give up");
+        inner->update(t, s, r, a, u);
+      }
+    };
+    auto lanes = std::make_unique<Throwing>();
+    lanes->inner = inner_.create_lanes(setup);
+    return lanes;
+  }
+
+ private:
+  state_feedback::StateFeedbackFactory inner_;
+};
+
+TEST(Lanes, AGroupWhoseLanesThrowIsEvaluatedOnTheScalarPath) {
+  const EvaluationProblem problem = twsb_problem(std::make_shared<ThrowingLanesFactory>());
+  ASSERT_TRUE(lanes_available(problem));
+  const Batch batch = candidates(problem.controller->parameters(), 3, [](std::size_t, auto&) {});
+  std::vector<EpisodeResult> out(batch.size() * problem.cases.size());
+  EXPECT_FALSE(evaluate_lane_group(problem, batch, 0, batch.size(), 0, out));
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    const EpisodeResult scalar = evaluate_episode(problem, batch.row(i), problem.cases[0]);
+    EXPECT_EQ(out[i * problem.cases.size()].status, EpisodeStatus::completed);
+    EXPECT_EQ(out[i * problem.cases.size()].metrics.ise, scalar.metrics.ise);
+  }
+}
+
+TEST(Lanes, TheSameBatchGivesTheSameResultsAtOneAndTwoThreads) {
+  const EvaluationProblem problem = twsb_problem(std::make_shared<ismc::IsmcFactory>(), 0.0);
+  const Batch batch = candidates(problem.controller->parameters(), 19, [](std::size_t i, auto& g) {
+    for (double& v : g) v *= 1.0 + 0.003 * static_cast<double>(i);
+    if (i % 5 == 3) g[6] = -400.0;  // some fall
+  });
+  BatchResult one, two;
+  make_tbb_evaluator(1)->evaluate_batch(problem, batch, one);
+  make_tbb_evaluator(2)->evaluate_batch(problem, batch, two);
+  ASSERT_EQ(one.costs.size(), batch.size());
+  EXPECT_EQ(one.costs, two.costs);  // bit for bit
+  EXPECT_EQ(one.steps, two.steps);
+  for (std::size_t k = 0; k < one.episodes.size(); ++k) {
+    EXPECT_EQ(one.episodes[k].metrics.ise, two.episodes[k].metrics.ise);
+    EXPECT_EQ(one.episodes[k].steps, two.episodes[k].steps);
+  }
+}
+
+}  // namespace
+}  // namespace tuner
