@@ -277,5 +277,32 @@ TEST(Simulate, DurationAndTimeStepAreCheckedTogetherWhateverTheirOrder) {
       << r.err;
 }
 
+TEST(Tune, LanesAreUsedByDefaultGiveTheSameReportAtOneAndTwoThreadsAndTurnOff) {
+  const TunerFolder dir;
+  const std::string base =
+      "--controller ismc --optimizer mpso --population 11 --iterations 2 --duration 2 --quiet";
+  ASSERT_EQ(dir.run(base + " --threads 1 --report one.json").status, 0);
+  ASSERT_EQ(dir.run(base + " --threads 2 --report two.json").status, 0);
+  const json one = dir.json("one.json");
+  EXPECT_EQ(one["lanes"]["used"], true);
+  EXPECT_EQ(one["lanes"]["width"], 8);
+  EXPECT_EQ(reproducible(one).dump(), reproducible(dir.json("two.json")).dump());
+  ASSERT_EQ(dir.run(base + " --lanes off --report off.json").status, 0);
+  const json off = dir.json("off.json");
+  EXPECT_EQ(off["lanes"]["used"], false);
+  EXPECT_EQ(off["config"]["lanes"], "off");
+  // The same search to rounding: the same number of evaluations and steps.
+  EXPECT_EQ(off["evaluations"], one["evaluations"]);
+  EXPECT_NEAR(off["result"]["best"]["cost"].get<double>(),
+              one["result"]["best"]["cost"].get<double>(),
+              1e-9 * one["result"]["best"]["cost"].get<double>());
+  // mismc offers no lanes: the run is scalar, and says so.
+  ASSERT_EQ(dir.run("--controller mismc --optimizer pso --population 4 --iterations 1 "
+                    "--duration 1 --quiet --report mismc.json")
+                .status,
+            0);
+  EXPECT_EQ(dir.json("mismc.json")["lanes"]["used"], false);
+}
+
 }  // namespace
 }  // namespace tuner

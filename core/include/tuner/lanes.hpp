@@ -33,9 +33,8 @@ namespace tuner {
 // result, never depends on where it runs.
 inline constexpr std::size_t kLaneWidth = 8;
 
-// The candidates per lane group, for backends that split a batch: a slice that begins at a
-// multiple of it evaluates the same groups as the whole batch (kLaneWidth).
-TUNER_CORE_EXPORT std::size_t lane_group_size();
+// lane_group_size() (tuner/evaluator.hpp) is kLaneWidth: a backend that splits a batch begins
+// its slices at multiples of it.
 
 // One double per lane, aligned for the widest vector load (and so with no padding: an array of
 // them is one contiguous run of doubles).
