@@ -290,8 +290,11 @@ TEST(Lanes, TheSameBatchGivesTheSameResultsAtOneAndTwoThreads) {
     if (i % 5 == 3) g[6] = -400.0;  // some fall
   });
   BatchResult one, two;
-  make_tbb_evaluator(1)->evaluate_batch(problem, batch, one);
-  make_tbb_evaluator(2)->evaluate_batch(problem, batch, two);
+  const std::unique_ptr<Evaluator> on_one = make_tbb_evaluator(1), on_two = make_tbb_evaluator(2);
+  on_one->prepare_local(problem);
+  on_two->prepare_local(problem);
+  on_one->evaluate_batch(batch, one);
+  on_two->evaluate_batch(batch, two);
   ASSERT_EQ(one.costs.size(), batch.size());
   EXPECT_EQ(one.costs, two.costs);  // bit for bit
   EXPECT_EQ(one.steps, two.steps);
