@@ -126,7 +126,7 @@ TEST(EvaluateSlice, WritesTheEpisodesOfItsCandidatesAsTheWholeBatchDoes) {
     EXPECT_EQ(slice[k].steps, whole.episodes[6 + k].steps) << k;
   }
   EXPECT_EQ(slice[0].status, EpisodeStatus::failed);  // candidate 3 throws
-  EXPECT_EQ(lane_group_size(), 1u);
+  EXPECT_EQ(lane_group_size(), kLaneWidth);  // slices of a lane problem begin at multiples of 8
 }
 
 TEST(EvaluateSlice, RefusesAnOutputOfAnotherSizeOrASliceOutsideTheBatch) {

@@ -304,5 +304,22 @@ TEST(Lanes, TheSameBatchGivesTheSameResultsAtOneAndTwoThreads) {
   }
 }
 
+TEST(Lanes, ASliceBeginningAtAGroupBoundaryGivesTheWholeBatchsBits) {
+  // What a distributed backend relies on: slices at multiples of lane_group_size() run the same
+  // lane groups as the whole batch.
+  const EvaluationProblem problem = twsb_problem(std::make_shared<ismc::IsmcFactory>(), 0.0);
+  const Batch batch = candidates(problem.controller->parameters(), 19, [](std::size_t i, auto& g) {
+    for (double& v : g) v *= 1.0 + 0.003 * static_cast<double>(i);
+  });
+  const std::size_t cases = problem.cases.size();
+  std::vector<EpisodeResult> whole(batch.size() * cases), tail((batch.size() - 8) * cases);
+  evaluate_slice(problem, batch, 0, batch.size(), whole);
+  evaluate_slice(problem, batch, lane_group_size(), batch.size(), tail);
+  for (std::size_t k = 0; k < tail.size(); ++k) {
+    EXPECT_EQ(tail[k].metrics.ise, whole[8 * cases + k].metrics.ise) << k;
+    EXPECT_EQ(tail[k].steps, whole[8 * cases + k].steps) << k;
+  }
+}
+
 }  // namespace
 }  // namespace tuner
