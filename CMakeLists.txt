@@ -19,7 +19,7 @@ set(TUNER_WITH_MPI AUTO CACHE STRING "Build the MPI evaluator: AUTO, ON or OFF")
 include(GNUInstallDirs)
 
 # The engine API version: a plugin built against another one is refused at load time.
-set(TUNER_API_VERSION 3)
+set(TUNER_API_VERSION 4)
 # The support libraries' own versions (core/CMakeLists.txt): a change in the swarm machinery or
 # the control helpers bumps these, not the API version. The SOVERSION is the major version.
 set(TUNER_SWARM_VERSION 1.0.0)
@@ -53,6 +53,8 @@ if(NOT TUNER_WITH_MPI STREQUAL "OFF" AND MPI_C_FOUND)
   set(TUNER_MPI_BUILT ON)
 endif()
 message(STATUS "tuner: MPI evaluator ${TUNER_MPI_BUILT} (TUNER_WITH_MPI=${TUNER_WITH_MPI})")
+# SIMD across candidates in the lane kernels of the bundled plants (header-only).
+find_package(xsimd 8 REQUIRED)
 
 include(cmake/TunerSubfolders.cmake)
 include(cmake/TunerWarnings.cmake)

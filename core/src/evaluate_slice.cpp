@@ -1,7 +1,9 @@
-// The evaluation of a slice of a batch, which every backend runs: one episode per oneTBB task.
+// The evaluation of a slice of a batch, which every backend runs: one lane group (or, without
+// lanes, one episode) per oneTBB task.
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -41,8 +43,6 @@ inline void happens_after([[maybe_unused]] const void* p) {
 
 }  // namespace
 
-std::size_t lane_group_size() { return 1; }
-
 void evaluate_slice(const EvaluationProblem& problem, const Batch& candidates, std::size_t begin,
                     std::size_t end, std::span<EpisodeResult> out) {
   const std::size_t cases = problem.cases.size();
@@ -51,17 +51,26 @@ void evaluate_slice(const EvaluationProblem& problem, const Batch& candidates, s
                                 std::to_string(end) + ") of " + std::to_string(candidates.size()) +
                                 " with " + std::to_string(cases) + " scenarios do not fill " +
                                 std::to_string(out.size()) + " episodes");
-  const std::size_t tasks = out.size();
-  // One episode per task (grain 1, simple partitioner): episodes are long (~10^4 steps) and
-  // of uneven length (falls end early), so fine-grained stealing balances the cores.
+  // One task per (lane group, scenario) pair, a group being candidates [g*W, (g+1)*W) of the
+  // batch within the slice (W = lane_group_size() with lanes, 1 without), so that a candidate's
+  // lane depends on its index in the batch only. Grain 1, simple partitioner: episodes are long
+  // (~10^4 steps) and of uneven length (falls end early), so fine-grained stealing balances the
+  // cores.
+  const std::size_t width = problem.lanes && lanes_available(problem) ? lane_group_size() : 1;
+  const std::size_t first = begin / width, last = (end + width - 1) / width;  // groups
+  const std::size_t tasks = begin == end ? 0 : (last - first) * cases;
   happens_before(out.data());
   tbb::parallel_for(
       tbb::blocked_range<std::size_t>(0, tasks, 1),
       [&](const tbb::blocked_range<std::size_t>& range) {
         happens_after(out.data());
-        for (std::size_t task = range.begin(); task != range.end(); ++task)
-          out[task] = evaluate_episode(problem, candidates.row(begin + task / cases),
-                                       problem.cases[task % cases]);
+        for (std::size_t task = range.begin(); task != range.end(); ++task) {
+          const std::size_t group = first + task / cases;
+          const std::size_t group_begin = std::max(begin, group * width);
+          const std::size_t group_end = std::min(end, (group + 1) * width);
+          evaluate_lane_group(problem, candidates, group_begin, group_end, task % cases,
+                              out.subspan((group_begin - begin) * cases));
+        }
         happens_before(out.data());
       },
       tbb::simple_partitioner());

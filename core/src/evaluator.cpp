@@ -4,18 +4,11 @@
 #include <exception>
 #include <stdexcept>
 
+#include "episode_support.hpp"
 #include "tuner/format.hpp"
 #include "tuner/metric_table.hpp"
 
 namespace tuner {
-
-namespace {
-bool metrics_finite(const EpisodeMetrics& m) {
-  for (const MetricInfo& metric : metric_table())
-    if (!metric.step_only() && !std::isfinite(m.*metric.value)) return false;
-  return true;
-}
-}  // namespace
 
 EpisodeResult evaluate_episode(const EvaluationProblem& problem, std::span<const double> gains,
                                const ScenarioCase& scenario_case, TrajectorySink* sink) {
@@ -37,10 +30,7 @@ EpisodeResult evaluate_episode(const EvaluationProblem& problem, std::span<const
     result.status = EpisodeStatus::failed;
     result.message = "creating the controller: an exception that is not a std::exception";
   }
-  if (result.status == EpisodeStatus::completed && !metrics_finite(result.metrics)) {
-    result.status = EpisodeStatus::failed;
-    result.message = "the episode's metrics are not finite";
-  }
+  detail::fail_if_metrics_not_finite(result);
   return result;
 }
 
@@ -83,5 +73,21 @@ void combine_costs(const EvaluationProblem& problem, BatchResult& result) {
                                                             : constrained_cost(standing);
   }
 }
+
+namespace detail {
+
+void fail_if_metrics_not_finite(EpisodeResult& result) {
+  if (result.status != EpisodeStatus::completed) return;
+  // Every metric the table names but the step metrics (settling time is +inf when a step response
+  // never settles): a NaN or inf among them is a plugin's fault, not a cost.
+  for (const MetricInfo& metric : metric_table())
+    if (!metric.step_only() && !std::isfinite(result.metrics.*metric.value)) {
+      result.status = EpisodeStatus::failed;
+      result.message = "the episode's metrics are not finite";
+      return;
+    }
+}
+
+}  // namespace detail
 
 }  // namespace tuner

@@ -65,6 +65,26 @@ std::vector<double> FreeGainMap::pin(std::span<const double> natural_free_values
 
 namespace {
 
+// The lanes of the inner controller, each lane's free gains expanded to every gain.
+class FreeGainsLanes final : public ControllerLanes {
+ public:
+  FreeGainsLanes(std::unique_ptr<ControllerLanes> inner, const FreeGainMap& map)
+      : inner_(std::move(inner)), map_(map) {}
+  void set_gains(std::size_t lane, std::span<const double> gains) override {
+    if (map_.is_identity()) return inner_->set_gains(lane, gains);
+    const std::vector<double> full = map_.expand(gains);
+    inner_->set_gains(lane, full);
+  }
+  void update(double t, const LaneState& s, const Reference& ref, const LaneMask& active,
+              LaneValues& u) override {
+    inner_->update(t, s, ref, active, u);
+  }
+
+ private:
+  std::unique_ptr<ControllerLanes> inner_;
+  const FreeGainMap& map_;  // the factory's, which outlives every controller it makes
+};
+
 class FreeGainsFactory final : public ControllerFactory {
  public:
   FreeGainsFactory(std::shared_ptr<const ControllerFactory> inner, FreeGainMap map)
@@ -82,6 +102,12 @@ class FreeGainsFactory final : public ControllerFactory {
     // One small allocation per episode, not per step.
     const std::vector<double> full = map_.expand(gains);
     return inner_->create(full, setup);
+  }
+
+  std::unique_ptr<ControllerLanes> create_lanes(const ControllerSetup& setup) const override {
+    std::unique_ptr<ControllerLanes> inner = inner_->create_lanes(setup);
+    if (!inner) return nullptr;
+    return std::make_unique<FreeGainsLanes>(std::move(inner), map_);
   }
 
  private:

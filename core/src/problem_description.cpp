@@ -141,6 +141,10 @@ class Reader {
     }
     fail("'" + s + "' is none of " + known);
   }
+  bool boolean() const {
+    if (!v_.is_boolean()) fail("is not true or false (" + v_.dump() + ")");
+    return v_.get<bool>();
+  }
   const std::string& path() const { return path_; }
 
  private:
@@ -320,7 +324,8 @@ json to_json(const ProblemDescription& d) {
           {"model_values", numbers(d.model_values)},
           {"cases", cases},
           {"gains", gains_json(d.gains)},
-          {"objective", objective_json(d.objective)}};
+          {"objective", objective_json(d.objective)},
+          {"lanes", d.lanes}};
 }
 
 ProblemDescription problem_description_from_json(const json& doc, const std::string& where) {
@@ -336,6 +341,7 @@ ProblemDescription problem_description_from_json(const json& doc, const std::str
         {scenario_from(cases[j].at("scenario"), where), cases[j].at("plant_values").numbers()});
   d.gains = gains_from(r.at("gains"), where);
   d.objective = objective_from(r.at("objective"));
+  d.lanes = r.at("lanes").boolean();
   return d;
 }
 
@@ -377,6 +383,7 @@ EvaluationProblem build_evaluation_problem(const PluginRegistry& registry,
   }
   out.controller = restrict_to_free(controller, FreeGainMap(d.gains, "the problem's gains"));
   out.objective = d.objective;
+  out.lanes = d.lanes;
   return out;
 }
 

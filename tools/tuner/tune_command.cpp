@@ -55,6 +55,7 @@ struct TuneSetup {
   int threads = 0;
   std::string evaluator = "tbb";  // tbb or mpi
   MpiOptions mpi;
+  bool lanes = true;  // lane groups where the plant and the controller offer them
   std::string report_path = "tuner-report.json";
   std::string checkpoint_path;  // empty: none
   bool quiet = false;
@@ -95,6 +96,10 @@ void add_tune_options(CLI::App& app, Request& r) {
                "60 s plus 10 us per integration step of a batch)");
   r.add_scalar(app, "mpi-root-evaluates",
                "true or false: with mpi, rank 0 evaluates too (default: true)", "true");
+  r.add_scalar(app, "lanes",
+               "on or off: simulate candidates in lane groups (SIMD) where the plant and the "
+               "controller offer lanes",
+               "on");
   r.add_list(app, "bounds", "NAME=LO:HI: the search box of a controller parameter");
   r.add_list(app, "fix", "NAME=VALUE: hold a controller parameter out of the search");
   r.add_list(app, "scale",
@@ -182,6 +187,11 @@ TuneSetup resolve(const Request& r) {
       throw UsageError(m->where + ": '" + m->text + "' is not true or false");
     s.mpi.root_evaluates = m->text == "true";
   }
+  if (const auto l = r.scalar("lanes")) {
+    if (l->text != "on" && l->text != "off")
+      throw UsageError(l->where + ": '" + l->text + "' is not on or off");
+    s.lanes = l->text == "on";
+  }
   s.report_path = r.text("report", "tuner-report.json");
   s.checkpoint_path = r.text("checkpoint", r.text("resume", ""));
   s.quiet = r.flag("quiet");
@@ -263,6 +273,7 @@ json config_json(const TuneSetup& s, const ParameterList& controller_params,
   if (s.time_limit > 0.0) c["time-limit"] = s.time_limit;
   if (!s.plugin_dirs.empty()) c["plugin-dir"] = s.plugin_dirs;
   if (s.samples) c["samples"] = *s.samples;
+  if (!s.lanes) c["lanes"] = "off";
   return c;
 }
 
@@ -539,6 +550,7 @@ TunePlan plan_run(TuneProblem& p, const TuneSetup& s) {
   setup.initial = start_batch(plan.start_rows, p.layout, setup.population);
   // After start_batch: the description holds the layout with its pinned rows.
   plan.description = describe(p.problem, p.layout.map());
+  plan.description.lanes = s.lanes;
   const std::size_t init = factory.initial_evaluations(setup.population);
   const std::size_t per_iteration = factory.evaluations_per_iteration(setup.population);
   const auto below = [&](const char* what, std::size_t needed) {
@@ -594,6 +606,7 @@ struct SearchRun {
   int threads = 0;
   std::string backend;
   json evaluator;  // the report's "evaluator"
+  bool lanes = false;  // the search ran lane groups
 };
 
 // The evaluator of the run, prepared with its problem: oneTBB here, or MPI over the job's ranks
@@ -659,6 +672,7 @@ SearchRun run_search(TuneProblem& p, const TunePlan& plan, Optimizer& optimizer,
   out.backend = evaluator.backend();
   out.evaluator = mpi ? mpi->report_json()
                       : json{{"backend", "tbb"}, {"ranks", 1}, {"threads_per_rank", {out.threads}}};
+  out.lanes = evaluator.problem().lanes && lanes_available(evaluator.problem());
   return out;
 }
 
@@ -734,6 +748,7 @@ json report_json(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
       {"threads", search.threads},
       {"backend", search.backend},
       {"evaluator", search.evaluator},
+      {"lanes", {{"used", search.lanes}, {"width", search.lanes ? lane_group_size() : 1}}},
       {"plugins", plugins},
       {"shape", shape_json(p.problem.shape)},
       {"parameters", parameters_json(p.controller_params)},

@@ -45,6 +45,9 @@ struct ProblemDescription {
   // pinned warm-start rows: what makes the free-gains expansion identical in every process.
   FreeGainLayout gains;
   Objective objective;  // cost terms, constraints, aggregate
+  // Evaluate lane groups where the plugins offer lanes (EvaluationProblem::lanes): part of the
+  // problem, since a lane's result agrees with the scalar one only to rounding.
+  bool lanes = false;
 };
 
 // The identity of a plugin the registry loaded, and its JSON form (kind, name, version,
