@@ -11,7 +11,7 @@ namespace tuner {
 IntegralSlidingModeLanes::IntegralSlidingModeLanes(const IntegralSlidingModeOptions& options)
     : options_(options) {
   std::string why;
-  if (!options_.IsValid(&why)) throw UsageError("integral sliding mode: " + why);
+  if (!options_.is_valid(&why)) throw UsageError("integral sliding mode: " + why);
   for (std::size_t l = 0; l < kLaneWidth; ++l) set_lane(l, options_);
 }
 
