@@ -5,9 +5,12 @@
                  history (wall times aside); the report's evaluator
   issue          the issue's command: --controller ismc --optimizer pso --max-evaluations 600
                  --seed 3, -np 3 against --threads 1
-  killed         a worker killed mid-run: one line naming rank and host, exit 3 within the
-                 timeout, the checkpoint intact; --resume on --evaluator tbb, and on -np 2,
-                 equals the uninterrupted run
+  killed         a worker killed mid-run: one line naming rank and host within the timeout,
+                 mpirun's exit 137 (the dead rank's SIGKILL: Open MPI 4.1's mpirun exits with
+                 the first abnormal status), the checkpoint intact; --resume on --evaluator tbb,
+                 and on -np 2, equals the uninterrupted run
+  stopped        a worker stopped (SIGSTOP) mid-run: one line naming rank and host within the
+                 timeout, exit 3
   missing        a plugin missing on one rank: one line naming the rank, host and plugin, exit 3
   interrupted    SIGTERM to mpirun: the interrupted report (exit 143), as without MPI
 """
@@ -24,9 +27,10 @@ ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIR
 
 
 def mpirun(args, np, keep_going=False):
-    """keep_going: mpirun does not abort the job when a rank dies (the fault tests), and then
-    exits 0 whatever rank 0's status; otherwise it exits with rank 0's."""
-    mca = ["--mca", "orte_abort_on_non_zero_status", "0"] if keep_going else []
+    """keep_going: the fault tests' launch, as docs/distributed.md advises: mpirun does not abort
+    the job when a rank dies, so rank 0 says which one, and -q keeps mpirun's own notes (its
+    MPI_Abort banner) off stderr."""
+    mca = ["-q", "--mca", "orte_abort_on_non_zero_status", "0"] if keep_going else []
     return [ARGS.mpirun, "--oversubscribe"] + mca + ["-np", str(np)] + args
 
 
@@ -112,32 +116,52 @@ def start_until_checkpoint(cmd, cwd, env, checkpoint):
 KILLED_RUN = ["--optimizer", "mcs", "--max-evaluations", "2000", "--seed", "9", "--threads", "1"]
 
 
-def test_killed(cwd):
-    tag = f"TUNER_MPI_TEST_TAG={os.getpid()}-killed"
-    name, value = tag.split("=")
+def lose_worker(cwd, sig, timeout, name):
+    """Runs KILLED_RUN on 3 ranks, sends rank 1 `sig` once the first checkpoint is written, and
+    checks what the user gets: stderr is rank 0's one line naming rank 1 and its host, within the
+    timeout, and no report. Returns (mpirun's exit status, the checkpoint's path)."""
+    tag = f"TUNER_MPI_TEST_TAG={os.getpid()}-{name}"
+    var, value = tag.split("=")
     cmd = mpirun([ARGS.tuner] + KILLED_RUN + ["--quiet", "--evaluator", "mpi", "--checkpoint",
-                                              "run.ckpt", "--report", "killed.json",
-                                              "--worker-timeout", "3"], 3, keep_going=True)
-    cmd[1:1] = ["-x", name]
-    env = dict(ENV, **{name: value})
-    proc, ckpt = start_until_checkpoint(cmd, cwd, env, "run.ckpt")
+                                              f"{name}.ckpt", "--report", f"{name}.json",
+                                              "--worker-timeout", str(timeout)], 3,
+                 keep_going=True)
+    cmd[1:1] = ["-x", var]
+    proc, ckpt = start_until_checkpoint(cmd, cwd, dict(ENV, **{var: value}), f"{name}.ckpt")
     pid = rank_pid(tag, 1)
     assert pid, "rank 1 not found"
-    os.kill(pid, signal.SIGKILL)
-    killed_at = time.time()
-    out, err = proc.communicate(timeout=60)
-    took = time.time() - killed_at
-    lines = [l for l in err.splitlines() if l.startswith("tuner:")]
-    # rank 0 ends the job with MPI_Abort(3); mpirun's own status then reports the dead rank's
-    # signal (137) rather than 3 (docs/distributed.md, Faults)
-    assert proc.returncode != 0, f"exit {proc.returncode}\n{err}"
-    assert "with errorcode 3" in err, err
+    os.kill(pid, sig)
+    signalled_at = time.time()
+    try:
+        out, err = proc.communicate(timeout=60)
+    finally:
+        if sig == signal.SIGSTOP:  # never leave a stopped rank behind, whatever happened
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except OSError:
+                pass
+    took = time.time() - signalled_at
+    lines = err.splitlines()
     assert len(lines) == 1 and lines[0].startswith("tuner: MPI rank 1 on host "), err
-    assert took < 3 + 10, f"{took:.1f} s after the kill"
-    assert not os.path.exists(os.path.join(cwd, "killed.json")), "a report after the loss"
+    assert took < timeout + 10, f"{took:.1f} s after the signal"
+    assert not os.path.exists(os.path.join(cwd, f"{name}.json")), "a report after the loss"
+    print(f"{name} worker: '{lines[0]}' after {took:.1f} s, mpirun exit {proc.returncode}")
+    return proc.returncode, ckpt
+
+
+def test_stopped(cwd):
+    # no rank died: mpirun exits with rank 0's MPI_Abort status
+    status, _ = lose_worker(cwd, signal.SIGSTOP, 1, "stopped")
+    assert status == 3, f"exit {status}"
+
+
+def test_killed(cwd):
+    # rank 0 ends with MPI_Abort(3) as for a stopped worker, but mpirun exits with the first
+    # abnormal status it saw, the dead rank's SIGKILL (docs/distributed.md, Faults)
+    status, ckpt = lose_worker(cwd, signal.SIGKILL, 3, "killed")
+    assert status == 128 + signal.SIGKILL, f"exit {status}"
     with open(ckpt) as f:  # intact: every line a JSON document
         assert all(json.loads(line) is not None for line in f if line.strip())
-    print(f"killed worker: '{lines[0]}' after {took:.1f} s, mpirun exit {proc.returncode}")
     uninterrupted = tune(cwd, KILLED_RUN, "uninterrupted.json")
     for label, extra, np in (("tbb", [], None), ("-np 2", [], 2)):
         copy = os.path.join(cwd, f"run-{np}.ckpt")
@@ -188,7 +212,7 @@ def test_interrupted(cwd):
 
 if __name__ == "__main__":
     parser = argparse.ArgumentParser()
-    parser.add_argument("mode", choices=["identical", "issue", "killed", "missing",
+    parser.add_argument("mode", choices=["identical", "issue", "killed", "stopped", "missing",
                                          "interrupted"])
     parser.add_argument("--tuner", required=True)
     parser.add_argument("--mpirun", required=True)
