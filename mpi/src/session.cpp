@@ -57,7 +57,7 @@ Session::~Session() {
   if (finalized) return;
   if (abandoned_) {
     // The lost rank cannot take part in MPI_Finalize. Rank 0 ends the job with the run's exit
-    // status; mpirun exits with it after its own note on the abort.
+    // status; mpirun exits with it unless a rank died first (docs/distributed.md, Faults).
     std::fflush(nullptr);
     if (rank_ == 0) MPI_Abort(MPI_COMM_WORLD, exit_status_);
     return;

@@ -25,8 +25,8 @@ class Session {
   std::vector<std::string> distinct_hosts() const;
 
   // After a rank was lost: MPI_Finalize would wait for it for ever. Rank 0 then ends the job at
-  // exit with MPI_Abort(`exit_status`), so the launcher exits with it too; a worker exits without
-  // finalizing.
+  // exit with MPI_Abort(`exit_status`); a worker exits without finalizing. Open MPI's mpirun exits
+  // with that status unless a rank died first: then with the dead rank's (137 for a SIGKILL).
   void abandon() { abandoned_ = true; }
   bool abandoned() const { return abandoned_; }
   void set_exit_status(int status) { exit_status_ = status; }
