@@ -9,7 +9,7 @@ each target of issues 6 and 15 whether it is met.
                  [--load-start "..."] [--load-end "..."]
 
 default_run.json is bench/time_runs.sh --json's (the default tuner run's wall time). The lanes row
-of issue 15 reads BM_EpisodeLanes/ismc's candidate_steps/s counter when the build has it.
+of issue 15 reads BM_Lanes/ismc's candidate_steps/s counter when the build has it.
 
 Exits 1 if a benchmark reported an error (a benchmark that could not measure what it should).
 """
@@ -345,7 +345,7 @@ def summarize(args):
         rows.append(["engine scalar path / plain scalar loop, steps per second, twsb + ISMC, "
                      "1 thread", ">= 1.0", f"{engine_vs_loop:.3f}",
                      verdict(engine_vs_loop >= 1.0)])
-    lanes = rep.get(runs, "BM_EpisodeLanes/ismc")
+    lanes = rep.get(runs, "BM_Lanes/ismc")
     if lanes is not None and loop is not None and "candidate_steps/s" in lanes:
         ratio = lanes["candidate_steps/s"] / loop["steps/s"]
         rows.append(["engine lanes / plain scalar loop, candidate-steps per second, twsb + ISMC, "
