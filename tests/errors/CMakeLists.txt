@@ -4,6 +4,6 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME error_table
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_error_table.py
           --tuner $<TARGET_FILE:tuner> --table ${PROJECT_SOURCE_DIR}/docs/errors.md
-          --build ${CMAKE_BINARY_DIR} --jobs 2)
+          --build ${CMAKE_BINARY_DIR} --jobs 2 --mpi-built ${TUNER_MPI_BUILT})
 # Two workers: ctest counts the test as two slots, so it does not oversubscribe the machine.
 set_tests_properties(error_table PROPERTIES TIMEOUT 600 PROCESSORS 2)

@@ -185,10 +185,19 @@ def ended_by_signal(returncode):
     return returncode < 0 or (returncode >= 128 and returncode not in INTERRUPT_STATUSES)
 
 
-def skip_reason(command):
+# Whether the tuner under test was built with the MPI evaluator (--mpi-built): a row whose bad
+# input says "(MPI build)" or "(build without MPI)" holds only for that build.
+MPI_BUILT = True
+
+
+def skip_reason(command, what):
     # Permission bits do not stop root: those rows cannot fail the way they mean to.
     if os.geteuid() == 0 and ("unreadable.json" in command or "readonly" in command):
         return "running as root, where permission bits do not stop reading or writing"
+    if "(MPI build)" in what and not MPI_BUILT:
+        return "this tuner was built without MPI"
+    if "(build without MPI)" in what and MPI_BUILT:
+        return "this tuner was built with MPI"
     return None
 
 
@@ -207,10 +216,10 @@ def device_path(folder):
 
 
 def run_row(row, tuner, build, fixtures, scratch):
-    number, _, command, expected_exit, expected_text = row
+    number, what, command, expected_exit, expected_text = row
     command = command.replace("{build}", build)
     expected_text = expected_text.replace("{build}", build)
-    reason = skip_reason(command)
+    reason = skip_reason(command, what)
     if reason:
         return number, None, f"skipped: {reason}"
     folder = tempfile.mkdtemp(prefix=f"row{number}-", dir=scratch)
@@ -268,7 +277,10 @@ def main():
     ap.add_argument("--table", required=True)
     ap.add_argument("--build", required=True)
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--mpi-built", choices=["ON", "OFF"], default="ON")
     a = ap.parse_args()
+    global MPI_BUILT
+    MPI_BUILT = a.mpi_built == "ON"
     tuner, build = os.path.abspath(a.tuner), os.path.abspath(a.build)
     with open(a.table) as f:
         all_tables = tables(f.read())

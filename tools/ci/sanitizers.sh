@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 root=$(pwd)
 jobs=${TUNER_CI_JOBS:-2}
-fuzz_seconds=${TUNER_FUZZ_SECONDS:-60}
+fuzz_seconds=${TUNER_FUZZ_SECONDS:-40}
 which=${1:-all}
 
 # -O1: sanitizer builds compile several times faster than at -O3 and still run the suite in
@@ -44,7 +44,12 @@ run_asan() {
   export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:strict_string_checks=1:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=1"
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
   export LSAN_OPTIONS="suppressions=$root/tools/ci/lsan.supp:print_suppressions=0"
-  ctest --test-dir build-asan -j"$jobs" --output-on-failure
+  # Left out, to keep the whole CI under its 30 minutes (docs/reliability.md): the Python plotting
+  # tests (matplotlib's time, not the tuner's: their tuner runs are the CLI's, checked elsewhere)
+  # and all but the pso instance of the two tests repeated for every optimizer (the same engine
+  # paths seven times; the Release suite runs all seven).
+  ctest --test-dir build-asan -j"$jobs" --output-on-failure \
+    -E '^repro_plot|EachOptimizer.*"(mpso|mcs|cs|cmaes|de|random)"'
 }
 
 run_tsan() {
