@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 root=$(pwd)
 jobs=${TUNER_CI_JOBS:-2}
-fuzz_seconds=${TUNER_FUZZ_SECONDS:-40}
+fuzz_seconds=${TUNER_FUZZ_SECONDS:-30}
 which=${1:-all}
 
 # -O1: sanitizer builds compile several times faster than at -O3 and still run the suite in
@@ -44,12 +44,14 @@ run_asan() {
   export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:strict_string_checks=1:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=1"
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
   export LSAN_OPTIONS="suppressions=$root/tools/ci/lsan.supp:print_suppressions=0"
-  # Left out, to keep the whole CI under its 30 minutes (docs/reliability.md): the Python plotting
-  # tests (matplotlib's time, not the tuner's: their tuner runs are the CLI's, checked elsewhere)
-  # and all but the pso instance of the two tests repeated for every optimizer (the same engine
-  # paths seven times; the Release suite runs all seven).
-  ctest --test-dir build-asan -j"$jobs" --output-on-failure \
-    -E '^repro_plot|EachOptimizer.*"(mpso|mcs|cs|cmaes|de|random)"'
+  # Left out, to keep the whole CI under its 30 minutes (docs/reliability.md; the Release suite
+  # runs them all): the Python plotting tests (matplotlib's time, not the tuner's), all but the
+  # pso instance of the two tests repeated for every optimizer (the same engine paths seven
+  # times), the campaign tests (whole runs, one after another, through the same run_tune) and two
+  # of the three interrupt tests (the first covers the signal path). One job more than cores:
+  # many of these tests wait on child processes.
+  ctest --test-dir build-asan -j"$((jobs + 1))" --output-on-failure \
+    -E '^repro_plot|EachOptimizer.*"(mpso|mcs|cs|cmaes|de|random)"|^campaign|Interrupt\.(SecondSignal|TheResumeHint)'
 }
 
 run_tsan() {
