@@ -62,7 +62,10 @@ void evaluate_slice(const EvaluationProblem& problem, const Batch& candidates, s
   happens_before(out.data());
   tbb::parallel_for(
       tbb::blocked_range<std::size_t>(0, tasks, 1),
-      [&](const tbb::blocked_range<std::size_t>& range) {
+      // The slice's numbers and the span by value: a worker must not read the caller's stack
+      // before happens_after (ThreadSanitizer sees no order in the uninstrumented libtbb).
+      [&problem, &candidates, out, first, cases, width, begin,
+       end](const tbb::blocked_range<std::size_t>& range) {
         happens_after(out.data());
         for (std::size_t task = range.begin(); task != range.end(); ++task) {
           const std::size_t group = first + task / cases;
