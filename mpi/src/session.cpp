@@ -18,10 +18,16 @@ bool started_by_launcher() {
   return false;
 }
 
+namespace {
+Session* g_current = nullptr;
+}
+
 Session& Session::get() {
   static Session session;
   return session;
 }
+
+Session* Session::current() { return g_current; }
 
 Session::Session() {
   int provided = 0;
@@ -42,6 +48,7 @@ Session::Session() {
     const char* host = all.data() + static_cast<std::size_t>(r) * MPI_MAX_PROCESSOR_NAME;
     hosts_.emplace_back(host, std::find(host, host + MPI_MAX_PROCESSOR_NAME, '\0'));
   }
+  g_current = this;
 }
 
 std::vector<std::string> Session::distinct_hosts() const {
@@ -55,14 +62,14 @@ Session::~Session() {
   int finalized = 0;
   MPI_Finalized(&finalized);
   if (finalized) return;
-  if (abandoned_) {
-    // The lost rank cannot take part in MPI_Finalize. Rank 0 ends the job with the run's exit
-    // status; mpirun exits with it unless a rank died first (docs/distributed.md, Faults).
-    std::fflush(nullptr);
-    if (rank_ == 0) MPI_Abort(MPI_COMM_WORLD, exit_status_);
+  const bool abort_job = abandoned_ || (rank_ == 0 && exit_status_ != 0 && exit_status_ != kUnset);
+  if (!abort_job) {
+    MPI_Finalize();
     return;
   }
-  MPI_Finalize();
+  // The lost rank cannot take part in MPI_Finalize; a failed run must reach mpirun's status.
+  std::fflush(nullptr);
+  if (rank_ == 0) MPI_Abort(MPI_COMM_WORLD, exit_status_ == kUnset ? 3 : exit_status_);
 }
 
 }  // namespace tuner::mpi

@@ -11,6 +11,11 @@ set(TUNER_MPIRUN_KEEP_GOING ${TUNER_MPIRUN} --mca orte_abort_on_non_zero_status 
 set(TUNER_MPI_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
   OMPI_MCA_rmaps_base_oversubscribe=1)
 
+# The worker rank's supervisor needs no launcher: its cases fork the process pair themselves.
+add_executable(mpi_rank_supervisor_test rank_supervisor_test.cpp)
+target_link_libraries(mpi_rank_supervisor_test PRIVATE tuner::mpi GTest::gtest_main)
+gtest_discover_tests(mpi_rank_supervisor_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mpi TIMEOUT 60)
+
 add_executable(mpi_work_queue_test work_queue_test.cpp)
 target_link_libraries(mpi_work_queue_test PRIVATE tuner::mpi)
 add_test(NAME mpi_work_queue_queue COMMAND ${TUNER_MPIRUN} -np 3
@@ -26,9 +31,7 @@ endforeach()
 
 # The tuner under mpirun against --threads 1 (tests/mpi/mpi_cli_test.py says what each mode does).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-# The stopped-worker mode (exit 3) failed once in a full -j2 run and passed alone: run it by hand
-# (mpi_cli_test.py stopped) until its timing under load is understood.
-foreach(mode identical issue killed missing interrupted)
+foreach(mode identical issue killed stopped missing interrupted refused)
   add_test(NAME mpi_cli_${mode}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_cli_test.py ${mode}
             --tuner $<TARGET_FILE:tuner> --mpirun ${MPIEXEC_EXECUTABLE}

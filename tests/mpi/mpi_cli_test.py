@@ -5,14 +5,16 @@
                  history (wall times aside); the report's evaluator
   issue          the issue's command: --controller ismc --optimizer pso --max-evaluations 600
                  --seed 3, -np 3 against --threads 1
-  killed         a worker killed mid-run: one line naming rank and host within the timeout,
-                 mpirun's exit 137 (the dead rank's SIGKILL: Open MPI 4.1's mpirun exits with
-                 the first abnormal status), the checkpoint intact; --resume on --evaluator tbb,
-                 and on -np 2, equals the uninterrupted run
+  killed         a worker's process killed mid-run: one line naming rank and host within the
+                 timeout, exit 3 (the rank's supervisor ends normally, so mpirun's status is
+                 rank 0's), the checkpoint intact; --resume on --evaluator tbb, and on -np 2,
+                 equals the uninterrupted run
   stopped        a worker stopped (SIGSTOP) mid-run: one line naming rank and host within the
                  timeout, exit 3
   missing        a plugin missing on one rank: one line naming the rank, host and plugin, exit 3
   interrupted    SIGTERM to mpirun: the interrupted report (exit 143), as without MPI
+  refused        bad input under the fault-prone launch (orte_abort_on_non_zero_status 0, which
+                 leaves mpirun at 0 when a rank merely exits non-zero): one line and exit 2
 """
 import argparse
 import json
@@ -86,8 +88,9 @@ def test_issue(cwd):
     print("the issue's command: identical")
 
 
-def rank_pid(tag, rank):
-    """The pid of the tuner process of MPI rank `rank` whose environment holds `tag`."""
+def rank_pids(tag, rank):
+    """The pids of the processes of MPI rank `rank` whose environment holds `tag`."""
+    pids = []
     for pid in os.listdir("/proc"):
         if not pid.isdigit():
             continue
@@ -97,8 +100,22 @@ def rank_pid(tag, rank):
         except OSError:
             continue
         if tag.encode() in env and f"OMPI_COMM_WORLD_RANK={rank}".encode() in env:
-            return int(pid)
-    return None
+            pids.append(int(pid))
+    return pids
+
+
+def parent_of(pid):
+    with open(f"/proc/{pid}/stat") as f:
+        return int(f.read().rsplit(")", 1)[1].split()[1])
+
+
+def worker_pid(tag, rank):
+    """The process that does rank `rank`'s work: the child of the rank's supervisor (the process
+    mpirun started), which is the one of the two whose parent is the other."""
+    pids = rank_pids(tag, rank)
+    children = [p for p in pids if parent_of(p) in pids]
+    assert len(pids) == 2 and len(children) == 1, f"rank {rank}: processes {pids}"
+    return children[0]
 
 
 def start_until_checkpoint(cmd, cwd, env, checkpoint):
@@ -128,8 +145,7 @@ def lose_worker(cwd, sig, timeout, name):
                  keep_going=True)
     cmd[1:1] = ["-x", var]
     proc, ckpt = start_until_checkpoint(cmd, cwd, dict(ENV, **{var: value}), f"{name}.ckpt")
-    pid = rank_pid(tag, 1)
-    assert pid, "rank 1 not found"
+    pid = worker_pid(tag, 1)
     os.kill(pid, sig)
     signalled_at = time.time()
     try:
@@ -150,16 +166,17 @@ def lose_worker(cwd, sig, timeout, name):
 
 
 def test_stopped(cwd):
-    # no rank died: mpirun exits with rank 0's MPI_Abort status
-    status, _ = lose_worker(cwd, signal.SIGSTOP, 1, "stopped")
+    # no rank died: mpirun exits with rank 0's MPI_Abort status. 3 s, not less: on a loaded host
+    # an oversubscribed rank that works can go a second without a word
+    status, _ = lose_worker(cwd, signal.SIGSTOP, 3, "stopped")
     assert status == 3, f"exit {status}"
 
 
 def test_killed(cwd):
-    # rank 0 ends with MPI_Abort(3) as for a stopped worker, but mpirun exits with the first
-    # abnormal status it saw, the dead rank's SIGKILL (docs/distributed.md, Faults)
+    # the rank's supervisor ends normally when its worker process is killed, so mpirun's status
+    # is rank 0's MPI_Abort(3), as for a stopped worker (docs/distributed.md, Faults)
     status, ckpt = lose_worker(cwd, signal.SIGKILL, 3, "killed")
-    assert status == 128 + signal.SIGKILL, f"exit {status}"
+    assert status == 3, f"exit {status}"
     with open(ckpt) as f:  # intact: every line a JSON document
         assert all(json.loads(line) is not None for line in f if line.strip())
     uninterrupted = tune(cwd, KILLED_RUN, "uninterrupted.json")
@@ -210,10 +227,21 @@ def test_interrupted(cwd):
     print("SIGTERM to mpirun: the interrupted report")
 
 
+def test_refused(cwd):
+    for bad, says in ((["--max-evaluations", "-5"], "--max-evaluations -5"),
+                      (["--plant", "nosuch"], "unknown plant 'nosuch'")):
+        r = run(mpirun([ARGS.tuner, "--evaluator", "mpi", "--quiet"] + bad, 2, keep_going=True),
+                cwd)
+        assert r.returncode == 2, f"{bad}: exit {r.returncode}\n{r.stderr}"
+        lines = r.stderr.splitlines()
+        assert len(lines) == 1 and lines[0].startswith("tuner: ") and says in lines[0], r.stderr
+        print(f"refused under mpirun: '{lines[0]}', exit 2")
+
+
 if __name__ == "__main__":
     parser = argparse.ArgumentParser()
     parser.add_argument("mode", choices=["identical", "issue", "killed", "stopped", "missing",
-                                         "interrupted"])
+                                         "interrupted", "refused"])
     parser.add_argument("--tuner", required=True)
     parser.add_argument("--mpirun", required=True)
     parser.add_argument("--rogue", default="")

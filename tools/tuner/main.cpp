@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "live_temporaries.hpp"
+#include "mpi_run.hpp"
 #include "tuner/error.hpp"
 
 namespace {
@@ -25,10 +26,8 @@ extern "C" void on_signal(int signal) {
   g_stop.store(true);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  std::vector<std::string> args(argv + 1, argv + argc);
+// The command's exit status; its error, if any, printed as one line.
+int run_command(std::vector<std::string> args) {
   std::string command = "tune";
   if (!args.empty() && (args[0] == "tune" || args[0] == "simulate" || args[0] == "plugins" ||
                         args[0] == "campaign")) {
@@ -60,4 +59,10 @@ int main(int argc, char** argv) {
     std::cerr << "tuner: " << e.what() << '\n';
     return 3;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return tuner::app::end_launched_job(run_command({argv + 1, argv + argc}));
 }

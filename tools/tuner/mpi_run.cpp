@@ -4,6 +4,7 @@
 #include "tuner/format.hpp"
 #ifdef TUNER_WITH_MPI
 #include "tuner/mpi/mpi_evaluator.hpp"
+#include "tuner/mpi/rank_supervisor.hpp"
 #endif
 
 namespace tuner::app {
@@ -55,8 +56,9 @@ class OpenMpiRun final : public MpiRun {
             {"worker_timeout_s", queue_->options().timeout_s}};
   }
 
-  void serve(const PluginRegistry* registry, int threads, const std::string& error) override {
+  int serve(const PluginRegistry* registry, int threads, const std::string& error) override {
     mpi::serve_evaluations(session_, threads, mpi::description_setup(registry, error));
+    return session_.abandoned() ? 3 : 0;
   }
 
  private:
@@ -67,11 +69,17 @@ class OpenMpiRun final : public MpiRun {
 
 }  // namespace
 
+int end_launched_job(int status) {
+  if (mpi::Session* session = mpi::Session::current()) session->set_exit_status(status);
+  return status;
+}
+
 std::unique_ptr<MpiRun> MpiRun::start() {
   if (!mpi::started_by_launcher())
     throw UsageError(
         "--evaluator mpi: not started by mpirun or srun (start it as mpirun -np N tuner ..., N "
         ">= 2, or use --evaluator tbb)");
+  mpi::supervise_worker_rank();
   auto run = std::make_unique<OpenMpiRun>();
   if (mpi::Session::get().size() < 2)
     throw UsageError(
@@ -81,6 +89,8 @@ std::unique_ptr<MpiRun> MpiRun::start() {
 }
 
 #else
+
+int end_launched_job(int status) { return status; }
 
 std::unique_ptr<MpiRun> MpiRun::start() {
   throw UsageError(

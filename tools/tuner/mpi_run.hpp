@@ -28,6 +28,11 @@ struct MpiOptions {
 // it, while a dead worker is found within minutes.
 double default_worker_timeout(std::size_t batch_steps);
 
+// The exit status of this process, passed on: on rank 0 of an MPI job a non-zero one also ends
+// the job with it (mpirun exits with it whatever its options; see mpi::Session). Without an MPI
+// job, or without an MPI build, it only returns `status`.
+int end_launched_job(int status);
+
 // The MPI side of one tuner process. Starting it initializes MPI; the checks (built with MPI,
 // started by a launcher, at least two ranks) are UsageErrors.
 class MpiRun {
@@ -41,7 +46,9 @@ class MpiRun {
   virtual nlohmann::json report_json() const = 0;
   // Rank > 0: serves rank 0 until it says quit, building the problem from its description with
   // the plugins in `registry` (null: `error` says why this rank has none, sent back at setup).
-  virtual void serve(const PluginRegistry* registry, int threads, const std::string& error) = 0;
+  // Returns the worker's exit status: 0, or 3 when rank 0 gave the run up after losing a rank
+  // (then this rank leaves without MPI_Finalize, and a 0 would tell mpirun it ended improperly).
+  virtual int serve(const PluginRegistry* registry, int threads, const std::string& error) = 0;
 };
 
 }  // namespace tuner::app

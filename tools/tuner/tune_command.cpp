@@ -859,8 +859,7 @@ int run_tune_worker(MpiRun& mpi, std::vector<std::string> args) {
   } catch (const std::exception& e) {
     error = e.what();
   }
-  mpi.serve(registry ? &*registry : nullptr, threads, error);
-  return 0;
+  return mpi.serve(registry ? &*registry : nullptr, threads, error);
 }
 
 int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {

@@ -15,6 +15,8 @@ class Session {
  public:
   // Initializes MPI (one thread calls it) on the first call and learns every rank's host.
   static Session& get();
+  // The session, if get() has made one; never initializes MPI.
+  static Session* current();
 
   int rank() const { return rank_; }
   int size() const { return size_; }
@@ -25,10 +27,13 @@ class Session {
   std::vector<std::string> distinct_hosts() const;
 
   // After a rank was lost: MPI_Finalize would wait for it for ever. Rank 0 then ends the job at
-  // exit with MPI_Abort(`exit_status`); a worker exits without finalizing. Open MPI's mpirun exits
-  // with that status unless a rank died first: then with the dead rank's (137 for a SIGKILL).
+  // exit with MPI_Abort(exit status, 3 unless set); a worker exits without finalizing.
   void abandon() { abandoned_ = true; }
   bool abandoned() const { return abandoned_; }
+  // The status rank 0's process exits with. A non-zero one ends the job with MPI_Abort at exit
+  // even when no rank was lost: mpirun exits with the status of a rank that aborts, whatever its
+  // options, while under orte_abort_on_non_zero_status 0 (the launch docs/distributed.md
+  // advises) a rank 0 that merely exits 2 or 3 would leave mpirun at 0.
   void set_exit_status(int status) { exit_status_ = status; }
 
   ~Session();
@@ -41,7 +46,8 @@ class Session {
   int size_ = 1;
   std::vector<std::string> hosts_;
   bool abandoned_ = false;
-  int exit_status_ = 3;
+  static constexpr int kUnset = -1;
+  int exit_status_ = kUnset;
 };
 
 }  // namespace tuner::mpi
