@@ -14,7 +14,7 @@ namespace tuner::mpi {
 
 namespace {
 
-enum Tag : int { kSetup = 11, kTask = 12, kResult = 13, kFailure = 14, kQuit = 15 };
+enum Tag : int { kSetup = 11, kTask = 12, kResult = 13, kFailure = 14, kQuit = 15, kAlive = 16 };
 
 using Clock = std::chrono::steady_clock;
 
@@ -219,6 +219,10 @@ QueueStats WorkQueue::run(std::size_t count, const std::function<Bytes(std::size
     // Every result that has arrived, then the free workers' next tasks, then one task here.
     while (poll(MPI_ANY_SOURCE, in)) {
       Worker& w = state[static_cast<std::size_t>(in.source)];
+      if (in.tag == kAlive) {  // still at work on what it holds
+        w.heard = Clock::now();
+        continue;
+      }
       if (in.tag == kFailure)
         throw RunError("MPI rank " + std::to_string(in.source) + " on host " +
                        session_.host_of(in.source) + ": " + failure_text(in));
@@ -304,6 +308,16 @@ void serve(Session& session, const WorkerHandlers& handlers) {
     MPI_Send(reply.data(), static_cast<int>(reply.size()), MPI_BYTE, 0, tag, MPI_COMM_WORLD);
     idle.reset();
   }
+}
+
+AliveSignal::AliveSignal(Session& session, double every_s) : session_(session), every_s_(every_s) {}
+
+void AliveSignal::operator()() {
+  if (session_.rank() == 0) return;  // rank 0 running a task itself has no one to tell
+  const double now = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+  if (now - last_s_ < every_s_) return;
+  last_s_ = now;
+  MPI_Send(nullptr, 0, MPI_BYTE, 0, kAlive, MPI_COMM_WORLD);
 }
 
 }  // namespace tuner::mpi

@@ -213,6 +213,24 @@ class MpiCampaignTest(CampaignCase):
             self.assertEqual(done.stdout.count(": completed, best cost"), 8, done.stdout)
             self.assert_same_as_whole(os.path.join(self.work, output))
 
+    def test_killed_worker_ends_the_campaign_and_a_rerun_completes_it(self):
+        # the advised fault-prone launch; the one worker kills itself inside a run (test hook)
+        keep_going = (ARGS.mpirun, "-q", "--mca", "orte_abort_on_non_zero_status", "0", "-np", "2")
+        hooks = ("-x", "TUNER_TEST_CAMPAIGN_STOP_AFTER_BATCHES", "-x",
+                 "TUNER_TEST_CAMPAIGN_STOP_SIGNAL")
+        write_campaign(self.work, "killed")
+        env = dict(MPI_ENV, TUNER_TEST_CAMPAIGN_STOP_AFTER_BATCHES="9",
+                   TUNER_TEST_CAMPAIGN_STOP_SIGNAL=str(int(signal.SIGKILL)))
+        done = run("campaign", "campaign.json", "--quiet", "--worker-timeout", "2",
+                   cwd=self.work, env=env, launcher=keep_going[:1] + hooks + keep_going[1:])
+        self.assertEqual(done.returncode, 3, done.stderr)
+        self.assertEqual(done.stderr.count("\n"), 1, done.stderr)
+        self.assertRegex(done.stderr, r"^tuner: MPI rank 1 on host \S+: no answer within 2 s ")
+        done = run("campaign", "campaign.json", "--quiet", cwd=self.work, env=MPI_ENV,
+                   launcher=keep_going)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assert_same_as_whole(os.path.join(self.work, "killed"))
+
 
 if __name__ == "__main__":
     parser = argparse.ArgumentParser()

@@ -1,7 +1,8 @@
 // The MPI transport under mpirun: the framing is exact, the work queue hands out every task
 // once and takes its result by index, with rank 0 evaluating or not, and a worker that stops
 // answering is lost by rank and host within the timeout. A plain program (every rank runs it):
-// rank 0 checks and the exit status says whether every check held.
+// rank 0 checks and the exit status says whether every check held. A worker inside a task longer
+// than the timeout that says it is at work (AliveSignal) is not lost.
 //   mpirun -np 3 --oversubscribe mpi_work_queue_test queue|timeout
 #include "tuner/mpi/work_queue.hpp"
 
@@ -69,8 +70,9 @@ void framing_round_trip() {
   check(threw, "a truncated message is a RunError naming the rank");
 }
 
-// A worker's task: payload [index as double][sleep ms]; answers index^2 and its rank.
-WorkerHandlers handlers(int rank) {
+// A worker's task: payload [index as double][sleep ms]; answers index^2 and its rank. A negative
+// sleep is spent at work that says so (AliveSignal) every 20 ms.
+WorkerHandlers handlers(Session& s, int rank) {
   WorkerHandlers h;
   h.setup = [rank](std::span<const char> p) {
     Writer w;
@@ -78,11 +80,21 @@ WorkerHandlers handlers(int rank) {
     w.u64(static_cast<std::uint64_t>(rank));
     return w.take();
   };
-  h.task = [rank](std::span<const char> p) {
+  h.task = [&s, rank](std::span<const char> p) {
     Reader r(p, 0);
     const double x = r.f64();
     const double ms = r.f64();
-    std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(ms));
+    if (ms >= 0.0) {
+      std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(ms));
+    } else {
+      AliveSignal alive(s, 0.02);
+      const auto until =
+          std::chrono::steady_clock::now() + std::chrono::duration<double, std::milli>(-ms);
+      while (std::chrono::steady_clock::now() < until) {
+        alive();
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
+    }
     Writer w;
     w.f64(x * x);
     w.u64(static_cast<std::uint64_t>(rank));
@@ -132,6 +144,32 @@ void queue(Session& s, WorkQueue& q, bool root_evaluates) {
   check(stats.bytes_sent == stats.tasks_remote * (8 + 16), "bytes sent: index and payload");
 }
 
+// Tasks three times as long as the timeout, whose workers say they are at work: none is lost.
+void alive(WorkQueue& q) {
+  q.set_root_evaluates(false);
+  q.set_timeout(0.5);
+  std::vector<double> results(4, -1.0);
+  try {
+    q.run(
+        results.size(),
+        [](std::size_t i) {
+          Writer w;
+          w.f64(static_cast<double>(i));
+          w.f64(-1200.0);
+          return w.take();
+        },
+        [&](std::size_t i, Reader& r) {
+          results[i] = r.f64();
+          r.u64();
+        },
+        [](std::size_t) {});
+  } catch (const WorkerLost& lost) {
+    check(false, std::string("a worker at work is not lost: ") + lost.what());
+  }
+  for (std::size_t i = 0; i < results.size(); ++i)
+    check(results[i] == static_cast<double>(i * i), "long task " + std::to_string(i) + " done");
+}
+
 void timeout(Session& s) {
   WorkQueue q(s, {.timeout_s = 0.5, .root_evaluates = false, .in_flight = 1});
   const auto start = std::chrono::steady_clock::now();
@@ -167,7 +205,7 @@ int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "queue";
   Session& s = Session::get();
   if (s.rank() != 0) {
-    serve(s, handlers(s.rank()));
+    serve(s, handlers(s, s.rank()));
     return 0;
   }
   if (s.size() < 3) {
@@ -181,6 +219,7 @@ int main(int argc, char** argv) {
     WorkQueue q(s, {.timeout_s = 30.0, .root_evaluates = true, .in_flight = 2});
     queue(s, q, true);
     queue(s, q, false);
+    alive(q);
   }
   std::cerr << (failures ? "FAILED " : "passed ") << mode << '\n';
   s.set_exit_status(failures ? 1 : 0);  // the timeout mode abandons the session

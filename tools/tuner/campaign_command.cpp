@@ -1,8 +1,10 @@
 // tuner campaign FILE.json: a grid of independent tuning runs, one report and checkpoint each in
 // the output folder, and an index of them rewritten as each run ends (docs/campaigns.md).
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <optional>
 
@@ -15,6 +17,7 @@
 #include "input_file.hpp"
 #include "report.hpp"
 #include "tuner/error.hpp"
+#include "tuner/format.hpp"
 #include "tuner/version.hpp"
 
 namespace tuner::app {
@@ -33,6 +36,8 @@ struct CampaignOptions {
   std::string output;   // empty: the campaign file's
   std::string threads;  // empty: the options' or tuner's default
   bool quiet = false;
+  // Under mpirun: a worker silent this long inside a run (it speaks after every batch) is lost.
+  double worker_timeout_s = 300.0;
 };
 
 // What a run needs besides its configuration: its outputs, quiet, and the campaign's --threads.
@@ -182,15 +187,21 @@ void write_index(const Campaign& c, const std::vector<RunState>& runs) {
 }
 
 // TUNER_TEST_CAMPAIGN_STOP_AFTER_BATCHES=N: a SIGINT to this process after its N-th evaluated
-// batch, counted over the campaign, so a test interrupts a run at a known point.
+// batch, counted over the campaign, so a test interrupts a run at a known point;
+// TUNER_TEST_CAMPAIGN_STOP_SIGNAL=S sends signal S instead (9: a worker killed inside a run).
 std::uint64_t test_stop_after_batches() {
   const char* text = std::getenv("TUNER_TEST_CAMPAIGN_STOP_AFTER_BATCHES");
   return text ? std::strtoull(text, nullptr, 10) : 0;
 }
 
+int test_stop_signal() {
+  const char* text = std::getenv("TUNER_TEST_CAMPAIGN_STOP_SIGNAL");
+  return text ? std::atoi(text) : SIGINT;
+}
+
 // One run, in whichever process the hand-out gives it to: its outcome for the index.
 json run_one(const Campaign& c, const CampaignOptions& o, std::size_t i,
-             const std::atomic<bool>* stop) {
+             const std::atomic<bool>* stop, const std::function<void()>& after_batch) {
   static std::uint64_t batches = 0;
   static const std::uint64_t stop_after = test_stop_after_batches();
   json report;
@@ -198,10 +209,10 @@ json run_one(const Campaign& c, const CampaignOptions& o, std::size_t i,
   hooks.stop = stop;
   hooks.report = &report;
   hooks.configure = [&](Request& request) { c.configure(request, i); };
-  if (stop_after > 0)
-    hooks.on_batch = [] {
-      if (++batches == stop_after) std::raise(SIGINT);
-    };
+  hooks.on_batch = [&after_batch] {
+    after_batch();
+    if (stop_after > 0 && ++batches == stop_after) std::raise(test_stop_signal());
+  };
   try {
     const bool resume = fs::exists(c.checkpoint_path(i));
     run_tune(run_args(c, o, i, resume), hooks);
@@ -228,7 +239,13 @@ CampaignOptions parse_campaign_args(std::vector<std::string> args, bool& help) {
   app.add_option("--threads", o.threads, "worker threads of each run (default: the options')")
       ->type_name("INT");
   app.add_flag("--quiet", o.quiet, "no line per run");
+  app.add_option("--worker-timeout", o.worker_timeout_s,
+                 "under mpirun: a worker silent this long inside a run is lost (default 300)")
+      ->type_name("SECONDS");
   help = !parse_command_line(app, std::move(args));
+  if (!(o.worker_timeout_s > 0.0) || !std::isfinite(o.worker_timeout_s))
+    throw UsageError("--worker-timeout " + format_number(o.worker_timeout_s) +
+                     ": must be positive seconds");
   return o;
 }
 
@@ -295,12 +312,12 @@ int run_campaign(std::vector<std::string> args, const std::atomic<bool>* stop) {
   bool help = false;
   const CampaignOptions o = parse_campaign_args(std::move(args), help);
   if (help) return 0;
-  const std::unique_ptr<RunHandOut> hand_out = make_run_hand_out();
+  const std::unique_ptr<RunHandOut> hand_out = make_run_hand_out(o.worker_timeout_s);
   std::optional<PreparedCampaign> p;
   const RunOne run = [&](std::size_t i) {
     // A run handed out after a stop is not started: it stays pending.
     if (stop && stop->load()) return json{{"status", "pending"}};
-    return run_one(p->campaign, o, i, stop);
+    return run_one(p->campaign, o, i, stop, [&] { hand_out->at_work(); });
   };
   if (!hand_out->root()) {
     hand_out->serve(

@@ -5,11 +5,13 @@
 // With more than one rank, rank 0 runs no run itself: it would stop handing out runs for as long
 // as its own run took.
 #ifdef TUNER_WITH_MPI  // built without MPI, a campaign runs in one process (campaign_local.cpp)
+#include <algorithm>
 #include <optional>
 #include <span>
 #include <string>
 
 #include "campaign_queue.hpp"
+#include "tuner/mpi/rank_supervisor.hpp"
 #include "tuner/mpi/work_queue.hpp"
 
 namespace tuner::app {
@@ -17,10 +19,6 @@ namespace tuner::app {
 namespace {
 
 using nlohmann::json;
-
-// A run may take hours: a worker that holds one is never given up for silence (a dead one is
-// found by its lost connection). The queue wants a finite timeout: about 30 years.
-constexpr double kNoTimeout = 1e9;
 
 mpi::Bytes text_bytes(const std::string& text) {
   mpi::Writer w;
@@ -35,18 +33,25 @@ std::string bytes_text(std::span<const char> bytes, int from) {
   return text;
 }
 
+// A run may take hours, so a worker's silence is counted from its last batch, not from the run's
+// start: it says it is at work after every batch (RunHandOut::at_work). Each worker rank runs
+// under a supervisor (mpi/rank_supervisor.hpp), so a killed worker is found by its silence and
+// the campaign ends with rank 0's line and status, as a tuning run over ranks does.
 class MpiRunHandOut : public RunHandOut {
  public:
-  MpiRunHandOut() : session_(mpi::Session::get()) {
+  explicit MpiRunHandOut(double worker_timeout_s)
+      : session_((mpi::supervise_worker_rank(), mpi::Session::get())),
+        alive_(session_, std::min(1.0, worker_timeout_s / 4)) {
     if (session_.rank() != 0) return;
     mpi::QueueOptions options;
-    options.timeout_s = kNoTimeout;
+    options.timeout_s = worker_timeout_s;
     options.in_flight = 1;
     options.root_evaluates = session_.size() < 2;
     queue_.emplace(session_, options);  // its destructor releases the workers, whatever happens
   }
 
   bool root() const override { return session_.rank() == 0; }
+  void at_work() override { alive_(); }
 
   void serve(const PrepareCampaign& prepare, const RunOne& run_one) override {
     mpi::WorkerHandlers handlers;
@@ -84,12 +89,15 @@ class MpiRunHandOut : public RunHandOut {
 
  private:
   mpi::Session& session_;
+  mpi::AliveSignal alive_;
   std::optional<mpi::WorkQueue> queue_;
 };
 
 }  // namespace
 
-std::unique_ptr<RunHandOut> make_mpi_run_hand_out() { return std::make_unique<MpiRunHandOut>(); }
+std::unique_ptr<RunHandOut> make_mpi_run_hand_out(double worker_timeout_s) {
+  return std::make_unique<MpiRunHandOut>(worker_timeout_s);
+}
 
 }  // namespace tuner::app
 

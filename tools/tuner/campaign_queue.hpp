@@ -37,9 +37,14 @@ class RunHandOut {
   // stop flag itself: once it is set, the runs not started end at once as not run.
   virtual void run(const std::vector<std::size_t>& todo, const RunOne& run_one,
                    const RunEnded& ended);
+  // In the process running a run, after each of its evaluated batches: a worker tells rank 0 it
+  // is still at work (at most once a second), so a long run is not taken for a lost worker.
+  virtual void at_work() {}
 };
 
 // Over the MPI ranks when this build has MPI and a launcher started this process; else local.
-std::unique_ptr<RunHandOut> make_run_hand_out();
+// Under MPI, a worker that holds a run and says nothing for `worker_timeout_s` is lost: the
+// campaign ends with a line naming its rank and host (exit 3), and a rerun goes on.
+std::unique_ptr<RunHandOut> make_run_hand_out(double worker_timeout_s);
 
 }  // namespace tuner::app

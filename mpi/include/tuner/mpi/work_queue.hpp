@@ -10,7 +10,8 @@
 // WorkerLost names its rank and host, and the session is abandoned (no MPI_Finalize).
 //
 // Messages: setup (once per run, its payload to every worker, each answers), task ([index]
-// payload), result ([index] payload), failure (a worker's error text), quit.
+// payload), result ([index] payload), failure (a worker's error text), quit, and alive (empty:
+// a worker inside a long task says it is still at work, so its silence clock starts again).
 #include <cstddef>
 #include <functional>
 #include <span>
@@ -86,5 +87,19 @@ struct WorkerHandlers {
 
 // The worker loop (rank > 0): serves rank 0 until it says quit. Returns normally then.
 void serve(Session& session, const WorkerHandlers& handlers);
+
+// A worker inside a task (on the thread that calls MPI): tells rank 0 it is still at work, at
+// most once per `every_s` seconds whatever the number of calls, so a task longer than the
+// timeout is not taken for a lost worker.
+class AliveSignal {
+ public:
+  explicit AliveSignal(Session& session, double every_s = 1.0);
+  void operator()();
+
+ private:
+  Session& session_;
+  double every_s_;
+  double last_s_ = -1e300;  // steady-clock seconds of the last message sent
+};
 
 }  // namespace tuner::mpi
