@@ -239,13 +239,16 @@ CampaignOptions parse_campaign_args(std::vector<std::string> args, bool& help) {
   app.add_option("--threads", o.threads, "worker threads of each run (default: the options')")
       ->type_name("INT");
   app.add_flag("--quiet", o.quiet, "no line per run");
-  app.add_option("--worker-timeout", o.worker_timeout_s,
+  std::string timeout;
+  app.add_option("--worker-timeout", timeout,
                  "under mpirun: a worker silent this long inside a run is lost (default 300)")
       ->type_name("SECONDS");
   help = !parse_command_line(app, std::move(args));
-  if (!(o.worker_timeout_s > 0.0) || !std::isfinite(o.worker_timeout_s))
-    throw UsageError("--worker-timeout " + format_number(o.worker_timeout_s) +
-                     ": must be positive seconds");
+  if (!timeout.empty()) {
+    o.worker_timeout_s = parse_number(timeout, "--worker-timeout");
+    if (!(o.worker_timeout_s > 0.0))
+      throw UsageError("--worker-timeout: must be positive seconds, not " + timeout);
+  }
   return o;
 }
 
