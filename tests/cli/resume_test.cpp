@@ -202,6 +202,19 @@ TEST(Interrupt, SecondSignalStopsAtOnceWithoutTouchingTheReportOrTheCheckpoint) 
   EXPECT_EQ(resumed.status, 0) << resumed.err;
 }
 
+// As Slurm at a job's time limit: the step daemon and srun each send SIGTERM, 0.1 s apart. One
+// request: the run ends as for one signal, with its interrupted report.
+TEST(Interrupt, TheSameSignalTwiceWithinASecondIsOneRequest) {
+  const TunerFolder dir;
+  const pid_t pid = start_tuner(dir, kLongRun + " --checkpoint ck.json --report part.json");
+  ASSERT_TRUE(wait_for_first_iteration(dir, "ck.json"));
+  ::kill(pid, SIGTERM);
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the first one is handled
+  ::kill(pid, SIGTERM);
+  EXPECT_EQ(wait_status(pid), 143);
+  EXPECT_EQ(dir.json("part.json")["status"], "interrupted");
+}
+
 class Refusal : public ::testing::Test {
  protected:
   void SetUp() override {

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstring>
+#include <ctime>
 #include <iostream>
 
 #include "commands.hpp"
@@ -16,12 +17,25 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 volatile std::sig_atomic_t g_signal = 0;
+timespec g_first_signal{};
+
+double seconds_since(const timespec& then) {
+  timespec now{};
+  clock_gettime(CLOCK_MONOTONIC, &now);  // async-signal-safe
+  return static_cast<double>(now.tv_sec - then.tv_sec) +
+         1e-9 * static_cast<double>(now.tv_nsec - then.tv_nsec);
+}
 
 extern "C" void on_signal(int signal) {
-  if (g_signal != 0) {  // a second signal stops at once, touching nothing but its temporaries
+  if (g_signal != 0) {
+    // The same signal again within a second is the same request delivered twice: at a time
+    // limit Slurm's step daemon and srun each send SIGTERM, some 0.1 s apart. Any other second
+    // signal stops at once, touching nothing but its temporaries.
+    if (signal == g_signal && seconds_since(g_first_signal) < 1.0) return;
     tuner::app::unlink_live_temporaries();
     _exit(128 + signal);
   }
+  clock_gettime(CLOCK_MONOTONIC, &g_first_signal);
   g_signal = signal;
   g_stop.store(true);
 }
