@@ -70,8 +70,8 @@ class OpenMpiRun final : public MpiRun {
 std::unique_ptr<MpiRun> MpiRun::start() {
   if (!mpi::started_by_launcher())
     throw UsageError(
-        "--evaluator mpi: not started by mpirun or srun (start it as mpirun -np N tuner ..., N "
-        ">= 2, or use --evaluator tbb)");
+        "--evaluator mpi: not started by mpirun or srun --mpi=pmix (start it as mpirun -np N "
+        "tuner ... or srun --mpi=pmix -n N tuner ..., N >= 2, or use --evaluator tbb)");
   auto run = std::make_unique<OpenMpiRun>();
   if (mpi::Session::get().size() < 2)
     throw UsageError(
