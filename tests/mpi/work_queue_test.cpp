@@ -206,7 +206,7 @@ int main(int argc, char** argv) {
   Session& s = Session::get();
   if (s.rank() != 0) {
     serve(s, handlers(s, s.rank()));
-    return 0;
+    return s.abandoned() ? 3 : 0;  // as the tuner's workers: a 0 without MPI_Finalize is improper
   }
   if (s.size() < 3) {
     std::cerr << "run with at least 3 ranks\n";
