@@ -1,12 +1,26 @@
 # The lane kernels (twsb_lanes.hpp): one file per instruction set, each built for its set, all
 # without FMA contraction so that they give the same bits; a static library that the plugin and
-# the programs built on twsb's sources (tests, stability_study) link.
-add_library(twsb_lanes STATIC twsb_lanes.cpp twsb_lanes_sse2.cpp twsb_lanes_avx2.cpp
-  twsb_lanes_avx512f.cpp)
-set_source_files_properties(twsb_lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
-# GCC 12 warns about its own avx512fintrin.h (the rounding intrinsic's unused pass-through).
-set_source_files_properties(twsb_lanes_avx512f.cpp PROPERTIES COMPILE_OPTIONS
-  "-mavx512f;-Wno-maybe-uninitialized")
+# the programs built on twsb's sources (tests, stability_study) link. The generic variant (xsimd's
+# default architecture for the build's flags) is always built; the AVX2 and AVX-512F ones only
+# for an x86 target whose compiler takes the flag, and twsb_lanes.cpp dispatches to those built.
+include(CheckCXXCompilerFlag)
+add_library(twsb_lanes STATIC twsb_lanes.cpp twsb_lanes_generic.cpp)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  check_cxx_compiler_flag(-mavx2 TUNER_CXX_HAS_MAVX2)
+  check_cxx_compiler_flag(-mavx512f TUNER_CXX_HAS_MAVX512F)
+endif()
+if(TUNER_CXX_HAS_MAVX2)
+  target_sources(twsb_lanes PRIVATE twsb_lanes_avx2.cpp)
+  set_source_files_properties(twsb_lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
+  target_compile_definitions(twsb_lanes PRIVATE TUNER_TWSB_LANES_AVX2)
+endif()
+if(TUNER_CXX_HAS_MAVX512F)
+  target_sources(twsb_lanes PRIVATE twsb_lanes_avx512f.cpp)
+  # GCC 12 warns about its own avx512fintrin.h (the rounding intrinsic's unused pass-through).
+  set_source_files_properties(twsb_lanes_avx512f.cpp PROPERTIES COMPILE_OPTIONS
+    "-mavx512f;-Wno-maybe-uninitialized")
+  target_compile_definitions(twsb_lanes PRIVATE TUNER_TWSB_LANES_AVX512F)
+endif()
 target_compile_options(twsb_lanes PRIVATE -ffp-contract=off)
 target_link_libraries(twsb_lanes PUBLIC tuner::core)
 # Debian's xsimd target also links xtl, which it does not need (header-only): headers only.

@@ -1,12 +1,14 @@
 #pragma once
 // twsb's lane interface (tuner/lanes.hpp): the equations of TwsbPlant::rates over kLaneWidth
-// lanes with xsimd, compiled for SSE2, AVX2 and AVX-512F (twsb_lanes_<isa>.cpp) and picked once
-// per process for the CPU it runs on. Every variant does the same IEEE operations in the same
-// order (no FMA contraction: the lane sources build with -ffp-contract=off, and xsimd 8's sin
-// and cos use no fused operation on these targets), so the three give the same bits; they
+// lanes with xsimd, compiled for xsimd's default architecture on every target and, on x86 with a
+// compiler that takes the flags, also for AVX2 and AVX-512F (twsb_lanes_<isa>.cpp); the widest
+// the CPU runs is picked once per process. Every x86 variant does the same IEEE operations in the
+// same order (no FMA contraction: the lane sources build with -ffp-contract=off, and xsimd 8's
+// sin and cos use no fused operation on SSE2, AVX2 or AVX-512F), so they give the same bits; they
 // differ from the scalar plant only by xsimd's sin and cos against the C library's (both
 // within 1 ulp), docs/design.md.
 #include <string>
+#include <vector>
 
 #include "tuner/lanes.hpp"
 #include "tuner/plant.hpp"
@@ -27,10 +29,11 @@ struct TwsbLaneKernels {
   void (*affine)(const TwsbLaneCoefficients&, const double*, double, double*, double*);
 };
 
-// The kernels of each variant (those this build has) and the widest the CPU runs.
-TwsbLaneKernels twsb_lane_kernels_sse2();
-TwsbLaneKernels twsb_lane_kernels_avx2();
-TwsbLaneKernels twsb_lane_kernels_avx512f();
+// The kernels for xsimd's default architecture (SSE2 on baseline x86-64), which every build has.
+TwsbLaneKernels twsb_lane_kernels_generic();
+// The variants this build has and this CPU runs, narrowest first (the generic one), and the
+// widest of them, which TwsbPlant uses.
+std::vector<TwsbLaneKernels> runnable_twsb_lane_kernels();
 const TwsbLaneKernels& best_twsb_lane_kernels();
 
 class TwsbLanes final : public PlantLanes {

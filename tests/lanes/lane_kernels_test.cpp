@@ -44,12 +44,26 @@ bool same_bits(const LaneState& a, const LaneState& b) {
          std::memcmp(a.rows(), b.rows(), a.size() * sizeof(LaneValues)) == 0;
 }
 
-TEST(LaneKernels, EveryInstructionSetGivesTheSameBits) {
+TEST(LaneKernels, ThePlantRunsTheWidestBuiltVariantTheCpuRuns) {
+  const std::vector<twsb::TwsbLaneKernels> sets = twsb::runnable_twsb_lane_kernels();
+  ASSERT_FALSE(sets.empty());
+  EXPECT_STREQ(sets.front().isa, xsimd::default_arch::name());
+  const twsb::TwsbPlant plant{twsb::TwsbParameters{}};
+  const auto* lanes = dynamic_cast<const twsb::TwsbLanes*>(plant.lanes());
+  ASSERT_NE(lanes, nullptr);
+  EXPECT_STREQ(lanes->isa(), sets.back().isa);
+#if defined(__x86_64__) && defined(__GNUC__)
+  // On x86 the CMake check builds both wide variants with GCC, so the CPU alone decides.
   const auto cpu = xsimd::available_architectures();
-  std::vector<twsb::TwsbLaneKernels> sets = {twsb::twsb_lane_kernels_sse2()};
-  if (cpu.avx2) sets.push_back(twsb::twsb_lane_kernels_avx2());
-  if (cpu.avx512f) sets.push_back(twsb::twsb_lane_kernels_avx512f());
-  if (sets.size() == 1) GTEST_SKIP() << "this CPU runs only the SSE2 kernels";
+  const char* widest = cpu.avx512f ? "avx512f" : cpu.avx2 ? "avx2" : "sse2";
+  EXPECT_STREQ(lanes->isa(), widest);
+#endif
+}
+
+TEST(LaneKernels, EveryInstructionSetGivesTheSameBits) {
+  const std::vector<twsb::TwsbLaneKernels> sets = twsb::runnable_twsb_lane_kernels();
+  if (sets.size() == 1)
+    GTEST_SKIP() << "this build and CPU run only the " << sets[0].isa << " kernels";
   const twsb::TwsbLaneCoefficients c{0.59, 0.47, 0.0368, 1.2, 11.8, 6.9, 0.5, 3.4, 0.4};
   std::mt19937_64 rng(7);
   for (int trial = 0; trial < 2000; ++trial) {
@@ -69,7 +83,7 @@ TEST(LaneKernels, EveryInstructionSetGivesTheSameBits) {
         first_model = model;
         continue;
       }
-      ASSERT_TRUE(same_bits(next, first)) << sets[k].isa << " step differs from sse2";
+      ASSERT_TRUE(same_bits(next, first)) << sets[k].isa << " step differs from " << sets[0].isa;
       ASSERT_TRUE(same_bits(model.f, first_model.f)) << sets[k].isa << " f differs";
       ASSERT_TRUE(same_bits(model.b, first_model.b)) << sets[k].isa << " b differs";
     }
