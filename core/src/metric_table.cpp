@@ -57,8 +57,12 @@ void replace_all(std::string& text, std::string_view from, const std::string& to
 
 std::span<const MetricInfo> metric_table() { return kMetrics; }
 
+const Quantity& watched_state(const PlantShape& shape) {
+  return shape.states.at(shape.terminal ? shape.terminal->state : shape.tracked_state);
+}
+
 const std::string& watched_state_name(const PlantShape& shape) {
-  return shape.states.at(shape.terminal ? shape.terminal->state : shape.tracked_state).name;
+  return watched_state(shape).name;
 }
 
 const MetricInfo* find_metric(std::string_view name) {
@@ -85,8 +89,7 @@ std::string squared_unit(const std::string& unit) {
 
 std::string metric_unit(const MetricInfo& metric, const PlantShape& shape) {
   const std::string& e = shape.states.at(shape.tracked_state).unit;
-  const std::string& w =
-      shape.states.at(shape.terminal ? shape.terminal->state : shape.tracked_state).unit;
+  const std::string& w = watched_state(shape).unit;
   const std::string& u = shape.input.unit;
   std::string unit(metric.unit);
   // Squares first, so that "[e]" does not also replace the start of "[e]^2".

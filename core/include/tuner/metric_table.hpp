@@ -39,8 +39,9 @@ struct MetricInfo {
 // In the order of the report's metrics objects.
 TUNER_CORE_EXPORT std::span<const MetricInfo> metric_table();
 
-// The name of the state whose ise_<name> and max_abs_<name> metrics an episode reports: the
-// terminal state, or the tracked one for a plant without terminal condition.
+// The state whose ise_<name> and max_abs_<name> metrics an episode reports: the terminal
+// state, or the tracked one for a plant without terminal condition; and its name.
+TUNER_CORE_EXPORT const Quantity& watched_state(const PlantShape& shape);
 TUNER_CORE_EXPORT const std::string& watched_state_name(const PlantShape& shape);
 
 // The metric called `name`: a fixed metric's, else the watched-state metric whose prefix it
