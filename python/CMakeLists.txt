@@ -13,7 +13,17 @@ foreach(source IN LISTS package_sources)
   configure_file(${source} ${package_dir}/${name} COPYONLY)
 endforeach()
 
+# pybind11 links with a plain -flto unless CMAKE_INTERPROCEDURAL_OPTIMIZATION is set, and GCC 12
+# then warns at every link of the module that it runs its LTO jobs serially. CMake's own IPO
+# (-flto=auto, GCC's job count) for the same configurations instead.
+include(CheckIPOSupported)
+check_ipo_supported(RESULT tuner_python_ipo LANGUAGES CXX)
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(tuner_python MODULE engine_module.cpp)
+set_target_properties(tuner_python PROPERTIES
+  INTERPROCEDURAL_OPTIMIZATION_RELEASE ${tuner_python_ipo}
+  INTERPROCEDURAL_OPTIMIZATION_MINSIZEREL ${tuner_python_ipo}
+  INTERPROCEDURAL_OPTIMIZATION_RELWITHDEBINFO ${tuner_python_ipo})
 target_link_libraries(tuner_python PRIVATE tuner_app)
 # The engine finds its plugins beside libtuner-core.so (<libdir>/tuner/plugins), so the module
 # needs only to load that library: through an RPATH relative to itself, in both trees.

@@ -59,13 +59,16 @@ class RoguePlantFactory final : public tuner::PlantFactory {
       s.states.clear();
     } else if (fault_.how == "big") {
       s.states.resize(13);
-      for (std::size_t i = 0; i < s.states.size(); ++i) s.states[i].name = "s" + std::to_string(i);
+      // name.assign(1, 's') + append, not "s" + to_string(i) or = "u": GCC 12 sees an
+      // overlapping memcpy in the inlined char-pointer forms (-Wrestrict, a false positive).
+      for (std::size_t i = 0; i < s.states.size(); ++i)
+        s.states[i].name.assign(1, 's').append(std::to_string(i));
     } else if (fault_.how == "tracked") {
       s.tracked_state = 7;
     } else if (fault_.how == "terminal") {
       s.terminal->state = 4;
     } else if (fault_.how == "metric") {
-      s.states[2].name = "u";
+      s.states[2].name.assign(1, 'u');
     } else {
       rogue::maybe_throw(fault_, "shape");
     }

@@ -190,7 +190,12 @@ std::string constraint_line(const json& entry, const std::string& scenario, bool
 
 std::string with_unit(const std::string& unit) {
   const std::size_t first = unit.find_first_not_of(' ');
-  return first == std::string::npos ? "" : " " + unit.substr(first);
+  if (first == std::string::npos) return "";
+  // Appended to a one-space string rather than " " + substr(): GCC 12 reads the inlined
+  // operator+(const char*, string&&) as an overlapping memcpy (-Wrestrict, a false positive).
+  std::string out(1, ' ');
+  out.append(unit, first);
+  return out;
 }
 
 namespace {
@@ -202,7 +207,7 @@ std::string peak(const std::string& name, double value, const std::string& unit)
 }  // namespace
 
 std::string watched_peak(const EpisodeMetrics& m, const PlantShape& shape) {
-  const Quantity& w = shape.states.at(shape.terminal ? shape.terminal->state : shape.tracked_state);
+  const Quantity& w = watched_state(shape);
   return peak(w.name, m.max_abs_watched, w.unit);
 }
 
