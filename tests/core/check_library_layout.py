@@ -5,8 +5,12 @@ ABI. Hidden-by-default visibility: libtuner-core exports nothing with an Eigen o
 
 usage: check_library_layout.py CORE SWARM CONTROL API_VERSION SWARM_SOVERSION CONTROL_SOVERSION
 """
+import os
 import subprocess
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+import check_report  # noqa: E402
 
 
 def soname(path):
@@ -47,10 +51,7 @@ def main():
         failures.append(f"{swarm} exports no tuner::swarm symbol")
     if not any("IntegralSlidingMode" in s for s in exported(control)):
         failures.append(f"{control} exports no sliding-mode symbol")
-    for f in failures:
-        print(f)
-    print(f"{len(failures)} problems in the library layout")
-    return 1 if failures else 0
+    return check_report.finish(failures, "problems in the library layout")
 
 
 if __name__ == "__main__":

@@ -9,6 +9,9 @@ import re
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+import check_report  # noqa: E402
+
 # Spelled in two parts so that this file does not match itself.
 FORBIDDEN = [
     ("the external design notes", re.compile(re.escape("DESIGN" + ".md"))),
@@ -42,10 +45,7 @@ def main():
             for what, pattern in FORBIDDEN:
                 if pattern.search(line):
                     problems.append(f"{rel}:{number}: refers to {what}: {line.strip()}")
-    for p in problems:
-        print(p)
-    print(f"{len(problems)} references outside the repository")
-    return 1 if problems else 0
+    return check_report.finish(problems, "references outside the repository")
 
 
 if __name__ == "__main__":

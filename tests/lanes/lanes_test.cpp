@@ -7,8 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -97,8 +95,7 @@ EvaluationProblem twsb_problem(std::shared_ptr<const ControllerFactory> controll
   return p;
 }
 
-// 11 candidates, a full group and a partial one: `scale[i]` times the defaults, element by
-// element through `vary`.
+// n candidates (11: a full group and a partial one), each the defaults changed by vary(i, g).
 template <class Vary>
 Batch candidates(const ParameterList& params, std::size_t n, Vary vary) {
   const std::vector<double> d = default_values(params);
@@ -111,19 +108,14 @@ Batch candidates(const ParameterList& params, std::size_t n, Vary vary) {
   return b;
 }
 
-struct Outcomes {
-  std::size_t completed = 0, fell = 0, failed = 0;
-};
-
-// Every group of every scenario on lanes and every episode on the scalar path: the same results.
-Outcomes expect_lanes_match_scalar(const EvaluationProblem& problem, const Batch& batch) {
-  if (!lanes_available(problem)) {
-    ADD_FAILURE() << "the problem offers no lanes";
-    return {};
-  }
+// Every group of every scenario on lanes and every episode on the scalar path: the same results;
+// and the batch has episodes of each outcome (completed, fell, failed), so that each kind of
+// lane ending was compared.
+void expect_lanes_match_scalar_in_every_outcome(const EvaluationProblem& problem,
+                                                const Batch& batch) {
+  ASSERT_TRUE(lanes_available(problem)) << "the problem offers no lanes";
   const std::size_t cases = problem.cases.size();
   std::vector<EpisodeResult> lanes(batch.size() * cases);
-  Outcomes seen;
   for (std::size_t begin = 0; begin < batch.size(); begin += kLaneWidth) {
     const std::size_t end = std::min(begin + kLaneWidth, batch.size());
     for (std::size_t j = 0; j < cases; ++j)
@@ -131,19 +123,19 @@ Outcomes expect_lanes_match_scalar(const EvaluationProblem& problem, const Batch
                                       std::span(lanes).subspan(begin * cases)))
           << "group at " << begin << " did not run on lanes";
   }
+  std::size_t completed = 0, fell = 0, failed = 0;
   for (std::size_t i = 0; i < batch.size(); ++i)
     for (std::size_t j = 0; j < cases; ++j) {
       const EpisodeResult scalar = evaluate_episode(problem, batch.row(i), problem.cases[j]);
       expect_same_episode(lanes[i * cases + j], scalar,
                           "candidate " + std::to_string(i) + ", " + problem.cases[j].scenario.name);
-      if (std::getenv("TUNER_LANES_TEST_VERBOSE"))
-        std::printf("%zu %s: %s at %g\n", i, problem.cases[j].scenario.name.c_str(),
-                    to_string(scalar.status), scalar.end_time);
-      seen.completed += scalar.status == EpisodeStatus::completed;
-      seen.fell += scalar.status == EpisodeStatus::fell;
-      seen.failed += scalar.status == EpisodeStatus::failed;
+      completed += scalar.status == EpisodeStatus::completed;
+      fell += scalar.status == EpisodeStatus::fell;
+      failed += scalar.status == EpisodeStatus::failed;
     }
-  return seen;
+  EXPECT_GT(completed, 0u);
+  EXPECT_GT(fell, 0u);
+  EXPECT_GT(failed, 0u);
 }
 
 TEST(Lanes, IsmcOnTwsbAgreesWithTheScalarPath) {
@@ -155,10 +147,7 @@ TEST(Lanes, IsmcOnTwsbAgreesWithTheScalarPath) {
     if (i % 3 == 1) g[6] = -400.0;  // l1_theta
     if (i == 5) g[8] = 0.0;         // phi
   });
-  const Outcomes seen = expect_lanes_match_scalar(twsb_problem(factory, 0.0), batch);
-  EXPECT_GT(seen.completed, 0u);
-  EXPECT_GT(seen.fell, 0u);
-  EXPECT_GT(seen.failed, 0u);
+  expect_lanes_match_scalar_in_every_outcome(twsb_problem(factory, 0.0), batch);
 }
 
 TEST(Lanes, StateFeedbackOnTwsbAgreesWithTheScalarPath) {
@@ -169,10 +158,7 @@ TEST(Lanes, StateFeedbackOnTwsbAgreesWithTheScalarPath) {
     if (i % 4 == 2) g[2] = 100.0;     // k_theta
     if (i == 7) g[0] = std::nan("");  // refused: not a finite number
   });
-  const Outcomes seen = expect_lanes_match_scalar(twsb_problem(factory), batch);
-  EXPECT_GT(seen.completed, 0u);
-  EXPECT_GT(seen.fell, 0u);
-  EXPECT_GT(seen.failed, 0u);
+  expect_lanes_match_scalar_in_every_outcome(twsb_problem(factory), batch);
 }
 
 TEST(Lanes, LqrOnTwsbAgreesWithTheScalarPath) {
@@ -184,10 +170,7 @@ TEST(Lanes, LqrOnTwsbAgreesWithTheScalarPath) {
     if (i % 5 == 4) g[4] = 1e-3;                        // r
     if (i == 4) g[1] = 0.0;                             // q_x_dot
   });
-  const Outcomes seen = expect_lanes_match_scalar(twsb_problem(factory), batch);
-  EXPECT_GT(seen.completed, 0u);
-  EXPECT_GT(seen.fell, 0u);
-  EXPECT_GT(seen.failed, 0u);
+  expect_lanes_match_scalar_in_every_outcome(twsb_problem(factory), batch);
 }
 
 // A user's controller with no lanes: the API 3 way of writing one, nothing about lanes.
