@@ -1,6 +1,8 @@
 #include "tuner/free_gains.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 #include "tuner/error.hpp"
 
@@ -39,8 +41,12 @@ bool FreeGainMap::is_identity() const {
 }
 
 std::vector<double> FreeGainMap::expand(std::span<const double> free_values) const {
-  std::vector<double> full = layout_.values;
   const std::vector<std::size_t>& free = layout_.free;
+  // A row of another dimension would be read past its end (a caller's batch of the wrong width).
+  if (free_values.size() != free.size())
+    throw std::invalid_argument("free gains: " + std::to_string(free_values.size()) +
+                                " values for " + std::to_string(free.size()) + " free parameters");
+  std::vector<double> full = layout_.values;
   for (const PinnedRow& row : layout_.pinned)
     if (std::ranges::equal(row.search, free_values)) {
       for (std::size_t j = 0; j < free.size(); ++j) full[free[j]] = row.natural[j];

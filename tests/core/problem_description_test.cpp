@@ -194,6 +194,17 @@ TEST_F(Description, APinnedRowIsNeededForTheWarmStartToBeExact) {
   EXPECT_TRUE(differs);
 }
 
+TEST_F(Description, ARowOfAnotherWidthIsRefusedNotReadPastItsEnd) {
+  const FreeGainMap map(d().description.gains, "test");
+  const std::size_t free = d().description.gains.free.size();
+  const std::vector<double> short_row(free - 1, 1.0), long_row(free + 1, 1.0);
+  EXPECT_THROW(map.expand(short_row), std::invalid_argument);
+  EXPECT_THROW(map.expand(long_row), std::invalid_argument);
+  // The restricted factory too (it expands before the controller sees the gains).
+  const auto factory = restrict_to_free(d().problem.controller_factory, map);
+  EXPECT_THROW(factory->create(short_row, ControllerSetup{}), std::invalid_argument);
+}
+
 TEST_F(Description, AnotherPluginVersionOrAPIVersionIsRefusedNamingThePlugin) {
   ProblemDescription other = d().description;
   other.controller.version = "9.9.9";

@@ -45,7 +45,8 @@ class TUNER_CORE_EXPORT FreeGainMap {
   // Every parameter free and none on a log scale: expand() is the identity.
   bool is_identity() const;
 
-  // Free values in search coordinates to the full vector in natural units.
+  // Free values in search coordinates to the full vector in natural units; throws
+  // std::invalid_argument for a vector that is not one value per free parameter.
   std::vector<double> expand(std::span<const double> free_values) const;
   // The free values of a starting candidate, in natural units, to search coordinates; from then
   // on expand() maps exactly those search values back to exactly these natural ones.
