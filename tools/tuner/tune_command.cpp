@@ -605,7 +605,7 @@ struct SearchRun {
   TuningResult result;
   int threads = 0;
   std::string backend;
-  json evaluator;  // the report's "evaluator"
+  json evaluator;      // the report's "evaluator"
   bool lanes = false;  // the search ran lane groups
 };
 
@@ -834,6 +834,20 @@ int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
   return run_tune(std::move(args), hooks);
 }
 
+namespace {
+
+// std::cout writes to `buffer` while this lives.
+class CoutRedirect {
+ public:
+  explicit CoutRedirect(std::streambuf* buffer) : saved_(std::cout.rdbuf(buffer)) {}
+  ~CoutRedirect() { std::cout.rdbuf(saved_); }
+  CoutRedirect(const CoutRedirect&) = delete;
+  CoutRedirect& operator=(const CoutRedirect&) = delete;
+
+ private:
+  std::streambuf* saved_;
+};
+
 // A worker rank of `--evaluator mpi`: loads the plugins the same command line names, then builds
 // the problem from the description rank 0 sends (build_evaluation_problem refuses other plugins
 // by name). Prints nothing: rank 0 reports, a failure on this rank included. Signals are rank 0's
@@ -848,10 +862,14 @@ int run_tune_worker(MpiRun& mpi, std::vector<std::string> args) {
   std::optional<PluginRegistry> registry;
   int threads = 0;
   try {
-    std::ostringstream quiet;
-    auto* out = std::cout.rdbuf(quiet.rdbuf());  // --help and --version print on rank 0 only
-    const bool go = parse_command_line(app, std::move(args));
-    std::cout.rdbuf(out);
+    bool go = false;
+    {
+      // --help and --version print on rank 0 only. The buffer is put back however parsing ends:
+      // left in std::cout after a refusal, it would dangle, and std::cout is flushed at exit.
+      std::ostringstream quiet;
+      const CoutRedirect redirect(quiet.rdbuf());
+      go = parse_command_line(app, std::move(args));
+    }
     if (!go) return 0;
     load_configuration(request, TuneHooks{});  // a --resume's plugin folders
     threads = resolve(request).threads;
@@ -862,6 +880,8 @@ int run_tune_worker(MpiRun& mpi, std::vector<std::string> args) {
   mpi.serve(registry ? &*registry : nullptr, threads, error);
   return 0;
 }
+
+}  // namespace
 
 int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   std::unique_ptr<MpiRun> mpi;
