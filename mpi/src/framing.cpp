@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "tuner/error.hpp"
+#include "tuner/metric_table.hpp"
 
 namespace tuner::mpi {
 
@@ -54,30 +55,17 @@ void Reader::expect_end() const {
                    std::to_string(bytes_.size() - at_) + " bytes left over");
 }
 
-namespace {
-void write_optional(Writer& w, const std::optional<double>& v) {
-  w.u64(v ? 1 : 0);
-  w.f64(v.value_or(0.0));
-}
-std::optional<double> read_optional(Reader& r) {
-  const bool has = r.u64() != 0;
-  const double v = r.f64();
-  return has ? std::optional<double>(v) : std::nullopt;
-}
-}  // namespace
-
-// Every field of EpisodeResult and EpisodeMetrics, in declaration order.
+// The status, the end, every metric of the metric table in its order (a metric added there
+// crosses ranks with no change here) and the message.
 void write_episode(Writer& w, const EpisodeResult& e) {
   w.u64(static_cast<std::uint64_t>(e.status));
   w.f64(e.end_time);
   w.u64(e.steps);
-  const EpisodeMetrics& m = e.metrics;
-  for (double v : {m.ise, m.iae, m.itae, m.ise_watched}) w.f64(v);
-  write_optional(w, m.settling_time);
-  write_optional(w, m.overshoot);
-  for (double v : {m.max_abs_watched, m.control_effort, m.max_abs_u, m.max_abs_u_commanded,
-                   m.total_variation_u, m.final_abs_error})
-    w.f64(v);
+  for (const MetricInfo& metric : metric_table()) {
+    const std::optional<double> v = metric.read(e.metrics);
+    if (metric.step_only()) w.u64(v ? 1 : 0);
+    w.f64(v.value_or(0.0));
+  }
   w.str(e.message);
 }
 
@@ -89,13 +77,15 @@ EpisodeResult read_episode(Reader& r) {
   e.status = static_cast<EpisodeStatus>(status);
   e.end_time = r.f64();
   e.steps = r.u64();
-  EpisodeMetrics& m = e.metrics;
-  for (double* v : {&m.ise, &m.iae, &m.itae, &m.ise_watched}) *v = r.f64();
-  m.settling_time = read_optional(r);
-  m.overshoot = read_optional(r);
-  for (double* v : {&m.max_abs_watched, &m.control_effort, &m.max_abs_u, &m.max_abs_u_commanded,
-                    &m.total_variation_u, &m.final_abs_error})
-    *v = r.f64();
+  for (const MetricInfo& metric : metric_table()) {
+    if (metric.step_only()) {
+      const bool has = r.u64() != 0;
+      const double v = r.f64();
+      e.metrics.*metric.step_value = has ? std::optional<double>(v) : std::nullopt;
+    } else {
+      e.metrics.*metric.value = r.f64();
+    }
+  }
   e.message = r.str();
   return e;
 }
