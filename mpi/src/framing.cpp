@@ -81,7 +81,7 @@ EpisodeResult read_episode(Reader& r) {
     if (metric.step_only()) {
       const bool has = r.u64() != 0;
       const double v = r.f64();
-      e.metrics.*metric.step_value = has ? std::optional<double>(v) : std::nullopt;
+      if (has) (e.metrics.*metric.step_value).emplace(v);  // else left empty, as made
     } else {
       e.metrics.*metric.value = r.f64();
     }
