@@ -1,9 +1,11 @@
 // Per-batch cost of the MPI evaluator against the oneTBB one on this machine: the same batch of
 // 30 candidates (the 1 m step of the paper with ISMC), 2 ranks x 1 thread against 1 rank x 2
 // threads. Run under mpirun with 2 ranks (docs/distributed.md):
-//   mpirun -np 2 build/bin/tuner_mpi_bench --benchmark_repetitions=5
+//   mpirun --bind-to none -np 2 build/bin/tuner_mpi_bench --benchmark_repetitions=5 \
+//       --benchmark_enable_random_interleaving=true
 // Rank 0 runs the benchmarks; the other ranks build the same problem and serve. Counters:
-// batches/s (their ratio is the MPI/TBB throughput), bytes sent and received per batch.
+// batches/s (their ratio is the MPI/TBB throughput), bytes sent and received per batch, slices
+// per batch.
 #include <benchmark/benchmark.h>
 
 #include <iostream>
@@ -75,12 +77,18 @@ void BM_MpiBatch(benchmark::State& state) {
   state.counters["bytes_sent/batch"] = static_cast<double>(evaluator.info().last_batch_bytes_sent);
   state.counters["bytes_received/batch"] =
       static_cast<double>(evaluator.info().last_batch_bytes_received);
+  // What the scaling model (bench/mpi_model.py) divides the per-batch overhead by.
+  const std::size_t slice = mpi::slice_size(kSwarmSize, 2);
+  state.counters["slices/batch"] = static_cast<double>((kSwarmSize + slice - 1) / slice);
+  state.counters["lane_group"] = static_cast<double>(lane_group_size());
   report(state, result, batches);
 }
 
 // Argument: 0 the paper's 10 s episodes, 1 episodes of 10 steps (the per-batch overhead).
-BENCHMARK(BM_TbbBatch)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(1.0);
-BENCHMARK(BM_MpiBatch)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(1.0);
+// No MinTime of their own: --benchmark_min_time sets it (docs/distributed.md runs many short,
+// interleaved repetitions, so TBB and MPI meet the same load of a shared host).
+BENCHMARK(BM_TbbBatch)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_MpiBatch)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 }  // namespace
 }  // namespace tuner::bench

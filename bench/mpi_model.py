@@ -2,15 +2,17 @@
 """The scaling model of docs/distributed.md, from tuner_mpi_bench's JSON output.
 
   mpirun --bind-to none -np 2 build/bin/tuner_mpi_bench --benchmark_repetitions=5 \
-      --benchmark_out=mpi-bench.json
+      --benchmark_enable_random_interleaving=true --benchmark_out=mpi-bench.json
   /usr/bin/python3 bench/mpi_model.py mpi-bench.json
 
 Measured (medians): the batch of 30 ten-second episodes with oneTBB (1 rank x 2 threads) and
 MPI (2 ranks x 1 thread), and the same batch cut to 10-step episodes, whose time is the
 per-batch overhead. The model (one thread per rank, rank 0 evaluating):
   c  = episode cost in core-seconds = 2 x (TBB batch time) / 30
-  s  = rank 0's cost per slice = (MPI short-batch time) / (16 slices at 2 ranks)
-  L(P, R) = s x min(P, 8 R)                 per-batch overhead, P candidates, R ranks
+  s  = rank 0's cost per slice = (MPI short-batch time) / (its slices: 4 at 2 ranks)
+  n(P, R) = ceil(P / size), size = ceil(P / 8 R) rounded up to the lane group (W = 8):
+            the slices of a batch (mpi::slice_size)
+  L(P, R) = s x n(P, R)                     per-batch overhead, P candidates, R ranks
   E_run(P, R) = (P c / R) / (ceil(P / R) c + L(P, R))
   E_campaign(M, R) = M / (R ceil(M / R))    M independent runs, one per rank, no per-batch traffic
 """
@@ -25,7 +27,7 @@ def medians(path):
     out = {}
     for b in doc["benchmarks"]:
         if b.get("aggregate_name") == "median":
-            out[b["run_name"].split("/min_time")[0]] = b
+            out[b["run_name"].split("/min_time")[0].split("/real_time")[0]] = b
     return out
 
 
@@ -43,12 +45,20 @@ def main():
     print(f"bytes per batch: sent {m['BM_MpiBatch/0']['bytes_sent/batch']:.0f}, received "
           f"{m['BM_MpiBatch/0']['bytes_received/batch']:.0f} (rank 0's share is not sent)")
     print(f"10-step batch: TBB {tbb_short * 1e6:.0f} us, MPI {mpi_short * 1e6:.0f} us")
+    width = int(m["BM_MpiBatch/1"]["lane_group"])
+
+    def slices(p, r):
+        size = -(-p // (8 * r))
+        size = -(-size // width) * width
+        return -(-p // size)
+
+    assert slices(30, 2) == int(m["BM_MpiBatch/1"]["slices/batch"]), "slice_size changed"
     c = 2 * tbb / 30
-    s = mpi_short / 16
+    s = mpi_short / slices(30, 2)
     print(f"episode cost c = {c * 1e3:.2f} ms core; per-slice cost on rank 0 s = {s * 1e6:.0f} us")
 
     def e_run(p, r):
-        return (p * c / r) / (math.ceil(p / r) * c + s * min(p, 8 * r))
+        return (p * c / r) / (math.ceil(p / r) * c + s * slices(p, r))
 
     print("\n| ranks | E one run, P = 30 | smallest P with E >= 0.9 | E campaign, 30 runs | "
           "runs for E >= 0.9 |")

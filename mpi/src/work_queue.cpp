@@ -19,20 +19,27 @@ enum Tag : int { kSetup = 11, kTask = 12, kResult = 13, kFailure = 14, kQuit = 1
 using Clock = std::chrono::steady_clock;
 
 // Between probes that found nothing. For the first millisecond of waiting a rank only yields
-// its core (an answer usually comes within it, and a sleep's wake-up on a loaded host costs
-// milliseconds per message); after that it sleeps, leaving the core to the ranks that compute.
+// its core (an answer usually comes within it); after that it sleeps, 50 us at first and twice
+// as long each time up to 1 ms: a rank waiting long (a worker while rank 0 ends its slices)
+// would otherwise wake 20,000 times a second, and each wake-up preempts a rank that computes.
 class Idle {
  public:
   void operator()() {
-    if (Clock::now() - since_ < std::chrono::milliseconds(1))
+    if (Clock::now() - since_ < std::chrono::milliseconds(1)) {
       std::this_thread::yield();
-    else
-      std::this_thread::sleep_for(std::chrono::microseconds(50));
+      return;
+    }
+    std::this_thread::sleep_for(sleep_);
+    sleep_ = std::min(2 * sleep_, std::chrono::microseconds(1000));
   }
-  void reset() { since_ = Clock::now(); }
+  void reset() {
+    since_ = Clock::now();
+    sleep_ = std::chrono::microseconds(50);
+  }
 
  private:
   Clock::time_point since_ = Clock::now();
+  std::chrono::microseconds sleep_{50};
 };
 
 struct Incoming {
