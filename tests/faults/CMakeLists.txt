@@ -10,3 +10,8 @@ add_dependencies(fault_tests tuner faulty rogue-plant rogue-controller rogue-opt
 tuner_test_plugin(rogue-plant plugins rogue_plant.cpp)
 tuner_test_plugin(rogue-controller plugins rogue_controller.cpp)
 tuner_test_plugin(rogue-optimizer plugins rogue_optimizer.cpp)
+# The same rogue plant under another version (1.1.0), with the rogue controller beside it: a
+# rank that loads plugins-v2 has another version of plant 'rogue' (tests/mpi, mode version).
+tuner_test_plugin(rogue-plant-v2 plugins-v2 rogue_plant.cpp)
+target_compile_definitions(rogue-plant-v2 PRIVATE ROGUE_PLANT_VERSION="1.1.0")
+tuner_test_plugin(rogue-controller-v2 plugins-v2 rogue_controller.cpp)

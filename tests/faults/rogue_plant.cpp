@@ -85,5 +85,9 @@ class RoguePlantFactory final : public tuner::PlantFactory {
 
 }  // namespace
 
-TUNER_PLUGIN(tuner::PluginKind::plant, "rogue", "1.0.0",
+#ifndef ROGUE_PLANT_VERSION
+#define ROGUE_PLANT_VERSION "1.0.0"  // another for the copy in plugins-v2 (CMakeLists.txt)
+#endif
+
+TUNER_PLUGIN(tuner::PluginKind::plant, "rogue", ROGUE_PLANT_VERSION,
              "misbehaves where TUNER_TEST_FAULT says (plugin-boundary tests)", RoguePlantFactory)

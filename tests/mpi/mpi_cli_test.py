@@ -13,6 +13,8 @@
                  timeout, exit 3
   missing        a plugin missing on one rank: one line naming the rank, host and plugin, exit 3
   interrupted    SIGTERM to mpirun: the interrupted report (exit 143), as without MPI
+  version        a plugin of another version on one rank: one line naming the rank, host, plugin
+                 and both versions, exit 3
   refused        bad input under the fault-prone launch (orte_abort_on_non_zero_status 0, which
                  leaves mpirun at 0 when a rank merely exits non-zero): one line and exit 2
 """
@@ -193,13 +195,13 @@ def test_killed(cwd):
         print(f"resumed on {label}: equals the uninterrupted run")
 
 
-def test_missing(cwd):
-    empty = os.path.join(cwd, "empty")
-    os.makedirs(empty, exist_ok=True)
+def rank_2_with_plugins(cwd, folder, note):
+    """The rogue plant and controller over 3 ranks, rank 2 loading its plugins from `folder`:
+    the refusal's one line (exit 3), which must name rank 2 and its host."""
     wrapper = os.path.join(cwd, "per-rank-plugins.sh")
     with open(wrapper, "w") as f:
-        f.write("#!/bin/sh\n# rank 2 finds no rogue plugins\n"
-                f'dir="{ARGS.rogue}"; [ "$OMPI_COMM_WORLD_RANK" = 2 ] && dir="{empty}"\n'
+        f.write(f"#!/bin/sh\n# rank 2 {note}\n"
+                f'dir="{ARGS.rogue}"; [ "$OMPI_COMM_WORLD_RANK" = 2 ] && dir="{folder}"\n'
                 f'exec "{ARGS.tuner}" --plugin-dir "$dir" "$@"\n')
     os.chmod(wrapper, 0o755)
     r = run(mpirun([wrapper, "--plant", "rogue", "--controller", "rogue", "--optimizer",
@@ -208,8 +210,15 @@ def test_missing(cwd):
     lines = [l for l in r.stderr.splitlines() if l.startswith("tuner:")]
     assert r.returncode == 3, f"exit {r.returncode}\n{r.stderr}"
     assert len(lines) == 1 and lines[0].startswith("tuner: MPI rank 2 on host "), r.stderr
-    assert "rogue" in lines[0], lines[0]
-    print(f"missing plugin: '{lines[0]}'")
+    return lines[0]
+
+
+def test_missing(cwd):
+    empty = os.path.join(cwd, "empty")
+    os.makedirs(empty, exist_ok=True)
+    line = rank_2_with_plugins(cwd, empty, "finds no rogue plugins")
+    assert "rogue" in line, line
+    print(f"missing plugin: '{line}'")
 
 
 def test_interrupted(cwd):
@@ -238,10 +247,18 @@ def test_refused(cwd):
         print(f"refused under mpirun: '{lines[0]}', exit 2")
 
 
+def test_version(cwd):
+    """Rank 2 loads plant 'rogue' 1.1.0 (tests/faults' plugins-v2), rank 0 and 1 have 1.0.0."""
+    line = rank_2_with_plugins(cwd, ARGS.rogue + "-v2", "loads the other version of the rogue plant")
+    for part in ("rogue", "1.0.0", "1.1.0"):
+        assert part in line, f"{part} not in '{line}'"
+    print(f"another plugin version: '{line}'")
+
+
 if __name__ == "__main__":
     parser = argparse.ArgumentParser()
     parser.add_argument("mode", choices=["identical", "issue", "killed", "stopped", "missing",
-                                         "interrupted", "refused"])
+                                         "interrupted", "refused", "version"])
     parser.add_argument("--tuner", required=True)
     parser.add_argument("--mpirun", required=True)
     parser.add_argument("--rogue", default="")
