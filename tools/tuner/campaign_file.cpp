@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <iterator>
+#include <map>
+#include <unordered_map>
 
 #include "input_file.hpp"
 #include "tuner/error.hpp"
@@ -21,6 +23,9 @@ constexpr const char* kPerRunOptions[] = {"report", "checkpoint", "resume", "con
 constexpr const char* kRankOptions[] = {"evaluator", "worker-timeout", "mpi-root-evaluates"};
 // Options that change no run's result: a campaign run again with other values is the same one.
 constexpr const char* kSessionOptions[] = {"threads", "time-limit", "quiet"};
+// Every run is listed, checked and indexed before the first starts: a grid of more runs than this
+// (four axes of 11 values make 14641) is refused rather than left to exhaust time and memory.
+constexpr std::size_t kMaxCampaignRuns = 10'000;
 
 bool is_axis(const std::string& key) {
   return std::ranges::find(kCampaignAxes, key) != std::end(kCampaignAxes);
@@ -129,6 +134,7 @@ Campaign read_campaign(const std::string& path) {
     throw UsageError(c.source + ": grid is empty: it needs at least one of " + axis_names() +
                      ", each a non-empty list");
   c.grid = doc["grid"];
+  std::size_t run_count = 1;
   for (const auto& [axis, values] : c.grid.items()) {
     const std::string where = c.source + ": grid." + axis;
     if (!is_axis(axis))
@@ -137,11 +143,16 @@ Campaign read_campaign(const std::string& path) {
     if (!values.is_array() || values.empty())
       throw UsageError(where + " is empty: the grid needs a non-empty list of values for it, not " +
                        values.dump());
+    run_count *= values.size();  // each factor <= the file's size: no overflow before the check
+    if (run_count > kMaxCampaignRuns)
+      throw UsageError(c.source + ": grid: more than " + std::to_string(kMaxCampaignRuns) +
+                       " runs (the axes up to " + axis + " make " + std::to_string(run_count) +
+                       "); split the campaign");
+    std::map<json, std::size_t> first_at;  // json's order: 1 and 1.0 are one value, as with ==
     for (std::size_t i = 0; i < values.size(); ++i)
-      for (std::size_t k = 0; k < i; ++k)
-        if (values[i] == values[k])
-          throw UsageError(where + "[" + std::to_string(i) + "]: " + values[i].dump() +
-                           " is given twice (also at [" + std::to_string(k) + "])");
+      if (const auto [it, added] = first_at.emplace(values[i], i); !added)
+        throw UsageError(where + "[" + std::to_string(i) + "]: " + values[i].dump() +
+                         " is given twice (also at [" + std::to_string(it->second) + "])");
   }
   c.options = doc.value("options", json::object());
   check_options(c.options, c.grid, c.source);
@@ -151,6 +162,7 @@ Campaign read_campaign(const std::string& path) {
   for (const char* a : kCampaignAxes)
     if (c.grid.contains(a)) axes.push_back(a);
   std::vector<std::size_t> at(axes.size(), 0);
+  std::unordered_map<std::string, std::size_t> run_with_id;
   for (bool more = true; more;) {
     CampaignRun run;
     run.grid = json::object();
@@ -165,11 +177,10 @@ Campaign read_campaign(const std::string& path) {
       const std::size_t a = std::ranges::find(axes, axis) - axes.begin();
       run.places.push_back("grid." + axis + "[" + std::to_string(at[a]) + "]");
     }
-    for (const CampaignRun& other : c.runs)
-      if (other.id == run.id)
-        throw UsageError(c.source + ": grid: runs " + other.grid.dump() + " and " +
-                         run.grid.dump() + " have the same id '" + run.id +
-                         "' (scenario files of the same name in other folders?)");
+    if (const auto [it, added] = run_with_id.emplace(run.id, c.runs.size()); !added)
+      throw UsageError(c.source + ": grid: runs " + c.runs[it->second].grid.dump() + " and " +
+                       run.grid.dump() + " have the same id '" + run.id +
+                       "' (scenario files of the same name in other folders?)");
     c.runs.push_back(std::move(run));
     more = false;
     for (std::size_t a = axes.size(); a-- > 0;) {
