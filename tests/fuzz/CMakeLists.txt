@@ -1,5 +1,6 @@
-# libFuzzer targets on the input parsers (config files, scenario files). clang only; built when
-# TUNER_BUILD_FUZZERS is on, by tools/ci/sanitizers.sh fuzz, which also compiles the libraries with
+# libFuzzer targets on the input parsers (config files, scenario files, campaign files, problem
+# descriptions as checkpoints hold them). clang only; built when TUNER_BUILD_FUZZERS is on, by
+# tools/ci/sanitizers.sh fuzz, which also compiles the libraries with
 # -fsanitize=fuzzer-no-link,address,undefined so the fuzzer sees their coverage.
 option(TUNER_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 if(NOT TUNER_BUILD_FUZZERS)
@@ -10,7 +11,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
                       "configure with -DCMAKE_CXX_COMPILER=clang++-14")
 endif()
 
-foreach(input config scenario)
+foreach(input config scenario campaign problem)
   add_executable(fuzz_${input} fuzz_${input}.cpp)
   target_link_libraries(fuzz_${input} PRIVATE tuner_app)
   target_compile_options(fuzz_${input} PRIVATE -fsanitize=fuzzer)

@@ -2,7 +2,8 @@
 # CI jobs after the main test suite (docs/reliability.md):
 #   asan  the whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan)
 #   tsan  the oneTBB evaluator's tests under ThreadSanitizer (build-tsan)
-#   fuzz  libFuzzer on config and scenario file parsing, TUNER_FUZZ_SECONDS each (build-fuzz)
+#   fuzz  libFuzzer on config, scenario and campaign files and problem descriptions,
+#         TUNER_FUZZ_SECONDS each (build-fuzz)
 # Usage: tools/ci/sanitizers.sh [asan|tsan|fuzz|all]   (default: all). Any report fails the job.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -64,17 +65,19 @@ run_tsan() {
 }
 
 run_fuzz() {
-  echo "== fuzzing: libFuzzer on config and scenario files, ${fuzz_seconds} s each"
+  # Config, scenario and campaign files; problem descriptions (a checkpoint's "problem").
+  local inputs=(config scenario campaign problem)
+  echo "== fuzzing: libFuzzer on ${inputs[*]}, ${fuzz_seconds} s each"
   local cxx
   cxx=$(command -v clang++-14 || command -v clang++) ||
     { echo "fuzz: clang++ not found (tools/setup.sh installs clang-14)" >&2; return 1; }
   configure build-fuzz "-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all" \
     -DCMAKE_CXX_COMPILER="$cxx" -DTUNER_BUILD_FUZZERS=ON -DTUNER_WITH_MPI=OFF
-  cmake --build build-fuzz -j"$jobs" --target fuzz_config fuzz_scenario
+  cmake --build build-fuzz -j"$jobs" --target "${inputs[@]/#/fuzz_}"
   export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1"
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
   local input
-  for input in config scenario; do
+  for input in "${inputs[@]}"; do
     # New inputs go to the build folder's corpus; the seed corpus in tests/ is only read.
     mkdir -p "build-fuzz/corpus/$input" build-fuzz/artifacts
     "build-fuzz/bin/fuzz_$input" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 \
