@@ -213,6 +213,7 @@ QueueStats WorkQueue::run(std::size_t count, const std::function<Bytes(std::size
   Outbox out(session_);
   const int workers = session_.size() - 1;
   const bool local = options_.root_evaluates || workers == 0;
+  const std::size_t evaluating = static_cast<std::size_t>(workers) + (local ? 1 : 0);
   struct Worker {
     std::size_t holding = 0;
     Clock::time_point heard;  // the last result, or the first task handed to it idle
@@ -249,8 +250,12 @@ QueueStats WorkQueue::run(std::size_t count, const std::function<Bytes(std::size
       w.heard = Clock::now();
       ++done;
     }
+    // A second task in flight only while more tasks are left than ranks evaluate: the last ones
+    // go to whoever is free, not into the queue of a busy worker (with 4 slices and rank 0
+    // evaluating, prefetching gave the worker 3 and rank 0 1).
     for (std::size_t k = 0; k < options_.in_flight && next < count; ++k)
       for (int rank = 1; rank <= workers && next < count; ++rank) {
+        if (k > 0 && count - next <= evaluating) break;
         Worker& w = state[static_cast<std::size_t>(rank)];
         if (w.holding > k) continue;
         if (w.holding == 0) w.heard = Clock::now();
