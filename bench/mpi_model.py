@@ -7,13 +7,15 @@
 
 Measured (medians): the batch of 30 ten-second episodes with oneTBB (1 rank x 2 threads) and
 MPI (2 ranks x 1 thread), and the same batch cut to 10-step episodes, whose time is the
-per-batch overhead. The model (one thread per rank, rank 0 evaluating):
-  c  = episode cost in core-seconds = 2 x (TBB batch time) / 30
-  s  = rank 0's cost per slice = (MPI short-batch time) / (its slices: 4 at 2 ranks)
-  n(P, R) = ceil(P / size), size = ceil(P / 8 R) rounded up to the lane group (W = 8):
-            the slices of a batch (mpi::slice_size)
-  L(P, R) = s x n(P, R)                     per-batch overhead, P candidates, R ranks
-  E_run(P, R) = (P c / R) / (ceil(P / R) c + L(P, R))
+per-batch overhead. The model (one thread per rank, rank 0 evaluating; W = 8, the lane group:
+a slice is whole lane groups, and a lane group of W candidates costs what W episodes cost):
+  g  = a lane group's cost in core-seconds = 2 x (TBB batch time) / 4 (30 candidates: 4 groups)
+  size(P, R) = ceil(P / 8 R) rounded up to a multiple of W, n(P, R) = ceil(P / size): the
+            slices of a batch of P candidates on R ranks (mpi::slice_size)
+  s  = rank 0's cost per slice = (MPI short-batch time) / n(30, 2)
+  T(P, R) = ceil(n / R) (size / W) g + s n   a batch's time: each rank's whole slices, then
+                                             rank 0's handling of every slice
+  E_run(P, R) = (ceil(P / W) g / R) / T(P, R)
   E_campaign(M, R) = M / (R ceil(M / R))    M independent runs, one per rank, no per-batch traffic
 """
 import json
@@ -47,18 +49,21 @@ def main():
     print(f"10-step batch: TBB {tbb_short * 1e6:.0f} us, MPI {mpi_short * 1e6:.0f} us")
     width = int(m["BM_MpiBatch/1"]["lane_group"])
 
+    def slice_size(p, r):
+        return -(-(-(-p // (8 * r))) // width) * width
+
     def slices(p, r):
-        size = -(-p // (8 * r))
-        size = -(-size // width) * width
-        return -(-p // size)
+        return -(-p // slice_size(p, r))
 
     assert slices(30, 2) == int(m["BM_MpiBatch/1"]["slices/batch"]), "slice_size changed"
-    c = 2 * tbb / 30
+    g = 2 * tbb / math.ceil(30 / width)
     s = mpi_short / slices(30, 2)
-    print(f"episode cost c = {c * 1e3:.2f} ms core; per-slice cost on rank 0 s = {s * 1e6:.0f} us")
+    print(f"lane group cost g = {g * 1e3:.1f} ms core ({width} episodes); per-slice cost on "
+          f"rank 0 s = {s * 1e6:.0f} us")
 
     def e_run(p, r):
-        return (p * c / r) / (math.ceil(p / r) * c + s * slices(p, r))
+        n, size = slices(p, r), slice_size(p, r)
+        return (math.ceil(p / width) * g / r) / (math.ceil(n / r) * (size / width) * g + s * n)
 
     print("\n| ranks | E one run, P = 30 | smallest P with E >= 0.9 | E campaign, 30 runs | "
           "runs for E >= 0.9 |")
