@@ -61,9 +61,7 @@ const Quantity& watched_state(const PlantShape& shape) {
   return shape.states.at(shape.terminal ? shape.terminal->state : shape.tracked_state);
 }
 
-const std::string& watched_state_name(const PlantShape& shape) {
-  return watched_state(shape).name;
-}
+const std::string& watched_state_name(const PlantShape& shape) { return watched_state(shape).name; }
 
 const MetricInfo* find_metric(std::string_view name) {
   for (const MetricInfo& metric : metric_table())
