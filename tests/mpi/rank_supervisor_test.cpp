@@ -33,6 +33,26 @@ pid_t start_rank(const char* rank, Child child) {
   return pid;
 }
 
+// A pipe from the worker process back to the test, closed however the case ends.
+struct Pipe {
+  int fd[2] = {-1, -1};
+  Pipe() { EXPECT_EQ(pipe(fd), 0); }
+  ~Pipe() {
+    close(fd[0]);
+    close(fd[1]);
+  }
+  Pipe(const Pipe&) = delete;
+  Pipe& operator=(const Pipe&) = delete;
+  template <class T>
+  void send(const T& value) const {
+    EXPECT_EQ(write(fd[1], &value, sizeof value), static_cast<ssize_t>(sizeof value));
+  }
+  template <class T>
+  bool receive(T& value) const {
+    return read(fd[0], &value, sizeof value) == static_cast<ssize_t>(sizeof value);
+  }
+};
+
 int wait_status(pid_t pid) {
   int status = 0;
   EXPECT_EQ(waitpid(pid, &status, 0), pid);
@@ -68,56 +88,49 @@ TEST(RankSupervisor, PassesOnTheWorkersExitStatus) {
 }
 
 TEST(RankSupervisor, RankZeroIsNotSupervised) {
-  int pipe_fd[2];
-  ASSERT_EQ(pipe(pipe_fd), 0);
+  const Pipe back;
   const pid_t pid = start_rank("0", [&] {
     const pid_t parent = getppid();  // the test, when nothing forked in between
-    write(pipe_fd[1], &parent, sizeof parent);
+    back.send(parent);
   });
   pid_t parent = 0;
-  ASSERT_EQ(read(pipe_fd[0], &parent, sizeof parent), static_cast<ssize_t>(sizeof parent));
+  ASSERT_TRUE(back.receive(parent));
   EXPECT_EQ(parent, getpid());
   EXPECT_TRUE(WIFEXITED(wait_status(pid)));
-  close(pipe_fd[0]);
-  close(pipe_fd[1]);
 }
 
 // A signal the launcher sends the supervisor reaches the worker once, and the worker's own exit
 // status comes back out.
 TEST(RankSupervisor, PassesOnASignalOnce) {
-  int pipe_fd[2];
-  ASSERT_EQ(pipe(pipe_fd), 0);
+  const Pipe back;
   const pid_t pid = start_rank("1", [&] {
     static volatile sig_atomic_t heard = 0;
     signal(SIGTERM, [](int) { heard = heard + 1; });
     const char ready = 'r';
-    write(pipe_fd[1], &ready, 1);
+    back.send(ready);
     for (int i = 0; i < 100 && heard == 0; ++i) usleep(10000);
     usleep(100000);  // a second copy, if one were sent, arrives meanwhile
     _exit(40 + heard);
   });
   char ready = 0;
-  ASSERT_EQ(read(pipe_fd[0], &ready, 1), 1);
+  ASSERT_TRUE(back.receive(ready));
   kill(-pid, SIGTERM);  // as Open MPI does: to the process group of the process it started
   const int status = wait_status(pid);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 41)
       << "the worker heard SIGTERM " << WEXITSTATUS(status) - 40 << " times";
-  close(pipe_fd[0]);
-  close(pipe_fd[1]);
 }
 
 // The launcher's SIGKILL reaches only the supervisor; the worker must not outlive it.
 TEST(RankSupervisor, TheWorkerDiesWithItsSupervisor) {
-  int pipe_fd[2];
-  ASSERT_EQ(pipe(pipe_fd), 0);
+  const Pipe back;
   const pid_t pid = start_rank("1", [&] {
     const pid_t self = getpid();
-    write(pipe_fd[1], &self, sizeof self);
+    back.send(self);
     for (;;) pause();
   });
   pid_t worker = 0;
-  ASSERT_EQ(read(pipe_fd[0], &worker, sizeof worker), static_cast<ssize_t>(sizeof worker));
+  ASSERT_TRUE(back.receive(worker));
   ASSERT_NE(worker, pid);
   kill(pid, SIGKILL);
   const int status = wait_status(pid);
@@ -129,8 +142,6 @@ TEST(RankSupervisor, TheWorkerDiesWithItsSupervisor) {
   }
   EXPECT_TRUE(gone) << "worker " << worker << " outlived its supervisor";
   if (!gone) kill(worker, SIGKILL);
-  close(pipe_fd[0]);
-  close(pipe_fd[1]);
 }
 
 }  // namespace
