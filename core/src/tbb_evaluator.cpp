@@ -1,9 +1,12 @@
 // The oneTBB backend: the whole batch is one slice (evaluate_slice), run on this evaluator's
 // task arena.
+#include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <memory>
 
 #include "tuner/evaluator.hpp"
 #include "tuner/problem_description.hpp"
@@ -12,13 +15,26 @@ namespace tuner {
 
 namespace {
 
+// The threads an evaluator asked for `threads` (0: all cores) runs: no more than oneTBB will run
+// (the cores this process may use; an arena asked for more prints a warning of its own and runs
+// with fewer anyway). Under the test hook TUNER_TEST_OVERSUBSCRIBE (any value) as many as asked,
+// so the thread tests run 4 threads on a 2-core machine (docs/reliability.md). Never set it
+// outside a test.
+int threads_to_run(int threads) {
+  const int cores = tbb::info::default_concurrency();
+  if (threads <= 0) return cores;
+  return std::getenv("TUNER_TEST_OVERSUBSCRIBE") != nullptr ? threads : std::min(threads, cores);
+}
+
 class TbbEvaluator final : public Evaluator {
  public:
-  // No more threads than oneTBB will run (the cores this process may use): an arena asked for
-  // more prints a warning of its own and runs with fewer anyway.
   explicit TbbEvaluator(int threads)
-      : threads_(threads > 0 ? std::min(threads, tbb::info::default_concurrency())
-                             : tbb::info::default_concurrency()),
+      : threads_(threads_to_run(threads)),
+        // More threads than cores (the test hook only): oneTBB's worker pool must grow to them.
+        oversubscribed_(threads_ > tbb::info::default_concurrency()
+                            ? std::make_unique<tbb::global_control>(
+                                  tbb::global_control::max_allowed_parallelism, threads_)
+                            : nullptr),
         arena_(threads_) {}
 
   void prepare(const PluginRegistry& registry, const ProblemDescription& description) override {
@@ -38,6 +54,7 @@ class TbbEvaluator final : public Evaluator {
 
  private:
   int threads_;
+  std::unique_ptr<tbb::global_control> oversubscribed_;
   tbb::task_arena arena_;
 };
 

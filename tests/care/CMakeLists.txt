@@ -7,7 +7,13 @@ get_property(care_plugins GLOBAL PROPERTY TUNER_PLUGINS)
 if(care_plugins)
   add_dependencies(care_dump ${care_plugins})
 endif()
+# Every bundled plant must be among those compared: one that dropped out of the dump (its plugin
+# not built, not loaded, or skipped) fails the test instead of leaving it green with fewer cases.
+set(care_expected_plants)
+foreach(plant twsb cartpole dc-motor double-cartpole)
+  list(APPEND care_expected_plants --expect-plant ${plant})
+endforeach()
 add_test(NAME care_vs_scipy
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_care_against_scipy.py
           --dump $<TARGET_FILE:care_dump> --plugin-dir ${TUNER_PLUGIN_OUTPUT_DIR}
-          --expect-plant twsb)
+          ${care_expected_plants})

@@ -1,10 +1,12 @@
 // The tuner command end to end: reproducibility, budgets, config files, the simulation CSV.
 #include <gtest/gtest.h>
+#include <sched.h>
 
 #include <algorithm>
 #include <sstream>
 
 #include "run_tuner.hpp"
+#include "support/scoped_env.hpp"
 
 namespace tuner {
 namespace {
@@ -16,7 +18,10 @@ using testing::reproducible;
 
 class EachOptimizer : public ::testing::TestWithParam<const char*> {};
 
+// With oversubscription allowed (the test hook TUNER_TEST_OVERSUBSCRIBE), so that 2 and 4 threads
+// are 2 and 4 on any machine; the evaluator's tests check that a batch runs on that many.
 TEST_P(EachOptimizer, SameSeedGivesTheSameReportAtOneTwoAndFourThreads) {
+  const testing::ScopedEnv oversubscribe("TUNER_TEST_OVERSUBSCRIBE", "1");
   const TunerFolder dir;
   const std::string base = std::string("--controller state-feedback --optimizer ") + GetParam() +
                            " --iterations 4 --duration 3 --quiet";
@@ -25,13 +30,10 @@ TEST_P(EachOptimizer, SameSeedGivesTheSameReportAtOneTwoAndFourThreads) {
     const auto r = dir.run(base + " --seed 7 --threads " + threads + " --report r.json");
     ASSERT_EQ(r.status, 0) << r.err;
     const json report = dir.json("r.json");
-    // The report records the threads used: fewer than asked only on a machine with fewer
-    // cores, and then a warning says so.
-    const int used = report["threads"];
-    EXPECT_GE(used, 1);
-    EXPECT_LE(used, std::stoi(threads));
-    if (used < std::stoi(threads))
-      EXPECT_NE(r.err.find("tuner: warning: --threads " + std::string(threads)), std::string::npos);
+    // The report records the threads used: all those asked for, with no warning.
+    EXPECT_EQ(report["threads"], std::stoi(threads));
+    EXPECT_EQ(report["evaluator"]["threads_per_rank"], json::array({std::stoi(threads)}));
+    EXPECT_EQ(r.err, "");
     const std::string text = reproducible(report).dump();
     if (reference.empty())
       reference = text;
@@ -67,6 +69,24 @@ TEST_P(EachOptimizer, HistoryBestNeverRisesAndEvaluationsAreCounted) {
 
 INSTANTIATE_TEST_SUITE_P(Tuner, EachOptimizer,
                          ::testing::Values("mpso", "mcs", "pso", "cs", "cmaes", "de", "random"));
+
+// Without the hook, more threads than this process's cores run on its cores, and a warning says so.
+TEST(Threads, MoreThanTheCoresRunOnTheCoresWithAWarning) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  ASSERT_EQ(::sched_getaffinity(0, sizeof set, &set), 0);
+  const int cores = CPU_COUNT(&set), asked = cores + 2;
+  const TunerFolder dir;
+  const auto r = dir.run(
+      "--controller state-feedback --optimizer pso --iterations 1 --duration 1 "
+      "--quiet --report r.json --threads " +
+      std::to_string(asked));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(dir.json("r.json")["threads"], cores);
+  EXPECT_EQ(r.err, "tuner: warning: --threads " + std::to_string(asked) + " is more than the " +
+                       std::to_string(cores) + " cores this run may use; it uses " +
+                       std::to_string(cores) + "\n");
+}
 
 TEST(Tuner, CmaesRestartsSpendExactlyTheBudgetAndGiveTheSameReportAtOneAndTwoThreads) {
   // A loose tolfun makes CMA-ES restart within the budget (IPOP: lambda 8, then 16) in this box,

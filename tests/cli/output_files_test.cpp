@@ -12,12 +12,17 @@
 #include <cstdlib>
 #include <thread>
 
+#include "held_run.hpp"
 #include "run_tuner.hpp"
+#include "support/scoped_env.hpp"
 
 namespace tuner {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::deliver;
+using testing::HeldRun;
+using testing::ScopedEnv;
 using testing::start_tuner;
 using testing::TunerFolder;
 using testing::wait_status;
@@ -39,15 +44,6 @@ std::vector<std::string> temporaries(const TunerFolder& dir) {
 }
 
 // Sets an environment variable for the runs of one test.
-class ScopedEnv {
- public:
-  ScopedEnv(const char* name, const char* value) : name_(name) { ::setenv(name, value, 1); }
-  ~ScopedEnv() { ::unsetenv(name_); }
-
- private:
-  const char* name_;
-};
-
 // A folder holding a victim file that links planted by "another user" point to.
 class OutputFiles : public ::testing::Test {
  protected:
@@ -139,22 +135,17 @@ TEST_F(OutputFiles, OutputsGetTheModeTheUmaskGives) {
 }
 
 TEST_F(OutputFiles, ASecondSignalLeavesNoTemporaryFileBehind) {
-  const pid_t pid = start_tuner(dir,
-                                "--controller state-feedback --optimizer mpso --iterations 250 "
-                                "--duration 1.5 --seed 11 --quiet --checkpoint ck.json "
-                                "--report part.json");
+  HeldRun run(dir,
+              "--controller state-feedback --optimizer mpso --iterations 30 --duration 1.5 "
+              "--seed 11 --quiet --checkpoint ck.json --report part.json",
+              "ck.json");
+  ASSERT_TRUE(run.live()) << dir.read("stderr.txt");
   // The report's temporary file exists from the start of the run to its end.
-  bool running = false;
-  for (int i = 0; i < 20000 && !running; ++i) {
-    running = !temporaries(dir).empty() && fs::exists(dir / "ck.json");
-    if (!running) std::this_thread::sleep_for(std::chrono::microseconds(500));
-  }
-  ASSERT_TRUE(running) << dir.read("stderr.txt");
+  ASSERT_NE(temporaries(dir), std::vector<std::string>{});
   // Two different signals: a second SIGINT sent while the first is pending would merge with it.
-  ::kill(pid, SIGINT);
-  ::kill(pid, SIGTERM);
-  const int status = wait_status(pid);
-  EXPECT_TRUE(status == 130 || status == 143) << status;
+  ASSERT_TRUE(deliver(run.pid(), SIGINT));
+  ASSERT_TRUE(deliver(run.pid(), SIGTERM));
+  EXPECT_EQ(run.wait(), 143);
   EXPECT_EQ(temporaries(dir), std::vector<std::string>{});
   EXPECT_FALSE(fs::exists(dir / "part.json"));
 }

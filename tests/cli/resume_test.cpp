@@ -1,23 +1,22 @@
 // Interrupts, checkpoints and resume, end to end through the built tuner binary.
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <chrono>
+#include <algorithm>
+#include <filesystem>
 #include <sstream>
-#include <thread>
 
+#include "held_run.hpp"
 #include "run_tuner.hpp"
 
 namespace tuner {
 namespace {
 
 using nlohmann::json;
+using testing::deliver;
+using testing::HeldRun;
 using testing::reproducible;
-using testing::start_tuner;
 using testing::TunerFolder;
-using testing::wait_status;
 
 // A checkpoint journal's lines, and back.
 std::vector<json> journal_lines(const std::string& text) {
@@ -33,19 +32,10 @@ std::string journal_text(const std::vector<json>& lines) {
   return text;
 }
 
-// Waits until the checkpoint `name` in `dir` holds a completed iteration: the run is under way.
-bool wait_for_first_iteration(const TunerFolder& dir, const std::string& name) {
-  for (int i = 0; i < 20000; ++i) {
-    const std::string text = dir.read(name);
-    if (std::count(text.begin(), text.end(), '\n') >= 3) return true;  // header, batch, iteration
-    std::this_thread::sleep_for(std::chrono::microseconds(500));
-  }
-  return false;
-}
-
-// Long enough (a few seconds) that a signal sent after the first checkpoint lands mid-run.
-const std::string kLongRun =
-    "--controller state-feedback --optimizer mpso --iterations 250 --duration 1.5 --seed 11 "
+// The run the interrupt tests signal while it is held after its first iteration (HeldRun): its
+// length does not matter, only that it has more than one iteration.
+const std::string kRun =
+    "--controller state-feedback --optimizer mpso --iterations 30 --duration 1.5 --seed 11 "
     "--quiet";
 
 class ResumeEachOptimizer : public ::testing::TestWithParam<const char*> {};
@@ -132,10 +122,10 @@ TEST(Resume, FromAnotherWorkingFolderAndWithOtherPluginFoldersWhenThePluginsAreT
 
 TEST(Interrupt, SigintFinishesTheBatchWritesAnInterruptedReportAndResumesToTheSameResult) {
   const TunerFolder dir;
-  const pid_t pid = start_tuner(dir, kLongRun + " --checkpoint ck.json --report part.json");
-  ASSERT_TRUE(wait_for_first_iteration(dir, "ck.json"));
-  ::kill(pid, SIGINT);
-  ASSERT_EQ(wait_status(pid), 130) << dir.read("stderr.txt");
+  HeldRun run(dir, kRun + " --checkpoint ck.json --report part.json", "ck.json");
+  ASSERT_TRUE(run.live()) << dir.read("stderr.txt");
+  ASSERT_TRUE(deliver(run.pid(), SIGINT));
+  ASSERT_EQ(run.wait(), 130) << dir.read("stderr.txt");
   // One line says how to go on, with the exact command (the resume below runs it).
   const std::string hint = "tuner: interrupted; the checkpoint is kept, go on with: ";
   const std::string err = dir.read("stderr.txt");
@@ -144,26 +134,25 @@ TEST(Interrupt, SigintFinishesTheBatchWritesAnInterruptedReportAndResumesToTheSa
   const json part = dir.json("part.json");
   EXPECT_EQ(part["status"], "interrupted");
   EXPECT_EQ(part["stop_reason"], "signal");
-  ASSERT_GE(part["history"].size(), 1u);
-  EXPECT_LT(part["history"].size(), 251u);
+  // Signalled during its first iteration, the run stops before the next batch.
+  EXPECT_EQ(part["history"].size(), 1u);
   // The report's best is the best of everything evaluated, so no better than the full run's.
   const auto resumed = dir.run("--resume ck.json --threads 1 --report resumed.json");
   ASSERT_EQ(resumed.status, 0) << resumed.err;
-  ASSERT_EQ(dir.run(kLongRun + " --report full.json").status, 0);
+  ASSERT_EQ(dir.run(kRun + " --report full.json").status, 0);
   const json full = dir.json("full.json"), res = dir.json("resumed.json");
   EXPECT_EQ(reproducible(res).dump(), reproducible(full).dump());
   EXPECT_GE(part["result"]["best"]["cost"].get<double>(),
             full["result"]["best"]["cost"].get<double>());
 }
 
-// kLongRun with `checkpoint` (as the shell reads it) and `more`, sent `signal` once its first
-// iteration is recorded; its exit status (-1 if the run never got there).
+// kRun with `checkpoint` (as the shell reads it) and `more`, sent `signal` while it is held after
+// its first iteration; its exit status (-1 if the run never got there).
 int interrupted_run(const TunerFolder& dir, const std::string& checkpoint, const std::string& file,
                     const std::string& more, int signal) {
-  const pid_t pid = start_tuner(dir, kLongRun + " --checkpoint " + checkpoint + " " + more);
-  if (!wait_for_first_iteration(dir, file)) return -1;
-  ::kill(pid, signal);
-  return wait_status(pid);
+  HeldRun run(dir, kRun + " --checkpoint " + checkpoint + " " + more, file);
+  if (!run.live() || !deliver(run.pid(), signal)) return -1;
+  return run.wait();
 }
 
 TEST(Interrupt, SigtermExits143WithAnInterruptedReport) {
@@ -189,13 +178,11 @@ TEST(Interrupt, TheResumeHintQuotesACheckpointPathForTheShell) {
 TEST(Interrupt, SecondSignalStopsAtOnceWithoutTouchingTheReportOrTheCheckpoint) {
   const TunerFolder dir;
   dir.write("part.json", "an earlier report\n");
-  const pid_t pid = start_tuner(dir, kLongRun + " --checkpoint ck.json --report part.json");
-  ASSERT_TRUE(wait_for_first_iteration(dir, "ck.json"));
-  // Two different signals: a second SIGINT sent while the first is pending would merge with it.
-  ::kill(pid, SIGINT);
-  ::kill(pid, SIGTERM);
-  const int status = wait_status(pid);
-  EXPECT_TRUE(status == 130 || status == 143) << status;  // the kernel picks which one is second
+  HeldRun run(dir, kRun + " --checkpoint ck.json --report part.json", "ck.json");
+  ASSERT_TRUE(run.live()) << dir.read("stderr.txt");
+  ASSERT_TRUE(deliver(run.pid(), SIGINT));
+  ASSERT_TRUE(deliver(run.pid(), SIGTERM));
+  EXPECT_EQ(run.wait(), 143);  // the second signal's status, at once, while the run was held
   EXPECT_EQ(dir.read("part.json"), "an earlier report\n");
   // The checkpoint still resumes (a torn last line, if the signal cut an append, is dropped).
   const auto resumed = dir.run("--resume ck.json --report resumed.json");
@@ -203,16 +190,19 @@ TEST(Interrupt, SecondSignalStopsAtOnceWithoutTouchingTheReportOrTheCheckpoint) 
 }
 
 // As Slurm at a job's time limit: the step daemon and srun each send SIGTERM, 0.1 s apart. One
-// request: the run ends as for one signal, with its interrupted report.
+// request: the run ends as for one signal, with its interrupted report. Both are delivered while
+// the run is held, so a second SIGTERM taken for a second request would end it with no report.
 TEST(Interrupt, TheSameSignalTwiceWithinASecondIsOneRequest) {
   const TunerFolder dir;
-  const pid_t pid = start_tuner(dir, kLongRun + " --checkpoint ck.json --report part.json");
-  ASSERT_TRUE(wait_for_first_iteration(dir, "ck.json"));
-  ::kill(pid, SIGTERM);
-  std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the first one is handled
-  ::kill(pid, SIGTERM);
-  EXPECT_EQ(wait_status(pid), 143);
-  EXPECT_EQ(dir.json("part.json")["status"], "interrupted");
+  HeldRun run(dir, kRun + " --checkpoint ck.json --report part.json", "ck.json");
+  ASSERT_TRUE(run.live()) << dir.read("stderr.txt");
+  ASSERT_TRUE(deliver(run.pid(), SIGTERM));
+  ASSERT_TRUE(deliver(run.pid(), SIGTERM));
+  EXPECT_EQ(run.wait(), 143);
+  ASSERT_TRUE(std::filesystem::exists(dir / "part.json")) << "the second SIGTERM stopped the run";
+  const json part = dir.json("part.json");
+  EXPECT_EQ(part["status"], "interrupted");
+  EXPECT_EQ(part["history"].size(), 1u);
 }
 
 class Refusal : public ::testing::Test {

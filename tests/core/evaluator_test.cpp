@@ -2,11 +2,18 @@
 #include "tuner/evaluator.hpp"
 
 #include <gtest/gtest.h>
+#include <sched.h>
 
 #include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <set>
 #include <stdexcept>
+#include <thread>
 
 #include "support/double_integrator.hpp"
+#include "support/scoped_env.hpp"
 
 namespace tuner {
 namespace {
@@ -33,9 +40,42 @@ class PdFactory final : public ControllerFactory {
   }
 };
 
-EvaluationProblem problem() {
+// PdFactory's controllers, each created only once `wanted` threads have come to create one (or 30 s
+// after the factory was made): the threads a batch really ran on are counted, and a batch that
+// fewer threads than wanted evaluate is seen (it waits out the 30 s once, then goes on).
+class ThreadCountingFactory final : public ControllerFactory {
+ public:
+  explicit ThreadCountingFactory(std::size_t wanted)
+      : wanted_(wanted), deadline_(std::chrono::steady_clock::now() + std::chrono::seconds(30)) {}
+  ParameterList parameters() const override { return pd_.parameters(); }
+  std::unique_ptr<Controller> create(std::span<const double> g,
+                                     const ControllerSetup& setup) const override {
+    {
+      std::unique_lock lock(mutex_);
+      threads_.insert(std::this_thread::get_id());
+      came_.notify_all();
+      came_.wait_until(lock, deadline_, [&] { return threads_.size() >= wanted_; });
+    }
+    return pd_.create(g, setup);
+  }
+  std::size_t threads_seen() const {
+    const std::lock_guard lock(mutex_);
+    return threads_.size();
+  }
+
+ private:
+  PdFactory pd_;
+  std::size_t wanted_;
+  std::chrono::steady_clock::time_point deadline_;
+  mutable std::mutex mutex_;
+  mutable std::condition_variable came_;
+  mutable std::set<std::thread::id> threads_;
+};
+
+EvaluationProblem problem(
+    std::shared_ptr<const ControllerFactory> controller = std::make_shared<PdFactory>()) {
   EvaluationProblem p;
-  p.controller = std::make_shared<PdFactory>();
+  p.controller = std::move(controller);
   p.model = std::make_shared<testing::DoubleIntegrator>();
   Scenario step;
   step.name = "step";
@@ -66,18 +106,37 @@ void evaluate(int threads, const EvaluationProblem& p, const Batch& batch, Batch
   evaluator->evaluate_batch(batch, result);
 }
 
+// The cores this process may run on, as the kernel says (not as oneTBB does).
+int cores_of_this_process() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  return ::sched_getaffinity(0, sizeof set, &set) == 0 ? CPU_COUNT(&set) : 1;
+}
+
+TEST(TbbEvaluator, UsesAtMostTheCoresOfThisProcessUnlessOversubscriptionIsAllowed) {
+  const int cores = cores_of_this_process();
+  EXPECT_EQ(make_tbb_evaluator(0)->threads(), cores);
+  EXPECT_EQ(make_tbb_evaluator(cores + 3)->threads(), cores);
+  const testing::ScopedEnv oversubscribe("TUNER_TEST_OVERSUBSCRIBE", "1");
+  EXPECT_EQ(make_tbb_evaluator(cores + 3)->threads(), cores + 3);
+  EXPECT_EQ(make_tbb_evaluator(0)->threads(), cores);
+}
+
+// With oversubscription allowed (the test hook), so that 2 and 4 threads are 2 and 4 on any
+// machine: each batch runs on exactly the threads the evaluator says, with the same bits.
 TEST(TbbEvaluator, GivesBitIdenticalResultsAtOneTwoAndFourThreads) {
-  const EvaluationProblem p = problem();
+  const testing::ScopedEnv oversubscribe("TUNER_TEST_OVERSUBSCRIBE", "1");
   const Batch batch = candidates(30);
   BatchResult reference;
-  evaluate(1, p, batch, reference);
-  for (int threads : {2, 4}) {
+  evaluate(1, problem(), batch, reference);
+  for (int threads : {1, 2, 4}) {
     BatchResult r;
+    const auto counting = std::make_shared<ThreadCountingFactory>(threads);
     auto evaluator = make_tbb_evaluator(threads);
-    // At most the cores this process may use (what an evaluator of "all cores" has).
-    EXPECT_EQ(evaluator->threads(), std::min(threads, make_tbb_evaluator(0)->threads()));
-    evaluator->prepare_local(p);
+    EXPECT_EQ(evaluator->threads(), threads);
+    evaluator->prepare_local(problem(counting));
     evaluator->evaluate_batch(batch, r);
+    EXPECT_EQ(counting->threads_seen(), static_cast<std::size_t>(threads)) << "threads ran";
     ASSERT_EQ(r.costs.size(), 30u);
     for (std::size_t i = 0; i < r.costs.size(); ++i)
       EXPECT_EQ(r.costs[i], reference.costs[i]) << "candidate " << i << " at " << threads;

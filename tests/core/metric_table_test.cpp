@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -38,19 +39,33 @@ EpisodeMetrics distinct_metrics() {
   return m;
 }
 
+// What each metric of distinct_metrics() must read, by its name in the report and in a cost
+// (watched state theta): written from EpisodeMetrics's fields, not from the table, so a row that
+// reads another row's field shows.
+const std::map<std::string, double> kExpected{{"ise", 1},
+                                              {"iae", 2},
+                                              {"itae", 3},
+                                              {"ise_theta", 4},
+                                              {"settling_time", 5},
+                                              {"overshoot", 6},
+                                              {"max_abs_theta", 7},
+                                              {"control_effort", 8},
+                                              {"max_abs_u", 9},
+                                              {"max_abs_u_commanded", 10},
+                                              {"total_variation_u", 11},
+                                              {"final_abs_error", 12}};
+
 TEST(MetricTable, EachMetricReadsItsOwnField) {
   const EpisodeMetrics m = distinct_metrics();
-  std::set<double> seen;
+  std::set<std::string> names;
   for (const MetricInfo& metric : metric_table()) {
     const std::string name = metric_name(metric, "theta");
     ASSERT_EQ(find_metric(name), &metric) << name;
-    const double v = metric_value(m, name);
-    EXPECT_TRUE(seen.insert(v).second) << name << " reads a field another metric reads";
+    ASSERT_TRUE(kExpected.count(name)) << name << " is not a field of EpisodeMetrics";
+    EXPECT_EQ(metric_value(m, name), kExpected.at(name)) << name << " reads another field";
+    names.insert(name);
   }
-  EXPECT_EQ(seen.size(), 12u);  // every field of EpisodeMetrics
-  EXPECT_EQ(metric_value(m, "ise_theta"), 4.0);
-  EXPECT_EQ(metric_value(m, "max_abs_u"), 9.0);
-  EXPECT_EQ(metric_value(m, "max_abs_u_commanded"), 10.0);
+  EXPECT_EQ(names.size(), kExpected.size());  // every field of EpisodeMetrics has its metric
 }
 
 TEST(MetricTable, CostNamesAndReportKeysAreTheTable) {
@@ -61,7 +76,8 @@ TEST(MetricTable, CostNamesAndReportKeysAreTheTable) {
   ASSERT_EQ(j.size(), names.size());
   for (const std::string& name : names) {
     ASSERT_TRUE(j.contains(name)) << name;
-    EXPECT_EQ(j[name].get<double>(), metric_value(distinct_metrics(), name)) << name;
+    ASSERT_TRUE(kExpected.count(name)) << name;
+    EXPECT_EQ(j[name].get<double>(), kExpected.at(name)) << name;
   }
   // A step-only metric that is missing is null in the report, its when_missing in a cost.
   EpisodeMetrics unsettled = distinct_metrics();

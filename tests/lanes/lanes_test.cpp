@@ -17,6 +17,7 @@
 #include "lqr.hpp"
 #include "state_feedback.hpp"
 #include "support/linear_plant.hpp"
+#include "support/scoped_env.hpp"
 #include "tuner/evaluator.hpp"
 #include "twsb.hpp"
 
@@ -266,7 +267,9 @@ TEST(Lanes, AGroupWhoseLanesThrowIsEvaluatedOnTheScalarPath) {
   }
 }
 
+// With oversubscription allowed (the test hook), so that two threads are two on any machine.
 TEST(Lanes, TheSameBatchGivesTheSameResultsAtOneAndTwoThreads) {
+  const testing::ScopedEnv oversubscribe("TUNER_TEST_OVERSUBSCRIBE", "1");
   const EvaluationProblem problem = twsb_problem(std::make_shared<ismc::IsmcFactory>(), 0.0);
   const Batch batch = candidates(problem.controller->parameters(), 19, [](std::size_t i, auto& g) {
     for (double& v : g) v *= 1.0 + 0.003 * static_cast<double>(i);
@@ -274,6 +277,7 @@ TEST(Lanes, TheSameBatchGivesTheSameResultsAtOneAndTwoThreads) {
   });
   BatchResult one, two;
   const std::unique_ptr<Evaluator> on_one = make_tbb_evaluator(1), on_two = make_tbb_evaluator(2);
+  ASSERT_EQ(on_two->threads(), 2);
   on_one->prepare_local(problem);
   on_two->prepare_local(problem);
   on_one->evaluate_batch(batch, one);

@@ -113,7 +113,11 @@ TEST_P(BundledPlant, OperatingPointIsAnEquilibrium) {
   for (double v : ds) EXPECT_EQ(v, 0.0);
 }
 
-TEST_P(BundledPlant, DerivativeIsTheModelsEquations) {
+// The plugin's derivative() hands the state, input and disturbance to its model header's rates()
+// with the default parameters, each in its place. The equations themselves are checked against
+// independent SymPy models derived from the Lagrangians (tests/independent, ctest -R
+// independent_plants_check) and by the *_physics_test files.
+TEST_P(BundledPlant, DerivativePassesStateInputAndDisturbanceToTheModelsRates) {
   const auto plant = make();
   for (const Sample& x : samples(200)) {
     const State ds = plant->derivative(x.s, x.in);

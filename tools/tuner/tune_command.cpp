@@ -1,6 +1,8 @@
 // tuner [tune]: tune a controller's gains with an optimizer plugin and write a JSON report.
+#include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -632,6 +634,16 @@ std::unique_ptr<Evaluator> make_evaluator(const PluginRegistry& registry, const 
   return evaluator;
 }
 
+// Test hook TUNER_TEST_HOLD_FILE=F: after each iteration (its checkpoint written), the run waits
+// while the file F exists, so a test signals a run that is certainly live, however fast the
+// machine (docs/reliability.md). Never set it outside a test.
+void hold_while_test_file_exists() {
+  const char* path = std::getenv("TUNER_TEST_HOLD_FILE");
+  std::error_code ignored;
+  while (path != nullptr && std::filesystem::exists(path, ignored))
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+}
+
 SearchRun run_search(TuneProblem& p, const TunePlan& plan, Optimizer& optimizer,
                      Evaluator& evaluator, const TuneSetup& s, const json& run,
                      const std::optional<Checkpoint>& checkpoint, const TuneHooks& hooks,
@@ -664,6 +676,7 @@ SearchRun run_search(TuneProblem& p, const TunePlan& plan, Optimizer& optimizer,
     progress.update(h, state.steps);
     if (checkpoint_writer) checkpoint_writer->write(state);
     if (hooks.on_iteration) hooks.on_iteration(history_entry_json(h));
+    hold_while_test_file_exists();
   };
   SearchRun out;
   out.result = tune(optimizer, space, evaluator, budget, callbacks, hooks.stop, resumed_state);
