@@ -7,7 +7,13 @@ outputs (tuner-report.json, tuner-trajectory.csv, tuner-summary.json). A row pas
 ends with the row's exit status (not a signal), writes exactly one line on stderr, that line
 contains the row's expected text, and the folder is byte for byte as it was before.
 
-Usage: run_error_table.py --tuner BUILD/bin/tuner --table docs/errors.md --build BUILD
+Rows whose bad input is a permission (an unreadable file, a read-only folder) mean nothing to root,
+whom permission bits do not stop: run as root, the runner runs them as the user nobody (setpriv),
+their folder given to that user. With --no-skips, or CI=true in the environment (as .ci/run sets
+it), a row that cannot run fails the table instead of being skipped; only the rows of the other
+build ("(MPI build)", "(build without MPI)") are left out, since the other CI build runs them.
+
+Usage: run_error_table.py --tuner BUILD/bin/tuner --table docs/errors.md --build BUILD [--no-skips]
 """
 
 import argparse
@@ -15,6 +21,7 @@ import concurrent.futures
 import hashlib
 import json
 import os
+import pwd
 import re
 import shlex
 import shutil
@@ -190,15 +197,43 @@ def ended_by_signal(returncode):
 MPI_BUILT = True
 
 
-def skip_reason(command, what):
-    # Permission bits do not stop root: those rows cannot fail the way they mean to.
-    if os.geteuid() == 0 and ("unreadable.json" in command or "readonly" in command):
-        return "running as root, where permission bits do not stop reading or writing"
+# Whether a row that cannot run fails the table (--no-skips, or CI=true) instead of being skipped.
+NO_SKIPS = False
+
+
+def other_build(what):
+    """Why the row is for the other build (the other CI job runs it), or None."""
     if "(MPI build)" in what and not MPI_BUILT:
         return "this tuner was built without MPI"
     if "(build without MPI)" in what and MPI_BUILT:
         return "this tuner was built with MPI"
     return None
+
+
+def needs_permission_bits(command):
+    return "unreadable.json" in command or "readonly" in command
+
+
+def unprivileged_prefix():
+    """The command prefix that runs a row as the user nobody, for root (whom permission bits do
+    not stop), with that user's ids; None if this machine cannot."""
+    setpriv = shutil.which("setpriv")
+    try:
+        nobody = pwd.getpwnam("nobody")
+    except KeyError:
+        return None
+    if setpriv is None:
+        return None
+    ids = (nobody.pw_uid, nobody.pw_gid)
+    return [setpriv, f"--reuid={ids[0]}", f"--regid={ids[1]}", "--clear-groups", "--"], ids
+
+
+def give_to(folder, ids):
+    """Makes folder and everything in it belong to the user and group ids (modes unchanged)."""
+    os.chown(folder, *ids)
+    for root, dirs, files in os.walk(folder):
+        for name in dirs + files:
+            os.chown(os.path.join(root, name), *ids, follow_symlinks=False)
 
 
 def device_path(folder):
@@ -215,24 +250,41 @@ def device_path(folder):
     return "device"
 
 
+def cannot_run(number, reason):
+    """A row that cannot run here: skipped, or failed under --no-skips."""
+    if NO_SKIPS:
+        return number, False, f"cannot run ({reason}), and skipped rows fail under --no-skips"
+    return number, None, f"skipped: {reason}"
+
+
 def run_row(row, tuner, build, fixtures, scratch):
     number, what, command, expected_exit, expected_text = row
     command = command.replace("{build}", build)
     expected_text = expected_text.replace("{build}", build)
-    reason = skip_reason(command, what)
+    reason = other_build(what)
     if reason:
-        return number, None, f"skipped: {reason}"
+        return number, "other build", f"for the other build: {reason}"
+    unprivileged = None
+    if os.geteuid() == 0 and needs_permission_bits(command):
+        unprivileged = unprivileged_prefix()
+        if unprivileged is None:
+            return cannot_run(number, "running as root, where permission bits do not stop "
+                                      "reading or writing, and no setpriv or user nobody here")
     folder = tempfile.mkdtemp(prefix=f"row{number}-", dir=scratch)
     if "{device}" in command:
         device = device_path(folder)
         if device is None:
-            return number, None, "skipped: no device node can be made here"
+            return cannot_run(number, "no device node can be made here")
         command = command.replace("{device}", device)
         expected_text = expected_text.replace("{device}", device)
     for name in EARLIER_OUTPUTS:
         with open(os.path.join(folder, name), "w") as f:
             f.write("an earlier run's output\n")
     fixtures.make(command, folder)
+    prefix = []
+    if unprivileged:
+        prefix, ids = unprivileged
+        give_to(folder, ids)
     before = snapshot(folder)
     args = shlex.split(command)
     env = {k: v for k, v in os.environ.items()
@@ -243,7 +295,7 @@ def run_row(row, tuner, build, fixtures, scratch):
     if not args or args[0] != "tuner":
         return number, False, f"the command must start with 'tuner': {command}"
     try:
-        p = subprocess.run([tuner] + args[1:], cwd=folder, env=env, stdin=subprocess.DEVNULL,
+        p = subprocess.run(prefix + [tuner] + args[1:], cwd=folder, env=env, stdin=subprocess.DEVNULL,
                            capture_output=True, timeout=ROW_TIMEOUT_S)
     except subprocess.TimeoutExpired:
         return number, False, f"no answer within {ROW_TIMEOUT_S} s: {command}"
@@ -278,9 +330,12 @@ def main():
     ap.add_argument("--build", required=True)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--mpi-built", choices=["ON", "OFF"], default="ON")
+    ap.add_argument("--no-skips", action="store_true",
+                    help="a row that cannot run fails (the default when CI=true)")
     a = ap.parse_args()
-    global MPI_BUILT
+    global MPI_BUILT, NO_SKIPS
     MPI_BUILT = a.mpi_built == "ON"
+    NO_SKIPS = a.no_skips or os.environ.get("CI") == "true"
     tuner, build = os.path.abspath(a.tuner), os.path.abspath(a.build)
     with open(a.table) as f:
         all_tables = tables(f.read())
@@ -298,14 +353,17 @@ def main():
         sys.exit("a command repeats in the bad-input table")
 
     scratch = tempfile.mkdtemp(prefix="tuner-error-table-")
+    os.chmod(scratch, 0o711)  # the rows run as nobody reach their own folders in it
     fixtures = Fixtures(listed, build, scratch)
     fixtures.huge_config()  # before the workers start, so they do not race to write it
-    failed = skipped = 0
+    failed = skipped = elsewhere = 0
     try:
         with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
             results = list(pool.map(lambda r: run_row(r, tuner, build, fixtures, scratch), rows))
         for number, ok, message in results:
-            if ok is None:
+            if ok == "other build":
+                elsewhere += 1
+            elif ok is None:
                 skipped += 1
                 print(f"row {number}: {message}")
             elif not ok:
@@ -316,8 +374,8 @@ def main():
             for d in dirs:
                 os.chmod(os.path.join(root, d), 0o755)
         shutil.rmtree(scratch, ignore_errors=True)
-    print(f"{len(rows)} bad inputs: {len(rows) - failed - skipped} refused as documented, "
-          f"{failed} failed, {skipped} skipped")
+    print(f"{len(rows)} bad inputs: {len(rows) - failed - skipped - elsewhere} refused as "
+          f"documented, {failed} failed, {skipped} skipped, {elsewhere} for the other build")
     return 1 if failed else 0
 
 
