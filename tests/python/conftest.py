@@ -18,6 +18,22 @@ if os.path.realpath(os.path.dirname(tuner.__file__)) != _expected:
     raise ImportError(f"tuner was imported from {tuner.__file__}, not from {_expected}")
 
 
+# In CI (CI=true, as .ci/run sets it) a skipped test fails the run: a skip there means a feature
+# went untested, and the python_module entry would otherwise stay green.
+_skipped = []
+
+
+def pytest_runtest_logreport(report):
+    if report.skipped:
+        _skipped.append(report.nodeid)
+
+
+def pytest_sessionfinish(session, exitstatus):
+    if os.environ.get("CI") == "true" and _skipped and exitstatus == 0:
+        print(f"\nCI=true: {len(_skipped)} skipped test(s) fail the run: {', '.join(_skipped)}")
+        session.exitstatus = 1
+
+
 def run_cli(*args, cwd=None):
     """The tuner command with these arguments: (exit status, stdout, stderr)."""
     done = subprocess.run([TUNER, *args], cwd=cwd, capture_output=True, text=True)

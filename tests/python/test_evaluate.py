@@ -1,6 +1,8 @@
 """tuner.evaluate and tuner.Evaluator: the costs the command's evaluator computes, in parallel."""
 import json
+import sys
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -75,15 +77,31 @@ def test_an_evaluator_takes_the_commands_defaults_and_names_its_columns():
 
 
 def test_the_gil_is_released_while_a_batch_runs():
+    # With a switch interval longer than the test, the interpreter never takes the GIL from a
+    # running thread: this thread runs again before the worker's batch ends only if the batch
+    # released it. (A batch of 60 ismc episodes lasts far longer than a thread takes to wake.)
     ev = tuner.Evaluator(controller="ismc")
     gains = box_samples(60, seed=3)
-    worker = threading.Thread(target=ev, args=(gains,))
-    spins = 0
-    worker.start()
-    while worker.is_alive():
-        spins += 1
-    worker.join()
-    assert spins > 10_000
+    progress = {"entered": False, "done": False}
+
+    def batch():
+        progress["entered"] = True
+        ev(gains)
+        progress["done"] = True
+
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(1000.0)
+    try:
+        worker = threading.Thread(target=batch)
+        worker.start()
+        while not progress["entered"]:
+            time.sleep(0)  # lets the worker take the GIL
+        ran_during_the_batch = not progress["done"]
+        worker.join()
+    finally:
+        sys.setswitchinterval(interval)
+    assert progress["done"]
+    assert ran_during_the_batch, "this thread did not run until the batch had ended"
 
 
 def test_a_failed_episode_costs_what_the_command_gives_it(tmp_path, in_tmp):

@@ -1,4 +1,5 @@
 """tuner.tune against the tuner command: the same report, defaults, messages; callbacks and Ctrl-C."""
+import collections
 import json
 import os
 import signal
@@ -111,25 +112,15 @@ CONSTRAINT_OPTIONS = ["--controller", "ismc", "--optimizer", "pso", "--max-evalu
 
 
 def test_constraints_reach_the_command_as_constraint_options(tmp_path, in_tmp):
-    # Whatever the command answers to --constraint (a refusal while it has no such option), the
-    # keyword gets the same answer.
-    status, _, err = run_cli(*CONSTRAINT_OPTIONS, "--report", str(tmp_path / "r.json"))
-    if status == 0:
-        expected = json.loads((tmp_path / "r.json").read_text())
-        assert without_wall_times(tuner.tune(**CONSTRAINT_KEYWORDS)) == without_wall_times(expected)
-    else:
-        with pytest.raises(ValueError) as raised:
-            tuner.tune(**CONSTRAINT_KEYWORDS)
-        assert str(raised.value) == err.strip().splitlines()[-1][len("tuner: "):]
-
-
-def test_constraints_give_the_commands_report(tmp_path, in_tmp):
-    if "--constraint" not in run_cli("--help")[1]:
-        pytest.skip("the tuner command has no --constraint option yet (another issue adds it)")
+    # The command takes the constraint and records it, and the keyword gives the same report: a
+    # command that refused --constraint, or a keyword that dropped it, fails here.
     status, _, err = run_cli(*CONSTRAINT_OPTIONS, "--report", str(tmp_path / "r.json"))
     assert status == 0, f"the command refused {CONSTRAINT!r}: {err}"
     expected = json.loads((tmp_path / "r.json").read_text())
-    assert without_wall_times(tuner.tune(**CONSTRAINT_KEYWORDS)) == without_wall_times(expected)
+    assert expected["config"]["constraint"] == [CONSTRAINT]
+    report = tuner.tune(**CONSTRAINT_KEYWORDS)
+    assert report["config"]["constraint"] == [CONSTRAINT]
+    assert without_wall_times(report) == without_wall_times(expected)
 
 
 def test_a_callback_gets_each_history_entry_and_false_stops_the_run(in_tmp):
@@ -162,25 +153,63 @@ def test_an_exception_in_the_callback_stops_the_run_and_is_raised(in_tmp):
     assert len(calls) == 1
 
 
+def iterations_recorded(checkpoint):
+    """How many iterations a checkpoint journal records (its whole lines with best gains)."""
+    if not checkpoint.exists():
+        return 0
+    lines = checkpoint.read_text().splitlines(keepends=True)
+    return sum(1 for line in lines if line.endswith("\n") and '"best_gains"' in line)
+
+
+def busy_threads(samples=50):
+    """This process's threads but the caller that are runnable in most of `samples` looks at
+    /proc over half a second: a thread still computing is runnable in nearly all of them."""
+    me = threading.get_native_id()
+    runnable = collections.Counter()
+    for _ in range(samples):
+        for tid in os.listdir("/proc/self/task"):
+            try:
+                with open(f"/proc/self/task/{tid}/stat") as f:
+                    state = f.read().rsplit(")", 1)[1].split()[0]
+            except OSError:
+                continue  # the thread ended
+            if int(tid) != me and state == "R":
+                runnable[tid] += 1
+        time.sleep(0.01)
+    return sorted(tid for tid, n in runnable.items() if n > samples // 2)
+
+
 @pytest.mark.parametrize("with_callback", [False, True])
-def test_ctrl_c_stops_the_run_after_the_batch_in_flight_and_raises(with_callback, in_tmp):
-    # Without a callback, only the engine's check between batches sees the signal; with one,
-    # Python code runs after every iteration and may see it first.
+def test_ctrl_c_stops_the_run_after_the_batch_in_flight_and_raises(with_callback, in_tmp,
+                                                                   tmp_path, monkeypatch):
+    # The run holds after its first iteration (the test hook TUNER_TEST_HOLD_FILE) until the
+    # signal is sent, so the signal lands in a live run however fast the machine. The engine sees
+    # it after the next batch: the run ends with its second iteration, of a thousand.
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    hold, checkpoint = tmp_path / "hold", tmp_path / "ck.json"
+    hold.write_text("the test removes this file to let the run go on\n")
+    monkeypatch.setenv("TUNER_TEST_HOLD_FILE", str(hold))
+
+    def interrupt_the_held_run():
+        while iterations_recorded(checkpoint) < 1:
+            time.sleep(0.001)
+        os.kill(os.getpid(), signal.SIGINT)
+        hold.unlink()
+
+    helper = threading.Thread(target=interrupt_the_held_run)
+    helper.start()
     seen = []
-    timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT))
-    started = time.monotonic()
-    timer.start()
-    with pytest.raises(KeyboardInterrupt):
-        # About a minute of work if nothing stopped it.
-        tuner.tune(controller="ismc", optimizer="pso", population=20, iterations=1000,
-                   quiet=True, callback=seen.append if with_callback else None)
-    stopped_after = time.monotonic() - started
-    timer.join()
-    assert 0.5 <= stopped_after < 10
-    assert len(seen) < 1000
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            tuner.tune(controller="ismc", optimizer="pso", population=20, iterations=1000,
+                       checkpoint=str(checkpoint), quiet=True,
+                       callback=seen.append if with_callback else None)
+    finally:
+        hold.unlink(missing_ok=True)
+        helper.join()
+    assert iterations_recorded(checkpoint) == 2
+    if with_callback:
+        assert len(seen) == 1  # the callback is not called once the run is stopping
     # Nothing runs on once it has raised: no Python thread, and no engine thread using the CPU.
     assert threading.active_count() == 1
-    cpu = time.process_time()
-    time.sleep(0.5)
-    assert time.process_time() - cpu < 0.1
+    assert busy_threads() == []
