@@ -18,15 +18,16 @@ gtest_discover_tests(mpi_rank_supervisor_test DISCOVERY_TIMEOUT 60 PROPERTIES LA
 
 add_executable(mpi_work_queue_test work_queue_test.cpp)
 target_link_libraries(mpi_work_queue_test PRIVATE tuner::mpi)
-add_test(NAME mpi_work_queue_queue COMMAND ${TUNER_MPIRUN} -np 3
+# Each entry needs both the exit status 0 and rank 0's "passed MODE" line (expect_passed.sh).
+set(expect_passed ${CMAKE_CURRENT_SOURCE_DIR}/expect_passed.sh)
+add_test(NAME mpi_work_queue_queue COMMAND /bin/sh ${expect_passed} queue ${TUNER_MPIRUN} -np 3
   $<TARGET_FILE:mpi_work_queue_test> queue)
 # The timeout mode ends the job with MPI_Abort (a lost worker cannot finalize).
-add_test(NAME mpi_work_queue_timeout COMMAND ${TUNER_MPIRUN_KEEP_GOING} -np 3
-  $<TARGET_FILE:mpi_work_queue_test> timeout)
+add_test(NAME mpi_work_queue_timeout COMMAND /bin/sh ${expect_passed} timeout ${TUNER_MPIRUN_KEEP_GOING}
+  -np 3 $<TARGET_FILE:mpi_work_queue_test> timeout)
 foreach(mode queue timeout)
   set_tests_properties(mpi_work_queue_${mode} PROPERTIES LABELS mpi TIMEOUT 60
-    ENVIRONMENT "${TUNER_MPI_ENV}" PASS_REGULAR_EXPRESSION "passed ${mode}"
-    FAIL_REGULAR_EXPRESSION "FAILED")
+    ENVIRONMENT "${TUNER_MPI_ENV}" FAIL_REGULAR_EXPRESSION "FAILED")
 endforeach()
 
 # The tuner under mpirun against --threads 1 (tests/mpi/mpi_cli_test.py says what each mode does).
