@@ -88,10 +88,11 @@ void run_steps(const Plant& plant, Controller& controller, const Scenario& scena
 
 namespace detail {
 
-MetricsAccumulator make_accumulator(const ReferenceProfile& ref) {
+MetricsAccumulator make_accumulator(const Scenario& scenario) {
+  const ReferenceProfile& ref = scenario.reference;
   const std::optional<double> size = step_size(ref);
-  if (!size) return {std::nullopt, std::nullopt};
-  return {ref.amplitude, *size};
+  if (!size) return {std::nullopt, std::nullopt, tail_window(scenario)};
+  return {ref.amplitude, *size, tail_window(scenario)};
 }
 
 StateIndices state_indices(const PlantShape& shape) {
@@ -106,10 +107,23 @@ std::string non_finite_input_message(double commanded, double t) {
 
 }  // namespace detail
 
+TailWindow tail_window(const Scenario& scenario) {
+  const ReferenceProfile& ref = scenario.reference;
+  const std::optional<double> size = step_size(ref);
+  const double scale = size && *size != 0.0            ? std::abs(*size)
+                       : !size && ref.amplitude != 0.0 ? std::abs(ref.amplitude)
+                                                       : 1.0;
+  TailWindow tail;
+  tail.end = static_cast<double>(scenario.steps()) * scenario.dt;  // as the loop's last t_k
+  tail.start = (1.0 - kTailFraction) * tail.end;
+  tail.band = 0.02 * scale;
+  return tail;
+}
+
 EpisodeResult run_episode(const Plant& plant, Controller& controller, const Scenario& scenario,
                           TrajectorySink* sink) {
   EpisodeResult result;
-  MetricsAccumulator metrics = detail::make_accumulator(scenario.reference);
+  MetricsAccumulator metrics = detail::make_accumulator(scenario);
   const double dt = scenario.dt;
   std::size_t k = 0;
   try {

@@ -8,11 +8,13 @@
 #include "tuner/metrics.hpp"
 #include "tuner/plant.hpp"
 #include "tuner/reference_profile.hpp"
+#include "tuner/scenario.hpp"
 
 namespace tuner::detail {
 
-// The accumulator of an episode following `ref` (step metrics for a step reference).
-MetricsAccumulator make_accumulator(const ReferenceProfile& ref);
+// The accumulator of an episode of `scenario`: step metrics for a step reference, and the tail
+// window (the last kTailFraction of its duration) with its settling band.
+MetricsAccumulator make_accumulator(const Scenario& scenario);
 
 // Where the loop reads the state: the tracked output and the watched (terminal) state.
 struct StateIndices {

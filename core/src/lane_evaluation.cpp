@@ -41,7 +41,7 @@ class LaneRun {
         results_(results),
         states_{LaneState(plant.shape().size()), LaneState(plant.shape().size())} {
     for (std::size_t l = 0; l < kLaneWidth; ++l)
-      metrics_[l].emplace(detail::make_accumulator(scenario.reference));
+      metrics_[l].emplace(detail::make_accumulator(scenario));
     // An empty initial state is the plant's zero state, as in run_episode; one of another size
     // is refused there, so here it sends the group to the scalar path.
     if (!scenario.initial.empty() && scenario.initial.size() != s().size())

@@ -44,6 +44,14 @@ constexpr std::array kMetrics{
     MetricInfo{"total_variation_u", kFixed, "[u]", "sum of |u_k - u_(k-1)|: chattering",
                &M::total_variation_u},
     MetricInfo{"final_abs_error", kFixed, "[e]", "|e| at the last sample", &M::final_abs_error},
+    MetricInfo{"tail_abs_error", kFixed, "[e]",
+               "largest |e| over the last 20 % of the episode (the last |e| if it ended before)",
+               &M::tail_abs_error},
+    MetricInfo{"settled", kFixed, "",
+               "1 if the episode ran to its end with |e| within the settling band (2 % of the "
+               "step size, or of the sine's amplitude; 0.02 for a step of 0) over its last 20 %, "
+               "else 0",
+               &M::settled},
 };
 
 void replace_all(std::string& text, std::string_view from, const std::string& to) {

@@ -6,8 +6,8 @@
 namespace tuner {
 
 MetricsAccumulator::MetricsAccumulator(std::optional<double> step_target,
-                                       std::optional<double> step_size)
-    : step_metrics_(step_target && step_size && *step_size != 0.0) {
+                                       std::optional<double> step_size, TailWindow tail)
+    : step_metrics_(step_target && step_size && *step_size != 0.0), tail_(tail) {
   if (!step_metrics_) return;
   step_target_ = *step_target;
   step_abs_size_ = std::abs(*step_size);
@@ -17,6 +17,10 @@ MetricsAccumulator::MetricsAccumulator(std::optional<double> step_target,
 
 EpisodeMetrics MetricsAccumulator::metrics() const {
   EpisodeMetrics m = m_;
+  m.tail_abs_error = in_tail_ ? tail_max_ : m_.final_abs_error;
+  // The end is n * dt as the episode computes its last sample's time: compared exactly.
+  const bool reached_end = have_sample_ && last_t_ >= tail_.end;
+  m.settled = in_tail_ && reached_end && tail_max_ <= tail_.band ? 1.0 : 0.0;
   if (step_metrics_ && have_sample_) {
     if (in_band_) m.settling_time = settle_candidate_;
     m.overshoot = 100.0 * max_excess_ / step_abs_size_;

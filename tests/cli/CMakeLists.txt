@@ -28,3 +28,8 @@ set_tests_properties(cli_from_report PROPERTIES TIMEOUT 300)
 tuner_add_gtest(bundled_plants_listing_tests bundled_plants_listing_test.cpp)
 target_link_libraries(bundled_plants_listing_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(bundled_plants_listing_tests tuner)
+# The verification of a result, its tail metrics and input figures (issue 24).
+add_test(NAME cli_verification
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification_test.py -v
+          --tuner $<TARGET_FILE:tuner> --work-dir ${CMAKE_CURRENT_BINARY_DIR}/verification_test)
+set_tests_properties(cli_verification PROPERTIES TIMEOUT 300)

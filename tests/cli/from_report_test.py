@@ -1,9 +1,7 @@
 """tuner simulate --from-report against real reports: the same episode as the report's time
 response, the plant values recorded after --set, tune --samples (issue 17, points 2 and 3)."""
-import csv
 import json
 import os
-import subprocess
 import sys
 import unittest
 
@@ -14,14 +12,10 @@ ARGS = None  # --tuner, --work-dir
 
 
 def run(*args, cwd):
-    return subprocess.run([ARGS.tuner, *args], cwd=cwd, capture_output=True, text=True,
-                          timeout=300)
+    return tool_test.run_tuner(ARGS.tuner, *args, cwd=cwd)
 
 
-def read_csv(path):
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    return {name: [float(r[i]) for r in rows[1:]] for i, name in enumerate(rows[0])}
+read_csv = tool_test.read_csv
 
 
 def episode_metrics(episode):

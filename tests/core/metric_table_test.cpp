@@ -34,7 +34,7 @@ EpisodeMetrics distinct_metrics() {
   EpisodeMetrics m;
   m.ise = 1, m.iae = 2, m.itae = 3, m.ise_watched = 4, m.settling_time = 5, m.overshoot = 6;
   m.max_abs_watched = 7, m.control_effort = 8, m.max_abs_u = 9, m.max_abs_u_commanded = 10;
-  m.total_variation_u = 11, m.final_abs_error = 12;
+  m.total_variation_u = 11, m.final_abs_error = 12, m.tail_abs_error = 13, m.settled = 14;
   return m;
 }
 
@@ -47,7 +47,7 @@ TEST(MetricTable, EachMetricReadsItsOwnField) {
     const double v = metric_value(m, name);
     EXPECT_TRUE(seen.insert(v).second) << name << " reads a field another metric reads";
   }
-  EXPECT_EQ(seen.size(), 12u);  // every field of EpisodeMetrics
+  EXPECT_EQ(seen.size(), 14u);  // every field of EpisodeMetrics
   EXPECT_EQ(metric_value(m, "ise_theta"), 4.0);
   EXPECT_EQ(metric_value(m, "max_abs_u"), 9.0);
   EXPECT_EQ(metric_value(m, "max_abs_u_commanded"), 10.0);

@@ -24,19 +24,19 @@ EpisodeMetrics run(MetricsAccumulator acc, E error, X position, double u = 0.0) 
 }
 
 TEST(Metrics, ConstantErrorIntegratesExactly) {
-  const auto m = run({std::nullopt, std::nullopt}, [](double) { return -0.5; },
-                     [](double) { return 0.0; });
-  EXPECT_NEAR(m.ise, 2.5, 1e-12);    // 0.25 * 10
-  EXPECT_NEAR(m.iae, 5.0, 1e-12);    // 0.5 * 10
-  EXPECT_NEAR(m.itae, 25.0, 1e-9);   // 0.5 * 10^2 / 2: the trapezoid is exact on t
+  const auto m = run(
+      {std::nullopt, std::nullopt}, [](double) { return -0.5; }, [](double) { return 0.0; });
+  EXPECT_NEAR(m.ise, 2.5, 1e-12);   // 0.25 * 10
+  EXPECT_NEAR(m.iae, 5.0, 1e-12);   // 0.5 * 10
+  EXPECT_NEAR(m.itae, 25.0, 1e-9);  // 0.5 * 10^2 / 2: the trapezoid is exact on t
   EXPECT_DOUBLE_EQ(m.final_abs_error, 0.5);
   EXPECT_FALSE(m.settling_time.has_value());  // no step reference
   EXPECT_FALSE(m.overshoot.has_value());
 }
 
 TEST(Metrics, RampErrorMatchesItsIntegralToTrapezoidAccuracy) {
-  const auto m = run({std::nullopt, std::nullopt}, [](double t) { return t; },
-                     [](double) { return 0.0; });
+  const auto m = run(
+      {std::nullopt, std::nullopt}, [](double t) { return t; }, [](double) { return 0.0; });
   // ISE = T^3/3; the trapezoid's error is h^2/12 * (f'(T) - f'(0)) = 1e-6/12 * 20 = 1.7e-6.
   EXPECT_NEAR(m.ise, 1000.0 / 3.0, 2e-6);
   EXPECT_GT(std::abs(m.ise - 1000.0 / 3.0), 1e-7);  // and it is a trapezoid, not exact
@@ -63,7 +63,8 @@ TEST(Metrics, HeldVoltageIsIntegratedExactlyAndItsVariationCounted) {
 TEST(Metrics, FirstOrderStepSettlesAtTauLn50) {
   const double tau = 0.8;
   const auto x = [&](double t) { return 1.0 - std::exp(-t / tau); };
-  const auto m = run({1.0, 1.0}, [&](double t) { return 1.0 - x(t); }, x);
+  const auto m = run(
+      {1.0, 1.0}, [&](double t) { return 1.0 - x(t); }, x);
   ASSERT_TRUE(m.settling_time.has_value());
   EXPECT_NEAR(*m.settling_time, tau * std::log(50.0), kDt);
   EXPECT_NEAR(*m.overshoot, 0.0, 1e-12);  // monotone: no overshoot
@@ -75,7 +76,8 @@ TEST(Metrics, UnderdampedStepOvershootMatchesTheSecondOrderFormula) {
     return 1.0 - std::exp(-zeta * wn * t) *
                      (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t));
   };
-  const auto m = run({1.0, 1.0}, [&](double t) { return 1.0 - x(t); }, x);
+  const auto m = run(
+      {1.0, 1.0}, [&](double t) { return 1.0 - x(t); }, x);
   const double expected = 100.0 * std::exp(-zeta * std::numbers::pi / std::sqrt(1 - zeta * zeta));
   ASSERT_TRUE(m.overshoot.has_value());
   EXPECT_NEAR(*m.overshoot, expected, 0.01);  // 37.23 %, sampled at 1 ms
@@ -86,15 +88,70 @@ TEST(Metrics, UnderdampedStepOvershootMatchesTheSecondOrderFormula) {
 }
 
 TEST(Metrics, AStepThatNeverArrivesHasNoSettlingTime) {
-  const auto m = run({1.0, 1.0}, [](double) { return 1.0; }, [](double) { return 0.0; });
+  const auto m = run(
+      {1.0, 1.0}, [](double) { return 1.0; }, [](double) { return 0.0; });
   EXPECT_FALSE(m.settling_time.has_value());
 }
 
 TEST(Metrics, ANegativeStepMeasuresOvershootBelowTheTarget) {
   // From 0 to -2, undershooting to -2.5 at one instant: 25 % overshoot.
   const auto x = [](double t) { return std::abs(t - 5.0) < 1e-9 ? -2.5 : -2.0; };
-  const auto m = run({-2.0, -2.0}, [&](double t) { return -2.0 - x(t); }, x);
+  const auto m = run(
+      {-2.0, -2.0}, [&](double t) { return -2.0 - x(t); }, x);
   EXPECT_NEAR(*m.overshoot, 25.0, 1e-9);
+}
+
+// The tail of a 10-s run: from 8 s, band 0.02 (2 % of a unit step).
+TailWindow ten_second_tail() { return {8.0, kSteps * kDt, 0.02}; }
+
+TEST(Metrics, ADampedStepSettlesAndItsTailErrorIsBelowTheEnvelope) {
+  const double zeta = 0.3, wn = 4.0, wd = wn * std::sqrt(1 - zeta * zeta);
+  const double root = std::sqrt(1 - zeta * zeta);
+  const auto x = [&](double t) {
+    return 1.0 - std::exp(-zeta * wn * t) * (std::cos(wd * t) + zeta / root * std::sin(wd * t));
+  };
+  const auto m = run(
+      {1.0, 1.0, ten_second_tail()}, [&](double t) { return 1.0 - x(t); }, x);
+  // |e| <= exp(-zeta wn t) / sqrt(1 - zeta^2): at 8 s, 7.2e-5; and not 0 (still ringing).
+  EXPECT_LE(m.tail_abs_error, std::exp(-zeta * wn * 8.0) / root);
+  EXPECT_GT(m.tail_abs_error, 0.1 * std::exp(-zeta * wn * 8.0) / root);
+  EXPECT_EQ(m.settled, 1.0);
+}
+
+TEST(Metrics, AKickInTheTailUnsettlesAndIsTheTailError) {
+  // Settled at the target but for 0.05 off at 9.5 s: inside the tail, outside the band.
+  const auto x = [](double t) { return std::abs(t - 9.5) < 1e-9 ? 1.05 : 1.0; };
+  const auto m = run(
+      {1.0, 1.0, ten_second_tail()}, [&](double t) { return 1.0 - x(t); }, x);
+  EXPECT_NEAR(m.tail_abs_error, 0.05, 1e-12);
+  EXPECT_EQ(m.settled, 0.0);
+  // The same kick before the tail (at 7.5 s) leaves it settled, with no tail error.
+  const auto early = [](double t) { return std::abs(t - 7.5) < 1e-9 ? 1.05 : 1.0; };
+  const auto m2 = run(
+      {1.0, 1.0, ten_second_tail()}, [&](double t) { return 1.0 - early(t); }, early);
+  EXPECT_EQ(m2.tail_abs_error, 0.0);
+  EXPECT_EQ(m2.settled, 1.0);
+}
+
+TEST(Metrics, AGrowingErrorPeaksInTheTailAtTheEnd) {
+  const auto e = [](double t) { return 1e-3 * std::exp(0.5 * t); };
+  const auto m =
+      run({std::nullopt, std::nullopt, ten_second_tail()}, e, [](double) { return 0.0; });
+  EXPECT_NEAR(m.tail_abs_error, 1e-3 * std::exp(5.0), 1e-12);
+  EXPECT_EQ(m.settled, 0.0);
+}
+
+TEST(Metrics, AnEpisodeThatEndsEarlyIsNotSettled) {
+  // In the band from the start, but the samples stop at 9 s of a 10-s episode (a fall).
+  MetricsAccumulator acc(1.0, 1.0, ten_second_tail());
+  for (std::size_t k = 0; k < 9000; ++k) acc.add(k * kDt, kDt, 0.0, 1.0, 0.0, 0.0);
+  acc.finish(9000 * kDt, 0.0, 1.0, 0.0);
+  EXPECT_EQ(acc.metrics().settled, 0.0);
+  // Without a tail window nothing is ever settled, and the tail error is the last one.
+  const auto m = run(
+      {1.0, 1.0}, [](double) { return 0.25; }, [](double) { return 0.75; });
+  EXPECT_EQ(m.settled, 0.0);
+  EXPECT_EQ(m.tail_abs_error, 0.25);
 }
 
 }  // namespace

@@ -55,6 +55,8 @@ void expect_same_episode(const EpisodeResult& lane, const EpisodeResult& scalar,
   expect_near_metric(a.max_abs_u_commanded, b.max_abs_u_commanded, what + " max_abs_u_commanded");
   expect_near_metric(a.total_variation_u, b.total_variation_u, what + " total_variation_u");
   expect_near_metric(a.final_abs_error, b.final_abs_error, what + " final_abs_error");
+  expect_near_metric(a.tail_abs_error, b.tail_abs_error, what + " tail_abs_error");
+  EXPECT_EQ(a.settled, b.settled) << what << " settled";
   EXPECT_EQ(a.settling_time.has_value(), b.settling_time.has_value()) << what;
   if (a.settling_time && b.settling_time) EXPECT_EQ(*a.settling_time, *b.settling_time) << what;
   EXPECT_EQ(a.overshoot.has_value(), b.overshoot.has_value()) << what;

@@ -1,7 +1,9 @@
 """What the Python tests of the built tools share: their command line and a fresh work folder."""
 import argparse
+import csv
 import os
 import shutil
+import subprocess
 import sys
 import unittest
 
@@ -11,6 +13,18 @@ def fresh_folder(path):
     shutil.rmtree(path, ignore_errors=True)
     os.makedirs(path)
     return path
+
+
+def run_tuner(tuner, *args, cwd):
+    """tuner with args in cwd, its output captured as text."""
+    return subprocess.run([tuner, *args], cwd=cwd, capture_output=True, text=True, timeout=300)
+
+
+def read_csv(path):
+    """A CSV time response: column name to its values."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    return {name: [float(r[i]) for r in rows[1:]] for i, name in enumerate(rows[0])}
 
 
 def run_tests(module):

@@ -160,14 +160,11 @@ json constraints_json(std::span<const Constraint> constraints, const EpisodeResu
   return out;
 }
 
-namespace {
-// Four significant digits: a summary line for a person (the report keeps every digit).
 std::string short_number(double v) {
   std::ostringstream out;
   out << std::setprecision(4) << v;
   return out.str();
 }
-}  // namespace
 
 std::string constraint_line(const json& entry, const std::string& scenario, bool completed,
                             const PlantShape& shape) {
@@ -209,10 +206,6 @@ std::string peak(const std::string& name, double value, const std::string& unit)
 std::string watched_peak(const EpisodeMetrics& m, const PlantShape& shape) {
   const Quantity& w = watched_state(shape);
   return peak(w.name, m.max_abs_watched, w.unit);
-}
-
-std::string input_peak(const EpisodeMetrics& m, const PlantShape& shape) {
-  return peak(shape.input.name, m.max_abs_u, shape.input.unit);
 }
 
 void TrajectoryRecorder::record(double t, const State& s, double u, const Reference& ref,

@@ -42,10 +42,11 @@ std::string constraint_line(const nlohmann::json& entry, const std::string& scen
                             bool completed, const PlantShape& shape);
 
 // Text for a person, units from the plant's shape: " m" (or "" for no unit; squared_unit of
-// metric_table.hpp squares one), "max |theta| 0.375 rad", "max |Va| 12 V".
+// metric_table.hpp squares one), "max |theta| 0.375 rad".
 std::string with_unit(const std::string& unit);
+// Four significant digits: a summary line for a person (the report keeps every digit).
+std::string short_number(double v);
 std::string watched_peak(const EpisodeMetrics& metrics, const PlantShape& shape);
-std::string input_peak(const EpisodeMetrics& metrics, const PlantShape& shape);
 
 // Keeps every `stride`-th sample of an episode, and always the last one. Columns: t, the
 // plant's states by name, u (the input applied), <y>_ref, e_<y>, <y>_ref_dot for the tracked

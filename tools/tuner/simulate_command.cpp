@@ -6,12 +6,14 @@
 #include "atomic_file.hpp"
 #include "commands.hpp"
 #include "common_options.hpp"
+#include "input_figures.hpp"
 #include "report.hpp"
 #include "report_run.hpp"
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
 #include "tuner/metric_table.hpp"
 #include "tuner/version.hpp"
+#include "verification.hpp"
 
 namespace tuner::app {
 
@@ -144,6 +146,10 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
     if (!constraints.empty())
       doc["episode"]["constraints"] = constraints_json(constraints, result, scenario_case.scenario);
   }
+  // The verdict a tune's verification gives a scenario: a 30-s simulation of a 10-s run's report
+  // says what its verification over 3 episodes said.
+  const Verdict verdict = judge_episode(result, scenario_case.scenario, constraints, problem.shape);
+  doc["verdict"] = verdict_json(verdict, scenario_case.scenario);
   const std::string failure = "the episode failed: " + result.message;
   if (capture) {
     capture->summary = std::move(doc);
@@ -162,12 +168,18 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
             << (result.message.empty() ? "" : " (" + result.message + ")") << "\n"
             << "  ISE " << m.ise << with_unit(metric_unit(*find_metric("ise"), problem.shape))
             << ", IAE " << m.iae << with_unit(metric_unit(*find_metric("iae"), problem.shape))
-            << ", " << watched_peak(m, problem.shape) << ", " << input_peak(m, problem.shape);
+            << ", " << watched_peak(m, problem.shape) << ", " << input_figures(m, problem.shape);
   if (m.settling_time) std::cout << ", settling " << *m.settling_time << " s";
   for (const nlohmann::json& k : doc["episode"].value("constraints", nlohmann::json::array()))
     std::cout << "\n  "
               << constraint_line(k, scenario_case.scenario.name,
                                  result.status == EpisodeStatus::completed, problem.shape);
+  std::cout << "\n  verdict: "
+            << (verdict.holds ? "holds (completed, settled, every constraint kept)"
+                              : "does NOT hold: " + verdict.failure);
+  const std::string unlimited =
+      no_input_limit_line(problem.evaluation.cases, {result}, problem.shape);
+  if (!unlimited.empty()) std::cout << "\n  " << unlimited;
   std::cout << "\n  wrote " << csv->target().string() << " and " << summary->target().string()
             << '\n';
   if (result.status != EpisodeStatus::failed) return 0;

@@ -1,4 +1,5 @@
 // tuner [tune]: tune a controller's gains with an optimizer plugin and write a JSON report.
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include "commands.hpp"
 #include "common_options.hpp"
 #include "gain_layout.hpp"
+#include "input_figures.hpp"
 #include "input_file.hpp"
 #include "mpi_run.hpp"
 #include "progress_line.hpp"
@@ -21,6 +23,7 @@
 #include "tuner/option_table.hpp"
 #include "tuner/tuning.hpp"
 #include "tuner/version.hpp"
+#include "verification.hpp"
 #include "warm_start.hpp"
 
 namespace tuner::app {
@@ -62,6 +65,7 @@ struct TuneSetup {
   std::vector<std::string> plugin_dirs;
   std::optional<std::string> samples;                       // as given: a count, or "all"
   std::size_t trajectory_points = kReportTrajectoryPoints;  // 0: every step
+  VerifyOptions verify;  // the best gains over a longer horizon, after the search
 };
 
 void add_tune_options(CLI::App& app, Request& r) {
@@ -115,6 +119,11 @@ void add_tune_options(CLI::App& app, Request& r) {
                "FILE: go on with the run a checkpoint holds, to its original budget (it keeps "
                "checkpointing there unless --checkpoint says otherwise)");
   r.add_flag(app, "quiet", "no progress line");
+  r.add_scalar(app, "verify-horizon",
+               "SECONDS: simulate the best gains again over this horizon in every scenario "
+               "(default: 3 times each scenario's duration; 0: no verification)");
+  r.add_flag(app, "require-verified",
+             "exit 3 (the report still written) when the result does not pass its verification");
   r.add_scalar(app, "samples",
                "N or all: time-response samples the report keeps per scenario (all: every step)",
                std::to_string(kReportTrajectoryPoints));
@@ -195,6 +204,7 @@ TuneSetup resolve(const Request& r) {
   s.report_path = r.text("report", "tuner-report.json");
   s.checkpoint_path = r.text("checkpoint", r.text("resume", ""));
   s.quiet = r.flag("quiet");
+  s.verify = verify_options(r);
   if (const auto n = r.scalar("samples")) {
     s.samples = n->text;
     try {
@@ -274,6 +284,8 @@ json config_json(const TuneSetup& s, const ParameterList& controller_params,
   if (!s.plugin_dirs.empty()) c["plugin-dir"] = s.plugin_dirs;
   if (s.samples) c["samples"] = *s.samples;
   if (!s.lanes) c["lanes"] = "off";
+  if (s.verify.horizon_s) c["verify-horizon"] = *s.verify.horizon_s;
+  if (s.verify.required) c["require-verified"] = true;
   return c;
 }
 
@@ -684,7 +696,9 @@ struct BestRun {
   json trajectories = json::object();
   std::vector<std::string> constraint_lines, broken;
   bool feasible = false;
-  std::vector<std::string> peaks;  // per scenario: the watched state's peak, for the summary
+  std::vector<std::string> peaks;       // per scenario: the watched state's peak, for the summary
+  std::vector<EpisodeResult> episodes;  // per scenario
+  Verification verification;
   std::string fall_warning;  // also said on stderr: a run whose best gains fall is no clean success
 };
 
@@ -724,10 +738,13 @@ BestRun simulate_best(const TuneProblem& p, const EvaluationProblem& searched, c
   best.feasible = !any_fell && best.broken.empty();
   best.fall_warning = best_gains_warning(searched.cases, episodes, p.problem.shape);
   if (!best.fall_warning.empty()) warnings.push_back(best.fall_warning);
+  best.verification = verify_result(searched, result.best_gains, p.problem.shape, s.verify);
+  for (std::string& w : verification_warnings(best.verification)) warnings.push_back(std::move(w));
   for (std::string& w : edge_warnings(p.layout, result.best_gains))
     warnings.push_back(std::move(w));
   for (std::string& w : near_fall_warnings(p.scenarios, episodes, p.problem.shape))
     warnings.push_back(std::move(w));
+  best.episodes = std::move(episodes);
   return best;
 }
 
@@ -762,6 +779,7 @@ json report_json(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
         {"feasible", best.feasible},
         {"metrics", best.metrics},
         {"trajectory", best.trajectories}}},
+      {"verification", verification_json(best.verification, p.problem.shape)},
       {"warm_start", {{"defaults", s.warm_start}, {"rows", plan.start_rows.size()}}},
       {"warnings", plan.warnings},
       {"status", to_string(result.status)},
@@ -796,8 +814,12 @@ int print_summary(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan
     const std::string& name = p.problem.evaluation.cases[j].scenario.name;
     const json& m = best.metrics[name];
     std::cout << "  " << name << ": " << m["status"].get<std::string>() << ", ISE "
-              << m["ise"].get<double>() << ", " << best.peaks[j] << "\n";
+              << m["ise"].get<double>() << ", " << best.peaks[j] << ", "
+              << input_figures(best.episodes[j].metrics, p.problem.shape) << "\n";
   }
+  const std::string unlimited =
+      no_input_limit_line(p.problem.evaluation.cases, best.episodes, p.problem.shape);
+  if (!unlimited.empty()) std::cout << "  " << unlimited << '\n';
   const bool constrained = !p.problem.evaluation.objective.constraints.empty();
   if (constrained && !best.feasible) {
     std::cout << "  infeasible: nothing found meets every constraint; the best candidate "
@@ -807,9 +829,13 @@ int print_summary(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan
     std::cout << "  feasible: every constraint holds in every scenario\n";
     for (const std::string& b : best.constraint_lines) std::cout << "    " << b << '\n';
   }
+  std::cout << "  " << verification_line(best.verification) << '\n';
   if (report) std::cout << "  report: " << report->target().string() << '\n';
+  const std::vector<std::string> unverified = verification_warnings(best.verification);
   for (const std::string& w : plan.warnings)
-    if (w != best.fall_warning) std::cout << "  warning: " << w << '\n';
+    if (w != best.fall_warning &&
+        std::find(unverified.begin(), unverified.end(), w) == unverified.end())
+      std::cout << "  warning: " << w << '\n';
   std::cout.flush();
   if (result.status == TuningStatus::failed) {
     std::cerr << "tuner: every episode failed; the first: "
@@ -817,11 +843,19 @@ int print_summary(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan
     return 3;
   }
   if (!best.fall_warning.empty()) std::cerr << "tuner: warning: " << best.fall_warning << '\n';
+  for (const std::string& w : unverified) std::cerr << "tuner: warning: " << w << '\n';
   if (result.status == TuningStatus::interrupted) {
     if (!s.checkpoint_path.empty())
       std::cerr << "tuner: interrupted; the checkpoint is kept, go on with: "
                 << resume_command(s.checkpoint_path) << '\n';
     return 130;
+  }
+  if (s.verify.required && !best.verification.holds()) {
+    std::cerr << "tuner: --require-verified: "
+              << (best.verification.skipped ? "the verification was skipped (--verify-horizon 0)"
+                                            : "the best gains do not pass their verification")
+              << (report ? " (report written: " + report->target().string() + ")" : "") << '\n';
+    return 3;
   }
   return 0;
 }
@@ -918,6 +952,7 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
     hooks.problem_only(p.problem, s.threads);
     return 0;
   }
+  check_verify_horizon(s.verify, p.scenarios);
   TunePlan plan = plan_run(p, s);
   std::unique_ptr<Optimizer> optimizer = p.optimizer_factory->create(plan.setup);
   preflight_fixed_gains(p, s, plan.defaults_start);

@@ -38,6 +38,11 @@ class TUNER_CORE_EXPORT TrajectorySink {
                       double disturbance) = 0;
 };
 
+// The tail window of an episode of `scenario` (metrics.hpp): its last kTailFraction, with the
+// settling band of 2 % of the step's size, or of the sine's amplitude (of 1, in the tracked
+// output's unit, for a step of size 0).
+TUNER_CORE_EXPORT TailWindow tail_window(const Scenario& scenario);
+
 // Runs one episode. The controller runs once at the start of each step; its input (after the
 // plant's limit) and the disturbance are held over the step. The reference tracks
 // s[shape.tracked_state]; |s[terminal state]| >= scenario.terminal_limit ends the episode as

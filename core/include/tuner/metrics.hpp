@@ -29,7 +29,24 @@ struct EpisodeMetrics {
   double max_abs_u_commanded = 0.0;     // u the controller asked for, before the limit
   double total_variation_u = 0.0;       // sum |u_k - u_{k-1}|: chattering
   double final_abs_error = 0.0;         // |e| at the last sample
+  // The tail: the last 20 % of the episode (TailWindow). Largest |e| over it (the |e| of the last
+  // sample when the episode ended before it); 1 when the episode ran to its end and |e| stayed
+  // within the settling band over the whole tail, else 0. A 10-s ISE cannot see gains that fail
+  // at 11 s; these tell a search whether the response is still moving when the episode ends.
+  double tail_abs_error = 0.0;  // max |e| over the tail
+  double settled = 0.0;         // 1 or 0
 };
+
+// Where the tail starts and ends and the band |e| must stay within there (tracked output units).
+// The default has no tail: tail_abs_error is then the last |e| and settled 0.
+struct TailWindow {
+  double start = HUGE_VAL;  // s: samples at t >= start are the tail
+  double end = HUGE_VAL;    // s: the episode's end; settled needs a sample there
+  double band = 0.0;        // |e| <= band over the tail: settled
+};
+
+// The fraction of an episode (or a verification horizon) its tail is: the last 20 %.
+inline constexpr double kTailFraction = 0.2;
 
 // Errors are integrated with the trapezoidal rule over the samples t_k; the input, held over
 // each step, exactly (u_k^2 dt per step).
@@ -37,7 +54,8 @@ class TUNER_CORE_EXPORT MetricsAccumulator {
  public:
   // For a step reference: its final value and its size (final minus initial x_d), which set the
   // settling band and the overshoot; nullopt for references that are no step.
-  MetricsAccumulator(std::optional<double> step_target, std::optional<double> step_size);
+  MetricsAccumulator(std::optional<double> step_target, std::optional<double> step_size,
+                     TailWindow tail = {});
 
   // The per-sample members are defined below, in this header, so that the episode loop inlines
   // them (a call per sample across the library's exported symbols costs more than their work).
@@ -66,6 +84,10 @@ class TUNER_CORE_EXPORT MetricsAccumulator {
   double max_excess_ = 0.0;        // largest (y - target) * sign(step size)
   bool in_band_ = false;           // the last sample was within the settling band
   double settle_candidate_ = 0.0;  // if so: the first sample time of the current in-band run
+  TailWindow tail_;
+  bool in_tail_ = false;   // a sample of the tail was seen
+  double tail_max_ = 0.0;  // largest |e| over the tail so far
+  double last_t_ = 0.0;    // the last sample's time
 };
 
 inline void MetricsAccumulator::add_sample(double t, double e, double y, double w) {
@@ -86,6 +108,11 @@ inline void MetricsAccumulator::add_sample(double t, double e, double y, double 
   w2_prev_ = w2;
   m_.max_abs_watched = std::max(m_.max_abs_watched, std::abs(w));
   m_.final_abs_error = abs_e;
+  last_t_ = t;
+  if (t >= tail_.start) {
+    in_tail_ = true;
+    tail_max_ = std::max(tail_max_, abs_e);
+  }
 
   if (step_metrics_) {
     const double error_to_target = y - step_target_;
