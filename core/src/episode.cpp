@@ -117,6 +117,7 @@ TailWindow tail_window(const Scenario& scenario) {
   tail.end = static_cast<double>(scenario.steps()) * scenario.dt;  // as the loop's last t_k
   tail.start = (1.0 - kTailFraction) * tail.end;
   tail.band = 0.02 * scale;
+  tail.steady_periodic = !size;  // a sine
   return tail;
 }
 

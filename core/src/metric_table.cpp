@@ -49,8 +49,8 @@ constexpr std::array kMetrics{
                &M::tail_abs_error},
     MetricInfo{"settled", kFixed, "",
                "1 if the episode ran to its end with |e| within the settling band (2 % of the "
-               "step size, or of the sine's amplitude; 0.02 for a step of 0) over its last 20 %, "
-               "else 0",
+               "step size; 0.02 for a step of 0) over its last 20 %, else 0; for a sine: with the "
+               "largest |e| there at most 2 % of the amplitude above that of the 20 % before",
                &M::settled},
 };
 

@@ -20,7 +20,8 @@ EpisodeMetrics MetricsAccumulator::metrics() const {
   m.tail_abs_error = in_tail_ ? tail_max_ : m_.final_abs_error;
   // The end is n * dt as the episode computes its last sample's time: compared exactly.
   const bool reached_end = have_sample_ && last_t_ >= tail_.end;
-  m.settled = in_tail_ && reached_end && tail_max_ <= tail_.band ? 1.0 : 0.0;
+  const double allowed = tail_.steady_periodic ? before_max_ + tail_.band : tail_.band;
+  m.settled = in_tail_ && reached_end && tail_max_ <= allowed ? 1.0 : 0.0;
   if (step_metrics_ && have_sample_) {
     if (in_band_) m.settling_time = settle_candidate_;
     m.overshoot = 100.0 * max_excess_ / step_abs_size_;

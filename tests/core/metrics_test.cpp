@@ -141,6 +141,21 @@ TEST(Metrics, AGrowingErrorPeaksInTheTailAtTheEnd) {
   EXPECT_EQ(m.settled, 0.0);
 }
 
+TEST(Metrics, ASineTrackedWithASteadyErrorIsSettledAndAGrowingOneIsNot) {
+  // Windows [6, 8) and [8, 10] of a 4-s period: each holds a peak of |sin|.
+  const TailWindow periodic{8.0, kSteps * kDt, 0.01, true};
+  const auto zero = [](double) { return 0.0; };
+  const auto steady = [](double t) { return 0.3 * std::sin(std::numbers::pi / 2 * t); };
+  const auto m = run({std::nullopt, std::nullopt, periodic}, steady, zero);
+  EXPECT_NEAR(m.tail_abs_error, 0.3, 1e-9);
+  EXPECT_EQ(m.settled, 1.0);  // 0.3 over both windows: no longer growing
+  // Its amplitude growing with t: 0.21 before the tail, 0.27 in it, more than 0.01 above.
+  const auto growing = [&](double t) { return t / 10.0 * steady(t); };
+  EXPECT_EQ(run({std::nullopt, std::nullopt, periodic}, growing, zero).settled, 0.0);
+  // The same steady error judged as a step's: outside the band, not settled.
+  EXPECT_EQ(run({std::nullopt, std::nullopt, ten_second_tail()}, steady, zero).settled, 0.0);
+}
+
 TEST(Metrics, AnEpisodeThatEndsEarlyIsNotSettled) {
   // In the band from the start, but the samples stop at 9 s of a 10-s episode (a fall).
   MetricsAccumulator acc(1.0, 1.0, ten_second_tail());

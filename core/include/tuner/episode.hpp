@@ -39,8 +39,8 @@ class TUNER_CORE_EXPORT TrajectorySink {
 };
 
 // The tail window of an episode of `scenario` (metrics.hpp): its last kTailFraction, with the
-// settling band of 2 % of the step's size, or of the sine's amplitude (of 1, in the tracked
-// output's unit, for a step of size 0).
+// settling band of 2 % of the step's size (of 1, in the tracked output's unit, for a step of size
+// 0); for a sine, 2 % of its amplitude, by which the tail's error may exceed the window's before.
 TUNER_CORE_EXPORT TailWindow tail_window(const Scenario& scenario);
 
 // Runs one episode. The controller runs once at the start of each step; its input (after the

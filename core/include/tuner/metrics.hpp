@@ -43,6 +43,10 @@ struct TailWindow {
   double start = HUGE_VAL;  // s: samples at t >= start are the tail
   double end = HUGE_VAL;    // s: the episode's end; settled needs a sample there
   double band = 0.0;        // |e| <= band over the tail: settled
+  // A reference that never holds still (a sine) has no settling: there settled means the error
+  // has stopped growing, its largest |e| over the tail at most `band` above that of the equally
+  // long window before it.
+  bool steady_periodic = false;
 };
 
 // The fraction of an episode (or a verification horizon) its tail is: the last 20 %.
@@ -85,9 +89,10 @@ class TUNER_CORE_EXPORT MetricsAccumulator {
   bool in_band_ = false;           // the last sample was within the settling band
   double settle_candidate_ = 0.0;  // if so: the first sample time of the current in-band run
   TailWindow tail_;
-  bool in_tail_ = false;   // a sample of the tail was seen
-  double tail_max_ = 0.0;  // largest |e| over the tail so far
-  double last_t_ = 0.0;    // the last sample's time
+  bool in_tail_ = false;     // a sample of the tail was seen
+  double tail_max_ = 0.0;    // largest |e| over the tail so far
+  double before_max_ = 0.0;  // largest |e| over the window before it (steady_periodic)
+  double last_t_ = 0.0;      // the last sample's time
 };
 
 inline void MetricsAccumulator::add_sample(double t, double e, double y, double w) {
@@ -112,6 +117,8 @@ inline void MetricsAccumulator::add_sample(double t, double e, double y, double 
   if (t >= tail_.start) {
     in_tail_ = true;
     tail_max_ = std::max(tail_max_, abs_e);
+  } else if (t >= 2.0 * tail_.start - tail_.end) {
+    before_max_ = std::max(before_max_, abs_e);
   }
 
   if (step_metrics_) {
