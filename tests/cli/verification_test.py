@@ -104,9 +104,11 @@ class VerificationTest(unittest.TestCase):
         self.assertIs(step["completed"], True)
         self.assertIs(step["settled"], False)
         self.assertIn("it does not stay settled over t >= 1.2 s", step["failure"])
-        self.assertIn("verification over 1.5 s (3 episodes): does NOT hold: 'step': it does not "
-                      "stay settled over t >= 1.2 s", done.stdout)
-        self.assertIn("tuner: warning: verification over 1.5 s: scenario 'step': ", done.stderr)
+        self.assertIn("verification over 1.5 s (3 episodes): does NOT hold in scenario 'step' "
+                      "(warnings below)", done.stdout)
+        self.assertIn("  warning: verification over 1.5 s: scenario 'step': it does not stay "
+                      "settled over t >= 1.2 s", done.stdout)
+        self.assertEqual(done.stderr, "")  # a warning, not an error
         self.assertTrue(any(w.startswith("verification over 1.5 s: scenario 'step'")
                             for w in report["warnings"]))
         summary, columns, out = self.simulate(path, "short-3", "--duration", "1.5")
@@ -119,9 +121,8 @@ class VerificationTest(unittest.TestCase):
         os.remove(path)
         _, done = self.tune("short", "--duration", "0.5", "--require-verified", status=3)
         self.assertTrue(os.path.exists(path))
-        self.assertEqual(done.stderr.splitlines()[-1],
-                         "tuner: --require-verified: the best gains do not pass their "
-                         f"verification (report written: {path})")
+        self.assertEqual(done.stderr, "tuner: --require-verified: the best gains do not pass "
+                         f"their verification (report written: {path})\n")
         # A horizon of 30 s gives it time: the same run's verification holds.
         report, _ = self.tune("short-30", "--duration", "0.5", "--verify-horizon", "30")
         self.assertIs(report["verification"]["holds"], True)
@@ -147,8 +148,8 @@ class VerificationTest(unittest.TestCase):
         self.assertLess(step["end_time"], 30.0)
         self.assertEqual(step["failure"], f"the plant fell at t = {step['end_time']:.6g} s")
         self.assertTrue(all(not k["holds"] for k in step["constraints"]))
-        self.assertIn(f"tuner: warning: verification over 30 s: scenario 'step': the plant fell "
-                      f"at t = {step['end_time']:.6g} s", done.stderr)
+        self.assertIn(f"  warning: verification over 30 s: scenario 'step': the plant fell "
+                      f"at t = {step['end_time']:.6g} s", done.stdout)
         # The 30-s simulation: its response ends where the verification says, past the fall
         # angle of the plant as the report recorded it.
         summary, columns, _ = self.simulate(os.path.join(self.work, "ismc.json"), "ismc-30",

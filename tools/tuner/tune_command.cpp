@@ -1,5 +1,4 @@
 // tuner [tune]: tune a controller's gains with an optimizer plugin and write a JSON report.
-#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <filesystem>
@@ -831,11 +830,8 @@ int print_summary(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan
   }
   std::cout << "  " << verification_line(best.verification) << '\n';
   if (report) std::cout << "  report: " << report->target().string() << '\n';
-  const std::vector<std::string> unverified = verification_warnings(best.verification);
   for (const std::string& w : plan.warnings)
-    if (w != best.fall_warning &&
-        std::find(unverified.begin(), unverified.end(), w) == unverified.end())
-      std::cout << "  warning: " << w << '\n';
+    if (w != best.fall_warning) std::cout << "  warning: " << w << '\n';
   std::cout.flush();
   if (result.status == TuningStatus::failed) {
     std::cerr << "tuner: every episode failed; the first: "
@@ -843,7 +839,6 @@ int print_summary(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan
     return 3;
   }
   if (!best.fall_warning.empty()) std::cerr << "tuner: warning: " << best.fall_warning << '\n';
-  for (const std::string& w : unverified) std::cerr << "tuner: warning: " << w << '\n';
   if (result.status == TuningStatus::interrupted) {
     if (!s.checkpoint_path.empty())
       std::cerr << "tuner: interrupted; the checkpoint is kept, go on with: "

@@ -149,9 +149,8 @@ std::string verification_line(const Verification& v) {
   std::string failing;
   for (std::size_t j = 0; j < v.verdicts.size(); ++j)
     if (!v.verdicts[j].holds)
-      failing += (failing.empty() ? "" : "; ") + ("'" + v.scenarios[j].name + "': ") +
-                 v.verdicts[j].failure;
-  return head + "does NOT hold: " + failing;
+      failing += (failing.empty() ? "'" : ", '") + v.scenarios[j].name + "'";
+  return head + "does NOT hold in scenario " + failing + " (warnings below)";
 }
 
 std::vector<std::string> verification_warnings(const Verification& v) {

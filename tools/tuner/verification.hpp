@@ -73,7 +73,8 @@ nlohmann::json verification_json(const Verification& verification, const PlantSh
 // (completed, settled, every constraint kept)".
 std::string verification_line(const Verification& verification);
 
-// One warning per scenario that does not hold: "verification over 30 s: scenario 'step': the
+// One warning per scenario that does not hold (the run's warnings: the report's and the
+// summary's, on stdout like the others; --require-verified makes it an error): "verification over 30 s: scenario 'step': the
 // plant fell at t = 10.6 s".
 std::vector<std::string> verification_warnings(const Verification& verification);
 
