@@ -173,6 +173,13 @@ class VerificationTest(unittest.TestCase):
         check = metrics["constraints"][0]
         self.assertEqual(check["value"], metrics["tail_abs_error"])
 
+    def test_the_tail_metrics_weigh_in_a_cost(self):
+        report, _ = self.tune("tail-cost", "--duration", "2", "--cost", "ise+10*tail_abs_error")
+        m = report["result"]["metrics"]["step"]
+        self.assertGreater(m["tail_abs_error"], 0.0)
+        self.assertAlmostEqual(report["result"]["best"]["cost"],
+                               m["ise"] + 10.0 * m["tail_abs_error"], delta=1e-12)
+
     def test_the_summary_tells_the_input_peaks_and_a_missing_limit(self):
         report, done = self.tune("input")
         m = report["result"]["metrics"]["step"]
