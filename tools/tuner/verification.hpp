@@ -69,13 +69,14 @@ Verification verify_result(const EvaluationProblem& searched, std::span<const do
 // The report's `verification` object.
 nlohmann::json verification_json(const Verification& verification, const PlantShape& shape);
 
-// The summary's one line, without indent: "verification over 30 s: holds in every scenario
-// (completed, settled, every constraint kept)".
+// The summary's one line, without indent: "verification over 30 s (3 episodes): holds in every
+// scenario (completed, settled, every constraint kept)", or "... does NOT hold in scenario 'step'
+// (warnings below)".
 std::string verification_line(const Verification& verification);
 
-// One warning per scenario that does not hold (the run's warnings: the report's and the
-// summary's, on stdout like the others; --require-verified makes it an error): "verification over 30 s: scenario 'step': the
-// plant fell at t = 10.6 s".
+// One warning per scenario that does not hold, among the run's warnings (the report's and the
+// summary's, on stdout like the others; --require-verified makes it an error): "verification
+// over 30 s: scenario 'step': the plant fell at t = 10.6 s".
 std::vector<std::string> verification_warnings(const Verification& verification);
 
 }  // namespace tuner::app
