@@ -35,7 +35,7 @@ EpisodeMetrics distinct_metrics() {
   EpisodeMetrics m;
   m.ise = 1, m.iae = 2, m.itae = 3, m.ise_watched = 4, m.settling_time = 5, m.overshoot = 6;
   m.max_abs_watched = 7, m.control_effort = 8, m.max_abs_u = 9, m.max_abs_u_commanded = 10;
-  m.total_variation_u = 11, m.final_abs_error = 12;
+  m.total_variation_u = 11, m.final_abs_error = 12, m.tail_abs_error = 13, m.settled = 14;
   return m;
 }
 
@@ -53,7 +53,9 @@ const std::map<std::string, double> kExpected{{"ise", 1},
                                               {"max_abs_u", 9},
                                               {"max_abs_u_commanded", 10},
                                               {"total_variation_u", 11},
-                                              {"final_abs_error", 12}};
+                                              {"final_abs_error", 12},
+                                              {"tail_abs_error", 13},
+                                              {"settled", 14}};
 
 TEST(MetricTable, EachMetricReadsItsOwnField) {
   const EpisodeMetrics m = distinct_metrics();
