@@ -18,8 +18,26 @@ const char* to_string(EpisodeStatus status) {
       return "fell";
     case EpisodeStatus::failed:
       return "failed";
+    case EpisodeStatus::non_finite:
+      return "non-finite";
   }
   return "unknown";
+}
+
+std::string end_verb(const EpisodeResult& result, const PlantShape& shape) {
+  switch (result.status) {
+    case EpisodeStatus::fell: {
+      const std::vector<TerminalWindow> ends = end_conditions(shape);
+      return result.ended_by < ends.size() ? ends[result.ended_by].what : "ended";
+    }
+    case EpisodeStatus::non_finite:
+      return "became non-finite";
+    case EpisodeStatus::failed:
+      return "failed";
+    case EpisodeStatus::completed:
+      break;
+  }
+  return "completed";
 }
 
 namespace {
@@ -42,9 +60,10 @@ void run_steps(const Plant& plant, Controller& controller, const Scenario& scena
   const double dt = scenario.dt;
   const detail::StateIndices at = detail::state_indices(plant.shape());
   const double limit = scenario.terminal_limit;  // +inf without a terminal condition
+  const std::vector<TerminalBound>& bounds = scenario.terminal_bounds;
   const ReferenceProfile& reference = scenario.reference;
-  // An empty initial state is the plant's zero state (a scenario not fitted to the plant).
-  State s = scenario.initial.empty() ? State(plant.shape().size()) : scenario.initial;
+  // An empty initial state is the plant's operating point (a scenario not fitted to the plant).
+  State s = scenario.initial.empty() ? plant.shape().operating_point : scenario.initial;
   if (s.size() != plant.shape().size())
     throw UsageError("the initial state has " + std::to_string(s.size()) +
                      " values, the plant has " + std::to_string(plant.shape().size()) + " states");
@@ -69,8 +88,14 @@ void run_steps(const Plant& plant, Controller& controller, const Scenario& scena
     metrics.command(commanded);
     metrics.add(t, dt, e, s[at.tracked], s[at.watched], u);
     s = plant.step(s, {u, disturbance}, dt);
-    if (!finite(s) || std::abs(s[at.watched]) >= limit) {
-      result.status = EpisodeStatus::fell;
+    const bool is_finite = finite(s);
+    const bool past_limit = std::abs(s[at.watched]) >= limit;
+    const std::size_t outside =
+        bounds.empty() ? 0 : detail::outside_bound(bounds, [&s](std::size_t i) { return s[i]; });
+    if (!is_finite || past_limit || outside < bounds.size()) {
+      // Non-finite first: a NaN state is the plant's numbers failing, not one of its events.
+      result.status = !is_finite ? EpisodeStatus::non_finite : EpisodeStatus::fell;
+      result.ended_by = past_limit ? 0 : bounds.empty() ? 0 : bounds[outside].condition;
       ++k;
       const double t_end = static_cast<double>(k) * dt;
       const Reference ref_end = reference.at(t_end);
@@ -88,8 +113,12 @@ void run_steps(const Plant& plant, Controller& controller, const Scenario& scena
 
 namespace detail {
 
-MetricsAccumulator make_accumulator(const ReferenceProfile& ref) {
-  const std::optional<double> size = step_size(ref);
+MetricsAccumulator make_accumulator(const Scenario& scenario, const PlantShape& shape) {
+  const ReferenceProfile& ref = scenario.reference;
+  const State& initial = scenario.initial.empty() ? shape.operating_point : scenario.initial;
+  const std::size_t tracked = shape.tracked_state;
+  const double initial_output = tracked < initial.size() ? initial[tracked] : 0.0;
+  const std::optional<double> size = step_size(ref, initial_output);
   if (!size) return {std::nullopt, std::nullopt};
   return {ref.amplitude, *size};
 }
@@ -109,7 +138,7 @@ std::string non_finite_input_message(double commanded, double t) {
 EpisodeResult run_episode(const Plant& plant, Controller& controller, const Scenario& scenario,
                           TrajectorySink* sink) {
   EpisodeResult result;
-  MetricsAccumulator metrics = detail::make_accumulator(scenario.reference);
+  MetricsAccumulator metrics = detail::make_accumulator(scenario, plant.shape());
   const double dt = scenario.dt;
   std::size_t k = 0;
   try {

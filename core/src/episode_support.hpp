@@ -3,16 +3,31 @@
 // so that a candidate's result means the same on both paths.
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "tuner/episode.hpp"
 #include "tuner/metrics.hpp"
 #include "tuner/plant.hpp"
 #include "tuner/reference_profile.hpp"
+#include "tuner/scenario.hpp"
 
 namespace tuner::detail {
 
-// The accumulator of an episode following `ref` (step metrics for a step reference).
-MetricsAccumulator make_accumulator(const ReferenceProfile& ref);
+// The accumulator of an episode of this scenario (step metrics for a step reference, its size
+// from the tracked output's initial value).
+MetricsAccumulator make_accumulator(const Scenario& scenario, const PlantShape& shape);
+
+// The index in bounds of the first terminal bound the state s (any indexable of doubles, a lane
+// state's column through `at`) is outside of, or bounds.size(). Branch-free enough for the step
+// loop: a plant without windows pays one size test.
+template <class Get>
+std::size_t outside_bound(const std::vector<TerminalBound>& bounds, const Get& at) {
+  for (std::size_t b = 0; b < bounds.size(); ++b) {
+    const double v = at(bounds[b].state);
+    if (v <= bounds[b].lower || v >= bounds[b].upper) return b;
+  }
+  return bounds.size();
+}
 
 // Where the loop reads the state: the tracked output and the watched (terminal) state.
 struct StateIndices {

@@ -65,7 +65,8 @@ void combine_costs(const EvaluationProblem& problem, BatchResult& result) {
       costs[j] = problem.objective.episode_cost(e, scenario.duration);
       result.steps += e.steps;
       standing.failed = standing.failed || e.status == EpisodeStatus::failed;
-      standing.fell = standing.fell || e.status == EpisodeStatus::fell;
+      standing.fell =
+          standing.fell || e.status == EpisodeStatus::fell || e.status == EpisodeStatus::non_finite;
       standing.violation += total_violation(problem.objective.constraints, e, scenario);
     }
     standing.objective_cost = problem.objective.combine({costs, cases});

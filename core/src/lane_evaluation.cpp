@@ -41,12 +41,13 @@ class LaneRun {
         results_(results),
         states_{LaneState(plant.shape().size()), LaneState(plant.shape().size())} {
     for (std::size_t l = 0; l < kLaneWidth; ++l)
-      metrics_[l].emplace(detail::make_accumulator(scenario.reference));
-    // An empty initial state is the plant's zero state, as in run_episode; one of another size
-    // is refused there, so here it sends the group to the scalar path.
+      metrics_[l].emplace(detail::make_accumulator(scenario, plant.shape()));
+    // An empty initial state is the plant's operating point, as in run_episode; one of another
+    // size is refused there, so here it sends the group to the scalar path.
     if (!scenario.initial.empty() && scenario.initial.size() != s().size())
       throw std::length_error("the initial state does not fit the plant");
-    const State initial = scenario.initial.empty() ? State(s().size()) : scenario.initial;
+    const State initial =
+        scenario.initial.empty() ? plant.shape().operating_point : scenario.initial;
     for (std::size_t l = 0; l < kLaneWidth; ++l)
       s().set_lane(l, active_[l] ? initial : plant.shape().operating_point);
   }
@@ -90,8 +91,17 @@ class LaneRun {
       if (!any_active()) return;
       plant_lanes.step(s(), u_, disturbance, dt, states_[1 - current_]);
       current_ = 1 - current_;
-      for (std::size_t l = 0; l < kLaneWidth; ++l)
-        if (active_[l] && (!finite(l) || std::abs(s()[at_.watched][l]) >= limit)) fall(l, k);
+      const std::vector<TerminalBound>& bounds = scenario_.terminal_bounds;
+      for (std::size_t l = 0; l < kLaneWidth; ++l) {
+        if (!active_[l]) continue;
+        const bool past_limit = std::abs(s()[at_.watched][l]) >= limit;
+        const std::size_t outside =
+            bounds.empty()
+                ? 0
+                : detail::outside_bound(bounds, [this, l](std::size_t i) { return s()[i][l]; });
+        if (!finite(l) || past_limit || outside < bounds.size())
+          fall(l, k, past_limit || bounds.empty() ? 0 : bounds[outside].condition);
+      }
     }
   }
 
@@ -111,9 +121,11 @@ class LaneRun {
     return true;
   }
 
-  // Lane l met the terminal condition (or left the finite numbers) at the end of step k.
-  void fall(std::size_t l, std::size_t k) {
-    results_[l].status = EpisodeStatus::fell;
+  // Lane l met end condition `condition` (or left the finite numbers: non_finite first, as in
+  // run_episode) at the end of step k.
+  void fall(std::size_t l, std::size_t k, std::size_t condition) {
+    results_[l].status = finite(l) ? EpisodeStatus::fell : EpisodeStatus::non_finite;
+    results_[l].ended_by = condition;
     const double t_end = static_cast<double>(k + 1) * scenario_.dt;
     if (finite(l)) {
       const double y = s()[at_.tracked][l];

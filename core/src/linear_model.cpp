@@ -214,13 +214,27 @@ double spectral_abscissa(const Eigen::MatrixXd& M) {
 
 double StateFeedbackLaw::input(const State& s, const Reference& ref) const {
   double feedback = 0.0;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    double target = operating_point[i];
-    if (i == tracked) target = ref.value;
-    if (tracked_rate && i == *tracked_rate) target = ref.rate;
-    feedback += gain[i] * (s[i] - target);
-  }
-  return operating_input - feedback;
+  for (std::size_t i = 0; i < s.size(); ++i) feedback += gain[i] * (s[i] - target(i, ref));
+  return reference_input(ref) - feedback;
+}
+
+std::optional<std::pair<State, double>> steady_state_map(const LinearModel& model,
+                                                         std::size_t tracked) {
+  const Eigen::Index n = model.A.rows();
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + 1, n + 1);
+  M.topLeftCorner(n, n) = model.A;
+  M.topRightCorner(n, 1) = model.B;
+  M(n, static_cast<Eigen::Index>(tracked)) = 1.0;
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + 1);
+  rhs(n) = 1.0;
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(M);
+  lu.setThreshold(1e-12);
+  if (!lu.isInvertible()) return std::nullopt;
+  const Eigen::VectorXd x = lu.solve(rhs);
+  State nx(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) nx[static_cast<std::size_t>(i)] = x(i);
+  nx[tracked] = 1.0;  // the constraint row, exactly
+  return std::pair{nx, x(n)};
 }
 
 StateFeedbackLaw make_state_feedback_law(const PlantShape& shape, const LinearModel& lin,
@@ -228,8 +242,17 @@ StateFeedbackLaw make_state_feedback_law(const PlantShape& shape, const LinearMo
   if (gain.size() != shape.states.size())
     throw UsageError("state feedback: " + std::to_string(gain.size()) + " gains for a plant of " +
                      std::to_string(shape.states.size()) + " states");
-  return {gain, shape.operating_point, shape.operating_input, shape.tracked_state,
-          rate_state(lin, shape.tracked_state)};
+  StateFeedbackLaw law{gain, shape.operating_point, shape.operating_input, shape.tracked_state,
+                       rate_state(lin, shape.tracked_state)};
+  // A tracked state the dynamics ignore: shifting it alone is an equilibrium, the law above
+  // (kept bit for bit for twsb, cartpole and dc-motor).
+  if (lin.A.col(static_cast<Eigen::Index>(shape.tracked_state)).isZero(0.0)) return law;
+  if (const auto map = steady_state_map(lin, shape.tracked_state)) {
+    law.feedforward = true;
+    law.steady_state = map->first;
+    law.steady_input = map->second;
+  }
+  return law;
 }
 
 State to_gain(const Eigen::MatrixXd& K) {

@@ -36,6 +36,7 @@ double Objective::episode_cost(const EpisodeResult& result, double duration) con
     case EpisodeStatus::failed:
       return kFailedCost;
     case EpisodeStatus::fell:
+    case EpisodeStatus::non_finite:  // ended early like a fall, for the same cost
       return kFallCostBase * (2.0 - std::clamp(result.end_time / duration, 0.0, 1.0)) + 1.0;
     case EpisodeStatus::completed:
       break;

@@ -1,8 +1,10 @@
 #include "tuner/plant.hpp"
 
+#include <cmath>
 #include <set>
 
 #include "tuner/error.hpp"
+#include "tuner/format.hpp"
 #include "tuner/metric_table.hpp"
 
 namespace tuner {
@@ -22,6 +24,16 @@ State Plant::step(const State& s, const PlantInput& in, double dt) const {
                   dt);
 }
 
+std::vector<TerminalWindow> end_conditions(const PlantShape& shape) {
+  std::vector<TerminalWindow> out;
+  if (shape.terminal) {
+    const TerminalCondition& c = *shape.terminal;
+    out.push_back({c.state, "-" + c.limit_parameter, c.limit_parameter, c.what});
+  }
+  out.insert(out.end(), shape.terminal_windows.begin(), shape.terminal_windows.end());
+  return out;
+}
+
 void validate(const PlantShape& shape, const std::string& where) {
   const std::size_t n = shape.states.size();
   if (n == 0 || n > kMaxStateDim)
@@ -35,6 +47,17 @@ void validate(const PlantShape& shape, const std::string& where) {
   };
   index("tracked_state", shape.tracked_state);
   if (shape.terminal) index("terminal state", shape.terminal->state);
+  for (std::size_t w = 0; w < shape.terminal_windows.size(); ++w) {
+    const TerminalWindow& win = shape.terminal_windows[w];
+    const std::string name = "terminal window " + std::to_string(w) + " ('" + win.what + "')";
+    index(name + " state", win.state);
+    if (win.lower_parameter.empty() && win.upper_parameter.empty())
+      throw UsageError(where + ": " + name + " has neither a lower nor an upper bound parameter");
+  }
+  if (!std::isfinite(shape.default_step) || shape.default_step == 0.0)
+    throw UsageError(where + ": default_step = " + format_number(shape.default_step) +
+                     " must be finite and non-zero (the generic step's size in the tracked "
+                     "state's unit)");
   if (shape.position_tilt) {
     const PositionTiltIndices& p = *shape.position_tilt;
     index("position_tilt.position", p.position);

@@ -29,6 +29,9 @@ json scenario_json(const Scenario& s) {
   const ReferenceProfile& r = s.reference;
   json overrides = json::array();
   for (const auto& [name, value] : s.plant_overrides) overrides.push_back({name, number(value)});
+  json bounds = json::array();
+  for (const TerminalBound& b : s.terminal_bounds)
+    bounds.push_back({b.state, number(b.lower), number(b.upper), b.condition});
   return {{"name", s.name},
           {"source", s.source},
           {"reference",
@@ -42,7 +45,8 @@ json scenario_json(const Scenario& s) {
           {"duration", number(s.duration)},
           {"dt", number(s.dt)},
           {"initial", numbers({s.initial.begin(), s.initial.end()})},
-          {"terminal_limit", number(s.terminal_limit)}};
+          {"terminal_limit", number(s.terminal_limit)},
+          {"terminal_bounds", bounds}};
 }
 
 json gains_json(const FreeGainLayout& g) {
@@ -90,6 +94,8 @@ class Reader {
   [[noreturn]] void fail(const std::string& what) const {
     throw UsageError(where_ + ": " + (path_.empty() ? "the description" : path_) + ": " + what);
   }
+
+  bool has(const std::string& key) const { return v_.is_object() && v_.contains(key); }
 
   Reader at(const std::string& key) const {
     if (!v_.is_object()) fail("is not an object");
@@ -193,6 +199,17 @@ Scenario scenario_from(const Reader& r, const std::string& where) {
   s.initial = State(x.size());
   std::copy(x.begin(), x.end(), s.initial.begin());
   s.terminal_limit = r.at("terminal_limit").number();
+  // Optional: a description of a plant without terminal windows may leave it out.
+  if (r.has("terminal_bounds")) {
+    const Reader bounds = r.at("terminal_bounds");
+    for (std::size_t i = 0; i < bounds.size(); ++i) {
+      const Reader b = bounds[i];
+      if (b.size() != 4) b.fail("is not a [state, lower, upper, condition] bound");
+      s.terminal_bounds.push_back({static_cast<std::size_t>(b[0].count(kMaxStateDim - 1)),
+                                   b[1].number(), b[2].number(),
+                                   static_cast<std::size_t>(b[3].count(kMaxStateDim + 64))});
+    }
+  }
   validate(s, where + ": " + r.path());
   return s;
 }

@@ -28,17 +28,37 @@ const std::vector<Scenario>& generic_scenarios() {
   return scenarios;
 }
 
+namespace {
+
+// A reference for a plant at rest at zero with a unit step, moved to the plant's operating point
+// and scaled by its default step. For twsb (0 and 1) every value keeps its bits: 0 + 1 * v = v.
+ReferenceProfile for_plant(ReferenceProfile r, const PlantShape& shape) {
+  const double origin = shape.operating_point.size() > shape.tracked_state
+                            ? shape.operating_point[shape.tracked_state]
+                            : 0.0;
+  const double unit = shape.default_step;
+  r.amplitude =
+      r.kind == ReferenceProfile::Kind::step ? origin + unit * r.amplitude : unit * r.amplitude;
+  r.offset = origin + unit * r.offset;
+  return r;
+}
+
+}  // namespace
+
 Scenario named_scenario(const std::string& name, const PlantShape& shape) {
   std::string names;
-  for (const auto& s : generic_scenarios()) {
-    if (s.name == name) return s;
+  for (Scenario s : generic_scenarios()) {
+    if (s.name == name) {
+      s.reference = for_plant(s.reference, shape);
+      return s;
+    }
     names += (names.empty() ? "" : ", ") + s.name;
   }
   for (const PlantScenario& p : shape.scenarios) {
     if (p.name == name) {
       Scenario s;
       s.name = p.name;
-      s.reference = p.reference;
+      s.reference = for_plant(p.reference, shape);
       s.plant_overrides = p.plant_overrides;
       s.duration = p.duration;
       return s;
@@ -77,7 +97,7 @@ void validate(const Scenario& s, const std::string& where) {
 
 void fit_to_plant(Scenario& s, const PlantShape& shape, const std::string& where) {
   const std::size_t n = shape.size();
-  if (s.initial.empty()) s.initial = State(n);
+  if (s.initial.empty()) s.initial = shape.operating_point;
   if (s.initial.size() != n)
     throw UsageError(where + ": the initial state has " + std::to_string(s.initial.size()) +
                      " values, the plant has " + std::to_string(n) + " states");
@@ -92,6 +112,15 @@ void fit_to_plant(Scenario& s, const PlantShape& shape, const std::string& where
       throw UsageError(where + ": " + field + " = " + format_number(v) +
                        " is beyond +-1e6, more than any episode can hold");
   }
+  const std::vector<TerminalWindow> ends = end_conditions(shape);
+  for (const TerminalBound& b : s.terminal_bounds) {
+    const double v = s.initial[b.state];
+    if (v <= b.lower || v >= b.upper)
+      throw UsageError(where + ": initial " + shape.states[b.state].name + " = " +
+                       format_number(v) + " is outside the terminal window '" +
+                       ends.at(b.condition).what + "' (" + format_number(b.lower) + ", " +
+                       format_number(b.upper) + ")");
+  }
   if (!shape.terminal) return;
   const TerminalCondition& term = *shape.terminal;
   if (!(s.terminal_limit > 0.0) || std::isnan(s.terminal_limit))
@@ -101,6 +130,47 @@ void fit_to_plant(Scenario& s, const PlantShape& shape, const std::string& where
     throw UsageError(where + ": initial " + shape.states[term.state].name + " = " +
                      format_number(s.initial[term.state]) + " is already at or past " +
                      term.limit_parameter + " = " + format_number(s.terminal_limit));
+}
+
+}  // namespace tuner
+
+namespace tuner {
+
+std::vector<TerminalBound> terminal_bounds(const PlantShape& shape,
+                                           const std::vector<std::string>& names,
+                                           const std::vector<double>& values,
+                                           const std::string& where) {
+  const std::vector<TerminalWindow> ends = end_conditions(shape);
+  std::vector<TerminalBound> out;
+  // The legacy condition (index 0 when present) is Scenario::terminal_limit's.
+  for (std::size_t c = shape.terminal ? 1 : 0; c < ends.size(); ++c) {
+    const TerminalWindow& w = ends[c];
+    const auto bound = [&](const std::string& spec, double open) {
+      if (spec.empty()) return std::pair{open, std::string()};
+      const bool negative = spec.front() == '-';
+      const std::string name = negative ? spec.substr(1) : spec;
+      for (std::size_t i = 0; i < names.size(); ++i)
+        if (names[i] == name) return std::pair{negative ? -values[i] : values[i], spec + " = "};
+      std::string known;
+      for (const std::string& k : names) known += (known.empty() ? "" : ", ") + k;
+      throw UsageError(where + ": terminal window '" + w.what + "' names the parameter '" + name +
+                       "', which the plant does not have (it has: " + known + ")");
+    };
+    const auto [lower, lower_name] = bound(w.lower_parameter, -HUGE_VAL);
+    const auto [upper, upper_name] = bound(w.upper_parameter, HUGE_VAL);
+    const std::string state = shape.states.at(w.state).name;
+    const std::string window = "terminal window '" + w.what + "' on " + state + " (" + lower_name +
+                               format_number(lower) + " to " + upper_name + format_number(upper) +
+                               ")";
+    if (!(lower < upper))
+      throw UsageError(where + ": " + window + " has its lower bound at or above its upper one");
+    const double op = shape.operating_point[w.state];
+    if (!(op > lower && op < upper))
+      throw UsageError(where + ": the operating point " + state + " = " + format_number(op) +
+                       " is outside its " + window);
+    out.push_back({w.state, lower, upper, c});
+  }
+  return out;
 }
 
 }  // namespace tuner

@@ -78,7 +78,7 @@ TuningResult tune(Optimizer& optimizer, const BatchSpec& space, Evaluator& evalu
       bool fell = false;
       for (std::size_t j = 0; j < cases; ++j) {
         const EpisodeResult& e = batch_result.episodes[i * cases + j];
-        fell = fell || e.status == EpisodeStatus::fell;
+        fell = fell || e.status == EpisodeStatus::fell || e.status == EpisodeStatus::non_finite;
         if (e.status == EpisodeStatus::failed) {
           ++out.failed_episodes;
           if (out.failures.size() < 10) out.failures.push_back(e.message);

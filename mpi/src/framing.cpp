@@ -67,12 +67,13 @@ void write_episode(Writer& w, const EpisodeResult& e) {
     w.f64(v.value_or(0.0));
   }
   w.str(e.message);
+  w.u64(e.ended_by);
 }
 
 EpisodeResult read_episode(Reader& r) {
   EpisodeResult e;
   const std::uint64_t status = r.u64();
-  if (status > static_cast<std::uint64_t>(EpisodeStatus::failed))
+  if (status > static_cast<std::uint64_t>(EpisodeStatus::non_finite))
     throw RunError("a malformed episode result: status " + std::to_string(status));
   e.status = static_cast<EpisodeStatus>(status);
   e.end_time = r.f64();
@@ -87,6 +88,7 @@ EpisodeResult read_episode(Reader& r) {
     }
   }
   e.message = r.str();
+  e.ended_by = r.u64();
   return e;
 }
 

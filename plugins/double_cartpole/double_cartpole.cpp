@@ -29,7 +29,7 @@ const OptionTable<DoubleCartpoleTraits::Parameters>& DoubleCartpoleTraits::table
        "how long the push lasts (1e300: constant from F_start)"},
       {"Fmax", &P::input_limit, 0.0, 1e6, "N", "cart force limit |Fc| <= Fmax (0: no limit)"},
       {"theta_fall", &P::terminal_limit, 1e-3, std::numbers::pi, "rad",
-       "the pendulum has fallen at |theta1| >= this"},
+       "the pendulum has fallen at |theta1| >= this or |theta2| >= this"},
   }};
   return t;
 }
@@ -46,6 +46,8 @@ PlantShape DoubleCartpoleTraits::shape() {
   s.input_limit_parameter = "Fmax";
   s.tracked_state = 0;
   s.terminal = TerminalCondition{2, "theta_fall", "fell"};
+  // The upper link falls on its own too (theta1 near 0 with theta2 past the limit): a window.
+  s.terminal_windows = {{4, "-theta_fall", "theta_fall", "fell (upper link)"}};
   s.operating_point = State(Model::kStates);
   s.operating_input = 0.0;
   s.scenarios = {

@@ -24,6 +24,11 @@ add_test(NAME cli_from_report
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/from_report_test.py -v
           --tuner $<TARGET_FILE:tuner> --work-dir ${CMAKE_CURRENT_BINARY_DIR}/from_report_test)
 set_tests_properties(cli_from_report PROPERTIES TIMEOUT 300)
+# Zero-offset tracking on maglev and dc-motor: feedforward (lqr, state-feedback) and lqi (issue 25).
+add_test(NAME cli_zero_offset
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/zero_offset_test.py -v
+          --tuner $<TARGET_FILE:tuner> --work-dir ${CMAKE_CURRENT_BINARY_DIR}/zero_offset_test)
+set_tests_properties(cli_zero_offset PROPERTIES TIMEOUT 600)
 # The bundled plants of issue 14 in `tuner plugins --json`.
 tuner_add_gtest(bundled_plants_listing_tests bundled_plants_listing_test.cpp)
 target_link_libraries(bundled_plants_listing_tests PRIVATE nlohmann_json::nlohmann_json)

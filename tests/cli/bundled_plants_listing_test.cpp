@@ -61,5 +61,32 @@ TEST(PluginsListing, ListsTheBundledPlantsWithTheirShapes) {
   }
 }
 
+TEST(PluginsListing, ListsMaglevsOperatingPointWindowsAndDefaultStep) {
+  const TunerFolder dir;
+  const auto r = dir.run("plugins --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json listing = json::parse(r.out);
+  const json* plant = nullptr;
+  for (const json& p : listing["plugins"])
+    if (p["kind"] == "plant" && p["name"] == "maglev") plant = &p;
+  ASSERT_NE(plant, nullptr) << "maglev is not listed";
+  const json& shape = (*plant)["shape"];
+  EXPECT_EQ(shape["operating_point"], json::parse("[0.01, 0.0, 1.0]"));
+  EXPECT_EQ(shape["operating_input"], 10.0);
+  EXPECT_EQ(shape["default_step"], -0.002);
+  EXPECT_TRUE(shape["terminal"].is_null());
+  ASSERT_EQ(shape["terminal_windows"].size(), 2u);
+  EXPECT_EQ(shape["terminal_windows"][0]["what"], "hit the magnet");
+  EXPECT_EQ(shape["terminal_windows"][0]["lower_parameter"], "z_min");
+  EXPECT_EQ(shape["terminal_windows"][1]["upper_parameter"], "z_max");
+  // double-cartpole watches its upper link through a window beside its legacy condition.
+  for (const json& p : listing["plugins"])
+    if (p["kind"] == "plant" && p["name"] == "double-cartpole") {
+      ASSERT_EQ(p["shape"]["terminal_windows"].size(), 1u);
+      EXPECT_EQ(p["shape"]["terminal_windows"][0]["state"], "theta2");
+      EXPECT_EQ(p["shape"]["terminal_windows"][0]["lower_parameter"], "-theta_fall");
+    }
+}
+
 }  // namespace
 }  // namespace tuner::testing

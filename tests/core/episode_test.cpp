@@ -93,13 +93,60 @@ TEST(Episode, AnUnstableTiltFallsWhenItReachesTheFallAngle) {
   EXPECT_LT(r.metrics.max_abs_watched, 0.52);
 }
 
-TEST(Episode, ANonFiniteStateIsAFallNotACrash) {
+TEST(Episode, ANonFiniteStateIsItsOwnOutcomeNotAFall) {
   DoubleIntegrator plant(0.0, 0.0, /*nan_after=*/0.5);
   OpenLoop controller([](double) { return 1.0; });  // x = t^2/2 passes 0.5 at t = 1
   const EpisodeResult r = run_episode(plant, controller, scenario(10.0, 1e-3));
-  EXPECT_EQ(r.status, EpisodeStatus::fell);
+  EXPECT_EQ(r.status, EpisodeStatus::non_finite);
+  EXPECT_STREQ(to_string(r.status), "non-finite");
+  EXPECT_EQ(end_verb(r, plant.shape()), "became non-finite");
   EXPECT_NEAR(r.end_time, 1.0, 2e-3);
   EXPECT_TRUE(std::isfinite(r.metrics.ise));
+}
+
+TEST(Episode, ATerminalWindowEndsTheEpisodeAtEitherBoundWithItsCondition) {
+  // x = t^2/2 under u = 1 reaches the upper bound 0.125 at t = 0.5 s; under u = -1 the lower
+  // bound -0.02 at t = 0.2 s. The windows come after the plant's |theta| condition (index 0).
+  DoubleIntegrator plant;
+  for (const double u : {1.0, -1.0}) {
+    OpenLoop controller([u](double) { return u; });
+    Scenario sc = scenario(10.0, 1e-3);
+    sc.terminal_bounds = {{kX, -0.02, 1e300, 1}, {kX, -1e300, 0.125, 2}};
+    const EpisodeResult r = run_episode(plant, controller, sc);
+    EXPECT_EQ(r.status, EpisodeStatus::fell);
+    EXPECT_EQ(r.ended_by, u > 0 ? 2u : 1u);
+    EXPECT_NEAR(r.end_time, u > 0 ? 0.5 : 0.2, 1.5e-3);
+  }
+}
+
+TEST(Episode, AnEmptyInitialStateStartsAtTheOperatingPoint) {
+  // The double integrator rests anywhere: started from a shape whose operating point is
+  // x = 0.3 it stays there under u = 0.
+  class Shifted final : public Plant {
+   public:
+    Shifted() {
+      shape_ = testing::shared_position_tilt_shape();
+      shape_.operating_point[kX] = 0.3;
+    }
+    const PlantShape& shape() const override { return shape_; }
+    State derivative(const State& s, const PlantInput& in) const override {
+      return inner_.derivative(s, in);
+    }
+    double disturbance(double) const override { return 0.0; }
+    double limit_input(double v) const override { return v; }
+
+   private:
+    DoubleIntegrator inner_;
+    PlantShape shape_;
+  } plant;
+  OpenLoop controller([](double) { return 0.0; });
+  Rows rows;
+  Scenario sc = scenario(0.1, 1e-2);
+  sc.initial = State();
+  run_episode(plant, controller, sc, &rows);
+  ASSERT_FALSE(rows.rows.empty());
+  EXPECT_EQ(rows.rows.front().s[kX], 0.3);
+  EXPECT_EQ(rows.rows.back().s[kX], 0.3);
 }
 
 TEST(Episode, AThrowingControllerFailsTheEpisodeWithItsMessage) {

@@ -1,6 +1,8 @@
 // A plant plugin that misbehaves where TUNER_TEST_FAULT says (rogue_fault.hpp): a double
 // integrator x'' = Va with a tilt that obeys theta'' = a * theta, otherwise; it falls at
 // |theta| >= theta_fall.
+#include <limits>
+
 #include "rogue_fault.hpp"
 #include "tuner/plant.hpp"
 #include "tuner/plugin.hpp"
@@ -24,6 +26,9 @@ class RoguePlant final : public tuner::Plant {
   const tuner::PlantShape& shape() const override { return shape_; }
   tuner::State derivative(const tuner::State& s, const tuner::PlantInput& in) const override {
     rogue::maybe_throw(fault_, "derivative");
+    // `nan`: a derivative that is not a number from the first step: the episode ends non-finite.
+    if (fault_.entry == "derivative" && fault_.how == "nan")
+      return {s[1], in.u, s[3], std::numeric_limits<double>::quiet_NaN()};
     return {s[1], in.u, s[3], a_ * s[2]};
   }
   double disturbance(double) const override {
@@ -51,7 +56,9 @@ class RoguePlantFactory final : public tuner::PlantFactory {
   }
   // TUNER_TEST_FAULT=plant.shape.<how>: a throw as elsewhere, or a shape the engine must refuse:
   // `empty` (no state), `big` (13 states), `tracked` or `terminal` (an index out of range),
-  // `metric` (the watched tilt named u, whose max_abs_u would be the input's metric).
+  // `metric` (the watched tilt named u, whose max_abs_u would be the input's metric), `step0` or
+  // `stepnan` (a default step of 0 or NaN), `window_inverted` (a terminal window whose lower
+  // bound is above its upper one), `window_op` (a window its operating point is outside of).
   tuner::PlantShape shape() const override {
     tuner::PlantShape s = rogue_shape();
     if (fault_.entry != "shape") return s;
@@ -69,6 +76,14 @@ class RoguePlantFactory final : public tuner::PlantFactory {
       s.terminal->state = 4;
     } else if (fault_.how == "metric") {
       s.states[2].name.assign(1, 'u');
+    } else if (fault_.how == "step0") {
+      s.default_step = 0.0;
+    } else if (fault_.how == "stepnan") {
+      s.default_step = std::numeric_limits<double>::quiet_NaN();
+    } else if (fault_.how == "window_inverted") {
+      s.terminal_windows = {{2, "theta_fall", "-theta_fall", "tipped"}};
+    } else if (fault_.how == "window_op") {
+      s.terminal_windows = {{0, "theta_fall", "", "ran back"}};
     } else {
       rogue::maybe_throw(fault_, "shape");
     }

@@ -7,6 +7,15 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(independent_twsb_check PROPERTIES TIMEOUT 300)
 endif()
 
+# The maglev plant under lqr (feedforward of the steady state) against SciPy: Debian's python3.
+find_program(TUNER_SCIPY_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(TUNER_SCIPY_PYTHON)
+  add_test(NAME independent_maglev_check
+    COMMAND ${TUNER_SCIPY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/independent_maglev.py
+            --tuner $<TARGET_FILE:tuner>)
+  set_tests_properties(independent_maglev_check PROPERTIES TIMEOUT 300)
+endif()
+
 # The bundled cartpole, dc-motor and double-cartpole plants against independent sympy models
 # derived from their Lagrangians (docs/plant.md); plant_probe prints a plugin plant's derivative.
 set(plugins ${PROJECT_SOURCE_DIR}/plugins)

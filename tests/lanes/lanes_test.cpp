@@ -43,6 +43,7 @@ void expect_same_episode(const EpisodeResult& lane, const EpisodeResult& scalar,
   EXPECT_EQ(lane.steps, scalar.steps) << what;
   EXPECT_EQ(lane.end_time, scalar.end_time) << what;
   EXPECT_EQ(lane.message, scalar.message) << what;
+  EXPECT_EQ(lane.ended_by, scalar.ended_by) << what;
   const EpisodeMetrics& a = lane.metrics;
   const EpisodeMetrics& b = scalar.metrics;
   expect_near_metric(a.ise, b.ise, what + " ise");
@@ -159,6 +160,37 @@ TEST(Lanes, StateFeedbackOnTwsbAgreesWithTheScalarPath) {
     if (i == 7) g[0] = std::nan("");  // refused: not a finite number
   });
   expect_lanes_match_scalar_in_every_outcome(twsb_problem(factory), batch);
+}
+
+TEST(Lanes, TerminalWindowsEndTheSameStepOnLanesAndScalar) {
+  // A window on x that the 1 m step passes (x >= 0.8 m: condition 1, after |theta|) and one on
+  // the tilt's negative side (theta <= -0.12 rad: condition 2), which the stiffer candidates'
+  // first lean back reaches: each lane must end on the scalar path's step and condition.
+  const auto factory = std::make_shared<state_feedback::StateFeedbackFactory>();
+  EvaluationProblem problem = twsb_problem(factory);
+  for (ScenarioCase& c : problem.cases)
+    c.scenario.terminal_bounds = {{0, -1e300, 0.8, 1}, {2, -0.12, 1e300, 2}};
+  const Batch batch = candidates(factory->parameters(), 11, [](std::size_t i, auto& g) {
+    for (double& v : g) v *= 1.0 + 0.15 * static_cast<double>(i % 5);
+    if (i % 4 == 2) g[2] = 100.0;     // k_theta: falls
+    if (i == 7) g[0] = std::nan("");  // refused: not a finite number
+  });
+  std::size_t by_window = 0;
+  const std::size_t cases = problem.cases.size();
+  std::vector<EpisodeResult> lanes(batch.size() * cases);
+  for (std::size_t begin = 0; begin < batch.size(); begin += kLaneWidth) {
+    const std::size_t end = std::min(begin + kLaneWidth, batch.size());
+    for (std::size_t j = 0; j < cases; ++j)
+      ASSERT_TRUE(evaluate_lane_group(problem, batch, begin, end, j,
+                                      std::span(lanes).subspan(begin * cases)));
+  }
+  for (std::size_t i = 0; i < batch.size(); ++i)
+    for (std::size_t j = 0; j < cases; ++j) {
+      const EpisodeResult scalar = evaluate_episode(problem, batch.row(i), problem.cases[j]);
+      expect_same_episode(lanes[i * cases + j], scalar, "candidate " + std::to_string(i));
+      by_window += scalar.status == EpisodeStatus::fell && scalar.ended_by > 0;
+    }
+  EXPECT_GT(by_window, 0u);  // the windows were met, not only the fall angle
 }
 
 TEST(Lanes, LqrOnTwsbAgreesWithTheScalarPath) {

@@ -19,9 +19,10 @@ target_link_libraries(plant_tests PRIVATE Eigen3::Eigen twsb_lanes)
 tuner_add_gtest(plant_models_tests
   cartpole_physics_test.cpp
   dc_motor_physics_test.cpp
-  double_cartpole_physics_test.cpp)
+  double_cartpole_physics_test.cpp
+  maglev_physics_test.cpp)
 target_include_directories(plant_models_tests PRIVATE
-  ${plugins}/cartpole ${plugins}/dc_motor ${plugins}/double_cartpole)
+  ${plugins}/cartpole ${plugins}/dc_motor ${plugins}/double_cartpole ${plugins}/maglev)
 target_link_libraries(plant_models_tests PRIVATE Eigen3::Eigen)
 
 # The plugins' plants themselves.

@@ -43,6 +43,14 @@ void print_shape(const PlantShape& shape) {
   if (shape.terminal)
     std::cout << "; " << shape.terminal->what << " at |" << shape.states[shape.terminal->state].name
               << "| >= " << shape.terminal->limit_parameter;
+  for (const TerminalWindow& w : shape.terminal_windows) {
+    const std::string& state = shape.states[w.state].name;
+    std::cout << "; " << w.what << " at ";
+    if (!w.lower_parameter.empty()) std::cout << state << " <= " << w.lower_parameter;
+    if (!w.lower_parameter.empty() && !w.upper_parameter.empty()) std::cout << " or ";
+    if (!w.upper_parameter.empty()) std::cout << state << " >= " << w.upper_parameter;
+  }
+  if (shape.default_step != 1.0) std::cout << "; default step " << shape.default_step;
   std::string scenarios;
   for (const Scenario& s : generic_scenarios())
     scenarios += (scenarios.empty() ? "" : ", ") + s.name;

@@ -139,7 +139,7 @@ Problem build_problem(const PluginRegistry& registry, const ProblemSpec& spec) {
 
   if (spec.scenarios.empty()) throw UsageError("no scenario given");
   for (const std::string& name : spec.scenarios) {
-    Scenario scenario = resolve_scenario(name, out.shape);
+    Scenario scenario = resolve_scenario(name, out.shape, spec.plant);
     const std::string where =
         scenario.source == "built-in" ? "scenario '" + scenario.name + "'" : scenario.source;
     // The scenario as given, then with every setting applied at once: whether --duration and
@@ -168,6 +168,15 @@ Problem build_problem(const PluginRegistry& registry, const ProblemSpec& spec) {
             out.shape.terminal->limit_parameter +
             "', which it does not have (it has: " + parameter_names(plant_params) + ")");
       scenario.terminal_limit = values[*at];
+    }
+    // The terminal windows, from the same values: a refusal names the plant and the values'
+    // source, the bound's parameter and the rule.
+    {
+      std::vector<std::string> names;
+      for (const ParameterSpec& p : plant_params) names.push_back(p.name);
+      scenario.terminal_bounds = terminal_bounds(
+          out.shape, names, values,
+          "plant '" + spec.plant + "' in " + where + (plant_settings.empty() ? "" : " with --set"));
     }
     // The scenario as run: its plant values are its own with --set's over them, so that the
     // report's copy of it (a scenario file) simulates the same plant.

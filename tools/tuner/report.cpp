@@ -27,7 +27,8 @@ json metrics_json(const EpisodeMetrics& m, const PlantShape& shape) {
 json episode_json(const EpisodeResult& r, const PlantShape& shape) {
   json j = metrics_json(r.metrics, shape);
   j["status"] = to_string(r.status);
-  j["fell"] = r.status == EpisodeStatus::fell;
+  j["fell"] = r.status == EpisodeStatus::fell;  // a terminal condition, never a non-finite state
+  if (r.status != EpisodeStatus::completed) j["ended"] = end_verb(r, shape);
   j["end_time"] = r.end_time;
   j["steps"] = r.steps;
   if (!r.message.empty()) j["message"] = r.message;
@@ -84,6 +85,14 @@ json shape_json(const PlantShape& shape) {
     j["terminal"] = {{"state", shape.states.at(shape.terminal->state).name},
                      {"limit_parameter", shape.terminal->limit_parameter},
                      {"what", shape.terminal->what}};
+  json windows = json::array();
+  for (const TerminalWindow& w : shape.terminal_windows)
+    windows.push_back({{"state", shape.states.at(w.state).name},
+                       {"lower_parameter", w.lower_parameter},
+                       {"upper_parameter", w.upper_parameter},
+                       {"what", w.what}});
+  j["terminal_windows"] = windows;
+  j["default_step"] = shape.default_step;
   json scenarios = json::array();
   for (const Scenario& s : generic_scenarios())
     scenarios.push_back({{"name", s.name}, {"generic", true}});
@@ -169,8 +178,9 @@ std::string short_number(double v) {
 }
 }  // namespace
 
-std::string constraint_line(const json& entry, const std::string& scenario, bool completed,
-                            const PlantShape& shape) {
+std::string constraint_line(const json& entry, const std::string& scenario,
+                            const EpisodeResult& episode, const PlantShape& shape) {
+  const bool completed = episode.status == EpisodeStatus::completed;
   const std::string metric = entry["metric"].get<std::string>();
   const std::string text = entry["constraint"].get<std::string>();
   const double bound = entry["bound"].get<double>();
@@ -180,8 +190,8 @@ std::string constraint_line(const json& entry, const std::string& scenario, bool
                           : short_number(entry["value"].get<double>());
   std::string line = scenario + ": " + metric + " " + value;
   if (!completed)
-    return line + ": the plant " + (shape.terminal ? shape.terminal->what : "ended") + ", so " +
-           text + " does not hold";
+    return line + ": " + (episode.status == EpisodeStatus::fell ? "the plant " : "the episode ") +
+           end_verb(episode, shape) + ", so " + text + " does not hold";
   if (entry["holds"].get<bool>()) return line + " holds " + text;
   const double excess = std::abs(counted - bound);
   return line + " breaks " + text + " by " + short_number(excess) + " (" +

@@ -37,9 +37,10 @@ nlohmann::json constraints_json(std::span<const Constraint> constraints,
                                 const EpisodeResult& episode, const Scenario& scenario);
 // One line of the run's summary for an entry of constraints_json: "step: max_abs_u 41
 // breaks max_abs_u<=30 by 11 (37 % of the bound)", or "... holds (bound 30)"; for an episode
-// that did not complete, it says what the plant did (TerminalCondition::what).
+// that did not complete, it says how it ended (end_verb: the end condition's what, "became
+// non-finite").
 std::string constraint_line(const nlohmann::json& entry, const std::string& scenario,
-                            bool completed, const PlantShape& shape);
+                            const EpisodeResult& episode, const PlantShape& shape);
 
 // Text for a person, units from the plant's shape: " m" (or "" for no unit; squared_unit of
 // metric_table.hpp squares one), "max |theta| 0.375 rad", "max |Va| 12 V".

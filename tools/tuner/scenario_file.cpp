@@ -44,10 +44,13 @@ const json& object_field(const json& parent, const char* key, const std::string&
   return v;
 }
 
-// "initial": {"<state name>": value, ...} (missing states 0) or [s0, ..., s(n-1)] (all of them).
-State initial_state(const json& init, const PlantShape& shape, const std::string& where) {
+// "initial": {"<state name>": value, ...} (a state left out starts at the operating point) or
+// [s0, ..., s(n-1)] (all of them); offsets from the operating point when `relative`.
+State initial_state(const json& init, const PlantShape& shape, bool relative,
+                    const std::string& where) {
   const std::size_t n = shape.size();
-  State s(n);
+  State s = shape.operating_point;
+  const auto set = [&](std::size_t i, double v) { s[i] = relative ? s[i] + v : v; };
   if (init.is_array()) {
     if (init.size() != n)
       throw UsageError(where + ": has " + std::to_string(init.size()) + " values, the plant has " +
@@ -56,7 +59,7 @@ State initial_state(const json& init, const PlantShape& shape, const std::string
       if (!init[i].is_number())
         throw UsageError(where + ": value " + std::to_string(i) + " must be a number, not " +
                          init[i].dump());
-      s[i] = init[i].get<double>();
+      set(i, init[i].get<double>());
     }
     return s;
   }
@@ -66,8 +69,20 @@ State initial_state(const json& init, const PlantShape& shape, const std::string
   std::vector<std::string> names;
   for (const Quantity& q : shape.states) names.push_back(q.name);
   refuse_unknown_keys(init, names, where);
-  for (std::size_t i = 0; i < n; ++i) s[i] = number(init, names[i].c_str(), where, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (init.contains(names[i])) set(i, number(init, names[i].c_str(), where, 0.0));
   return s;
+}
+
+// "relative_to": "zero" (the default: values as written) or "operating_point" (the initial
+// state and the reference's levels are offsets from the plant's operating point).
+bool relative_to_operating_point(const json& doc, const std::string& where) {
+  if (!doc.contains("relative_to")) return false;
+  const json& v = doc["relative_to"];
+  if (v == "zero") return false;
+  if (v == "operating_point") return true;
+  throw UsageError(where + ": relative_to = " + v.dump() +
+                   " must be \"zero\" (absolute values) or \"operating_point\"");
 }
 
 }  // namespace
@@ -85,7 +100,8 @@ Scenario parse_scenario(const std::string& text, const std::string& where,
   // The terminal limit parameter (twsb: theta_fall) may stand at the top level, as files written
   // before plants declared their shape have it: it is a plant override like the others.
   const std::string limit_key = shape.terminal ? shape.terminal->limit_parameter : "";
-  std::vector<std::string> keys{"name", "reference", "plant", "duration", "dt", "initial"};
+  std::vector<std::string> keys{"name", "reference", "plant",      "duration",
+                                "dt",   "initial",   "relative_to"};
   if (!limit_key.empty()) keys.push_back(limit_key);
   refuse_unknown_keys(doc, keys, where);
   Scenario s;
@@ -129,20 +145,30 @@ Scenario parse_scenario(const std::string& text, const std::string& where,
   s.dt = number(doc, "dt", where, s.dt);
   if (!limit_key.empty() && doc.contains(limit_key))
     s.plant_overrides.emplace_back(limit_key, number(doc, limit_key.c_str(), where, 0.0));
-  s.initial = doc.contains("initial") ? initial_state(doc["initial"], shape, where + ": initial")
-                                      : State(shape.size());
+  const bool relative = relative_to_operating_point(doc, where);
+  s.initial = doc.contains("initial")
+                  ? initial_state(doc["initial"], shape, relative, where + ": initial")
+                  : shape.operating_point;
+  if (relative && shape.tracked_state < shape.operating_point.size()) {
+    const double origin = shape.operating_point[shape.tracked_state];
+    s.reference.offset += origin;
+    if (s.reference.kind == ReferenceProfile::Kind::step) s.reference.amplitude += origin;
+  }
   validate(s, where);
   return s;
 }
 
-Scenario load_scenario_file(const std::filesystem::path& path, const PlantShape& shape) {
-  const std::string where = "scenario file '" + path.string() + "'";
+Scenario load_scenario_file(const std::filesystem::path& path, const PlantShape& shape,
+                            const std::string& plant) {
+  const std::string where =
+      "scenario file '" + path.string() + "'" + (plant.empty() ? "" : " for plant '" + plant + "'");
   return parse_scenario(read_input_file(path, where), where, path.stem().string(), shape);
 }
 
-Scenario resolve_scenario(const std::string& name_or_file, const PlantShape& shape) {
+Scenario resolve_scenario(const std::string& name_or_file, const PlantShape& shape,
+                          const std::string& plant) {
   if (name_or_file.size() > 5 && name_or_file.ends_with(".json"))
-    return load_scenario_file(name_or_file, shape);
+    return load_scenario_file(name_or_file, shape, plant);
   return named_scenario(name_or_file, shape);
 }
 

@@ -8,8 +8,10 @@
 namespace tuner::app {
 
 // Reads and validates a scenario file for a plant of this shape (its initial state has the
-// plant's size); throws UsageError naming the file and the field.
-Scenario load_scenario_file(const std::filesystem::path& path, const PlantShape& shape);
+// plant's size; states it leaves out start at the operating point); throws UsageError naming the
+// file, the plant (when `plant` is given) and the field.
+Scenario load_scenario_file(const std::filesystem::path& path, const PlantShape& shape,
+                            const std::string& plant = "");
 
 // Parses scenario JSON text; `where` names its source in errors.
 Scenario parse_scenario(const std::string& text, const std::string& where,
@@ -19,6 +21,7 @@ Scenario parse_scenario(const std::string& text, const std::string& where,
 std::string state_names(const PlantShape& shape);
 
 // A generic or plant-offered scenario name, or a path ending in .json.
-Scenario resolve_scenario(const std::string& name_or_file, const PlantShape& shape);
+Scenario resolve_scenario(const std::string& name_or_file, const PlantShape& shape,
+                          const std::string& plant = "");
 
 }  // namespace tuner::app

@@ -158,16 +158,17 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
 
   const EpisodeMetrics& m = result.metrics;
   std::cout << std::setprecision(6) << spec.controller << " on " << scenario_case.scenario.name
-            << ": " << to_string(result.status) << " at t = " << result.end_time << " s"
+            << ": " << to_string(result.status)
+            << (result.status == EpisodeStatus::fell ? " (" + end_verb(result, problem.shape) + ")"
+                                                     : std::string())
+            << " at t = " << result.end_time << " s"
             << (result.message.empty() ? "" : " (" + result.message + ")") << "\n"
             << "  ISE " << m.ise << with_unit(metric_unit(*find_metric("ise"), problem.shape))
             << ", IAE " << m.iae << with_unit(metric_unit(*find_metric("iae"), problem.shape))
             << ", " << watched_peak(m, problem.shape) << ", " << input_peak(m, problem.shape);
   if (m.settling_time) std::cout << ", settling " << *m.settling_time << " s";
   for (const nlohmann::json& k : doc["episode"].value("constraints", nlohmann::json::array()))
-    std::cout << "\n  "
-              << constraint_line(k, scenario_case.scenario.name,
-                                 result.status == EpisodeStatus::completed, problem.shape);
+    std::cout << "\n  " << constraint_line(k, scenario_case.scenario.name, result, problem.shape);
   std::cout << "\n  wrote " << csv->target().string() << " and " << summary->target().string()
             << '\n';
   if (result.status != EpisodeStatus::failed) return 0;

@@ -335,11 +335,11 @@ std::string best_gains_warning(const std::vector<ScenarioCase>& cases,
     const EpisodeResult& e = best_episodes[j];
     if (e.status == EpisodeStatus::completed) continue;
     line += line.empty() ? "with the best gains " : "; ";
-    if (e.status == EpisodeStatus::fell) {
+    if (e.status == EpisodeStatus::fell || e.status == EpisodeStatus::non_finite) {
       std::ostringstream time;  // 6 digits, as the summary prints times
       time << e.end_time;
-      const std::string what = shape.terminal ? shape.terminal->what : "ended";
-      line += "the plant " + what + " in scenario '" + scenario + "' at t = " + time.str() + " s";
+      line += (e.status == EpisodeStatus::fell ? "the plant " : "the state ") + end_verb(e, shape) +
+              " in scenario '" + scenario + "' at t = " + time.str() + " s";
     } else
       line += "the episode failed in scenario '" + scenario + "': " + e.message;
   }
@@ -716,8 +716,7 @@ BestRun simulate_best(const TuneProblem& p, const EvaluationProblem& searched, c
     for (const json& k :
          best.metrics[searched.cases[j].scenario.name].value("constraints", json::array())) {
       const std::string line =
-          constraint_line(k, searched.cases[j].scenario.name,
-                          episodes[j].status == EpisodeStatus::completed, p.problem.shape);
+          constraint_line(k, searched.cases[j].scenario.name, episodes[j], p.problem.shape);
       best.constraint_lines.push_back(line);
       if (!k["holds"].get<bool>()) best.broken.push_back(line);
     }

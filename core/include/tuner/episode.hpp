@@ -2,6 +2,7 @@
 // One closed-loop episode: a plant, a controller, a scenario.
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "tuner/controller.hpp"
 #include "tuner/export.hpp"
@@ -12,10 +13,11 @@
 namespace tuner {
 
 enum class EpisodeStatus {
-  completed,  // ran the whole duration inside the terminal condition
-  fell,       // met the terminal condition (PlantShape::terminal: its `what`, e.g. "fell"),
-              // or the state stopped being finite
-  failed,     // the controller threw or returned a non-finite input
+  completed,   // ran the whole duration inside the terminal condition
+  fell,        // met a terminal condition (PlantShape::terminal or a terminal window: its
+               // `what`, e.g. "fell"; EpisodeResult::ended_by says which)
+  failed,      // the controller threw or returned a non-finite input
+  non_finite,  // the state stopped being finite (API 5; before, reported as `fell`)
 };
 
 TUNER_CORE_EXPORT const char* to_string(EpisodeStatus status);
@@ -26,7 +28,14 @@ struct EpisodeResult {
   std::size_t steps = 0;   // integration steps taken
   EpisodeMetrics metrics;  // over [0, end_time]
   std::string message;     // why it failed (empty otherwise)
+  // For `fell`: which end condition, in end_conditions() order (0: PlantShape::terminal if
+  // the plant has one, then its terminal windows).
+  std::size_t ended_by = 0;
 };
+
+// The verb of an episode's end: the condition's `what` for `fell`, "became non-finite",
+// "failed", "completed".
+TUNER_CORE_EXPORT std::string end_verb(const EpisodeResult& result, const PlantShape& shape);
 
 // Receives every sample of an episode: row k holds t_k, the state at t_k, the input applied
 // from t_k to t_{k+1}, the reference at t_k and the plant's disturbance. The last row (t = end)
@@ -40,9 +49,10 @@ class TUNER_CORE_EXPORT TrajectorySink {
 
 // Runs one episode. The controller runs once at the start of each step; its input (after the
 // plant's limit) and the disturbance are held over the step. The reference tracks
-// s[shape.tracked_state]; |s[terminal state]| >= scenario.terminal_limit ends the episode as
-// `fell`. The scenario's initial state must have the plant's size (fit_to_plant). Allocates
-// nothing unless it fails.
+// s[shape.tracked_state]; |s[terminal state]| >= scenario.terminal_limit, or a state outside one
+// of scenario.terminal_bounds, ends the episode as `fell`; a non-finite state as `non_finite`. The
+// scenario's initial state must have the plant's size (fit_to_plant). Allocates nothing unless it
+// fails.
 TUNER_CORE_EXPORT EpisodeResult run_episode(const Plant& plant, Controller& controller,
                                             const Scenario& scenario,
                                             TrajectorySink* sink = nullptr);

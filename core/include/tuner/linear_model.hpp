@@ -77,19 +77,50 @@ TUNER_CONTROL_EXPORT State diagonal_lqr_gain(const LinearModel& model, const Sta
 // Largest real part of the eigenvalues of M (negative: M is Hurwitz).
 TUNER_CONTROL_EXPORT double spectral_abscissa(const Eigen::MatrixXd& M);
 
-// u = u0 - K (s - s_ref), K one gain per state (inline storage: nothing allocated per step).
-// s_ref is the plant's operating point with the tracked state replaced by the reference's value
-// and, if the tracked state has a rate state (rate_state()), that one by the reference's rate:
-// for twsb s_ref = [x_d, x_d_dot, 0, 0].
+// u = u_ref - K (s - s_ref), K one gain per state (inline storage: nothing allocated per step),
+// (s_ref, u_ref) the model's steady state for the reference r (zero-offset tracking):
+// - for a tracked state the dynamics do not depend on (twsb's x, the dc-motor's theta: column
+//   `tracked` of A is zero), s_ref is the operating point with the tracked state replaced by r,
+//   u_ref the operating input (`feedforward` false);
+// - otherwise (maglev's gap) s_ref = s0 + Nx (r - s0[tracked]), u_ref = u0 + Nu (r - s0[tracked])
+//   with A Nx + B Nu = 0, Nx[tracked] = 1: the linearization's equilibrium at the reference
+//   (`feedforward` true; steady_state_map()).
+// If the tracked state has a rate state (rate_state()), that one's target is the reference's
+// rate: for twsb s_ref = [x_d, x_d_dot, 0, 0].
 struct TUNER_CONTROL_EXPORT StateFeedbackLaw {
   State gain;
   State operating_point;
   double operating_input = 0.0;
   std::size_t tracked = 0;
   std::optional<std::size_t> tracked_rate;
+  // API 5: the steady-state map (Nx, Nu) per unit of r - s0[tracked], used when `feedforward`.
+  bool feedforward = false;
+  State steady_state;
+  double steady_input = 0.0;
 
+  // s_ref[i] and u_ref for reference ref: the lane kernel uses the same two, so it keeps the
+  // scalar law's bits.
+  double target(std::size_t i, const Reference& ref) const {
+    double t = operating_point[i];
+    if (feedforward)
+      t = operating_point[i] + steady_state[i] * (ref.value - operating_point[tracked]);
+    else if (i == tracked)
+      t = ref.value;
+    if (tracked_rate && i == *tracked_rate) t = ref.rate;
+    return t;
+  }
+  double reference_input(const Reference& ref) const {
+    return feedforward ? operating_input + steady_input * (ref.value - operating_point[tracked])
+                       : operating_input;
+  }
   double input(const State& s, const Reference& ref) const;
 };
+
+// The steady state per unit of tracked output of a linear model: (Nx, Nu) with A Nx + B Nu = 0
+// and Nx[tracked] = 1, or nullopt when no equilibrium holds the tracked state away from the
+// operating point (the bordered matrix [A B; e_tracked^T 0] is singular to 1e-12 relative).
+TUNER_CONTROL_EXPORT std::optional<std::pair<State, double>> steady_state_map(
+    const LinearModel& model, std::size_t tracked);
 
 // The law with gain K for a plant of this shape (its operating point, operating input and
 // tracked state) and operating-point linearization (the tracked state's rate). Throws UsageError

@@ -23,8 +23,9 @@
 // - The per-step functions (derivative(), step(), affine(), disturbance(), limit_input())
 //   should not throw: an exception there, of any type, marks that episode failed with its message
 //   ("at t = 0.5 s: ..."); the run goes on. They are called on the plugin's object directly, at
-//   no cost per step. A non-finite state is not an error: the episode runner ends the episode
-//   as it ends one that meets the terminal condition.
+//   no cost per step. A non-finite state is not an error either: the episode runner ends the
+//   episode with its own status, EpisodeStatus::non_finite, never as one of the plant's terminal
+//   events.
 #include <cstddef>
 #include <memory>
 #include <optional>
@@ -62,11 +63,25 @@ struct TerminalCondition {
   std::string what = "ended";
 };
 
+// One terminal window (API 5): s[state] <= the lower bound or >= the upper bound ends an
+// episode, reported with `what` ("hit the magnet"). A bound is the value of a plant parameter
+// (so a scenario or --set can move it), or its negative when the name starts with '-'
+// ("-theta_fall"); an empty name leaves that side open. TerminalCondition{i, p, w} is the
+// window {i, "-p", "p", w}.
+struct TerminalWindow {
+  std::size_t state = 0;
+  std::string lower_parameter;
+  std::string upper_parameter;
+  std::string what = "ended";
+};
+
 // A scenario the plant offers beyond the generic step and sine (twsb: "disturbance").
 struct PlantScenario {
   std::string name;
   std::string description;
-  ReferenceProfile reference;  // default: a unit step of the tracked output at t = 0
+  // Relative to the operating point and in units of PlantShape::default_step: amplitude 1 (the
+  // default, a step at t = 0) is one default step away from the operating point's tracked value.
+  ReferenceProfile reference;
   // Plant parameters the scenario sets over the plant's configuration (the model never sees them).
   std::vector<std::pair<std::string, double>> plant_overrides;
   double duration = 10.0;  // s
@@ -82,15 +97,28 @@ struct PlantShape {
   State operating_point;  // where LQR linearizes (twsb: upright at rest), of size n
   double operating_input = 0.0;
   std::vector<PlantScenario> scenarios;
+  // API 5. Episodes start at operating_point unless a scenario gives an initial state.
+  // Any number of terminal windows, checked after `terminal` (which stays for source
+  // compatibility): maglev's "hit the magnet" (z <= z_min) and "dropped" (z >= z_max).
+  std::vector<TerminalWindow> terminal_windows;
+  // The generic step's size in the tracked state's unit, signed (maglev: -0.002 m, 2 mm toward
+  // the magnet); the generic sine's amplitude is half of it, and the plant's own scenarios'
+  // references are in units of it. Finite and non-zero.
+  double default_step = 1.0;
 
   std::size_t size() const { return states.size(); }
 };
 
 // Throws UsageError naming `where` if the shape cannot be simulated: n = 0 or n > kMaxStateDim,
 // a tracked, terminal or position-tilt index out of range, an operating point of another size,
-// an empty or repeated state name, a watched state whose ise_/max_abs_ metric would take a fixed
+// an empty or repeated state name, a terminal window with no bound or its state out of range, a
+// default step of 0 or not finite, a watched state whose ise_/max_abs_ metric would take a fixed
 // metric's name (check_metric_names, metric_table.hpp: a state u gives max_abs_u).
 TUNER_CORE_EXPORT void validate(const PlantShape& shape, const std::string& where);
+
+// A plant's end conditions as windows, in the order EpisodeResult::ended_by counts them:
+// PlantShape::terminal (as {state, "-limit", "limit", what}), then the terminal windows.
+TUNER_CORE_EXPORT std::vector<TerminalWindow> end_conditions(const PlantShape& shape);
 
 // What is held constant over one integration step (zero-order hold).
 struct PlantInput {

@@ -37,8 +37,9 @@ inline Reference ReferenceProfile::at(double t) const {
   return {};
 }
 
-// For a step: its size as the plant sees it, from r before the step (or the start, 0, when the
-// step is at t = 0) to its final value; nullopt for a sine.
-TUNER_CORE_EXPORT std::optional<double> step_size(const ReferenceProfile& reference);
+// For a step: its size as the plant sees it, from r before the step (or the tracked output's
+// initial value when the step is at t = 0) to its final value; nullopt for a sine.
+TUNER_CORE_EXPORT std::optional<double> step_size(const ReferenceProfile& reference,
+                                                  double initial_output = 0.0);
 
 }  // namespace tuner
