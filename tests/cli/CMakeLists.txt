@@ -29,6 +29,11 @@ add_test(NAME cli_zero_offset
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/zero_offset_test.py -v
           --tuner $<TARGET_FILE:tuner> --work-dir ${CMAKE_CURRENT_BINARY_DIR}/zero_offset_test)
 set_tests_properties(cli_zero_offset PROPERTIES TIMEOUT 600)
+# A non-finite state is its own outcome in the report, the summary and simulate (issues 25, 30).
+add_test(NAME cli_non_finite
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/non_finite_test.py -v
+          --tuner $<TARGET_FILE:tuner> --plugin-dir ${PROJECT_BINARY_DIR}/tests/faults/plugins
+          --work-dir ${CMAKE_CURRENT_BINARY_DIR}/non_finite_test)
 # The bundled plants of issue 14 in `tuner plugins --json`.
 tuner_add_gtest(bundled_plants_listing_tests bundled_plants_listing_test.cpp)
 target_link_libraries(bundled_plants_listing_tests PRIVATE nlohmann_json::nlohmann_json)

@@ -8,7 +8,7 @@ is checked row by row.
 The LQR gain comes from scipy's Riccati solver on the exact Jacobians at the operating point
 (z0 = 10 mm, i0 = 1 A, V0 = 10 V) for the derived default weights (every q and r = 1); the
 reference enters through the linearization's steady state (Nx, Nu) with A Nx + B Nu = 0,
-Nx[z] = 1; the voltage is clamped to +-Vmax and held over each 1 ms step, which scipy's
+Nx[z] = 1, and z_dot's target is the reference's rate; the voltage is clamped to +-Vmax and held over each 1 ms step, which scipy's
 solve_ivp (an adaptive Runge-Kutta of another order and tight tolerances, not the engine's RK4)
 integrates. The episodes start at the operating point; the generic step is 2 mm toward the
 magnet, the sine half of it. Every sample of z, z_dot and i must agree to --tolerance.
@@ -50,9 +50,11 @@ def loop_matrices():
 
 
 def reference(kind, t):
+    """r(t) and its rate (the step's jump is not differentiated)."""
     if kind == "step":
-        return Z0 + STEP
-    return 0.5 * STEP * math.sin(math.pi / 2.0 * t) + Z0
+        return Z0 + STEP, 0.0
+    w = math.pi / 2.0
+    return 0.5 * STEP * math.sin(w * t) + Z0, 0.5 * STEP * w * math.cos(w * t)
 
 
 def simulate(kind, dt=1e-3, duration=10.0):
@@ -62,8 +64,9 @@ def simulate(kind, dt=1e-3, duration=10.0):
     rows = []
     for k in range(int(round(duration / dt)) + 1):
         t = k * dt
-        r = reference(kind, t)
+        r, r_dot = reference(kind, t)
         target = op + nx * (r - Z0)
+        target[1] = r_dot  # z_dot is the rate of z: its target is the reference's rate
         v = V0 + nu * (r - Z0) - gain @ (s - target)
         v = min(max(v, -VMAX), VMAX)
         rows.append((t, *s))
@@ -100,7 +103,7 @@ def main():
                 print(f"{kind}: {len(engine)} rows from tuner, {len(ours)} expected")
                 return 1
             worst = max(abs(a[j] - b[j]) for a, b in zip(engine, ours) for j in range(4))
-            final = abs(engine[-1][1] - reference(kind, engine[-1][0]))
+            final = abs(engine[-1][1] - reference(kind, engine[-1][0])[0])
             print(f"{kind}: {len(ours)} rows, largest |difference| of t, z, z_dot, i = {worst:.3g}"
                   f"; final |z - r| = {final:.3g} m")
             worst_all = max(worst_all, worst)
