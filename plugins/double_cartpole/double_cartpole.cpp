@@ -47,7 +47,7 @@ PlantShape DoubleCartpoleTraits::shape() {
   s.tracked_state = 0;
   s.terminal = TerminalCondition{2, "theta_fall", "fell"};
   // The upper link falls on its own too (theta1 near 0 with theta2 past the limit): a window.
-  s.terminal_windows = {{4, "-theta_fall", "theta_fall", "fell (upper link)"}};
+  s.terminal_windows = {{4, "-theta_fall", "theta_fall", "upper link fell"}};
   s.operating_point = State(Model::kStates);
   s.operating_input = 0.0;
   s.scenarios = {

@@ -88,5 +88,16 @@ TEST(PluginsListing, ListsMaglevsOperatingPointWindowsAndDefaultStep) {
     }
 }
 
+TEST(PluginsListing, DoubleCartpoleEndsWhenItsUpperLinkFallsAlone) {
+  // No feedback, the lower link upright, the upper one 0.49 rad over: the upper link passes
+  // theta_fall = 0.5 first, which the |theta1| condition alone would not see.
+  const TunerFolder dir;
+  const auto r = dir.run(
+      "simulate --plant double-cartpole --controller state-feedback --gains=0,0,0,0,0,0 "
+      "--set theta20=0.49 --duration 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("fell (upper link fell) at t = "), std::string::npos) << r.out;
+}
+
 }  // namespace
 }  // namespace tuner::testing

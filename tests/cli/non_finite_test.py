@@ -50,6 +50,7 @@ def main():
     ap.add_argument("--plugin-dir", required=True)
     ap.add_argument("--work-dir", required=True)
     ARGS, rest = ap.parse_known_args()
+    ARGS.tuner, ARGS.plugin_dir = os.path.abspath(ARGS.tuner), os.path.abspath(ARGS.plugin_dir)
     os.makedirs(ARGS.work_dir, exist_ok=True)
     unittest.main(argv=[sys.argv[0], *rest])
 

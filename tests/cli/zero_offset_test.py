@@ -42,7 +42,7 @@ class ZeroOffset(unittest.TestCase):
     def test_an_unknown_load_leaves_an_offset_that_lqi_removes(self):
         for plant, scale in (("maglev", STEP), ("dc-motor", 1.0)):
             lqr = tune(plant + "-load-lqr", "--plant", plant, "--controller", "lqr",
-                       "--scenario", "load", "--max-evaluations", "60")["load"]
+                       "--scenario", "load", "--max-evaluations", "300")["load"]
             lqi = tune(plant + "-load-lqi", "--plant", plant, "--controller", "lqi",
                        "--scenario", "load", "--max-evaluations", "300")["load"]
             self.assertEqual(lqr["status"], "completed", plant)
@@ -58,7 +58,7 @@ def main():
     ap.add_argument("--tuner", required=True)
     ap.add_argument("--work-dir", required=True)
     args, rest = ap.parse_known_args()
-    TUNER, WORK = args.tuner, args.work_dir
+    TUNER, WORK = os.path.abspath(args.tuner), os.path.abspath(args.work_dir)
     os.makedirs(WORK, exist_ok=True)
     unittest.main(argv=[sys.argv[0], *rest])
 

@@ -52,11 +52,12 @@ TEST(MaglevPhysics, LinearModesAreTheClosedForm) {
 }
 
 // |change of each stored energy - the work done on it| / the energy scale, after 0.1 s of a
-// 12 V coil and a 5 mN push on a falling ball, integrated with the state by the same RK4.
+// 10.5 V coil (the ball rises about 1.5 mm) against a 5 mN push, integrated with the state by the
+// same RK4.
 double energy_balance_residual(double dt) {
   const MaglevConstants c;
   const MaglevModel model{c};
-  const double v = 12.0, push = 0.005;
+  const double v = 10.5, push = 0.005;
   using A = Vec<kStates + 2>;  // the state, the work on the ball, the net work on the coil
   const auto rate = [&](const A& a) {
     A da{};

@@ -159,8 +159,9 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
   const EpisodeMetrics& m = result.metrics;
   std::cout << std::setprecision(6) << spec.controller << " on " << scenario_case.scenario.name
             << ": " << to_string(result.status)
-            << (result.status == EpisodeStatus::fell ? " (" + end_verb(result, problem.shape) + ")"
-                                                     : std::string())
+            << (result.status == EpisodeStatus::fell && end_verb(result, problem.shape) != "fell"
+                    ? " (" + end_verb(result, problem.shape) + ")"
+                    : std::string())
             << " at t = " << result.end_time << " s"
             << (result.message.empty() ? "" : " (" + result.message + ")") << "\n"
             << "  ISE " << m.ise << with_unit(metric_unit(*find_metric("ise"), problem.shape))
