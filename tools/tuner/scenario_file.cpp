@@ -94,7 +94,8 @@ std::string state_names(const PlantShape& shape) {
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& where,
-                        const std::string& default_name, const PlantShape& shape) {
+                        const std::string& default_name, const PlantShape& shape,
+                        const std::string& plant) {
   const json doc = parse_input_json(text, where);
   if (!doc.is_object()) throw UsageError(where + ": a scenario file holds one JSON object");
   // The terminal limit parameter (twsb: theta_fall) may stand at the top level, as files written
@@ -147,7 +148,9 @@ Scenario parse_scenario(const std::string& text, const std::string& where,
     s.plant_overrides.emplace_back(limit_key, number(doc, limit_key.c_str(), where, 0.0));
   const bool relative = relative_to_operating_point(doc, where);
   s.initial = doc.contains("initial")
-                  ? initial_state(doc["initial"], shape, relative, where + ": initial")
+                  ? initial_state(doc["initial"], shape, relative,
+                                  where + ": initial" +
+                                      (plant.empty() ? "" : " (states of plant '" + plant + "')"))
                   : shape.operating_point;
   if (relative && shape.tracked_state < shape.operating_point.size()) {
     const double origin = shape.operating_point[shape.tracked_state];
@@ -160,9 +163,8 @@ Scenario parse_scenario(const std::string& text, const std::string& where,
 
 Scenario load_scenario_file(const std::filesystem::path& path, const PlantShape& shape,
                             const std::string& plant) {
-  const std::string where =
-      "scenario file '" + path.string() + "'" + (plant.empty() ? "" : " for plant '" + plant + "'");
-  return parse_scenario(read_input_file(path, where), where, path.stem().string(), shape);
+  const std::string where = "scenario file '" + path.string() + "'";
+  return parse_scenario(read_input_file(path, where), where, path.stem().string(), shape, plant);
 }
 
 Scenario resolve_scenario(const std::string& name_or_file, const PlantShape& shape,
