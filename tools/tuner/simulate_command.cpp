@@ -149,7 +149,7 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
   // The verdict a tune's verification gives a scenario: a 30-s simulation of a 10-s run's report
   // says what its verification over 3 episodes said.
   const Verdict verdict = judge_episode(result, scenario_case.scenario, constraints, problem.shape);
-  doc["verdict"] = verdict_json(verdict, scenario_case.scenario);
+  doc["verdict"] = verdict_json(verdict, scenario_case.scenario, problem.shape);
   const std::string failure = "the episode failed: " + result.message;
   if (capture) {
     capture->summary = std::move(doc);
@@ -164,16 +164,18 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
 
   const EpisodeMetrics& m = result.metrics;
   std::cout << std::setprecision(6) << spec.controller << " on " << scenario_case.scenario.name
-            << ": " << to_string(result.status) << " at t = " << result.end_time << " s"
+            << ": " << to_string(result.status)
+            << (result.status == EpisodeStatus::fell && end_verb(result, problem.shape) != "fell"
+                    ? " (" + end_verb(result, problem.shape) + ")"
+                    : std::string())
+            << " at t = " << result.end_time << " s"
             << (result.message.empty() ? "" : " (" + result.message + ")") << "\n"
             << "  ISE " << m.ise << with_unit(metric_unit(*find_metric("ise"), problem.shape))
             << ", IAE " << m.iae << with_unit(metric_unit(*find_metric("iae"), problem.shape))
             << ", " << watched_peak(m, problem.shape) << ", " << input_figures(m, problem.shape);
   if (m.settling_time) std::cout << ", settling " << *m.settling_time << " s";
   for (const nlohmann::json& k : doc["episode"].value("constraints", nlohmann::json::array()))
-    std::cout << "\n  "
-              << constraint_line(k, scenario_case.scenario.name,
-                                 result.status == EpisodeStatus::completed, problem.shape);
+    std::cout << "\n  " << constraint_line(k, scenario_case.scenario.name, result, problem.shape);
   std::cout << "\n  verdict: "
             << (verdict.holds ? "holds (completed, settled, every constraint kept)"
                               : "does NOT hold: " + verdict.failure);

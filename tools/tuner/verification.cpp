@@ -57,12 +57,15 @@ Verdict judge_episode(const EpisodeResult& episode, const Scenario& scenario,
   if (!constraints.empty()) v.constraints = constraints_json(constraints, episode, scenario);
   std::vector<std::string> failures;
   if (episode.status == EpisodeStatus::fell)
-    failures.push_back("the plant " + (shape.terminal ? shape.terminal->what : "ended") +
+    failures.push_back("the plant " + end_verb(episode, shape) +
+                       " at t = " + time_text(episode.end_time) + " s");
+  else if (episode.status == EpisodeStatus::non_finite)
+    failures.push_back("the state " + end_verb(episode, shape) +
                        " at t = " + time_text(episode.end_time) + " s");
   else if (episode.status == EpisodeStatus::failed)
     failures.push_back("the episode failed: " + episode.message);
   if (v.completed && !v.settled) {
-    const TailWindow tail = tail_window(scenario);
+    const TailWindow tail = tail_window(scenario, shape);
     failures.push_back("it does not stay settled over t >= " + time_text(tail.start) +
                        " s: |e| reaches " + short_number(episode.metrics.tail_abs_error) +
                        tracked_unit(shape) + " (band " + short_number(tail.band) +
@@ -81,8 +84,8 @@ Verdict judge_episode(const EpisodeResult& episode, const Scenario& scenario,
   return v;
 }
 
-json verdict_json(const Verdict& verdict, const Scenario& scenario) {
-  const TailWindow tail = tail_window(scenario);
+json verdict_json(const Verdict& verdict, const Scenario& scenario, const PlantShape& shape) {
+  const TailWindow tail = tail_window(scenario, shape);
   json j{{"holds", verdict.holds},     {"completed", verdict.completed},
          {"settled", verdict.settled}, {"tail_start", tail.start},
          {"settling_band", tail.band}, {"constraints", verdict.constraints}};
@@ -119,7 +122,7 @@ json verification_json(const Verification& v, const PlantShape& shape) {
   for (std::size_t j = 0; j < v.scenarios.size(); ++j) {
     json entry = episode_json(v.episodes[j], shape);
     entry["horizon"] = v.scenarios[j].duration;
-    entry.update(verdict_json(v.verdicts[j], v.scenarios[j]));
+    entry.update(verdict_json(v.verdicts[j], v.scenarios[j], shape));
     scenarios[v.scenarios[j].name] = std::move(entry);
   }
   return {{"skipped", v.skipped},

@@ -50,7 +50,8 @@ Verdict judge_episode(const EpisodeResult& episode, const Scenario& scenario,
 
 // The verdict's fields for a report: holds, completed, settled, tail_start, settling_band,
 // constraints and, when it does not hold, failure.
-nlohmann::json verdict_json(const Verdict& verdict, const Scenario& scenario);
+nlohmann::json verdict_json(const Verdict& verdict, const Scenario& scenario,
+                            const PlantShape& shape);
 
 // Each scenario of the searched problem again with the best gains over the horizon.
 struct Verification {
