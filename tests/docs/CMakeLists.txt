@@ -4,3 +4,12 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME docs_standalone
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_standalone.py
           ${PROJECT_SOURCE_DIR})
+
+# Docs that match the code (issue 29): every citation of an error row is checked against the
+# table's text, every `function()` named exists in the source, no table is cut by a blank line.
+add_test(NAME docs_error_citations
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_error_citations.py
+          ${PROJECT_SOURCE_DIR})
+add_test(NAME docs_names
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_names.py
+          ${PROJECT_SOURCE_DIR})
