@@ -27,6 +27,8 @@ import tempfile
 EARLIER_OUTPUTS = ("tuner-report.json", "tuner-trajectory.csv", "tuner-summary.json")
 HUGE_CONFIG_BYTES = 50 * 1024 * 1024
 ROW_TIMEOUT_S = 120
+# The repository holding the table (its tools/plot runs the rows that start with tools/plot).
+REPOSITORY = None
 
 
 def cells(line):
@@ -240,10 +242,12 @@ def run_row(row, tuner, build, fixtures, scratch):
     while args and ASSIGNMENT.fullmatch(args[0]):
         name, value = args.pop(0).split("=", 1)
         env[name] = value
-    if not args or args[0] != "tuner":
-        return number, False, f"the command must start with 'tuner': {command}"
+    if not args or args[0] not in ("tuner", "tools/plot"):
+        return number, False, f"the command must start with 'tuner' or 'tools/plot': {command}"
+    # tools/plot is the repository's script (the table lies in the repository's docs/).
+    program = tuner if args[0] == "tuner" else os.path.join(REPOSITORY, "tools", "plot")
     try:
-        p = subprocess.run([tuner] + args[1:], cwd=folder, env=env, stdin=subprocess.DEVNULL,
+        p = subprocess.run([program] + args[1:], cwd=folder, env=env, stdin=subprocess.DEVNULL,
                            capture_output=True, timeout=ROW_TIMEOUT_S)
     except subprocess.TimeoutExpired:
         return number, False, f"no answer within {ROW_TIMEOUT_S} s: {command}"
@@ -282,6 +286,8 @@ def main():
     global MPI_BUILT
     MPI_BUILT = a.mpi_built == "ON"
     tuner, build = os.path.abspath(a.tuner), os.path.abspath(a.build)
+    global REPOSITORY
+    REPOSITORY = os.path.dirname(os.path.dirname(os.path.abspath(a.table)))
     with open(a.table) as f:
         all_tables = tables(f.read())
     header, rows = table_with(all_tables, "#")

@@ -31,3 +31,10 @@ add_test(NAME repro_plot_marks
   COMMAND ${TUNER_REPRO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plot_marks_test.py -v
           --tuner $<TARGET_FILE:tuner> --work-dir ${CMAKE_CURRENT_BINARY_DIR}/plot_marks_test)
 set_tests_properties(repro_plot_marks PROPERTIES TIMEOUT 300)
+
+# Figures fit for a paper (issue 29, part 1): per-report limits in each report's colour, the
+# settings caption, readable log ticks, clipping, campaign input, options, bad input.
+add_test(NAME repro_plot_paper
+  COMMAND ${TUNER_REPRO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plot_paper_test.py -v
+          --tuner $<TARGET_FILE:tuner> --work-dir ${CMAKE_CURRENT_BINARY_DIR}/plot_paper_test)
+set_tests_properties(repro_plot_paper PROPERTIES TIMEOUT 400)

@@ -44,6 +44,11 @@ def with_gid(artists, gid):
     return [a for a in artists if a.get_gid() == gid]
 
 
+def axes_with_gid(figure, gid):
+    """The cost axis ("cost") or the strip of penalty markers above it ("status")."""
+    return next(a for a in figure.axes if a.get_gid() == gid)
+
+
 class PlotMarksTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -77,18 +82,20 @@ class PlotMarksTest(unittest.TestCase):
         return dict(PLOT.build_figures([(self.paths[n], self.loaded[n]) for n in names]))
 
     def test_convergence_axis_names_the_cost_aggregate_and_constraints(self):
-        label = self.figures("constrained.json")["convergence_ismc"].axes[0].get_ylabel()
+        label = axes_with_gid(self.figures("constrained.json")["convergence_ismc"],
+                              "cost").get_ylabel()
         flat = " ".join(label.split())
         self.assertIn("ise+0.01*control_effort", flat)
         self.assertIn("max over 3 scenarios", flat)
         self.assertIn("feasibility first (2 constraints)", flat)
-        plain = self.figures("falls.json")["convergence_ismc"].axes[0].get_ylabel()
+        plain = axes_with_gid(self.figures("falls.json")["convergence_ismc"], "cost").get_ylabel()
         self.assertIn("ise (m$^2$ s), mean over 2 scenarios", " ".join(plain.split()))
 
     def test_falls_are_markers_not_costs(self):
         report = self.loaded["falls.json"][1]
-        axes = self.figures("falls.json")["convergence_ismc"].axes[0]
-        falls = with_gid(axes.lines, "band-fell")
+        figure = self.figures("falls.json")["convergence_ismc"]
+        axes = axes_with_gid(figure, "cost")
+        falls = with_gid(axes_with_gid(figure, "status").lines, "band-fell")
         self.assertEqual(len(falls), 1)
         # Every entry's best falls here: each one is a marker, at its evaluation count.
         self.assertEqual(list(falls[0].get_xdata()), [h["evaluations"] for h in report["history"]])
@@ -98,8 +105,10 @@ class PlotMarksTest(unittest.TestCase):
 
     def test_constrained_bands_split_markers_and_curve(self):
         report = self.loaded["constrained.json"][1]
-        axes = self.figures("constrained.json")["convergence_ismc"].axes[0]
-        infeasible = [x for l in with_gid(axes.lines, "band-infeasible") for x in l.get_xdata()]
+        figure = self.figures("constrained.json")["convergence_ismc"]
+        axes = axes_with_gid(figure, "cost")
+        strip = axes_with_gid(figure, "status")
+        infeasible = [x for l in with_gid(strip.lines, "band-infeasible") for x in l.get_xdata()]
         # Independently of the plot code: with constraints, [1e9, 2e9) is infeasible.
         expected = [h["evaluations"] for h in report["history"] if 1e9 <= h["best_cost"] < 2e9]
         self.assertTrue(expected, "the run should start infeasible")
@@ -142,7 +151,12 @@ class PlotMarksTest(unittest.TestCase):
         self.assertEqual(limits, [-24.0, 24.0])
         theta_bounds = sorted(l.get_ydata()[0] for l in with_gid(tilt.lines, "constraint"))
         self.assertEqual(theta_bounds, [-0.3, 0.3])
-        self.assertEqual(len(with_gid(voltage.lines, "constraint")), 2)
+        # max_abs_u_commanded<=24 lies on the 24 V limit: one line, both in its legend entry.
+        self.assertEqual(with_gid(voltage.lines, "constraint"), [])
+        merged = [l.get_label() for l in with_gid(voltage.lines, "input-limit")
+                  if not l.get_label().startswith("_")]
+        self.assertEqual(len(merged), 1)
+        self.assertIn("limit ±24 = max_abs_u_commanded<=24 (", merged[0])
         step = self.figures("constrained.json")["response_step"]
         self.assertEqual(with_gid(step.axes[0].patches, "pulse"), [])
 

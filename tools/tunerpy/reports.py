@@ -13,7 +13,9 @@ FAILED_COST = 1e10
 # With --constraint the candidate's cost is banded (core/include/tuner/constraint.hpp): feasible
 # below 1e9, infeasible from 1e9, fallen from 2e9, failed at 1e10.
 CONSTRAINED_FALL_COST = 2e9
-
+# The report schema this reader knows (docs/report.md, `schema_version`).
+REPORT_SCHEMA = 1
+CAMPAIGN_INDEX = "campaign-index.json"
 
 
 class ReportError(Exception):
@@ -38,10 +40,62 @@ def _check_keys(path, doc, keys, what):
             raise ReportError(f"{path}: the {what} has no \"{key}\"")
 
 
+def _check_schema(path, doc):
+    version = doc.get("schema_version")
+    if version != REPORT_SCHEMA:
+        raise ReportError(f"{path}: schema_version {json.dumps(version)}, this tool reads "
+                          f"schema_version {REPORT_SCHEMA}")
+
+
+def _command(path):
+    """The "command" of a JSON file, or None when it is no JSON object."""
+    doc = _load_json(path)
+    return doc.get("command") if isinstance(doc, dict) else None
+
+
+def _index_reports(path):
+    """The reports a campaign index lists (those written so far), beside it."""
+    index = _load_json(path)
+    folder = os.path.dirname(path)
+    found = []
+    for run in index.get("runs", []):
+        name = run.get("report")
+        if isinstance(name, str) and os.path.exists(os.path.join(folder, name)):
+            found.append(os.path.join(folder, name))
+    return found
+
+
+def expand_inputs(paths):
+    """The files tools/plot reads for its arguments: a folder gives its tune reports and simulate
+    summaries (a campaign's output folder: every report in it); a campaign index gives the
+    reports it lists, and is skipped among other files (a glob such as out/*.json catches it);
+    a file named twice is read once."""
+    files = []
+    for path in paths:
+        if os.path.isdir(path):
+            for name in sorted(os.listdir(path)):
+                inner = os.path.join(path, name)
+                if name.endswith(".json") and name != CAMPAIGN_INDEX and \
+                        _command(inner) in ("tune", "simulate"):
+                    files.append(inner)
+        elif path.endswith(".json") and os.path.isfile(path) and _command(path) == "campaign":
+            if len(paths) == 1:
+                files += _index_reports(path)
+        else:
+            files.append(path)
+    unique = {}
+    for path in files:
+        unique.setdefault(os.path.realpath(path), path)
+    if not unique:
+        raise ReportError(f"no tune report or simulate output in {', '.join(paths)}")
+    return list(unique.values())
+
+
 def load_report(path):
     report = _load_json(path)
     if not isinstance(report, dict) or report.get("command") != "tune":
         raise ReportError(f"{path}: not a tuner tune report (no \"command\": \"tune\")")
+    _check_schema(path, report)
     _check_keys(path, report, ("config", "history", "result", "parameters", "evaluations"),
                 "report")
     return report
@@ -63,6 +117,7 @@ def load_input(path):
     if command != "simulate":
         raise ReportError(f"{path}: not a tuner report, simulate summary or CSV (no \"command\": "
                           f"\"tune\" or \"simulate\")")
+    _check_schema(path, doc)
     _check_keys(path, doc, ("scenario", "episode"), "simulate summary")
     csv_path = doc.get("trajectory_csv")
     if not isinstance(csv_path, str):
@@ -130,6 +185,39 @@ def cost_band(cost, kind):
 def group_key(report):
     """(controller, optimizer) of a report."""
     return report["config"]["controller"], report["config"]["optimizer"]
+
+
+def input_limit(report):
+    """(parameter name, {value, ...} over the report's scenarios) of its input limit (twsb's
+    Vmax); a value of 0 means no limit."""
+    name = (report.get("shape") or {}).get("input_limit_parameter") or "Vmax"
+    values = {v[name] for v in (report.get("plant_values") or {}).values() if name in v}
+    return name, values
+
+
+def settings(report):
+    """The settings that tell one run from another, as (name, text) pairs in a fixed order:
+    the input limit, the scenarios and their aggregate, the cost, the constraints, the plant and
+    scenario values set (--set), the budget. The seed is not among them: runs that differ only
+    by seed are one group."""
+    config = report["config"]
+    out = []
+    name, limits = input_limit(report)
+    if limits:
+        out.append((name, ", ".join("none" if v == 0 else f"{v:g}" for v in sorted(limits))))
+    scenarios = config.get("scenario", ["step"])
+    out.append(("scenarios", "+".join(scenarios)))
+    if len(scenarios) > 1:
+        out.append(("aggregate", config.get("aggregate", "mean")))
+    out.append(("cost", config.get("cost", "ise")))
+    if config.get("constraint"):
+        out.append(("constraints", ", ".join(config["constraint"])))
+    for key, value in sorted((config.get("set") or {}).items()):
+        if key != name:
+            out.append((key, f"{value:g}" if isinstance(value, (int, float)) else str(value)))
+    if config.get("max-evaluations") is not None:
+        out.append(("evaluations", str(config["max-evaluations"])))
+    return out
 
 
 def best_cost(report):
