@@ -120,9 +120,10 @@ ParameterList sliding_mode_parameters() {
   // (the best step ISE among the linearly stable vectors that stay up on the step and the sine),
   // rounded; lambda set to 1 since it changes nothing.
   return {
-      {"lambda_x", 1.0, -20.0, 20.0, "1/s",
-       "slope of s0_x = lambda_x e_x + e_x_dot (cancels in s)"},
-      {"lambda_theta", 1.0, -20.0, 20.0, "1/s", "slope of s0_theta (cancels in s)"},
+      {"lambda_x", 1.0, -20.0, 20.0, "1/s", "slope of s0_x = lambda_x e_x + e_x_dot (cancels in s)",
+       ParameterScale::linear, /*cancels_out=*/true},
+      {"lambda_theta", 1.0, -20.0, 20.0, "1/s", "slope of s0_theta (cancels in s)",
+       ParameterScale::linear, /*cancels_out=*/true},
       {"k_x", 0.77, -100.0, 100.0, "m/s^2", "switching gain of the x loop"},
       {"k_theta", 36.4, -500.0, 500.0, "rad/s^2", "switching gain of the theta loop"},
       {"l1_x", -8.9, -500.0, 150.0, "1/s^2", "x error dynamics e_dd = -l1 e - l2 e_dot: l1"},

@@ -3,6 +3,9 @@
 // (Messages for bad values are rows of the bad-input table in docs/errors.md.)
 #include <gtest/gtest.h>
 
+#include <cctype>
+#include <sstream>
+
 #include "run_tuner.hpp"
 #include "tuner/version.hpp"
 
@@ -93,6 +96,75 @@ TEST(Conventions, HelpShowsTypesDefaultsAndThePluginsFound) {
   EXPECT_TRUE(has(more.out, "--controller NAME=lqr")) << more.out;
   EXPECT_TRUE(has(more.out, "echo")) << more.out;
   EXPECT_TRUE(has(more.out, "--duration SECONDS")) << more.out;
+}
+
+TEST(Conventions, HelpLinesFitInAHundredColumns) {
+  const TunerFolder dir;
+  for (const char* command : {"--help", "simulate --help", "campaign --help", "plugins --help"}) {
+    const auto r = dir.run(command);
+    ASSERT_EQ(r.status, 0) << command << ": " << r.err;
+    std::istringstream lines(r.out);
+    std::size_t count = 0;
+    for (std::string line; std::getline(lines, line); ++count)
+      EXPECT_LE(line.size(), 100u) << command << ": " << line;
+    EXPECT_GT(count, 3u) << command;
+  }
+  // A wrapped description goes on under itself, and no word is lost.
+  const auto r = dir.run("--help");
+  std::string words;  // the help with every run of spaces and newlines as one space
+  for (const char c : r.out)
+    if (!(std::isspace(static_cast<unsigned char>(c)) && !words.empty() && words.back() == ' '))
+      words += std::isspace(static_cast<unsigned char>(c)) ? ' ' : c;
+  EXPECT_TRUE(has(words,
+                  "a plant parameter (M=10), a scenario parameter (duration=5, theta0=0.1, "
+                  "amplitude=2) or the controller's model (model.M=10) (repeatable)"))
+      << r.out;
+  EXPECT_TRUE(has(r.out, "\n                              theta0=0.1, amplitude=2)")) << r.out;
+}
+
+TEST(Conventions, QuietPrintsNothingButWarningsAndReportNoneWritesNoReport) {
+  const TunerFolder dir;
+  const auto r = dir.run(kShortRun + " --report none");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "");             // --quiet: no summary
+  EXPECT_EQ(dir.file_count(), 0u);  // --report none: no report (nor a file named none)
+  // Warnings still come, on stderr: a gain held at its box edge by a tiny box.
+  const auto w = dir.run(kShortRun + " --bounds k_x=-1.001:-1 --report none");
+  ASSERT_EQ(w.status, 0) << w.err;
+  EXPECT_EQ(w.out, "");
+  EXPECT_TRUE(has(w.err, "tuner: warning: gain k_x = ")) << w.err;
+  // ./none is a file of that name.
+  ASSERT_EQ(dir.run(kShortRun + " --report ./none").status, 0);
+  EXPECT_EQ(dir.json("none")["command"], "tune");
+  // Without --quiet the summary is printed, without a report line under --report none.
+  const auto loud = dir.run(
+      "--controller state-feedback --optimizer mcs --iterations 2 --duration 2 --report none");
+  ASSERT_EQ(loud.status, 0) << loud.err;
+  EXPECT_TRUE(has(loud.out, "best cost")) << loud.out;
+  EXPECT_FALSE(has(loud.out, "report:")) << loud.out;
+}
+
+TEST(Conventions, TheDefaultRunDoesNotWarnAboutTheLambdaThatCancelsOut) {
+  const TunerFolder dir;
+  const auto r = dir.run("--report r.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json report = dir.json("r.json");
+  EXPECT_EQ(report["result"]["best"]["cost"].get<double>(), 0.814808345399306);
+  // lambda_theta ends on its box edge (-20), which for a gain that cancels out means nothing.
+  EXPECT_EQ(report["result"]["best"]["gains"]["lambda_theta"].get<double>(), -20.0);
+  EXPECT_FALSE(has(r.out, "warning: gain lambda")) << r.out;
+  for (const auto& w : report["warnings"]) EXPECT_FALSE(has(w.get<std::string>(), "lambda")) << w;
+}
+
+TEST(Conventions, AnUnknownMetricIsListedAgainstThePlantsRealMetrics) {
+  const TunerFolder dir;
+  const auto r = dir.run("--controller ismc --constraint 'u<=24'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(has(r.err, "unknown metric 'u' (known for this plant: ise, iae, ")) << r.err;
+  EXPECT_TRUE(has(r.err, "ise_theta")) << r.err;
+  EXPECT_TRUE(has(r.err, "max_abs_theta")) << r.err;
+  EXPECT_FALSE(has(r.err, "ise_,")) << r.err;
+  EXPECT_FALSE(has(r.err, "max_abs_,")) << r.err;
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <optional>
 
+#include "cli_text.hpp"
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
 #include "tuner/version.hpp"
@@ -108,13 +109,13 @@ bool parse_command_line(CLI::App& app, std::vector<std::string> args) {
     app.parse(args);
   } catch (const CLI::CallForHelp&) {
     describe_found_plugins(app);
-    std::cout << app.help();
+    std::cout << wrap_help(app.help());
     return false;
   } catch (const CLI::CallForVersion& e) {
     std::cout << e.what() << '\n';
     return false;
   } catch (const CLI::ParseError& e) {
-    throw UsageError(e.what());
+    throw UsageError(parse_error_message(e));
   }
   return true;
 }

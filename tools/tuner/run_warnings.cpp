@@ -4,6 +4,20 @@
 
 namespace tuner::app {
 
+std::pair<double, double> widened_box(double lower, double upper, bool widen_lower,
+                                      bool widen_upper, bool log_scale) {
+  const double span = upper - lower;
+  // A box on one side of 0 holds a quantity of one sign (a limit, a rate): the hint keeps it
+  // there, a decade towards 0, rather than crossing 0 (weight_limit [1, 1e4] -> [0.1, 1e4]).
+  if (widen_lower)
+    lower = log_scale || (lower > 0.0 && lower - span <= 0.0) ? lower / 10.0 : lower - span;
+  if (widen_upper)
+    upper = log_scale                              ? upper * 10.0
+            : (upper < 0.0 && upper + span >= 0.0) ? upper / 10.0
+                                                   : upper + span;
+  return {lower, upper};
+}
+
 std::vector<std::string> edge_warnings(const GainLayout& layout,
                                        std::span<const double> best_search) {
   std::vector<std::string> out;
@@ -14,13 +28,12 @@ std::vector<std::string> edge_warnings(const GainLayout& layout,
     const bool at_lower = best_search[j] - box.lower[j] <= kEdgeFraction * width;
     const bool at_upper = box.upper[j] - best_search[j] <= kEdgeFraction * width;
     if (!at_lower && !at_upper) continue;
-    // Widen the side it touches: by one decade on a log scale, by the box's width otherwise.
+    const ParameterSpec& spec = layout.all()[layout.free_indices()[j]];
+    if (spec.cancels_out) continue;  // the law does not depend on it: any value is as good
     const Box& natural = space.natural_box();
-    const double span = natural.upper[j] - natural.lower[j];
-    double lower = natural.lower[j], upper = natural.upper[j];
-    if (at_lower) lower = space.is_log(j) ? lower / 10.0 : lower - span;
-    if (at_upper) upper = space.is_log(j) ? upper * 10.0 : upper + span;
-    const std::string& name = layout.all()[layout.free_indices()[j]].name;
+    const auto [lower, upper] =
+        widened_box(natural.lower[j], natural.upper[j], at_lower, at_upper, space.is_log(j));
+    const std::string& name = spec.name;
     out.push_back("gain " + name + " = " + format_number(space.to_natural(j, best_search[j])) +
                   " is within 0.5 % of its " + (at_lower ? "lower" : "upper") + " bound " +
                   format_number(at_lower ? natural.lower[j] : natural.upper[j]) +

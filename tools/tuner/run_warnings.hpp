@@ -3,6 +3,7 @@
 // tuned gain at the edge of its box, a response that nearly falls.
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gain_layout.hpp"
@@ -17,9 +18,14 @@ inline constexpr double kEdgeFraction = 0.005;
 // A max |theta| at or above this fraction of the fall angle is "near the fall".
 inline constexpr double kNearFallFraction = 0.9;
 
-// For each free gain of `best_search` (search coordinates) within kEdgeFraction of a bound: its
-// name, value, the bound, and a --bounds that widens that side (by the box's width, or by one
-// decade for a log-scale gain).
+// The box [lower, upper] widened on the sides asked: by one decade on a log scale, by the box's
+// width on a linear one, except that a box on one side of 0 stays there (a decade towards 0).
+std::pair<double, double> widened_box(double lower, double upper, bool widen_lower,
+                                      bool widen_upper, bool log_scale);
+
+// For each free gain of `best_search` (search coordinates) within kEdgeFraction of a bound,
+// unless the controller declares that it cancels out (ParameterSpec::cancels_out): its name,
+// value, the bound, and a --bounds that widens that side (widened_box).
 std::vector<std::string> edge_warnings(const GainLayout& layout,
                                        std::span<const double> best_search);
 

@@ -33,6 +33,7 @@ constexpr const char* kDefaultController = "mismc";
 constexpr const char* kDefaultOptimizer = "mcs";
 constexpr std::uint64_t kDefaultSeed = 1;
 constexpr std::size_t kReportTrajectoryPoints = 2001;
+constexpr const char* kNoReport = "none";  // --report none: the run writes no report
 
 struct TuneSetup {
   ProblemSpec spec;
@@ -44,7 +45,11 @@ struct TuneSetup {
   std::vector<NamedNumber> options;
   std::vector<std::string> constraint_sources;  // where each objective constraint came from
   std::string cost_where;                       // where the cost came from
-  bool warm_start = true;                       // the defaults are a starting candidate
+  // A cost or constraint refused before the plant was known: parsed again against the plant's
+  // metrics (check_metric_names), so that the refusal lists the names it really has.
+  std::vector<Given> unparsed_costs, unparsed_constraints;
+  std::string unparsed_error;
+  bool warm_start = true;  // the defaults are a starting candidate
   std::vector<Given> initial;
   std::optional<Given> initial_from;
   std::optional<std::uint64_t> iterations, population, max_evaluations;
@@ -106,7 +111,8 @@ void add_tune_options(CLI::App& app, Request& r) {
              "NAME=linear or NAME=log: search a controller parameter on this scale instead of "
              "the plugin's (tuner plugins marks log ones)");
   r.add_list(app, "opt", "KEY=VALUE: an optimizer option (tuner plugins lists them)");
-  r.add_scalar(app, "report", "the JSON report", "tuner-report.json");
+  r.add_scalar(app, "report", "the JSON report (none: no report; ./none names a file)",
+               "tuner-report.json");
   r.add_scalar(app, "config",
                "FILE.json with the same keys as these options, or a tune report (its run again); "
                "the command line wins");
@@ -133,12 +139,22 @@ TuneSetup resolve(const Request& r) {
   const auto cost_where = r.scalar("cost");
   s.cost_where = cost_where ? cost_where->where : "--cost";
   // Names of the watched state's metrics (max_abs_<state>) are checked once the plant is known.
-  s.spec.objective.weights = parse_cost(s.cost_text, s.cost_where, "");
+  try {
+    s.spec.objective.weights = parse_cost(s.cost_text, s.cost_where, "");
+  } catch (const UsageError& e) {
+    s.unparsed_costs.push_back({s.cost_text, s.cost_where});
+    if (s.unparsed_error.empty()) s.unparsed_error = e.what();
+  }
   if (const auto a = r.scalar("aggregate"))
     s.spec.objective.aggregate = parse_aggregate(a->text, a->where);
   for (const Given& g : r.list("constraint")) {
-    s.spec.objective.constraints.push_back(parse_constraint(g.text, g.where, ""));
-    s.constraint_sources.push_back(g.where);
+    try {
+      s.spec.objective.constraints.push_back(parse_constraint(g.text, g.where, ""));
+      s.constraint_sources.push_back(g.where);
+    } catch (const UsageError& e) {
+      s.unparsed_constraints.push_back(g);
+      if (s.unparsed_error.empty()) s.unparsed_error = e.what();
+    }
   }
   s.warm_start = !r.flag("no-warm-start");
   s.initial = r.list("initial");
@@ -310,6 +326,10 @@ std::string evaluations_text(const TuningResult& result,
 // The metric names of the cost and the constraints against the plant's watched state (parsed
 // before the plant was known).
 void check_metric_names(const TuneSetup& s, const std::string& watched) {
+  // Refused before the plant was known: parsed again, the error now naming its metrics.
+  for (const Given& g : s.unparsed_costs) (void)parse_cost(g.text, g.where, watched);
+  for (const Given& g : s.unparsed_constraints) (void)parse_constraint(g.text, g.where, watched);
+  if (!s.unparsed_error.empty()) throw UsageError(s.unparsed_error);
   for (const auto& [name, weight] : s.spec.objective.weights) {
     try {
       check_metric_name(name, watched);
@@ -395,6 +415,14 @@ bool same_file(const std::string& a, const std::string& b) {
 
 // A run must not write its report over the file --config reads (a report's own path is the
 // default --report): refused before anything is read or run.
+// Whether the run writes a report file: not with --report none, and from Python (which keeps the
+// report in memory) only with a --report.
+bool writes_report_file(const Request& request, const TuneHooks& hooks) {
+  const auto report = request.scalar("report");
+  if (report && report->text == kNoReport) return false;
+  return !hooks.report || report;
+}
+
 void refuse_report_over_config(const Request& request, bool writes_report) {
   const auto config = request.scalar("config");
   if (!config || !writes_report) return;
@@ -411,9 +439,7 @@ void refuse_report_over_config(const Request& request, bool writes_report) {
 // Returns the checkpoint a --resume names.
 std::optional<Checkpoint> load_configuration(Request& request, const TuneHooks& hooks) {
   request.take_command_line();
-  // Python's tune with no --report keeps the report in memory and writes no file.
-  const bool writes_report = !hooks.report || request.scalar("report");
-  refuse_report_over_config(request, writes_report);
+  refuse_report_over_config(request, writes_report_file(request, hooks));
   if (const auto resume = request.scalar("resume")) {
     if (request.scalar("config"))
       throw UsageError(resume->where + ": cannot be combined with --config (the checkpoint " +
@@ -437,8 +463,9 @@ std::optional<Checkpoint> load_configuration(Request& request, const TuneHooks& 
     request.take_command_line();
   } else if (const auto config = request.scalar("config")) {
     load_config_or_report(request, config->text);
-    request.take_command_line();                        // the command line wins over the file
-    refuse_report_over_config(request, writes_report);  // a config file may name the report
+    request.take_command_line();  // the command line wins over the file
+    refuse_report_over_config(
+        request, writes_report_file(request, hooks));  // a config file may name the report
   }
   return std::nullopt;
 }
@@ -482,6 +509,7 @@ TuneProblem resumed_tune_problem(const PluginRegistry& registry, const TuneSetup
   } catch (const RunError& e) {  // the installed plugins are not the run's: a refusal
     throw UsageError(checkpoint.source + ": " + e.what());
   }
+  check_metric_names(s, watched_state_name(problem.shape));
   auto optimizer_factory = registry.optimizer(s.optimizer_name);
   ParameterList controller_params = problem.controller_parameters;
   GainLayout layout(FreeGainMap(description.gains, checkpoint.source + ": problem.gains"));
@@ -780,36 +808,39 @@ json report_json(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
   };
 }
 
-// The summary on stdout and the closing lines on stderr; returns the exit status.
+// The summary on stdout (none with --quiet, whose warnings go to stderr) and the closing lines
+// on stderr; returns the exit status.
 int print_summary(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
                   const TuningResult& result, const BestRun& best,
                   const std::optional<AtomicFile>& report) {
-  std::cout << s.optimizer_name << " on " << s.spec.controller << ": " << to_string(result.status)
-            << " (stop_reason: " << result.stop_reason << ") after "
-            << result.history.size() - (result.history.empty() ? 0 : 1) << " iterations, "
-            << evaluations_text(result, s.max_evaluations) << ", " << result.wall_s
-            << " s\n  best cost " << format_number(result.best_cost) << "  gains";
+  std::ostream out(s.quiet ? nullptr : std::cout.rdbuf());  // --quiet: written nowhere
+  out << s.optimizer_name << " on " << s.spec.controller << ": " << to_string(result.status)
+      << " (stop_reason: " << result.stop_reason << ") after "
+      << result.history.size() - (result.history.empty() ? 0 : 1) << " iterations, "
+      << evaluations_text(result, s.max_evaluations) << ", " << result.wall_s << " s\n  best cost "
+      << format_number(result.best_cost) << "  gains";
   for (std::size_t i = 0; i < best.gains.size(); ++i)
-    std::cout << ' ' << p.controller_params[i].name << '=' << format_number(best.gains[i]);
-  std::cout << '\n';
+    out << ' ' << p.controller_params[i].name << '=' << format_number(best.gains[i]);
+  out << '\n';
   for (std::size_t j = 0; j < p.problem.evaluation.cases.size(); ++j) {
     const std::string& name = p.problem.evaluation.cases[j].scenario.name;
     const json& m = best.metrics[name];
-    std::cout << "  " << name << ": " << m["status"].get<std::string>() << ", ISE "
-              << m["ise"].get<double>() << ", " << best.peaks[j] << "\n";
+    out << "  " << name << ": " << m["status"].get<std::string>() << ", ISE "
+        << m["ise"].get<double>() << ", " << best.peaks[j] << "\n";
   }
   const bool constrained = !p.problem.evaluation.objective.constraints.empty();
   if (constrained && !best.feasible) {
-    std::cout << "  infeasible: nothing found meets every constraint; the best candidate "
-              << (best.broken.empty() ? "meets them but falls" : "breaks") << '\n';
-    for (const std::string& b : best.broken) std::cout << "    " << b << '\n';
+    out << "  infeasible: nothing found meets every constraint; the best candidate "
+        << (best.broken.empty() ? "meets them but falls" : "breaks") << '\n';
+    for (const std::string& b : best.broken) out << "    " << b << '\n';
   } else if (constrained) {
-    std::cout << "  feasible: every constraint holds in every scenario\n";
-    for (const std::string& b : best.constraint_lines) std::cout << "    " << b << '\n';
+    out << "  feasible: every constraint holds in every scenario\n";
+    for (const std::string& b : best.constraint_lines) out << "    " << b << '\n';
   }
-  if (report) std::cout << "  report: " << report->target().string() << '\n';
+  if (report) out << "  report: " << report->target().string() << '\n';
   for (const std::string& w : plan.warnings)
-    if (w != best.fall_warning) std::cout << "  warning: " << w << '\n';
+    if (w != best.fall_warning)
+      (s.quiet ? std::cerr << "tuner: warning: " : std::cout << "  warning: ") << w << '\n';
   std::cout.flush();
   if (result.status == TuningStatus::failed) {
     std::cerr << "tuner: every episode failed; the first: "
@@ -934,7 +965,7 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   }
 
   std::optional<AtomicFile> report;  // opened now, so an unwritable one fails before any work
-  if (!hooks.report || request.scalar("report")) report.emplace(s.report_path, "report");
+  if (writes_report_file(request, hooks)) report.emplace(s.report_path, "report");
   // Only now: a run refused above prints its one error line and no warnings.
   print_registry_warnings(registry);
 

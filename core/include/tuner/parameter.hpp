@@ -27,7 +27,11 @@ struct ParameterSpec {
   double upper = 0.0;
   std::string unit;                               // "" for dimensionless
   std::string description;                        // one line
-  ParameterScale scale = ParameterScale::linear;  // last, so {name, ..., description} still works
+  ParameterScale scale = ParameterScale::linear;  // after description: {name, ..., description}
+  // For controllers: the law does not depend on this gain (it cancels out, as ISMC's lambda
+  // does from s = s0 + z), so a best value on its box edge is no sign of a box too small and the
+  // tuner does not warn about it. Last, with a default: older initializers still compile.
+  bool cancels_out = false;
 };
 
 using ParameterList = std::vector<ParameterSpec>;
