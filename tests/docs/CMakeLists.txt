@@ -13,3 +13,8 @@ add_test(NAME docs_error_citations
 add_test(NAME docs_names
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_names.py
           ${PROJECT_SOURCE_DIR})
+# The walk-through outputs of docs/writing-a-plugin.md against runs of the built tuner (its
+# transcripts and plugin listings); `tools/doc_walkthroughs --build BUILD --write` regenerates them.
+add_test(NAME docs_walkthroughs
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/doc_walkthroughs
+          --build ${CMAKE_BINARY_DIR})

@@ -212,9 +212,10 @@ def settings(report):
     out.append(("cost", config.get("cost", "ise")))
     if config.get("constraint"):
         out.append(("constraints", ", ".join(config["constraint"])))
-    for key, value in sorted((config.get("set") or {}).items()):
-        if key != name:
-            out.append((key, f"{value:g}" if isinstance(value, (int, float)) else str(value)))
+    given = [f"{key}={value:g}" if isinstance(value, (int, float)) else f"{key}={value}"
+             for key, value in sorted((config.get("set") or {}).items()) if key != name]
+    if given:
+        out.append(("set", ", ".join(given)))
     if config.get("max-evaluations") is not None:
         out.append(("evaluations", str(config["max-evaluations"])))
     return out
