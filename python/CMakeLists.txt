@@ -7,7 +7,9 @@ set(TUNER_PYTHON_INSTALL_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSIO
 set(TUNER_PYTHON_BUILD_DIR ${CMAKE_BINARY_DIR}/python PARENT_SCOPE)
 set(package_dir ${CMAKE_BINARY_DIR}/python/tuner)
 
-file(GLOB package_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tuner/*.py)
+# py.typed: the package ships its type hints (PEP 561).
+file(GLOB package_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tuner/*.py
+     ${CMAKE_CURRENT_SOURCE_DIR}/tuner/py.typed)
 foreach(source IN LISTS package_sources)
   get_filename_component(name ${source} NAME)
   configure_file(${source} ${package_dir}/${name} COPYONLY)

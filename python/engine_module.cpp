@@ -12,6 +12,7 @@
 
 #include "commands.hpp"
 #include "tuner/error.hpp"
+#include "tuner/version.hpp"
 
 namespace py = pybind11;
 using nlohmann::json;
@@ -190,6 +191,7 @@ PYBIND11_MODULE(_engine, m) {
       PyErr_SetString(PyExc_RuntimeError, e.what());
     }
   });
+  m.attr("__version__") = tuner::kToolVersion;  // tuner.__version__: the command's --version
   m.def("tune", &tune, py::arg("args"), py::arg("callback"));
   m.def("simulate", &simulate, py::arg("args"));
   m.def("plugins", &plugins, py::arg("args"));

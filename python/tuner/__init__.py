@@ -10,18 +10,32 @@ one-line message without its ``tuner: `` prefix (messages name the command's opt
 ``--seed: 'x' is not a whole number``). A keyword value that has no text form (a dict where a
 number goes) raises TypeError.
 """
+from __future__ import annotations
+
 import numbers
-from collections.abc import Iterable, Mapping
+import signal
+import threading
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from typing import Any, Optional, Union
 
 from . import _engine
+
+__version__: str = _engine.__version__
 
 # NumPy is imported by the functions that return arrays, not here: tune() and plugins() work in
 # an interpreter without it (a pyenv python3 of the same version, say).
 
-__all__ = ["tune", "simulate", "evaluate", "Evaluator", "plugins"]
+__all__ = ["tune", "simulate", "evaluate", "Evaluator", "plugins", "__version__"]
+
+# What a keyword takes: a number or a string in the command's form; a list option one or many;
+# a NAME=VALUE option a mapping or such strings.
+Scalar = Union[str, int, float]
+Items = Union[Scalar, Iterable[Scalar]]
+Assignments = Union[Mapping[str, Any], Iterable[str]]
+Report = dict[str, Any]
 
 
-def _text(value, keyword):
+def _text(value: Any, keyword: str) -> str:
     if isinstance(value, str):
         return value
     if isinstance(value, bool):
@@ -33,7 +47,7 @@ def _text(value, keyword):
     raise TypeError(f"{keyword}: expected a number or a string, not {type(value).__name__}")
 
 
-def _items(value, keyword):
+def _items(value: Any, keyword: str) -> list[str]:
     """A list option's items: one string or number, or an iterable of them."""
     if isinstance(value, (str, numbers.Number)):
         return [_text(value, keyword)]
@@ -42,7 +56,7 @@ def _items(value, keyword):
     return [_text(v, keyword) for v in value]
 
 
-def _assignments(value, keyword, range_pairs=False):
+def _assignments(value: Any, keyword: str, range_pairs: bool = False) -> list[str]:
     """NAME=VALUE items from a mapping ({"M": 10}), or items already in that form."""
     if not isinstance(value, Mapping):
         return _items(value, keyword)
@@ -59,7 +73,9 @@ def _assignments(value, keyword, range_pairs=False):
     return out
 
 
-def _arguments(options, lists=(), assignments=(), ranges=(), flags=()):
+def _arguments(options: Mapping[str, Any], lists: Sequence[str] = (),
+               assignments: Sequence[str] = (), ranges: Sequence[str] = (),
+               flags: Sequence[str] = ()) -> list[str]:
     """The command's arguments for the keywords given (None: not given), as --name=value so a
     value that starts with '-' stays a value."""
     args = []
@@ -88,12 +104,22 @@ _OPTION_NAMES = {"scenarios": "scenario", "constraints": "constraint", "plugin_d
 _PROBLEM_LISTS = ("scenarios", "constraints", "plugin_dirs")
 
 
-def tune(controller=None, optimizer=None, scenarios=None, *, plant=None, cost=None,
-         aggregate=None, constraints=None, iterations=None, population=None,
-         max_evaluations=None, target_cost=None, time_limit=None, seed=None, threads=None,
-         bounds=None, fix=None, opt=None, set=None, duration=None, dt=None, theta0=None,
-         config=None, checkpoint=None, resume=None, report=None, quiet=None, plugin_dirs=None,
-         callback=None):
+def tune(controller: Optional[str] = None, optimizer: Optional[str] = None,
+         scenarios: Optional[Items] = None, *, plant: Optional[str] = None,
+         cost: Optional[str] = None, aggregate: Optional[str] = None,
+         constraints: Optional[Items] = None, iterations: Optional[int] = None,
+         population: Optional[int] = None, max_evaluations: Optional[int] = None,
+         target_cost: Optional[float] = None, time_limit: Optional[float] = None,
+         seed: Optional[int] = None, threads: Optional[int] = None,
+         bounds: Optional[Assignments] = None, fix: Optional[Assignments] = None,
+         opt: Optional[Assignments] = None, set: Optional[Assignments] = None,
+         duration: Optional[float] = None, dt: Optional[float] = None,
+         theta0: Optional[float] = None, config: Optional[str] = None,
+         checkpoint: Optional[str] = None, resume: Optional[str] = None,
+         report: Optional[str] = None, quiet: Optional[bool] = None,
+         plugin_dirs: Optional[Items] = None,
+         callback: Optional[Callable[[dict[str, Any]], Any]] = None,
+         numpy: bool = True) -> Report:
     """Tune a controller's gains with an optimizer; return the report as a dict.
 
     The dict equals the JSON report ``tuner`` writes for the same options (docs/report.md), but
@@ -123,18 +149,58 @@ def tune(controller=None, optimizer=None, scenarios=None, *, plant=None, cost=No
       after that iteration: status "interrupted", stop_reason "callback". An exception it raises
       stops the run the same way and is raised again.
 
+    numpy: with True (the default), each column of result.trajectory is a NumPy float array,
+      NaN where the JSON report has null (the voltage of a fallen episode's last sample), as
+      simulate() gives it; with False, the JSON report's lists as they are.
+
     Ctrl-C (KeyboardInterrupt) stops the run at the end of the batch in flight and is raised
-    once the engine has stopped. Raises ValueError for bad input, RuntimeError for a failure.
+    once the engine has stopped; also in a process started with SIGINT ignored (a shell's
+    background job), as the command does. Raises ValueError for bad input, RuntimeError for a
+    failure.
     """
     options = dict(locals())
     callback = options.pop("callback")
+    as_arrays = options.pop("numpy")
     args = _arguments(options, lists=_PROBLEM_LISTS, assignments=("fix", "opt", "set"),
                       ranges=("bounds",), flags=("quiet",))
-    return _engine.tune(args, callback)
+    with _interruptible():
+        result = _engine.tune(args, callback)
+    return _with_arrays(result) if as_arrays else result
 
 
-def simulate(controller=None, gains=None, scenario=None, *, plant=None, set=None, duration=None,
-             dt=None, theta0=None, plugin_dirs=None, from_report=None):
+class _interruptible:
+    """SIGINT raises KeyboardInterrupt while this lives, also in a process that was started with
+    SIGINT ignored (a shell starts background jobs so, and Python then installs no handler):
+    the command stops on SIGINT in that case too. Only in the main thread, where Python runs
+    signal handlers."""
+
+    def __enter__(self) -> None:
+        self._saved = None
+        if threading.current_thread() is threading.main_thread() and \
+                signal.getsignal(signal.SIGINT) == signal.SIG_IGN:
+            self._saved = signal.signal(signal.SIGINT, signal.default_int_handler)
+
+    def __exit__(self, *exc: object) -> None:
+        if self._saved is not None:
+            signal.signal(signal.SIGINT, self._saved)
+
+
+def _with_arrays(report: Report) -> Report:
+    """The report with each trajectory column a float array, null as NaN."""
+    import numpy as np
+
+    for columns in report.get("result", {}).get("trajectory", {}).values():
+        for name, values in columns.items():
+            columns[name] = np.array([np.nan if v is None else v for v in values], dtype=float)
+    return report
+
+
+def simulate(controller: Optional[str] = None, gains: Optional[Sequence[float]] = None,
+             scenario: Optional[str] = None, *, plant: Optional[str] = None,
+             set: Optional[Assignments] = None, duration: Optional[float] = None,
+             dt: Optional[float] = None, theta0: Optional[float] = None,
+             plugin_dirs: Optional[Items] = None,
+             from_report: Optional[str] = None) -> dict[str, Any]:
     """Simulate one closed-loop episode; return its summary and time response.
 
     As ``tuner simulate``, whose defaults apply to a keyword left at None: controller "lqr",
@@ -172,37 +238,42 @@ class Evaluator:
     simulated as given). Costs do not depend on the thread count.
     """
 
-    def __init__(self, controller=None, scenarios=None, *, plant=None, cost=None, aggregate=None,
-                 constraints=None, set=None, duration=None, dt=None, theta0=None, threads=None,
-                 config=None, plugin_dirs=None):
+    def __init__(self, controller: Optional[str] = None, scenarios: Optional[Items] = None, *,
+                 plant: Optional[str] = None, cost: Optional[str] = None,
+                 aggregate: Optional[str] = None, constraints: Optional[Items] = None,
+                 set: Optional[Assignments] = None, duration: Optional[float] = None,
+                 dt: Optional[float] = None, theta0: Optional[float] = None,
+                 threads: Optional[int] = None, config: Optional[str] = None,
+                 plugin_dirs: Optional[Items] = None) -> None:
         options = dict(locals())
         del options["self"]
         args = _arguments(options, lists=_PROBLEM_LISTS, assignments=("set",))
         self._evaluation = _engine.Evaluation(args)
 
     @property
-    def parameters(self):
+    def parameters(self) -> list[str]:
         """The controller's parameter names: the columns of a gains array."""
         return self._evaluation.parameters
 
     @property
-    def bounds(self):
+    def bounds(self) -> list[tuple[float, float]]:
         """The controller's default search box: [(lower, upper)] per parameter, in order."""
         return self._evaluation.bounds
 
     @property
-    def threads(self):
+    def threads(self) -> int:
         """The evaluator's worker threads."""
         return self._evaluation.threads
 
-    def __call__(self, gains):
+    def __call__(self, gains: Any) -> Any:
         """gains: array-like of shape (n, d); returns a numpy array of n costs."""
         import numpy as np
 
         return self._evaluation.costs(np.asarray(gains, dtype=float))
 
 
-def evaluate(gains, controller=None, scenarios=None, **problem):
+def evaluate(gains: Any, controller: Optional[str] = None, scenarios: Optional[Items] = None,
+             **problem: Any) -> Any:
     """The costs of gain vectors: ``Evaluator(controller, scenarios, **problem)(gains)``.
 
     gains: array-like of shape (n, d), one full parameter vector of the controller per row.
@@ -212,7 +283,7 @@ def evaluate(gains, controller=None, scenarios=None, **problem):
     return Evaluator(controller, scenarios, **problem)(gains)
 
 
-def plugins(plugin_dirs=None):
+def plugins(plugin_dirs: Optional[Items] = None) -> dict[str, Any]:
     """The plugins the engine finds, with their parameters: ``tuner plugins --json`` as a dict.
 
     plugin_dirs: folders searched before the installed plugins (each entry of "plugins" says

@@ -17,3 +17,11 @@ add_test(NAME python_module
 # expression also fails it if that status were ever mapped to success.
 set_tests_properties(python_module PROPERTIES TIMEOUT 300 PROCESSORS 2
   FAIL_REGULAR_EXPRESSION "no tests ran")
+
+# docs/python.md's and the README's Python examples as doctests (issue 29): the pages show what
+# the module prints.
+add_test(NAME python_doc_examples
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${TUNER_PYTHON_BUILD_DIR} PYTHONDONTWRITEBYTECODE=1
+          ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/doc_examples.py
+          ${PROJECT_SOURCE_DIR}/docs/python.md ${PROJECT_SOURCE_DIR}/README.md)
+set_tests_properties(python_doc_examples PROPERTIES TIMEOUT 300)

@@ -22,7 +22,7 @@ OPTIONS = ["--controller", "ismc", "--optimizer", "pso", "--scenario", "step", "
 
 
 def test_the_report_equals_the_commands_for_the_same_options(tmp_path, in_tmp):
-    report = tuner.tune(**KEYWORDS, quiet=True)
+    report = tuner.tune(**KEYWORDS, quiet=True, numpy=False)  # the JSON report's lists
     expected = cli_report(tmp_path, *OPTIONS)
     assert report["config"] == expected["config"]
     assert report["result"] == expected["result"]
@@ -34,7 +34,7 @@ def test_the_report_equals_the_commands_for_the_same_options(tmp_path, in_tmp):
 def test_the_issues_first_run_prints_the_commands_best_cost(in_tmp):
     report = tuner.tune(controller="ismc", optimizer="pso", max_evaluations=600, seed=3)
     status, out, _ = run_cli("--controller", "ismc", "--optimizer", "pso",
-                             "--max-evaluations", "600", "--seed", "3", "--quiet")
+                             "--max-evaluations", "600", "--seed", "3", "--report", "none")
     assert status == 0
     line = next(l for l in out.splitlines() if l.strip().startswith("best cost"))
     assert repr(report["result"]["best"]["cost"]) == line.split()[2]
@@ -53,7 +53,7 @@ def test_a_report_file_is_written_only_when_asked(tmp_path, in_tmp):
     assert os.listdir(in_tmp) == []
     path = tmp_path / "r.json"
     returned = tuner.tune(controller="lqr", optimizer="pso", iterations=1, population=4,
-                          quiet=True, report=str(path))
+                          quiet=True, report=str(path), numpy=False)
     assert json.loads(path.read_text()) == returned
 
 
@@ -105,7 +105,7 @@ def test_a_value_with_no_text_form_raises_type_error():
 
 CONSTRAINT = "max_abs_theta<=0.3"
 CONSTRAINT_KEYWORDS = dict(controller="ismc", optimizer="pso", max_evaluations=100,
-                           constraints=[CONSTRAINT], quiet=True)
+                           constraints=[CONSTRAINT], quiet=True, numpy=False)
 CONSTRAINT_OPTIONS = ["--controller", "ismc", "--optimizer", "pso", "--max-evaluations", "100",
                       f"--constraint={CONSTRAINT}", "--quiet"]
 
