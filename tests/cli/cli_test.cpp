@@ -207,7 +207,7 @@ TEST(Plugins, ListsEveryBundledPluginWithItsParameters) {
 // The rogue plant and controller (tests/faults), working: quick, and the plant's tilt is
 // theta'' = a * theta, so --set a=5 with a tilt at the start falls at a known time.
 const std::string kRogue = std::string("--plugin-dir ") + ROGUE_PLUGIN_FOLDER +
-                           " --plant rogue --controller rogue --quiet";
+                           " --plant rogue --controller rogue";  // the summary is read: not --quiet
 
 TEST(Tune, TheBudgetIsNeverExceededAndTheSummaryAndReportSayBothNumbers) {
   const TunerFolder dir;

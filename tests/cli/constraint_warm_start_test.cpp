@@ -17,7 +17,7 @@ TEST(Constraints, TheReportHoldsEachConstraintsValuePerScenarioAndFeasibility) {
   const auto r = dir.run(
       "--controller state-feedback --optimizer pso --iterations 2 --scenario step --scenario sine "
       "--constraint 'max_abs_u<=30' --constraint 'step:settling_time<=4' "
-      "--constraint 'max_abs_theta>=0' --quiet --threads 1");
+      "--constraint 'max_abs_theta>=0' --threads 1");  // its summary is read
   ASSERT_EQ(r.status, 0) << r.err;
   const json report = dir.json("tuner-report.json");
   EXPECT_EQ(report["config"]["constraint"],
@@ -63,8 +63,7 @@ TEST(Constraints, TheReportHoldsEachConstraintsValuePerScenarioAndFeasibility) {
 
 TEST(Constraints, AnImpossibleConstraintEndsInfeasibleAndTheSummarySaysWhichAndByHowMuch) {
   const TunerFolder dir;
-  const auto r =
-      dir.run("--controller lqr --iterations 1 --constraint 'max_abs_theta<=1e-6' --quiet");
+  const auto r = dir.run("--controller lqr --iterations 1 --constraint 'max_abs_theta<=1e-6'");
   ASSERT_EQ(r.status, 0) << r.err;
   const json report = dir.json("tuner-report.json");
   EXPECT_FALSE(report["result"]["feasible"].get<bool>());

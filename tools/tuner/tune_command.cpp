@@ -120,7 +120,7 @@ void add_tune_options(CLI::App& app, Request& r) {
   r.add_scalar(app, "resume",
                "FILE: go on with the run a checkpoint holds, to its original budget (it keeps "
                "checkpointing there unless --checkpoint says otherwise)");
-  r.add_flag(app, "quiet", "no progress line");
+  r.add_flag(app, "quiet", "print nothing but errors and warnings (no progress, no summary)");
   r.add_scalar(app, "samples",
                "N or all: time-response samples the report keeps per scenario (all: every step)",
                std::to_string(kReportTrajectoryPoints));
@@ -838,8 +838,11 @@ int print_summary(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan
     for (const std::string& b : best.constraint_lines) out << "    " << b << '\n';
   }
   if (report) out << "  report: " << report->target().string() << '\n';
+  // Under --quiet the warnings go to stderr, except after a run in which every episode failed:
+  // its one stderr line is the failure (the warnings are in the report).
+  const bool warn = !s.quiet || result.status != TuningStatus::failed;
   for (const std::string& w : plan.warnings)
-    if (w != best.fall_warning)
+    if (w != best.fall_warning && warn)
       (s.quiet ? std::cerr << "tuner: warning: " : std::cout << "  warning: ") << w << '\n';
   std::cout.flush();
   if (result.status == TuningStatus::failed) {
