@@ -1,7 +1,9 @@
 // The lane runner: one scenario for up to kLaneWidth candidates in lockstep, each lane's result
 // what run_episode would give it (the same order of checks, the same messages), and the lane
 // group evaluation that falls back to the scalar path.
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <exception>
 #include <memory>
 #include <optional>
@@ -10,6 +12,7 @@
 #include <utility>
 
 #include "episode_support.hpp"
+#include "tuner/error.hpp"
 #include "tuner/evaluator.hpp"
 #include "tuner/lanes.hpp"
 
@@ -29,12 +32,36 @@ std::size_t lane_group_size() { return kLaneWidth; }
 
 namespace {
 
+// What the engine writes into a lane kernel's outputs before each call: a NaN whose payload no
+// arithmetic on the lanes' finite inputs produces, so that an active lane still holding it after
+// the call is one the kernel did not write. Without the check such a lane keeps the previous
+// step's value and gives a cost that looks right but is not.
+constexpr std::uint64_t kUnwrittenBits = 0x7ff8'dead'0000'1a9eULL;
+
+bool unwritten(double v) { return std::bit_cast<std::uint64_t>(v) == kUnwrittenBits; }
+
+// Only the active lanes: the others keep the finite, harmless values the kernels are promised.
+void fill_unwritten(LaneValues& values, const LaneMask& active) {
+  for (std::size_t l = 0; l < kLaneWidth; ++l)
+    if (active[l]) values[l] = std::bit_cast<double>(kUnwrittenBits);
+}
+
+// A lane kernel that left an active lane unwritten: the run ends (exit 3), since its other
+// results cannot be trusted either. Not caught by the scalar fallback below.
+class LaneKernelFault final : public RunError {
+ public:
+  LaneKernelFault(const std::string& plugin, const char* entry, std::size_t lane)
+      : RunError(plugin + ", lanes " + entry + "(): did not write lane " + std::to_string(lane) +
+                 " of the group (every active lane's output must be written)") {}
+};
+
 // The lanes of one group, with the per-lane bookkeeping of run_episode.
 class LaneRun {
  public:
-  LaneRun(const Plant& plant, const Scenario& scenario, const LaneMask& active,
-          std::span<EpisodeResult> results)
-      : plant_(plant),
+  LaneRun(const EvaluationProblem& problem, const Plant& plant, const Scenario& scenario,
+          const LaneMask& active, std::span<EpisodeResult> results)
+      : problem_(problem),
+        plant_(plant),
         scenario_(scenario),
         at_(detail::state_indices(plant.shape())),
         active_(active),
@@ -60,7 +87,11 @@ class LaneRun {
     for (std::size_t k = 0; any_active(); ++k) {
       const double t = static_cast<double>(k) * dt;
       const Reference ref = reference.at(t);
+      fill_unwritten(commanded_, active_);
       controller.update(t, s(), ref, active_, commanded_);
+      for (std::size_t l = 0; l < kLaneWidth; ++l)
+        if (active_[l] && unwritten(commanded_[l]))
+          throw LaneKernelFault(problem_.controller_plugin, "update", l);
       for (std::size_t l = 0; l < kLaneWidth; ++l) {
         u_[l] = 0.0;
         if (!active_[l]) continue;
@@ -88,8 +119,11 @@ class LaneRun {
         m.add(t, dt, ref.value - y, y, w, u_[l]);
       }
       if (!any_active()) return;
-      plant_lanes.step(s(), u_, disturbance, dt, states_[1 - current_]);
+      LaneState& next = states_[1 - current_];
+      for (std::size_t i = 0; i < s().size(); ++i) fill_unwritten(next[i], active_);
+      plant_lanes.step(s(), u_, disturbance, dt, next);
       current_ = 1 - current_;
+      check_written();
       for (std::size_t l = 0; l < kLaneWidth; ++l)
         if (active_[l] && (!finite(l) || std::abs(s()[at_.watched][l]) >= limit)) fall(l, k);
     }
@@ -103,6 +137,12 @@ class LaneRun {
     for (bool a : active_)
       if (a) return true;
     return false;
+  }
+
+  void check_written() const {
+    for (std::size_t l = 0; l < kLaneWidth; ++l)
+      for (std::size_t i = 0; active_[l] && i < s().size(); ++i)
+        if (unwritten(s()[i][l])) throw LaneKernelFault(problem_.plant_plugin, "step", l);
   }
 
   bool finite(std::size_t l) const {
@@ -134,6 +174,7 @@ class LaneRun {
     s().set_lane(l, plant_.shape().operating_point);
   }
 
+  const EvaluationProblem& problem_;
   const Plant& plant_;
   const Scenario& scenario_;
   const detail::StateIndices at_;
@@ -175,7 +216,7 @@ bool run_lane_group(const EvaluationProblem& problem, const Batch& candidates, s
   // The other lanes run accepted gains, so that they compute ordinary numbers.
   for (std::size_t l = 0; l < kLaneWidth; ++l)
     if (!active[l]) controller->set_gains(l, candidates.row(begin + accepted));
-  LaneRun(*c.plant, c.scenario, active, results).run(*plant_lanes, *controller);
+  LaneRun(problem, *c.plant, c.scenario, active, results).run(*plant_lanes, *controller);
   return true;
 }
 
@@ -204,6 +245,8 @@ bool evaluate_lane_group(const EvaluationProblem& problem, const Batch& candidat
     bool ran = false;
     try {
       ran = run_lane_group(problem, candidates, begin, end, c, results);
+    } catch (const LaneKernelFault&) {
+      throw;  // a kernel that runs but computes garbage: no fallback hides it
     } catch (...) {
       ran = false;  // the scalar path below says what went wrong, candidate by candidate
     }

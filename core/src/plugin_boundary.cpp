@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "plant_parameter_check.hpp"
 #include "tuner/controller.hpp"
 #include "tuner/error.hpp"
 #include "tuner/optimizer.hpp"
@@ -88,13 +89,18 @@ class GuardedPlantFactory final : public GuardedFactory<PlantFactory> {
  public:
   using GuardedFactory::GuardedFactory;
   // Checked here, once for every caller: a shape the engine cannot simulate (n = 0 or more than
-  // kMaxStateDim, an index out of range) is refused before anything runs.
+  // kMaxStateDim, an index out of range, a limit or terminal parameter the plant does not have)
+  // is refused before anything runs. parameters() is called through its own guard, so that what
+  // it throws is named as its own.
   PlantShape shape() const override {
-    return guarded(plugin_, "shape", [&] {
-      PlantShape s = inner_->shape();
-      validate(s, "the shape");
-      return s;
+    PlantShape s = guarded(plugin_, "shape", [&] {
+      PlantShape shape = inner_->shape();
+      validate(shape, "the shape");
+      return shape;
     });
+    const ParameterList params = parameters();
+    guarded(plugin_, "shape", [&] { check_plant_parameters(s, params, "the shape"); });
+    return s;
   }
   std::unique_ptr<Plant> create(std::span<const double> values) const override {
     return made(guarded(plugin_, "create", [&] { return inner_->create(values); }), plugin_);
@@ -163,8 +169,7 @@ std::shared_ptr<const PluginFactory> typed(const std::shared_ptr<const PluginFac
 
 std::shared_ptr<const PluginFactory> guard_factory(std::shared_ptr<const PluginFactory> raw,
                                                    const PluginInfo& info) {
-  const std::string plugin =
-      std::string(to_string(info.kind)) + " '" + info.name + "' (" + info.path.string() + ")";
+  const std::string plugin = plugin_label(info);
   switch (info.kind) {
     case PluginKind::plant:
       return typed<PlantFactory, GuardedPlantFactory>(raw, info, plugin);

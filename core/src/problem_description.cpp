@@ -362,6 +362,8 @@ EvaluationProblem build_evaluation_problem(const PluginRegistry& registry,
     throw RunError("the problem's objective: " + std::string(e.what()));
   }
   EvaluationProblem out;
+  out.plant_plugin = plugin_label(*registry.find(PluginKind::plant, d.plant.name));
+  out.controller_plugin = plugin_label(*registry.find(PluginKind::controller, d.controller.name));
   out.model = plant_from(plant_factory, shape, d.model_values, "model");
   // By name: the list the controller searches for this model (its defaults and box are the
   // layout's business), so that the layout's vector is the one create() reads.

@@ -31,6 +31,10 @@ const char* to_string(PluginKind kind) {
   return "unknown";
 }
 
+std::string plugin_label(const PluginInfo& info) {
+  return std::string(to_string(info.kind)) + " '" + info.name + "' (" + info.path.string() + ")";
+}
+
 namespace {
 
 bool is_elf(const fs::path& path) {

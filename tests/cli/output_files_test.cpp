@@ -3,8 +3,10 @@
 // the umask, no temporary file outlives a second signal, and writable plugin folders are named.
 // (The refusals, a FIFO, folder or device at an output path, a read-only report, a resume from
 // a link, FIFO or device, are rows of the bad-input table in docs/errors.md.)
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -143,10 +145,11 @@ TEST_F(OutputFiles, ASecondSignalLeavesNoTemporaryFileBehind) {
                                 "--controller state-feedback --optimizer mpso --iterations 250 "
                                 "--duration 1.5 --seed 11 --quiet --checkpoint ck.json "
                                 "--report part.json");
-  // The report's temporary file exists from the start of the run to its end.
+  // Under way once its checkpoint exists (the checkpoint's temporary comes and goes with each
+  // rewrite; the report's is made only at the end).
   bool running = false;
   for (int i = 0; i < 20000 && !running; ++i) {
-    running = !temporaries(dir).empty() && fs::exists(dir / "ck.json");
+    running = fs::exists(dir / "ck.json");
     if (!running) std::this_thread::sleep_for(std::chrono::microseconds(500));
   }
   ASSERT_TRUE(running) << dir.read("stderr.txt");
@@ -157,6 +160,42 @@ TEST_F(OutputFiles, ASecondSignalLeavesNoTemporaryFileBehind) {
   EXPECT_TRUE(status == 130 || status == 143) << status;
   EXPECT_EQ(temporaries(dir), std::vector<std::string>{});
   EXPECT_FALSE(fs::exists(dir / "part.json"));
+}
+
+// The report's temporary is made when the report is written, so a run killed before (SIGKILL
+// runs no handler) leaves none; a later report of the same name deletes the temporaries that a
+// killed writer left (unlocked, of its name pattern) and keeps one another writer holds.
+TEST_F(OutputFiles, ASigkilledRunLeavesNoReportTemporaryAndARerunRemovesStaleOnes) {
+  const pid_t pid = start_tuner(dir,
+                                "--controller state-feedback --optimizer mpso --iterations 250 "
+                                "--duration 1.5 --seed 11 --quiet --checkpoint ck.json "
+                                "--report r.json");
+  bool running = false;
+  for (int i = 0; i < 20000 && !running; ++i) {
+    running = fs::exists(dir / "ck.json");
+    if (!running) std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  ASSERT_TRUE(running) << dir.read("stderr.txt");
+  ::kill(pid, SIGKILL);
+  EXPECT_EQ(wait_status(pid), 128 + SIGKILL);
+  for (const std::string& name : temporaries(dir))
+    EXPECT_FALSE(name.starts_with(".r.json.tmp-")) << name;
+
+  dir.write(".r.json.tmp-Stale0123456", "left by a killed writer\n");
+  dir.write(".r.json.tmp-Held01234567", "another writer's, still open\n");
+  dir.write(".r.json.tmp-short", "not of the pattern\n");
+  dir.write(".other.json.tmp-Stale0123456", "another target's\n");
+  const int held = ::open((dir / ".r.json.tmp-Held01234567").c_str(), O_RDONLY);
+  ASSERT_GE(held, 0);
+  ASSERT_EQ(::flock(held, LOCK_EX), 0);
+  const auto r = dir.run(kShortRun + " --report r.json");
+  ::close(held);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(dir.json("r.json")["status"], "completed");
+  EXPECT_FALSE(fs::exists(dir / ".r.json.tmp-Stale0123456"));
+  EXPECT_TRUE(fs::exists(dir / ".r.json.tmp-Held01234567"));
+  EXPECT_TRUE(fs::exists(dir / ".r.json.tmp-short"));
+  EXPECT_TRUE(fs::exists(dir / ".other.json.tmp-Stale0123456"));
 }
 
 // A plugin folder of its own holding a copy of one built plugin, with the modes given.

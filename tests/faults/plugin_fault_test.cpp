@@ -99,5 +99,90 @@ TEST(PluginFault, PluginsListsTheOthersWhenOneThrowsSomethingThatIsNoStdExceptio
   EXPECT_NE(r.out.find("mpso"), std::string::npos) << r.out;
 }
 
+// A short run of the three rogue plugins under TUNER_TEST_FAULT=fault.
+testing::TunerRun run_rogue(const TunerFolder& dir, const std::string& fault,
+                            const std::string& extra) {
+  ::setenv("TUNER_TEST_FAULT", fault.c_str(), 1);
+  const auto r = dir.run(std::string("--plugin-dir ") + FAULTY_PLUGIN_FOLDER +
+                         " --plant rogue --controller rogue --optimizer rogue --population 8"
+                         " --iterations 2 --duration 0.5 --report r.json " +
+                         extra);
+  ::unsetenv("TUNER_TEST_FAULT");
+  return r;
+}
+
+// A shape that names a parameter the plant lacks is refused in the listing too, not shown as
+// "(limit Umax)".
+TEST(PluginFault, PluginsShowsAShapeWhoseLimitParameterDoesNotExistAsAnError) {
+  const TunerFolder dir;
+  ::setenv("TUNER_TEST_FAULT", "plant.shape.limit", 1);
+  const auto r = dir.run(std::string("plugins --plugin-dir ") + FAULTY_PLUGIN_FOLDER);
+  ::unsetenv("TUNER_TEST_FAULT");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.find("(limit Umax)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("its input limit parameter 'Umax' is not a parameter of the plant"),
+            std::string::npos)
+      << r.out;
+}
+
+// The lane check costs nothing in accuracy: working rogue lane kernels give the scalar path's
+// cost to the last digit, so the sentinel that catches a half-written group never leaks into a
+// result.
+TEST(PluginFault, WorkingLaneKernelsGiveTheScalarCostUnderTheUnwrittenLaneCheck) {
+  const TunerFolder dir;
+  const auto on = run_rogue(dir, "plant.lanes.ok", "--lanes on");
+  ASSERT_EQ(on.status, 0) << on.err;
+  const auto lanes = dir.json("r.json");
+  ASSERT_TRUE(lanes["lanes"]["used"].get<bool>());
+  const auto off = run_rogue(dir, "plant.lanes.ok", "--lanes off");
+  ASSERT_EQ(off.status, 0) << off.err;
+  const auto scalar = dir.json("r.json");
+  ASSERT_FALSE(scalar["lanes"]["used"].get<bool>());
+  EXPECT_EQ(lanes["result"]["best"]["cost"].get<double>(),
+            scalar["result"]["best"]["cost"].get<double>());
+  EXPECT_EQ(lanes["failed_episodes"], 0);
+}
+
+// An optimizer that leaves the start rows out of its first batch: one warning line, and the
+// report's warm_start says the defaults were handed over but not evaluated.
+TEST(PluginFault, AFirstBatchWithoutTheWarmStartRowIsAWarningAndTheReportSaysSo) {
+  const TunerFolder dir;
+  const auto kept = run_rogue(dir, "none", "");
+  ASSERT_EQ(kept.status, 0) << kept.err;
+  EXPECT_EQ(kept.err.find("warning"), std::string::npos) << kept.err;
+  const auto kept_report = dir.json("r.json");
+  EXPECT_TRUE(kept_report["warm_start"]["defaults"].get<bool>());
+  EXPECT_EQ(kept_report["warm_start"]["in_first_batch"], 1);
+  EXPECT_TRUE(kept_report["warm_start"]["left_out"].empty());
+
+  const auto dropped = run_rogue(dir, "optimizer.warm_start.dropped", "");
+  ASSERT_EQ(dropped.status, 0) << dropped.err;
+  EXPECT_EQ(std::count(dropped.err.begin(), dropped.err.end(), '\n'), 1) << dropped.err;
+  EXPECT_EQ(dropped.err.rfind("tuner: warning: optimizer 'rogue' left 1 of the 1 start rows out "
+                              "of its first batch",
+                              0),
+            0u)
+      << dropped.err;
+  const auto report = dir.json("r.json");
+  EXPECT_FALSE(report["warm_start"]["defaults"].get<bool>());
+  EXPECT_EQ(report["warm_start"]["rows"], 1);
+  EXPECT_EQ(report["warm_start"]["in_first_batch"], 0);
+  ASSERT_EQ(report["warm_start"]["left_out"].size(), 1u);
+  EXPECT_EQ(report["warm_start"]["left_out"][0], "the controller's defaults");
+  bool warned = false;
+  for (const auto& w : report["warnings"])
+    warned = warned || w.get<std::string>().find("start rows") != std::string::npos;
+  EXPECT_TRUE(warned) << report["warnings"];
+}
+
+// --initial rows are start rows too: one left out is named by its option.
+TEST(PluginFault, ALeftOutInitialRowIsNamedByItsOption) {
+  const TunerFolder dir;
+  const auto r = run_rogue(dir, "optimizer.warm_start.dropped", "--no-warm-start --initial=-1,-2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("left 1 of the 1 start rows"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--initial -1,-2"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace tuner

@@ -2,6 +2,7 @@
 // the position, Va = k_x (x - x_d) + k_v x_dot, otherwise.
 #include "rogue_fault.hpp"
 #include "tuner/controller.hpp"
+#include "tuner/lanes.hpp"
 #include "tuner/plugin.hpp"
 
 namespace {
@@ -20,6 +21,27 @@ class RogueController final : public tuner::Controller {
   rogue::Fault fault_;
 };
 
+// The same law over lanes; TUNER_TEST_FAULT=controller.lanes.half makes update() write only the
+// first half of the lanes (a kernel with a wrong loop bound).
+class RogueControllerLanes final : public tuner::ControllerLanes {
+ public:
+  explicit RogueControllerLanes(bool half) : half_(half) {}
+  void set_gains(std::size_t lane, std::span<const double> gains) override {
+    k_x_[lane] = gains[0];
+    k_v_[lane] = gains[1];
+  }
+  void update(double, const tuner::LaneState& s, const tuner::Reference& ref,
+              const tuner::LaneMask&, tuner::LaneValues& u) override {
+    const std::size_t written = half_ ? tuner::kLaneWidth / 2 : tuner::kLaneWidth;
+    for (std::size_t l = 0; l < written; ++l)
+      u[l] = k_x_[l] * (s[0][l] - ref.value) + k_v_[l] * s[1][l];
+  }
+
+ private:
+  bool half_;
+  tuner::LaneValues k_x_, k_v_;
+};
+
 class RogueControllerFactory final : public tuner::ControllerFactory {
  public:
   RogueControllerFactory() : fault_(rogue::fault_for("controller")) {
@@ -34,6 +56,12 @@ class RogueControllerFactory final : public tuner::ControllerFactory {
                                             const tuner::ControllerSetup&) const override {
     rogue::maybe_throw(fault_, "create");
     return std::make_unique<RogueController>(gains[0], gains[1], fault_);
+  }
+  // Lanes only for the lane faults of either kind (rogue::lanes_wanted).
+  std::unique_ptr<tuner::ControllerLanes> create_lanes(
+      const tuner::ControllerSetup&) const override {
+    if (!rogue::lanes_wanted()) return nullptr;
+    return std::make_unique<RogueControllerLanes>(fault_.entry == "lanes" && fault_.how == "half");
   }
 
  private:

@@ -45,6 +45,13 @@ Fault fault_for(const std::string& kind) {
   return {rest.substr(0, dot), rest.substr(dot + 1)};
 }
 
+// Whether the fault is a lane kernel's (TUNER_TEST_FAULT=plant.lanes.* or controller.lanes.*):
+// then both rogue plugins offer lanes, since the engine uses lanes only when both do.
+[[maybe_unused]] bool lanes_wanted() {
+  const char* text = std::getenv("TUNER_TEST_FAULT");
+  return text != nullptr && std::string(text).find(".lanes.") != std::string::npos;
+}
+
 // Throws what `fault` says if it is meant for `entry`.
 void maybe_throw(const Fault& fault, const std::string& entry) {
   if (fault.entry != entry) return;

@@ -8,7 +8,8 @@
 //     optimizer.batch.low     row 1, column 1 one below the box's lower bound
 //     optimizer.batch.high    row 1, column 1 one above the box's upper bound
 // or never finish an iteration (optimizer.stall: iteration() stays 0 whatever it is told), or be
-// finished before it starts (optimizer.finished: total_iterations() is 0).
+// finished before it starts (optimizer.finished: total_iterations() is 0), or leave the start
+// rows out of its first batch (optimizer.warm_start.dropped).
 // Working, it evaluates the warm-start rows, then the same population every iteration: the box's
 // points (i + 1) / (population + 1) of the way from lower to upper.
 #include <limits>
@@ -35,7 +36,8 @@ class RogueOptimizer final : public tuner::Optimizer {
         batch_.row(i)[j] =
             setup_.box.lower[j] + share * (setup_.box.upper[j] - setup_.box.lower[j]);
       }
-    if (asks_ == 1)
+    // TUNER_TEST_FAULT=optimizer.warm_start.dropped: the start rows are not copied in.
+    if (asks_ == 1 && fault_.entry != "warm_start")
       for (std::size_t i = 0; i < setup_.initial.size() && i < n; ++i)
         for (std::size_t j = 0; j < dim; ++j) batch_.row(i)[j] = setup_.initial.row(i)[j];
     if (asks_ == 2 && fault_.entry == "batch") spoil(fault_.how);

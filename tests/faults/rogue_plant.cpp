@@ -2,6 +2,7 @@
 // integrator x'' = Va with a tilt that obeys theta'' = a * theta, otherwise; it falls at
 // |theta| >= theta_fall.
 #include "rogue_fault.hpp"
+#include "tuner/lanes.hpp"
 #include "tuner/plant.hpp"
 #include "tuner/plugin.hpp"
 
@@ -18,9 +19,40 @@ tuner::PlantShape rogue_shape() {
   return s;
 }
 
+// The plant's lanes, one lane at a time through Plant::step; TUNER_TEST_FAULT=plant.lanes.half
+// makes step() write only the first half of the lanes (a kernel with a wrong loop bound).
+class RoguePlantLanes final : public tuner::PlantLanes {
+ public:
+  RoguePlantLanes(const tuner::Plant& plant, bool half) : plant_(plant), half_(half) {}
+  void step(const tuner::LaneState& s, const tuner::LaneValues& u, double disturbance, double dt,
+            tuner::LaneState& next) const override {
+    next.resize(s.size());
+    const std::size_t written = half_ ? tuner::kLaneWidth / 2 : tuner::kLaneWidth;
+    for (std::size_t l = 0; l < written; ++l)
+      next.set_lane(l, plant_.step(s.lane(l), {u[l], disturbance}, dt));
+  }
+  void affine(const tuner::LaneState& s, double disturbance,
+              tuner::LaneAffineModel& out) const override {
+    out.f.resize(s.size());
+    out.b.resize(s.size());
+    for (std::size_t l = 0; l < tuner::kLaneWidth; ++l) {
+      const tuner::AffineModel m = plant_.affine(s.lane(l), disturbance);
+      out.f.set_lane(l, m.f);
+      out.b.set_lane(l, m.b);
+    }
+  }
+
+ private:
+  const tuner::Plant& plant_;
+  bool half_;
+};
+
 class RoguePlant final : public tuner::Plant {
  public:
-  RoguePlant(double a, rogue::Fault fault) : a_(a), fault_(std::move(fault)) {}
+  RoguePlant(double a, rogue::Fault fault)
+      : a_(a),
+        fault_(std::move(fault)),
+        lanes_(*this, fault_.entry == "lanes" && fault_.how == "half") {}
   const tuner::PlantShape& shape() const override { return shape_; }
   tuner::State derivative(const tuner::State& s, const tuner::PlantInput& in) const override {
     rogue::maybe_throw(fault_, "derivative");
@@ -34,11 +66,17 @@ class RoguePlant final : public tuner::Plant {
     rogue::maybe_throw(fault_, "limit_input");
     return v;
   }
+  // Lanes only for the lane faults of either kind (rogue::lanes_wanted), so that every other
+  // fault runs on the scalar path it was written for.
+  const tuner::PlantLanes* lanes() const override {
+    return rogue::lanes_wanted() ? &lanes_ : nullptr;
+  }
 
  private:
   double a_;
   rogue::Fault fault_;
   tuner::PlantShape shape_ = rogue_shape();
+  RoguePlantLanes lanes_;
 };
 
 class RoguePlantFactory final : public tuner::PlantFactory {
@@ -46,12 +84,18 @@ class RoguePlantFactory final : public tuner::PlantFactory {
   RoguePlantFactory() : fault_(rogue::fault_for("plant")) { rogue::maybe_throw(fault_, "factory"); }
   tuner::ParameterList parameters() const override {
     rogue::maybe_throw(fault_, "parameters");
-    return {{"a", 0.0, -10.0, 10.0, "1/s^2", "tilt stiffness: theta'' = a * theta"},
-            {"theta_fall", 0.5, 1e-9, 1.5, "rad", "|theta| >= theta_fall is a fall"}};
+    tuner::ParameterList params{
+        {"a", 0.0, -10.0, 10.0, "1/s^2", "tilt stiffness: theta'' = a * theta"},
+        {"theta_fall", 0.5, 1e-9, 1.5, "rad", "|theta| >= theta_fall is a fall"}};
+    // plant.parameters.x0: a parameter named as state x's initial-state key.
+    if (fault_.entry == "parameters" && fault_.how == "x0")
+      params.push_back({"x0", 0.0, -1.0, 1.0, "m", "collides with the initial-state key of x"});
+    return params;
   }
   // TUNER_TEST_FAULT=plant.shape.<how>: a throw as elsewhere, or a shape the engine must refuse:
   // `empty` (no state), `big` (13 states), `tracked` or `terminal` (an index out of range),
-  // `metric` (the watched tilt named u, whose max_abs_u would be the input's metric).
+  // `metric` (the watched tilt named u, whose max_abs_u would be the input's metric), `limit` or
+  // `terminal_parameter` (an input-limit or terminal parameter that parameters() does not list).
   tuner::PlantShape shape() const override {
     tuner::PlantShape s = rogue_shape();
     if (fault_.entry != "shape") return s;
@@ -69,6 +113,10 @@ class RoguePlantFactory final : public tuner::PlantFactory {
       s.terminal->state = 4;
     } else if (fault_.how == "metric") {
       s.states[2].name.assign(1, 'u');
+    } else if (fault_.how == "limit") {
+      s.input_limit_parameter = "Umax";
+    } else if (fault_.how == "terminal_parameter") {
+      s.terminal->limit_parameter = "theta_max";
     } else {
       rogue::maybe_throw(fault_, "shape");
     }

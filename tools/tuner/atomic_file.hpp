@@ -7,7 +7,9 @@
 // would get if it were created directly). commit() puts it on disk and renames it over the
 // target: the target is then a regular file, whatever was at its path before (a symbolic link
 // is replaced, not followed). A writer destroyed without commit() deletes its temporary file; a
-// second signal deletes it too (live_temporaries.hpp).
+// second signal deletes it too (live_temporaries.hpp). A temporary is locked (flock) while its
+// writer lives; a commit deletes the unlocked temporaries of the same target, which only a
+// writer killed by SIGKILL (or a crash) leaves behind.
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -22,6 +24,10 @@ class AtomicFile {
   // directory, FIFO, device or socket, an existing file it may not write (read-only), or in a
   // folder where no file can be made.
   AtomicFile(std::filesystem::path target, const std::string& what);
+  // The same checks without keeping a file: for an output written only at the end of a run (the
+  // report), whose temporary is then made when it is written, so that a run killed before has
+  // left none.
+  static void check_writable(const std::filesystem::path& target, const std::string& what);
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;

@@ -108,6 +108,9 @@ Problem build_problem(const PluginRegistry& registry, const ProblemSpec& spec) {
   out.controller_factory = registry.controller(spec.controller);
   out.plant = plugin_identity(*registry.find(PluginKind::plant, spec.plant));
   out.controller = plugin_identity(*registry.find(PluginKind::controller, spec.controller));
+  out.evaluation.plant_plugin = plugin_label(*registry.find(PluginKind::plant, spec.plant));
+  out.evaluation.controller_plugin =
+      plugin_label(*registry.find(PluginKind::controller, spec.controller));
   out.shape = out.plant_factory->shape();
   // Once, before anything else is asked of the shape: a controller that cannot drive this plant
   // says so in one line.

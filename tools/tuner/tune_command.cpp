@@ -607,6 +607,7 @@ struct SearchRun {
   std::string backend;
   json evaluator;      // the report's "evaluator"
   bool lanes = false;  // the search ran lane groups
+  StartOutcome start;  // the start rows the first batch left out (none checked on a resume)
 };
 
 // The evaluator of the run, prepared with its problem: oneTBB here, or MPI over the job's ranks
@@ -650,8 +651,17 @@ SearchRun run_search(TuneProblem& p, const TunePlan& plan, Optimizer& optimizer,
   }
   if (!s.checkpoint_path.empty())
     checkpoint_writer.emplace(s.checkpoint_path, run, checkpoint ? &*checkpoint : nullptr);
+  SearchRun out;
+  // A resumed run's first batch was checked when it was first run.
+  bool first_batch = !checkpoint && !plan.start_rows.empty();
   TuningCallbacks callbacks;
   callbacks.on_batch = [&](const Batch& b, std::span<const double> costs) {
+    if (first_batch) {
+      first_batch = false;
+      out.start = check_first_batch(plan.start_rows, plan.setup.initial, b);
+      const std::string warning = out.start.warning(s.optimizer_name, plan.start_rows.size());
+      if (!warning.empty()) std::cerr << "tuner: warning: " << warning << std::endl;
+    }
     if (checkpoint_writer) checkpoint_writer->record(b, costs);
     if (hooks.on_batch) hooks.on_batch();
   };
@@ -665,7 +675,6 @@ SearchRun run_search(TuneProblem& p, const TunePlan& plan, Optimizer& optimizer,
     if (checkpoint_writer) checkpoint_writer->write(state);
     if (hooks.on_iteration) hooks.on_iteration(history_entry_json(h));
   };
-  SearchRun out;
   out.result = tune(optimizer, space, evaluator, budget, callbacks, hooks.stop, resumed_state);
   progress.finish();
   out.threads = evaluator.threads();
@@ -732,6 +741,18 @@ BestRun simulate_best(const TuneProblem& p, const EvaluationProblem& searched, c
 }
 
 // Step report: the JSON document of the run.
+// The report's warm_start: whether the controller's defaults started the search (asked for and
+// in the first batch), the start rows handed to the optimizer, how many its first batch held and
+// which it left out.
+json warm_start_json(const TuneSetup& s, const TunePlan& plan, const StartOutcome& start) {
+  const bool defaults_left_out = plan.defaults_start && !start.missing.empty() &&
+                                 start.missing.front() == plan.start_rows.front().where;
+  return {{"defaults", s.warm_start && !defaults_left_out},
+          {"rows", plan.start_rows.size()},
+          {"in_first_batch", plan.start_rows.size() - start.missing.size()},
+          {"left_out", start.missing}};
+}
+
 json report_json(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
                  const SearchRun& search, const BestRun& best, const json& scenarios,
                  const json& plugins) {
@@ -762,7 +783,7 @@ json report_json(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
         {"feasible", best.feasible},
         {"metrics", best.metrics},
         {"trajectory", best.trajectories}}},
-      {"warm_start", {{"defaults", s.warm_start}, {"rows", plan.start_rows.size()}}},
+      {"warm_start", warm_start_json(s, plan, search.start)},
       {"warnings", plan.warnings},
       {"status", to_string(result.status)},
       {"stop_reason", result.stop_reason},
@@ -783,7 +804,7 @@ json report_json(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
 // The summary on stdout and the closing lines on stderr; returns the exit status.
 int print_summary(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
                   const TuningResult& result, const BestRun& best,
-                  const std::optional<AtomicFile>& report) {
+                  const std::optional<std::filesystem::path>& report) {
   std::cout << s.optimizer_name << " on " << s.spec.controller << ": " << to_string(result.status)
             << " (stop_reason: " << result.stop_reason << ") after "
             << result.history.size() - (result.history.empty() ? 0 : 1) << " iterations, "
@@ -807,7 +828,7 @@ int print_summary(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan
     std::cout << "  feasible: every constraint holds in every scenario\n";
     for (const std::string& b : best.constraint_lines) std::cout << "    " << b << '\n';
   }
-  if (report) std::cout << "  report: " << report->target().string() << '\n';
+  if (report) std::cout << "  report: " << report->string() << '\n';
   for (const std::string& w : plan.warnings)
     if (w != best.fall_warning) std::cout << "  warning: " << w << '\n';
   std::cout.flush();
@@ -933,8 +954,13 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
     return 0;
   }
 
-  std::optional<AtomicFile> report;  // opened now, so an unwritable one fails before any work
-  if (!hooks.report || request.scalar("report")) report.emplace(s.report_path, "report");
+  // Checked now, so an unwritable report fails before any work; its temporary file is made only
+  // when it is written, so a run killed before leaves none.
+  std::optional<std::filesystem::path> report;
+  if (!hooks.report || request.scalar("report")) {
+    AtomicFile::check_writable(s.report_path, "report");
+    report = s.report_path;
+  }
   // Only now: a run refused above prints its one error line and no warnings.
   print_registry_warnings(registry);
 
@@ -942,11 +968,14 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
       make_evaluator(registry, s, plan, p.problem.evaluation.cases, mpi.get());
   const SearchRun search =
       run_search(p, plan, *optimizer, *evaluator, s, run, checkpoint, hooks, mpi.get());
+  const std::string start_warning = search.start.warning(s.optimizer_name, plan.start_rows.size());
+  if (!start_warning.empty()) plan.warnings.push_back(start_warning);
   const BestRun best = simulate_best(p, evaluator->problem(), s, search.result, plan.warnings);
   json doc = report_json(s, p, plan, search, best, scenarios, plugins);
   if (report) {
-    write_json(report->stream(), doc);
-    report->commit();
+    AtomicFile file(*report, "report");
+    write_json(file.stream(), doc);
+    file.commit();
   }
   if (hooks.report) {
     *hooks.report = std::move(doc);

@@ -147,4 +147,26 @@ Batch start_batch(const std::vector<StartRow>& rows, GainLayout& layout, std::si
   return batch;
 }
 
+StartOutcome check_first_batch(const std::vector<StartRow>& rows, const Batch& initial,
+                               const Batch& first) {
+  StartOutcome out;
+  for (std::size_t r = 0; r < initial.size() && r < rows.size(); ++r) {
+    const auto wanted = initial.row(r);
+    bool held = false;
+    for (std::size_t i = 0; !held && i < first.size(); ++i)
+      held = std::ranges::equal(first.row(i), wanted);
+    if (!held) out.missing.push_back(rows[r].where);
+  }
+  return out;
+}
+
+std::string StartOutcome::warning(const std::string& optimizer, std::size_t rows) const {
+  if (missing.empty()) return {};
+  std::string names;
+  for (const std::string& m : missing) names += (names.empty() ? "" : "; ") + m;
+  return "optimizer '" + optimizer + "' left " + std::to_string(missing.size()) + " of the " +
+         std::to_string(rows) + " start rows out of its first batch, so they were not evaluated (" +
+         names + ")";
+}
+
 }  // namespace tuner::app

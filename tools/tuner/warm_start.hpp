@@ -37,4 +37,17 @@ std::string row_text(const std::vector<double>& values);
 // `population`.
 Batch start_batch(const std::vector<StartRow>& rows, GainLayout& layout, std::size_t population);
 
+// What became of the start rows in the optimizer's first batch: an optimizer that leaves some out
+// never evaluates them, which the run must say (a warning, the report's warm_start).
+struct StartOutcome {
+  std::vector<std::string> missing;  // the `where` of every start row the batch does not hold
+  // The warning line (without "tuner: warning: "), empty when every row is in the batch.
+  std::string warning(const std::string& optimizer, std::size_t rows) const;
+};
+
+// Which of `rows` (in search coordinates, `initial`, as start_batch made them) `first` holds,
+// compared value for value, in any position.
+StartOutcome check_first_batch(const std::vector<StartRow>& rows, const Batch& initial,
+                               const Batch& first);
+
 }  // namespace tuner::app

@@ -38,6 +38,9 @@ struct EvaluationProblem {
   // Evaluate lane groups on the lane interface (tuner/lanes.hpp) wherever the plant and the
   // controller offer it (lanes_available()); false: one candidate at a time everywhere.
   bool lanes = false;
+  // How a lane kernel's fault names the plugins (plugin_label, registry.hpp).
+  std::string plant_plugin = "the plant";
+  std::string controller_plugin = "the controller";
 };
 
 struct BatchResult {

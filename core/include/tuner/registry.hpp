@@ -42,6 +42,9 @@ struct PluginInfo {
   std::uint32_t api_version = 0;
 };
 
+// How messages name a plugin: "plant 'twsb' (/usr/lib/tuner/plugins/tuner-twsb.so)".
+TUNER_CORE_EXPORT std::string plugin_label(const PluginInfo& info);
+
 // One loaded shared object and its descriptor. Copies share the library.
 class TUNER_CORE_EXPORT LoadedPlugin {
  public:
