@@ -11,6 +11,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import time
 import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
@@ -200,6 +201,52 @@ class LocalCampaignTest(CampaignCase):
         self.assertIn(f"run '{RUN_IDS[0]}': report 'swapped/{RUN_IDS[0]}.json' is of another run:"
                       " config.seed is 2 there but 1 here", done.stderr)
         self.assertEqual(folder_digest(folder), before)
+
+
+    def test_a_second_campaign_on_a_held_folder_is_refused_naming_the_holder(self):
+        # A campaign long enough to be caught running: its lock file names it once it holds it.
+        held = os.path.join(self.work, "held")
+        long_options = dict(OPTIONS, **{"max-evaluations": 3000})
+        with open(os.path.join(self.work, "held.json"), "w") as f:
+            json.dump({"output": "held", "grid": GRID, "options": long_options}, f)
+        first = subprocess.Popen([ARGS.tuner, "campaign", "held.json", "--quiet"],
+                                 cwd=self.work, stdout=subprocess.DEVNULL,
+                                 stderr=subprocess.PIPE, text=True)
+        try:
+            lock = os.path.join(held, ".campaign.lock")
+            for _ in range(2000):
+                if os.path.exists(lock) and os.path.getsize(lock) > 0 and os.path.exists(
+                        os.path.join(held, "campaign-index.json")):
+                    break
+                time.sleep(0.01)
+            # Stopped, so that the folder holds still while the others are refused.
+            first.send_signal(signal.SIGSTOP)
+            before = folder_digest(held)
+            holder = rf"\(pid {first.pid} on host \S+\); wait for it to end"
+            # The same campaign again, and another one (another grid) on the same folder.
+            same = run("campaign", "held.json", cwd=self.work)
+            other = os.path.join(self.work, "other.json")
+            with open(other, "w") as f:
+                json.dump({"output": "held", "grid": {"controller": ["lqr"], "seed": [5]},
+                           "options": OPTIONS}, f)
+            another = run("campaign", "other.json", cwd=self.work)
+            self.assertIsNone(first.poll(), "the first campaign ended before the others began")
+            self.assertEqual(folder_digest(held), before)
+            for refused in (same, another):
+                self.assertEqual(refused.returncode, 2, refused.stderr)
+                self.assertEqual(refused.stderr.count("\n"), 1, refused.stderr)
+                self.assertRegex(refused.stderr,
+                                 r"^tuner: campaign file '(held|other)\.json': output 'held' "
+                                 r"is in use by another campaign " + holder)
+        finally:
+            first.kill()
+            first.wait()
+        # The kernel released the killed holder's lock: the same campaign is taken up again (and
+        # stopped by the test hook after its first batch).
+        env = dict(os.environ, TUNER_TEST_CAMPAIGN_STOP_AFTER_BATCHES="1")
+        again = run("campaign", "held.json", "--quiet", cwd=self.work, env=env)
+        self.assertEqual(again.returncode, 130, again.stderr)
+        self.assertIn("campaign interrupted", again.stderr)
 
 
 class MpiCampaignTest(CampaignCase):

@@ -6,10 +6,12 @@
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 #include "atomic_file.hpp"
 #include "campaign_file.hpp"
+#include "campaign_lock.hpp"
 #include "campaign_queue.hpp"
 #include "checkpoint.hpp"
 #include "commands.hpp"
@@ -257,13 +259,26 @@ CampaignOptions parse_campaign_args(std::vector<std::string> args, bool& help) {
 struct PreparedCampaign {
   Campaign campaign;
   std::vector<RunState> runs;
-  std::vector<std::size_t> todo;  // the runs not done
+  std::vector<std::size_t> todo;       // the runs not done
+  std::unique_ptr<CampaignLock> lock;  // rank 0's, from before it reads what the folder holds
 };
 
-PreparedCampaign prepare_campaign(const CampaignOptions& o) {
-  PreparedCampaign p{read_campaign(o.file), {}, {}};
+// The folder's lock, for the process that writes the folder: taken before what the folder holds
+// is read when it exists, else once it is made (lock_output_folder).
+void lock_output_folder(PreparedCampaign& p) {
+  const Campaign& c = p.campaign;
+  if (!p.lock && fs::is_directory(c.output))
+    p.lock =
+        std::make_unique<CampaignLock>(c.output, c.source + ": output '" + c.output.string() + "'");
+}
+
+PreparedCampaign prepare_campaign(const CampaignOptions& o, bool writes_folder) {
+  PreparedCampaign p{read_campaign(o.file), {}, {}, {}};
   Campaign& c = p.campaign;
   if (!o.output.empty()) c.output = o.output;
+  // First: a folder another campaign is writing is refused naming that campaign's process,
+  // whatever its index says yet.
+  if (writes_folder) lock_output_folder(p);
   check_output_folder(c);
   for (std::size_t i = 0; i < c.runs.size(); ++i) {
     p.runs.push_back(run_state(c, i, plan_run(c, o, i)));
@@ -325,13 +340,13 @@ int run_campaign(std::vector<std::string> args, const std::atomic<bool>* stop) {
   if (!hand_out->root()) {
     hand_out->serve(
         [&] {
-          p.emplace(prepare_campaign(o));
+          p.emplace(prepare_campaign(o, false));
           return p->campaign.identity();
         },
         run);
     return 0;
   }
-  p.emplace(prepare_campaign(o));
+  p.emplace(prepare_campaign(o, true));
   const Campaign& c = p->campaign;
   hand_out->check_workers(c.identity());
   std::error_code error;
@@ -339,6 +354,7 @@ int run_campaign(std::vector<std::string> args, const std::atomic<bool>* stop) {
   if (error)
     throw UsageError(c.source + ": output '" + c.output.string() + "' cannot be made (" +
                      error.message() + ")");
+  lock_output_folder(*p);  // a folder made just now: two campaigns that made it race here
   write_index(c, p->runs);
   if (!o.quiet)
     std::cout << "campaign: " << c.runs.size() << " runs, " << c.runs.size() - p->todo.size()
