@@ -17,6 +17,12 @@ namespace {
 
 constexpr int kPassedOn[] = {SIGINT, SIGTERM, SIGHUP, SIGUSR1, SIGUSR2};
 
+// The supervising parent, in the child; 0 elsewhere.
+pid_t& supervisor_pid() {
+  static pid_t pid = 0;
+  return pid;
+}
+
 sigset_t supervised_signals() {
   sigset_t set;
   sigemptyset(&set);
@@ -56,7 +62,7 @@ std::optional<int> launcher_rank() {
 
 void supervise_worker_rank() {
   const std::optional<int> rank = launcher_rank();
-  if (!rank || *rank == 0) return;
+  if (!rank) return;
   const sigset_t set = supervised_signals();
   sigset_t before;
   sigprocmask(SIG_BLOCK, &set, &before);
@@ -74,6 +80,12 @@ void supervise_worker_rank() {
   prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (getppid() != parent) _exit(128 + SIGKILL);  // the parent died before the line above
   sigprocmask(SIG_SETMASK, &before, nullptr);
+  supervisor_pid() = parent;
+  std::atexit(wake_supervisor);
+}
+
+void wake_supervisor() {
+  if (supervisor_pid() > 0) kill(supervisor_pid(), SIGCONT);
 }
 
 }  // namespace tuner::mpi

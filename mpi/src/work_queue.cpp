@@ -2,13 +2,17 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <list>
 #include <thread>
 
 #include "tuner/format.hpp"
+#include "tuner/mpi/rank_supervisor.hpp"
 
 namespace tuner::mpi {
 
@@ -118,6 +122,84 @@ class Outbox {
   std::size_t sent_ = 0;
 };
 
+// Rank 0's side of the heartbeat: an alive message to every worker at most every `every_s`, from
+// wherever rank 0 waits on the queue (setup, run, drain), so that a worker can tell a rank 0 that
+// is busy from one that is gone.
+class Heartbeat {
+ public:
+  Heartbeat(Session& session, double timeout_s)
+      : session_(session), every_(std::min(1.0, timeout_s / 4)) {}
+  void operator()(Outbox& out) {
+    const auto now = Clock::now();
+    if (std::chrono::duration<double>(now - last_).count() < every_) return;
+    last_ = now;
+    for (int r = 1; r < session_.size(); ++r) out.send(r, kAlive, {});
+  }
+
+ private:
+  Session& session_;
+  double every_;
+  Clock::time_point last_ = Clock::now();
+};
+
+// A worker's side: when it last heard from rank 0, and how long a silence means rank 0 is gone
+// (rank 0's worker timeout, from the setup; before it, the default). Rank 0 killed leaves the
+// worker's next receive or send waiting for ever, and the job with it under a launch that does
+// not end a job on one rank's death: the worker then ends itself, one line and exit 3.
+struct RootWatch {
+  Clock::time_point heard = Clock::now();
+  double limit_s = QueueOptions{}.timeout_s;
+
+  void heard_now() { heard = Clock::now(); }
+  // Reads rank 0's alive messages, if any have arrived, without touching its other messages.
+  void take_alive() {
+    int flag = 1;
+    while (flag) {
+      MPI_Message message;
+      MPI_Status status;
+      if (MPI_Improbe(0, kAlive, MPI_COMM_WORLD, &flag, &message, &status) != MPI_SUCCESS) return;
+      if (!flag) return;
+      char none = 0;
+      MPI_Mrecv(&none, 0, MPI_BYTE, &message, MPI_STATUS_IGNORE);
+      heard_now();
+    }
+  }
+  void give_up_if_silent(Session& session) const {
+    if (std::chrono::duration<double>(Clock::now() - heard).count() <= limit_s) return;
+    const std::string line = "tuner: MPI rank " + std::to_string(session.rank()) + " on host " +
+                             session.host() + ": no word from rank 0 (on host " +
+                             session.host_of(0) + ") within " + format_number(limit_s) +
+                             " s (the worker timeout); rank 0 is lost, this rank ends\n";
+    std::fputs(line.c_str(), stderr);
+    std::fflush(stderr);
+    wake_supervisor();  // _Exit runs no exit handler
+    std::_Exit(3);      // no MPI_Finalize (it would wait for rank 0), no destructor that calls MPI
+  }
+};
+
+RootWatch& root_watch() {
+  static RootWatch watch;
+  return watch;
+}
+
+// A worker's reply: sent without blocking, so that a rank 0 that is gone (a large reply waits
+// for its receive) ends this rank after the silence limit instead of holding it for ever.
+void send_to_root(Session& session, const Bytes& reply, int tag) {
+  MPI_Request request = MPI_REQUEST_NULL;
+  MPI_Isend(reply.data(), static_cast<int>(reply.size()), MPI_BYTE, 0, tag, MPI_COMM_WORLD,
+            &request);
+  RootWatch& watch = root_watch();
+  Idle idle;
+  for (;;) {
+    int done = 0;
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    if (done) return;
+    watch.take_alive();
+    watch.give_up_if_silent(session);
+    idle();
+  }
+}
+
 Bytes framed(std::uint64_t index, const Bytes& payload) {
   Writer w;
   w.u64(index);
@@ -173,7 +255,13 @@ void WorkQueue::release() {
 
 std::vector<Bytes> WorkQueue::setup(const Bytes& payload) {
   Outbox out(session_);
-  for (int r = 1; r < session_.size(); ++r) out.send(r, kSetup, payload);
+  Heartbeat heartbeat(session_, options_.timeout_s);
+  // The worker timeout first: how long a worker waits for rank 0 before it takes it for lost.
+  Writer framed_setup;
+  framed_setup.f64(options_.timeout_s);
+  framed_setup.raw(payload.data(), payload.size());
+  const Bytes setup_bytes = framed_setup.take();
+  for (int r = 1; r < session_.size(); ++r) out.send(r, kSetup, setup_bytes);
   std::vector<Bytes> replies(static_cast<std::size_t>(session_.size()));
   std::vector<bool> answered(replies.size(), false);
   int waiting = session_.size() - 1;
@@ -182,6 +270,7 @@ std::vector<Bytes> WorkQueue::setup(const Bytes& payload) {
   Idle idle;
   while (waiting > 0) {
     out.progress();
+    heartbeat(out);
     if (poll(MPI_ANY_SOURCE, in)) {
       const auto r = static_cast<std::size_t>(in.source);
       if (in.tag == kFailure)
@@ -222,8 +311,10 @@ QueueStats WorkQueue::run(std::size_t count, const std::function<Bytes(std::size
   std::size_t next = 0, done = 0;
   Incoming in;
   Idle idle;
+  Heartbeat heartbeat(session_, options_.timeout_s);
   while (done < count) {
     out.progress();
+    heartbeat(out);
     // Every result that has arrived, then the free workers' next tasks, then one task here.
     while (poll(MPI_ANY_SOURCE, in)) {
       Worker& w = state[static_cast<std::size_t>(in.source)];
@@ -291,11 +382,16 @@ QueueStats WorkQueue::run(std::size_t count, const std::function<Bytes(std::size
 void serve(Session& session, const WorkerHandlers& handlers) {
   Incoming in;
   Idle idle;
+  RootWatch& watch = root_watch();
+  watch.heard_now();
   for (;;) {
     if (!poll(0, in)) {
+      watch.give_up_if_silent(session);
       idle();
       continue;
     }
+    watch.heard_now();
+    if (in.tag == kAlive) continue;
     if (in.tag == kQuit) {
       if (!in.payload.empty() && in.payload[0] == 1) session.abandon();
       return;
@@ -304,7 +400,9 @@ void serve(Session& session, const WorkerHandlers& handlers) {
     int tag = in.tag == kSetup ? kSetup : kResult;
     try {
       if (in.tag == kSetup) {
-        reply = handlers.setup(in.payload);
+        Reader r(in.payload, 0);
+        watch.limit_s = r.f64();
+        reply = handlers.setup(std::span<const char>(in.payload).subspan(sizeof(double)));
       } else if (in.tag == kTask) {
         Reader r(in.payload, 0);
         const std::uint64_t index = r.u64();
@@ -317,7 +415,9 @@ void serve(Session& session, const WorkerHandlers& handlers) {
       reply.assign(text.begin(), text.end());
       tag = kFailure;
     }
-    MPI_Send(reply.data(), static_cast<int>(reply.size()), MPI_BYTE, 0, tag, MPI_COMM_WORLD);
+    // The task's own length is no silence of rank 0's: counted again from its end.
+    watch.heard_now();
+    send_to_root(session, reply, tag);
     idle.reset();
   }
 }
@@ -330,6 +430,10 @@ void AliveSignal::operator()() {
   if (now - last_s_ < every_s_) return;
   last_s_ = now;
   MPI_Send(nullptr, 0, MPI_BYTE, 0, kAlive, MPI_COMM_WORLD);
+  // A long task (a campaign's run) hears rank 0 here too, so a lost rank 0 ends it midway.
+  RootWatch& watch = root_watch();
+  watch.take_alive();
+  watch.give_up_if_silent(session_);
 }
 
 }  // namespace tuner::mpi

@@ -87,16 +87,22 @@ TEST(RankSupervisor, PassesOnTheWorkersExitStatus) {
   EXPECT_EQ(WEXITSTATUS(status), 3);
 }
 
-TEST(RankSupervisor, RankZeroIsNotSupervised) {
+// Rank 0 too (rank_supervisor.hpp says why): its work runs in a child of the process the
+// launcher started, and a SIGKILL of that child is a normal exit 137 of the rank.
+TEST(RankSupervisor, RankZeroIsSupervisedToo) {
   const Pipe back;
   const pid_t pid = start_rank("0", [&] {
-    const pid_t parent = getppid();  // the test, when nothing forked in between
+    const pid_t parent = getppid();  // the supervisor, not the test
     back.send(parent);
+    ::kill(getpid(), SIGKILL);
   });
   pid_t parent = 0;
   ASSERT_TRUE(back.receive(parent));
-  EXPECT_EQ(parent, getpid());
-  EXPECT_TRUE(WIFEXITED(wait_status(pid)));
+  EXPECT_NE(parent, getpid());
+  EXPECT_EQ(parent, pid);
+  const int status = wait_status(pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGKILL);
 }
 
 // A signal the launcher sends the supervisor reaches the worker once, and the worker's own exit
