@@ -17,6 +17,10 @@
                  and both versions, exit 3
   refused        bad input under the fault-prone launch (orte_abort_on_non_zero_status 0, which
                  leaves mpirun at 0 when a rank merely exits non-zero): one line and exit 2
+  root_killed    rank 0 SIGKILLed mid-run under that launch: the job ends within the worker
+                 timeout plus 10 s, with a line from each worker ("no word from rank 0")
+  campaign_root_killed   the same for a campaign, its workers inside runs
+  supervisor_stopped     rank 1's supervisor SIGSTOPped: the finished run's mpirun still ends
 """
 import argparse
 import json
@@ -195,6 +199,75 @@ def test_killed(cwd):
         print(f"resumed on {label}: equals the uninterrupted run")
 
 
+def lose_root(cwd, command, name, timeout, ready):
+    """Starts `command` on 3 ranks under the advised launch, SIGKILLs rank 0's process (the child
+    of its supervisor, the one that computes) once `ready` (a path under cwd) exists, and checks that the job ends within the worker timeout plus 10 s with the
+    workers' lines. Returns mpirun's exit status."""
+    tag = f"TUNER_MPI_TEST_TAG={os.getpid()}-{name}"
+    var, value = tag.split("=")
+    cmd = mpirun(command, 3, keep_going=True)
+    cmd[1:1] = ["-x", var]
+    proc, _ = start_until_checkpoint(cmd, cwd, dict(ENV, **{var: value}), ready)
+    os.kill(worker_pid(tag, 0), signal.SIGKILL)  # the process doing rank 0's work
+    killed_at = time.time()
+    try:
+        _, err = proc.communicate(timeout=timeout + 10)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        _, err = proc.communicate()
+        raise AssertionError(f"the job still ran {timeout + 10} s after rank 0 was killed: {err}")
+    took = time.time() - killed_at
+    lines = [line for line in err.splitlines() if "no word from rank 0" in line]
+    assert lines, err
+    assert all(line.startswith("tuner: MPI rank ") for line in lines), err
+    # mpirun's own status says nothing here: under orte_abort_on_non_zero_status 0 it is 0
+    # whatever the ranks exit with (docs/distributed.md, Faults); the workers' lines are the news
+    print(f"{name}: '{lines[0]}' after {took:.1f} s, mpirun exit {proc.returncode}")
+    return proc.returncode
+
+
+def test_root_killed(cwd):
+    # rank 0 SIGKILLed under the advised launch: the workers hear nothing from it within the
+    # worker timeout, say so on one line each and exit 3, so mpirun ends (it hung for ever)
+    lose_root(cwd, [ARGS.tuner] + KILLED_RUN + ["--quiet", "--evaluator", "mpi", "--checkpoint",
+                                                "root.ckpt", "--report", "root.json",
+                                                "--worker-timeout", "3"],
+              "root-killed", 3, "root.ckpt")
+    assert not os.path.exists(os.path.join(cwd, "root.json")), "a report after the loss"
+
+
+def test_campaign_root_killed(cwd):
+    # the same for a campaign: its workers are inside runs, and hear rank 0 after every batch
+    with open(os.path.join(cwd, "c.json"), "w") as f:
+        json.dump({"output": "out", "grid": {"controller": ["ismc"], "seed": [1, 2, 3, 4]},
+                   "options": {"max-evaluations": 3000, "threads": 1, "scenario": ["step"]}}, f)
+    lose_root(cwd, [ARGS.tuner, "campaign", "c.json", "--quiet", "--worker-timeout", "3"],
+              "campaign-root-killed", 3, "out/campaign-index.json")
+
+
+def test_supervisor_stopped(cwd):
+    # rank 1's supervisor SIGSTOPped mid-run: its child wakes it (SIGCONT) as it ends, so the
+    # finished run's mpirun ends with the report instead of waiting for ever for a stopped process
+    tag = f"TUNER_MPI_TEST_TAG={os.getpid()}-supervisor"
+    var, value = tag.split("=")
+    cmd = mpirun([ARGS.tuner] + KILLED_RUN + ["--quiet", "--evaluator", "mpi", "--checkpoint",
+                                              "s.ckpt", "--report", "s.json"], 2, keep_going=True)
+    cmd[1:1] = ["-x", var]
+    proc, _ = start_until_checkpoint(cmd, cwd, dict(ENV, **{var: value}), "s.ckpt")
+    supervisor = parent_of(worker_pid(tag, 1))
+    os.kill(supervisor, signal.SIGSTOP)
+    try:
+        _, err = proc.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        os.kill(supervisor, signal.SIGCONT)
+        proc.kill()
+        raise AssertionError("the run's mpirun waited for its stopped supervisor")
+    assert proc.returncode == 0, err
+    with open(os.path.join(cwd, "s.json")) as f:
+        assert json.load(f)["status"] == "completed"
+    print(f"stopped supervisor: mpirun exit {proc.returncode}, report completed")
+
+
 def rank_2_with_plugins(cwd, folder, note):
     """The rogue plant and controller over 3 ranks, rank 2 loading its plugins from `folder`:
     the refusal's one line (exit 3), which must name rank 2 and its host."""
@@ -258,7 +331,8 @@ def test_version(cwd):
 if __name__ == "__main__":
     parser = argparse.ArgumentParser()
     parser.add_argument("mode", choices=["identical", "issue", "killed", "stopped", "missing",
-                                         "interrupted", "refused", "version"])
+                                         "interrupted", "refused", "version", "root_killed",
+                                         "campaign_root_killed", "supervisor_stopped"])
     parser.add_argument("--tuner", required=True)
     parser.add_argument("--mpirun", required=True)
     parser.add_argument("--rogue", default="")
