@@ -80,9 +80,11 @@ run_fuzz() {
   for input in "${inputs[@]}"; do
     # New inputs go to the build folder's corpus; the seed corpus in tests/ is only read.
     mkdir -p "build-fuzz/corpus/$input" build-fuzz/artifacts
+    local start=$SECONDS
     "build-fuzz/bin/fuzz_$input" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 \
       -dict=tests/fuzz/json.dict -artifact_prefix=build-fuzz/artifacts/ -print_final_stats=1 \
       "build-fuzz/corpus/$input" "tests/fuzz/corpus/$input"
+    echo "== fuzz: fuzz_$input took $((SECONDS - start)) s"
   done
 }
 
