@@ -40,6 +40,15 @@ std::vector<std::string> temporaries(const TunerFolder& dir) {
   return names;
 }
 
+// Whether `name` appears in `dir` within 10 s (a started run is under way).
+bool appears(const TunerFolder& dir, const std::string& name) {
+  for (int i = 0; i < 20000; ++i) {
+    if (fs::exists(dir / name)) return true;
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  return false;
+}
+
 // Sets an environment variable for the runs of one test.
 class ScopedEnv {
  public:
@@ -147,12 +156,7 @@ TEST_F(OutputFiles, ASecondSignalLeavesNoTemporaryFileBehind) {
                                 "--report part.json");
   // Under way once its checkpoint exists (the checkpoint's temporary comes and goes with each
   // rewrite; the report's is made only at the end).
-  bool running = false;
-  for (int i = 0; i < 20000 && !running; ++i) {
-    running = fs::exists(dir / "ck.json");
-    if (!running) std::this_thread::sleep_for(std::chrono::microseconds(500));
-  }
-  ASSERT_TRUE(running) << dir.read("stderr.txt");
+  ASSERT_TRUE(appears(dir, "ck.json")) << dir.read("stderr.txt");
   // Two different signals: a second SIGINT sent while the first is pending would merge with it.
   ::kill(pid, SIGINT);
   ::kill(pid, SIGTERM);
@@ -170,12 +174,7 @@ TEST_F(OutputFiles, ASigkilledRunLeavesNoReportTemporaryAndARerunRemovesStaleOne
                                 "--controller state-feedback --optimizer mpso --iterations 250 "
                                 "--duration 1.5 --seed 11 --quiet --checkpoint ck.json "
                                 "--report r.json");
-  bool running = false;
-  for (int i = 0; i < 20000 && !running; ++i) {
-    running = fs::exists(dir / "ck.json");
-    if (!running) std::this_thread::sleep_for(std::chrono::microseconds(500));
-  }
-  ASSERT_TRUE(running) << dir.read("stderr.txt");
+  ASSERT_TRUE(appears(dir, "ck.json")) << dir.read("stderr.txt");
   ::kill(pid, SIGKILL);
   EXPECT_EQ(wait_status(pid), 128 + SIGKILL);
   for (const std::string& name : temporaries(dir))

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <array>
@@ -34,36 +35,49 @@ std::string read_holder(int fd) {
 
 }  // namespace
 
-CampaignLock::CampaignLock(const std::filesystem::path& folder, const std::string& where) {
-  const std::filesystem::path path = folder / kFileName;
-  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0666);
-  if (fd_ < 0)
-    throw UsageError(where + ": its lock file '" + path.string() + "' cannot be opened (" +
-                     std::strerror(errno) + ")");
-  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-    const int error = errno;
-    const std::string holder = error == EWOULDBLOCK ? read_holder(fd_) : std::strerror(error);
+CampaignLock::CampaignLock(const std::filesystem::path& folder, const std::string& where)
+    : path_(folder / kFileName) {
+  // A holder deletes the file as it releases it, so a lock taken on a file that is no longer the
+  // one at the path (deleted between our open and our flock) is no lock: open it again.
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0666);
+    if (fd_ < 0)
+      throw UsageError(where + ": its lock file '" + path_.string() + "' cannot be opened (" +
+                       std::strerror(errno) + ")");
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      const int error = errno;
+      const std::string holder = error == EWOULDBLOCK ? read_holder(fd_) : std::strerror(error);
+      ::close(fd_);
+      fd_ = -1;
+      if (error != EWOULDBLOCK)
+        throw UsageError(where + ": its lock file '" + path_.string() + "' cannot be locked (" +
+                         holder + ")");
+      throw UsageError(where + " is in use by another campaign (" + holder +
+                       "); wait for it to end, or give another output folder");
+    }
+    struct stat held {
+    }, named{};
+    if (::fstat(fd_, &held) == 0 && ::stat(path_.c_str(), &named) == 0 &&
+        held.st_ino == named.st_ino && held.st_dev == named.st_dev)
+      break;
     ::close(fd_);
     fd_ = -1;
-    if (error != EWOULDBLOCK)
-      throw UsageError(where + ": its lock file '" + path.string() + "' cannot be locked (" +
-                       holder + ")");
-    throw UsageError(where + " is in use by another campaign (" + holder +
-                     "); wait for it to end, or give another output folder");
   }
+  if (fd_ < 0)
+    throw UsageError(where + ": its lock file '" + path_.string() +
+                     "' keeps being replaced; is another campaign starting and stopping there?");
   // Best effort: a holder that cannot write its name is "another process" to a refused one.
   const std::string text = holder_text() + "\n";
-  const bool named = ::ftruncate(fd_, 0) == 0 && ::pwrite(fd_, text.data(), text.size(), 0) ==
-                                                     static_cast<ssize_t>(text.size());
+  const bool named =
+      ::pwrite(fd_, text.data(), text.size(), 0) == static_cast<ssize_t>(text.size());
   static_cast<void>(named);
 }
 
 CampaignLock::~CampaignLock() {
   if (fd_ < 0) return;
-  // Emptied again, so that a campaign leaves the file as it found it (a refused one too); one
-  // killed leaves its name, which the next holder overwrites.
-  const bool emptied = ::ftruncate(fd_, 0) == 0;
-  static_cast<void>(emptied);
+  // Deleted while still held, so that a campaign leaves the folder as it found it (a refused one
+  // too); one killed leaves the file, unlocked, which the next holder takes and deletes.
+  ::unlink(path_.c_str());
   ::close(fd_);  // releases the lock
 }
 

@@ -3,7 +3,7 @@
 // .campaign.lock in the folder, held for the campaign's life by the process that writes the
 // folder (rank 0 under mpirun). The kernel releases it when that process ends, however it ends
 // (even by SIGKILL), so a lock is never stale. While held, the file names its holder ("pid 1234
-// on host node7"), for the refusal; it is emptied when the lock is released.
+// on host node7"), for the refusal; the holder deletes it as it releases the lock.
 #include <filesystem>
 #include <string>
 
@@ -22,6 +22,7 @@ class CampaignLock {
   static constexpr const char* kFileName = ".campaign.lock";
 
  private:
+  std::filesystem::path path_;
   int fd_ = -1;
 };
 
