@@ -242,8 +242,14 @@ StateFeedbackLaw make_state_feedback_law(const PlantShape& shape, const LinearMo
   if (gain.size() != shape.states.size())
     throw UsageError("state feedback: " + std::to_string(gain.size()) + " gains for a plant of " +
                      std::to_string(shape.states.size()) + " states");
-  StateFeedbackLaw law{gain, shape.operating_point, shape.operating_input, shape.tracked_state,
-                       rate_state(lin, shape.tracked_state)};
+  StateFeedbackLaw law{gain,
+                       shape.operating_point,
+                       shape.operating_input,
+                       shape.tracked_state,
+                       rate_state(lin, shape.tracked_state),
+                       false,
+                       State(),
+                       0.0};
   // A tracked state the dynamics ignore: shifting it alone is an equilibrium, the law above
   // (kept bit for bit for twsb, cartpole and dc-motor).
   if (lin.A.col(static_cast<Eigen::Index>(shape.tracked_state)).isZero(0.0)) return law;

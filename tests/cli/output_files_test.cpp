@@ -3,8 +3,10 @@
 // the umask, no temporary file outlives a second signal, and writable plugin folders are named.
 // (The refusals, a FIFO, folder or device at an output path, a read-only report, a resume from
 // a link, FIFO or device, are rows of the bad-input table in docs/errors.md.)
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -41,6 +43,15 @@ std::vector<std::string> temporaries(const TunerFolder& dir) {
     if (name.starts_with(".") && name.find(".tmp") != std::string::npos) names.push_back(name);
   }
   return names;
+}
+
+// Whether `name` appears in `dir` within 10 s (a started run is under way).
+bool appears(const TunerFolder& dir, const std::string& name) {
+  for (int i = 0; i < 20000; ++i) {
+    if (fs::exists(dir / name)) return true;
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  return false;
 }
 
 // Sets an environment variable for the runs of one test.
@@ -140,14 +151,45 @@ TEST_F(OutputFiles, ASecondSignalLeavesNoTemporaryFileBehind) {
               "--seed 11 --quiet --checkpoint ck.json --report part.json",
               "ck.json");
   ASSERT_TRUE(run.live()) << dir.read("stderr.txt");
-  // The report's temporary file exists from the start of the run to its end.
-  ASSERT_NE(temporaries(dir), std::vector<std::string>{});
+  // The report's temporary is made only when the report is written, so a run cut before that
+  // leaves none.
   // Two different signals: a second SIGINT sent while the first is pending would merge with it.
   ASSERT_TRUE(deliver(run.pid(), SIGINT));
   ASSERT_TRUE(deliver(run.pid(), SIGTERM));
   EXPECT_EQ(run.wait(), 143);
   EXPECT_EQ(temporaries(dir), std::vector<std::string>{});
   EXPECT_FALSE(fs::exists(dir / "part.json"));
+}
+
+// The report's temporary is made when the report is written, so a run killed before (SIGKILL
+// runs no handler) leaves none; a later report of the same name deletes the temporaries that a
+// killed writer left (unlocked, of its name pattern) and keeps one another writer holds.
+TEST_F(OutputFiles, ASigkilledRunLeavesNoReportTemporaryAndARerunRemovesStaleOnes) {
+  const pid_t pid = start_tuner(dir,
+                                "--controller state-feedback --optimizer mpso --iterations 250 "
+                                "--duration 1.5 --seed 11 --quiet --checkpoint ck.json "
+                                "--report r.json");
+  ASSERT_TRUE(appears(dir, "ck.json")) << dir.read("stderr.txt");
+  ::kill(pid, SIGKILL);
+  EXPECT_EQ(wait_status(pid), 128 + SIGKILL);
+  for (const std::string& name : temporaries(dir))
+    EXPECT_FALSE(name.starts_with(".r.json.tmp-")) << name;
+
+  dir.write(".r.json.tmp-Stale0123456", "left by a killed writer\n");
+  dir.write(".r.json.tmp-Held01234567", "another writer's, still open\n");
+  dir.write(".r.json.tmp-short", "not of the pattern\n");
+  dir.write(".other.json.tmp-Stale0123456", "another target's\n");
+  const int held = ::open((dir / ".r.json.tmp-Held01234567").c_str(), O_RDONLY);
+  ASSERT_GE(held, 0);
+  ASSERT_EQ(::flock(held, LOCK_EX), 0);
+  const auto r = dir.run(kShortRun + " --report r.json");
+  ::close(held);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(dir.json("r.json")["status"], "completed");
+  EXPECT_FALSE(fs::exists(dir / ".r.json.tmp-Stale0123456"));
+  EXPECT_TRUE(fs::exists(dir / ".r.json.tmp-Held01234567"));
+  EXPECT_TRUE(fs::exists(dir / ".r.json.tmp-short"));
+  EXPECT_TRUE(fs::exists(dir / ".other.json.tmp-Stale0123456"));
 }
 
 // A plugin folder of its own holding a copy of one built plugin, with the modes given.
