@@ -33,7 +33,9 @@ TEST_P(EachOptimizer, SameSeedGivesTheSameReportAtOneTwoAndFourThreads) {
     // The report records the threads used: all those asked for, with no warning.
     EXPECT_EQ(report["threads"], std::stoi(threads));
     EXPECT_EQ(report["evaluator"]["threads_per_rank"], json::array({std::stoi(threads)}));
-    EXPECT_EQ(r.err, "");
+    // --quiet prints warnings on stderr: the run's own (a tilt near its limit) may be there, a
+    // thread warning may not.
+    EXPECT_EQ(r.err.find("--threads"), std::string::npos) << r.err;
     const std::string text = reproducible(report).dump();
     if (reference.empty())
       reference = text;
@@ -83,9 +85,13 @@ TEST(Threads, MoreThanTheCoresRunOnTheCoresWithAWarning) {
       std::to_string(asked));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(dir.json("r.json")["threads"], cores);
-  EXPECT_EQ(r.err, "tuner: warning: --threads " + std::to_string(asked) + " is more than the " +
-                       std::to_string(cores) + " cores this run may use; it uses " +
-                       std::to_string(cores) + "\n");
+  // The thread warning is the first line on stderr (--quiet prints the run's own warnings, such
+  // as a tilt near its limit, after it).
+  const std::string warning = "tuner: warning: --threads " + std::to_string(asked) +
+                              " is more than the " + std::to_string(cores) +
+                              " cores this run may use; it uses " + std::to_string(cores) + "\n";
+  EXPECT_EQ(r.err.substr(0, warning.size()), warning) << r.err;
+  EXPECT_EQ(r.err.find("--threads", warning.size()), std::string::npos) << r.err;
 }
 
 TEST(Tuner, CmaesRestartsSpendExactlyTheBudgetAndGiveTheSameReportAtOneAndTwoThreads) {

@@ -130,7 +130,12 @@ TEST(Interrupt, SigintFinishesTheBatchWritesAnInterruptedReportAndResumesToTheSa
   const std::string hint = "tuner: interrupted; the checkpoint is kept, go on with: ";
   const std::string err = dir.read("stderr.txt");
   ASSERT_NE(err.find(hint + "tuner --resume ck.json\n"), std::string::npos) << err;
-  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  // Besides the run's own warnings (--quiet prints them on stderr), that line alone.
+  std::istringstream lines(err);
+  int other = 0;
+  for (std::string line; std::getline(lines, line);)
+    other += !line.starts_with("tuner: warning: ") && !line.starts_with(hint);
+  EXPECT_EQ(other, 0) << err;
   const json part = dir.json("part.json");
   EXPECT_EQ(part["status"], "interrupted");
   EXPECT_EQ(part["stop_reason"], "signal");

@@ -14,7 +14,7 @@ ARGS = None  # --tuner, --work-dir
 
 # A quick search of LQR's two weights on the unit step; LQR's own defaults start it.
 LQR_RUN = ["--controller", "lqr", "--optimizer", "mcs", "--population", "6", "--iterations", "2",
-           "--threads", "1", "--quiet"]
+           "--threads", "1"]
 
 
 def run(*args, cwd):
@@ -139,7 +139,7 @@ class VerificationTest(unittest.TestCase):
             "ismc", base=["--controller", "ismc", "--optimizer", "cmaes", "--max-evaluations",
                           "5000", "--set", "Vmax=24", "--constraint", "max_abs_theta<=0.3",
                           "--constraint", "max_abs_u_commanded<=24", "--seed", "1",
-                          "--threads", "1", "--quiet"])
+                          "--threads", "1"])
         self.assertIs(report["result"]["feasible"], True)
         step = report["verification"]["scenarios"]["step"]
         self.assertIs(report["verification"]["holds"], False)

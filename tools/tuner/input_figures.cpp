@@ -13,10 +13,15 @@ std::string input_figures(const EpisodeMetrics& m, const PlantShape& shape) {
 namespace {
 
 // The plant passes any input through: asked the largest finite double, it applies it. (A limit
-// of 0 meaning "none" is one plant's convention; this asks the plant itself.)
+// of 0 meaning "none" is one plant's convention; this asks the plant itself.) A limit_input()
+// that throws is a plugin fault its episodes already report: no line is said about it here.
 bool limits_no_input(const Plant& plant) {
   constexpr double kHuge = 1e300;
-  return plant.limit_input(kHuge) == kHuge && plant.limit_input(-kHuge) == -kHuge;
+  try {
+    return plant.limit_input(kHuge) == kHuge && plant.limit_input(-kHuge) == -kHuge;
+  } catch (...) {
+    return false;
+  }
 }
 
 }  // namespace
