@@ -17,7 +17,9 @@ file(GLOB TUNER_SWARM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/
 set(TUNER_CONTROL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sliding_mode.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/linear_model.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sliding_mode_lanes.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/state_feedback_lanes.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/state_feedback_lanes.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/stability_margins.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sliding_mode_linearization.cpp)
 file(GLOB TUNER_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 list(REMOVE_ITEM TUNER_CORE_SOURCES ${TUNER_SWARM_SOURCES} ${TUNER_CONTROL_SOURCES})
 

@@ -18,6 +18,10 @@ void ControllerFactory::check_plant(const PlantShape& /*shape*/) const {}
 ParameterList ControllerFactory::parameters_for(const PlantShape& /*shape*/) const {
   return parameters();
 }
+std::optional<ControllerLinearization> ControllerFactory::linearization(
+    std::span<const double> /*gains*/, const ControllerSetup& /*setup*/) const {
+  return std::nullopt;
+}
 ParameterList ControllerFactory::parameters_for_model(const Plant& model) const {
   return parameters_for(model.shape());
 }

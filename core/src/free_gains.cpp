@@ -110,6 +110,13 @@ class FreeGainsFactory final : public ControllerFactory {
     return inner_->create(full, setup);
   }
 
+  std::optional<ControllerLinearization> linearization(
+      std::span<const double> gains, const ControllerSetup& setup) const override {
+    if (map_.is_identity()) return inner_->linearization(gains, setup);
+    const std::vector<double> full = map_.expand(gains);
+    return inner_->linearization(full, setup);
+  }
+
   std::unique_ptr<ControllerLanes> create_lanes(const ControllerSetup& setup) const override {
     std::unique_ptr<ControllerLanes> inner = inner_->create_lanes(setup);
     if (!inner) return nullptr;

@@ -124,6 +124,12 @@ class GuardedControllerFactory final : public GuardedFactory<ControllerFactory> 
   std::unique_ptr<ControllerLanes> create_lanes(const ControllerSetup& setup) const override {
     return inner_->create_lanes(setup);
   }
+  // Like create(): what it throws is the caller's to judge (gains the law refuses have no
+  // margins), so it goes to the plugin as it is.
+  std::optional<ControllerLinearization> linearization(
+      std::span<const double> gains, const ControllerSetup& setup) const override {
+    return inner_->linearization(gains, setup);
+  }
 };
 
 class GuardedOptimizerFactory final : public GuardedFactory<OptimizerFactory> {

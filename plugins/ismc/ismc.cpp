@@ -2,6 +2,7 @@
 
 #include "tuner/error.hpp"
 #include "tuner/sliding_mode_lanes.hpp"
+#include "tuner/sliding_mode_linearization.hpp"
 
 namespace tuner::ismc {
 
@@ -26,6 +27,14 @@ std::unique_ptr<Controller> IsmcFactory::create(std::span<const double> gains,
   check_values(ismc_parameters(), gains, "ismc");
   if (setup.model == nullptr) throw UsageError("ismc: needs a model plant (none was given)");
   return std::make_unique<IsmcController>(
+      sliding_mode_options(gains, setup.dt, position_tilt_indices(setup, "ismc")), *setup.model);
+}
+
+std::optional<ControllerLinearization> IsmcFactory::linearization(
+    std::span<const double> gains, const ControllerSetup& setup) const {
+  check_values(ismc_parameters(), gains, "ismc");
+  if (setup.model == nullptr) throw UsageError("ismc: needs a model plant (none was given)");
+  return sliding_mode_linearization(
       sliding_mode_options(gains, setup.dt, position_tilt_indices(setup, "ismc")), *setup.model);
 }
 

@@ -39,6 +39,9 @@ class IsmcFactory : public ControllerFactory {
   // Throws UsageError for a wrong number of gains, phi <= 0, a missing model or dt <= 0.
   std::unique_ptr<Controller> create(std::span<const double> gains,
                                      const ControllerSetup& setup) const override;
+  // The law inside its boundary layer (tuner/sliding_mode_linearization.hpp): order 1.
+  std::optional<ControllerLinearization> linearization(std::span<const double> gains,
+                                                       const ControllerSetup& setup) const override;
   // The law over lanes (tuner/sliding_mode_lanes.hpp) on the model's lanes; nullptr when the
   // model plant offers none (or there is none).
   std::unique_ptr<ControllerLanes> create_lanes(const ControllerSetup& setup) const override;

@@ -104,6 +104,13 @@ std::unique_ptr<Controller> LqrFactory::create(std::span<const double> weights,
       law_for(weights, setup.model->shape(), operating_point_linearization(*setup.model)));
 }
 
+std::optional<ControllerLinearization> LqrFactory::linearization(
+    std::span<const double> weights, const ControllerSetup& setup) const {
+  if (setup.model == nullptr) throw UsageError("lqr: needs a model plant to linearize");
+  return ControllerLinearization::static_gain(
+      law_for(weights, setup.model->shape(), operating_point_linearization(*setup.model)).gain);
+}
+
 std::unique_ptr<ControllerLanes> LqrFactory::create_lanes(const ControllerSetup& setup) const {
   if (setup.model == nullptr) return nullptr;  // create() says why, per candidate
   const PlantShape& shape = setup.model->shape();

@@ -46,6 +46,9 @@ class LqrFactory : public ControllerFactory {
   // Computes the gain once per episode, from setup.model.
   std::unique_ptr<Controller> create(std::span<const double> weights,
                                      const ControllerSetup& setup) const override;
+  // The static gain K of u = u0 - K (s - s_ref), the one create() applies.
+  std::optional<ControllerLinearization> linearization(std::span<const double> weights,
+                                                       const ControllerSetup& setup) const override;
   // The same over lanes (tuner/state_feedback_lanes.hpp), a gain per lane from its weights;
   // nullptr without a model plant.
   std::unique_ptr<ControllerLanes> create_lanes(const ControllerSetup& setup) const override;

@@ -1,6 +1,7 @@
 #include "mismc.hpp"
 
 #include "tuner/error.hpp"
+#include "tuner/sliding_mode_linearization.hpp"
 
 namespace tuner::mismc {
 
@@ -42,18 +43,38 @@ void MismcFactory::check_plant(const PlantShape& shape) const {
 
 ParameterList MismcFactory::parameters() const { return mismc_parameters(); }
 
-std::unique_ptr<Controller> MismcFactory::create(std::span<const double> gains,
-                                                 const ControllerSetup& setup) const {
-  check_values(mismc_parameters(), gains, "mismc");
-  if (setup.model == nullptr) throw UsageError("mismc: needs a model plant (none was given)");
+namespace {
+
+// The Adaline's options from the gains after the nine sliding-mode ones.
+AdalineOptions adaline_options(std::span<const double> gains) {
   AdalineOptions adaline;
   adaline.learning_rate = gains[kSlidingModeParameterCount];
   adaline.weight_limit = gains[kSlidingModeParameterCount + 1];
   std::string why;
   if (!adaline.is_valid(&why)) throw UsageError("mismc: " + why);
+  return adaline;
+}
+
+}  // namespace
+
+std::unique_ptr<Controller> MismcFactory::create(std::span<const double> gains,
+                                                 const ControllerSetup& setup) const {
+  check_values(mismc_parameters(), gains, "mismc");
+  if (setup.model == nullptr) throw UsageError("mismc: needs a model plant (none was given)");
   return std::make_unique<MismcController>(
-      sliding_mode_options(gains, setup.dt, position_tilt_indices(setup, "mismc")), adaline,
-      *setup.model);
+      sliding_mode_options(gains, setup.dt, position_tilt_indices(setup, "mismc")),
+      adaline_options(gains), *setup.model);
+}
+
+std::optional<ControllerLinearization> MismcFactory::linearization(
+    std::span<const double> gains, const ControllerSetup& setup) const {
+  check_values(mismc_parameters(), gains, "mismc");
+  if (setup.model == nullptr) throw UsageError("mismc: needs a model plant (none was given)");
+  // Frozen at their initial values, the weights make y = W0 * switching + W1 (W1 = 0 at rest).
+  const AdalineOptions adaline = adaline_options(gains);
+  return sliding_mode_linearization(
+      sliding_mode_options(gains, setup.dt, position_tilt_indices(setup, "mismc")), *setup.model,
+      adaline.initial_weights[0]);
 }
 
 }  // namespace tuner::mismc

@@ -47,6 +47,10 @@ class MismcFactory : public ControllerFactory {
   // (W = [1, 0] must fit), a missing model or dt <= 0.
   std::unique_ptr<Controller> create(std::span<const double> gains,
                                      const ControllerSetup& setup) const override;
+  // The law with the Adaline's weights frozen at their initial [1, 0], inside the boundary
+  // layer (tuner/sliding_mode_linearization.hpp): ISMC's linearization.
+  std::optional<ControllerLinearization> linearization(std::span<const double> gains,
+                                                       const ControllerSetup& setup) const override;
 };
 
 }  // namespace tuner::mismc

@@ -101,6 +101,14 @@ std::unique_ptr<Controller> StateFeedbackFactory::create(std::span<const double>
       law_for(gains, setup.model->shape(), operating_point_linearization(*setup.model)));
 }
 
+std::optional<ControllerLinearization> StateFeedbackFactory::linearization(
+    std::span<const double> gains, const ControllerSetup& setup) const {
+  if (setup.model == nullptr) throw UsageError("state-feedback: needs a model plant");
+  const PlantShape& shape = setup.model->shape();
+  return ControllerLinearization::static_gain(
+      law_for(gains, shape, operating_point_linearization(*setup.model)).gain);
+}
+
 std::unique_ptr<ControllerLanes> StateFeedbackFactory::create_lanes(
     const ControllerSetup& setup) const {
   if (setup.model == nullptr) return nullptr;  // create() says why, per candidate

@@ -29,6 +29,9 @@ class StateFeedbackFactory : public ControllerFactory {
   // and a RunError: its defaults come from the model (parameters_for_model).
   ParameterList parameters_for(const PlantShape& shape) const override;
   ParameterList parameters_for_model(const Plant& model) const override;
+  // u = u0 - K (s - s_ref): the static gain K itself.
+  std::optional<ControllerLinearization> linearization(std::span<const double> gains,
+                                                       const ControllerSetup& setup) const override;
   std::unique_ptr<Controller> create(std::span<const double> gains,
                                      const ControllerSetup& setup) const override;
   // The same law over lanes (tuner/state_feedback_lanes.hpp); nullptr without a model plant.

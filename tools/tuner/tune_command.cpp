@@ -13,6 +13,7 @@
 #include "gain_layout.hpp"
 #include "input_figures.hpp"
 #include "input_file.hpp"
+#include "margins_report.hpp"
 #include "mpi_run.hpp"
 #include "progress_line.hpp"
 #include "report.hpp"
@@ -698,6 +699,7 @@ struct BestRun {
   std::vector<std::string> peaks;       // per scenario: the watched state's peak, for the summary
   std::vector<EpisodeResult> episodes;  // per scenario
   Verification verification;
+  ResultStability stability;
   std::string fall_warning;  // also said on stderr: a run whose best gains fall is no clean success
 };
 
@@ -738,6 +740,7 @@ BestRun simulate_best(const TuneProblem& p, const EvaluationProblem& searched, c
   best.fall_warning = best_gains_warning(searched.cases, episodes, p.problem.shape);
   if (!best.fall_warning.empty()) warnings.push_back(best.fall_warning);
   best.verification = verify_result(searched, result.best_gains, p.problem.shape, s.verify);
+  best.stability = result_stability(searched, result.best_gains);
   for (std::string& w : verification_warnings(best.verification)) warnings.push_back(std::move(w));
   for (std::string& w : edge_warnings(p.layout, result.best_gains))
     warnings.push_back(std::move(w));
@@ -779,6 +782,7 @@ json report_json(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
         {"metrics", best.metrics},
         {"trajectory", best.trajectories}}},
       {"verification", verification_json(best.verification, p.problem.shape)},
+      {"stability", stability_json(best.stability)},
       {"warm_start", {{"defaults", s.warm_start}, {"rows", plan.start_rows.size()}}},
       {"warnings", plan.warnings},
       {"status", to_string(result.status)},
@@ -829,6 +833,7 @@ int print_summary(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan
     for (const std::string& b : best.constraint_lines) std::cout << "    " << b << '\n';
   }
   std::cout << "  " << verification_line(best.verification) << '\n';
+  std::cout << "  " << stability_line(best.stability) << '\n';
   if (report) std::cout << "  report: " << report->target().string() << '\n';
   for (const std::string& w : plan.warnings)
     if (w != best.fall_warning) std::cout << "  warning: " << w << '\n';

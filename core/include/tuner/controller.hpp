@@ -36,8 +36,10 @@
 //   and lists the others.
 // Nothing may escape a destructor.
 #include <memory>
+#include <optional>
 #include <span>
 
+#include "tuner/controller_linearization.hpp"
 #include "tuner/export.hpp"
 #include "tuner/lanes.hpp"
 #include "tuner/plant.hpp"
@@ -94,6 +96,13 @@ class TUNER_CORE_EXPORT ControllerFactory : public PluginFactory {
   // also returns nullptr when setup.model->lanes() is nullptr). The engine then runs create()
   // per candidate. An exception makes the engine do the same.
   virtual std::unique_ptr<ControllerLanes> create_lanes(const ControllerSetup& setup) const;
+  // The linearization at the plant's operating point of the controller create(gains, setup)
+  // would make (tuner/controller_linearization.hpp), or nullopt (the default): the controller
+  // offers none, and the engine reports no stability margins for it (a margin constraint is
+  // refused at start). Called on the main thread, once per result and, when a constraint names a
+  // margin, once per candidate. Throws as create() does for gains it refuses.
+  virtual std::optional<ControllerLinearization> linearization(std::span<const double> gains,
+                                                               const ControllerSetup& setup) const;
 };
 
 }  // namespace tuner

@@ -9,7 +9,7 @@
 // also the SOVERSION of libtuner-core.so.
 //
 // The registry refuses a plugin whose api_version differs, before calling anything in it:
-//     <file>: built against engine API version 3, this engine has API version 4; rebuild the plugin
+//     <file>: built against engine API version 3, this engine has API version 5; rebuild the plugin
 // as a warning when the plugin was only found in a folder (the others stay usable), as the
 // error (exit 3) when it is the one asked for.
 //
@@ -22,7 +22,7 @@
 
 namespace tuner {
 
-inline constexpr std::uint32_t kApiVersion = 4;
+inline constexpr std::uint32_t kApiVersion = 5;
 inline constexpr const char* kToolVersion = TUNER_TOOL_VERSION;
 
 }  // namespace tuner
