@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "common_options.hpp"
 #include "input_figures.hpp"
+#include "margins_report.hpp"
 #include "report.hpp"
 #include "report_run.hpp"
 #include "tuner/error.hpp"
@@ -150,6 +151,8 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
   // says what its verification over 3 episodes said.
   const Verdict verdict = judge_episode(result, scenario_case.scenario, constraints, problem.shape);
   doc["verdict"] = verdict_json(verdict, scenario_case.scenario);
+  const ResultStability stability = result_stability(problem.evaluation, gains);
+  doc["stability"] = stability_json(stability);
   const std::string failure = "the episode failed: " + result.message;
   if (capture) {
     capture->summary = std::move(doc);
@@ -177,6 +180,7 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
   std::cout << "\n  verdict: "
             << (verdict.holds ? "holds (completed, settled, every constraint kept)"
                               : "does NOT hold: " + verdict.failure);
+  std::cout << "\n  " << stability_line(stability);
   const std::string unlimited =
       no_input_limit_line(problem.evaluation.cases, {result}, problem.shape);
   if (!unlimited.empty()) std::cout << "\n  " << unlimited;
