@@ -45,7 +45,8 @@ void Evaluator::set_problem(EvaluationProblem problem) {
   prepared_ = true;
 }
 
-void combine_costs(const EvaluationProblem& problem, BatchResult& result) {
+void combine_costs(const EvaluationProblem& problem, BatchResult& result,
+                   std::span<const double> candidate_violation) {
   const std::size_t cases = problem.cases.size();
   const std::size_t candidates = cases == 0 ? 0 : result.episodes.size() / cases;
   result.costs.resize(candidates);
@@ -68,9 +69,10 @@ void combine_costs(const EvaluationProblem& problem, BatchResult& result) {
       standing.fell = standing.fell || e.status == EpisodeStatus::fell;
       standing.violation += total_violation(problem.objective.constraints, e, scenario);
     }
+    if (!candidate_violation.empty()) standing.violation += candidate_violation[i];
     standing.objective_cost = problem.objective.combine({costs, cases});
-    result.costs[i] = problem.objective.constraints.empty() ? standing.objective_cost
-                                                            : constrained_cost(standing);
+    const bool constrained = !problem.objective.constraints.empty() || !candidate_violation.empty();
+    result.costs[i] = constrained ? constrained_cost(standing) : standing.objective_cost;
   }
 }
 

@@ -105,6 +105,10 @@ class Fixtures:
         elif name == "no-entry/tuner-core.so":
             # An ELF shared object that is no plugin: the engine's own library.
             shutil.copy(os.path.join(self.build, "lib", "libtuner-core.so"), path)
+        elif name == "no-linearization/tuner-echo.so":
+            # A controller that offers no linearization (ControllerFactory::linearization).
+            shutil.copy(os.path.join(self.build, "tests", "core", "folder_a", "tuner-echo.so"),
+                        path)
         elif name == "an-executable/tuner-exe.so":
             shutil.copy(sys.executable, path)
         elif name == "checkpoint-format-1.json":
@@ -132,7 +136,8 @@ class Fixtures:
 
 GENERATED = {"huge.json", "nul.json", "unreadable.json", "readonly", "dir.json", "fifo.json",
              "locked-report.json", "link.json", "no-entry/tuner-core.so",
-             "an-executable/tuner-exe.so", "checkpoint-format-1.json"}
+             "an-executable/tuner-exe.so", "checkpoint-format-1.json",
+             "no-linearization/tuner-echo.so"}
 
 
 def snapshot(folder):

@@ -114,9 +114,9 @@ class MarginsTest(unittest.TestCase):
         self.assertEqual(done.returncode, status, done.stderr)
         return done
 
-    def tune(self, name, *extra):
+    def tune(self, name, *extra, base=SHORT_SEARCH):
         path = os.path.join(self.work, name + ".json")
-        done = self.run_tuner(*SHORT_SEARCH, *extra, "--report", path)
+        done = self.run_tuner(*base, *extra, "--report", path)
         with open(path) as f:
             return json.load(f), done
 
@@ -189,6 +189,22 @@ class MarginsTest(unittest.TestCase):
                     else:
                         self.assert_relative(got, want[key], key)
                 self.assert_relative(s["disk_margin"], want["disk"], "disk margin")
+
+    def test_a_margin_constraint_steers_the_search(self):
+        search = ["--controller", "state-feedback", "--optimizer", "cmaes", "--max-evaluations",
+                  "300", "--seed", "1", "--threads", "1", "--quiet", "--verify-horizon", "0"]
+        free, _ = self.tune("sf-free", base=search)
+        free_margin = -free["stability"]["gain_margin_db"]["lower"]
+        bound = math.ceil(free_margin) + 2.0  # more than the unconstrained search reaches
+        report, done = self.tune("sf-constrained", "--constraint", f"gain_margin_db>={bound}",
+                                 base=search)
+        s = report["stability"]
+        self.assertGreaterEqual(-s["gain_margin_db"]["lower"], bound)
+        self.assertEqual(s["constraints"][0]["metric"], "gain_margin_db")
+        self.assertTrue(s["constraints"][0]["holds"])
+        self.assertTrue(report["result"]["feasible"])
+        self.assertIn(f"stability: gain_margin_db {-s['gain_margin_db']['lower']:.4g} holds "
+                      f"gain_margin_db>={bound:g}", done.stdout)
 
     def test_the_spectral_abscissa_says_whether_the_loop_diverges(self):
         gains = [-32.0, -40.0, -258.0, -32.0]  # state-feedback's defaults on twsb

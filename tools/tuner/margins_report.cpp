@@ -1,8 +1,10 @@
 #include "margins_report.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <exception>
+
+#include "margin_constraints.hpp"
+#include "report.hpp"
 
 namespace tuner::app {
 
@@ -20,13 +22,6 @@ json matrix_json(const Eigen::MatrixXd& m) {
     rows.push_back(row);
   }
   return rows;
-}
-
-// Four significant digits: a summary figure, not data (the report holds every digit).
-std::string short_number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", v);
-  return text;
 }
 
 std::string db_text(double db) {
@@ -54,8 +49,21 @@ ResultStability result_stability(const EvaluationProblem& problem, std::span<con
   return out;
 }
 
-json stability_json(const ResultStability& s) {
+json stability_json(const ResultStability& s, std::span<const Constraint> constraints) {
   json j = {{"offered", s.offered}};
+  if (!constraints.empty()) {
+    json list = json::array();
+    for (const Constraint& k : constraints) {
+      const ConstraintCheck check = check_margin_constraint(k, s.margins);
+      list.push_back({{"constraint", k.text},
+                      {"metric", k.metric},
+                      {"bound", k.bound},
+                      {"value", finite_or_null(check.value)},
+                      {"violation", check.violation},
+                      {"holds", check.holds}});
+    }
+    j["constraints"] = list;
+  }
   if (!s.error.empty()) j["error"] = s.error;
   if (!s.margins) return j;
   const StabilityMargins& m = *s.margins;

@@ -8,6 +8,7 @@
 #include <span>
 #include <string>
 
+#include "tuner/constraint.hpp"
 #include "tuner/evaluator.hpp"
 #include "tuner/stability_margins.hpp"
 
@@ -28,7 +29,10 @@ ResultStability result_stability(const EvaluationProblem& problem, std::span<con
 // The report's `stability` object: offered, and when there are margins spectral_abscissa,
 // gain_margin_db {upper, lower} (null: infinite), phase_margin_deg (null: no crossover),
 // disk_margin, and the linearization (plant A, B; controller Ac, Bc, Cc, Dc) they come from.
-nlohmann::json stability_json(const ResultStability& stability);
+// With margin constraints, `constraints`: each one's constraint, metric, bound, value (null:
+// infinite), violation and holds.
+nlohmann::json stability_json(const ResultStability& stability,
+                              std::span<const Constraint> constraints = {});
 
 // "stability at the operating point: spectral abscissa -0.81 1/s, gain margin -6.3 dB / +inf dB,
 // phase margin 61.2 deg, disk margin 0.72", or that the controller offers no linearization.

@@ -4,6 +4,7 @@
 
 #include "common_options.hpp"
 #include "input_file.hpp"
+#include "margin_constraints.hpp"
 #include "report.hpp"
 #include "tuner/error.hpp"
 
@@ -122,10 +123,14 @@ std::vector<double> report_gains(const ReportRun& run, const ParameterList& para
 
 std::vector<Constraint> report_constraints(const ReportRun& run) {
   std::vector<Constraint> constraints;
-  for (std::size_t i = 0; i < run.constraints.size(); ++i)
+  for (std::size_t i = 0; i < run.constraints.size(); ++i) {
+    // A margin's constraint holds for the linearized loop, not for an episode: the report's
+    // stability object judges it.
+    if (parse_margin_constraint(run.constraints[i], run.what)) continue;
     constraints.push_back(parse_constraint(
         run.constraints[i], run.what + ": config.constraint[" + std::to_string(i) + "]",
         /*watched=*/""));  // checked against the plant when the report's run was made
+  }
   return constraints;
 }
 

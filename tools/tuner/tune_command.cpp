@@ -13,6 +13,7 @@
 #include "gain_layout.hpp"
 #include "input_figures.hpp"
 #include "input_file.hpp"
+#include "margin_constraints.hpp"
 #include "margins_report.hpp"
 #include "mpi_run.hpp"
 #include "progress_line.hpp"
@@ -46,6 +47,8 @@ struct TuneSetup {
   std::vector<ScaleSetting> scales;
   std::vector<NamedNumber> options;
   std::vector<std::string> constraint_sources;  // where each objective constraint came from
+  std::vector<Constraint> margin_constraints;   // on the stability margins (margin_constraints.hpp)
+  std::vector<std::string> margin_sources;      // where each came from
   std::string cost_where;                       // where the cost came from
   bool warm_start = true;                       // the defaults are a starting candidate
   std::vector<Given> initial;
@@ -146,6 +149,11 @@ TuneSetup resolve(const Request& r) {
   if (const auto a = r.scalar("aggregate"))
     s.spec.objective.aggregate = parse_aggregate(a->text, a->where);
   for (const Given& g : r.list("constraint")) {
+    if (std::optional<Constraint> margin = parse_margin_constraint(g.text, g.where)) {
+      s.margin_constraints.push_back(std::move(*margin));
+      s.margin_sources.push_back(g.where);
+      continue;
+    }
     s.spec.objective.constraints.push_back(parse_constraint(g.text, g.where, ""));
     s.constraint_sources.push_back(g.where);
   }
@@ -271,6 +279,7 @@ json config_json(const TuneSetup& s, const ParameterList& controller_params,
          {"opt", opt}};
   json constraints = json::array();
   for (const Constraint& k : s.spec.objective.constraints) constraints.push_back(k.text);
+  for (const Constraint& k : s.margin_constraints) constraints.push_back(k.text);
   if (!constraints.empty()) c["constraint"] = constraints;
   // The starting candidates are part of the run: resolved to values (an --initial-from report
   // becomes its row), so a resume needs neither the report nor the same defaults.
@@ -477,6 +486,9 @@ TuneProblem build_tune_problem(const PluginRegistry& registry, const TuneSetup& 
   for (const ScenarioCase& c : problem.evaluation.cases) scenarios.push_back(c.scenario);
   for (std::size_t i = 0; i < s.spec.objective.constraints.size(); ++i)
     check_constraint_targets(s.spec.objective.constraints[i], scenarios, s.constraint_sources[i]);
+  for (const std::string& where : s.margin_sources)
+    require_linearization(problem.evaluation, default_values(controller_params), s.spec.controller,
+                          where);
   return {std::move(problem), std::move(optimizer_factory), std::move(controller_params),
           std::move(layout), std::move(scenarios)};
 }
@@ -636,6 +648,7 @@ std::unique_ptr<Evaluator> make_evaluator(const PluginRegistry& registry, const 
   } else {
     evaluator = make_tbb_evaluator(s.threads);
   }
+  evaluator = constrain_margins(std::move(evaluator), s.margin_constraints);
   if (s.threads > evaluator->threads())
     std::cerr << "tuner: warning: --threads " << s.threads << " is more than the "
               << evaluator->threads() << " cores this run may use; it uses " << evaluator->threads()
@@ -736,16 +749,22 @@ BestRun simulate_best(const TuneProblem& p, const EvaluationProblem& searched, c
       best.constraint_lines.push_back(line);
       if (!k["holds"].get<bool>()) best.broken.push_back(line);
     }
-  best.feasible = !any_fell && best.broken.empty();
   best.fall_warning = best_gains_warning(searched.cases, episodes, p.problem.shape);
   if (!best.fall_warning.empty()) warnings.push_back(best.fall_warning);
   best.verification = verify_result(searched, result.best_gains, p.problem.shape, s.verify);
   best.stability = result_stability(searched, result.best_gains);
+  for (const Constraint& k : s.margin_constraints) {
+    const ConstraintCheck check = check_margin_constraint(k, best.stability.margins);
+    const std::string line = margin_constraint_line(k, check);
+    best.constraint_lines.push_back(line);
+    if (!check.holds) best.broken.push_back(line);
+  }
   for (std::string& w : verification_warnings(best.verification)) warnings.push_back(std::move(w));
   for (std::string& w : edge_warnings(p.layout, result.best_gains))
     warnings.push_back(std::move(w));
   for (std::string& w : near_fall_warnings(p.scenarios, episodes, p.problem.shape))
     warnings.push_back(std::move(w));
+  best.feasible = !any_fell && best.broken.empty();
   best.episodes = std::move(episodes);
   return best;
 }
@@ -782,7 +801,7 @@ json report_json(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
         {"metrics", best.metrics},
         {"trajectory", best.trajectories}}},
       {"verification", verification_json(best.verification, p.problem.shape)},
-      {"stability", stability_json(best.stability)},
+      {"stability", stability_json(best.stability, s.margin_constraints)},
       {"warm_start", {{"defaults", s.warm_start}, {"rows", plan.start_rows.size()}}},
       {"warnings", plan.warnings},
       {"status", to_string(result.status)},
@@ -823,7 +842,8 @@ int print_summary(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan
   const std::string unlimited =
       no_input_limit_line(p.problem.evaluation.cases, best.episodes, p.problem.shape);
   if (!unlimited.empty()) std::cout << "  " << unlimited << '\n';
-  const bool constrained = !p.problem.evaluation.objective.constraints.empty();
+  const bool constrained =
+      !p.problem.evaluation.objective.constraints.empty() || !s.margin_constraints.empty();
   if (constrained && !best.feasible) {
     std::cout << "  infeasible: nothing found meets every constraint; the best candidate "
               << (best.broken.empty() ? "meets them but falls" : "breaks") << '\n';

@@ -67,8 +67,12 @@ TUNER_CORE_EXPORT bool evaluate_lane_group(const EvaluationProblem& problem,
                                            std::size_t end, std::size_t scenario,
                                            std::span<EpisodeResult> out);
 
-// The serial reduction shared by every backend: per-candidate costs from the episodes.
-TUNER_CORE_EXPORT void combine_costs(const EvaluationProblem& problem, BatchResult& result);
+// The serial reduction shared by every backend: per-candidate costs from the episodes. A caller
+// with constraints on the candidate itself rather than its episodes (the stability margins of
+// the tuner tool) gives each candidate's normalized violation of them in `candidate_violation`
+// (empty: none); it adds to the episodes' and makes the costs constrained (constraint.hpp).
+TUNER_CORE_EXPORT void combine_costs(const EvaluationProblem& problem, BatchResult& result,
+                                     std::span<const double> candidate_violation = {});
 
 // The number of consecutive candidates of a batch that are evaluated together (lanes): a backend
 // that splits a batch hands out slices whose begin is a multiple of it, so the group a candidate
