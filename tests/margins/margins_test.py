@@ -104,6 +104,43 @@ def independent_twsb_linearization():
     return A, B
 
 
+def independent_ismc_abscissa(g):
+    """The spectral abscissa of ISMC on twsb from the law's equations (Karam & Mjeed 2018,
+    section III, as docs/controllers.md corrects it) and the independent plant: the Jacobian of
+    the continuous closed loop in [x, x_dot, theta, theta_dot, z_x, z_theta] at rest, inside the
+    boundary layer, without its structural zero (z_x and z_theta reach Va through one sum)."""
+    params = twsb.model(0.0, 0.0)
+
+    def accel(s, va):
+        d = twsb.deriv(list(s), va, 0.0, 0.4, params)
+        return np.array([d[1], d[3]])
+
+    loops = [(g["lambda_x"], g["k_x"], g["l1_x"], g["l2_x"]),
+             (g["lambda_theta"], g["k_theta"], g["l1_theta"], g["l2_theta"])]
+
+    def rate(v):
+        s, z = v[:4], v[4:]
+        f = accel(s, 0.0)
+        b = accel(s, 1.0) - f  # the plant is affine in Va
+        errors = [(-s[0], -s[1]), (-s[2], -s[3])]  # x_d = 0, theta_d = 0
+        va, z_rate = 0.0, []
+        for q, ((lam, k, l1, l2), (e, e_dot)) in enumerate(zip(loops, errors)):
+            sliding = lam * e + e_dot + z[q]
+            va += (-f[q] + l1 * e + l2 * e_dot) / b[q] + k / b[q] * np.clip(sliding / g["phi"],
+                                                                              -1, 1)
+            z_rate.append(-lam * e_dot + l1 * e + l2 * e_dot)
+        return np.concatenate([twsb.deriv(list(s), va, 0.0, 0.4, params), z_rate])
+
+    h, J = 1e-7, np.zeros((6, 6))
+    for j in range(6):
+        e = np.zeros(6)
+        e[j] = h
+        J[:, j] = (rate(e) - rate(-e)) / (2 * h)
+    eig = np.linalg.eigvals(J)
+    structural = int(np.argmin(np.abs(eig)))
+    return max(eig[i].real for i in range(6) if i != structural)
+
+
 class MarginsTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -205,6 +242,16 @@ class MarginsTest(unittest.TestCase):
         self.assertTrue(report["result"]["feasible"])
         self.assertIn(f"stability: gain_margin_db {-s['gain_margin_db']['lower']:.4g} holds "
                       f"gain_margin_db>={bound:g}", done.stdout)
+
+    def test_the_ismc_linearization_equals_the_laws_own_closed_loop(self):
+        for controller in ("ismc", "mismc"):
+            with self.subTest(controller=controller):
+                # Without the warm start: gains away from the defaults (stable or not).
+                report, _ = self.tune(f"{controller}-independent", "--controller", controller,
+                                      "--seed", "4", "--no-warm-start")
+                want = independent_ismc_abscissa(report["result"]["best"]["gains"])
+                got = report["stability"]["spectral_abscissa"]
+                self.assertLessEqual(abs(got - want), 1e-4 * abs(want), f"{got} against {want}")
 
     def test_the_spectral_abscissa_says_whether_the_loop_diverges(self):
         gains = [-32.0, -40.0, -258.0, -32.0]  # state-feedback's defaults on twsb
