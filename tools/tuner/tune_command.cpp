@@ -15,6 +15,8 @@
 #include "gain_layout.hpp"
 #include "input_figures.hpp"
 #include "input_file.hpp"
+#include "margin_constraints.hpp"
+#include "margins_report.hpp"
 #include "mpi_run.hpp"
 #include "progress_line.hpp"
 #include "report.hpp"
@@ -48,6 +50,8 @@ struct TuneSetup {
   std::vector<ScaleSetting> scales;
   std::vector<NamedNumber> options;
   std::vector<std::string> constraint_sources;  // where each objective constraint came from
+  std::vector<Constraint> margin_constraints;   // on the stability margins (margin_constraints.hpp)
+  std::vector<std::string> margin_sources;      // where each came from
   std::string cost_where;                       // where the cost came from
   // A cost or constraint refused before the plant was known: parsed again against the plant's
   // metrics (check_metric_names), so that the refusal lists the names it really has.
@@ -158,6 +162,11 @@ TuneSetup resolve(const Request& r) {
   if (const auto a = r.scalar("aggregate"))
     s.spec.objective.aggregate = parse_aggregate(a->text, a->where);
   for (const Given& g : r.list("constraint")) {
+    if (std::optional<Constraint> margin = parse_margin_constraint(g.text, g.where)) {
+      s.margin_constraints.push_back(std::move(*margin));
+      s.margin_sources.push_back(g.where);
+      continue;
+    }
     try {
       s.spec.objective.constraints.push_back(parse_constraint(g.text, g.where, ""));
       s.constraint_sources.push_back(g.where);
@@ -288,6 +297,7 @@ json config_json(const TuneSetup& s, const ParameterList& controller_params,
          {"opt", opt}};
   json constraints = json::array();
   for (const Constraint& k : s.spec.objective.constraints) constraints.push_back(k.text);
+  for (const Constraint& k : s.margin_constraints) constraints.push_back(k.text);
   if (!constraints.empty()) c["constraint"] = constraints;
   // The starting candidates are part of the run: resolved to values (an --initial-from report
   // becomes its row), so a resume needs neither the report nor the same defaults.
@@ -505,6 +515,9 @@ TuneProblem build_tune_problem(const PluginRegistry& registry, const TuneSetup& 
   for (const ScenarioCase& c : problem.evaluation.cases) scenarios.push_back(c.scenario);
   for (std::size_t i = 0; i < s.spec.objective.constraints.size(); ++i)
     check_constraint_targets(s.spec.objective.constraints[i], scenarios, s.constraint_sources[i]);
+  for (const std::string& where : s.margin_sources)
+    require_linearization(problem.evaluation, default_values(controller_params), s.spec.controller,
+                          where);
   return {std::move(problem), std::move(optimizer_factory), std::move(controller_params),
           std::move(layout), std::move(scenarios)};
 }
@@ -666,6 +679,7 @@ std::unique_ptr<Evaluator> make_evaluator(const PluginRegistry& registry, const 
   } else {
     evaluator = make_tbb_evaluator(s.threads);
   }
+  evaluator = constrain_margins(std::move(evaluator), s.margin_constraints);
   if (s.threads > evaluator->threads())
     std::cerr << "tuner: warning: --threads " << s.threads << " is more than the "
               << evaluator->threads() << " cores this run may use; it uses " << evaluator->threads()
@@ -748,6 +762,7 @@ struct BestRun {
   std::vector<std::string> peaks;       // per scenario: the watched state's peak, for the summary
   std::vector<EpisodeResult> episodes;  // per scenario
   Verification verification;
+  ResultStability stability;
   std::string fall_warning;  // also said on stderr: a run whose best gains fall is no clean success
 };
 
@@ -783,15 +798,22 @@ BestRun simulate_best(const TuneProblem& p, const EvaluationProblem& searched, c
       best.constraint_lines.push_back(line);
       if (!k["holds"].get<bool>()) best.broken.push_back(line);
     }
-  best.feasible = !any_fell && best.broken.empty();
   best.fall_warning = best_gains_warning(searched.cases, episodes, p.problem.shape);
   if (!best.fall_warning.empty()) warnings.push_back(best.fall_warning);
   best.verification = verify_result(searched, result.best_gains, p.problem.shape, s.verify);
+  best.stability = result_stability(searched, result.best_gains);
+  for (const Constraint& k : s.margin_constraints) {
+    const ConstraintCheck check = check_margin_constraint(k, best.stability.margins);
+    const std::string line = margin_constraint_line(k, check);
+    best.constraint_lines.push_back(line);
+    if (!check.holds) best.broken.push_back(line);
+  }
   for (std::string& w : verification_warnings(best.verification)) warnings.push_back(std::move(w));
   for (std::string& w : edge_warnings(p.layout, result.best_gains))
     warnings.push_back(std::move(w));
   for (std::string& w : near_fall_warnings(p.scenarios, episodes, p.problem.shape))
     warnings.push_back(std::move(w));
+  best.feasible = !any_fell && best.broken.empty();
   best.episodes = std::move(episodes);
   return best;
 }
@@ -840,6 +862,7 @@ json report_json(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
         {"metrics", best.metrics},
         {"trajectory", best.trajectories}}},
       {"verification", verification_json(best.verification, p.problem.shape)},
+      {"stability", stability_json(best.stability, s.margin_constraints)},
       {"warm_start", warm_start_json(s, plan, search.start)},
       {"warnings", plan.warnings},
       {"status", to_string(result.status)},
@@ -882,7 +905,8 @@ int print_summary(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan
   const std::string unlimited =
       no_input_limit_line(p.problem.evaluation.cases, best.episodes, p.problem.shape);
   if (!unlimited.empty()) out << "  " << unlimited << '\n';
-  const bool constrained = !p.problem.evaluation.objective.constraints.empty();
+  const bool constrained =
+      !p.problem.evaluation.objective.constraints.empty() || !s.margin_constraints.empty();
   if (constrained && !best.feasible) {
     out << "  infeasible: nothing found meets every constraint; the best candidate "
         << (best.broken.empty() ? "meets them but falls" : "breaks") << '\n';
@@ -892,6 +916,7 @@ int print_summary(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan
     for (const std::string& b : best.constraint_lines) out << "    " << b << '\n';
   }
   out << "  " << verification_line(best.verification) << '\n';
+  out << "  " << stability_line(best.stability) << '\n';
   if (report) out << "  report: " << report->string() << '\n';
   // Under --quiet the warnings go to stderr, except after a run in which every episode failed:
   // its one stderr line is the failure (the warnings are in the report).
