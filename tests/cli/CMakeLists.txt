@@ -33,3 +33,9 @@ add_test(NAME cli_verification
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification_test.py -v
           --tuner $<TARGET_FILE:tuner> --work-dir ${CMAKE_CURRENT_BINARY_DIR}/verification_test)
 set_tests_properties(cli_verification PROPERTIES TIMEOUT 300)
+
+# Plant uncertainty: --vary's sets, each against tuner simulate (issue 24 point 4).
+add_test(NAME cli_plant_variations
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plant_variations_test.py -v
+          --tuner $<TARGET_FILE:tuner> --work-dir ${CMAKE_CURRENT_BINARY_DIR}/plant_variations_test)
+set_tests_properties(cli_plant_variations PROPERTIES TIMEOUT 600)

@@ -65,6 +65,18 @@ std::vector<double> plant_values(const ParameterList& params,
   return values;
 }
 
+// `settings` over the scenario's own plant values: the scenario as it is run.
+void merge_overrides(Scenario& scenario, const std::vector<Setting>& settings) {
+  auto& own = scenario.plant_overrides;
+  for (const Setting& set : settings) {
+    const auto it = std::ranges::find(own, set.key, &std::pair<std::string, double>::first);
+    if (it != own.end())
+      it->second = set.value;
+    else
+      own.emplace_back(set.key, set.value);
+  }
+}
+
 std::string known_setting_keys(const ParameterList& params, const PlantShape& shape) {
   std::string keys = parameter_names(params);
   for (const auto& k : scenario_setting_keys(shape)) keys += ", " + k;
@@ -158,32 +170,32 @@ Problem build_problem(const PluginRegistry& registry, const ProblemSpec& spec) {
     std::vector<Setting> overrides;
     for (const auto& [key, value] : scenario.plant_overrides)
       overrides.push_back({key, value, where + ": plant"});
-    const std::vector<double> values = plant_values(plant_params, {overrides, plant_settings});
-    // The terminal limit is a plant parameter (a scenario or --set may change it).
-    if (out.shape.terminal) {
-      const auto at = find_parameter(plant_params, out.shape.terminal->limit_parameter);
-      if (!at)
-        throw UsageError(
-            "plant '" + spec.plant + "': its terminal condition names the parameter '" +
-            out.shape.terminal->limit_parameter +
-            "', which it does not have (it has: " + parameter_names(plant_params) + ")");
-      scenario.terminal_limit = values[*at];
-    }
     // The scenario as run: its plant values are its own with --set's over them, so that the
     // report's copy of it (a scenario file) simulates the same plant.
-    for (const Setting& set : plant_settings) {
-      auto& own = scenario.plant_overrides;
-      const auto it = std::ranges::find(own, set.key, &std::pair<std::string, double>::first);
-      if (it != own.end())
-        it->second = set.value;
-      else
-        own.emplace_back(set.key, set.value);
+    merge_overrides(scenario, plant_settings);
+    const std::vector<std::vector<Setting>> sets =
+        spec.variations.empty() ? std::vector<std::vector<Setting>>{{}} : spec.variations;
+    for (const std::vector<Setting>& set : sets) {
+      Scenario varied = scenario;
+      merge_overrides(varied, set);
+      const std::vector<double> values =
+          plant_values(plant_params, {overrides, plant_settings, set});
+      // The terminal limit is a plant parameter (a scenario, --set or --vary may change it).
+      if (out.shape.terminal) {
+        const auto at = find_parameter(plant_params, out.shape.terminal->limit_parameter);
+        if (!at)
+          throw UsageError(
+              "plant '" + spec.plant + "': its terminal condition names the parameter '" +
+              out.shape.terminal->limit_parameter +
+              "', which it does not have (it has: " + parameter_names(plant_params) + ")");
+        varied.terminal_limit = values[*at];
+      }
+      fit_to_plant(varied, out.shape,
+                   scenario_settings.empty() ? where : where + " with " + settings_where);
+      out.evaluation.cases.push_back({varied, make_plant(out.plant_factory, values)});
+      check_created_shape(*out.evaluation.cases.back().plant, out.shape);
+      out.plant_values.push_back(values);
     }
-    fit_to_plant(scenario, out.shape,
-                 scenario_settings.empty() ? where : where + " with " + settings_where);
-    out.evaluation.cases.push_back({scenario, make_plant(out.plant_factory, values)});
-    check_created_shape(*out.evaluation.cases.back().plant, out.shape);
-    out.plant_values.push_back(values);
   }
   refuse_a_factory_that_makes_nothing(registry, spec.controller, out);
   return out;

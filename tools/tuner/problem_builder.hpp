@@ -28,6 +28,10 @@ struct ProblemSpec {
   std::vector<std::string> scenarios{"step"};  // built-in names or .json files
   std::vector<Setting> settings;
   Objective objective;
+  // Plant uncertainty: parameter sets (plant_variations.hpp), each applied over the scenario's
+  // plant values and --set. Empty: one case per scenario; else one per scenario and set,
+  // scenario-major (case j is scenario j / sets, set j % sets), each keeping its scenario's name.
+  std::vector<std::vector<Setting>> variations;
 };
 
 struct Problem {

@@ -25,7 +25,8 @@ std::string value_type(const std::string& option) {
       {"opt", "KEY=VALUE"},      {"fix", "NAME=VALUE"},     {"bounds", "NAME=LO:HI"},
       {"cost", "EXPR"},          {"aggregate", "mean|max"}, {"scenario", "NAME|FILE"},
       {"gains", "V1,V2,..."},    {"plant", "NAME"},         {"controller", "NAME"},
-      {"optimizer", "NAME"},     {"samples", "N|all"},      {"from-report", "FILE"}};
+      {"optimizer", "NAME"},     {"samples", "N|all"},      {"from-report", "FILE"},
+      {"vary", "NAME=LO:HI"},    {"vary-samples", "N"}};
   const auto it = types.find(option);
   return it == types.end() ? "TEXT" : it->second;
 }

@@ -14,6 +14,7 @@
 #include "input_figures.hpp"
 #include "input_file.hpp"
 #include "mpi_run.hpp"
+#include "plant_variations.hpp"
 #include "progress_line.hpp"
 #include "report.hpp"
 #include "run_warnings.hpp"
@@ -65,6 +66,7 @@ struct TuneSetup {
   std::optional<std::string> samples;                       // as given: a count, or "all"
   std::size_t trajectory_points = kReportTrajectoryPoints;  // 0: every step
   VerifyOptions verify;  // the best gains over a longer horizon, after the search
+  VaryOptions vary;      // plant uncertainty: the sets every scenario runs on
 };
 
 void add_tune_options(CLI::App& app, Request& r) {
@@ -123,6 +125,13 @@ void add_tune_options(CLI::App& app, Request& r) {
                "(default: 3 times each scenario's duration; 0: no verification)");
   r.add_flag(app, "require-verified",
              "exit 3 (the report still written) when the result does not pass its verification");
+  r.add_list(app, "vary",
+             "NAME=LO:HI: a plant parameter the search varies over this range (every scenario "
+             "runs on every set; docs/tuning.md)");
+  r.add_scalar(app, "vary-samples",
+               "N: plant parameter sets drawn from the seed (a Latin hypercube)",
+               std::to_string(kDefaultVarySamples));
+  r.add_flag(app, "vary-corners", "add every corner of the --vary box to the sets");
   r.add_scalar(app, "samples",
                "N or all: time-response samples the report keeps per scenario (all: every step)",
                std::to_string(kReportTrajectoryPoints));
@@ -204,6 +213,7 @@ TuneSetup resolve(const Request& r) {
   s.checkpoint_path = r.text("checkpoint", r.text("resume", ""));
   s.quiet = r.flag("quiet");
   s.verify = verify_options(r);
+  s.vary = vary_options(r);
   if (const auto n = r.scalar("samples")) {
     s.samples = n->text;
     try {
@@ -285,10 +295,11 @@ json config_json(const TuneSetup& s, const ParameterList& controller_params,
   if (!s.lanes) c["lanes"] = "off";
   if (s.verify.horizon_s) c["verify-horizon"] = *s.verify.horizon_s;
   if (s.verify.required) c["require-verified"] = true;
+  add_vary_config(c, s.vary);
   return c;
 }
 
-// Scenario name -> every plant parameter as that scenario simulates it.
+// Scenario name -> every plant parameter as that scenario simulates it (the nominal plant's).
 json plant_values_json(const Problem& problem) {
   json out = json::object();
   for (std::size_t j = 0; j < problem.evaluation.cases.size(); ++j)
@@ -456,15 +467,31 @@ std::optional<Checkpoint> load_configuration(Request& request, const TuneHooks& 
 
 // Step problem: the plugins, the episodes, the gains searched and the constraints, checked.
 struct TuneProblem {
-  Problem problem;
+  Problem problem;  // as searched: with --vary, every scenario on every set
+  // The plant without --vary (the same as `problem` without it): the report's scenarios, plant
+  // values, metrics and time responses are its, so `tuner simulate --from-report` repeats them.
+  Problem nominal;
+  std::vector<std::vector<Setting>> variations;  // the sets (plant_variations.hpp)
   std::shared_ptr<const OptimizerFactory> optimizer_factory;
   ParameterList controller_params;
   GainLayout layout;
   std::vector<Scenario> scenarios;
 };
 
+// The problem with and without the --vary sets.
+std::pair<Problem, Problem> varied_and_nominal(const PluginRegistry& registry, const TuneSetup& s,
+                                               std::vector<std::vector<Setting>>& variations) {
+  variations = variation_sets(s.vary, s.seed, registry.plant(s.spec.plant)->parameters());
+  Problem nominal = build_problem(registry, s.spec);
+  if (variations.empty()) return {nominal, nominal};
+  ProblemSpec varied = s.spec;
+  varied.variations = variations;
+  return {build_problem(registry, varied), std::move(nominal)};
+}
+
 TuneProblem build_tune_problem(const PluginRegistry& registry, const TuneSetup& s) {
-  Problem problem = build_problem(registry, s.spec);
+  std::vector<std::vector<Setting>> variations;
+  auto [problem, nominal] = varied_and_nominal(registry, s, variations);
   auto optimizer_factory = registry.optimizer(s.optimizer_name);
   check_metric_names(s, watched_state_name(problem.shape));
   ParameterList controller_params = problem.controller_parameters;
@@ -473,11 +500,12 @@ TuneProblem build_tune_problem(const PluginRegistry& registry, const TuneSetup& 
   GainLayout layout(with_scales(controller_params, s.scales, s.bounds), s.bounds, s.fixed,
                     controller);
   std::vector<Scenario> scenarios;
-  for (const ScenarioCase& c : problem.evaluation.cases) scenarios.push_back(c.scenario);
+  for (const ScenarioCase& c : nominal.evaluation.cases) scenarios.push_back(c.scenario);
   for (std::size_t i = 0; i < s.spec.objective.constraints.size(); ++i)
     check_constraint_targets(s.spec.objective.constraints[i], scenarios, s.constraint_sources[i]);
-  return {std::move(problem), std::move(optimizer_factory), std::move(controller_params),
-          std::move(layout), std::move(scenarios)};
+  return {std::move(problem),           std::move(nominal),           std::move(variations),
+          std::move(optimizer_factory), std::move(controller_params), std::move(layout),
+          std::move(scenarios)};
 }
 
 // The same for a resumed run: the problem the checkpoint recorded, not resolved again from the
@@ -496,10 +524,16 @@ TuneProblem resumed_tune_problem(const PluginRegistry& registry, const TuneSetup
   auto optimizer_factory = registry.optimizer(s.optimizer_name);
   ParameterList controller_params = problem.controller_parameters;
   GainLayout layout(FreeGainMap(description.gains, checkpoint.source + ": problem.gains"));
+  // The searched cases are the recorded ones; the nominal plant and the sets, which only the
+  // report reads, come from the recorded configuration (the sets from its seed, as before).
+  std::vector<std::vector<Setting>> variations;
+  Problem nominal = problem;
+  if (s.vary.given()) nominal = varied_and_nominal(registry, s, variations).second;
   std::vector<Scenario> scenarios;
-  for (const ScenarioCase& c : problem.evaluation.cases) scenarios.push_back(c.scenario);
-  return {std::move(problem), std::move(optimizer_factory), std::move(controller_params),
-          std::move(layout), std::move(scenarios)};
+  for (const ScenarioCase& c : nominal.evaluation.cases) scenarios.push_back(c.scenario);
+  return {std::move(problem),           std::move(nominal),           std::move(variations),
+          std::move(optimizer_factory), std::move(controller_params), std::move(layout),
+          std::move(scenarios)};
 }
 
 // Refuses (UsageError) gains that the controller refuses or that fail their episode: the
@@ -697,12 +731,57 @@ struct BestRun {
   bool feasible = false;
   std::vector<std::string> peaks;       // per scenario: the watched state's peak, for the summary
   std::vector<EpisodeResult> episodes;  // per scenario
-  Verification verification;
+  Verification verification;            // the nominal plant's
+  json variations = json::array();      // the report's `variations` (empty without --vary)
+  bool verified = false;     // the verification holds on the nominal plant and on every set
   std::string fall_warning;  // also said on stderr: a run whose best gains fall is no clean success
 };
 
+// One plant set of --vary: every scenario again with the best gains on it.
+struct SetRun {
+  json metrics = json::object();  // per scenario, as result.metrics
+  bool feasible = true;           // every scenario completes and keeps every constraint
+  std::string fall_warning;
+  Verification verification;
+};
+
+// "M=3.2, R=2.1": a set's values, for warnings.
+std::string set_text(const std::vector<Setting>& set) {
+  std::string text;
+  for (const Setting& v : set)
+    text += (text.empty() ? "" : ", ") + v.key + "=" + format_number(v.value);
+  return text;
+}
+
+// Set k's cases of the searched problem (scenario-major: ProblemSpec::variations).
+SetRun simulate_set(const EvaluationProblem& searched, const TuneProblem& p, std::size_t k,
+                    std::span<const double> free_gains, const VerifyOptions& verify) {
+  SetRun run;
+  EvaluationProblem set_problem = searched;
+  set_problem.cases.clear();
+  for (std::size_t j = k; j < searched.cases.size(); j += p.variations.size())
+    set_problem.cases.push_back(searched.cases[j]);
+  const std::vector<Constraint>& constraints = searched.objective.constraints;
+  std::vector<EpisodeResult> episodes;
+  for (const ScenarioCase& c : set_problem.cases) {
+    const EpisodeResult e = evaluate_episode(set_problem, free_gains, c);
+    json m = episode_json(e, p.problem.shape);
+    if (!constraints.empty()) {
+      m["constraints"] = constraints_json(constraints, e, c.scenario);
+      for (const json& held : m["constraints"])
+        run.feasible = run.feasible && held["holds"].get<bool>();
+    }
+    run.feasible = run.feasible && e.status == EpisodeStatus::completed;
+    run.metrics[c.scenario.name] = std::move(m);
+    episodes.push_back(e);
+  }
+  run.fall_warning = best_gains_warning(set_problem.cases, episodes, p.problem.shape);
+  run.verification = verify_result(set_problem, free_gains, p.problem.shape, verify);
+  return run;
+}
+
 // `searched` is the problem the search evaluated: the best candidate runs through the same
-// free-gains expansion as in the search.
+// free-gains expansion as in the search, on the nominal plant and on every --vary set.
 BestRun simulate_best(const TuneProblem& p, const EvaluationProblem& searched, const TuneSetup& s,
                       const TuningResult& result, std::vector<std::string>& warnings) {
   BestRun best;
@@ -710,7 +789,8 @@ BestRun simulate_best(const TuneProblem& p, const EvaluationProblem& searched, c
   const std::vector<Constraint>& constraints = searched.objective.constraints;
   bool any_fell = false;
   std::vector<EpisodeResult> episodes;
-  for (const ScenarioCase& c : searched.cases) {
+  const std::vector<ScenarioCase>& nominal = p.nominal.evaluation.cases;
+  for (const ScenarioCase& c : nominal) {
     TrajectoryRecorder recorder(
         p.problem.shape,
         s.trajectory_points == 0 ? 1 : decimation_stride(c.scenario.steps(), s.trajectory_points));
@@ -725,26 +805,53 @@ BestRun simulate_best(const TuneProblem& p, const EvaluationProblem& searched, c
     episodes.push_back(e);
   }
   // Feasible: upright everywhere and every constraint holds (the same test the cost bands use).
-  for (std::size_t j = 0; j < searched.cases.size(); ++j)
+  for (std::size_t j = 0; j < nominal.size(); ++j)
     for (const json& k :
-         best.metrics[searched.cases[j].scenario.name].value("constraints", json::array())) {
+         best.metrics[nominal[j].scenario.name].value("constraints", json::array())) {
       const std::string line =
-          constraint_line(k, searched.cases[j].scenario.name,
+          constraint_line(k, nominal[j].scenario.name,
                           episodes[j].status == EpisodeStatus::completed, p.problem.shape);
       best.constraint_lines.push_back(line);
       if (!k["holds"].get<bool>()) best.broken.push_back(line);
     }
   best.feasible = !any_fell && best.broken.empty();
-  best.fall_warning = best_gains_warning(searched.cases, episodes, p.problem.shape);
+  best.fall_warning = best_gains_warning(nominal, episodes, p.problem.shape);
   if (!best.fall_warning.empty()) warnings.push_back(best.fall_warning);
-  best.verification = verify_result(searched, result.best_gains, p.problem.shape, s.verify);
+  EvaluationProblem nominal_problem = searched;
+  nominal_problem.cases = nominal;
+  best.verification = verify_result(nominal_problem, result.best_gains, p.problem.shape, s.verify);
   for (std::string& w : verification_warnings(best.verification)) warnings.push_back(std::move(w));
+  best.verified = best.verification.holds();
+  std::vector<json> set_results;
+  for (std::size_t k = 0; k < p.variations.size(); ++k) {
+    const SetRun run = simulate_set(searched, p, k, result.best_gains, s.verify);
+    best.feasible = best.feasible && run.feasible;
+    best.verified = best.verified && run.verification.holds();
+    const std::string prefix =
+        "plant set " + std::to_string(k) + " (" + set_text(p.variations[k]) + "): ";
+    if (!run.fall_warning.empty()) warnings.push_back(prefix + run.fall_warning);
+    for (std::string& w : verification_warnings(run.verification)) warnings.push_back(prefix + w);
+    set_results.push_back({{"metrics", run.metrics},
+                           {"feasible", run.feasible},
+                           {"verification", verification_json(run.verification, p.problem.shape)}});
+  }
+  if (!p.variations.empty()) best.variations = variations_json(p.variations, set_results);
   for (std::string& w : edge_warnings(p.layout, result.best_gains))
     warnings.push_back(std::move(w));
   for (std::string& w : near_fall_warnings(p.scenarios, episodes, p.problem.shape))
     warnings.push_back(std::move(w));
   best.episodes = std::move(episodes);
   return best;
+}
+
+// The nominal plant's verification; with --vary, `holds` only when every set's holds too.
+json report_verification_json(const BestRun& best, const PlantShape& shape) {
+  json v = verification_json(best.verification, shape);
+  if (!best.variations.empty()) {
+    v["nominal_holds"] = v["holds"];
+    v["holds"] = best.verified;
+  }
+  return v;
 }
 
 // Step report: the JSON document of the run.
@@ -769,7 +876,7 @@ json report_json(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
       {"shape", shape_json(p.problem.shape)},
       {"parameters", parameters_json(p.controller_params)},
       {"scenarios", scenarios},
-      {"plant_values", plant_values_json(p.problem)},
+      {"plant_values", plant_values_json(p.nominal)},
       {"model_values", gains_json(p.problem.plant_factory->parameters(), p.problem.model_values)},
       {"history", history},
       {"result",
@@ -778,7 +885,8 @@ json report_json(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
         {"feasible", best.feasible},
         {"metrics", best.metrics},
         {"trajectory", best.trajectories}}},
-      {"verification", verification_json(best.verification, p.problem.shape)},
+      {"verification", report_verification_json(best, p.problem.shape)},
+      {"variations", best.variations},
       {"warm_start", {{"defaults", s.warm_start}, {"rows", plan.start_rows.size()}}},
       {"warnings", plan.warnings},
       {"status", to_string(result.status)},
@@ -809,26 +917,31 @@ int print_summary(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan
   for (std::size_t i = 0; i < best.gains.size(); ++i)
     std::cout << ' ' << p.controller_params[i].name << '=' << format_number(best.gains[i]);
   std::cout << '\n';
-  for (std::size_t j = 0; j < p.problem.evaluation.cases.size(); ++j) {
-    const std::string& name = p.problem.evaluation.cases[j].scenario.name;
+  for (std::size_t j = 0; j < p.nominal.evaluation.cases.size(); ++j) {
+    const std::string& name = p.nominal.evaluation.cases[j].scenario.name;
     const json& m = best.metrics[name];
     std::cout << "  " << name << ": " << m["status"].get<std::string>() << ", ISE "
               << m["ise"].get<double>() << ", " << best.peaks[j] << ", "
               << input_figures(best.episodes[j].metrics, p.problem.shape) << "\n";
   }
   const std::string unlimited =
-      no_input_limit_line(p.problem.evaluation.cases, best.episodes, p.problem.shape);
+      no_input_limit_line(p.nominal.evaluation.cases, best.episodes, p.problem.shape);
   if (!unlimited.empty()) std::cout << "  " << unlimited << '\n';
   const bool constrained = !p.problem.evaluation.objective.constraints.empty();
   if (constrained && !best.feasible) {
     std::cout << "  infeasible: nothing found meets every constraint; the best candidate "
-              << (best.broken.empty() ? "meets them but falls" : "breaks") << '\n';
+              << (!best.broken.empty()      ? "breaks"
+                  : best.variations.empty() ? "meets them but falls"
+                                            : "meets them on the nominal plant, not on every "
+                                              "plant set (variations in the report)")
+              << '\n';
     for (const std::string& b : best.broken) std::cout << "    " << b << '\n';
   } else if (constrained) {
     std::cout << "  feasible: every constraint holds in every scenario\n";
     for (const std::string& b : best.constraint_lines) std::cout << "    " << b << '\n';
   }
   std::cout << "  " << verification_line(best.verification) << '\n';
+  if (!best.variations.empty()) std::cout << "  " << variations_line(best.variations) << '\n';
   if (report) std::cout << "  report: " << report->target().string() << '\n';
   for (const std::string& w : plan.warnings)
     if (w != best.fall_warning) std::cout << "  warning: " << w << '\n';
@@ -845,7 +958,7 @@ int print_summary(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan
                 << resume_command(s.checkpoint_path) << '\n';
     return 130;
   }
-  if (s.verify.required && !best.verification.holds()) {
+  if (s.verify.required && !best.verified) {
     std::cerr << "tuner: --require-verified: "
               << (best.verification.skipped ? "the verification was skipped (--verify-horizon 0)"
                                             : "the best gains do not pass their verification")

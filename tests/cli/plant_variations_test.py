@@ -1,0 +1,141 @@
+"""Plant uncertainty (--vary, issue 24 point 4) through the built tuner: the parameter sets are a
+Latin hypercube of the ranges, every scenario runs on every set and the cost aggregates over them
+all (recomputed here from the report's per-set metrics), every set's metrics are what
+`tuner simulate --from-report R --set NAME=VALUE` gives for that plant, every constraint is judged
+on every set, and the report is the same at any thread count."""
+import json
+import math
+import os
+import sys
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+import tool_test  # noqa: E402
+
+ARGS = None  # --tuner, --work-dir
+
+# A robust run of LQR's two weights: the step and the pushed, loaded step (the disturbance
+# scenario), worst case; the payload varied over 0-10 kg. Short episodes keep it quick.
+ROBUST_RUN = ["--controller", "lqr", "--optimizer", "mcs", "--scenario", "step", "--scenario",
+              "disturbance", "--duration", "4", "--verify-horizon", "0", "--samples", "50",
+              "--quiet", "--vary", "M=0:10", "--vary-samples", "8"]
+# Its budget and aggregate, unless a test gives its own.
+ROBUST_DEFAULTS = {"--population": "6", "--iterations": "2", "--aggregate": "max"}
+
+
+def run(*args, cwd):
+    return tool_test.run_tuner(ARGS.tuner, *args, cwd=cwd)
+
+
+class PlantVariationsTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.work = tool_test.fresh_folder(ARGS.work_dir)
+
+    def tune(self, name, *extra, base=ROBUST_RUN, status=0):
+        path = os.path.join(self.work, name + ".json")
+        if base is ROBUST_RUN:
+            for option, value in ROBUST_DEFAULTS.items():
+                if option not in extra:
+                    extra = (*extra, option, value)
+        done = run(*base, *extra, "--report", path, cwd=self.work)
+        self.assertEqual(done.returncode, status, done.stderr)
+        with open(path) as f:
+            return json.load(f), path, done
+
+    def simulate(self, report, scenario, *extra):
+        summary = os.path.join(self.work, "sim-summary.json")
+        done = run("simulate", "--from-report", report, "--scenario", scenario, *extra,
+                   "--trajectory", os.path.join(self.work, "sim.csv"), "--summary", summary,
+                   cwd=self.work)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        with open(summary) as f:
+            return json.load(f)
+
+    def test_every_set_is_what_simulate_gives_for_its_plant(self):
+        report, path, done = self.tune("robust", "--threads", "1")
+        variations = report["variations"]
+        self.assertEqual(len(variations), 8)
+        for k, v in enumerate(variations):
+            self.assertEqual(v["set"], k)
+            self.assertEqual(sorted(v["metrics"]), ["disturbance", "step"])
+            for scenario, metrics in v["metrics"].items():
+                # repr() is the shortest text that reads back as the same double.
+                summary = self.simulate(path, scenario, "--set", "M=" + repr(v["values"]["M"]))
+                self.assertEqual(summary["plant_values"]["M"], v["values"]["M"])
+                self.assertEqual(summary["episode"], metrics, f"set {k}, {scenario}")
+        # The nominal plant (the disturbance scenario's own 10 kg) is result.metrics, as before.
+        nominal = self.simulate(path, "disturbance")
+        self.assertEqual(nominal["episode"], report["result"]["metrics"]["disturbance"])
+        self.assertEqual(report["plant_values"]["disturbance"]["M"], 10.0)
+        self.assertIn("plant variations: 8 sets of M: feasible on 8, not verified; worst ISE:", done.stdout)
+
+    def test_the_sets_are_a_latin_hypercube_drawn_from_the_seed(self):
+        report, _, _ = self.tune("design", "--threads", "1")
+        masses = [v["values"]["M"] for v in report["variations"]]
+        # One mass in each eighth of [0, 10], whatever the order.
+        self.assertEqual(sorted(math.floor(m / 1.25) for m in masses), list(range(8)))
+        again, _, _ = self.tune("design-again", "--threads", "1")
+        self.assertEqual([v["values"]["M"] for v in again["variations"]], masses)
+        other, _, _ = self.tune("design-seed", "--threads", "1", "--seed", "2")
+        self.assertNotEqual(sorted(v["values"]["M"] for v in other["variations"]), sorted(masses))
+        corners, _, _ = self.tune("design-corners", "--threads", "1", "--vary-corners")
+        self.assertEqual([v["values"]["M"] for v in corners["variations"]],
+                         masses + [0.0, 10.0])
+
+    def test_the_cost_aggregates_over_scenarios_and_sets(self):
+        for aggregate, combine in (("max", max), ("mean", lambda c: sum(c) / len(c))):
+            report, _, _ = self.tune("cost-" + aggregate, "--threads", "1",
+                                     "--aggregate", aggregate)
+            costs = [m["ise"] for v in report["variations"] for m in v["metrics"].values()]
+            self.assertEqual(len(costs), 16)
+            self.assertAlmostEqual(report["result"]["best"]["cost"], combine(costs),
+                                   delta=1e-12 * combine(costs))
+
+    def test_every_constraint_is_judged_on_every_set(self):
+        # The heavier the payload, the further the body tilts: a limit between the lightest and
+        # the heaviest set's tilt holds on some sets and not on others.
+        report, _, _ = self.tune("tilt", "--threads", "1")
+        tilts = sorted(m["max_abs_theta"] for v in report["variations"]
+                       for m in [v["metrics"]["step"]])
+        limit = 0.5 * (tilts[0] + tilts[-1])
+        report, _, done = self.tune("tilt-limited", "--threads", "1", "--population", "2",
+                                    "--iterations", "1", "--no-warm-start", "--initial",
+                                    ",".join(f"{n}={g!r}" for n, g in
+                                             report["result"]["best"]["gains"].items()),
+                                    "--constraint", f"step:max_abs_theta<={limit!r}")
+        holds = []
+        for v in report["variations"]:
+            (k,) = v["metrics"]["step"]["constraints"]
+            self.assertEqual(k["value"], v["metrics"]["step"]["max_abs_theta"])
+            self.assertEqual(k["holds"], k["value"] <= limit)
+            self.assertEqual(v["feasible"], k["holds"])
+            holds.append(k["holds"])
+        self.assertIn(True, holds)
+        self.assertIn(False, holds)
+        self.assertIs(report["result"]["feasible"], False)
+        self.assertIn("infeasible", done.stdout)
+
+    def test_the_report_is_the_same_at_any_thread_count(self):
+        one, _, _ = self.tune("threads-1", "--threads", "1")
+        two, _, _ = self.tune("threads-2", "--threads", "2")
+        for key in ("variations", "verification", "plant_values", "config"):
+            if key == "config":
+                one[key].pop("threads", None)
+                two[key].pop("threads", None)
+            self.assertEqual(one[key], two[key], key)
+        self.assertEqual(one["result"], two["result"])
+
+    def test_a_report_runs_again_with_its_variations(self):
+        _, path, _ = self.tune("rerun-source", "--threads", "1")
+        with open(path) as f:
+            first = json.load(f)
+        self.assertEqual(first["config"]["vary"], {"M": [0.0, 10.0]})
+        self.assertEqual(first["config"]["vary-samples"], 8)
+        again, _, _ = self.tune("rerun", "--config", path, base=["--quiet"])
+        self.assertEqual(again["variations"], first["variations"])
+        self.assertEqual(again["result"]["best"], first["result"]["best"])
+
+
+if __name__ == "__main__":
+    tool_test.run_tests(sys.modules[__name__])
