@@ -39,3 +39,7 @@ add_test(NAME cli_plant_variations
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plant_variations_test.py -v
           --tuner $<TARGET_FILE:tuner> --work-dir ${CMAKE_CURRENT_BINARY_DIR}/plant_variations_test)
 set_tests_properties(cli_plant_variations PROPERTIES TIMEOUT 600)
+if(TUNER_MPI_BUILT)
+  set_property(TEST cli_plant_variations PROPERTY ENVIRONMENT
+               "TUNER_TEST_MPIRUN=${MPIEXEC_EXECUTABLE}")
+endif()

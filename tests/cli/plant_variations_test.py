@@ -2,10 +2,11 @@
 Latin hypercube of the ranges, every scenario runs on every set and the cost aggregates over them
 all (recomputed here from the report's per-set metrics), every set's metrics are what
 `tuner simulate --from-report R --set NAME=VALUE` gives for that plant, every constraint is judged
-on every set, and the report is the same at any thread count."""
+on every set, and the report is the same at any thread or rank count and in a campaign."""
 import json
 import math
 import os
+import subprocess
 import sys
 import unittest
 
@@ -135,6 +136,38 @@ class PlantVariationsTest(unittest.TestCase):
         again, _, _ = self.tune("rerun", "--config", path, base=["--quiet"])
         self.assertEqual(again["variations"], first["variations"])
         self.assertEqual(again["result"]["best"], first["result"]["best"])
+
+    def test_a_campaign_and_mpi_give_the_same_report(self):
+        tbb, _, _ = self.tune("same-tbb", "--threads", "1")
+        campaign = os.path.join(self.work, "campaign.json")
+        options = {"controller": "lqr", "optimizer": "mcs", "population": 6, "iterations": 2,
+                   "scenario": ["step", "disturbance"], "aggregate": "max", "duration": 4,
+                   "verify-horizon": 0, "samples": 50, "threads": 1, "vary": {"M": [0, 10]},
+                   "vary-samples": 8}
+        with open(campaign, "w") as f:
+            json.dump({"output": "campaign-out", "grid": {"seed": [1]}, "options": options}, f)
+        done = run("campaign", campaign, cwd=self.work)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        with open(os.path.join(self.work, "campaign-out", "s1.json")) as f:
+            run_report = json.load(f)
+        self.assertEqual(run_report["variations"], tbb["variations"])
+        self.assertEqual(run_report["result"], tbb["result"])
+        mpirun = os.environ.get("TUNER_TEST_MPIRUN")
+        if not mpirun:
+            self.skipTest("built without MPI")
+        path = os.path.join(self.work, "same-mpi.json")
+        done = subprocess.run(
+            [mpirun, "--oversubscribe", "-np", "2", ARGS.tuner, *ROBUST_RUN,
+             *[x for kv in ROBUST_DEFAULTS.items() for x in kv], "--evaluator", "mpi",
+             "--threads", "1", "--report", path], cwd=self.work, capture_output=True, text=True,
+            timeout=300,
+            env=dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1"))
+        self.assertEqual(done.returncode, 0, done.stderr)
+        with open(path) as f:
+            mpi = json.load(f)
+        self.assertEqual(mpi["evaluator"]["ranks"], 2)
+        self.assertEqual(mpi["variations"], tbb["variations"])
+        self.assertEqual(mpi["result"], tbb["result"])
 
 
 if __name__ == "__main__":
