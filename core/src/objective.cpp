@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <functional>
+#include <vector>
 
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
@@ -53,6 +55,16 @@ double Objective::episode_cost(const EpisodeResult& result, double duration) con
 double Objective::combine(std::span<const double> costs) const {
   if (costs.empty()) return kFailedCost;
   if (aggregate == Aggregate::max) return *std::max_element(costs.begin(), costs.end());
+  if (aggregate == Aggregate::cvar) {
+    std::vector<double> worst(costs.begin(), costs.end());
+    const auto n = static_cast<double>(worst.size());
+    const auto k = std::clamp<std::size_t>(
+        static_cast<std::size_t>(std::ceil(cvar_fraction * n - 1e-9)), 1, worst.size());
+    std::ranges::sort(worst, std::greater<>());
+    double sum = 0.0;
+    for (std::size_t i = 0; i < k; ++i) sum += worst[i];  // serial, worst first: reproducible
+    return sum / static_cast<double>(k);
+  }
   double sum = 0.0;
   for (double c : costs) sum += c;  // serial, in scenario order: reproducible
   return sum / static_cast<double>(costs.size());
@@ -105,7 +117,31 @@ std::vector<std::pair<std::string, double>> parse_cost(const std::string& text,
 Aggregate parse_aggregate(const std::string& text, const std::string& where) {
   if (text == "mean") return Aggregate::mean;
   if (text == "max") return Aggregate::max;
-  throw UsageError(where + ": unknown aggregate '" + text + "' (known: mean, max)");
+  throw UsageError(where + ": unknown aggregate '" + text + "' (known: mean, max, cvar:FRACTION)");
+}
+
+void parse_aggregate_into(const std::string& text, const std::string& where, Objective& objective) {
+  if (!text.starts_with("cvar:")) {
+    objective.aggregate = parse_aggregate(text, where);
+    return;
+  }
+  const double fraction = parse_number(std::string_view(text).substr(5), where);
+  if (!(fraction > 0.0 && fraction <= 1.0))
+    throw UsageError(where + ": " + text + ": the CVaR fraction must be above 0 and at most 1");
+  objective.aggregate = Aggregate::cvar;
+  objective.cvar_fraction = fraction;
+}
+
+std::string aggregate_text(const Objective& objective) {
+  switch (objective.aggregate) {
+    case Aggregate::max:
+      return "max";
+    case Aggregate::cvar:
+      return "cvar:" + format_exact(objective.cvar_fraction);
+    case Aggregate::mean:
+      break;
+  }
+  return "mean";
 }
 
 }  // namespace tuner

@@ -75,9 +75,13 @@ json objective_json(const Objective& o) {
                            {"sense", c.sense == ConstraintSense::at_most ? "<=" : ">="},
                            {"bound", number(c.bound)},
                            {"text", c.text}});
-  return {{"weights", weights},
-          {"aggregate", o.aggregate == Aggregate::max ? "max" : "mean"},
-          {"constraints", constraints}};
+  json out{{"weights", weights},
+           {"aggregate", o.aggregate == Aggregate::max    ? "max"
+                         : o.aggregate == Aggregate::cvar ? "cvar"
+                                                          : "mean"},
+           {"constraints", constraints}};
+  if (o.aggregate == Aggregate::cvar) out["cvar_fraction"] = number(o.cvar_fraction);
+  return out;
 }
 
 // ---- JSON in: a value at a dotted path; every refusal names the path ----
@@ -247,7 +251,11 @@ Objective objective_from(const Reader& r) {
     o.weights.emplace_back(metric_from(term[0]), term[1].number());
   }
   if (o.weights.empty()) weights.fail("is empty");
-  o.aggregate = r.at("aggregate").choice({"mean", "max"}) == 0 ? Aggregate::mean : Aggregate::max;
+  const std::size_t aggregate = r.at("aggregate").choice({"mean", "max", "cvar"});
+  o.aggregate = aggregate == 0   ? Aggregate::mean
+                : aggregate == 1 ? Aggregate::max
+                                 : Aggregate::cvar;
+  if (o.aggregate == Aggregate::cvar) o.cvar_fraction = r.at("cvar_fraction").number();
   const Reader constraints = r.at("constraints");
   for (std::size_t i = 0; i < constraints.size(); ++i) {
     const Reader c = constraints[i];

@@ -85,8 +85,12 @@ class PlantVariationsTest(unittest.TestCase):
                          masses + [0.0, 10.0])
 
     def test_the_cost_aggregates_over_scenarios_and_sets(self):
-        for aggregate, combine in (("max", max), ("mean", lambda c: sum(c) / len(c))):
-            report, _, _ = self.tune("cost-" + aggregate, "--threads", "1",
+        def worst_quarter(c):  # CVaR at 0.25: the mean of the worst 4 of the 16
+            return sum(sorted(c)[-4:]) / 4
+
+        for aggregate, combine in (("max", max), ("mean", lambda c: sum(c) / len(c)),
+                                   ("cvar:0.25", worst_quarter)):
+            report, _, _ = self.tune("cost-" + aggregate.replace(":", "-"), "--threads", "1",
                                      "--aggregate", aggregate)
             costs = [m["ise"] for v in report["variations"] for m in v["metrics"].values()]
             self.assertEqual(len(costs), 16)

@@ -52,6 +52,24 @@ TEST(Objective, WeightedSumAndAggregates) {
   EXPECT_DOUBLE_EQ(o.combine(costs), 4.0);
 }
 
+// CVaR: the mean of the worst ceil(fraction * n) costs, whatever their order.
+TEST(Objective, CvarAveragesTheWorstShareOfTheCosts) {
+  Objective o;
+  parse_aggregate_into("cvar:0.5", "--aggregate", o);
+  EXPECT_EQ(o.aggregate, Aggregate::cvar);
+  EXPECT_EQ(aggregate_text(o), "cvar:0.5");
+  const double costs[] = {1.0, 4.0, 2.5, 0.5};
+  EXPECT_DOUBLE_EQ(o.combine(costs), (4.0 + 2.5) / 2.0);
+  o.cvar_fraction = 0.3;  // ceil(1.2) = 2 of the 4
+  EXPECT_DOUBLE_EQ(o.combine(costs), (4.0 + 2.5) / 2.0);
+  o.cvar_fraction = 0.25;  // one cost: the max
+  EXPECT_DOUBLE_EQ(o.combine(costs), 4.0);
+  o.cvar_fraction = 1.0;  // all of them: the mean
+  EXPECT_DOUBLE_EQ(o.combine(costs), 2.0);
+  for (const char* bad : {"cvar:0", "cvar:1.5", "cvar:-0.1", "cvar:x", "cvar:"})
+    EXPECT_THROW(parse_aggregate_into(bad, "--aggregate", o), UsageError) << bad;
+}
+
 TEST(Objective, BadCostTextsAreRefusedWithTheirSource) {
   EXPECT_THROW(parse_cost("isee", "--cost", "theta"), UsageError);
   EXPECT_THROW(parse_cost("x*ise", "--cost", "theta"), UsageError);

@@ -259,7 +259,9 @@ TEST_F(Description, AMalformedDescriptionIsRefusedNamingTheKey) {
   EXPECT_EQ(refused([](json& j) { j["gains"].erase("free"); }),
             "problem.json: gains.free: is missing");
   EXPECT_EQ(refused([](json& j) { j["objective"]["aggregate"] = "median"; }),
-            "problem.json: objective.aggregate: 'median' is none of mean, max");
+            "problem.json: objective.aggregate: 'median' is none of mean, max, cvar");
+  EXPECT_EQ(refused([](json& j) { j["objective"]["aggregate"] = "cvar"; }),
+            "problem.json: objective.cvar_fraction: is missing");
   EXPECT_EQ(refused([](json& j) { j["controller"]["kind"] = "plant"; }),
             "problem.json: controller.kind: is 'plant', not 'controller'");
   EXPECT_EQ(refused([](json& j) { j["plant"]["api_version"] = -3; }),
@@ -272,6 +274,17 @@ TEST_F(Description, AMalformedDescriptionIsRefusedNamingTheKey) {
             std::string::npos);
   EXPECT_EQ(refused([](json& j) { j = json::array(); }),
             "problem.json: the description: is not an object");
+}
+
+// A CVaR aggregate keeps its fraction through the description (MPI workers, checkpoints).
+TEST_F(Description, ACvarAggregateKeepsItsFraction) {
+  ProblemDescription description = d().description;
+  description.objective.aggregate = Aggregate::cvar;
+  description.objective.cvar_fraction = 0.375;
+  const ProblemDescription back =
+      problem_description_from_json(json::parse(to_json(description).dump()), "problem.json");
+  EXPECT_EQ(back.objective.aggregate, Aggregate::cvar);
+  EXPECT_EQ(back.objective.cvar_fraction, 0.375);
 }
 
 TEST(DescriptionNumbers, InfinitiesAndNaNSurviveTheirJsonForm) {

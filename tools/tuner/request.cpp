@@ -15,18 +15,38 @@ namespace {
 
 // What an option's value is, as --help shows it ("--seed INT=1"); TEXT for the others.
 std::string value_type(const std::string& option) {
-  static const std::map<std::string, std::string> types{
-      {"iterations", "INT"},     {"population", "INT"},     {"max-evaluations", "INT"},
-      {"seed", "INT"},           {"threads", "INT"},        {"target-cost", "NUMBER"},
-      {"time-limit", "SECONDS"}, {"duration", "SECONDS"},   {"dt", "SECONDS"},
-      {"theta0", "RAD"},         {"report", "FILE"},        {"config", "FILE"},
-      {"checkpoint", "FILE"},    {"resume", "FILE"},        {"trajectory", "FILE"},
-      {"summary", "FILE"},       {"plugin-dir", "DIR"},     {"set", "KEY=VALUE"},
-      {"opt", "KEY=VALUE"},      {"fix", "NAME=VALUE"},     {"bounds", "NAME=LO:HI"},
-      {"cost", "EXPR"},          {"aggregate", "mean|max"}, {"scenario", "NAME|FILE"},
-      {"gains", "V1,V2,..."},    {"plant", "NAME"},         {"controller", "NAME"},
-      {"optimizer", "NAME"},     {"samples", "N|all"},      {"from-report", "FILE"},
-      {"vary", "NAME=LO:HI"},    {"vary-samples", "N"}};
+  static const std::map<std::string, std::string> types{{"iterations", "INT"},
+                                                        {"population", "INT"},
+                                                        {"max-evaluations", "INT"},
+                                                        {"seed", "INT"},
+                                                        {"threads", "INT"},
+                                                        {"target-cost", "NUMBER"},
+                                                        {"time-limit", "SECONDS"},
+                                                        {"duration", "SECONDS"},
+                                                        {"dt", "SECONDS"},
+                                                        {"theta0", "RAD"},
+                                                        {"report", "FILE"},
+                                                        {"config", "FILE"},
+                                                        {"checkpoint", "FILE"},
+                                                        {"resume", "FILE"},
+                                                        {"trajectory", "FILE"},
+                                                        {"summary", "FILE"},
+                                                        {"plugin-dir", "DIR"},
+                                                        {"set", "KEY=VALUE"},
+                                                        {"opt", "KEY=VALUE"},
+                                                        {"fix", "NAME=VALUE"},
+                                                        {"bounds", "NAME=LO:HI"},
+                                                        {"cost", "EXPR"},
+                                                        {"aggregate", "mean|max|cvar:F"},
+                                                        {"scenario", "NAME|FILE"},
+                                                        {"gains", "V1,V2,..."},
+                                                        {"plant", "NAME"},
+                                                        {"controller", "NAME"},
+                                                        {"optimizer", "NAME"},
+                                                        {"samples", "N|all"},
+                                                        {"from-report", "FILE"},
+                                                        {"vary", "NAME=LO:HI"},
+                                                        {"vary-samples", "N"}};
   const auto it = types.find(option);
   return it == types.end() ? "TEXT" : it->second;
 }

@@ -73,7 +73,10 @@ void add_tune_options(CLI::App& app, Request& r) {
   add_problem_options(app, r, kDefaultController);
   r.add_scalar(app, "optimizer", "optimizer plugin", kDefaultOptimizer);
   r.add_list(app, "scenario", "NAME or FILE.json: step, sine, disturbance (default: step)");
-  r.add_scalar(app, "aggregate", "combine several scenarios' costs: mean or max", "mean");
+  r.add_scalar(app, "aggregate",
+               "combine the costs of several scenarios (and --vary sets): mean, max, or "
+               "cvar:FRACTION (the mean of the worst FRACTION of them)",
+               "mean");
   r.add_scalar(app, "cost", "ise, iae, itae, or a weighted sum like ise+0.01*control_effort",
                "ise");
   r.add_list(app, "constraint",
@@ -152,7 +155,7 @@ TuneSetup resolve(const Request& r) {
   // Names of the watched state's metrics (max_abs_<state>) are checked once the plant is known.
   s.spec.objective.weights = parse_cost(s.cost_text, s.cost_where, "");
   if (const auto a = r.scalar("aggregate"))
-    s.spec.objective.aggregate = parse_aggregate(a->text, a->where);
+    parse_aggregate_into(a->text, a->where, s.spec.objective);
   for (const Given& g : r.list("constraint")) {
     s.spec.objective.constraints.push_back(parse_constraint(g.text, g.where, ""));
     s.constraint_sources.push_back(g.where);
@@ -268,7 +271,7 @@ json config_json(const TuneSetup& s, const ParameterList& controller_params,
          {"controller", s.spec.controller},
          {"optimizer", s.optimizer_name},
          {"scenario", s.spec.scenarios},
-         {"aggregate", s.spec.objective.aggregate == Aggregate::max ? "max" : "mean"},
+         {"aggregate", aggregate_text(s.spec.objective)},
          {"cost", s.cost_text},
          {"iterations", iterations},
          {"population", population},

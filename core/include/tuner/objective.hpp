@@ -19,7 +19,10 @@ namespace tuner {
 inline constexpr double kFallCostBase = 1e9;
 inline constexpr double kFailedCost = 1e10;
 
-enum class Aggregate { mean, max };
+// cvar: the mean of the worst cvar_fraction of the costs (a conditional value at risk), between
+// the mean (fraction 1) and the max (a fraction of one cost); with --vary the costs are every
+// scenario on every plant set, so it weighs the bad plants without betting on the single worst.
+enum class Aggregate { mean, max, cvar };
 
 struct TUNER_CORE_EXPORT Objective {
   // Weighted sum of metrics; the default is the paper's cost, ISE alone.
@@ -27,6 +30,8 @@ struct TUNER_CORE_EXPORT Objective {
   Aggregate aggregate = Aggregate::mean;
   // Feasibility first when there are any: the cost bands of constraint.hpp.
   std::vector<Constraint> constraints;
+  // With Aggregate::cvar: the share of the costs, the worst ceil(fraction * n), averaged.
+  double cvar_fraction = 1.0;
 
   // The cost of one episode of a scenario of the given duration.
   double episode_cost(const EpisodeResult& result, double duration) const;
@@ -54,5 +59,11 @@ TUNER_CORE_EXPORT std::vector<std::pair<std::string, double>> parse_cost(
     const std::string& text, const std::string& where, const std::string& watched);
 
 TUNER_CORE_EXPORT Aggregate parse_aggregate(const std::string& text, const std::string& where);
+// "mean", "max" or "cvar:FRACTION" (0 < FRACTION <= 1) into `objective`'s aggregate and fraction;
+// UsageError naming `where` and the value.
+TUNER_CORE_EXPORT void parse_aggregate_into(const std::string& text, const std::string& where,
+                                            Objective& objective);
+// The text parse_aggregate_into reads back: "mean", "max", "cvar:0.25".
+TUNER_CORE_EXPORT std::string aggregate_text(const Objective& objective);
 
 }  // namespace tuner
