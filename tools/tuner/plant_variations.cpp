@@ -6,6 +6,7 @@
 #include <numeric>
 #include <random>
 
+#include "report.hpp"
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
 #include "tuner/option_table.hpp"
@@ -157,7 +158,7 @@ std::string variations_line(const nlohmann::json& variations) {
                      "; worst ISE:";
   for (const auto& [scenario, w] : worst)
     line +=
-        " " + scenario + " " + format_number(w.first) + " (set " + std::to_string(w.second) + ")";
+        " " + scenario + " " + short_number(w.first) + " (set " + std::to_string(w.second) + ")";
   return line;
 }
 

@@ -752,7 +752,7 @@ struct SetRun {
 std::string set_text(const std::vector<Setting>& set) {
   std::string text;
   for (const Setting& v : set)
-    text += (text.empty() ? "" : ", ") + v.key + "=" + format_number(v.value);
+    text += (text.empty() ? "" : ", ") + v.key + "=" + short_number(v.value);
   return text;
 }
 
