@@ -105,7 +105,7 @@ def tune(controller=None, optimizer=None, scenarios=None, *, plant=None, cost=No
     controller, optimizer, plant: plugin names (``tuner.plugins()`` lists them).
     scenarios: built-in names ("step", "sine", "disturbance") or scenario files (.json).
     cost: "ise", "iae", "itae" or a weighted sum such as "ise+0.01*control_effort".
-    aggregate: "mean" or "max" over the scenarios.
+    aggregate: "mean", "max" or "cvar:FRACTION" over the scenarios (and --vary sets).
     constraints: expressions, each passed as ``--constraint EXPR``.
     iterations, population, max_evaluations, target_cost, time_limit (s), seed, threads: as the
       command's options of the same names.
