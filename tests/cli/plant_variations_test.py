@@ -141,6 +141,13 @@ class PlantVariationsTest(unittest.TestCase):
         self.assertEqual(again["variations"], first["variations"])
         self.assertEqual(again["result"]["best"], first["result"]["best"])
 
+    def test_a_resumed_run_has_the_same_variations(self):
+        checkpoint = os.path.join(self.work, "resume-checkpoint.json")
+        first, _, _ = self.tune("resume-source", "--threads", "1", "--checkpoint", checkpoint)
+        resumed, _, _ = self.tune("resumed", "--resume", checkpoint, base=["--quiet"])
+        self.assertEqual(resumed["variations"], first["variations"])
+        self.assertEqual(resumed["result"], first["result"])
+
     def test_a_campaign_and_mpi_give_the_same_report(self):
         tbb, _, _ = self.tune("same-tbb", "--threads", "1")
         campaign = os.path.join(self.work, "campaign.json")
