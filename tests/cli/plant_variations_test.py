@@ -35,7 +35,7 @@ class PlantVariationsTest(unittest.TestCase):
 
     def tune(self, name, *extra, base=ROBUST_RUN, status=0):
         path = os.path.join(self.work, name + ".json")
-        if base is ROBUST_RUN:
+        if "--vary" in base:  # a run of its own, not a --config or --resume of one
             for option, value in ROBUST_DEFAULTS.items():
                 if option not in extra:
                     extra = (*extra, option, value)
@@ -99,16 +99,24 @@ class PlantVariationsTest(unittest.TestCase):
 
     def test_every_constraint_is_judged_on_every_set(self):
         # The heavier the payload, the further the body tilts: a limit between the lightest and
-        # the heaviest set's tilt holds on some sets and not on others.
-        report, _, _ = self.tune("tilt", "--threads", "1")
+        # the heaviest set's tilt holds on some sets and not on others. The step alone, so that
+        # the nominal plant (no payload) keeps it and only the sets make the result infeasible.
+        at = ROBUST_RUN.index("disturbance")
+        step_run = ROBUST_RUN[:at - 1] + ROBUST_RUN[at + 1:]  # without "--scenario disturbance"
+        report, _, _ = self.tune("tilt", "--threads", "1", base=step_run)
         tilts = sorted(m["max_abs_theta"] for v in report["variations"]
                        for m in [v["metrics"]["step"]])
         limit = 0.5 * (tilts[0] + tilts[-1])
-        report, _, done = self.tune("tilt-limited", "--threads", "1", "--population", "2",
-                                    "--iterations", "1", "--no-warm-start", "--initial",
-                                    ",".join(f"{n}={g!r}" for n, g in
-                                             report["result"]["best"]["gains"].items()),
-                                    "--constraint", f"step:max_abs_theta<={limit!r}")
+        # The same gains again (all but r fixed, r in a box of width 1e-9 of its own), now
+        # with the limit: whatever the search picks, it tilts as before.
+        gains = report["result"]["best"]["gains"]
+        held = []
+        for name, value in gains.items():
+            held += (["--bounds", f"{name}={value!r}:{value * (1 + 1e-9)!r}"] if name == "r"
+                     else ["--fix", f"{name}={value!r}"])
+        report, _, done = self.tune("tilt-limited", "--threads", "1", *held,
+                                    "--constraint", f"step:max_abs_theta<={limit!r}",
+                                    base=step_run)
         holds = []
         for v in report["variations"]:
             (k,) = v["metrics"]["step"]["constraints"]
@@ -118,6 +126,7 @@ class PlantVariationsTest(unittest.TestCase):
             holds.append(k["holds"])
         self.assertIn(True, holds)
         self.assertIn(False, holds)
+        self.assertTrue(report["result"]["metrics"]["step"]["constraints"][0]["holds"])
         self.assertIs(report["result"]["feasible"], False)
         self.assertIn("infeasible", done.stdout)
 
