@@ -19,7 +19,7 @@ ARGS = None  # --tuner, --work-dir
 # scenario), worst case; the payload varied over 0-10 kg. Short episodes keep it quick.
 ROBUST_RUN = ["--controller", "lqr", "--optimizer", "mcs", "--scenario", "step", "--scenario",
               "disturbance", "--duration", "4", "--verify-horizon", "0", "--samples", "50",
-              "--quiet", "--vary", "M=0:10", "--vary-samples", "8"]
+              "--vary", "M=0:10", "--vary-samples", "8"]
 # Its budget and aggregate, unless a test gives its own.
 ROBUST_DEFAULTS = {"--population": "6", "--iterations": "2", "--aggregate": "max"}
 

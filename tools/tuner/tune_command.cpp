@@ -881,7 +881,6 @@ BestRun simulate_best(const TuneProblem& p, const EvaluationProblem& searched, c
       best.constraint_lines.push_back(line);
       if (!k["holds"].get<bool>()) best.broken.push_back(line);
     }
-  best.feasible = !any_fell && best.broken.empty();
   best.fall_warning = best_gains_warning(nominal, episodes, p.problem.shape);
   if (!best.fall_warning.empty()) warnings.push_back(best.fall_warning);
   EvaluationProblem nominal_problem = searched;
@@ -894,6 +893,8 @@ BestRun simulate_best(const TuneProblem& p, const EvaluationProblem& searched, c
     best.constraint_lines.push_back(line);
     if (!check.holds) best.broken.push_back(line);
   }
+  // Feasible on the nominal plant (the sets are judged below): upright, every constraint kept.
+  best.feasible = !any_fell && best.broken.empty();
   for (std::string& w : verification_warnings(best.verification)) warnings.push_back(std::move(w));
   best.verified = best.verification.holds();
   std::vector<json> set_results;
@@ -914,7 +915,6 @@ BestRun simulate_best(const TuneProblem& p, const EvaluationProblem& searched, c
     warnings.push_back(std::move(w));
   for (std::string& w : near_fall_warnings(p.scenarios, episodes, p.problem.shape))
     warnings.push_back(std::move(w));
-  best.feasible = !any_fell && best.broken.empty();
   best.episodes = std::move(episodes);
   return best;
 }
