@@ -57,7 +57,9 @@ configure_file(include/tuner/tool_version.hpp.in
 target_compile_definitions(tuner_core PRIVATE BOOST_DLL_USE_STD_FS)
 target_link_libraries(tuner_core
   PUBLIC Boost::headers
-  PRIVATE Eigen3::Eigen TBB::tbb Boost::filesystem nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  PRIVATE Eigen3::Eigen TBB::tbb Boost::filesystem nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
+  # The plants from files (--plant model.fmu, model.json) that the registry hands out: fmu/.
+  tuner_file_plants)
 
 tuner_core_library(tuner_swarm tuner-swarm swarm ${TUNER_SWARM_VERSION} ${TUNER_SWARM_SOVERSION}
   TUNER_SWARM_EXPORT tuner/swarm/export.hpp ${TUNER_SWARM_SOURCES})

@@ -48,6 +48,8 @@ void run_steps(const Plant& plant, Controller& controller, const Scenario& scena
   if (s.size() != plant.shape().size())
     throw UsageError("the initial state has " + std::to_string(s.size()) +
                      " values, the plant has " + std::to_string(plant.shape().size()) + " states");
+  // A plant that keeps state of its own (an FMU) steps through its episode object.
+  const std::unique_ptr<PlantEpisode> episode = plant.start_episode(s);
   for (;; ++k) {
     const double t = static_cast<double>(k) * dt;  // a product, never accumulated
     const Reference ref = reference.at(t);
@@ -68,7 +70,7 @@ void run_steps(const Plant& plant, Controller& controller, const Scenario& scena
     }
     metrics.command(commanded);
     metrics.add(t, dt, e, s[at.tracked], s[at.watched], u);
-    s = plant.step(s, {u, disturbance}, dt);
+    s = episode ? episode->step(s, {u, disturbance}, t, dt) : plant.step(s, {u, disturbance}, dt);
     if (!finite(s) || std::abs(s[at.watched]) >= limit) {
       result.status = EpisodeStatus::fell;
       ++k;

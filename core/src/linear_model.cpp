@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <string>
 
 #include "tuner/error.hpp"
@@ -47,6 +48,15 @@ double relative_residual(const Eigen::MatrixXd& A, const Eigen::MatrixXd& G,
 LinearModel linearize(const Plant& plant, const State& s0, double u0) {
   const auto n = static_cast<Eigen::Index>(s0.size());
   LinearModel model{Eigen::MatrixXd(n, n), Eigen::VectorXd(n)};
+  {
+    // Row major, as Plant::linearization writes it.
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> a(n, n);
+    if (plant.linearization(s0, u0, std::span<double>(a.data(), static_cast<std::size_t>(n * n)),
+                            std::span<double>(model.B.data(), static_cast<std::size_t>(n)))) {
+      model.A = a;
+      return model;
+    }
+  }
   for (std::size_t j = 0; j < s0.size(); ++j) {
     const double h = difference_step(s0[j]);
     State plus = s0, minus = s0;

@@ -8,6 +8,13 @@
 namespace tuner {
 
 Plant::~Plant() = default;
+PlantEpisode::~PlantEpisode() = default;
+
+std::unique_ptr<PlantEpisode> Plant::start_episode(const State&) const { return nullptr; }
+
+bool Plant::linearization(const State&, double, std::span<double>, std::span<double>) const {
+  return false;
+}
 
 AffineModel Plant::affine(const State& s, double disturbance) const {
   const State at_zero = derivative(s, {0.0, disturbance});

@@ -8,9 +8,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <system_error>
 
+#include "file_plant.hpp"
 #include "plugin_boundary.hpp"
 #include "plugin_permissions.hpp"
 #include "tuner/error.hpp"
@@ -159,7 +161,8 @@ std::vector<fs::path> PluginRegistry::default_folders(const std::vector<fs::path
   return folders;
 }
 
-PluginRegistry::PluginRegistry(std::vector<fs::path> folders) {
+PluginRegistry::PluginRegistry(std::vector<fs::path> folders)
+    : plant_files_(std::make_shared<PlantFiles>()) {
   for (const fs::path& folder : folders) {
     std::error_code ec;
     if (!fs::is_directory(folder, ec)) {
@@ -199,7 +202,32 @@ std::vector<std::string> PluginRegistry::names(PluginKind kind) const {
   return names;
 }
 
+struct PluginRegistry::PlantFiles {
+  std::mutex mutex;
+  std::map<std::string, std::pair<std::shared_ptr<const PlantFactory>, PluginInfo>> read;
+};
+
+void PluginRegistry::set_plant_card(fs::path card) { plant_card_ = std::move(card); }
+
+const std::pair<std::shared_ptr<const PlantFactory>, PluginInfo>& PluginRegistry::plant_file(
+    const std::string& name) const {
+  const std::lock_guard<std::mutex> lock(plant_files_->mutex);
+  const auto it = plant_files_->read.find(name);
+  if (it != plant_files_->read.end()) return it->second;
+  std::shared_ptr<const PlantFactory> factory = fmu::plant_file_factory(name, plant_card_);
+  PluginInfo info;
+  info.path = fs::absolute(name);
+  info.kind = PluginKind::plant;
+  info.name = name;
+  info.version = "file";
+  info.description = name.ends_with(".fmu") ? "FMI 2.0 FMU" : "linear state-space model";
+  info.api_version = kApiVersion;
+  return plant_files_->read.emplace(name, std::make_pair(std::move(factory), std::move(info)))
+      .first->second;
+}
+
 const PluginInfo* PluginRegistry::find(PluginKind kind, const std::string& name) const {
+  if (kind == PluginKind::plant && fmu::is_plant_file(name)) return &plant_file(name).second;
   for (const auto& p : plugins_)
     if (p.info().kind == kind && p.info().name == name) return &p.info();
   return nullptr;
@@ -228,6 +256,7 @@ std::shared_ptr<const T> as(const std::shared_ptr<const PluginFactory>& f) {
 }  // namespace
 
 std::shared_ptr<const PlantFactory> PluginRegistry::plant(const std::string& name) const {
+  if (fmu::is_plant_file(name)) return plant_file(name).first;
   return as<PlantFactory>(factory(PluginKind::plant, name));
 }
 std::shared_ptr<const ControllerFactory> PluginRegistry::controller(const std::string& name) const {

@@ -12,7 +12,8 @@ namespace tuner::app {
 
 void add_problem_options(CLI::App& app, Request& request, const std::string& default_controller) {
   request.add_list(app, "plugin-dir", "also load plugins from DIR (searched first)");
-  request.add_scalar(app, "plant", "plant plugin", "twsb");
+  request.add_scalar(app, "plant", "plant plugin, or a plant file: model.fmu, model.json", "twsb");
+  request.add_scalar(app, "plant-card", "the card of an FMU --plant (default: model.fmu.json)");
   request.add_scalar(app, "controller", "controller plugin", default_controller);
   request.add_list(app, "set",
                    "KEY=VALUE: a plant parameter (M=10), a scenario parameter (duration=5, "
@@ -33,6 +34,12 @@ PluginRegistry make_registry(const Request& request, const std::vector<Given>& m
     dirs.emplace_back(d.text);
   }
   PluginRegistry registry(PluginRegistry::default_folders(dirs));
+  if (const auto card = request.scalar("plant-card")) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(card->text, ec))
+      throw UsageError(card->where + ": '" + card->text + "' is not a file");
+    registry.set_plant_card(card->text);
+  }
   return registry;
 }
 

@@ -41,8 +41,9 @@ class TUNER_CORE_EXPORT TrajectorySink {
 // Runs one episode. The controller runs once at the start of each step; its input (after the
 // plant's limit) and the disturbance are held over the step. The reference tracks
 // s[shape.tracked_state]; |s[terminal state]| >= scenario.terminal_limit ends the episode as
-// `fell`. The scenario's initial state must have the plant's size (fit_to_plant). Allocates
-// nothing unless it fails.
+// `fell`. The scenario's initial state must have the plant's size (fit_to_plant). A plant with a
+// PlantEpisode (Plant::start_episode) steps through it; otherwise the plant's step(). Allocates
+// nothing unless it fails or the plant's start_episode() does.
 TUNER_CORE_EXPORT EpisodeResult run_episode(const Plant& plant, Controller& controller,
                                             const Scenario& scenario,
                                             TrajectorySink* sink = nullptr);

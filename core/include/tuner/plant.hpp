@@ -98,6 +98,18 @@ struct PlantInput {
   double disturbance = 0.0;  // the plant's own disturbance (Plant::disturbance) at the step start
 };
 
+// One episode's own simulation of a plant whose simulation keeps state outside the engine's State
+// (an FMU instance: its discrete states, its event indicators, a co-simulation's internal state).
+// Made by Plant::start_episode() at the episode's start and used by that episode's thread only, so
+// it may hold and mutate whatever it needs; destroyed when the episode ends.
+class TUNER_CORE_EXPORT PlantEpisode {
+ public:
+  virtual ~PlantEpisode();
+  // The state at t + dt from s at t, `in` held over the step (what Plant::step does for a plant
+  // without one). May throw: the episode then fails with the message.
+  virtual State step(const State& s, const PlantInput& in, double t, double dt) = 0;
+};
+
 class TUNER_CORE_EXPORT Plant {
  public:
   virtual ~Plant();
@@ -129,6 +141,18 @@ class TUNER_CORE_EXPORT Plant {
   // offers none: the engine then runs it one candidate at a time. The object lives as long as
   // the plant (typically the plant itself, or a member).
   virtual const PlantLanes* lanes() const;
+
+  // A simulation of its own for one episode starting at `initial` at t = 0, or nullptr (the
+  // default): the episode then steps with step(). A plant returns one when it cannot step from
+  // the State alone (an FMU: one FMU instance per episode, so episodes never share one). May
+  // throw: the episode fails with the message.
+  virtual std::unique_ptr<PlantEpisode> start_episode(const State& initial) const;
+
+  // The exact Jacobians of derivative() at (s0, u0), disturbance 0, written into A (n x n, row
+  // major) and B (n), for a plant that knows them (a linear model, a co-simulation FMU whose card
+  // gives them); false (the default) to have linearize() differentiate derivative() numerically.
+  virtual bool linearization(const State& s0, double u0, std::span<double> A,
+                             std::span<double> B) const;
 };
 
 // The classic fourth-order Runge-Kutta step of ds/dt = derivative(s, in), `in` held over the step,

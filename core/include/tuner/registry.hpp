@@ -20,7 +20,9 @@
 // names the plugin's kind, name and file and its message.
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tuner/controller.hpp"
@@ -71,16 +73,28 @@ class TUNER_CORE_EXPORT PluginRegistry {
   // Files skipped, each "path: reason", and duplicate names.
   const std::vector<std::string>& warnings() const { return warnings_; }
 
-  // Factories by name; throw UsageError listing the names of that kind that exist.
+  // Factories by name; throw UsageError listing the names of that kind that exist. A plant name
+  // ending in .fmu or .json is a file: an FMI 2.0 FMU or a linear model (docs/fmu.md), read once
+  // and kept, so every call for it shares one factory (and one unpacked FMU).
   std::shared_ptr<const PlantFactory> plant(const std::string& name) const;
   std::shared_ptr<const ControllerFactory> controller(const std::string& name) const;
   std::shared_ptr<const OptimizerFactory> optimizer(const std::string& name) const;
 
   std::vector<std::string> names(PluginKind kind) const;
   // The plugin the factories of that kind and name come from (the first one found); null if none.
+  // For a plant file: its description (path, name = the file as given); throws as plant() does.
   const PluginInfo* find(PluginKind kind, const std::string& name) const;
 
+  // The plant card (--plant-card) for an FMU given as --plant; without one the card beside the
+  // FMU (model.fmu.json) if there is one.
+  void set_plant_card(std::filesystem::path card);
+
  private:
+  struct PlantFiles;  // the plant files read so far (core/src/registry.cpp)
+  const std::pair<std::shared_ptr<const PlantFactory>, PluginInfo>& plant_file(
+      const std::string& name) const;
+  std::shared_ptr<PlantFiles> plant_files_;
+  std::optional<std::filesystem::path> plant_card_;
   std::shared_ptr<const PluginFactory> factory(PluginKind kind, const std::string& name) const;
   std::vector<LoadedPlugin> plugins_;
   std::vector<std::string> warnings_;
