@@ -61,3 +61,12 @@ tuner_add_gtest(fmu_tests fmu_plant_test.cpp linear_plant_test.cpp)
 target_link_libraries(fmu_tests PRIVATE Eigen3::Eigen)
 add_dependencies(fmu_tests test_fmus)
 target_compile_definitions(fmu_tests PRIVATE TUNER_TEST_FMU_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+# The plants through the tuner command against SciPy (Debian's python3: tools/setup.sh).
+find_program(TUNER_FMU_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(TUNER_FMU_PYTHON)
+  add_test(NAME fmu_cli_check
+    COMMAND ${TUNER_FMU_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fmu_cli_check.py
+            --tuner $<TARGET_FILE:tuner> --fmus ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(fmu_cli_check PROPERTIES TIMEOUT 300)
+endif()
