@@ -107,6 +107,9 @@ class Fixtures:
             shutil.copy(os.path.join(self.build, "lib", "libtuner-core.so"), path)
         elif name == "an-executable/tuner-exe.so":
             shutil.copy(sys.executable, path)
+        elif name in TEST_FMUS:
+            # Built from C by tests/fmu/CMakeLists.txt: the good and the broken FMUs.
+            shutil.copy(os.path.join(self.build, "tests", "fmu", name), path)
         elif name == "checkpoint-format-1.json":
             # A journal line ends in a newline (one without is a torn line, ignored).
             with open(path, "w") as f:
@@ -130,7 +133,9 @@ class Fixtures:
                 self.generated(name, path)
 
 
-GENERATED = {"huge.json", "nul.json", "unreadable.json", "readonly", "dir.json", "fifo.json",
+TEST_FMUS = {"msd-me.fmu", "msd-cs.fmu", "msd-no-xml.fmu", "msd-no-binary.fmu", "msd-fmi3.fmu",
+             "msd-refuses.fmu"}
+GENERATED = TEST_FMUS | {"huge.json", "nul.json", "unreadable.json", "readonly", "dir.json", "fifo.json",
              "locked-report.json", "link.json", "no-entry/tuner-core.so",
              "an-executable/tuner-exe.so", "checkpoint-format-1.json"}
 
