@@ -14,7 +14,8 @@ set(TUNER_BENCH_SOURCES
   lanes_bench.cpp
   batch_bench.cpp
   overhead_bench.cpp
-  convergence_bench.cpp)
+  convergence_bench.cpp
+  fmu_bench.cpp)
 if(pagmo_FOUND)
   list(APPEND TUNER_BENCH_SOURCES pagmo_problem.cpp pagmo_bench.cpp)
 else()
@@ -27,7 +28,8 @@ if(pagmo_FOUND)
   target_link_libraries(tuner_bench PRIVATE Pagmo::pagmo)
 endif()
 # Recorded in the JSON's context: a benchmark of a Debug build would mean nothing.
-target_compile_definitions(tuner_bench PRIVATE TUNER_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+target_compile_definitions(tuner_bench PRIVATE TUNER_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  TUNER_BENCH_FMU_DIR="${PROJECT_BINARY_DIR}/tests/fmu")
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(tuner_bench PRIVATE -Wall -Wextra)
 endif()
@@ -56,4 +58,9 @@ if(TUNER_MPI_BUILT)
   if(TUNER_ALL_PLUGINS)
     add_dependencies(tuner_mpi_bench ${TUNER_ALL_PLUGINS})
   endif()
+endif()
+
+# fmu_bench.cpp's FMUs are the tests' (tests/fmu): built first when the tests are.
+if(TARGET test_fmus)
+  add_dependencies(tuner_bench test_fmus)
 endif()

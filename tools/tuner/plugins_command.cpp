@@ -50,6 +50,16 @@ void print_shape(const PlantShape& shape) {
   std::cout << "\n    scenarios: " << scenarios << '\n';
 }
 
+// One line per parameter: name, default, range or search box, scale, unit, description.
+void print_parameters(const ParameterList& params, const char* range_label) {
+  for (const auto& q : params)
+    std::cout << "    " << std::left << std::setw(14) << q.name << std::setw(10)
+              << format_number(q.default_value) << range_label << " [" << format_number(q.lower)
+              << ", " << format_number(q.upper) << "] "
+              << (q.scale == ParameterScale::log ? "log  " : "")
+              << (q.unit.empty() ? "" : q.unit + "  ") << q.description << '\n';
+}
+
 }  // namespace
 
 namespace {
@@ -60,9 +70,22 @@ int plugins(std::vector<std::string> args, nlohmann::json* listing) {
   Request request;
   request.add_list(app, "plugin-dir", "also load plugins from DIR (searched first)");
   request.add_flag(app, "json", "print the listing as JSON");
+  request.add_scalar(app, "plant",
+                     "list only this plant: a plugin or a file (model.fmu, model.json)");
+  request.add_scalar(app, "plant-card", "the card of an FMU --plant (default: model.fmu.json)");
   if (!parse_command_line(app, std::move(args))) return 0;
   request.take_command_line();
   const PluginRegistry registry = make_registry(request);
+  if (const auto plant = request.scalar("plant"); plant && !listing && !request.flag("json")) {
+    // One plant, what the engine found in it: for a file, what the model and its card give.
+    const auto factory = registry.plant(plant->text);
+    const PluginInfo* info = registry.find(PluginKind::plant, plant->text);
+    std::cout << "plant " << plant->text << ": " << info->description << "\n    "
+              << info->path.string() << '\n';
+    print_shape(factory->shape());
+    print_parameters(factory->parameters(), "range");
+    return 0;
+  }
 
   if (listing || request.flag("json")) {
     nlohmann::json list = nlohmann::json::array();
@@ -106,13 +129,7 @@ int plugins(std::vector<std::string> args, nlohmann::json* listing) {
       }
       if (shape) print_shape(*shape);
       if (!extra.empty()) std::cout << "    defaults: " << extra << '\n';
-      const char* range_label = kind == PluginKind::controller ? "search" : "range";
-      for (const auto& q : params)
-        std::cout << "    " << std::left << std::setw(14) << q.name << std::setw(10)
-                  << format_number(q.default_value) << range_label << " [" << format_number(q.lower)
-                  << ", " << format_number(q.upper) << "] "
-                  << (q.scale == ParameterScale::log ? "log  " : "")
-                  << (q.unit.empty() ? "" : q.unit + "  ") << q.description << '\n';
+      print_parameters(params, kind == PluginKind::controller ? "search" : "range");
     }
   }
   return 0;
