@@ -128,15 +128,21 @@ Instance::Instance(std::shared_ptr<const UnpackedFmu> fmu,
   if (component_ == nullptr)
     throw RunError(fmu_->where() + ": fmi2Instantiate failed" +
                    (last_message_.empty() ? "" : " (" + last_message_ + ")"));
-  TUNER_FMU_CALL(f.setup_experiment(component_, fmi2::kFalse, 0.0, 0.0, fmi2::kFalse, 0.0),
-                 "fmi2SetupExperiment", 0.0);
-  if (!refs.empty()) set_real(refs, values);
-  TUNER_FMU_CALL(f.enter_initialization_mode(component_), "fmi2EnterInitializationMode", 0.0);
-  TUNER_FMU_CALL(f.exit_initialization_mode(component_), "fmi2ExitInitializationMode", 0.0);
-  if (fmu_->type() == fmi2::kModelExchange) {
-    // The FMU is in event mode after initialization (section 3.2.1): settle it, then integrate.
-    event_iteration(0.0);
-    TUNER_FMU_CALL(f.enter_continuous_time_mode(component_), "fmi2EnterContinuousTimeMode", 0.0);
+  // The destructor does not run for a constructor that throws: free the instance here.
+  try {
+    TUNER_FMU_CALL(f.setup_experiment(component_, fmi2::kFalse, 0.0, 0.0, fmi2::kFalse, 0.0),
+                   "fmi2SetupExperiment", 0.0);
+    if (!refs.empty()) set_real(refs, values);
+    TUNER_FMU_CALL(f.enter_initialization_mode(component_), "fmi2EnterInitializationMode", 0.0);
+    TUNER_FMU_CALL(f.exit_initialization_mode(component_), "fmi2ExitInitializationMode", 0.0);
+    if (fmu_->type() == fmi2::kModelExchange) {
+      // The FMU is in event mode after initialization (section 3.2.1): settle it, then integrate.
+      event_iteration(0.0);
+      TUNER_FMU_CALL(f.enter_continuous_time_mode(component_), "fmi2EnterContinuousTimeMode", 0.0);
+    }
+  } catch (...) {
+    fmu_->functions().free_instance(component_);
+    throw;
   }
 }
 
