@@ -22,7 +22,8 @@ TEST(LinearPlant, DerivativeAndLinearizationAreTheMatrices) {
   const PluginRegistry registry({TUNER_TEST_PLUGIN_DIR});
   const auto f = registry.plant(write_model(
       "lin2.json", R"({"A": [[0, 1], [-3, -0.7]], "B": [[0], [2]], "C": [[1, 0]], "D": [[0]],
-                      "states": [{"name": "x", "unit": "m"}, "v"], "inputs": ["F"]})"));
+                      "states": [{"name": "x", "unit": "m"}, "v"], "inputs": ["F"],
+                      "operating_point": {"state": {"x": 1.3, "v": -0.2}, "input": 0.7}})"));
   EXPECT_EQ(f->shape().states[0].unit, "m");
   EXPECT_EQ(f->shape().input.name, "F");
   const auto plant = make_plant(f, default_values(f->parameters()));
@@ -30,7 +31,8 @@ TEST(LinearPlant, DerivativeAndLinearizationAreTheMatrices) {
   EXPECT_DOUBLE_EQ(d[0], -1.0);
   EXPECT_DOUBLE_EQ(d[1], -3.0 * 0.5 + 0.7 + 2.0 * 3.0);
   const LinearModel lin = operating_point_linearization(*plant);
-  EXPECT_EQ(lin.A(1, 0), -3.0);  // exact, not differenced
+  // Exact, not differenced: away from 0 central differences round in the last digits.
+  EXPECT_EQ(lin.A(1, 0), -3.0);
   EXPECT_EQ(lin.A(1, 1), -0.7);
   EXPECT_EQ(lin.B(1), 2.0);
 }
