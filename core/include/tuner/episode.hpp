@@ -61,8 +61,9 @@ TUNER_CORE_EXPORT double initial_output(const Scenario& scenario, const PlantSha
 // plant's limit) and the disturbance are held over the step. The reference tracks
 // s[shape.tracked_state]; |s[terminal state]| >= scenario.terminal_limit, or a state outside one
 // of scenario.terminal_bounds, ends the episode as `fell`; a non-finite state as `non_finite`. The
-// scenario's initial state must have the plant's size (fit_to_plant). Allocates nothing unless it
-// fails.
+// scenario's initial state must have the plant's size (fit_to_plant). A plant with a PlantEpisode
+// (Plant::start_episode) steps through it; otherwise the plant's step(). Allocates nothing unless
+// it fails or the plant's start_episode() does.
 TUNER_CORE_EXPORT EpisodeResult run_episode(const Plant& plant, Controller& controller,
                                             const Scenario& scenario,
                                             TrajectorySink* sink = nullptr);
