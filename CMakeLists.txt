@@ -61,6 +61,7 @@ include(cmake/TunerWarnings.cmake)
 include(cmake/TunerPlugin.cmake)
 include(cmake/TunerPython.cmake)
 
+add_subdirectory(fmu)
 add_subdirectory(core)
 if(TUNER_MPI_BUILT)
   add_subdirectory(mpi)
