@@ -13,7 +13,7 @@ packages=(
   python3-sympy
   clang-14 libclang-rt-14-dev
   libopenmpi-dev openmpi-bin
-  libzip-dev libpugixml-dev
+  libzip-dev libpugixml-dev pkg-config
 )
 
 missing=()
