@@ -11,7 +11,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
                       "configure with -DCMAKE_CXX_COMPILER=clang++-14")
 endif()
 
-foreach(input config scenario campaign problem)
+foreach(input config scenario campaign problem plant_file)
   add_executable(fuzz_${input} fuzz_${input}.cpp)
   target_link_libraries(fuzz_${input} PRIVATE tuner_app)
   target_compile_options(fuzz_${input} PRIVATE -fsanitize=fuzzer)

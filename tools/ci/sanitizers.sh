@@ -66,7 +66,7 @@ run_tsan() {
 
 run_fuzz() {
   # Config, scenario and campaign files; problem descriptions (a checkpoint's "problem").
-  local inputs=(config scenario campaign problem)
+  local inputs=(config scenario campaign problem plant_file)
   echo "== fuzzing: libFuzzer on ${inputs[*]}, ${fuzz_seconds} s each"
   local cxx
   cxx=$(command -v clang++-14 || command -v clang++) ||
