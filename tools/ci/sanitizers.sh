@@ -68,11 +68,15 @@ run_fuzz() {
   # Config, scenario and campaign files; problem descriptions (a checkpoint's "problem").
   local inputs=(config scenario campaign problem plant_file)
   echo "== fuzzing: libFuzzer on ${inputs[*]}, ${fuzz_seconds} s each"
-  local cxx
+  local cxx cc
   cxx=$(command -v clang++-14 || command -v clang++) ||
     { echo "fuzz: clang++ not found (tools/setup.sh installs clang-14)" >&2; return 1; }
+  # The C compiler too: the test FMUs (tests/fmu) are C, and the flags below are clang's.
+  cc=$(command -v clang-14 || command -v clang) ||
+    { echo "fuzz: clang not found (tools/setup.sh installs clang-14)" >&2; return 1; }
   configure build-fuzz "-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all" \
-    -DCMAKE_CXX_COMPILER="$cxx" -DTUNER_BUILD_FUZZERS=ON -DTUNER_WITH_MPI=OFF
+    -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_C_COMPILER="$cc" -DTUNER_BUILD_FUZZERS=ON \
+    -DTUNER_WITH_MPI=OFF
   cmake --build build-fuzz -j"$jobs" --target "${inputs[@]/#/fuzz_}"
   export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1"
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
