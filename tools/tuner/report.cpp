@@ -24,6 +24,11 @@ json metrics_json(const EpisodeMetrics& m, const PlantShape& shape) {
   return j;
 }
 
+std::string end_phrase(const EpisodeResult& result, const PlantShape& shape) {
+  return (result.status == EpisodeStatus::non_finite ? "the state " : "the plant ") +
+         end_verb(result, shape);
+}
+
 json episode_json(const EpisodeResult& r, const PlantShape& shape) {
   json j = metrics_json(r.metrics, shape);
   j["status"] = to_string(r.status);

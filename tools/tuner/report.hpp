@@ -19,6 +19,9 @@ inline constexpr int kReportSchemaVersion = 1;
 // Metric names follow the plant: ise_<watched state>, max_abs_<watched state> (objective.hpp).
 nlohmann::json metrics_json(const EpisodeMetrics& metrics, const PlantShape& shape);
 nlohmann::json episode_json(const EpisodeResult& result, const PlantShape& shape);
+// How an episode that fell or turned non-finite ended, as the messages say it: "the plant fell",
+// "the plant hit the magnet", "the state became non-finite".
+std::string end_phrase(const EpisodeResult& result, const PlantShape& shape);
 nlohmann::json scenario_json(const Scenario& scenario, const PlantShape& shape);
 // The plant's shape: dimension, states with units, input, tracked output, terminal condition,
 // scenarios (the generic ones and the plant's own).

@@ -395,8 +395,7 @@ std::string best_gains_warning(const std::vector<ScenarioCase>& cases,
     if (e.status == EpisodeStatus::fell || e.status == EpisodeStatus::non_finite) {
       std::ostringstream time;  // 6 digits, as the summary prints times
       time << e.end_time;
-      line += (e.status == EpisodeStatus::fell ? "the plant " : "the state ") + end_verb(e, shape) +
-              " in scenario '" + scenario + "' at t = " + time.str() + " s";
+      line += end_phrase(e, shape) + " in scenario '" + scenario + "' at t = " + time.str() + " s";
     } else
       line += "the episode failed in scenario '" + scenario + "': " + e.message;
   }

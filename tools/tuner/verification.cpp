@@ -56,12 +56,9 @@ Verdict judge_episode(const EpisodeResult& episode, const Scenario& scenario,
   v.settled = v.completed && episode.metrics.settled == 1.0;
   if (!constraints.empty()) v.constraints = constraints_json(constraints, episode, scenario);
   std::vector<std::string> failures;
-  if (episode.status == EpisodeStatus::fell)
-    failures.push_back("the plant " + end_verb(episode, shape) +
-                       " at t = " + time_text(episode.end_time) + " s");
-  else if (episode.status == EpisodeStatus::non_finite)
-    failures.push_back("the state " + end_verb(episode, shape) +
-                       " at t = " + time_text(episode.end_time) + " s");
+  if (episode.status == EpisodeStatus::fell || episode.status == EpisodeStatus::non_finite)
+    failures.push_back(end_phrase(episode, shape) + " at t = " + time_text(episode.end_time) +
+                       " s");
   else if (episode.status == EpisodeStatus::failed)
     failures.push_back("the episode failed: " + episode.message);
   if (v.completed && !v.settled) {
