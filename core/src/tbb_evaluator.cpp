@@ -1,5 +1,5 @@
 // The oneTBB backend: the whole batch is one slice (evaluate_slice), run on this evaluator's
-// task arena.
+// task arena, its longest tasks first as forecast by the previous batch.
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/task_arena.h>
@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <memory>
+#include <vector>
 
 #include "tuner/evaluator.hpp"
 #include "tuner/problem_description.hpp"
@@ -38,14 +39,27 @@ class TbbEvaluator final : public Evaluator {
         arena_(threads_) {}
 
   void prepare(const PluginRegistry& registry, const ProblemDescription& description) override {
+    start_workers();
     set_problem(build_evaluation_problem(registry, description));
+    previous_steps_.clear();
   }
-  void prepare_local(EvaluationProblem problem) override { set_problem(std::move(problem)); }
+  void prepare_local(EvaluationProblem problem) override {
+    start_workers();
+    set_problem(std::move(problem));
+    previous_steps_.clear();
+  }
 
   void evaluate_batch(const Batch& candidates, BatchResult& result) override {
     const EvaluationProblem& p = problem();
     result.episodes.resize(candidates.size() * p.cases.size());
-    arena_.execute([&] { evaluate_slice(p, candidates, 0, candidates.size(), result.episodes); });
+    arena_.execute([&] {
+      evaluate_slice(p, candidates, 0, candidates.size(), result.episodes, previous_steps_);
+    });
+    // The forecast of the next batch: an optimizer's candidate i of one batch is mostly the
+    // successor of its candidate i of the last (a particle, a nest), and so as long.
+    previous_steps_.resize(result.episodes.size());
+    for (std::size_t k = 0; k < result.episodes.size(); ++k)
+      previous_steps_[k] = result.episodes[k].steps;
     combine_costs(p, result);
   }
 
@@ -53,9 +67,18 @@ class TbbEvaluator final : public Evaluator {
   int threads() const override { return threads_; }
 
  private:
+  // oneTBB starts an arena's worker threads at its first parallel work: a task with nothing to
+  // do, queued now, has them start while the problem is built, not in the first batch.
+  void start_workers() {
+    if (threads_ > 1 && !workers_started_) arena_.enqueue([] {});
+    workers_started_ = true;
+  }
+
   int threads_;
   std::unique_ptr<tbb::global_control> oversubscribed_;
   tbb::task_arena arena_;
+  bool workers_started_ = false;
+  std::vector<std::size_t> previous_steps_;  // the last batch's steps, slot by slot
 };
 
 }  // namespace

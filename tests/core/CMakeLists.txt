@@ -15,17 +15,17 @@ tuner_add_gtest(core_tests
   metrics_test.cpp episode_test.cpp objective_test.cpp registry_test.cpp evaluator_test.cpp
   format_test.cpp constraint_test.cpp search_space_test.cpp run_warnings_test.cpp
   batch_check_test.cpp progress_line_test.cpp option_table_test.cpp metric_table_test.cpp
-  problem_description_test.cpp)
+  problem_description_test.cpp task_order_test.cpp)
 target_compile_definitions(core_tests PRIVATE
   TEST_PLUGIN_FOLDER="${CMAKE_CURRENT_BINARY_DIR}")
-target_link_libraries(core_tests PRIVATE tuner_app)
+target_link_libraries(core_tests PRIVATE tuner_app TBB::tbb)  # a test runs a slice on its own arena
 add_dependencies(core_tests ${TEST_PLUGINS})
 
 # The evaluator's tests alone, for ThreadSanitizer (tools/ci/sanitizers.sh): built on request
 # only, so that job needs neither the plugins nor the rest of the suite. ctest runs the same tests
 # from core_tests.
 add_executable(evaluator_tests EXCLUDE_FROM_ALL evaluator_test.cpp)
-target_link_libraries(evaluator_tests PRIVATE tuner::core GTest::gtest_main)
+target_link_libraries(evaluator_tests PRIVATE tuner::core GTest::gtest_main TBB::tbb)
 target_include_directories(evaluator_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 # The core split: three libraries, each with its own version, the contract exporting none of the

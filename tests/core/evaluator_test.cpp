@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 #include <sched.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <chrono>
@@ -11,6 +12,7 @@
 #include <set>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 #include "support/double_integrator.hpp"
 #include "support/scoped_env.hpp"
@@ -186,6 +188,71 @@ TEST(EvaluateSlice, WritesTheEpisodesOfItsCandidatesAsTheWholeBatchDoes) {
   }
   EXPECT_EQ(slice[0].status, EpisodeStatus::failed);  // candidate 3 throws
   EXPECT_EQ(lane_group_size(), kLaneWidth);  // slices of a lane problem begin at multiples of 8
+}
+
+// PdFactory's controllers, recording the kp of each one created, in the order they are.
+class CreationRecordingFactory final : public ControllerFactory {
+ public:
+  ParameterList parameters() const override { return pd_.parameters(); }
+  std::unique_ptr<Controller> create(std::span<const double> g,
+                                     const ControllerSetup& setup) const override {
+    {
+      const std::lock_guard lock(mutex_);
+      created_.push_back(g[0]);
+    }
+    return pd_.create(g, setup);
+  }
+  std::vector<double> created() const {
+    const std::lock_guard lock(mutex_);
+    return created_;
+  }
+
+ private:
+  PdFactory pd_;
+  mutable std::mutex mutex_;
+  mutable std::vector<double> created_;
+};
+
+// On one thread the tasks run in their start order: the episodes forecast longest go first.
+TEST(EvaluateSlice, StartsTheEpisodesForecastLongestFirst) {
+  const auto factory = std::make_shared<CreationRecordingFactory>();
+  EvaluationProblem p = problem(factory);
+  p.cases.resize(1);
+  const Batch batch = candidates(4);
+  std::vector<EpisodeResult> out(4);
+  const std::vector<std::size_t> forecast{10, 30, 20, 40};
+  tbb::task_arena(1).execute([&] { evaluate_slice(p, batch, 0, 4, out, forecast); });
+  EXPECT_EQ(factory->created(), (std::vector<double>{batch.row(3)[0], batch.row(1)[0],
+                                                     batch.row(2)[0], batch.row(0)[0]}));
+}
+
+// The forecast decides when a result is ready, never what it is: the same episodes at 1 and 2
+// threads with any forecast, and as the evaluator gives them batch after batch.
+TEST(EvaluateSlice, GivesTheSameEpisodesWhateverTheForecast) {
+  const EvaluationProblem p = problem();
+  const Batch batch = candidates(9);
+  BatchResult whole;
+  evaluate(1, p, batch, whole);
+  const std::vector<std::size_t> reversed{1,  2,  3,  4,  5,  6,  7,  8,  9,
+                                          10, 11, 12, 13, 14, 15, 16, 17, 18};
+  for (int threads : {1, 2}) {
+    std::vector<EpisodeResult> out(18);
+    tbb::task_arena(threads).execute([&] { evaluate_slice(p, batch, 0, 9, out, reversed); });
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      EXPECT_EQ(out[k].status, whole.episodes[k].status) << k;
+      EXPECT_EQ(out[k].steps, whole.episodes[k].steps) << k;
+      EXPECT_EQ(out[k].metrics.ise, whole.episodes[k].metrics.ise) << k;
+    }
+  }
+  const auto evaluator = make_tbb_evaluator(2);
+  evaluator->prepare_local(p);
+  BatchResult again;
+  for (int round = 0; round < 3; ++round) {  // the 2nd and 3rd batches run with a forecast
+    evaluator->evaluate_batch(batch, again);
+    for (std::size_t k = 0; k < again.episodes.size(); ++k)
+      EXPECT_EQ(again.episodes[k].metrics.ise, whole.episodes[k].metrics.ise) << round << k;
+    EXPECT_EQ(again.costs, whole.costs) << round;
+  }
 }
 
 TEST(EvaluateSlice, RefusesAnOutputOfAnotherSizeOrASliceOutsideTheBatch) {

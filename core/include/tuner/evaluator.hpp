@@ -83,6 +83,14 @@ TUNER_CORE_EXPORT std::size_t lane_group_size();
 TUNER_CORE_EXPORT void evaluate_slice(const EvaluationProblem& problem, const Batch& candidates,
                                       std::size_t begin, std::size_t end,
                                       std::span<EpisodeResult> out);
+// The same, starting the tasks expected to be longest first: expected_steps holds, in the layout
+// of `out`, each episode's expected steps (the steps the episode in the same slot of the previous
+// batch took, for a backend that has them); empty, or of another size, for no forecast. Only when
+// each result is ready depends on it, never the result.
+TUNER_CORE_EXPORT void evaluate_slice(const EvaluationProblem& problem, const Batch& candidates,
+                                      std::size_t begin, std::size_t end,
+                                      std::span<EpisodeResult> out,
+                                      std::span<const std::size_t> expected_steps);
 
 struct ProblemDescription;  // tuner/problem_description.hpp
 class PluginRegistry;       // tuner/registry.hpp
