@@ -14,6 +14,7 @@ set(TUNER_BENCH_SOURCES
   lanes_bench.cpp
   batch_bench.cpp
   overhead_bench.cpp
+  thread_scaling_bench.cpp
   convergence_bench.cpp)
 if(pagmo_FOUND)
   list(APPEND TUNER_BENCH_SOURCES pagmo_problem.cpp pagmo_bench.cpp)

@@ -64,7 +64,9 @@ TuningResult tune(Optimizer& optimizer, const BatchSpec& space, Evaluator& evalu
       out.stop_reason = "evaluations";  // whole batches only: short of the budget, never over
       break;
     }
+    const auto evaluation_start = Clock::now();
     evaluator.evaluate_batch(batch, batch_result);
+    out.evaluation_s += std::chrono::duration<double>(Clock::now() - evaluation_start).count();
     const std::size_t cases = problem.cases.size();
     // Serial bookkeeping in candidate order: the result does not depend on the thread count.
     for (std::size_t i = 0; i < batch.size(); ++i) {

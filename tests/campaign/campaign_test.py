@@ -23,7 +23,8 @@ OPTIONS = {"max-evaluations": 150, "threads": 1, "scenario": ["step"]}
 RUN_IDS = [f"{c}_{o}_s{s}" for c in GRID["controller"] for o in GRID["optimizer"]
            for s in GRID["seed"]]
 # The fields that measure time: the only ones two runs of the same configuration may differ in.
-WALL_TIMES = re.compile(rb'("(?:wall_s|cpu_s|episodes_per_s|steps_per_s)": )[-+0-9.eE]+')
+WALL_TIMES = re.compile(rb'("(?:wall_s|cpu_s|episodes_per_s|steps_per_s|setup_s|evaluation_s'
+                        rb'|best_s)": )[-+0-9.eE]+')
 MPI_ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 
 

@@ -177,6 +177,12 @@ TEST(Tune, ReportCarriesEveryScenariosMetricsAndTrajectory) {
   for (const char* key : {"wall_s", "cpu_s", "episodes", "steps", "episodes_per_s", "steps_per_s"})
     EXPECT_TRUE(report["timing"].contains(key)) << key;
   EXPECT_EQ(report["timing"]["episodes"], 2 * report["evaluations"].get<int>());
+  // The parts around and within the search (docs/benchmarks.md): batches are part of the search.
+  const json& timing = report["timing"];
+  EXPECT_GT(timing["setup_s"].get<double>(), 0.0);
+  EXPECT_GT(timing["best_s"].get<double>(), 0.0);
+  EXPECT_GT(timing["evaluation_s"].get<double>(), 0.0);
+  EXPECT_LE(timing["evaluation_s"].get<double>(), timing["wall_s"].get<double>());
 }
 
 TEST(Simulate, TheCsvHasOneRowPerStepFromZeroToTheDuration) {

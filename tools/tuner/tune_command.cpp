@@ -744,10 +744,21 @@ BestRun simulate_best(const TuneProblem& p, const EvaluationProblem& searched, c
   return best;
 }
 
+// The wall time of the run's steps around the search (the report's timing; docs/benchmarks.md
+// puts them together with the search's own).
+struct RunPhases {
+  double setup_s = 0.0;  // from the command line to the first batch's ask
+  double best_s = 0.0;   // the re-simulation of the best candidate
+};
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 // Step report: the JSON document of the run.
 json report_json(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
                  const SearchRun& search, const BestRun& best, const json& scenarios,
-                 const json& plugins) {
+                 const json& plugins, const RunPhases& phases) {
   const TuningResult& result = search.result;
   json history = json::array();
   for (const HistoryEntry& h : result.history) history.push_back(history_entry_json(h));
@@ -789,7 +800,10 @@ json report_json(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
         {"episodes", result.episodes},
         {"steps", result.steps},
         {"episodes_per_s", static_cast<double>(result.episodes) / wall},
-        {"steps_per_s", static_cast<double>(result.steps) / wall}}},
+        {"steps_per_s", static_cast<double>(result.steps) / wall},
+        {"setup_s", phases.setup_s},
+        {"evaluation_s", result.evaluation_s},
+        {"best_s", phases.best_s}}},
   };
 }
 
@@ -896,6 +910,8 @@ int run_tune_worker(MpiRun& mpi, std::vector<std::string> args) {
 }  // namespace
 
 int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
+  const auto run_start = std::chrono::steady_clock::now();
+  RunPhases phases;
   std::unique_ptr<MpiRun> mpi;
   if (wants_mpi(args)) {
     mpi = MpiRun::start();
@@ -953,10 +969,13 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
 
   const std::unique_ptr<Evaluator> evaluator =
       make_evaluator(registry, s, plan, p.problem.evaluation.cases, mpi.get());
+  phases.setup_s = seconds_since(run_start);
   const SearchRun search =
       run_search(p, plan, *optimizer, *evaluator, s, run, checkpoint, hooks, mpi.get());
+  const auto best_start = std::chrono::steady_clock::now();
   const BestRun best = simulate_best(p, evaluator->problem(), s, search.result, plan.warnings);
-  json doc = report_json(s, p, plan, search, best, scenarios, plugins);
+  phases.best_s = seconds_since(best_start);
+  json doc = report_json(s, p, plan, search, best, scenarios, plugins, phases);
   if (report) {
     write_json(report->stream(), doc);
     report->commit();

@@ -50,6 +50,9 @@ struct TuningResult {
   std::size_t steps = 0;              // integration steps over all episodes
   double wall_s = 0.0;
   double cpu_s = 0.0;
+  // Of wall_s, the time in Evaluator::evaluate_batch; the rest is the loop's serial part (the
+  // optimizer's ask and tell, the batch checks, the bookkeeping and the callbacks).
+  double evaluation_s = 0.0;
 };
 
 struct TuningCallbacks {
