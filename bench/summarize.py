@@ -249,6 +249,37 @@ def summarize(args):
     rep.table(["optimizer", "ask+tell (us/iteration)", "evaluation (ms/iteration)",
                "overhead (% of evaluation)", "rest of tune() (%)"], rows)
 
+    # Whole runs on 1 and 2 threads, and where their wall time goes (issue 31).
+    rows, parts = [], []
+    for name, what in [("mpso_ismc_step_seed1", "mpso on ismc, step, seed 1 (lanes)"),
+                       ("default", "default: mcs on mismc (scalar)")]:
+        r = rep.get(runs, f"BM_RunScaling/{name}")
+        if r is None:
+            continue
+        rows.append([what, f"{r['threads_1_command_ms']:.1f}", f"{r['threads_2_command_ms']:.1f}",
+                     f"{r['speedup_command']:.3f}", f"{r['threads_1_search_ms']:.1f}",
+                     f"{r['threads_2_search_ms']:.1f}", f"{r['speedup_search']:.3f}",
+                     f"{r['other_processes_cores']:.2f}", f"{int(r['pairs'])}"])
+        for t in (1, 2):
+            k = f"threads_{t}_"
+            parts.append([what, str(t)] + [f"{r[k + p + '_ms']:.1f}" for p in
+                         ("setup", "search", "search_serial", "best", "report", "command")])
+    if rows:
+        rep.out("## Whole runs on 1 and 2 threads (BM_RunScaling)")
+        rep.out()
+        rep.out("Each pair runs the command in this process on 1 thread, then on 2 (plugins "
+                "loaded, search, re-simulation of the best, report written); medians over the "
+                "pairs, speedup = median of the per-pair ratios.")
+        rep.out()
+        rep.table(["run", "command 1 thr (ms)", "command 2 thr (ms)", "speedup", "search 1 thr "
+                   "(ms)", "search 2 thr (ms)", "search speedup", "other cores", "pairs"], rows)
+        rep.out("Where the wall time goes (ms, medians): set-up (timing.setup_s), search "
+                "(timing.wall_s) and its serial part (wall_s - evaluation_s), re-simulation of "
+                "the best (timing.best_s), report and summary (the rest of the command):")
+        rep.out()
+        rep.table(["run", "threads", "set-up", "search", "of it serial", "best", "report",
+                   "command"], parts)
+
     # Convergence, ours and pagmo's.
     conv = {}
     for c in TUNED:
