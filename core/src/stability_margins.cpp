@@ -67,26 +67,36 @@ double bisect(F f, double a, double b) {
   return 0.5 * (a + b);
 }
 
-// Every omega of the grid's sign changes of f, refined.
+// f(L) at every omega of the grid, from L on the grid.
 template <class F>
-std::vector<double> crossings(F f, const std::vector<double>& grid) {
+std::vector<double> on_grid(F f, const std::vector<std::complex<double>>& loop_on_grid) {
+  std::vector<double> values(loop_on_grid.size());
+  for (std::size_t i = 0; i < values.size(); ++i) values[i] = f(loop_on_grid[i]);
+  return values;
+}
+
+// Every omega of the grid's sign changes of f, refined; f_on_grid[i] is f(grid[i]).
+template <class F>
+std::vector<double> crossings(F f, const std::vector<double>& grid,
+                              const std::vector<double>& f_on_grid) {
   std::vector<double> found;
-  double previous = f(grid[0]);
+  double previous = f_on_grid[0];
   for (std::size_t i = 1; i < grid.size(); ++i) {
-    const double value = f(grid[i]);
+    const double value = f_on_grid[i];
     if ((value < 0.0) != (previous < 0.0)) found.push_back(bisect(f, grid[i - 1], grid[i]));
     previous = value;
   }
   return found;
 }
 
-// The maximum of g over the grid, refined by golden-section search between its neighbours.
+// The maximum of g over the grid, refined by golden-section search between its neighbours;
+// g_on_grid[i] is g(grid[i]).
 template <class G>
-double peak(G g, const std::vector<double>& grid) {
+double peak(G g, const std::vector<double>& grid, const std::vector<double>& g_on_grid) {
   std::size_t best = 0;
   double best_value = -kInf;
   for (std::size_t i = 0; i < grid.size(); ++i) {
-    const double value = g(grid[i]);
+    const double value = g_on_grid[i];
     if (value > best_value) {
       best_value = value;
       best = i;
@@ -149,11 +159,18 @@ StabilityMargins stability_margins(const LinearLoop& loop) {
   if (!margins.stable()) return margins;
   const std::vector<double> grid = frequency_grid(loop);
   const auto L = [&](double w) { return loop_response(loop, w); };
+  // L once per grid point for the three scans below (its solve is their whole cost); the
+  // refinements between grid points call L itself.
+  std::vector<std::complex<double>> loop_on_grid(grid.size());
+  for (std::size_t i = 0; i < grid.size(); ++i) loop_on_grid[i] = L(grid[i]);
+  const auto imag = [](std::complex<double> l) { return l.imag(); };
+  const auto gain_minus_one = [](std::complex<double> l) { return std::abs(l) - 1.0; };
 
   // Gain: 1 + k L(j omega) = 0 where L is real and negative, at k = -1 / L; and at omega = 0
   // when L(0) is finite (no integrator in the loop).
   std::vector<double> critical_gains;
-  for (double w : crossings([&](double x) { return L(x).imag(); }, grid))
+  for (double w :
+       crossings([&](double x) { return imag(L(x)); }, grid, on_grid(imag, loop_on_grid)))
     critical_gains.push_back(-1.0 / L(w).real());
   if (Eigen::FullPivLU<Eigen::MatrixXd>(loop.A).isInvertible())
     critical_gains.push_back(-1.0 / L(0.0).real());
@@ -168,18 +185,19 @@ StabilityMargins stability_margins(const LinearLoop& loop) {
 
   // Phase: e^(j phi) L = -1 where |L| = 1; the smallest |phi|.
   margins.phase_margin_deg = kInf;
-  for (double w : crossings([&](double x) { return std::abs(L(x)) - 1.0; }, grid)) {
+  for (double w : crossings([&](double x) { return gain_minus_one(L(x)); }, grid,
+                            on_grid(gain_minus_one, loop_on_grid))) {
     const double phi = std::remainder(std::arg(L(w)) + std::numbers::pi, 2.0 * std::numbers::pi);
     margins.phase_margin_deg =
         std::min(margins.phase_margin_deg, std::abs(phi) * 180.0 / std::numbers::pi);
   }
 
   // Disk: the largest |S - 1/2| = |1 - L| / (2 |1 + L|); 1/2 as omega -> infinity (L -> 0).
-  const auto distance = [&](double w) {
-    const std::complex<double> l = L(w);
+  const auto distance_at = [](std::complex<double> l) {
     return std::abs(1.0 - l) / (2.0 * std::abs(1.0 + l));
   };
-  double largest = std::max(0.5, peak(distance, grid));
+  const auto distance = [&](double w) { return distance_at(L(w)); };
+  double largest = std::max(0.5, peak(distance, grid, on_grid(distance_at, loop_on_grid)));
   if (Eigen::FullPivLU<Eigen::MatrixXd>(loop.A).isInvertible())
     largest = std::max(largest, distance(0.0));
   margins.disk_margin = 1.0 / largest;

@@ -63,6 +63,10 @@ class TbbEvaluator final : public Evaluator {
     combine_costs(p, result);
   }
 
+  void run_jobs(std::span<const std::function<void()>> jobs) override {
+    arena_.execute([&] { run_jobs_in_parallel(jobs); });
+  }
+
   std::string backend() const override { return "tbb"; }
   int threads() const override { return threads_; }
 

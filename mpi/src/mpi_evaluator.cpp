@@ -50,6 +50,10 @@ Bytes slice_payload(const Batch& candidates, std::size_t begin, std::size_t end)
 
 }  // namespace
 
+void MpiEvaluator::run_jobs(std::span<const std::function<void()>> jobs) {
+  arena_->run([&] { run_jobs_in_parallel(jobs); });
+}
+
 MpiEvaluator::MpiEvaluator(WorkQueue& queue, int threads)
     : queue_(queue), arena_(std::make_unique<Arena>(threads)) {
   threads_ = arena_->threads();

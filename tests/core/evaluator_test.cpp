@@ -8,9 +8,11 @@
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
+#include <functional>
 #include <mutex>
 #include <set>
 #include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -145,6 +147,45 @@ TEST(TbbEvaluator, GivesBitIdenticalResultsAtOneTwoAndFourThreads) {
     for (std::size_t j = 0; j < r.episodes.size(); ++j)
       EXPECT_EQ(r.episodes[j].metrics.ise, reference.episodes[j].metrics.ise);
     EXPECT_EQ(r.steps, reference.steps);
+  }
+}
+
+// The best candidate's re-simulation, verification and margins run as jobs on the evaluator's
+// threads: every job runs even when some throw, the first thrower by index is the one rethrown,
+// a 1-thread evaluator runs them all on one thread, and a 2-thread one runs two at once.
+TEST(TbbEvaluator, RunsJobsOnItsThreadsAndRethrowsTheFirstFailureAfterAll) {
+  const testing::ScopedEnv oversubscribe("TUNER_TEST_OVERSUBSCRIBE", "1");
+  for (int threads : {1, 2}) {
+    auto evaluator = make_tbb_evaluator(threads);
+    std::mutex m;
+    std::condition_variable met;
+    int arrived = 0;
+    int met_in_time = 0;  // of jobs 0 and 1, those whose partner came while they waited
+    std::set<std::thread::id> seen;
+    std::vector<int> ran(6, 0);
+    std::vector<std::function<void()>> jobs;
+    for (int j = 0; j < 6; ++j)
+      jobs.emplace_back([&, j] {
+        std::unique_lock lock(m);
+        seen.insert(std::this_thread::get_id());
+        ran[static_cast<std::size_t>(j)] = 1;
+        if (threads == 2 && j < 2) {  // jobs 0 and 1 wait for each other (bounded)
+          ++arrived;
+          met.notify_all();
+          if (met.wait_for(lock, std::chrono::seconds(5), [&] { return arrived == 2; }))
+            ++met_in_time;
+        }
+        if (j == 3 || j == 5) throw std::runtime_error("job " + std::to_string(j));
+      });
+    try {
+      evaluator->run_jobs(jobs);
+      ADD_FAILURE() << "no exception at " << threads << " threads";
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "job 3");
+    }
+    EXPECT_EQ(ran, std::vector<int>(6, 1)) << threads << " threads";
+    if (threads == 1) EXPECT_EQ(seen.size(), 1u);
+    if (threads == 2) EXPECT_EQ(met_in_time, 2) << "jobs 0 and 1 did not run at the same time";
   }
 }
 

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <utility>
+#include <vector>
 
 #include "margins_report.hpp"
 #include "report.hpp"
@@ -34,14 +36,20 @@ class MarginConstrainedEvaluator final : public Evaluator {
   }
   void evaluate_batch(const Batch& candidates, BatchResult& result) override {
     inner_->evaluate_batch(candidates, result);
+    // Each candidate's margins on the backend's threads: a frequency scan per candidate is
+    // as long as a short episode.
     violation_.assign(candidates.size(), 0.0);
-    for (std::size_t i = 0; i < candidates.size(); ++i) {
-      const ResultStability s = result_stability(problem(), candidates.row(i));
-      for (const Constraint& c : constraints_)
-        violation_[i] += check_margin_constraint(c, s.margins).violation;
-    }
+    std::vector<std::function<void()>> jobs;
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+      jobs.emplace_back([this, &candidates, i] {
+        const ResultStability s = result_stability(problem(), candidates.row(i));
+        for (const Constraint& c : constraints_)
+          violation_[i] += check_margin_constraint(c, s.margins).violation;
+      });
+    inner_->run_jobs(jobs);
     combine_costs(problem(), result, violation_);
   }
+  void run_jobs(std::span<const std::function<void()>> jobs) override { inner_->run_jobs(jobs); }
   std::string backend() const override { return inner_->backend(); }
   int threads() const override { return inner_->threads(); }
 

@@ -4,6 +4,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -849,27 +850,54 @@ SetRun simulate_set(const EvaluationProblem& searched, const TuneProblem& p, std
 
 // `searched` is the problem the search evaluated: the best candidate runs through the same
 // free-gains expansion as in the search, on the nominal plant and on every --vary set.
-BestRun simulate_best(const TuneProblem& p, const EvaluationProblem& searched, const TuneSetup& s,
+// The best candidate's episodes, verification, margins and --vary sets are independent: they run
+// as jobs on the evaluator's threads (Evaluator::run_jobs), each writing its own slot, and are
+// put together below in a fixed order, so the report is the same at any thread count.
+BestRun simulate_best(const TuneProblem& p, Evaluator& evaluator, const TuneSetup& s,
                       const TuningResult& result, std::vector<std::string>& warnings) {
+  const EvaluationProblem& searched = evaluator.problem();
   BestRun best;
   best.gains = p.layout.expand(result.best_gains);
   const std::vector<Constraint>& constraints = searched.objective.constraints;
-  bool any_fell = false;
-  std::vector<EpisodeResult> episodes;
   const std::vector<ScenarioCase>& nominal = p.nominal.evaluation.cases;
-  for (const ScenarioCase& c : nominal) {
-    TrajectoryRecorder recorder(
-        p.problem.shape,
-        s.trajectory_points == 0 ? 1 : decimation_stride(c.scenario.steps(), s.trajectory_points));
-    const EpisodeResult e = evaluate_episode(searched, result.best_gains, c, &recorder);
-    recorder.finish();
+  EvaluationProblem nominal_problem = searched;
+  nominal_problem.cases = nominal;
+  std::vector<EpisodeResult> episodes(nominal.size());
+  std::vector<json> trajectories(nominal.size());
+  std::vector<SetRun> set_runs(p.variations.size());
+  best.verification = start_verification(nominal_problem, s.verify);
+  std::vector<std::function<void()>> jobs;
+  for (std::size_t j = 0; j < nominal.size(); ++j)
+    jobs.emplace_back([&, j] {
+      const ScenarioCase& c = nominal[j];
+      TrajectoryRecorder recorder(p.problem.shape,
+                                  s.trajectory_points == 0
+                                      ? 1
+                                      : decimation_stride(c.scenario.steps(), s.trajectory_points));
+      episodes[j] = evaluate_episode(searched, result.best_gains, c, &recorder);
+      recorder.finish();
+      trajectories[j] = recorder.to_json();
+    });
+  for (std::size_t j = 0; j < best.verification.scenarios.size(); ++j)
+    jobs.emplace_back([&, j] {
+      verify_scenario(best.verification, nominal_problem, result.best_gains, j, p.problem.shape);
+    });
+  jobs.emplace_back([&] { best.stability = result_stability(searched, result.best_gains); });
+  for (std::size_t k = 0; k < p.variations.size(); ++k)
+    jobs.emplace_back(
+        [&, k] { set_runs[k] = simulate_set(searched, p, k, result.best_gains, s.verify); });
+  evaluator.run_jobs(jobs);
+
+  bool any_fell = false;
+  for (std::size_t j = 0; j < nominal.size(); ++j) {
+    const ScenarioCase& c = nominal[j];
+    const EpisodeResult& e = episodes[j];
     any_fell = any_fell || e.status != EpisodeStatus::completed;
     best.metrics[c.scenario.name] = episode_json(e, p.problem.shape);
     best.peaks.push_back(watched_peak(e.metrics, p.problem.shape));
     if (!constraints.empty())
       best.metrics[c.scenario.name]["constraints"] = constraints_json(constraints, e, c.scenario);
-    best.trajectories[c.scenario.name] = recorder.to_json();
-    episodes.push_back(e);
+    best.trajectories[c.scenario.name] = std::move(trajectories[j]);
   }
   // Feasible: upright everywhere and every constraint holds (the same test the cost bands use).
   for (std::size_t j = 0; j < nominal.size(); ++j)
@@ -882,10 +910,6 @@ BestRun simulate_best(const TuneProblem& p, const EvaluationProblem& searched, c
     }
   best.fall_warning = best_gains_warning(nominal, episodes, p.problem.shape);
   if (!best.fall_warning.empty()) warnings.push_back(best.fall_warning);
-  EvaluationProblem nominal_problem = searched;
-  nominal_problem.cases = nominal;
-  best.verification = verify_result(nominal_problem, result.best_gains, p.problem.shape, s.verify);
-  best.stability = result_stability(searched, result.best_gains);
   for (const Constraint& k : s.margin_constraints) {
     const ConstraintCheck check = check_margin_constraint(k, best.stability.margins);
     const std::string line = margin_constraint_line(k, check);
@@ -898,7 +922,7 @@ BestRun simulate_best(const TuneProblem& p, const EvaluationProblem& searched, c
   best.verified = best.verification.holds();
   std::vector<json> set_results;
   for (std::size_t k = 0; k < p.variations.size(); ++k) {
-    const SetRun run = simulate_set(searched, p, k, result.best_gains, s.verify);
+    const SetRun& run = set_runs[k];
     best.feasible = best.feasible && run.feasible;
     best.verified = best.verified && run.verification.holds();
     const std::string prefix =
@@ -1205,7 +1229,7 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   const std::string start_warning = search.start.warning(s.optimizer_name, plan.start_rows.size());
   if (!start_warning.empty()) plan.warnings.push_back(start_warning);
   const auto best_start = std::chrono::steady_clock::now();
-  const BestRun best = simulate_best(p, evaluator->problem(), s, search.result, plan.warnings);
+  const BestRun best = simulate_best(p, *evaluator, s, search.result, plan.warnings);
   phases.best_s = seconds_since(best_start);
   json doc = report_json(s, p, plan, search, best, scenarios, plugins, phases);
   if (report) {

@@ -97,20 +97,35 @@ bool Verification::holds() const {
   return true;
 }
 
-Verification verify_result(const EvaluationProblem& searched, std::span<const double> free_gains,
-                           const PlantShape& shape, const VerifyOptions& options) {
+Verification start_verification(const EvaluationProblem& searched, const VerifyOptions& options) {
   Verification out;
   out.horizon_s = options.horizon_s;
   if (options.horizon_s && *options.horizon_s == 0.0) return out;
   out.skipped = false;
   for (const ScenarioCase& c : searched.cases) {
-    ScenarioCase longer = c;
-    longer.scenario.duration = options.horizon_s.value_or(kVerifyEpisodes * c.scenario.duration);
-    out.episodes.push_back(evaluate_episode(searched, free_gains, longer));
-    out.verdicts.push_back(
-        judge_episode(out.episodes.back(), longer.scenario, searched.objective.constraints, shape));
-    out.scenarios.push_back(std::move(longer.scenario));
+    Scenario longer = c.scenario;
+    longer.duration = options.horizon_s.value_or(kVerifyEpisodes * c.scenario.duration);
+    out.scenarios.push_back(std::move(longer));
   }
+  out.episodes.resize(out.scenarios.size());
+  out.verdicts.resize(out.scenarios.size());
+  return out;
+}
+
+void verify_scenario(Verification& verification, const EvaluationProblem& searched,
+                     std::span<const double> free_gains, std::size_t j, const PlantShape& shape) {
+  ScenarioCase longer = searched.cases[j];
+  longer.scenario = verification.scenarios[j];
+  verification.episodes[j] = evaluate_episode(searched, free_gains, longer);
+  verification.verdicts[j] = judge_episode(verification.episodes[j], longer.scenario,
+                                           searched.objective.constraints, shape);
+}
+
+Verification verify_result(const EvaluationProblem& searched, std::span<const double> free_gains,
+                           const PlantShape& shape, const VerifyOptions& options) {
+  Verification out = start_verification(searched, options);
+  for (std::size_t j = 0; j < out.scenarios.size(); ++j)
+    verify_scenario(out, searched, free_gains, j, shape);
   return out;
 }
 

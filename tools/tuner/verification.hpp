@@ -67,6 +67,13 @@ struct Verification {
 Verification verify_result(const EvaluationProblem& searched, std::span<const double> free_gains,
                            const PlantShape& shape, const VerifyOptions& options);
 
+// verify_result in two steps, so that its episodes can run beside other work:
+// start_verification sets the scenarios with the horizon as their duration (none when skipped)
+// and sizes the results; verify_scenario runs and judges scenario j, writing only entry j.
+Verification start_verification(const EvaluationProblem& searched, const VerifyOptions& options);
+void verify_scenario(Verification& verification, const EvaluationProblem& searched,
+                     std::span<const double> free_gains, std::size_t j, const PlantShape& shape);
+
 // The report's `verification` object.
 nlohmann::json verification_json(const Verification& verification, const PlantShape& shape);
 

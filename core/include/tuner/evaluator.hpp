@@ -8,6 +8,7 @@
 // episodes go to their own preallocated slots (evaluate_slice), and the per-candidate costs are
 // combined serially afterwards (combine_costs).
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -77,6 +78,10 @@ TUNER_CORE_EXPORT bool evaluate_lane_group(const EvaluationProblem& problem,
 TUNER_CORE_EXPORT void combine_costs(const EvaluationProblem& problem, BatchResult& result,
                                      std::span<const double> candidate_violation = {});
 
+// run_jobs on the calling thread's oneTBB arena, the jobs in parallel (what a backend with an
+// arena runs inside it).
+TUNER_CORE_EXPORT void run_jobs_in_parallel(std::span<const std::function<void()>> jobs);
+
 // The number of consecutive candidates of a batch that are evaluated together (lanes): a backend
 // that splits a batch hands out slices whose begin is a multiple of it, so the group a candidate
 // is evaluated in depends on its index in the batch only, never on threads or processes.
@@ -123,6 +128,12 @@ class TUNER_CORE_EXPORT Evaluator {
   bool prepared() const { return prepared_; }
   virtual std::string backend() const = 0;
   virtual int threads() const = 0;
+
+  // Runs independent jobs of this process (the best candidate's re-simulation, verification and
+  // margins) on this backend's threads here: oneTBB's arena, or one after another by default.
+  // Each job writes only its own outputs, so no result depends on the order or the threads; the
+  // first job (by index) that threw has its exception rethrown once every job has ended.
+  virtual void run_jobs(std::span<const std::function<void()>> jobs);
 
  protected:
   void set_problem(EvaluationProblem problem);

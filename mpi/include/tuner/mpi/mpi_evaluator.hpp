@@ -40,6 +40,8 @@ class MpiEvaluator : public Evaluator {
   // Workers cannot receive a problem built from objects: UsageError.
   void prepare_local(EvaluationProblem problem) override;
   void evaluate_batch(const Batch& candidates, BatchResult& result) override;
+  // Rank 0's own jobs (the best candidate's re-simulation) on its arena.
+  void run_jobs(std::span<const std::function<void()>> jobs) override;
   std::string backend() const override { return "mpi"; }
   int threads() const override { return threads_; }
   const MpiEvaluatorInfo& info() const { return info_; }
