@@ -19,6 +19,8 @@ namespace tuner::mpi {
 namespace {
 
 enum Tag : int { kSetup = 11, kTask = 12, kResult = 13, kFailure = 14, kQuit = 15, kAlive = 16 };
+// A quit's one byte: how the worker leaves.
+enum QuitKind : char { kQuitNormal = 0, kQuitFailed = 1, kQuitLost = 2 };
 
 using Clock = std::chrono::steady_clock;
 
@@ -74,7 +76,9 @@ bool poll(int source, Incoming& in) {
 // until the send completes.
 class Outbox {
  public:
-  explicit Outbox(Session& session) : session_(session) {}
+  // survive: a lost rank leaves the session without MPI_Finalize but not failed (the run goes
+  // on without it, WorkQueue::run); otherwise the session fails with it.
+  explicit Outbox(Session& session, bool survive = false) : session_(session), survive_(survive) {}
   void send(int dest, int tag, Bytes bytes) {
     pending_.push_back({dest, std::move(bytes), MPI_REQUEST_NULL});
     Pending& p = pending_.back();
@@ -107,8 +111,19 @@ class Outbox {
   }
   std::size_t sent() const { return sent_; }
   [[noreturn]] void lost(int rank, const std::string& what) {
-    session_.abandon();
+    if (survive_)
+      session_.leave_without_finalize();
+    else
+      session_.abandon();
     throw WorkerLost(rank, session_.host_of(rank), what);
+  }
+  // Sends to a lost rank are never tested again (their buffers stay until the outbox ends).
+  void forget(int rank) {
+    for (auto it = pending_.begin(); it != pending_.end();)
+      if (it->dest == rank)
+        forgotten_.splice(forgotten_.end(), pending_, it++);
+      else
+        ++it;
   }
 
  private:
@@ -118,7 +133,8 @@ class Outbox {
     MPI_Request request;
   };
   Session& session_;
-  std::list<Pending> pending_;
+  bool survive_;
+  std::list<Pending> pending_, forgotten_;
   std::size_t sent_ = 0;
 };
 
@@ -129,11 +145,13 @@ class Heartbeat {
  public:
   Heartbeat(Session& session, double timeout_s)
       : session_(session), every_(std::min(1.0, timeout_s / 4)) {}
-  void operator()(Outbox& out) {
+  // `skip`: the ranks lost so far.
+  void operator()(Outbox& out, const std::function<bool(int)>& skip = {}) {
     const auto now = Clock::now();
     if (std::chrono::duration<double>(now - last_).count() < every_) return;
     last_ = now;
-    for (int r = 1; r < session_.size(); ++r) out.send(r, kAlive, {});
+    for (int r = 1; r < session_.size(); ++r)
+      if (!skip || !skip(r)) out.send(r, kAlive, {});
   }
 
  private:
@@ -215,7 +233,8 @@ std::string failure_text(const Incoming& in) {
 
 WorkerLost::WorkerLost(int rank, const std::string& host, const std::string& what)
     : RunError("MPI rank " + std::to_string(rank) + " on host " + host + ": " + what),
-      rank_(rank) {}
+      rank_(rank),
+      reason_(what) {}
 
 void QueueOptions::validate() const {
   if (!(timeout_s > 0.0) || !std::isfinite(timeout_s))
@@ -243,11 +262,15 @@ WorkQueue::~WorkQueue() {
 void WorkQueue::release() {
   if (released_) return;
   released_ = true;
-  Outbox out(session_);
+  Outbox out(session_, options_.survive_loss);
   try {
-    // After a loss, the workers leave without MPI_Finalize too: it would wait for the lost rank.
-    const Bytes quit(1, session_.abandoned() ? 1 : 0);
-    for (int r = 1; r < session_.size(); ++r) out.send(r, kQuit, quit);
+    // After a loss, the workers leave without MPI_Finalize too: it would wait for the lost rank
+    // (kQuitFailed: and with the run's failure; kQuitLost: the run went on without it).
+    const Bytes quit(1, session_.failed()                  ? kQuitFailed
+                        : session_.left_without_finalize() ? kQuitLost
+                                                           : kQuitNormal);
+    for (int r = 1; r < session_.size(); ++r)
+      if (!is_lost(r)) out.send(r, kQuit, quit);
   } catch (const WorkerLost&) {
   }
   out.drain(session_.abandoned() ? 1.0 : options_.timeout_s);
@@ -295,28 +318,62 @@ std::vector<Bytes> WorkQueue::setup(const Bytes& payload) {
   return replies;
 }
 
+void WorkQueue::record_loss(int rank, const std::string& what) {
+  session_.leave_without_finalize();  // a lost rank cannot take part in MPI_Finalize
+  lost_.push_back({rank, session_.host_of(rank), what});
+}
+
+bool WorkQueue::is_lost(int rank) const {
+  return std::any_of(lost_.begin(), lost_.end(), [&](const LostRank& l) { return l.rank == rank; });
+}
+
 QueueStats WorkQueue::run(std::size_t count, const std::function<Bytes(std::size_t)>& task_payload,
                           const std::function<void(std::size_t, Reader&)>& take_result,
                           const std::function<void(std::size_t)>& run_locally) {
   QueueStats stats;
-  Outbox out(session_);
+  Outbox out(session_, options_.survive_loss);
   const int workers = session_.size() - 1;
-  const bool local = options_.root_evaluates || workers == 0;
-  const std::size_t evaluating = static_cast<std::size_t>(workers) + (local ? 1 : 0);
   struct Worker {
-    std::size_t holding = 0;
-    Clock::time_point heard;  // the last result, or the first task handed to it idle
+    std::deque<std::size_t> holding;  // the tasks handed to it and not yet answered
+    Clock::time_point heard;          // the last result, or the first task handed to it idle
   };
   std::vector<Worker> state(static_cast<std::size_t>(session_.size()));
-  std::size_t next = 0, done = 0;
+  // The tasks not yet handed out, lowest first; a lost worker's tasks go back to its front.
+  std::deque<std::size_t> todo(count);
+  for (std::size_t i = 0; i < count; ++i) todo[i] = i;
+  std::size_t done = 0;
   Incoming in;
   Idle idle;
   Heartbeat heartbeat(session_, options_.timeout_s);
+  const auto live_workers = [&] {
+    int live = 0;
+    for (int r = 1; r <= workers; ++r) live += is_lost(r) ? 0 : 1;
+    return live;
+  };
+  // A lost worker (only when the run survives losses; otherwise lose() throws): its tasks are
+  // handed out again, to the ranks left or to rank 0, and nothing more is sent to it.
+  const auto lose_worker = [&](int rank, const std::string& what) {
+    record_loss(rank, what);
+    Worker& w = state[static_cast<std::size_t>(rank)];
+    todo.insert(todo.begin(), w.holding.begin(), w.holding.end());
+    std::sort(todo.begin(), todo.end());
+    w.holding.clear();
+    out.forget(rank);
+  };
+  const auto guarded = [&](auto&& step) {
+    try {
+      step();
+    } catch (const WorkerLost& loss) {
+      if (!options_.survive_loss) throw;
+      lose_worker(loss.rank(), loss.reason());
+    }
+  };
   while (done < count) {
-    out.progress();
-    heartbeat(out);
+    guarded([&] { out.progress(); });
+    guarded([&] { heartbeat(out, [this](int r) { return is_lost(r); }); });
     // Every result that has arrived, then the free workers' next tasks, then one task here.
     while (poll(MPI_ANY_SOURCE, in)) {
+      if (is_lost(in.source)) continue;  // taken for lost: its tasks were handed out again
       Worker& w = state[static_cast<std::size_t>(in.source)];
       if (in.tag == kAlive) {  // still at work on what it holds
         w.heard = Clock::now();
@@ -325,38 +382,46 @@ QueueStats WorkQueue::run(std::size_t count, const std::function<Bytes(std::size
       if (in.tag == kFailure)
         throw RunError("MPI rank " + std::to_string(in.source) + " on host " +
                        session_.host_of(in.source) + ": " + failure_text(in));
-      if (in.tag != kResult || w.holding == 0)
+      if (in.tag != kResult || w.holding.empty())
         throw RunError("MPI rank " + std::to_string(in.source) +
                        " sent a message out of turn (tag " + std::to_string(in.tag) + ")");
       stats.bytes_received += in.payload.size();
       Reader r(in.payload, in.source);
       const std::uint64_t index = r.u64();
-      if (index >= count)
+      const auto held = std::find(w.holding.begin(), w.holding.end(), index);
+      if (index >= count || held == w.holding.end())
         throw RunError("MPI rank " + std::to_string(in.source) + " answered task " +
-                       std::to_string(index) + " of " + std::to_string(count));
+                       std::to_string(index) + " of " + std::to_string(count) +
+                       ", which it did not hold");
       take_result(index, r);
       r.expect_end();
       idle.reset();
-      --w.holding;
+      w.holding.erase(held);
       w.heard = Clock::now();
       ++done;
     }
+    const int live = live_workers();
+    const bool local = options_.root_evaluates || live == 0;
+    const std::size_t evaluating = static_cast<std::size_t>(live) + (local ? 1 : 0);
     // A second task in flight only while more tasks are left than ranks evaluate: the last ones
     // go to whoever is free, not into the queue of a busy worker (with 4 slices and rank 0
     // evaluating, prefetching gave the worker 3 and rank 0 1).
-    for (std::size_t k = 0; k < options_.in_flight && next < count; ++k)
-      for (int rank = 1; rank <= workers && next < count; ++rank) {
-        if (k > 0 && count - next <= evaluating) break;
+    for (std::size_t k = 0; k < options_.in_flight && !todo.empty(); ++k)
+      for (int rank = 1; rank <= workers && !todo.empty(); ++rank) {
+        if (k > 0 && todo.size() <= evaluating) break;
         Worker& w = state[static_cast<std::size_t>(rank)];
-        if (w.holding > k) continue;
-        if (w.holding == 0) w.heard = Clock::now();
-        out.send(rank, kTask, framed(next, task_payload(next)));
-        ++w.holding;
-        ++next;
+        if (is_lost(rank) || w.holding.size() > k) continue;
+        if (w.holding.empty()) w.heard = Clock::now();
+        const std::size_t task = todo.front();
+        todo.pop_front();
+        w.holding.push_back(task);
         ++stats.tasks_remote;
+        guarded([&] { out.send(rank, kTask, framed(task, task_payload(task))); });
       }
-    if (local && next < count) {
-      run_locally(next++);
+    if (local && !todo.empty()) {
+      const std::size_t task = todo.front();
+      todo.pop_front();
+      run_locally(task);
       ++done;
       ++stats.tasks_local;
       idle.reset();
@@ -366,11 +431,15 @@ QueueStats WorkQueue::run(std::size_t count, const std::function<Bytes(std::size
     const auto now = Clock::now();
     for (int rank = 1; rank <= workers; ++rank) {
       const Worker& w = state[static_cast<std::size_t>(rank)];
-      if (w.holding > 0 &&
-          std::chrono::duration<double>(now - w.heard).count() > options_.timeout_s)
-        out.lost(rank, "no answer within " + format_number(options_.timeout_s) +
-                           " s (--worker-timeout); it holds " + std::to_string(w.holding) +
-                           (w.holding == 1 ? " task" : " tasks"));
+      if (!is_lost(rank) && !w.holding.empty() &&
+          std::chrono::duration<double>(now - w.heard).count() > options_.timeout_s) {
+        const std::size_t n = w.holding.size();
+        guarded([&] {
+          out.lost(rank, "no answer within " + format_number(options_.timeout_s) +
+                             " s (--worker-timeout); it holds " + std::to_string(n) +
+                             (n == 1 ? " task" : " tasks"));
+        });
+      }
     }
     idle();
   }
@@ -393,7 +462,8 @@ void serve(Session& session, const WorkerHandlers& handlers) {
     watch.heard_now();
     if (in.tag == kAlive) continue;
     if (in.tag == kQuit) {
-      if (!in.payload.empty() && in.payload[0] == 1) session.abandon();
+      if (!in.payload.empty() && in.payload[0] == kQuitFailed) session.abandon();
+      if (!in.payload.empty() && in.payload[0] == kQuitLost) session.leave_without_finalize();
       return;
     }
     Bytes reply;

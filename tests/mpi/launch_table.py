@@ -30,7 +30,8 @@ def lose(sig, launch):
         var, value = tag.split("=")
         cmd = ([t.ARGS.mpirun, "--oversubscribe", "-x", var] + launch + ["-np", "3", t.ARGS.tuner]
                + t.KILLED_RUN + ["--quiet", "--evaluator", "mpi", "--checkpoint", "k.ckpt",
-                                 "--report", "k.json", "--worker-timeout", "3"])
+                                 "--report", "k.json", "--worker-timeout", "3",
+                                 "--on-worker-loss", "abort"])
         proc, _ = t.start_until_checkpoint(cmd, cwd, dict(t.ENV, **{var: value}), "k.ckpt")
         pid = t.worker_pid(tag, RANK)
         os.kill(pid, sig)

@@ -139,15 +139,16 @@ def start_until_checkpoint(cmd, cwd, env, checkpoint):
 KILLED_RUN = ["--optimizer", "mcs", "--max-evaluations", "2000", "--seed", "9", "--threads", "1"]
 
 
-def lose_worker(cwd, sig, timeout, name):
-    """Runs KILLED_RUN on 3 ranks, sends rank 1 `sig` once the first checkpoint is written, and
-    checks what the user gets: stderr is rank 0's one line naming rank 1 and its host, within the
-    timeout, and no report. Returns (mpirun's exit status, the checkpoint's path)."""
+def signal_worker(cwd, sig, timeout, name, on_loss):
+    """Runs KILLED_RUN on 3 ranks with --on-worker-loss `on_loss`, sends rank 1 `sig` once the
+    first checkpoint is written, and returns (mpirun's exit status, stderr, seconds from the
+    signal to the job's end, the checkpoint's path)."""
     tag = f"TUNER_MPI_TEST_TAG={os.getpid()}-{name}"
     var, value = tag.split("=")
     cmd = mpirun([ARGS.tuner] + KILLED_RUN + ["--quiet", "--evaluator", "mpi", "--checkpoint",
                                               f"{name}.ckpt", "--report", f"{name}.json",
-                                              "--worker-timeout", str(timeout)], 3,
+                                              "--worker-timeout", str(timeout),
+                                              "--on-worker-loss", on_loss], 3,
                  keep_going=True)
     cmd[1:1] = ["-x", var]
     proc, ckpt = start_until_checkpoint(cmd, cwd, dict(ENV, **{var: value}), f"{name}.ckpt")
@@ -162,13 +163,20 @@ def lose_worker(cwd, sig, timeout, name):
                 os.kill(pid, signal.SIGKILL)
             except OSError:
                 pass
-    took = time.time() - signalled_at
+    return proc.returncode, err, time.time() - signalled_at, ckpt
+
+
+def lose_worker(cwd, sig, timeout, name):
+    """signal_worker under --on-worker-loss abort, and what the user gets: stderr is rank 0's one
+    line naming rank 1 and its host, within the timeout, and no report. Returns (mpirun's exit
+    status, the checkpoint's path)."""
+    returncode, err, took, ckpt = signal_worker(cwd, sig, timeout, name, "abort")
     lines = err.splitlines()
     assert len(lines) == 1 and lines[0].startswith("tuner: MPI rank 1 on host "), err
     assert took < timeout + 10, f"{took:.1f} s after the signal"
     assert not os.path.exists(os.path.join(cwd, f"{name}.json")), "a report after the loss"
-    print(f"{name} worker: '{lines[0]}' after {took:.1f} s, mpirun exit {proc.returncode}")
-    return proc.returncode, ckpt
+    print(f"{name} worker: '{lines[0]}' after {took:.1f} s, mpirun exit {returncode}")
+    return returncode, ckpt
 
 
 def test_stopped(cwd):
@@ -176,6 +184,28 @@ def test_stopped(cwd):
     # an oversubscribed rank that works can go a second without a word
     status, _ = lose_worker(cwd, signal.SIGSTOP, 3, "stopped")
     assert status == 3, f"exit {status}"
+
+
+def test_survived(cwd):
+    """The default, --on-worker-loss continue: rank 1 killed or stopped mid-run, its tasks go to
+    the ranks left and the run completes with the uninterrupted run's report, exit 0, the lost
+    rank named in one warning (the run's own warnings, about its gains, may follow) and in the
+    report's evaluator.lost_ranks."""
+    uninterrupted = tune(cwd, KILLED_RUN, "uninterrupted.json")
+    for sig, name in ((signal.SIGKILL, "survived-killed"), (signal.SIGSTOP, "survived-stopped")):
+        status, err, took, _ = signal_worker(cwd, sig, 3, name, "continue")
+        assert status == 0, f"{name}: exit {status}\n{err}"
+        lines = [line for line in err.splitlines() if "was lost" in line]
+        assert len(lines) == 1 and lines[0].startswith("tuner: warning: MPI rank 1 on host "), err
+        assert all(line.startswith("tuner: warning: ") for line in err.splitlines()), err
+        with open(os.path.join(cwd, f"{name}.json")) as f:
+            report = json.load(f)
+        same_run(uninterrupted, report, name)
+        lost = report["evaluator"]["lost_ranks"]
+        assert [entry["rank"] for entry in lost] == [1], lost
+        assert any("was lost" in w for w in report["warnings"]), report["warnings"]
+        print(f"{name}: '{lines[0]}', exit 0 after {took:.1f} s; the report equals the "
+              "uninterrupted run's")
 
 
 def test_killed(cwd):
@@ -331,6 +361,7 @@ def test_version(cwd):
 if __name__ == "__main__":
     parser = argparse.ArgumentParser()
     parser.add_argument("mode", choices=["identical", "issue", "killed", "stopped", "missing",
+                                         "survived",
                                          "interrupted", "refused", "version", "root_killed",
                                          "campaign_root_killed", "supervisor_stopped"])
     parser.add_argument("--tuner", required=True)

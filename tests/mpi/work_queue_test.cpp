@@ -171,7 +171,8 @@ void alive(WorkQueue& q) {
 }
 
 void timeout(Session& s) {
-  WorkQueue q(s, {.timeout_s = 0.5, .root_evaluates = false, .in_flight = 1});
+  WorkQueue q(s,
+              {.timeout_s = 0.5, .root_evaluates = false, .in_flight = 1, .survive_loss = false});
   const auto start = std::chrono::steady_clock::now();
   std::string what;
   try {

@@ -47,6 +47,9 @@ class MpiRunHandOut : public RunHandOut {
     options.timeout_s = worker_timeout_s;
     options.in_flight = 1;
     options.root_evaluates = session_.size() < 2;
+    // A lost worker still ends the campaign (exit 3; a rerun completes it from the reports
+    // written): going on without it, as a tune run does, is not built for campaigns yet.
+    options.survive_loss = false;
     queue_.emplace(session_, options);  // its destructor releases the workers, whatever happens
   }
 

@@ -39,6 +39,7 @@ class OpenMpiRun final : public MpiRun {
   std::unique_ptr<Evaluator> make_evaluator(int threads, const MpiOptions& options) override {
     queue_->set_timeout(options.worker_timeout_s);
     queue_->set_root_evaluates(options.root_evaluates);
+    queue_->set_survive_loss(options.survive_loss);
     auto evaluator = std::make_unique<mpi::MpiEvaluator>(*queue_, threads);
     evaluator_ = evaluator.get();
     return evaluator;
@@ -53,15 +54,35 @@ class OpenMpiRun final : public MpiRun {
             {"rank_hosts", info.hosts},
             {"threads_per_rank", info.threads_per_rank},
             {"root_evaluates", info.root_evaluates},
-            {"worker_timeout_s", queue_->options().timeout_s}};
+            {"worker_timeout_s", queue_->options().timeout_s},
+            {"on_worker_loss", queue_->options().survive_loss ? "continue" : "abort"},
+            {"lost_ranks", lost_ranks_json()}};
+  }
+
+  std::vector<std::string> loss_warnings() const override {
+    std::vector<std::string> out;
+    if (!queue_) return out;
+    for (const mpi::LostRank& l : queue_->lost_ranks())
+      out.push_back("MPI rank " + std::to_string(l.rank) + " on host " + l.host + " was lost (" +
+                    l.what +
+                    "); its work was done again by the ranks left, so the result is the "
+                    "one an uninterrupted run gives");
+    return out;
   }
 
   int serve(const PluginRegistry* registry, int threads, const std::string& error) override {
     mpi::serve_evaluations(session_, threads, mpi::description_setup(registry, error));
-    return session_.abandoned() ? 3 : 0;
+    return session_.failed() ? 3 : 0;
   }
 
  private:
+  json lost_ranks_json() const {
+    json out = json::array();
+    for (const mpi::LostRank& l : queue_->lost_ranks())
+      out.push_back({{"rank", l.rank}, {"host", l.host}, {"what", l.what}});
+    return out;
+  }
+
   mpi::Session& session_;
   std::optional<mpi::WorkQueue> queue_;  // rank 0; quits the workers however the run ends
   const mpi::MpiEvaluator* evaluator_ = nullptr;

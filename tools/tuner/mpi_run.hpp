@@ -21,6 +21,7 @@ bool wants_mpi(const std::vector<std::string>& args);
 struct MpiOptions {
   double worker_timeout_s = 0.0;  // 0: the default for the run (default_worker_timeout)
   bool root_evaluates = true;
+  bool survive_loss = true;  // --on-worker-loss continue
 };
 
 // 60 s plus 10 us per integration step of a whole batch of episodes that run their full
@@ -42,8 +43,10 @@ class MpiRun {
   virtual int rank() const = 0;
   // Rank 0: the evaluator over the workers; its prepare() sends them the problem description.
   virtual std::unique_ptr<Evaluator> make_evaluator(int threads, const MpiOptions& options) = 0;
-  // The report's "evaluator" object for the evaluator made here.
+  // The report's "evaluator" object for the evaluator made here (with `lost_ranks`).
   virtual nlohmann::json report_json() const = 0;
+  // Rank 0: one warning per worker lost and gone on without (--on-worker-loss continue).
+  virtual std::vector<std::string> loss_warnings() const = 0;
   // Rank > 0: serves rank 0 until it says quit, building the problem from its description with
   // the plugins in `registry` (null: `error` says why this rank has none, sent back at setup).
   // Returns the worker's exit status: 0, or 3 when rank 0 gave the run up after losing a rank

@@ -114,6 +114,10 @@ void add_tune_options(CLI::App& app, Request& r) {
   r.add_scalar(app, "worker-timeout",
                "SECONDS: with mpi, a worker silent this long while it holds work is lost (default: "
                "60 s plus 10 us per integration step of a batch)");
+  r.add_scalar(app, "on-worker-loss",
+               "continue or abort: with mpi, a lost worker's work goes to the ranks left and the "
+               "run completes (continue), or the run ends with exit 3 (abort)",
+               "continue");
   r.add_scalar(app, "mpi-root-evaluates",
                "true or false: with mpi, rank 0 evaluates too (default: true)", "true");
   r.add_scalar(app, "lanes",
@@ -229,6 +233,11 @@ TuneSetup resolve(const Request& r) {
     if (!(*t > 0.0) || !std::isfinite(*t))
       throw UsageError(r.scalar("worker-timeout")->where + ": must be positive seconds");
     s.mpi.worker_timeout_s = *t;
+  }
+  if (const auto l = r.scalar("on-worker-loss")) {
+    if (l->text != "continue" && l->text != "abort")
+      throw UsageError(l->where + ": '" + l->text + "' is not continue or abort");
+    s.mpi.survive_loss = l->text == "continue";
   }
   if (const auto m = r.scalar("mpi-root-evaluates")) {
     if (m->text != "true" && m->text != "false")
@@ -699,6 +708,7 @@ struct SearchRun {
   json evaluator;      // the report's "evaluator"
   bool lanes = false;  // the search ran lane groups
   StartOutcome start;  // the start rows the first batch left out (none checked on a resume)
+  std::vector<std::string> loss_warnings;  // MPI workers lost and gone on without
 };
 
 // The evaluator of the run, prepared with its problem: oneTBB here, or MPI over the job's ranks
@@ -784,6 +794,7 @@ SearchRun run_search(TuneProblem& p, const TunePlan& plan, Optimizer& optimizer,
   out.backend = evaluator.backend();
   out.evaluator = mpi ? mpi->report_json()
                       : json{{"backend", "tbb"}, {"ranks", 1}, {"threads_per_rank", {out.threads}}};
+  if (mpi) out.loss_warnings = mpi->loss_warnings();
   out.lanes = evaluator.problem().lanes && lanes_available(evaluator.problem());
   return out;
 }
@@ -1228,6 +1239,7 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
       run_search(p, plan, *optimizer, *evaluator, s, run, checkpoint, hooks, mpi.get());
   const std::string start_warning = search.start.warning(s.optimizer_name, plan.start_rows.size());
   if (!start_warning.empty()) plan.warnings.push_back(start_warning);
+  for (const std::string& w : search.loss_warnings) plan.warnings.push_back(w);
   const auto best_start = std::chrono::steady_clock::now();
   const BestRun best = simulate_best(p, *evaluator, s, search.result, plan.warnings);
   phases.best_s = seconds_since(best_start);

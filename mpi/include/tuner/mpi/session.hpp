@@ -28,8 +28,13 @@ class Session {
 
   // After a rank was lost: MPI_Finalize would wait for it for ever. Rank 0 then ends the job at
   // exit with MPI_Abort(exit status, 3 unless set); a worker exits without finalizing.
-  void abandon() { abandoned_ = true; }
+  // abandon(): the run failed with the loss; leave_without_finalize(): the run went on without
+  // the lost rank (its work done by the others), and may still end well.
+  void abandon() { abandoned_ = failed_ = true; }
+  void leave_without_finalize() { abandoned_ = true; }
   bool abandoned() const { return abandoned_; }
+  bool failed() const { return failed_; }
+  bool left_without_finalize() const { return abandoned_ && !failed_; }
   // The status rank 0's process exits with. A non-zero one ends the job with MPI_Abort at exit
   // even when no rank was lost: mpirun exits with the status of a rank that aborts, whatever its
   // options, while under orte_abort_on_non_zero_status 0 (the launch docs/distributed.md
@@ -46,6 +51,7 @@ class Session {
   int size_ = 1;
   std::vector<std::string> hosts_;
   bool abandoned_ = false;
+  bool failed_ = false;
   static constexpr int kUnset = -1;
   int exit_status_ = kUnset;
 };

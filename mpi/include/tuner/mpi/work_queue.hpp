@@ -6,8 +6,10 @@
 // per worker, so a worker never waits for its next task) and, when it evaluates too, runs one
 // task itself whenever none is waiting to be sent. Results come back by task index: the caller
 // stores them in their own slots, so their order of arrival never matters. A worker that
-// answers nothing for `timeout_s` while it holds a task, or whose connection fails, is lost:
-// WorkerLost names its rank and host, and the session is abandoned (no MPI_Finalize).
+// answers nothing for `timeout_s` while it holds a task, or whose connection fails, is lost: by
+// default its tasks are handed out again and the run goes on without it (each task's result
+// depends only on the task, so the results are the same); with survive_loss false WorkerLost
+// names its rank and host. Either way the session ends without MPI_Finalize.
 //
 // Messages: setup (once per run, its payload to every worker, each answers), task ([index]
 // payload), result ([index] payload), failure (a worker's error text), quit, and alive (empty:
@@ -28,15 +30,28 @@ class WorkerLost : public RunError {
  public:
   WorkerLost(int rank, const std::string& host, const std::string& what);
   int rank() const { return rank_; }
+  const std::string& reason() const { return reason_; }  // what happened, without rank and host
 
  private:
   int rank_;
+  std::string reason_;
+};
+
+// A worker the queue went on without (QueueOptions::survive_loss).
+struct LostRank {
+  int rank = 0;
+  std::string host;
+  std::string what;  // why it was taken for lost
 };
 
 struct QueueOptions {
   double timeout_s = 600.0;    // a worker holding a task and silent this long is lost
   bool root_evaluates = true;  // rank 0 runs tasks too
   std::size_t in_flight = 2;   // tasks a worker holds at most
+  // A worker lost during run(): its tasks go to the ranks left (or to rank 0) and run() goes on,
+  // the rank listed in lost_ranks(); false: run() throws WorkerLost. A loss during setup() always
+  // throws.
+  bool survive_loss = true;
   void validate() const;
 };
 
@@ -70,12 +85,19 @@ class WorkQueue {
     options_.validate();
   }
   void set_root_evaluates(bool on) { options_.root_evaluates = on || session_.size() < 2; }
+  void set_survive_loss(bool on) { options_.survive_loss = on; }
   int workers() const { return session_.size() - 1; }
+  // The workers lost so far, in the order they were lost; none is sent anything again.
+  const std::vector<LostRank>& lost_ranks() const { return lost_; }
 
  private:
+  void record_loss(int rank, const std::string& what);
+  bool is_lost(int rank) const;
+
   Session& session_;
   QueueOptions options_;
   bool released_ = false;
+  std::vector<LostRank> lost_;
 };
 
 // A worker's handlers: each gets a message's payload and returns the reply's; a thrown
