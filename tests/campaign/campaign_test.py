@@ -261,16 +261,34 @@ class MpiCampaignTest(CampaignCase):
             self.assertEqual(done.stdout.count(": completed, best cost"), 8, done.stdout)
             self.assert_same_as_whole(os.path.join(self.work, output))
 
-    def test_killed_worker_ends_the_campaign_and_a_rerun_completes_it(self):
-        # the advised fault-prone launch; the one worker kills itself inside a run (test hook)
-        keep_going = (ARGS.mpirun, "-q", "--mca", "orte_abort_on_non_zero_status", "0", "-np", "2")
-        hooks = ("-x", "TUNER_TEST_CAMPAIGN_STOP_AFTER_BATCHES", "-x",
-                 "TUNER_TEST_CAMPAIGN_STOP_SIGNAL")
-        write_campaign(self.work, "killed")
+    KILL_HOOKS = ("-x", "TUNER_TEST_CAMPAIGN_STOP_AFTER_BATCHES", "-x",
+                  "TUNER_TEST_CAMPAIGN_STOP_SIGNAL")
+
+    @staticmethod
+    def keep_going():
+        return (ARGS.mpirun, "-q", "--mca", "orte_abort_on_non_zero_status", "0", "-np", "2")
+
+    def run_with_worker_killed(self, output, *options):
+        """The advised fault-prone launch; the one worker kills itself inside a run (test hook)."""
+        write_campaign(self.work, output)
         env = dict(MPI_ENV, TUNER_TEST_CAMPAIGN_STOP_AFTER_BATCHES="9",
                    TUNER_TEST_CAMPAIGN_STOP_SIGNAL=str(int(signal.SIGKILL)))
-        done = run("campaign", "campaign.json", "--quiet", "--worker-timeout", "2",
-                   cwd=self.work, env=env, launcher=keep_going[:1] + hooks + keep_going[1:])
+        launcher = self.keep_going()[:1] + self.KILL_HOOKS + self.keep_going()[1:]
+        return run("campaign", "campaign.json", "--quiet", "--worker-timeout", "2", *options,
+                   cwd=self.work, env=env, launcher=launcher)
+
+    def test_killed_worker_run_is_run_again_and_the_campaign_completes(self):
+        # the default, --on-worker-loss continue: rank 0 runs the lost worker's run itself
+        done = self.run_with_worker_killed("survived")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertEqual(done.stderr.count("\n"), 1, done.stderr)
+        self.assertRegex(done.stderr, r"^tuner: warning: MPI rank 1 on host \S+ was lost \(no "
+                                      r"answer within 2 s .*run again by another rank\n$")
+        self.assert_same_as_whole(os.path.join(self.work, "survived"))
+
+    def test_killed_worker_ends_the_campaign_and_a_rerun_completes_it(self):
+        keep_going = self.keep_going()
+        done = self.run_with_worker_killed("killed", "--on-worker-loss", "abort")
         self.assertEqual(done.returncode, 3, done.stderr)
         self.assertEqual(done.stderr.count("\n"), 1, done.stderr)
         self.assertRegex(done.stderr, r"^tuner: MPI rank 1 on host \S+: no answer within 2 s ")

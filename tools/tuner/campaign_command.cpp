@@ -40,6 +40,7 @@ struct CampaignOptions {
   bool quiet = false;
   // Under mpirun: a worker silent this long inside a run (it speaks after every batch) is lost.
   double worker_timeout_s = 300.0;
+  bool survive_loss = true;  // --on-worker-loss continue: a lost worker's run goes to another rank
 };
 
 // What a run needs besides its configuration: its outputs, quiet, and the campaign's --threads.
@@ -191,7 +192,10 @@ void write_index(const Campaign& c, const std::vector<RunState>& runs) {
 // TUNER_TEST_CAMPAIGN_STOP_AFTER_BATCHES=N: a SIGINT to this process after its N-th evaluated
 // batch, counted over the campaign, so a test interrupts a run at a known point;
 // TUNER_TEST_CAMPAIGN_STOP_SIGNAL=S sends signal S instead (9: a worker killed inside a run).
+// Under mpirun only workers take it: rank 0 runs a lost worker's run again unharmed.
 std::uint64_t test_stop_after_batches() {
+  const char* rank = std::getenv("OMPI_COMM_WORLD_RANK");
+  if (rank && std::string(rank) == "0") return 0;
   const char* text = std::getenv("TUNER_TEST_CAMPAIGN_STOP_AFTER_BATCHES");
   return text ? std::strtoull(text, nullptr, 10) : 0;
 }
@@ -245,7 +249,17 @@ CampaignOptions parse_campaign_args(std::vector<std::string> args, bool& help) {
   app.add_option("--worker-timeout", timeout,
                  "under mpirun: a worker silent this long inside a run is lost (default 300)")
       ->type_name("SECONDS");
+  std::string on_loss;
+  app.add_option("--on-worker-loss", on_loss,
+                 "under mpirun: continue (a lost worker's run is run again by another rank; the "
+                 "default) or abort (the campaign ends with exit 3)")
+      ->type_name("continue|abort");
   help = !parse_command_line(app, std::move(args));
+  if (!on_loss.empty()) {
+    if (on_loss != "continue" && on_loss != "abort")
+      throw UsageError("--on-worker-loss: '" + on_loss + "' is not continue or abort");
+    o.survive_loss = on_loss == "continue";
+  }
   if (!timeout.empty()) {
     o.worker_timeout_s = parse_number(timeout, "--worker-timeout");
     if (!(o.worker_timeout_s > 0.0))
@@ -330,7 +344,8 @@ int run_campaign(std::vector<std::string> args, const std::atomic<bool>* stop) {
   bool help = false;
   const CampaignOptions o = parse_campaign_args(std::move(args), help);
   if (help) return 0;
-  const std::unique_ptr<RunHandOut> hand_out = make_run_hand_out(o.worker_timeout_s);
+  const std::unique_ptr<RunHandOut> hand_out =
+      make_run_hand_out(o.worker_timeout_s, o.survive_loss);
   std::optional<PreparedCampaign> p;
   const RunOne run = [&](std::size_t i) {
     // A run handed out after a stop is not started: it stays pending.
@@ -372,6 +387,8 @@ int run_campaign(std::vector<std::string> args, const std::atomic<bool>* stop) {
     ++ended;
     if (!o.quiet) print_run_line(c, i, entry, ended, resumed);
   });
+  for (const std::string& w : hand_out->loss_warnings())
+    std::cerr << "tuner: warning: " << w << '\n';
   return finish(o, c, p->runs);
 }
 

@@ -20,7 +20,8 @@ constexpr const char* kTopKeys = "grid, options, output";
 // Options a campaign sets for each run itself.
 constexpr const char* kPerRunOptions[] = {"report", "checkpoint", "resume", "config"};
 // Options of the evaluator over MPI ranks: a campaign hands out whole runs instead.
-constexpr const char* kRankOptions[] = {"evaluator", "worker-timeout", "mpi-root-evaluates"};
+constexpr const char* kRankOptions[] = {"evaluator", "worker-timeout", "mpi-root-evaluates",
+                                        "on-worker-loss"};
 // Options that change no run's result: a campaign run again with other values is the same one.
 constexpr const char* kSessionOptions[] = {"threads", "time-limit", "quiet"};
 // Every run is listed, checked and indexed before the first starts: a grid of more runs than this

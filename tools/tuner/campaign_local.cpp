@@ -8,7 +8,8 @@
 namespace tuner::app {
 
 #ifdef TUNER_WITH_MPI
-std::unique_ptr<RunHandOut> make_mpi_run_hand_out(double worker_timeout_s);  // campaign_mpi.cpp
+std::unique_ptr<RunHandOut> make_mpi_run_hand_out(double worker_timeout_s,
+                                                  bool survive_loss);  // campaign_mpi.cpp
 #endif
 
 void RunHandOut::run(const std::vector<std::size_t>& todo, const RunOne& run_one,
@@ -16,9 +17,11 @@ void RunHandOut::run(const std::vector<std::size_t>& todo, const RunOne& run_one
   for (std::size_t run : todo) ended(run, run_one(run));
 }
 
-std::unique_ptr<RunHandOut> make_run_hand_out([[maybe_unused]] double worker_timeout_s) {
+std::unique_ptr<RunHandOut> make_run_hand_out([[maybe_unused]] double worker_timeout_s,
+                                              [[maybe_unused]] bool survive_loss) {
 #ifdef TUNER_WITH_MPI
-  if (tuner::mpi::started_by_launcher()) return make_mpi_run_hand_out(worker_timeout_s);
+  if (tuner::mpi::started_by_launcher())
+    return make_mpi_run_hand_out(worker_timeout_s, survive_loss);
 #endif
   return std::make_unique<RunHandOut>();
 }

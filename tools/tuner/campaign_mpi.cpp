@@ -39,7 +39,7 @@ std::string bytes_text(std::span<const char> bytes, int from) {
 // the campaign ends with rank 0's line and status, as a tuning run over ranks does.
 class MpiRunHandOut : public RunHandOut {
  public:
-  explicit MpiRunHandOut(double worker_timeout_s)
+  MpiRunHandOut(double worker_timeout_s, bool survive_loss)
       : session_((mpi::supervise_worker_rank(), mpi::Session::get())),
         alive_(session_, std::min(1.0, worker_timeout_s / 4)) {
     if (session_.rank() != 0) return;
@@ -47,9 +47,7 @@ class MpiRunHandOut : public RunHandOut {
     options.timeout_s = worker_timeout_s;
     options.in_flight = 1;
     options.root_evaluates = session_.size() < 2;
-    // A lost worker still ends the campaign (exit 3; a rerun completes it from the reports
-    // written): going on without it, as a tune run does, is not built for campaigns yet.
-    options.survive_loss = false;
+    options.survive_loss = survive_loss;
     queue_.emplace(session_, options);  // its destructor releases the workers, whatever happens
   }
 
@@ -90,6 +88,14 @@ class MpiRunHandOut : public RunHandOut {
     queue_->release();
   }
 
+  std::vector<std::string> loss_warnings() const override {
+    std::vector<std::string> out;
+    for (const mpi::LostRank& l : queue_->lost_ranks())
+      out.push_back("MPI rank " + std::to_string(l.rank) + " on host " + l.host + " was lost (" +
+                    l.what + "); the run it held was run again by another rank");
+    return out;
+  }
+
  private:
   mpi::Session& session_;
   mpi::AliveSignal alive_;
@@ -98,8 +104,8 @@ class MpiRunHandOut : public RunHandOut {
 
 }  // namespace
 
-std::unique_ptr<RunHandOut> make_mpi_run_hand_out(double worker_timeout_s) {
-  return std::make_unique<MpiRunHandOut>(worker_timeout_s);
+std::unique_ptr<RunHandOut> make_mpi_run_hand_out(double worker_timeout_s, bool survive_loss) {
+  return std::make_unique<MpiRunHandOut>(worker_timeout_s, survive_loss);
 }
 
 }  // namespace tuner::app

@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 namespace tuner::app {
@@ -40,11 +41,15 @@ class RunHandOut {
   // In the process running a run, after each of its evaluated batches: a worker tells rank 0 it
   // is still at work (at most once a second), so a long run is not taken for a lost worker.
   virtual void at_work() {}
+  // Root, after run(): one warning per worker lost and gone on without.
+  virtual std::vector<std::string> loss_warnings() const { return {}; }
 };
 
 // Over the MPI ranks when this build has MPI and a launcher started this process; else local.
-// Under MPI, a worker that holds a run and says nothing for `worker_timeout_s` is lost: the
-// campaign ends with a line naming its rank and host (exit 3), and a rerun goes on.
-std::unique_ptr<RunHandOut> make_run_hand_out(double worker_timeout_s);
+// Under MPI, a worker that holds a run and says nothing for `worker_timeout_s` is lost: with
+// `survive_loss` its run is handed to another rank (or run by rank 0) and the campaign goes on,
+// the rank named in loss_warnings(); without, the campaign ends with a line naming its rank and
+// host (exit 3), and a rerun goes on.
+std::unique_ptr<RunHandOut> make_run_hand_out(double worker_timeout_s, bool survive_loss);
 
 }  // namespace tuner::app
