@@ -8,6 +8,7 @@
 #include <exception>
 #include <vector>
 
+#include "thread_annotations.hpp"
 #include "tuner/evaluator.hpp"
 
 namespace tuner {
@@ -38,12 +39,19 @@ void Evaluator::run_jobs(std::span<const std::function<void()>> jobs) {
 void run_jobs_in_parallel(std::span<const std::function<void()>> jobs) {
   std::vector<std::exception_ptr> errors(jobs.size());
   // One task per job: jobs are whole episodes or frequency scans, far longer than a task.
+  // The start and end of the jobs told to ThreadSanitizer (thread_annotations.hpp): the jobs
+  // read the caller's state and the caller reads what they wrote.
+  detail::happens_before(errors.data());
   tbb::parallel_for(
       tbb::blocked_range<std::size_t>(0, jobs.size(), 1),
-      [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t i = r.begin(); i != r.end(); ++i) run_job(jobs[i], errors[i]);
+      // The pointers by value: a worker must not read the caller's stack before happens_after.
+      [job = jobs.data(), error = errors.data()](const tbb::blocked_range<std::size_t>& r) {
+        detail::happens_after(error);
+        for (std::size_t i = r.begin(); i != r.end(); ++i) run_job(job[i], error[i]);
+        detail::happens_before(error);
       },
       tbb::simple_partitioner{});
+  detail::happens_after(errors.data());
   rethrow_first(errors);
 }
 
