@@ -1,5 +1,6 @@
 # Bad input is tested from the table in docs/errors.md (tests/errors), not here.
-tuner_add_gtest(cli_tests cli_test.cpp resume_test.cpp constraint_warm_start_test.cpp rerun_test.cpp)
+tuner_add_gtest(cli_tests cli_test.cpp resume_test.cpp constraint_warm_start_test.cpp rerun_test.cpp
+                report_reader_test.cpp)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests tuner)
 # The rogue test plugins (tests/faults), which work as a plant, controller and optimizer when no
@@ -53,3 +54,9 @@ if(TUNER_MPI_BUILT)
   set_property(TEST cli_plant_variations PROPERTY ENVIRONMENT
                "TUNER_TEST_MPIRUN=${MPIEXEC_EXECUTABLE}")
 endif()
+
+# Every key a config file accepts is honoured or refused, never ignored (issue 27).
+add_test(NAME cli_config_keys
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/config_keys_test.py -v
+          --tuner $<TARGET_FILE:tuner> --plugins ${PROJECT_BINARY_DIR}/tests/faults/plugins)
+set_tests_properties(cli_config_keys PROPERTIES TIMEOUT 300)

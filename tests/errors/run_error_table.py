@@ -33,6 +33,8 @@ import tempfile
 # Outputs of an earlier run: a refused run must leave them as they are.
 EARLIER_OUTPUTS = ("tuner-report.json", "tuner-trajectory.csv", "tuner-summary.json")
 HUGE_CONFIG_BYTES = 50 * 1024 * 1024
+# One byte above the limit of every reader of reports (tools/tuner/report_file.hpp).
+HUGE_REPORT_BYTES = (1 << 30) + 1
 ROW_TIMEOUT_S = 120
 # The repository holding the table (its tools/plot runs the rows that start with tools/plot).
 REPOSITORY = None
@@ -74,6 +76,7 @@ class Fixtures:
         self.build = build
         self.scratch = scratch
         self.huge = None
+        self.huge_report_file = None
 
     def huge_config(self):
         # Written once, outside the row folders, and linked in: 50 MB of valid JSON (one long
@@ -86,9 +89,21 @@ class Fixtures:
                 f.write('"}')
         return self.huge
 
+    def huge_report(self):
+        # A sparse file above the report limit, linked in like huge.json: refused by its size,
+        # so neither tuner nor the folder snapshot reads its GiB.
+        if self.huge_report_file is None:
+            self.huge_report_file = os.path.join(self.scratch, "huge-report.json")
+            with open(self.huge_report_file, "w") as f:
+                f.write('{"command": "tune"}')
+                f.truncate(HUGE_REPORT_BYTES)
+        return self.huge_report_file
+
     def generated(self, name, path):
         if name == "huge.json":
             os.symlink(self.huge_config(), path)
+        elif name == "huge-report.json":
+            os.symlink(self.huge_report(), path)
         elif name == "nul.json":
             with open(path, "wb") as f:
                 f.write(b'{"iterations": 3}\0{"iterations": "many"}')
@@ -148,7 +163,7 @@ class Fixtures:
 
 TEST_FMUS = {"msd-me.fmu", "msd-cs.fmu", "msd-no-xml.fmu", "msd-no-binary.fmu", "msd-fmi3.fmu",
              "msd-refuses.fmu"}
-GENERATED = TEST_FMUS | {"huge.json", "nul.json", "unreadable.json", "readonly", "dir.json", "fifo.json",
+GENERATED = TEST_FMUS | {"huge.json", "huge-report.json", "nul.json", "unreadable.json", "readonly", "dir.json", "fifo.json",
              "locked-report.json", "link.json", "no-entry/tuner-core.so",
              "an-executable/tuner-exe.so", "checkpoint-format-1.json",
              "no-linearization/tuner-echo.so"}
@@ -371,7 +386,8 @@ def main():
     scratch = tempfile.mkdtemp(prefix="tuner-error-table-")
     os.chmod(scratch, 0o711)  # the rows run as nobody reach their own folders in it
     fixtures = Fixtures(listed, build, scratch)
-    fixtures.huge_config()  # before the workers start, so they do not race to write it
+    fixtures.huge_config()  # before the workers start, so they do not race to write them
+    fixtures.huge_report()
     failed = skipped = elsewhere = 0
     try:
         with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:

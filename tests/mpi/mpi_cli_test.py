@@ -320,6 +320,26 @@ def test_refused(cwd):
         print(f"refused under mpirun: '{lines[0]}', exit 2")
 
 
+def test_config(cwd):
+    """A config file's "evaluator": "mpi" runs the job over its ranks, with the config's MPI
+    settings, as --evaluator mpi does (issue 27: it ran oneTBB on every rank)."""
+    options = ["--max-evaluations", "150", "--seed", "4", "--threads", "1"]
+    serial = tune(cwd, options, "serial.json")
+    with open(os.path.join(cwd, "mpi-config.json"), "w") as f:
+        json.dump({"evaluator": "mpi", "worker-timeout": 77, "mpi-root-evaluates": "false"}, f)
+    cmd = mpirun([ARGS.tuner, "--config", "mpi-config.json", "--quiet", "--report", "mpi.json"]
+                 + options, 2)
+    r = run(cmd, cwd)
+    assert r.returncode == 0, f"{' '.join(cmd)}: exit {r.returncode}\n{r.stderr}"
+    with open(os.path.join(cwd, "mpi.json")) as f:
+        doc = json.load(f)
+    ev = doc["evaluator"]
+    assert ev["backend"] == "mpi" and ev["ranks"] == 2, ev
+    assert ev["worker_timeout_s"] == 77 and ev["root_evaluates"] is False, ev
+    same_run(serial, doc, "evaluator mpi from a config file")
+    print("a config file's evaluator mpi: run over 2 ranks, identical")
+
+
 def test_version(cwd):
     """Rank 2 loads plant 'rogue' 1.1.0 (tests/faults' plugins-v2), rank 0 and 1 have 1.0.0."""
     line = rank_2_with_plugins(cwd, ARGS.rogue + "-v2", "loads the other version of the rogue plant")
@@ -332,7 +352,8 @@ if __name__ == "__main__":
     parser = argparse.ArgumentParser()
     parser.add_argument("mode", choices=["identical", "issue", "killed", "stopped", "missing",
                                          "interrupted", "refused", "version", "root_killed",
-                                         "campaign_root_killed", "supervisor_stopped"])
+                                         "campaign_root_killed", "supervisor_stopped",
+                                         "config"])
     parser.add_argument("--tuner", required=True)
     parser.add_argument("--mpirun", required=True)
     parser.add_argument("--rogue", default="")

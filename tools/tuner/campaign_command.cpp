@@ -16,8 +16,8 @@
 #include "checkpoint.hpp"
 #include "commands.hpp"
 #include "common_options.hpp"
-#include "input_file.hpp"
 #include "report.hpp"
+#include "report_file.hpp"
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
 #include "tuner/version.hpp"
@@ -30,8 +30,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 constexpr int kIndexSchemaVersion = 1;
-// Reports hold time responses: far above the 1 MiB of a config file, still a bounded read.
-constexpr std::size_t kMaxReportBytes = std::size_t{1} << 30;
 
 struct CampaignOptions {
   std::string file;
@@ -122,7 +120,9 @@ RunState run_state(const Campaign& c, std::size_t i, const PlannedRun& planned) 
   try {
     if (fs::exists(report)) {
       const std::string what = "report '" + report.string() + "'";
-      const json doc = parse_input_json(read_input_file(report, what, kMaxReportBytes), what);
+      const json doc = read_report(
+          report, what,
+          {"command", "config", "scenarios", "plugins", "status", "evaluations", "result.best"});
       if (!doc.is_object() || doc.value("command", "") != "tune" || !doc.contains("config") ||
           !doc.contains("plugins") || !doc.contains("result"))
         throw UsageError(what + " is not a tune report (remove it, or give another output " +
@@ -156,7 +156,7 @@ void check_output_folder(const Campaign& c) {
     throw UsageError(where + " is not a folder");
   if (!fs::exists(c.index_path())) return;
   const std::string what = "campaign index '" + c.index_path().string() + "'";
-  const json index = parse_input_json(read_input_file(c.index_path(), what, kMaxReportBytes), what);
+  const json index = read_report(c.index_path(), what, {"command", "campaign"});
   if (!index.is_object() || index.value("command", "") != "campaign" || !index.contains("campaign"))
     throw UsageError(where + ": " + what + " is not a campaign index");
   if (const auto d = first_difference(index["campaign"], c.identity()))

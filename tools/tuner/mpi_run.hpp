@@ -14,9 +14,17 @@
 
 namespace tuner::app {
 
-// True when args ask for the MPI evaluator (--evaluator mpi or --evaluator=mpi). Decided from
-// the command line alone, before anything is read, so that only rank 0 reports bad input.
+// True when args ask for the MPI evaluator: --evaluator mpi (or --evaluator=mpi), or else the
+// "evaluator" key of the --config file (the command line wins, as for every key). Decided
+// before the run reads its options, on every rank, so that only rank 0 reports bad input.
 bool wants_mpi(const std::vector<std::string>& args);
+
+class MpiRun;
+
+// Throws UsageError when the run's evaluator (resolved from the options, `where` its source) is
+// mpi but wants_mpi did not start MPI: a config key is honoured or refused, never ignored.
+void check_evaluator_started(const std::string& evaluator, const std::string& where,
+                             const MpiRun* mpi);
 
 struct MpiOptions {
   double worker_timeout_s = 0.0;  // 0: the default for the run (default_worker_timeout)

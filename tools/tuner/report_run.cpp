@@ -3,9 +3,9 @@
 #include <filesystem>
 
 #include "common_options.hpp"
-#include "input_file.hpp"
 #include "margin_constraints.hpp"
 #include "report.hpp"
+#include "report_file.hpp"
 #include "tuner/error.hpp"
 
 namespace tuner::app {
@@ -13,9 +13,6 @@ namespace tuner::app {
 namespace {
 
 using nlohmann::json;
-
-// Reports hold the time responses: up to every step of an episode with --samples all.
-constexpr std::size_t kMaxReportBytes = std::size_t{256} << 20;
 
 const json& field(const json& parent, const char* key, json::value_t type,
                   const std::string& where) {
@@ -48,7 +45,8 @@ std::string joined(const std::vector<std::string>& names) {
 ReportRun read_report_run(const std::string& path) {
   ReportRun run;
   run.what = "--from-report '" + path + "'";
-  run.doc = parse_input_json(read_input_file(path, run.what, kMaxReportBytes), run.what);
+  run.doc = read_report(path, run.what,
+                        {"command", "config", "scenarios", "plant_values", "result.best"});
   const json& doc = run.doc;
   if (!doc.is_object() || doc.value("command", json()) != "tune")
     throw UsageError(run.what + ": not a tuner tune report (no \"command\": \"tune\")");

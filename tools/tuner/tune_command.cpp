@@ -21,6 +21,7 @@
 #include "plant_variations.hpp"
 #include "progress_line.hpp"
 #include "report.hpp"
+#include "report_file.hpp"
 #include "run_warnings.hpp"
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
@@ -68,6 +69,7 @@ struct TuneSetup {
   std::uint64_t seed = kDefaultSeed;
   int threads = 0;
   std::string evaluator = "tbb";  // tbb or mpi
+  std::string evaluator_where = "--evaluator";
   MpiOptions mpi;
   bool lanes = true;  // lane groups where the plant and the controller offer them
   std::string report_path = "tuner-report.json";
@@ -223,6 +225,7 @@ TuneSetup resolve(const Request& r) {
     if (e->text != "tbb" && e->text != "mpi")
       throw UsageError(e->where + ": '" + e->text + "' is no evaluator (tbb or mpi)");
     s.evaluator = e->text;
+    s.evaluator_where = e->where;
   }
   if (const auto t = r.number("worker-timeout")) {
     if (!(*t > 0.0) || !std::isfinite(*t))
@@ -426,12 +429,20 @@ std::string resume_command(const std::string& checkpoint_path) {
 
 // --config FILE: a config file, or a tune report, whose "config" (the run as it was resolved:
 // docs/report.md) is then read as one. Anything else that tuner writes is refused by name.
+// Read as a report (whatever it is, it may be one); a config file keeps the limit of one.
 void load_config_or_report(Request& request, const std::string& path) {
   const std::string file = "config file '" + path + "'";
-  const json doc = parse_input_json(read_input_file(path, file), file);
+  const json doc = read_report(path, file);
   const bool is_output = doc.is_object() && doc.contains("schema_version") &&
                          doc.contains("command") && doc["command"].is_string();
-  if (!is_output) return request.load_config(doc, file);
+  if (!is_output) {
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(path, ec) &&
+        std::filesystem::file_size(path, ec) > kMaxInputFileBytes && !ec)
+      throw UsageError(file + " is larger than the limit of " + std::to_string(kMaxInputFileBytes) +
+                       " bytes (and is no tune report)");
+    return request.load_config(doc, file);
+  }
   const std::string command = doc["command"].get<std::string>();
   if (command != "tune")
     throw UsageError(file + ": a '" + command +
@@ -1161,6 +1172,7 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   if (!parse_command_line(app, std::move(args))) return 0;
   const std::optional<Checkpoint> checkpoint = load_configuration(request, hooks);
   const TuneSetup s = resolve(request);
+  check_evaluator_started(s.evaluator, s.evaluator_where, mpi.get());
 
   const PluginRegistry registry = make_registry(request);
   TuneProblem p = checkpoint && checkpoint->identity.contains("problem")

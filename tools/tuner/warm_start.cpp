@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "input_file.hpp"
+#include "report_file.hpp"
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
 
@@ -79,7 +79,7 @@ StartRow parse_initial(const Given& g, const GainLayout& layout) {
 
 StartRow row_from_report(const Given& g, const GainLayout& layout, const std::string& controller) {
   const std::string what = "--initial-from report '" + g.text + "'";
-  const json doc = parse_input_json(read_input_file(g.text, what, std::size_t{64} << 20), what);
+  const json doc = read_report(g.text, what, {"config.controller", "result.best"});
   const json* gains = nullptr;
   if (doc.is_object() && doc.contains("result") && doc["result"].is_object() &&
       doc["result"].contains("best") && doc["result"]["best"].is_object() &&
