@@ -1,5 +1,6 @@
 // tuner._engine: the tuner command's own code run inside Python. The tuner package (tuner/) turns
-// keywords into the command's arguments, so parsing, defaults and validation are the command's.
+// keywords into the command's arguments, so parsing, defaults and validation are the command's;
+// a config dict comes as JSON and is loaded as a --config file's object is.
 // UsageError becomes ValueError and RunError RuntimeError, with the command's message.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -72,10 +73,21 @@ class TuneCalls {
   std::optional<py::error_already_set> error_;
 };
 
-py::object tune(std::vector<std::string> args, py::object callback) {
+// config={...}: the object (JSON text from json.dumps) loaded where a --config file would be,
+// with the same keys and checks; the keywords, which are the command line, win over it.
+void configure_from(tuner::app::TuneHooks& hooks, const std::string& config_text) {
+  if (config_text.empty()) return;
+  hooks.configure = [config = json::parse(config_text)](tuner::app::Request& request) {
+    request.load_config(config, "config={...}");
+  };
+}
+
+py::object tune(std::vector<std::string> args, py::object callback,
+                const std::string& config_text) {
   TuneCalls calls(std::move(callback));
   json report;
   tuner::app::TuneHooks hooks;
+  configure_from(hooks, config_text);
   hooks.stop = calls.stop();
   hooks.report = &report;
   hooks.on_batch = [&] { calls.between_batches(); };
@@ -114,8 +126,9 @@ py::object plugins(std::vector<std::string> args) {
 // (the controller's parameters in order, as `tuner simulate --gains`) on one oneTBB arena.
 class Evaluation {
  public:
-  explicit Evaluation(std::vector<std::string> args) {
+  Evaluation(std::vector<std::string> args, const std::string& config_text) {
     tuner::app::TuneHooks hooks;
+    configure_from(hooks, config_text);
     hooks.problem_only = [&](const tuner::app::Problem& problem, int threads) {
       problem_ = problem.evaluation;
       problem_.controller = problem.controller_factory;
@@ -192,11 +205,12 @@ PYBIND11_MODULE(_engine, m) {
     }
   });
   m.attr("__version__") = tuner::kToolVersion;  // tuner.__version__: the command's --version
-  m.def("tune", &tune, py::arg("args"), py::arg("callback"));
+  m.def("tune", &tune, py::arg("args"), py::arg("callback"), py::arg("config_text") = "");
   m.def("simulate", &simulate, py::arg("args"));
   m.def("plugins", &plugins, py::arg("args"));
   py::class_<Evaluation>(m, "Evaluation")
-      .def(py::init<std::vector<std::string>>(), py::arg("args"))
+      .def(py::init<std::vector<std::string>, std::string>(), py::arg("args"),
+           py::arg("config_text") = "")
       .def("costs", &Evaluation::costs, py::arg("gains"))
       .def_property_readonly("parameters", &Evaluation::parameter_names)
       .def_property_readonly("bounds", &Evaluation::search_box)

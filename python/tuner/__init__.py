@@ -12,7 +12,9 @@ number goes) raises TypeError.
 """
 from __future__ import annotations
 
+import json
 import numbers
+import os
 import signal
 import threading
 from collections.abc import Callable, Iterable, Mapping, Sequence
@@ -73,6 +75,21 @@ def _assignments(value: Any, keyword: str, range_pairs: bool = False) -> list[st
     return out
 
 
+def _rows(value: Any, keyword: str) -> list[str]:
+    """Starting candidates: each one a string ("V1,V2,..." or "NAME=V,...") or a sequence of
+    numbers (every tuned gain, in order); one sequence of numbers is one candidate."""
+    if isinstance(value, str):
+        return [value]
+    rows = list(value) if isinstance(value, Iterable) else [value]
+    if rows and all(isinstance(v, numbers.Number) for v in rows):
+        rows = [rows]
+    return [r if isinstance(r, str) else ",".join(_items(r, keyword)) for r in rows]
+
+
+# Options whose two values a bool gives (True is the first).
+_SWITCHES = {"lanes": ("on", "off"), "mpi_root_evaluates": ("true", "false")}
+
+
 def _arguments(options: Mapping[str, Any], lists: Sequence[str] = (),
                assignments: Sequence[str] = (), ranges: Sequence[str] = (),
                flags: Sequence[str] = ()) -> list[str]:
@@ -87,7 +104,11 @@ def _arguments(options: Mapping[str, Any], lists: Sequence[str] = (),
             if value:
                 args.append(option)
             continue
-        if keyword in ranges:
+        if keyword in _SWITCHES and isinstance(value, bool):
+            value = _SWITCHES[keyword][0 if value else 1]
+        if keyword == "initial":
+            items = _rows(value, keyword)
+        elif keyword in ranges:
             items = _assignments(value, keyword, range_pairs=True)
         elif keyword in assignments:
             items = _assignments(value, keyword)
@@ -102,21 +123,49 @@ def _arguments(options: Mapping[str, Any], lists: Sequence[str] = (),
 # Keywords whose option is not the keyword with '-' for '_'.
 _OPTION_NAMES = {"scenarios": "scenario", "constraints": "constraint", "plugin_dirs": "plugin-dir"}
 _PROBLEM_LISTS = ("scenarios", "constraints", "plugin_dirs")
+_TUNE_FLAGS = ("quiet", "no_warm_start", "require_verified", "vary_corners")
+
+
+def _config(options: dict[str, Any]) -> str:
+    """Takes config out of the keywords: a file path stays the --config option; a mapping is
+    returned as JSON text, loaded by the engine as a config file's object (keywords win)."""
+    config = options.get("config")
+    if config is None or isinstance(config, (str, os.PathLike)):
+        if config is not None:
+            options["config"] = os.fspath(config)
+        return ""
+    if not isinstance(config, Mapping):
+        raise TypeError(f"config: expected a dict or a file path, not {type(config).__name__}")
+    del options["config"]
+    try:
+        return json.dumps(dict(config), allow_nan=False)
+    except (TypeError, ValueError) as e:
+        raise TypeError(f"config: not JSON ({e})") from None
 
 
 def tune(controller: Optional[str] = None, optimizer: Optional[str] = None,
          scenarios: Optional[Items] = None, *, plant: Optional[str] = None,
+         plant_card: Optional[str] = None,
          cost: Optional[str] = None, aggregate: Optional[str] = None,
          constraints: Optional[Items] = None, iterations: Optional[int] = None,
          population: Optional[int] = None, max_evaluations: Optional[int] = None,
          target_cost: Optional[float] = None, time_limit: Optional[float] = None,
          seed: Optional[int] = None, threads: Optional[int] = None,
+         evaluator: Optional[str] = None, worker_timeout: Optional[float] = None,
+         mpi_root_evaluates: Optional[Union[bool, str]] = None,
+         lanes: Optional[Union[bool, str]] = None,
          bounds: Optional[Assignments] = None, fix: Optional[Assignments] = None,
+         scale: Optional[Assignments] = None,
          opt: Optional[Assignments] = None, set: Optional[Assignments] = None,
          duration: Optional[float] = None, dt: Optional[float] = None,
-         theta0: Optional[float] = None, config: Optional[str] = None,
+         theta0: Optional[float] = None, no_warm_start: Optional[bool] = None,
+         initial: Optional[Any] = None, initial_from: Optional[str] = None,
+         config: Optional[Union[str, "os.PathLike[str]", Mapping[str, Any]]] = None,
          checkpoint: Optional[str] = None, resume: Optional[str] = None,
          report: Optional[str] = None, quiet: Optional[bool] = None,
+         verify_horizon: Optional[float] = None, require_verified: Optional[bool] = None,
+         vary: Optional[Assignments] = None, vary_samples: Optional[int] = None,
+         vary_corners: Optional[bool] = None, samples: Optional[Union[int, str]] = None,
          plugin_dirs: Optional[Items] = None,
          callback: Optional[Callable[[dict[str, Any]], Any]] = None,
          numpy: bool = True) -> Report:
@@ -140,7 +189,14 @@ def tune(controller: Optional[str] = None, optimizer: Optional[str] = None,
     opt: {name: value}, optimizer options.
     set: {key: value}, plant, scenario or controller-model ("model.M") values; duration, dt and
       theta0 are shorthands for three of them.
-    config: a JSON file with the command's option names as keys; keywords win over it.
+    config: a dict with the command's option names as keys, or a JSON file (a config file or a
+      tune report, as ``--config``); keywords win over it.
+    Every other long option of the command is a keyword of the same name with '_' for '-'
+    (``no_warm_start=True``, ``initial=[[...], "k_x=-30"]``, ``initial_from="r.json"``,
+    ``samples="all"``, ``lanes=False``, ``scale={"phi": "linear"}``, ``vary={"M": (1, 2)}``,
+    ``vary_samples``, ``vary_corners``, ``verify_horizon``, ``require_verified``, ``plant_card``,
+    ``evaluator``, ``worker_timeout``, ``mpi_root_evaluates``): tests/python/test_keywords.py
+    checks that the two lists are the same.
     checkpoint, resume: files, as ``--checkpoint`` and ``--resume``.
     report: also write the report to this file.  quiet: no progress line on a terminal.
     plugin_dirs: folders searched for plugins before the installed ones.
@@ -161,10 +217,11 @@ def tune(controller: Optional[str] = None, optimizer: Optional[str] = None,
     options = dict(locals())
     callback = options.pop("callback")
     as_arrays = options.pop("numpy")
-    args = _arguments(options, lists=_PROBLEM_LISTS, assignments=("fix", "opt", "set"),
-                      ranges=("bounds",), flags=("quiet",))
+    config_text = _config(options)
+    args = _arguments(options, lists=_PROBLEM_LISTS, assignments=("fix", "opt", "set", "scale"),
+                      ranges=("bounds", "vary"), flags=_TUNE_FLAGS)
     with _interruptible():
-        result = _engine.tune(args, callback)
+        result = _engine.tune(args, callback, config_text)
     return _with_arrays(result) if as_arrays else result
 
 
@@ -243,12 +300,14 @@ class Evaluator:
                  aggregate: Optional[str] = None, constraints: Optional[Items] = None,
                  set: Optional[Assignments] = None, duration: Optional[float] = None,
                  dt: Optional[float] = None, theta0: Optional[float] = None,
-                 threads: Optional[int] = None, config: Optional[str] = None,
+                 threads: Optional[int] = None,
+                 config: Optional[Union[str, "os.PathLike[str]", Mapping[str, Any]]] = None,
                  plugin_dirs: Optional[Items] = None) -> None:
         options = dict(locals())
         del options["self"]
+        config_text = _config(options)
         args = _arguments(options, lists=_PROBLEM_LISTS, assignments=("set",))
-        self._evaluation = _engine.Evaluation(args)
+        self._evaluation = _engine.Evaluation(args, config_text)
 
     @property
     def parameters(self) -> list[str]:

@@ -145,7 +145,7 @@ class ConfigKeys(unittest.TestCase):
                            timeout=60)
         self.assertEqual(r.returncode, 2, r.stderr)
         self.assertEqual(len(r.stderr.splitlines()), 1, r.stderr)
-        self.assertIn("evaluator: mpi from a config file that is no regular file", r.stderr)
+        self.assertIn("evaluator: mpi where the job cannot see it before it starts", r.stderr)
 
 
 if __name__ == "__main__":

@@ -51,8 +51,8 @@ void check_evaluator_started(const std::string& evaluator, const std::string& wh
                              const MpiRun* mpi) {
   if (evaluator == "mpi" && !mpi)
     throw UsageError(where +
-                     ": mpi from a config file that is no regular file (a pipe is read "
-                     "once): give --evaluator mpi on the command line");
+                     ": mpi where the job cannot see it before it starts (a pipe, read once; a "
+                     "Python config dict): give --evaluator mpi on the command line");
 }
 
 double default_worker_timeout(std::size_t batch_steps) {
