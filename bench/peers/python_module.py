@@ -5,7 +5,9 @@ simulate` process per evaluation, and against the tuner command's own evaluator 
 Every route costs ISMC candidates on the 10 s step (dt = 1 ms) drawn within 1 % of the
 controller's default gains, so every episode runs its full 10,000 steps (none falls early):
 
-  evaluator-batch   tuner.Evaluator called with the whole batch, on T threads (GIL released);
+  evaluator-batch   tuner.Evaluator called with the whole batch, on T threads (GIL released),
+                    in lane groups as the command's evaluator runs them;
+  evaluator-scalar  the same with lanes=False (--lanes off): one candidate at a time;
   evaluator-row     tuner.Evaluator called with one row at a time on 1 thread (a SciPy
                     minimize or a non-vectorized differential_evolution does this);
   evaluate-oneshot  tuner.evaluate per batch: the problem (plugins, plant, scenarios) built
@@ -68,6 +70,9 @@ def main():
                  timed(lambda: batch(gains), args.repeats)))
     single = tuner.Evaluator(controller="ismc", threads=1)
     rows.append(("evaluator-batch", 1, args.batch, timed(lambda: single(gains), args.repeats)))
+    scalar = tuner.Evaluator(controller="ismc", threads=args.threads, lanes=False)
+    rows.append(("evaluator-scalar", args.threads, args.batch,
+                 timed(lambda: scalar(gains), args.repeats)))
     rows.append(("evaluator-row", 1, args.batch,
                  timed(lambda: [row([g]) for g in gains], args.repeats)))
     rows.append(("evaluate-oneshot", args.threads, args.batch,
@@ -105,6 +110,10 @@ def main():
     for route, threads, n, seconds in rows:
         rate = n / seconds
         print(f"| {route} | {threads} | {n} | {seconds:.3f} | {rate:.0f} | {rate / reference:.3f} |")
+    # The one ratio the module promises (docs/python.md): its Evaluator against the command's.
+    cli = next(n / s for route, _, n, s in rows if route == "cli-tune")
+    print(f"\nevaluator-batch / cli-tune, {args.threads} threads: {reference / cli:.3f} "
+          f"(cli-tune's time includes its optimizer and progress)")
 
 
 if __name__ == "__main__":

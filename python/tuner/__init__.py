@@ -287,9 +287,11 @@ class Evaluator:
     """The costs of batches of gain vectors for one problem, built once and evaluated many times.
 
     Takes the problem keywords of ``tune`` (controller, scenarios, plant, cost, aggregate,
-    constraints, set, duration, dt, theta0, threads, config, plugin_dirs) with its defaults and
-    validation. Calling it with an array of shape (n, d) returns n costs, computed as ``tune``'s
-    evaluator computes them: in parallel on the engine's oneTBB pool, with the GIL released.
+    constraints, set, duration, dt, theta0, threads, lanes, config, plugin_dirs) with its
+    defaults and validation. Calling it with an array of shape (n, d) returns n costs, computed
+    as ``tune``'s evaluator computes them: in parallel on the engine's oneTBB pool, with the GIL
+    released, in lane groups where the plant and the controller offer lanes (``lanes=False``:
+    one candidate at a time, as ``--lanes off``).
     A row is a full parameter vector in the controller's parameter order (``parameters``), as
     ``tuner simulate --gains`` takes it; no box applies (a gain outside the search box is
     simulated as given). Costs do not depend on the thread count.
@@ -300,7 +302,7 @@ class Evaluator:
                  aggregate: Optional[str] = None, constraints: Optional[Items] = None,
                  set: Optional[Assignments] = None, duration: Optional[float] = None,
                  dt: Optional[float] = None, theta0: Optional[float] = None,
-                 threads: Optional[int] = None,
+                 threads: Optional[int] = None, lanes: Optional[Union[bool, str]] = None,
                  config: Optional[Union[str, "os.PathLike[str]", Mapping[str, Any]]] = None,
                  plugin_dirs: Optional[Items] = None) -> None:
         options = dict(locals())

@@ -1178,8 +1178,10 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
   TuneProblem p = checkpoint && checkpoint->identity.contains("problem")
                       ? resumed_tune_problem(registry, s, *checkpoint)
                       : build_tune_problem(registry, s);
-  // Python's evaluate: the problem as checked, with the controller's full parameter vector.
+  // Python's evaluate: the problem as checked, with the controller's full parameter vector, on
+  // the lane path where the run's would be (--lanes).
   if (hooks.problem_only) {
+    p.problem.evaluation.lanes = s.lanes;
     hooks.problem_only(p.problem, s.threads);
     return 0;
   }
