@@ -53,3 +53,8 @@ add_test(NAME independent_plants_check
   COMMAND ${TUNER_SYMPY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/independent_plants.py
           --probe $<TARGET_FILE:plant_probe>)
 set_tests_properties(independent_plants_check PROPERTIES TIMEOUT 300)
+# tools/push_recovery's payload bound (docs/tuning.md) against the independent twsb model: its
+# linearization, its eigenvalues, and falls in nonlinear simulation on either side of the bound.
+add_test(NAME push_recovery_check
+  COMMAND ${TUNER_SYMPY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/push_recovery_test.py -v)
+set_tests_properties(push_recovery_check PROPERTIES TIMEOUT 120)
