@@ -14,8 +14,8 @@ const OptionTable<CmaesOptions>& CmaesOptions::table() {
   static const OptionTable<CmaesOptions> t{
       {{"sigma0", &CmaesOptions::sigma0, 1e-6, 1.0, "",
         "initial step size, as a fraction of the box width"},
-       {"restarts", &CmaesOptions::restarts, 0.0, 1.0, "",
-        "1 = IPOP restarts while budget remains, 0 = one run", OptionKind::integer},
+       {"restarts", &CmaesOptions::restarts, 0.0, 2.0, "",
+        "1 = IPOP restarts while budget remains, 2 = BIPOP, 0 = one run", OptionKind::integer},
        {"increase", &CmaesOptions::increase, 1.0, 10.0, "",
         "factor on the population at each restart"},
        {"tolfun", &CmaesOptions::tolfun, 0.0, 1e6, "",
@@ -23,7 +23,10 @@ const OptionTable<CmaesOptions>& CmaesOptions::table() {
        {"tolx", &CmaesOptions::tolx, 0.0, 1.0, "",
         "restart when every step is below tolx * sigma0"},
        {"max_condition", &CmaesOptions::max_condition, 1.0, 1e15, "",
-        "restart when the condition number of C exceeds this"}}};
+        "restart when the condition number of C exceeds this"},
+       {"tolstall", &CmaesOptions::tolstall, 0.0, 1.0, "",
+        "restart when the run's best improved by less than this fraction over 10 + 30n/lambda "
+        "generations (0: never)"}}};
   return t;
 }
 
@@ -41,6 +44,10 @@ const char* to_string(CmaesStop stop) {
       return "tolx";
     case CmaesStop::stagnation:
       return "stagnation";
+    case CmaesStop::stall:
+      return "stall";
+    case CmaesStop::wider_than_box:
+      return "wider_than_box";
     case CmaesStop::condition:
       return "condition";
     case CmaesStop::no_effect:
@@ -72,11 +79,12 @@ Cmaes::Cmaes(const OptimizerSetup& setup, const CmaesOptions& options)
       initial_lambda_(setup.population),
       evaluation_budget_(setup.population *
                          (std::min(setup.iterations, SIZE_MAX / setup.population - 1) + 1)),
-      lambda_(setup.population) {
+      lambda_(setup.population),
+      large_lambda_(setup.population) {
   Eigen::VectorXd mean = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(n_), 0.5);
   if (initial_.size() > 0)
     for (std::size_t j = 0; j < n_; ++j) mean[j] = to_unit(j, initial_.row(0)[j]);
-  start_run(mean);
+  start_run(mean, options_.sigma0);
 }
 
 double Cmaes::to_unit(std::size_t j, double x) const {
@@ -90,7 +98,7 @@ double Cmaes::to_natural(std::size_t j, double z) const {
                     box_.upper[j]);
 }
 
-void Cmaes::start_run(const Eigen::VectorXd& mean) {
+void Cmaes::start_run(const Eigen::VectorXd& mean, double sigma) {
   const auto n = static_cast<Eigen::Index>(n_);
   const double nd = static_cast<double>(n_);
   // The tutorial's Table 1 (Eqs. 49-58), positive weights only.
@@ -110,7 +118,7 @@ void Cmaes::start_run(const Eigen::VectorXd& mean) {
   chi_n_ = std::sqrt(nd) * (1.0 - 1.0 / (4.0 * nd) + 1.0 / (21.0 * nd * nd));
 
   mean_ = mean;
-  sigma_ = options_.sigma0;
+  sigma_ = sigma;
   ps_ = Eigen::VectorXd::Zero(n);
   pc_ = Eigen::VectorXd::Zero(n);
   C_ = Eigen::MatrixXd::Identity(n, n);
@@ -130,13 +138,29 @@ const Batch& Cmaes::ask() {
   if (restart_pending_) {
     restart_pending_ = false;
     ++restarts_;
-    if (options_.restarts == 1)
-      lambda_ = std::min(
-          static_cast<std::size_t>(std::ceil(static_cast<double>(lambda_) * options_.increase)),
-          initial_lambda_ * kCmaesMaxPopulationFactor);
+    double sigma = options_.sigma0;
+    if (options_.restarts == 2 && regime_evaluations_[1] < regime_evaluations_[0]) {
+      // BIPOP's small regime: lambda between the default and half the last large one, sigma0
+      // times 10^(-2U), both from one uniform U (Hansen 2009, Sec. 2).
+      regime_ = CmaesRegime::small;
+      const double u = rng_.uniform01();
+      const double ratio =
+          0.5 * static_cast<double>(large_lambda_) / static_cast<double>(initial_lambda_);
+      lambda_ = std::max<std::size_t>(
+          2, static_cast<std::size_t>(
+                 std::floor(static_cast<double>(initial_lambda_) * std::pow(ratio, u * u))));
+      sigma = options_.sigma0 * std::pow(10.0, -2.0 * u);
+    } else if (options_.restarts >= 1) {
+      // IPOP, or BIPOP's large regime: the next larger population of the large runs.
+      regime_ = CmaesRegime::large;
+      large_lambda_ = std::min(static_cast<std::size_t>(std::ceil(
+                                   static_cast<double>(large_lambda_) * options_.increase)),
+                               initial_lambda_ * kCmaesMaxPopulationFactor);
+      lambda_ = large_lambda_;
+    }
     Eigen::VectorXd mean(static_cast<Eigen::Index>(n_));
     for (std::size_t j = 0; j < n_; ++j) mean[static_cast<Eigen::Index>(j)] = rng_.uniform01();
-    start_run(mean);
+    start_run(mean, sigma);
   }
   // The last generation may be cut to the evaluations that remain.
   batch_.resize(std::min(lambda_, evaluation_budget_ - evaluations_), n_);
@@ -160,13 +184,10 @@ void Cmaes::sample_generation() {
       repaired_[k] = true;
       continue;
     }
-    bool inside = false;
-    for (std::size_t attempt = 0; attempt <= kCmaesResamples && !inside; ++attempt) {
-      for (Eigen::Index j = 0; j < n; ++j) normal[j] = rng_.normal();
-      step = B_ * D_.cwiseProduct(normal);
-      point = mean_ + sigma_ * step;
-      inside = (point.array() >= 0.0).all() && (point.array() <= 1.0).all();
-    }
+    for (Eigen::Index j = 0; j < n; ++j) normal[j] = rng_.normal();
+    step = B_ * D_.cwiseProduct(normal);
+    point = mean_ + sigma_ * step;
+    const bool inside = (point.array() >= 0.0).all() && (point.array() <= 1.0).all();
     if (!inside) {
       point = point.cwiseMax(0.0).cwiseMin(1.0);
       step = (point - mean_) / sigma_;
@@ -183,6 +204,7 @@ void Cmaes::tell(std::span<const double> costs) {
   if (first_told_) ++iteration_;
   first_told_ = true;
   evaluations_ += costs.size();
+  regime_evaluations_[regime_ == CmaesRegime::large ? 0 : 1] += costs.size();
   if (evaluations_ >= evaluation_budget_) {
     total_iterations_ = iteration_;  // the budget is spent: finished
     return;
@@ -196,7 +218,7 @@ void Cmaes::tell(std::span<const double> costs) {
   update(order);
   const CmaesStop stop = decompose() ? stop_criterion(ranked, order) : CmaesStop::numerical;
   // A numerical failure restarts even without IPOP (at the same lambda): the run cannot go on.
-  if (stop != CmaesStop::none && (options_.restarts == 1 || stop == CmaesStop::numerical)) {
+  if (stop != CmaesStop::none && (options_.restarts >= 1 || stop == CmaesStop::numerical)) {
     last_stop_ = stop;
     restart_pending_ = true;
   }
@@ -262,12 +284,24 @@ CmaesStop Cmaes::stop_criterion(std::span<const double> costs, std::span<const s
     if (high - low < options_.tolfun) return CmaesStop::tolfun;
   }
 
+  if (options_.tolstall > 0.0 && best_history_.size() > fun_window) {
+    // The run's best before the window against its best now, relative to the best's size.
+    const auto before = std::span(best_history_).first(best_history_.size() - fun_window);
+    const double best_before = *std::ranges::min_element(before);
+    const double best_now =
+        std::min(best_before, *std::ranges::min_element(std::span(best_history_).last(fun_window)));
+    if (best_before - best_now <= options_.tolstall * std::abs(best_now)) return CmaesStop::stall;
+  }
+
   const Eigen::VectorXd spread = C_.diagonal().cwiseSqrt();
   if (sigma_ * std::max(spread.maxCoeff(), pc_.cwiseAbs().maxCoeff()) <
       options_.tolx * options_.sigma0)
     return CmaesStop::tolx;
 
   const double max_d = D_.maxCoeff(), min_d = D_.minCoeff();
+  // Wider than the box: nearly every sample is clamped to a face or corner, and the run has
+  // turned into a search of the faces; a new run does better.
+  if (sigma_ * max_d > 1.0) return CmaesStop::wider_than_box;
   if (max_d * max_d > options_.max_condition * min_d * min_d) return CmaesStop::condition;
 
   const Eigen::Index axis = static_cast<Eigen::Index>(run_generation_ % n_);

@@ -13,8 +13,9 @@
 // OptimizerSetup::initial first, then samples around the initial mean, which is the first
 // warm-start row when there is one, otherwise the box centre. Iteration t is generation t.
 //
-// Bound handling, resample then clamp: a sample outside the unit box is drawn again, up to
-// kCmaesResamples times; one still outside is clamped into the box. The step of a clamped sample
+// Bound handling, clamp: a sample outside the unit box is clamped into it and evaluated there (no
+// resampling: it biases the samples away from a face, and the optima of the default boxes lie on
+// faces, docs/optimizers.md). The step of a clamped sample
 // and of a warm-start row does not come from N(0, C), so before it enters the update its
 // Mahalanobis length is clipped to sqrt(n) + 2n / (n + 2) (N. Hansen, "Injecting External
 // Solutions Into CMA-ES", arXiv:1110.4181, 2011), which keeps one repaired point from inflating
@@ -24,6 +25,12 @@
 // the next generation starts a new run with lambda multiplied by `increase` (2 in the paper, at
 // most kCmaesMaxPopulationFactor times the initial lambda), a mean uniform in the box, sigma0,
 // C = I. The batch size therefore grows after a restart.
+//
+// BIPOP (restarts = 2, N. Hansen, "Benchmarking a BI-Population CMA-ES on the BBOB-2009 Function
+// Testbed", GECCO 2009): the first run and the IPOP-like restarts form the large regime; a restart
+// is small while the small regime has spent fewer evaluations than the large one: with U uniform
+// in [0, 1], lambda = floor(lambda0 (lambda_large / (2 lambda0))^(U^2)) (at least 2) and sigma =
+// sigma0 10^(-2U), lambda_large the population of the last large run.
 //
 // Budget: a run spends exactly what the factory announces, lambda0 (T + 1) evaluations (lambda0
 // = setup.population). Before any restart that is T + 1 generations; after one, generations are
@@ -43,7 +50,6 @@
 
 namespace tuner::optimizers {
 
-inline constexpr std::size_t kCmaesResamples = 10;
 inline constexpr std::size_t kCmaesMaxPopulationFactor = 1024;
 
 // The tutorial's default population, 4 + floor(3 ln n).
@@ -51,11 +57,12 @@ std::size_t cmaes_default_population(std::size_t dimension);
 
 struct CmaesOptions {
   double sigma0 = 0.3;  // initial step size, as a fraction of the box width
-  double restarts = 1;  // 1 = IPOP restarts, 0 = one run
+  double restarts = 1;  // 1 = IPOP restarts, 2 = BIPOP restarts, 0 = one run
   double increase = 2.0;
   double tolfun = 1e-12;
   double tolx = 1e-12;  // times sigma0
   double max_condition = 1e14;
+  double tolstall = 1e-5;  // relative improvement of the run's best over the tolfun window
 
   static const OptionTable<CmaesOptions>& table();  // names, ranges, texts
 };
@@ -69,14 +76,20 @@ enum class CmaesStop {
   stagnation,  // over the last max(120 + 30n/lambda, 20 % of the run) generations, the medians
                // of the newest 30 % of both the best and the median costs are no better than
                // those of the oldest 30 %
-  condition,   // the condition number of C exceeds max_condition
-  no_effect,   // adding 0.1 sigma along a principal axis, or 0.2 sigma in a coordinate,
-               // leaves the mean unchanged
-  numerical,   // C lost positive definiteness or a value is not finite (restarts even with
-               // restarts = 0, at the same lambda: the run cannot go on)
+  stall,       // over the last 10 + ceil(30n/lambda) generations the run's best cost improved by
+               // no more than tolstall times its magnitude
+  wider_than_box,  // sigma times the largest principal axis of C exceeds the box's width
+  condition,       // the condition number of C exceeds max_condition
+  no_effect,       // adding 0.1 sigma along a principal axis, or 0.2 sigma in a coordinate,
+                   // leaves the mean unchanged
+  numerical,       // C lost positive definiteness or a value is not finite (restarts even with
+                   // restarts = 0, at the same lambda: the run cannot go on)
 };
 
 const char* to_string(CmaesStop stop);
+
+// Which of BIPOP's two restart regimes a run belongs to; IPOP runs, and the first run, are large.
+enum class CmaesRegime { large, small };
 
 class Cmaes : public Optimizer {
  public:
@@ -96,9 +109,14 @@ class Cmaes : public Optimizer {
   std::size_t restarts() const { return restarts_; }
   // Why the last run ended (none before the first restart).
   CmaesStop last_stop() const { return last_stop_; }
+  CmaesRegime regime() const { return regime_; }
+  // Evaluations told so far in runs of the regime.
+  std::size_t regime_evaluations(CmaesRegime r) const {
+    return regime_evaluations_[r == CmaesRegime::large ? 0 : 1];
+  }
 
  private:
-  void start_run(const Eigen::VectorXd& mean);
+  void start_run(const Eigen::VectorXd& mean, double sigma);
   void sample_generation();
   void update(std::span<const std::size_t> order);
   bool decompose();
@@ -118,6 +136,7 @@ class Cmaes : public Optimizer {
 
   // The strategy parameters of the current lambda (the tutorial's Table 1).
   std::size_t lambda_ = 0, mu_ = 0;
+  std::size_t large_lambda_ = 0;  // of the last large-regime run (the first run's, lambda0)
   Eigen::VectorXd weights_;
   double mueff_ = 0, cs_ = 0, ds_ = 0, cc_ = 0, c1_ = 0, cmu_ = 0, chi_n_ = 0;
 
@@ -134,6 +153,8 @@ class Cmaes : public Optimizer {
   std::size_t iteration_ = 0;
   std::size_t restarts_ = 0;
   CmaesStop last_stop_ = CmaesStop::none;
+  CmaesRegime regime_ = CmaesRegime::large;
+  std::size_t regime_evaluations_[2] = {0, 0};  // large, small
   bool first_told_ = false;
   bool restart_pending_ = false;
   bool awaiting_costs_ = false;  // ask() was called and tell() has not yet been

@@ -66,8 +66,7 @@ TEST(Cmaes, AFarWarmStartRowMovesTheMeanByAClippedStepOnly) {
 
 TEST(Cmaes, FindsAMinimumInACornerOfTheBox) {
   // sum (x_i - 3)^2 on [-1, 1]^3: the minimum of the box is the corner (1, 1, 1), cost 12.
-  // Resampling alone never reaches a bound; the clamp does, and the clipped steps still let
-  // the mean converge there.
+  // The clamp reaches the bound, and the clipped steps let the mean converge there.
   auto cmaes = CmaesFactory().create({cube(3, -1, 1), 8, 100, 2, {}});
   const auto result = testing::run_to_end(*cmaes, [](std::span<const double> x) {
     double sum = 0.0;
@@ -146,6 +145,105 @@ TEST(Cmaes, SigmaShrinksOnTheSphere) {
   for (std::size_t j = 0; j < 4; ++j)
     EXPECT_NEAR(-5.0 + 10.0 * cmaes.mean()[static_cast<Eigen::Index>(j)],
                 testing::shifted_sphere_centre(j), 1e-2);
+}
+
+TEST(Cmaes, ReachesASphereMinimumOnAFaceOfTheBox) {
+  // sum x_i^2 + (x_0 - (-2))^2 on [-1, 1]^4: the box's minimum lies on the face x_0 = -1 (cost
+  // 1). Clamped samples keep their clamped step, so the mean reaches the face and sigma shrinks
+  // in the other coordinates.
+  auto cmaes = CmaesFactory().create({cube(4, -1, 1), 8, 300, 3, {}});
+  const auto result = testing::run_to_end(*cmaes, [](std::span<const double> x) {
+    double sum = (x[0] + 2.0) * (x[0] + 2.0);
+    for (std::size_t i = 1; i < x.size(); ++i) sum += x[i] * x[i];
+    return sum;
+  });
+  EXPECT_LT(result.best_cost - 1.0, 1e-8);
+}
+
+TEST(Cmaes, ReachesRosenbrocksMinimum) {
+  // 4-D Rosenbrock on [-2, 2]^4, minimum 0 at (1, 1, 1, 1): the curved valley needs C adapted.
+  auto cmaes = CmaesFactory().create({cube(4, -2, 2), 8, 1500, 1, {}});
+  const auto result = testing::run_to_end(*cmaes, testing::rosenbrock);
+  EXPECT_LT(result.best_cost, 1e-8);
+}
+
+TEST(Cmaes, AStalledRunRestarts) {
+  // A cost that improves by 1e-9 relative per generation never meets tolfun (the costs of a
+  // generation differ by the sample's position) but stalls: the run restarts on `stall`.
+  Cmaes cmaes({cube(2, -1, 1), 6, 400, 3, {}}, {});
+  double level = 1.0;
+  while (!cmaes.finished() && cmaes.restarts() == 0) {
+    const Batch& b = cmaes.ask();
+    if (cmaes.restarts() > 0) break;
+    std::vector<double> costs(b.size());
+    for (std::size_t i = 0; i < b.size(); ++i) costs[i] = level * (1.0 + 1e-3 * b.row(i)[0]);
+    level *= 1.0 - 1e-9;
+    cmaes.tell(costs);
+  }
+  EXPECT_EQ(cmaes.restarts(), 1u);
+  EXPECT_EQ(cmaes.last_stop(), CmaesStop::stall);
+  // With tolstall = 0 the same run never stalls.
+  Cmaes never({cube(2, -1, 1), 6, 60, 3, {}}, {.tolstall = 0.0});
+  level = 1.0;
+  while (!never.finished()) {
+    const Batch& b = never.ask();
+    std::vector<double> costs(b.size());
+    for (std::size_t i = 0; i < b.size(); ++i) costs[i] = level * (1.0 + 1e-3 * b.row(i)[0]);
+    level *= 1.0 - 1e-9;
+    never.tell(costs);
+  }
+  EXPECT_NE(never.last_stop(), CmaesStop::stall);
+}
+
+TEST(Cmaes, BipopAlternatesItsRegimesByTheEvaluationsEachHasSpent) {
+  // Equal costs end every run on tolfun. Hansen 2009: the first run is large; each restart
+  // starts a small run while the small regime has spent less than the large one, else the next
+  // large run with a doubled population and sigma0. A small run's lambda lies between
+  // lambda0 (ratio 1 here: floor(lambda0 (lambda_l / (2 lambda0))^(U^2)) with lambda_l >= 2
+  // lambda0) and half the last large one, and its sigma between sigma0 / 100 and sigma0.
+  const std::size_t lambda0 = 6;
+  Cmaes cmaes({cube(2, -1, 1), lambda0, 3000, 3, {}}, {.restarts = 2});
+  std::size_t large = 0, small = 0, seen_restarts = 0, last_large = lambda0;
+  std::size_t large_runs = 0, small_runs = 0;
+  double small_sigma_min = CmaesOptions{}.sigma0;
+  bool current_large = true;
+  while (!cmaes.finished()) {
+    const Batch& b = cmaes.ask();
+    if (cmaes.restarts() != seen_restarts) {
+      seen_restarts = cmaes.restarts();
+      // The regime this restart must pick, from the evaluations counted here.
+      const bool expect_large = !(small < large);
+      EXPECT_EQ(cmaes.regime() == CmaesRegime::large, expect_large) << "restart " << seen_restarts;
+      current_large = expect_large;
+      if (expect_large) {
+        ++large_runs;
+        last_large *= 2;
+        EXPECT_EQ(cmaes.population(), last_large);
+        EXPECT_EQ(cmaes.sigma(), CmaesOptions{}.sigma0);
+      } else {
+        ++small_runs;
+        EXPECT_GE(cmaes.population(), 2u);
+        EXPECT_LE(cmaes.population(), std::max(lambda0, last_large / 2));
+        EXPECT_LE(cmaes.sigma(), CmaesOptions{}.sigma0);
+        EXPECT_GE(cmaes.sigma(), CmaesOptions{}.sigma0 / 100.0);
+        // One U draws both: recovered from sigma, it gives the run's lambda.
+        const double u = -std::log10(cmaes.sigma() / CmaesOptions{}.sigma0) / 2.0;
+        const double ratio = 0.5 * double(last_large) / double(lambda0);
+        EXPECT_EQ(
+            cmaes.population(),
+            std::max<std::size_t>(
+                2, static_cast<std::size_t>(std::floor(double(lambda0) * std::pow(ratio, u * u)))));
+        small_sigma_min = std::min(small_sigma_min, cmaes.sigma());
+      }
+    }
+    (current_large ? large : small) += b.size();
+    cmaes.tell(std::vector<double>(b.size(), 1.0));
+    EXPECT_EQ(cmaes.regime_evaluations(CmaesRegime::large), large);
+    EXPECT_EQ(cmaes.regime_evaluations(CmaesRegime::small), small);
+  }
+  EXPECT_GE(large_runs, 2u);
+  EXPECT_GE(small_runs, 2u);
+  EXPECT_LT(small_sigma_min, 0.5 * CmaesOptions{}.sigma0);
 }
 
 }  // namespace

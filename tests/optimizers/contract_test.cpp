@@ -258,7 +258,7 @@ TEST(OptionRules, CrossChecksNameTheOption) {
             std::string::npos);
   EXPECT_NE(refusal(DeFactory(), {box, 5, 5, 1, {0.5, 0.5, 0.9}}).find("variant = 0.5 must be"),
             std::string::npos);
-  EXPECT_NE(refusal(CmaesFactory(), {box, 5, 5, 1, {0.3, 0.5, 2, 1e-12, 1e-12, 1e14}})
+  EXPECT_NE(refusal(CmaesFactory(), {box, 5, 5, 1, {0.3, 0.5, 2, 1e-12, 1e-12, 1e14, 1e-5}})
                 .find("restarts = 0.5 must be"),
             std::string::npos);
   EXPECT_EQ(refusal(DeFactory(), {box, 3, 5, 1, {}}),
