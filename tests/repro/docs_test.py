@@ -36,9 +36,10 @@ def write(folder, name, e, evaluations=EVALUATIONS, threads="1"):
 
 
 class ConvergencePartTest(unittest.TestCase):
-    def make(self, folder, de_finals, sade_finals=(0.7, 0.8, 0.9)):
+    def make(self, folder, de_finals, sade_finals=(0.7, 0.8, 0.9), cmaes_finals=(0.7, 0.8, 0.9)):
         for label, name in convergence_doc.benchmarks("ismc"):
-            finals = {"de": de_finals, "pagmo sade": sade_finals}.get(label, [0.7, 0.8, 0.9])
+            finals = {"de": de_finals, "pagmo sade": sade_finals,
+                      "cmaes": cmaes_finals}.get(label, [0.7, 0.8, 0.9])
             write(folder, name, entry(name, finals, {1.0: 60, 0.6: -1}, {1.0: 3, 0.6: 1}))
 
     def part(self, folder):
@@ -62,6 +63,17 @@ class ConvergencePartTest(unittest.TestCase):
             text = self.part(folder)
         self.assertIn("ismc: not met.** Best of ours: `cmaes`, median 0.8; best of pagmo2's:"
                       " `sade`, median 0.7 (ours / pagmo2's = 1.143)", text)
+
+    def test_cmaes_against_pagmo_cmaes_is_its_own_target(self):
+        with tempfile.TemporaryDirectory() as folder:
+            self.make(folder, [0.5, 0.55, 0.6], cmaes_finals=[0.8, 0.9, 0.95])
+            text = self.part(folder)
+        self.assertIn("our cmaes <= pagmo2's cmaes), ismc: not met.** Ours: `cmaes`, median 0.9;"
+                      " pagmo2's: `cmaes`, median 0.8 (ours / pagmo2's = 1.125)", text)
+        with tempfile.TemporaryDirectory() as folder:
+            self.make(folder, [0.5, 0.55, 0.6], cmaes_finals=[0.6, 0.7, 0.75])
+            text = self.part(folder)
+        self.assertIn("our cmaes <= pagmo2's cmaes), ismc: met.** Ours: `cmaes`, median 0.7", text)
 
     def test_reuse_refuses_json_of_other_settings(self):
         with tempfile.TemporaryDirectory() as folder:

@@ -179,14 +179,20 @@ def part_c(bench, work_dir, controllers, evaluations, seeds, reuse, command):
                        f" {e['final_cost_worst']:.4g} |")
         ours = min(OURS, key=lambda o: rs[o]["final_cost_median"])
         theirs = min(PAGMO, key=lambda o: rs["pagmo " + o]["final_cost_median"])
-        a, b = rs[ours], rs["pagmo " + theirs]
-        test = stats.RankSum(_finals(a), _finals(b))
-        met = a["final_cost_median"] <= b["final_cost_median"]
-        out += ["", f"**Target (median final cost over {seeds} seeds, best of ours <= best of"
-                f" pagmo2's four), {c}: {'met' if met else 'not met'}.** Best of ours: `{ours}`,"
-                f" median {a['final_cost_median']:.4g}; best of pagmo2's: `{theirs}`, median"
-                f" {b['final_cost_median']:.4g} (ours / pagmo2's ="
-                f" {a['final_cost_median'] / b['final_cost_median']:.3f}). Two-sided rank-sum"
-                f" test of the two sets of {seeds} final costs: p = {test.p:.2g},"
-                f" P(ours lower) = {test.a_lower:.2f}."]
+        out += ["", _verdict(f"best of ours <= best of pagmo2's four), {c}", "Best of ours", ours,
+                             rs[ours], "best of pagmo2's", theirs, rs["pagmo " + theirs], seeds)]
+        out += ["", _verdict(f"our cmaes <= pagmo2's cmaes), {c}", "Ours", "cmaes", rs["cmaes"],
+                             "pagmo2's", "cmaes", rs["pagmo cmaes"], seeds)]
     return out
+
+
+def _verdict(what, ours_title, ours, a, theirs_title, theirs, b, seeds):
+    """One target line: met when a's median final cost is <= b's, with the rank-sum test."""
+    test = stats.RankSum(_finals(a), _finals(b))
+    met = a["final_cost_median"] <= b["final_cost_median"]
+    return (f"**Target (median final cost over {seeds} seeds, {what}: {'met' if met else 'not met'}"
+            f".** {ours_title}: `{ours}`, median {a['final_cost_median']:.4g}; {theirs_title}:"
+            f" `{theirs}`, median {b['final_cost_median']:.4g} (ours / pagmo2's ="
+            f" {a['final_cost_median'] / b['final_cost_median']:.3f}). Two-sided rank-sum test of"
+            f" the two sets of {seeds} final costs: p = {test.p:.2g},"
+            f" P(ours lower) = {test.a_lower:.2f}.")
