@@ -134,9 +134,10 @@ class VerificationTest(unittest.TestCase):
         self.assertIn("verification: skipped", done.stdout)
 
     def test_the_issues_constrained_ismc_falls_after_its_episode_and_says_when(self):
-        # The issue's command: feasible over its 10-s episode, fallen at 10.6 s.
+        # The issue's command with de (the issue's second case; its cmaes, mended since, now
+        # ends rolling away instead): feasible over its 10-s episode, fallen at 13.7 s.
         report, done = self.tune(
-            "ismc", base=["--controller", "ismc", "--optimizer", "cmaes", "--max-evaluations",
+            "ismc", base=["--controller", "ismc", "--optimizer", "de", "--max-evaluations",
                           "5000", "--set", "Vmax=24", "--constraint", "max_abs_theta<=0.3",
                           "--constraint", "max_abs_u_commanded<=24", "--seed", "1",
                           "--threads", "1"])
