@@ -117,11 +117,14 @@ class Outbox {
       session_.abandon();
     throw WorkerLost(rank, session_.host_of(rank), what);
   }
-  // Sends to a lost rank are never tested again (their buffers stay until the outbox ends).
+  // Sends to a lost rank are never tested again. MPI may still hold their requests and read
+  // their buffers, so those live until the process ends (a handful of small messages per lost
+  // rank, never freed on purpose).
   void forget(int rank) {
+    static auto* const kept = new std::list<Pending>;
     for (auto it = pending_.begin(); it != pending_.end();)
       if (it->dest == rank)
-        forgotten_.splice(forgotten_.end(), pending_, it++);
+        kept->splice(kept->end(), pending_, it++);
       else
         ++it;
   }
@@ -134,7 +137,7 @@ class Outbox {
   };
   Session& session_;
   bool survive_;
-  std::list<Pending> pending_, forgotten_;
+  std::list<Pending> pending_;
   std::size_t sent_ = 0;
 };
 
