@@ -353,8 +353,8 @@ QueueStats WorkQueue::run(std::size_t count, const std::function<Bytes(std::size
     for (int r = 1; r <= workers; ++r) live += is_lost(r) ? 0 : 1;
     return live;
   };
-  // A lost worker (only when the run survives losses; otherwise lose() throws): its tasks are
-  // handed out again, to the ranks left or to rank 0, and nothing more is sent to it.
+  // A lost worker (only when the run survives losses; otherwise WorkerLost propagates): its tasks
+  // are handed out again, to the ranks left or to rank 0, and nothing more is sent to it.
   const auto lose_worker = [&](int rank, const std::string& what) {
     record_loss(rank, what);
     Worker& w = state[static_cast<std::size_t>(rank)];
