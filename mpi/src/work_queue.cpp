@@ -326,6 +326,14 @@ void WorkQueue::record_loss(int rank, const std::string& what) {
   lost_.push_back({rank, session_.host_of(rank), what});
 }
 
+std::vector<std::string> WorkQueue::loss_warnings(const std::string& what_then) const {
+  std::vector<std::string> out;
+  for (const LostRank& l : lost_)
+    out.push_back("MPI rank " + std::to_string(l.rank) + " on host " + l.host + " was lost (" +
+                  l.what + "); " + what_then);
+  return out;
+}
+
 bool WorkQueue::is_lost(int rank) const {
   return std::any_of(lost_.begin(), lost_.end(), [&](const LostRank& l) { return l.rank == rank; });
 }

@@ -89,11 +89,7 @@ class MpiRunHandOut : public RunHandOut {
   }
 
   std::vector<std::string> loss_warnings() const override {
-    std::vector<std::string> out;
-    for (const mpi::LostRank& l : queue_->lost_ranks())
-      out.push_back("MPI rank " + std::to_string(l.rank) + " on host " + l.host + " was lost (" +
-                    l.what + "); the run it held was run again by another rank");
-    return out;
+    return queue_->loss_warnings("the run it held was run again by another rank");
   }
 
  private:

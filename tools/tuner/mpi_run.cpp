@@ -96,14 +96,10 @@ class OpenMpiRun final : public MpiRun {
   }
 
   std::vector<std::string> loss_warnings() const override {
-    std::vector<std::string> out;
-    if (!queue_) return out;
-    for (const mpi::LostRank& l : queue_->lost_ranks())
-      out.push_back("MPI rank " + std::to_string(l.rank) + " on host " + l.host + " was lost (" +
-                    l.what +
-                    "); its work was done again by the ranks left, so the result is the "
-                    "one an uninterrupted run gives");
-    return out;
+    if (!queue_) return {};
+    return queue_->loss_warnings(
+        "its work was done again by the ranks left, so the result is the one an uninterrupted "
+        "run gives");
   }
 
   int serve(const PluginRegistry* registry, int threads, const std::string& error) override {

@@ -89,6 +89,8 @@ class WorkQueue {
   int workers() const { return session_.size() - 1; }
   // The workers lost so far, in the order they were lost; none is sent anything again.
   const std::vector<LostRank>& lost_ranks() const { return lost_; }
+  // One warning per lost worker: "MPI rank R on host H was lost (why); " + `what_then`.
+  std::vector<std::string> loss_warnings(const std::string& what_then) const;
 
  private:
   void record_loss(int rank, const std::string& what);
