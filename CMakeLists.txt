@@ -24,8 +24,8 @@ set(TUNER_API_VERSION 5)
 # the control helpers bumps these, not the API version. The SOVERSION is the major version.
 set(TUNER_SWARM_VERSION 1.0.0)
 set(TUNER_SWARM_SOVERSION 1)
-set(TUNER_CONTROL_VERSION 3.0.0)
-set(TUNER_CONTROL_SOVERSION 3)
+set(TUNER_CONTROL_VERSION 4.0.0)
+set(TUNER_CONTROL_SOVERSION 4)
 
 # Build-tree layout mirrors the install tree, so the binary finds its plugins the same way in both:
 # <prefix>/bin/tuner and <prefix>/lib/tuner/plugins/*.so.

@@ -49,7 +49,7 @@ void BM_LaneGroup(benchmark::State& state, const std::string& controller, bool l
 }
 
 const bool registered = [] {
-  for (const std::string c : {"ismc", "lqr", "state-feedback"}) {
+  for (const std::string c : {"ismc", "mismc", "lqr", "state-feedback"}) {
     benchmark::RegisterBenchmark(("BM_Lanes/" + c).c_str(), BM_LaneGroup, c, true)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_LanesScalar/" + c).c_str(), BM_LaneGroup, c, false)

@@ -58,9 +58,9 @@ inline Lanes broadcast(double x) { return Lanes{} + x; }
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
-void IntegralSlidingModeLanes::ismc_voltage(const LaneState& s, const Reference& ref,
-                                            const LaneAffineModel& model, const LaneMask& active,
-                                            LaneValues& va_out) {
+const IntegralSlidingModeLanes::Terms&
+IntegralSlidingModeLanes::update(const LaneState& s, const Reference& ref,
+                                 const LaneAffineModel& model, const LaneMask& active) {
   const PositionTiltIndices& at = options_.indices;
   Lanes va = broadcast(0.0);
   for (std::size_t q = 0; q < kLoopCount; ++q) {
@@ -97,9 +97,15 @@ void IntegralSlidingModeLanes::ismc_voltage(const LaneState& s, const Reference&
     const Lanes saturated = ratio < minus_one ? minus_one : (one < ratio ? one : ratio);  // clamp
     const Lanes switching = load(loop.k) / b * saturated;
     va = load(loop.enabled) != broadcast(0.0) ? va + (equivalent + switching) : va;
+    LoopTerms& terms = terms_[q];
+    store(equivalent, terms.equivalent);
+    store(switching, terms.switching);
+    store(sliding, terms.s);
+    store(b, terms.input_gain);
   }
-  store(va, va_out);
+  store(va, ismc_voltage_);
   started_ = true;
+  return terms_;
 }
 
 }  // namespace tuner

@@ -92,6 +92,7 @@ TuningResult tune(Optimizer& optimizer, const BatchSpec& space, Evaluator& evalu
     out.evaluations += batch.size();
     out.episodes += batch.size() * cases;
     out.steps += batch_result.steps;
+    out.lane_steps += batch_result.lane_steps;
     optimizer.tell(batch_result.costs);
     if (callbacks.on_batch) callbacks.on_batch(batch, batch_result.costs);
 

@@ -57,7 +57,8 @@ class IsmcLanes final : public ControllerLanes {
   void update(double /*t*/, const LaneState& s, const Reference& ref, const LaneMask& active,
               LaneValues& u) override {
     model_->affine(s, 0.0, affine_);
-    law_.ismc_voltage(s, ref, affine_, active, u);
+    law_.update(s, ref, affine_, active);
+    u = law_.ismc_voltage();
   }
 
  private:

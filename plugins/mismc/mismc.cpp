@@ -1,6 +1,8 @@
 #include "mismc.hpp"
 
+#include "adaline_lanes.hpp"
 #include "tuner/error.hpp"
+#include "tuner/sliding_mode_lanes.hpp"
 #include "tuner/sliding_mode_linearization.hpp"
 
 namespace tuner::mismc {
@@ -75,6 +77,52 @@ std::optional<ControllerLinearization> MismcFactory::linearization(
   return sliding_mode_linearization(
       sliding_mode_options(gains, setup.dt, position_tilt_indices(setup, "mismc")), *setup.model,
       adaline.initial_weights[0]);
+}
+
+namespace {
+
+// MISMC for a lane group: the law per lane on the model's affine form per lane, then each
+// lane's Adalines.
+class MismcLanes final : public ControllerLanes {
+ public:
+  MismcLanes(const ControllerSetup& setup, const PlantLanes& model)
+      : dt_(setup.dt),
+        indices_(position_tilt_indices(setup, "mismc")),
+        law_(sliding_mode_options(default_values(mismc_parameters()), dt_, indices_)),
+        model_(&model),
+        affine_{LaneState(setup.model->shape().size()), LaneState(setup.model->shape().size())} {
+    const AdalineOptions defaults = adaline_options(default_values(mismc_parameters()));
+    for (std::size_t l = 0; l < kLaneWidth; ++l) adalines_.set_lane(l, defaults);
+  }
+
+  void set_gains(std::size_t lane, std::span<const double> gains) override {
+    check_values(mismc_parameters(), gains, "mismc");
+    const IntegralSlidingModeOptions law = sliding_mode_options(gains, dt_, indices_);
+    const AdalineOptions adaline = adaline_options(gains);  // both checked before either is set
+    law_.set_lane(lane, law);
+    adalines_.set_lane(lane, adaline);
+  }
+  void update(double /*t*/, const LaneState& s, const Reference& ref, const LaneMask& active,
+              LaneValues& u) override {
+    model_->affine(s, 0.0, affine_);
+    law_.update(s, ref, affine_, active);
+    adalines_.voltage(law_, u);
+  }
+
+ private:
+  double dt_;
+  PositionTiltIndices indices_;
+  IntegralSlidingModeLanes law_;
+  AdalineLanes adalines_;
+  const PlantLanes* model_;
+  LaneAffineModel affine_;
+};
+
+}  // namespace
+
+std::unique_ptr<ControllerLanes> MismcFactory::create_lanes(const ControllerSetup& setup) const {
+  if (setup.model == nullptr || setup.model->lanes() == nullptr) return nullptr;
+  return std::make_unique<MismcLanes>(setup, *setup.model->lanes());
 }
 
 }  // namespace tuner::mismc

@@ -51,6 +51,9 @@ class MismcFactory : public ControllerFactory {
   // layer (tuner/sliding_mode_linearization.hpp): ISMC's linearization.
   std::optional<ControllerLinearization> linearization(std::span<const double> gains,
                                                        const ControllerSetup& setup) const override;
+  // The law and its Adalines over lanes (adaline_lanes.hpp) on the model's lanes; nullptr when
+  // the model plant offers none (or there is none).
+  std::unique_ptr<ControllerLanes> create_lanes(const ControllerSetup& setup) const override;
 };
 
 }  // namespace tuner::mismc

@@ -328,12 +328,21 @@ TEST(Tune, LanesAreUsedByDefaultGiveTheSameReportAtOneAndTwoThreadsAndTurnOff) {
   EXPECT_NEAR(off["result"]["best"]["cost"].get<double>(),
               one["result"]["best"]["cost"].get<double>(),
               1e-9 * one["result"]["best"]["cost"].get<double>());
-  // mismc offers no lanes: the run is scalar, and says so.
-  ASSERT_EQ(dir.run("--controller mismc --optimizer pso --population 4 --iterations 1 "
-                    "--duration 1 --quiet --report mismc.json")
+  // What the lanes paid for the steps done (docs/report.md): 11 candidates fill 16 lanes, so at
+  // most 11/16 of the lane-steps are a candidate's; without lanes every step is one.
+  const double efficiency = one["timing"]["lane_efficiency"].get<double>();
+  EXPECT_GT(efficiency, 0.0);
+  EXPECT_LE(efficiency, 11.0 / 16.0);
+  EXPECT_NEAR(one["timing"]["steps"].get<double>(),
+              efficiency * one["timing"]["lane_steps"].get<double>(),
+              1e-9 * one["timing"]["steps"].get<double>());
+  EXPECT_EQ(off["timing"]["lane_efficiency"], 1.0);
+  // lqi offers no lanes: the run is scalar, and says so.
+  ASSERT_EQ(dir.run("--controller lqi --optimizer pso --population 4 --iterations 1 "
+                    "--duration 1 --quiet --report lqi.json")
                 .status,
             0);
-  EXPECT_EQ(dir.json("mismc.json")["lanes"]["used"], false);
+  EXPECT_EQ(dir.json("lqi.json")["lanes"]["used"], false);
 }
 
 }  // namespace

@@ -145,8 +145,11 @@ TEST(Conventions, QuietPrintsNothingButWarningsAndReportNoneWritesNoReport) {
 }
 
 TEST(Conventions, TheDefaultRunDoesNotWarnAboutTheLambdaThatCancelsOut) {
+  // On the scalar path (--lanes off), whose search ends with lambda_theta on its box edge; on
+  // lanes (the default) it ends near the default gains (the two paths' sin and cos differ by an
+  // ulp, and the search follows different costs from there).
   const TunerFolder dir;
-  const auto r = dir.run("--report r.json");
+  const auto r = dir.run("--lanes off --report r.json");
   ASSERT_EQ(r.status, 0) << r.err;
   const json report = dir.json("r.json");
   EXPECT_EQ(report["result"]["best"]["cost"].get<double>(), 0.814808345399306);

@@ -1,6 +1,6 @@
 // The pieces of the lane path one by one: the twsb kernels of every instruction set give the same
-// bits; the lane step is the scalar step to rounding; the lane laws (ISMC, state feedback) give
-// the scalar laws' bits for the same states and models.
+// bits; the lane step is the scalar step to rounding; the lane laws (ISMC, MISMC's Adalines, state
+// feedback) give the scalar laws' bits for the same states and models.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +9,9 @@
 #include <vector>
 #include <xsimd/xsimd.hpp>
 
+#include "adaline_lanes.hpp"
 #include "ismc.hpp"
+#include "mismc.hpp"
 #include "tuner/sliding_mode_lanes.hpp"
 #include "tuner/state_feedback_lanes.hpp"
 #include "twsb.hpp"
@@ -143,13 +145,93 @@ TEST(LaneKernels, TheLaneSlidingModeLawGivesTheScalarLawsBits) {
     LaneAffineModel model{random_states(rng), random_states(rng)};
     for (std::size_t l = 0; l < kLaneWidth; ++l) model.b[1][l] = model.b[3][l] = 1.0 + l;
     const Reference ref{1.0, 0.1 * k, 0.01};
-    LaneValues va;
-    lanes.ismc_voltage(s, ref, model, active, va);
+    lanes.update(s, ref, model, active);
+    const LaneValues& va = lanes.ismc_voltage();
     for (std::size_t l = 0; l < kLaneWidth; ++l) {
       scalar[l].update(s.lane(l), ref, {model.f.lane(l), model.b.lane(l)});
       ASSERT_EQ(va[l], scalar[l].ismc_voltage()) << "lane " << l << ", step " << k;
+      // The terms a law built on ISMC's reads (mismc's Adaline), loop by enabled loop.
+      for (std::size_t q = 0; q < kLoopCount; ++q) {
+        ASSERT_EQ(lanes.enabled(q)[l] != 0.0, scalar[l].options().enabled[q]);
+        if (!scalar[l].options().enabled[q]) continue;
+        const SlidingLoopTerms& t = scalar[l].terms()[q];
+        const IntegralSlidingModeLanes::LoopTerms& lt = lanes.terms()[q];
+        ASSERT_EQ(lt.equivalent[l], t.equivalent) << "lane " << l << ", loop " << q;
+        ASSERT_EQ(lt.switching[l], t.switching) << "lane " << l << ", loop " << q;
+        ASSERT_EQ(lt.s[l], t.s) << "lane " << l << ", loop " << q;
+        ASSERT_EQ(lt.input_gain[l], t.input_gain) << "lane " << l << ", loop " << q;
+      }
     }
   }
+}
+
+// A model plant whose affine form is whatever the test sets next: so that the scalar MISMC
+// controller and the lane law read the same f and b, bit for bit.
+class ScriptedModel final : public Plant {
+ public:
+  const PlantShape& shape() const override { return twsb::twsb_shape(); }
+  State derivative(const State& s, const PlantInput&) const override { return State(s.size()); }
+  double disturbance(double) const override { return 0.0; }
+  double limit_input(double u) const override { return u; }
+  AffineModel affine(const State&, double) const override { return next; }
+  AffineModel next;
+};
+
+// Equal, or both NaN (a NaN's sign and payload are not the law's business).
+bool same_value(double a, double b) { return std::isnan(a) ? std::isnan(b) : a == b; }
+
+TEST(LaneKernels, TheLaneMismcLawGivesTheScalarControllersBits) {
+  // Eight candidates: learning rates over six decades (the fastest drive the weights into their
+  // limit, which is small for some), one with the x loop off; lane 6 meets a NaN state once
+  // (its weights must then stay as they were, as Adaline::learn leaves them).
+  const std::vector<double> d = default_values(mismc::mismc_parameters());
+  ScriptedModel model;
+  std::vector<mismc::MismcController> scalar;
+  IntegralSlidingModeLanes law(sliding_mode_options(d, 1e-3));
+  mismc::AdalineLanes adalines;
+  for (std::size_t l = 0; l < kLaneWidth; ++l) {
+    std::vector<double> g = d;
+    for (std::size_t j = 0; j < kSlidingModeParameterCount; ++j) g[j] *= 1.0 + 0.1 * l;
+    if (l == 3) g[2] = g[4] = g[5] = 0.0;                  // k_x, l1_x, l2_x: the x loop off
+    g[9] = std::pow(10.0, -5.0 + static_cast<double>(l));  // gamma: 1e-5 to 100
+    g[10] = l % 2 == 0 ? 1.5 : 1e3;                        // weight_limit
+    const IntegralSlidingModeOptions o = sliding_mode_options(g, 1e-3);
+    mismc::AdalineOptions a;
+    a.learning_rate = g[9];
+    a.weight_limit = g[10];
+    scalar.emplace_back(o, a, model);
+    law.set_lane(l, o);
+    adalines.set_lane(l, a);
+  }
+  std::mt19937_64 rng(7);
+  LaneMask active;
+  active.fill(true);
+  std::size_t clamped = 0;
+  for (int k = 0; k < 50; ++k) {
+    LaneState s = random_states(rng);
+    if (k == 20) s[0][6] = std::nan("");
+    LaneAffineModel lane_model{random_states(rng), random_states(rng)};
+    for (std::size_t l = 0; l < kLaneWidth; ++l)
+      lane_model.b[1][l] = lane_model.b[3][l] = (l % 2 == 0 ? 1.0 : -1.0) * (0.5 + l);
+    const Reference ref{1.0, 0.1 * k, 0.01};
+    law.update(s, ref, lane_model, active);
+    LaneValues va;
+    adalines.voltage(law, va);
+    for (std::size_t l = 0; l < kLaneWidth; ++l) {
+      model.next = {lane_model.f.lane(l), lane_model.b.lane(l)};
+      const double expected = scalar[l].update(0.0, s.lane(l), ref);
+      ASSERT_TRUE(same_value(va[l], expected))
+          << "lane " << l << ", step " << k << ": " << va[l] << " against " << expected;
+      for (std::size_t q = 0; q < kLoopCount; ++q)
+        for (std::size_t i = 0; i < 2; ++i) {
+          const double w = adalines.weights(q, i)[l];
+          ASSERT_TRUE(same_value(w, scalar[l].weights(q)[i]))
+              << "lane " << l << ", step " << k << ", W" << i << " of loop " << q;
+          clamped += std::abs(w) == (l % 2 == 0 ? 1.5 : 1e3);
+        }
+    }
+  }
+  EXPECT_GT(clamped, 0u) << "no weight reached its limit: the clamp was not compared";
 }
 
 TEST(LaneKernels, TheLaneStateFeedbackLawGivesTheScalarLawsBits) {

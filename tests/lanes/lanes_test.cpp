@@ -15,6 +15,7 @@
 
 #include "ismc.hpp"
 #include "lqr.hpp"
+#include "mismc.hpp"
 #include "state_feedback.hpp"
 #include "support/linear_plant.hpp"
 #include "support/scoped_env.hpp"
@@ -150,6 +151,20 @@ TEST(Lanes, IsmcOnTwsbAgreesWithTheScalarPath) {
     for (double& v : g) v *= 1.0 + 0.01 * static_cast<double>(i % 4);
     if (i % 3 == 1) g[6] = -400.0;  // l1_theta
     if (i == 5) g[8] = 0.0;         // phi
+  });
+  expect_lanes_match_scalar_in_every_outcome(twsb_problem(factory, 0.0), batch);
+}
+
+TEST(Lanes, MismcOnTwsbAgreesWithTheScalarPath) {
+  const auto factory = std::make_shared<mismc::MismcFactory>();
+  // As for ismc, with learning rates from 1e-5 to 1 (the fast ones move the weights to their
+  // limit within the episode) and candidate 4's weight limit below its initial weight (refused).
+  const Batch batch = candidates(factory->parameters(), 11, [](std::size_t i, auto& g) {
+    for (std::size_t j = 0; j < kSlidingModeParameterCount; ++j)
+      g[j] *= 1.0 + 0.01 * static_cast<double>(i % 4);
+    g[9] = std::pow(10.0, -5.0 + 0.5 * static_cast<double>(i % 11));  // gamma
+    if (i % 3 == 1) g[6] = -400.0;                                    // l1_theta
+    if (i == 4) g[10] = 0.5;                                          // weight_limit < 1
   });
   expect_lanes_match_scalar_in_every_outcome(twsb_problem(factory, 0.0), batch);
 }
@@ -340,6 +355,39 @@ TEST(Lanes, ASliceBeginningAtAGroupBoundaryGivesTheWholeBatchsBits) {
     EXPECT_EQ(tail[k].metrics.ise, whole[8 * cases + k].metrics.ise) << k;
     EXPECT_EQ(tail[k].steps, whole[8 * cases + k].steps) << k;
   }
+}
+
+TEST(Lanes, LaneStepsCountEveryLaneOfAGroupUntilItsLongestEpisodeEnds) {
+  // 11 candidates near the defaults, all of which stay up on both 2-s scenarios: two groups per
+  // scenario (8 and 3), each stepping 8 lanes for the whole episode, so the lanes pay 16 episodes
+  // per scenario for 11 done. Then candidate 1 falls (its theta loop pushes the wrong way): the
+  // paid steps stay, the done ones drop by its lost steps. Without lanes both counts are equal.
+  EvaluationProblem problem = twsb_problem(std::make_shared<ismc::IsmcFactory>(), 0.0);
+  const ParameterList params = problem.controller->parameters();
+  const auto near_defaults = [](std::size_t i, auto& g) {
+    for (double& v : g) v *= 1.0 + 0.002 * static_cast<double>(i);
+  };
+  const std::size_t n = problem.cases[0].scenario.steps();
+  ASSERT_EQ(problem.cases[1].scenario.steps(), n);
+  const std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(1);
+  BatchResult up, one_falls, scalar;
+  evaluator->prepare_local(problem);
+  evaluator->evaluate_batch(candidates(params, 11, near_defaults), up);
+  EXPECT_EQ(up.steps, 2 * 11 * n);
+  EXPECT_EQ(up.lane_steps, 2 * 16 * n);
+  evaluator->evaluate_batch(candidates(params, 11,
+                                       [&](std::size_t i, auto& g) {
+                                         near_defaults(i, g);
+                                         if (i == 1) g[6] = -400.0;  // l1_theta
+                                       }),
+                            one_falls);
+  ASSERT_EQ(one_falls.episodes[2].status, EpisodeStatus::fell);
+  EXPECT_LT(one_falls.steps, up.steps);
+  EXPECT_EQ(one_falls.lane_steps, up.lane_steps);
+  problem.lanes = false;
+  evaluator->prepare_local(problem);
+  evaluator->evaluate_batch(candidates(params, 11, near_defaults), scalar);
+  EXPECT_EQ(scalar.lane_steps, scalar.steps);
 }
 
 }  // namespace

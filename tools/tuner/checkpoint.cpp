@@ -60,6 +60,7 @@ json iteration_line(const TuningResult& s) {
           {"failed_episodes", s.failed_episodes},
           {"failures", s.failures},
           {"steps", s.steps},
+          {"lane_steps", s.lane_steps},
           {"wall_s", s.wall_s},
           {"cpu_s", s.cpu_s}};
 }
@@ -73,6 +74,7 @@ void take_iteration_line(const json& j, TuningResult& s) {
   s.failed_episodes = j.at("failed_episodes").get<std::size_t>();
   s.failures = j.at("failures").get<std::vector<std::string>>();
   s.steps = j.at("steps").get<std::size_t>();
+  s.lane_steps = j.at("lane_steps").get<std::size_t>();
   s.wall_s = j.at("wall_s").get<double>();
   s.cpu_s = j.at("cpu_s").get<double>();
 }

@@ -1046,6 +1046,10 @@ json report_json(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
         {"steps", result.steps},
         {"episodes_per_s", static_cast<double>(result.episodes) / wall},
         {"steps_per_s", static_cast<double>(result.steps) / wall},
+        {"lane_steps", result.lane_steps},
+        {"lane_efficiency", result.lane_steps == 0 ? json(nullptr)
+                                                   : json(static_cast<double>(result.steps) /
+                                                          static_cast<double>(result.lane_steps))},
         {"setup_s", phases.setup_s},
         {"evaluation_s", result.evaluation_s},
         {"best_s", phases.best_s}}},

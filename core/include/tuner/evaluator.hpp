@@ -48,6 +48,11 @@ struct BatchResult {
   std::vector<EpisodeResult> episodes;  // candidate-major: episodes[i * cases + j]
   std::vector<double> costs;            // one per candidate
   std::size_t steps = 0;                // integration steps over the batch
+  // What the steps cost on lanes: each lane group of each scenario steps all kLaneWidth lanes
+  // until its longest episode ends (ended and unfilled lanes idle), so it pays kLaneWidth times
+  // that episode's steps. Equal to `steps` without lanes. steps / lane_steps is the lanes'
+  // efficiency.
+  std::size_t lane_steps = 0;
 };
 
 // One episode of one candidate in one scenario; exceptions become a failed result.
@@ -71,7 +76,8 @@ TUNER_CORE_EXPORT bool evaluate_lane_group(const EvaluationProblem& problem,
                                            std::size_t end, std::size_t scenario,
                                            std::span<EpisodeResult> out);
 
-// The serial reduction shared by every backend: per-candidate costs from the episodes. A caller
+// The serial reduction shared by every backend: per-candidate costs from the episodes, and the
+// batch's steps and lane steps (BatchResult). A caller
 // with constraints on the candidate itself rather than its episodes (the stability margins of
 // the tuner tool) gives each candidate's normalized violation of them in `candidate_violation`
 // (empty: none); it adds to the episodes' and makes the costs constrained (constraint.hpp).

@@ -1,8 +1,8 @@
 #pragma once
 // The integral sliding-mode law of tuner/sliding_mode.hpp over kLaneWidth lanes (one candidate's
-// gains per lane), for controllers that offer lanes (ismc). Each lane does the operations of
-// IntegralSlidingMode::update and ismc_voltage() in the same order, so that for the same state
-// and model a lane's voltage has the same bits as the scalar law's.
+// gains per lane), for controllers that offer lanes (ismc, mismc). Each lane does the operations
+// of IntegralSlidingMode::update in the same order, so that for the same state and model a lane's
+// terms and ISMC voltage have the same bits as the scalar law's.
 #include <array>
 #include <cstddef>
 
@@ -23,11 +23,25 @@ class TUNER_CONTROL_EXPORT IntegralSlidingModeLanes {
   // constructor's.
   void set_lane(std::size_t lane, const IntegralSlidingModeOptions& options);
 
-  // One control step of every lane and ISMC's voltage per lane. Throws RunError if an active
-  // lane's enabled loop has |b_q| < min_input_gain or a b_q that is not finite (the scalar law's
-  // condition; the engine then runs the group on the scalar path, which says which).
-  void ismc_voltage(const LaneState& s, const Reference& ref, const LaneAffineModel& model,
-                    const LaneMask& active, LaneValues& va);
+  // The terms of one loop over every lane that a law built on ISMC's needs (mismc replaces the
+  // switching term): SlidingLoopTerms' fields of the same names.
+  struct LoopTerms {
+    LaneValues equivalent, switching, s, input_gain;
+  };
+  using Terms = std::array<LoopTerms, kLoopCount>;
+
+  // One control step of every lane (IntegralSlidingMode::update): each loop's terms and ISMC's
+  // voltage per lane. Throws RunError if an active lane's enabled loop has |b_q| <
+  // min_input_gain or a b_q that is not finite (the scalar law's condition; the engine then runs
+  // the group on the scalar path, which says which).
+  const Terms& update(const LaneState& s, const Reference& ref, const LaneAffineModel& model,
+                      const LaneMask& active);
+
+  // From the last update: its terms, ISMC's voltage (the sum over each lane's enabled loops of
+  // equivalent + switching), and 1 or 0 per lane for whether loop q is enabled.
+  const Terms& terms() const { return terms_; }
+  const LaneValues& ismc_voltage() const { return ismc_voltage_; }
+  const LaneValues& enabled(std::size_t q) const { return loops_[q].enabled; }
 
  private:
   struct Loop {
@@ -37,6 +51,8 @@ class TUNER_CONTROL_EXPORT IntegralSlidingModeLanes {
   IntegralSlidingModeOptions options_;
   std::array<Loop, kLoopCount> loops_{};
   LaneValues phi_;
+  Terms terms_{};
+  LaneValues ismc_voltage_;
   bool started_ = false;
 };
 

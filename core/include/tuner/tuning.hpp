@@ -48,6 +48,7 @@ struct TuningResult {
   std::size_t failed_episodes = 0;    // an exception or a non-finite value in a plugin
   std::vector<std::string> failures;  // the first few failure messages
   std::size_t steps = 0;              // integration steps over all episodes
+  std::size_t lane_steps = 0;         // what they cost on lanes (BatchResult::lane_steps)
   double wall_s = 0.0;
   double cpu_s = 0.0;
   // Of wall_s, the time in Evaluator::evaluate_batch; the rest is the loop's serial part (the
