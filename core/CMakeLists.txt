@@ -74,6 +74,9 @@ tuner_core_library(tuner_control tuner-control control ${TUNER_CONTROL_VERSION}
 # FMA, so that each gives the same bits as the others and as the scalar law.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/sliding_mode_lanes.cpp PROPERTIES
   COMPILE_OPTIONS "-ffp-contract=off")
+# The lane runner's metrics, likewise (target_clones, and a lane's sums the scalar accumulator's).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/lane_metrics.cpp PROPERTIES
+  COMPILE_OPTIONS "-ffp-contract=off")
 # Eigen is in linear_model.hpp's signatures: its users compile against it too.
 target_link_libraries(tuner_control PUBLIC tuner_core Eigen3::Eigen)
 

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "episode_support.hpp"
+#include "lane_metrics.hpp"
 #include "tuner/error.hpp"
 #include "tuner/evaluator.hpp"
 #include "tuner/lanes.hpp"
@@ -66,9 +67,9 @@ class LaneRun {
         at_(detail::state_indices(plant.shape())),
         active_(active),
         results_(results),
-        states_{LaneState(plant.shape().size()), LaneState(plant.shape().size())} {
-    for (std::size_t l = 0; l < kLaneWidth; ++l)
-      metrics_[l].emplace(detail::make_accumulator(scenario, plant.shape()));
+        states_{LaneState(plant.shape().size()), LaneState(plant.shape().size())},
+        metrics_{detail::make_accumulator(scenario, plant.shape())},
+        sums_(metrics_) {
     // An empty initial state is the plant's operating point, as in run_episode; one of another
     // size is refused there, so here it sends the group to the scalar path.
     if (!scenario.initial.empty() && scenario.initial.size() != s().size())
@@ -107,18 +108,20 @@ class LaneRun {
         u_[l] = plant_.limit_input(c);
       }
       const double disturbance = plant_.disturbance(t);
-      for (std::size_t l = 0; l < kLaneWidth; ++l) {
-        if (!active_[l]) continue;
-        const double y = s()[at_.tracked][l], w = s()[at_.watched][l];
-        MetricsAccumulator& m = *metrics_[l];
-        if (k == n) {
-          m.finish(t, ref.value - y, y, w);
-          end(l, k);
-          continue;
-        }
-        m.command(commanded_[l]);
-        m.add(t, dt, ref.value - y, y, w, u_[l]);
+      const LaneValues& y = s()[at_.tracked];
+      const LaneValues& w = s()[at_.watched];
+      if (k == n) {  // every lane still running ends here
+        for (std::size_t l = 0; l < kLaneWidth; ++l)
+          if (active_[l]) {
+            MetricsAccumulator& m = lane_metrics(l);
+            m.finish(t, ref.value - y[l], y[l], w[l]);
+            end(l, k);
+          }
+        return;
       }
+      LaneValues e;
+      for (std::size_t l = 0; l < kLaneWidth; ++l) e[l] = ref.value - y[l];
+      sums_.add(t, dt, e, y, w, u_, commanded_);
       if (!any_active()) return;
       LaneState& next = states_[1 - current_];
       for (std::size_t i = 0; i < s().size(); ++i) fill_unwritten(next[i], active_);
@@ -167,11 +170,22 @@ class LaneRun {
     results_[l].status = finite(l) ? EpisodeStatus::fell : EpisodeStatus::non_finite;
     results_[l].ended_by = condition;
     const double t_end = static_cast<double>(k + 1) * scenario_.dt;
+    MetricsAccumulator& m = lane_metrics(l);
     if (finite(l)) {
       const double y = s()[at_.tracked][l];
-      metrics_[l]->finish(t_end, scenario_.reference.at(t_end).value - y, y, s()[at_.watched][l]);
+      m.finish(t_end, scenario_.reference.at(t_end).value - y, y, s()[at_.watched][l]);
     }
     end(l, k + 1);
+  }
+
+  // Lane l's scalar accumulator, holding its progress so far (for its last sample and its
+  // metrics, once its episode ends).
+  MetricsAccumulator& lane_metrics(std::size_t l) {
+    if (!gathered_[l]) {
+      metrics_.set_progress(sums_.progress(l));
+      gathered_[l] = true;
+    }
+    return metrics_;
   }
 
   // Lane l's episode ended after `steps` steps: its result as run_episode gives it, and a
@@ -180,7 +194,7 @@ class LaneRun {
     EpisodeResult& r = results_[l];
     r.steps = steps;
     r.end_time = static_cast<double>(steps) * scenario_.dt;
-    r.metrics = metrics_[l]->metrics();
+    r.metrics = lane_metrics(l).metrics();
     detail::fail_if_metrics_not_finite(r);
     active_[l] = false;
     s().set_lane(l, plant_.shape().operating_point);
@@ -192,9 +206,13 @@ class LaneRun {
   const detail::StateIndices at_;
   LaneMask active_;
   std::span<EpisodeResult> results_;
-  std::array<std::optional<MetricsAccumulator>, kLaneWidth> metrics_;
   // The state before and after a step, in turns (no copy of 800 bytes per step).
   std::array<LaneState, 2> states_;
+  // One scalar accumulator, which each ending lane's progress passes through in turn (a lane
+  // ends within one call of lane_metrics, finish and end), and the sums of every lane.
+  MetricsAccumulator metrics_;
+  detail::LaneMetrics sums_;
+  std::array<bool, kLaneWidth> gathered_{};
   std::size_t current_ = 0;
   LaneValues commanded_, u_;
 };

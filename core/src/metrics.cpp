@@ -16,15 +16,16 @@ MetricsAccumulator::MetricsAccumulator(std::optional<double> step_target,
 }
 
 EpisodeMetrics MetricsAccumulator::metrics() const {
-  EpisodeMetrics m = m_;
-  m.tail_abs_error = in_tail_ ? tail_max_ : m_.final_abs_error;
+  const Progress& p = p_;
+  EpisodeMetrics m = p.m;
+  m.tail_abs_error = p.in_tail ? p.tail_max : p.m.final_abs_error;
   // The end is n * dt as the episode computes its last sample's time: compared exactly.
-  const bool reached_end = have_sample_ && last_t_ >= tail_.end;
-  const double allowed = tail_.steady_periodic ? before_max_ + tail_.band : tail_.band;
-  m.settled = in_tail_ && reached_end && tail_max_ <= allowed ? 1.0 : 0.0;
-  if (step_metrics_ && have_sample_) {
-    if (in_band_) m.settling_time = settle_candidate_;
-    m.overshoot = 100.0 * max_excess_ / step_abs_size_;
+  const bool reached_end = p.have_sample && p.last_t >= tail_.end;
+  const double allowed = tail_.steady_periodic ? p.before_max + tail_.band : tail_.band;
+  m.settled = p.in_tail && reached_end && p.tail_max <= allowed ? 1.0 : 0.0;
+  if (step_metrics_ && p.have_sample) {
+    if (p.in_band) m.settling_time = p.settle_candidate;
+    m.overshoot = 100.0 * p.max_excess / step_abs_size_;
   }
   return m;
 }

@@ -20,6 +20,7 @@
 #include "support/linear_plant.hpp"
 #include "support/scoped_env.hpp"
 #include "tuner/evaluator.hpp"
+#include "tuner/metric_table.hpp"
 #include "twsb.hpp"
 
 namespace tuner {
@@ -274,6 +275,97 @@ TEST(Lanes, ALaneControllerRunsOnTheScalarPathBesideAPlantWithoutLanes) {
   EXPECT_FALSE(evaluate_lane_group(p, batch, 0, 2, 0, out));
   EXPECT_EQ(out[1].status, EpisodeStatus::completed);
   EXPECT_EQ(out[1].metrics.ise, evaluate_episode(p, batch.row(1), p.cases[0]).metrics.ise);
+}
+
+// A linear plant whose lanes are its scalar step lane by lane: on it a lane episode is the scalar
+// episode bit for bit (state feedback's lane law gives the scalar law's bits), so that every
+// metric the lane runner accumulates for all lanes at once can be compared exactly.
+class ExactLanePlant final : public Plant, private PlantLanes {
+ public:
+  explicit ExactLanePlant(testing::LinearPlant inner) : inner_(std::move(inner)) {}
+  const PlantShape& shape() const override { return inner_.shape(); }
+  State derivative(const State& s, const PlantInput& in) const override {
+    return inner_.derivative(s, in);
+  }
+  double disturbance(double t) const override { return inner_.disturbance(t); }
+  double limit_input(double u) const override { return inner_.limit_input(u); }
+  State step(const State& s, const PlantInput& in, double dt) const override {
+    return inner_.step(s, in, dt);
+  }
+  const PlantLanes* lanes() const override { return this; }
+
+ private:
+  void step(const LaneState& s, const LaneValues& u, double disturbance, double dt,
+            LaneState& next) const override {
+    next.resize(s.size());
+    for (std::size_t l = 0; l < kLaneWidth; ++l)
+      next.set_lane(l, inner_.step(s.lane(l), {u[l], disturbance}, dt));
+  }
+  void affine(const LaneState& s, double disturbance, LaneAffineModel& out) const override {
+    out.f.resize(s.size());
+    out.b.resize(s.size());
+    for (std::size_t l = 0; l < kLaneWidth; ++l) {
+      const AffineModel m = inner_.affine(s.lane(l), disturbance);
+      out.f.set_lane(l, m.f);
+      out.b.set_lane(l, m.b);
+    }
+  }
+  testing::LinearPlant inner_;
+};
+
+void expect_identical_metrics(const EpisodeMetrics& a, const EpisodeMetrics& b,
+                              const std::string& what) {
+  for (const MetricInfo& metric : metric_table())
+    if (!metric.step_only())
+      EXPECT_EQ(a.*metric.value, b.*metric.value) << what << ": " << metric.name;
+  EXPECT_EQ(a.settling_time, b.settling_time) << what;
+  EXPECT_EQ(a.overshoot, b.overshoot) << what;
+}
+
+TEST(Lanes, TheLaneRunnersMetricsAreTheScalarEpisodesBitForBit) {
+  // A double integrator under state feedback, the 1 m step over 2 s with its tail: candidates
+  // that settle, that do not yet, that overshoot past the 1.5 m limit (fall) and that diverge.
+  Eigen::MatrixXd A(2, 2);
+  A << 0, 1, 0, 0;
+  Eigen::VectorXd B(2);
+  B << 0, 1;
+  const auto plant = std::make_shared<ExactLanePlant>(testing::LinearPlant(A, B));
+  EvaluationProblem p;
+  p.controller = std::make_shared<state_feedback::StateFeedbackFactory>();
+  p.model = plant;
+  Scenario s = step_scenario(1.0);
+  s.initial = State(2);
+  s.terminal_limit = 1.5;
+  p.cases = {{s, plant}};
+  p.lanes = true;
+  ASSERT_TRUE(lanes_available(p));
+  const ParameterList params = p.controller->parameters_for_model(*p.model);
+  // Around the default (LQR) gains: stiffer in turn, every third with a twentieth of the
+  // damping (overshoots), candidate 7 with the position gain's sign turned (diverges).
+  const Batch batch = candidates(params, 11, [](std::size_t i, auto& g) {
+    g[0] *= 1.0 + 0.5 * static_cast<double>(i);
+    if (i % 3 == 0) g[1] *= 0.05;
+    if (i == 7) g[0] = -g[0];
+  });
+  std::vector<EpisodeResult> lanes(batch.size());
+  for (std::size_t begin = 0; begin < batch.size(); begin += kLaneWidth)
+    ASSERT_TRUE(evaluate_lane_group(p, batch, begin, std::min(begin + kLaneWidth, batch.size()), 0,
+                                    std::span(lanes).subspan(begin)));
+  std::size_t completed = 0, fell = 0, settled = 0;
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    const EpisodeResult scalar = evaluate_episode(p, batch.row(i), p.cases[0]);
+    const std::string what = "candidate " + std::to_string(i);
+    EXPECT_EQ(lanes[i].status, scalar.status) << what;
+    EXPECT_EQ(lanes[i].steps, scalar.steps) << what;
+    expect_identical_metrics(lanes[i].metrics, scalar.metrics, what);
+    completed += scalar.status == EpisodeStatus::completed;
+    fell += scalar.status == EpisodeStatus::fell;
+    settled += scalar.metrics.settling_time.has_value();
+  }
+  EXPECT_GT(completed, 0u);
+  EXPECT_GT(fell, 0u);
+  EXPECT_GT(settled, 0u);
+  EXPECT_LT(settled, completed + fell);
 }
 
 // state-feedback whose lanes throw after 0.5 s: the group is run again on the scalar path.

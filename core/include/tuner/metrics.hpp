@@ -75,75 +75,92 @@ class TUNER_CORE_EXPORT MetricsAccumulator {
   // The metrics of the samples so far (settling time and overshoot are made here, not per sample).
   EpisodeMetrics metrics() const;
 
+  // Everything the samples so far have changed, which the lane runner keeps lane by lane in its
+  // own layout (core/src/lane_metrics.hpp) and hands back for an ended lane's metrics.
+  struct Progress {
+    EpisodeMetrics m;  // the sums and maxima (the fields metrics() does not make)
+    bool have_sample = false;
+    double t_prev = 0.0, abs_e_prev = 0.0, e2_prev = 0.0, w2_prev = 0.0;
+    bool have_u = false;
+    double u_prev = 0.0;
+    double max_excess = 0.0;        // largest (y - target) * sign(step size)
+    bool in_band = false;           // the last sample was within the settling band
+    double settle_candidate = 0.0;  // if so: the first sample time of the current in-band run
+    bool in_tail = false;           // a sample of the tail was seen
+    double tail_max = 0.0;          // largest |e| over the tail so far
+    double before_max = 0.0;        // largest |e| over the window before it (steady_periodic)
+    double last_t = 0.0;            // the last sample's time
+  };
+  const Progress& progress() const { return p_; }
+  void set_progress(const Progress& p) { p_ = p; }
+
+  // The constants of the step reference and the tail, as the constructor decided them.
+  bool step_metrics() const { return step_metrics_; }
+  double step_target() const { return step_target_; }
+  double step_sign() const { return step_sign_; }
+  double band() const { return band_; }
+  const TailWindow& tail() const { return tail_; }
+
  private:
   void add_sample(double t, double e, double y, double w);
-  EpisodeMetrics m_;
+  Progress p_;
   // The step reference, decided once: per sample only plain doubles are read.
   bool step_metrics_ = false;  // a step reference of non-zero size
   double step_target_ = 0.0, step_abs_size_ = 0.0, step_sign_ = 0.0, band_ = 0.0;
-  bool have_sample_ = false;
-  double t_prev_ = 0.0, abs_e_prev_ = 0.0, e2_prev_ = 0.0, w2_prev_ = 0.0;
-  bool have_u_ = false;
-  double u_prev_ = 0.0;
-  double max_excess_ = 0.0;        // largest (y - target) * sign(step size)
-  bool in_band_ = false;           // the last sample was within the settling band
-  double settle_candidate_ = 0.0;  // if so: the first sample time of the current in-band run
   TailWindow tail_;
-  bool in_tail_ = false;     // a sample of the tail was seen
-  double tail_max_ = 0.0;    // largest |e| over the tail so far
-  double before_max_ = 0.0;  // largest |e| over the window before it (steady_periodic)
-  double last_t_ = 0.0;      // the last sample's time
 };
 
 inline void MetricsAccumulator::add_sample(double t, double e, double y, double w) {
+  Progress& p = p_;
   const double abs_e = std::abs(e);
   const double e2 = e * e;
   const double w2 = w * w;
-  if (have_sample_) {
-    const double h = t - t_prev_;
-    m_.ise += 0.5 * h * (e2_prev_ + e2);
-    m_.iae += 0.5 * h * (abs_e_prev_ + abs_e);
-    m_.itae += 0.5 * h * (t_prev_ * abs_e_prev_ + t * abs_e);
-    m_.ise_watched += 0.5 * h * (w2_prev_ + w2);
+  if (p.have_sample) {
+    const double h = t - p.t_prev;
+    p.m.ise += 0.5 * h * (p.e2_prev + e2);
+    p.m.iae += 0.5 * h * (p.abs_e_prev + abs_e);
+    p.m.itae += 0.5 * h * (p.t_prev * p.abs_e_prev + t * abs_e);
+    p.m.ise_watched += 0.5 * h * (p.w2_prev + w2);
   }
-  have_sample_ = true;
-  t_prev_ = t;
-  abs_e_prev_ = abs_e;
-  e2_prev_ = e2;
-  w2_prev_ = w2;
-  m_.max_abs_watched = std::max(m_.max_abs_watched, std::abs(w));
-  m_.final_abs_error = abs_e;
-  last_t_ = t;
+  p.have_sample = true;
+  p.t_prev = t;
+  p.abs_e_prev = abs_e;
+  p.e2_prev = e2;
+  p.w2_prev = w2;
+  p.m.max_abs_watched = std::max(p.m.max_abs_watched, std::abs(w));
+  p.m.final_abs_error = abs_e;
+  p.last_t = t;
   if (t >= tail_.start) {
-    in_tail_ = true;
-    tail_max_ = std::max(tail_max_, abs_e);
+    p.in_tail = true;
+    p.tail_max = std::max(p.tail_max, abs_e);
   } else if (t >= 2.0 * tail_.start - tail_.end) {
-    before_max_ = std::max(before_max_, abs_e);
+    p.before_max = std::max(p.before_max, abs_e);
   }
 
   if (step_metrics_) {
     const double error_to_target = y - step_target_;
     if (std::abs(error_to_target) > band_) {
-      in_band_ = false;
-    } else if (!in_band_) {
-      in_band_ = true;
-      settle_candidate_ = t;
+      p.in_band = false;
+    } else if (!p.in_band) {
+      p.in_band = true;
+      p.settle_candidate = t;
     }
-    max_excess_ = std::max(max_excess_, error_to_target * step_sign_);
+    p.max_excess = std::max(p.max_excess, error_to_target * step_sign_);
   }
 }
 
 inline void MetricsAccumulator::add(double t, double dt, double e, double y, double w, double u) {
   add_sample(t, e, y, w);
-  m_.control_effort += u * u * dt;
-  m_.max_abs_u = std::max(m_.max_abs_u, std::abs(u));
-  if (have_u_) m_.total_variation_u += std::abs(u - u_prev_);
-  have_u_ = true;
-  u_prev_ = u;
+  Progress& p = p_;
+  p.m.control_effort += u * u * dt;
+  p.m.max_abs_u = std::max(p.m.max_abs_u, std::abs(u));
+  if (p.have_u) p.m.total_variation_u += std::abs(u - p.u_prev);
+  p.have_u = true;
+  p.u_prev = u;
 }
 
 inline void MetricsAccumulator::command(double commanded) {
-  m_.max_abs_u_commanded = std::max(m_.max_abs_u_commanded, std::abs(commanded));
+  p_.m.max_abs_u_commanded = std::max(p_.m.max_abs_u_commanded, std::abs(commanded));
 }
 
 inline void MetricsAccumulator::finish(double t, double e, double y, double w) {
