@@ -20,7 +20,7 @@ include(GNUInstallDirs)
 
 # The engine API version: a plugin built against another one is refused at load time.
 set(TUNER_API_VERSION 5)
-# The support libraries' own versions (core/CMakeLists.txt): a change in the swarm machinery or
+# The support libraries' own versions (swarm/, control/): a change in the swarm machinery or
 # the control helpers bumps these, not the API version. The SOVERSION is the major version.
 set(TUNER_SWARM_VERSION 1.0.0)
 set(TUNER_SWARM_SOVERSION 1)
@@ -58,11 +58,14 @@ find_package(xsimd 8 REQUIRED)
 
 include(cmake/TunerSubfolders.cmake)
 include(cmake/TunerWarnings.cmake)
+include(cmake/TunerLibrary.cmake)
 include(cmake/TunerPlugin.cmake)
 include(cmake/TunerPython.cmake)
 
 add_subdirectory(fmu)
 add_subdirectory(core)
+add_subdirectory(swarm)
+add_subdirectory(control)
 if(TUNER_MPI_BUILT)
   add_subdirectory(mpi)
 endif()

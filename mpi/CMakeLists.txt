@@ -6,7 +6,7 @@ add_library(tuner::mpi ALIAS tuner_mpi)
 target_include_directories(tuner_mpi PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(tuner_mpi
-  PUBLIC tuner::core
+  PUBLIC tuner::core_internal
   PRIVATE MPI::MPI_C TBB::tbb nlohmann_json::nlohmann_json)
 set_target_properties(tuner_mpi PROPERTIES OUTPUT_NAME tuner-mpi VERSION ${PROJECT_VERSION}
   SOVERSION ${TUNER_API_VERSION})

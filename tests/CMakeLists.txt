@@ -7,7 +7,8 @@ get_property(TUNER_ALL_PLUGINS GLOBAL PROPERTY TUNER_PLUGINS)
 # build tree's plugins through TUNER_TEST_PLUGIN_DIR and the tuner binary through TUNER_TEST_BIN.
 function(tuner_add_gtest name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE tuner::core tuner::swarm tuner::control GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE tuner::core_internal tuner::swarm tuner::control
+    GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     TUNER_TEST_PLUGIN_DIR="${TUNER_PLUGIN_OUTPUT_DIR}"

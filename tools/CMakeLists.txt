@@ -3,7 +3,7 @@ file(GLOB TUNER_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tuner/
 list(REMOVE_ITEM TUNER_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tuner/main.cpp)
 add_library(tuner_app STATIC ${TUNER_APP_SOURCES})
 target_include_directories(tuner_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tuner)
-target_link_libraries(tuner_app PUBLIC tuner::core tuner::control nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(tuner_app PUBLIC tuner::core_internal tuner::control nlohmann_json::nlohmann_json CLI11::CLI11)
 if(TUNER_MPI_BUILT)
   # --evaluator mpi (tuner/mpi_run.cpp) and tuner campaign over ranks (tuner/campaign_mpi.cpp).
   target_link_libraries(tuner_app PUBLIC tuner::mpi)

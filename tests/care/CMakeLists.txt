@@ -2,7 +2,7 @@
 # (Debian's python3, which has SciPy; a python3 earlier on PATH may lack it).
 add_executable(care_dump care_dump.cpp ${PROJECT_SOURCE_DIR}/plugins/lqr/lqr.cpp)
 target_include_directories(care_dump PRIVATE ${PROJECT_SOURCE_DIR}/plugins/lqr)
-target_link_libraries(care_dump PRIVATE tuner::core tuner::control Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(care_dump PRIVATE tuner::core_internal tuner::control Eigen3::Eigen nlohmann_json::nlohmann_json)
 get_property(care_plugins GLOBAL PROPERTY TUNER_PLUGINS)
 if(care_plugins)
   add_dependencies(care_dump ${care_plugins})

@@ -1,4 +1,4 @@
-// The integral sliding-mode law shared by ismc and mismc (core/include/tuner/sliding_mode.hpp).
+// The integral sliding-mode law shared by ismc and mismc (control/include/tuner/sliding_mode.hpp).
 #include "tuner/sliding_mode.hpp"
 
 #include <gtest/gtest.h>

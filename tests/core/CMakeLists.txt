@@ -25,7 +25,7 @@ add_dependencies(core_tests ${TEST_PLUGINS})
 # only, so that job needs neither the plugins nor the rest of the suite. ctest runs the same tests
 # from core_tests.
 add_executable(evaluator_tests EXCLUDE_FROM_ALL evaluator_test.cpp)
-target_link_libraries(evaluator_tests PRIVATE tuner::core GTest::gtest_main TBB::tbb)
+target_link_libraries(evaluator_tests PRIVATE tuner::core_internal GTest::gtest_main TBB::tbb)
 target_include_directories(evaluator_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 # The core split: three libraries, each with its own version, the contract exporting none of the

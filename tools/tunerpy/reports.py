@@ -8,9 +8,9 @@ import re
 # The cost tuner gives a fall (docs/report.md, "Cost and ranking"): every fall costs at least
 # this, every episode that stays up less.
 FALL_COST = 1e9
-# A failed episode (a plugin fault) costs this (core/include/tuner/objective.hpp).
+# A failed episode (a plugin fault) costs this (core/internal/tuner/objective.hpp).
 FAILED_COST = 1e10
-# With --constraint the candidate's cost is banded (core/include/tuner/constraint.hpp): feasible
+# With --constraint the candidate's cost is banded (core/internal/tuner/constraint.hpp): feasible
 # below 1e9, infeasible from 1e9, fallen from 2e9, failed at 1e10.
 CONSTRAINED_FALL_COST = 2e9
 # The report schema this reader knows (docs/report.md, `schema_version`).
