@@ -1,6 +1,7 @@
-# tuner_core, libtuner-core.so: the plugin contract (interfaces, registry, episode runner,
-# metrics, evaluator, tuning loop; docs/design.md, Libraries). Its SOVERSION is the plugin API
-# version: it changes only when the contract does. Every plugin links it, so every interface type
+# tuner_core, libtuner-core.so: the plugin contract (the interfaces a plugin implements) and the
+# engine that runs plugins (registry, episode runner, metrics, evaluator, tuning loop;
+# docs/design.md, Libraries). Its SOVERSION is the plugin API version: it changes only when the
+# contract does. Every plugin links it, so every interface type
 # has exactly one typeinfo in the process. The support libraries beside it, ../swarm and
 # ../control, link it and carry versions of their own.
 #
