@@ -7,16 +7,33 @@
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "tuner/problem_description.hpp"
 
 namespace tuner::mpi {
 
+namespace {
+
+// A rank's threads when --threads is not given: its share of its host's cores. A launcher that
+// binds each rank to cores of its own (mpirun's default at 2 ranks) has given it a CPU mask
+// smaller than the host, which oneTBB's default concurrency already follows. Unbound ranks
+// (`--bind-to none`, an oversubscribed mpirun, srun without binding) would each start a thread
+// per core of the host: -np 2 on 2 cores ran 4 threads, 10 % slower than one each.
+int default_rank_threads(const Session& session) {
+  const int visible = tbb::info::default_concurrency();
+  const auto host_cores = static_cast<int>(std::thread::hardware_concurrency());
+  if (host_cores == 0 || visible < host_cores) return visible;
+  return std::max(1, visible / session.ranks_on_host());
+}
+
+}  // namespace
+
 class Arena {
  public:
-  explicit Arena(int threads)
+  Arena(int threads, const Session& session)
       : threads_(threads > 0 ? std::min(threads, tbb::info::default_concurrency())
-                             : tbb::info::default_concurrency()),
+                             : default_rank_threads(session)),
         arena_(threads_) {}
   int threads() const { return threads_; }
   template <class F>
@@ -55,7 +72,7 @@ void MpiEvaluator::run_jobs(std::span<const std::function<void()>> jobs) {
 }
 
 MpiEvaluator::MpiEvaluator(WorkQueue& queue, int threads)
-    : queue_(queue), arena_(std::make_unique<Arena>(threads)) {
+    : queue_(queue), arena_(std::make_unique<Arena>(threads, Session::get())) {
   threads_ = arena_->threads();
   const Session& s = Session::get();
   info_.ranks = s.size();
@@ -116,7 +133,7 @@ void MpiEvaluator::evaluate_batch(const Batch& candidates, BatchResult& result) 
 }
 
 void serve_evaluations(Session& session, int threads, const SetupHandler& setup) {
-  Arena arena(threads);
+  Arena arena(threads, session);
   const EvaluationProblem* problem = nullptr;
   std::vector<EpisodeResult> episodes;
   Batch slice;

@@ -58,6 +58,10 @@ std::vector<std::string> Session::distinct_hosts() const {
   return out;
 }
 
+int Session::ranks_on_host() const {
+  return static_cast<int>(std::count(hosts_.begin(), hosts_.end(), host()));
+}
+
 Session::~Session() {
   int finalized = 0;
   MPI_Finalized(&finalized);

@@ -87,7 +87,13 @@ def test_issue(cwd):
     options = ["--controller", "ismc", "--optimizer", "pso", "--max-evaluations", "600",
                "--seed", "3"]
     serial = tune(cwd, options + ["--threads", "1"], "serial.json")
-    same_run(serial, tune(cwd, options, "mpi.json", np=3), "the issue's command at -np 3")
+    doc = tune(cwd, options, "mpi.json", np=3)
+    same_run(serial, doc, "the issue's command at -np 3")
+    # Without --threads each rank takes its share of the host's cores, not all of them (the
+    # oversubscribed launch binds no rank, so each sees every core this test sees).
+    visible, host = len(os.sched_getaffinity(0)), os.cpu_count()
+    share = visible if visible < host else max(1, visible // 3)
+    assert doc["evaluator"]["threads_per_rank"] == [share] * 3, doc["evaluator"]
     # rank 0 only serving: the same again
     same_run(serial, tune(cwd, options, "mpi-noroot.json", np=3,
                           extra=["--mpi-root-evaluates", "false"]), "-np 3, rank 0 not evaluating")

@@ -25,6 +25,8 @@ class Session {
   const std::vector<std::string>& hosts() const { return hosts_; }
   // The distinct host names, in rank order of their first rank.
   std::vector<std::string> distinct_hosts() const;
+  // How many ranks of the job run on this rank's host (this one included).
+  int ranks_on_host() const;
 
   // After a rank was lost: MPI_Finalize would wait for it for ever. Rank 0 then ends the job at
   // exit with MPI_Abort(exit status, 3 unless set); a worker exits without finalizing.
