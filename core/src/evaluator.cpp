@@ -46,29 +46,6 @@ void Evaluator::set_problem(EvaluationProblem problem) {
   prepared_ = true;
 }
 
-namespace {
-
-// BatchResult::lane_steps: the groups are candidates [g*W, (g+1)*W) of the batch, per scenario,
-// as every backend forms them (evaluate_slice). A group that fell back to the scalar path is
-// counted as if it had run on lanes (it happens only when a lane plugin throws).
-std::size_t lane_steps_paid(const EvaluationProblem& problem, const BatchResult& result) {
-  const std::size_t cases = problem.cases.size();
-  const std::size_t candidates = cases == 0 ? 0 : result.episodes.size() / cases;
-  if (!problem.lanes || candidates == 0 || !lanes_available(problem)) return result.steps;
-  const std::size_t width = lane_group_size();
-  std::size_t paid = 0;
-  for (std::size_t begin = 0; begin < candidates; begin += width)
-    for (std::size_t j = 0; j < cases; ++j) {
-      std::size_t longest = 0;
-      for (std::size_t i = begin; i < std::min(begin + width, candidates); ++i)
-        longest = std::max(longest, result.episodes[i * cases + j].steps);
-      paid += width * longest;
-    }
-  return paid;
-}
-
-}  // namespace
-
 void combine_costs(const EvaluationProblem& problem, BatchResult& result,
                    std::span<const double> candidate_violation) {
   const std::size_t cases = problem.cases.size();
@@ -99,7 +76,6 @@ void combine_costs(const EvaluationProblem& problem, BatchResult& result,
     const bool constrained = !problem.objective.constraints.empty() || !candidate_violation.empty();
     result.costs[i] = constrained ? constrained_cost(standing) : standing.objective_cost;
   }
-  result.lane_steps = lane_steps_paid(problem, result);
 }
 
 namespace detail {

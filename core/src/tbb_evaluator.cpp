@@ -1,5 +1,6 @@
 // The oneTBB backend: the whole batch is one slice (evaluate_slice), run on this evaluator's
-// task arena, its longest tasks first as forecast by the previous batch.
+// task arena, its lane groups formed and its longest tasks started first as forecast by the
+// previous batch (lane_grouping.hpp).
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/task_arena.h>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "tuner/evaluator.hpp"
+#include "tuner/lane_grouping.hpp"
 #include "tuner/problem_description.hpp"
 
 namespace tuner {
@@ -41,30 +43,32 @@ class TbbEvaluator final : public Evaluator {
   void prepare(const PluginRegistry& registry, const ProblemDescription& description) override {
     start_workers();
     set_problem(build_evaluation_problem(registry, description));
-    previous_steps_.clear();
+    grouping_.reset();
   }
   void prepare_local(EvaluationProblem problem) override {
     start_workers();
     set_problem(std::move(problem));
-    previous_steps_.clear();
+    grouping_.reset();
   }
 
   void evaluate_batch(const Batch& candidates, BatchResult& result) override {
     const EvaluationProblem& p = problem();
+    const Batch& arranged = grouping_.arrange(p, candidates);
     result.episodes.resize(candidates.size() * p.cases.size());
     arena_.execute([&] {
-      evaluate_slice(p, candidates, 0, candidates.size(), result.episodes, previous_steps_);
+      evaluate_slice(p, arranged, 0, arranged.size(), result.episodes, grouping_.expected_steps());
     });
-    // The forecast of the next batch: an optimizer's candidate i of one batch is mostly the
-    // successor of its candidate i of the last (a particle, a nest), and so as long.
-    previous_steps_.resize(result.episodes.size());
-    for (std::size_t k = 0; k < result.episodes.size(); ++k)
-      previous_steps_[k] = result.episodes[k].steps;
+    grouping_.finish(p, result);
     combine_costs(p, result);
   }
 
   void run_jobs(std::span<const std::function<void()>> jobs) override {
     arena_.execute([&] { run_jobs_in_parallel(jobs); });
+  }
+
+  std::vector<std::size_t> lane_forecast() const override { return grouping_.forecast(); }
+  void set_lane_forecast(std::vector<std::size_t> steps) override {
+    grouping_.set_forecast(std::move(steps));
   }
 
   std::string backend() const override { return "tbb"; }
@@ -82,7 +86,7 @@ class TbbEvaluator final : public Evaluator {
   std::unique_ptr<tbb::global_control> oversubscribed_;
   tbb::task_arena arena_;
   bool workers_started_ = false;
-  std::vector<std::size_t> previous_steps_;  // the last batch's steps, slot by slot
+  detail::LaneGrouping grouping_;  // the lane groups by forecast, longest first
 };
 
 }  // namespace

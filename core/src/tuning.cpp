@@ -42,6 +42,7 @@ TuningResult tune(Optimizer& optimizer, const BatchSpec& space, Evaluator& evalu
     out.status = TuningStatus::completed;
     out.stop_reason.clear();
     if (!out.history.empty()) last_iteration = out.history.back().iteration;
+    evaluator.set_lane_forecast(out.lane_forecast);
   }
   BatchResult batch_result;
   double iteration_sum = 0.0, iteration_best = std::numeric_limits<double>::infinity();
@@ -114,6 +115,7 @@ TuningResult tune(Optimizer& optimizer, const BatchSpec& space, Evaluator& evalu
       iteration_sum = 0.0;
       iteration_best = std::numeric_limits<double>::infinity();
       iteration_count = iteration_fallen = 0;
+      out.lane_forecast = evaluator.lane_forecast();
       if (callbacks.on_iteration) callbacks.on_iteration(h, out);
       if (budget.target_cost && out.best_cost <= *budget.target_cost) {
         out.stop_reason = "target_cost";

@@ -95,6 +95,7 @@ void MpiEvaluator::prepare_local(EvaluationProblem) {
 
 void MpiEvaluator::prepare_with(EvaluationProblem problem, const Bytes& setup) {
   set_problem(std::move(problem));
+  grouping_.reset();
   const std::vector<Bytes> replies = queue_.setup(setup);
   for (int r = 1; r < info_.ranks; ++r) {
     Reader reader(replies[static_cast<std::size_t>(r)], r);
@@ -105,8 +106,11 @@ void MpiEvaluator::prepare_with(EvaluationProblem problem, const Bytes& setup) {
 
 MpiEvaluator::~MpiEvaluator() = default;
 
-void MpiEvaluator::evaluate_batch(const Batch& candidates, BatchResult& result) {
+void MpiEvaluator::evaluate_batch(const Batch& batch, BatchResult& result) {
   const EvaluationProblem& problem = this->problem();
+  // The lane groups as the oneTBB backend forms them, so that every group, and so every result,
+  // is the same at any rank count.
+  const Batch& candidates = grouping_.arrange(problem, batch);
   const std::size_t cases = problem.cases.size();
   const std::size_t n = candidates.size();
   result.episodes.resize(n * cases);
@@ -129,6 +133,7 @@ void MpiEvaluator::evaluate_batch(const Batch& candidates, BatchResult& result) 
       });
   info_.last_batch_bytes_sent = stats.bytes_sent;
   info_.last_batch_bytes_received = stats.bytes_received;
+  grouping_.finish(problem, result);
   combine_costs(problem, result);
 }
 

@@ -484,3 +484,53 @@ TEST(Lanes, LaneStepsCountEveryLaneOfAGroupUntilItsLongestEpisodeEnds) {
 
 }  // namespace
 }  // namespace tuner
+
+namespace tuner {
+namespace {
+
+TEST(Lanes, TheNextBatchGroupsCandidatesOfLikeLengthAndKeepsEveryResult) {
+  // 16 candidates near the defaults, every odd one with its theta loop pushing the wrong way (it
+  // falls early): in slot order each of the two groups holds four of each and steps all 8 lanes
+  // for whole episodes. The same batch again, grouped by the first one's steps, puts the eight
+  // that stay up in one group and the eight that fall in the other, which stops early: fewer
+  // lane steps, and every candidate's episodes the same, in the candidates' order.
+  const EvaluationProblem problem = twsb_problem(std::make_shared<ismc::IsmcFactory>(), 0.0);
+  const Batch batch = candidates(problem.controller->parameters(), 16, [](std::size_t i, auto& g) {
+    for (double& v : g) v *= 1.0 + 0.002 * static_cast<double>(i);
+    if (i % 2 == 1) g[6] = -400.0;  // l1_theta
+  });
+  const std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(2);
+  evaluator->prepare_local(problem);
+  BatchResult slot_order, grouped;
+  evaluator->evaluate_batch(batch, slot_order);
+  evaluator->evaluate_batch(batch, grouped);
+  const std::size_t cases = problem.cases.size();
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    ASSERT_EQ(slot_order.episodes[i * cases].status,
+              i % 2 == 1 ? EpisodeStatus::fell : EpisodeStatus::completed)
+        << i;
+    for (std::size_t j = 0; j < cases; ++j) {
+      const EpisodeResult& a = slot_order.episodes[i * cases + j];
+      const EpisodeResult& b = grouped.episodes[i * cases + j];
+      EXPECT_EQ(a.status, b.status) << i << "," << j;
+      EXPECT_EQ(a.steps, b.steps) << i << "," << j;
+      EXPECT_EQ(a.metrics.ise, b.metrics.ise) << i << "," << j;
+    }
+  }
+  EXPECT_EQ(grouped.costs, slot_order.costs);
+  EXPECT_EQ(grouped.steps, slot_order.steps);
+  const std::size_t full = problem.cases[0].scenario.steps() + problem.cases[1].scenario.steps();
+  EXPECT_EQ(slot_order.lane_steps, 2 * 8 * full);
+  std::size_t fallen_group = 0;  // the fallen ones' group: 8 lanes to the longest, per scenario
+  for (std::size_t j = 0; j < cases; ++j) {
+    std::size_t longest = 0;
+    for (std::size_t i = 1; i < batch.size(); i += 2)
+      longest = std::max(longest, slot_order.episodes[i * cases + j].steps);
+    fallen_group += 8 * longest;
+  }
+  EXPECT_EQ(grouped.lane_steps, 8 * full + fallen_group);
+  EXPECT_LT(grouped.lane_steps, slot_order.lane_steps);
+}
+
+}  // namespace
+}  // namespace tuner

@@ -20,7 +20,7 @@ using nlohmann::json;
 
 // Format 2 identifies the run by its problem description (format 1: by the scenarios' report
 // form and the plugins' list); a format-1 checkpoint is refused, naming both formats.
-constexpr int kCheckpointFormat = 2;
+constexpr int kCheckpointFormat = 3;  // 3: iterations record the lane forecast
 
 std::string hex(std::uint64_t v) {
   std::ostringstream s;
@@ -61,6 +61,7 @@ json iteration_line(const TuningResult& s) {
           {"failures", s.failures},
           {"steps", s.steps},
           {"lane_steps", s.lane_steps},
+          {"lane_forecast", s.lane_forecast},
           {"wall_s", s.wall_s},
           {"cpu_s", s.cpu_s}};
 }
@@ -75,6 +76,7 @@ void take_iteration_line(const json& j, TuningResult& s) {
   s.failures = j.at("failures").get<std::vector<std::string>>();
   s.steps = j.at("steps").get<std::size_t>();
   s.lane_steps = j.at("lane_steps").get<std::size_t>();
+  s.lane_forecast = j.at("lane_forecast").get<std::vector<std::size_t>>();
   s.wall_s = j.at("wall_s").get<double>();
   s.cpu_s = j.at("cpu_s").get<double>();
 }

@@ -10,9 +10,10 @@
 // decides that), and the scalar interface otherwise: a plugin without lanes works as before.
 //
 // What the engine guarantees a lane plugin:
-// - A lane group is candidates [g*kLaneWidth, (g+1)*kLaneWidth) of a batch (the last one may be
-//   partial) in one scenario. All lanes of a group share the plant, the time, the reference and
-//   the plant's disturbance; only the controller's gains, and so the states and inputs, differ.
+// - A lane group is up to kLaneWidth candidates of a batch (the engine chooses which: those it
+//   expects to run about as long) in one scenario. All lanes of a group share the plant, the time,
+//   the reference and the plant's disturbance; only the controller's gains, and so the states and
+//   inputs, differ.
 // - Lanes that are not active (a candidate whose episode ended, a lane past the end of a partial
 //   group, a lane whose gains the controller refused) carry a finite, harmless state (the
 //   plant's operating point) and input 0. Their results are ignored: compute them anyway (it is

@@ -77,7 +77,7 @@ TUNER_CORE_EXPORT bool evaluate_lane_group(const EvaluationProblem& problem,
                                            std::span<EpisodeResult> out);
 
 // The serial reduction shared by every backend: per-candidate costs from the episodes, and the
-// batch's steps and lane steps (BatchResult). A caller
+// batch's steps (BatchResult; its lane steps are the backend's, LaneGrouping). A caller
 // with constraints on the candidate itself rather than its episodes (the stability margins of
 // the tuner tool) gives each candidate's normalized violation of them in `candidate_violation`
 // (empty: none); it adds to the episodes' and makes the costs constrained (constraint.hpp).
@@ -90,7 +90,8 @@ TUNER_CORE_EXPORT void run_jobs_in_parallel(std::span<const std::function<void()
 
 // The number of consecutive candidates of a batch that are evaluated together (lanes): a backend
 // that splits a batch hands out slices whose begin is a multiple of it, so the group a candidate
-// is evaluated in depends on its index in the batch only, never on threads or processes.
+// is evaluated in depends on the batch as the backend arranged it (LaneGrouping: from the
+// previous batch's results) only, never on threads or processes.
 TUNER_CORE_EXPORT std::size_t lane_group_size();
 
 // Evaluates candidates [begin, end) of `candidates` in every scenario of `problem`, writing
@@ -140,6 +141,12 @@ class TUNER_CORE_EXPORT Evaluator {
   // Each job writes only its own outputs, so no result depends on the order or the threads; the
   // first job (by index) that threw has its exception rethrown once every job has ended.
   virtual void run_jobs(std::span<const std::function<void()>> jobs);
+
+  // The backend's forecast of the next batch's steps, by which it forms its lane groups
+  // (LaneGrouping), and the same given back when a run resumes; empty and ignored by a backend
+  // without one. It decides what the lanes pay (BatchResult::lane_steps), never a result.
+  virtual std::vector<std::size_t> lane_forecast() const { return {}; }
+  virtual void set_lane_forecast(std::vector<std::size_t> /*steps*/) {}
 
  protected:
   void set_problem(EvaluationProblem problem);

@@ -11,13 +11,14 @@
 #include <string>
 
 #include "tuner/evaluator.hpp"
+#include "tuner/lane_grouping.hpp"
 #include "tuner/mpi/work_queue.hpp"
 
 namespace tuner::mpi {
 
 // Candidates per slice: a multiple of lane_group_size() (so a candidate's lane group depends
-// on its index in the batch only); about eight slices per evaluating rank, so that uneven
-// episodes balance.
+// on its row in the arranged batch only, LaneGrouping); about eight slices per evaluating rank, so
+// that uneven episodes balance.
 std::size_t slice_size(std::size_t candidates, std::size_t evaluating_ranks);
 
 struct MpiEvaluatorInfo {
@@ -42,6 +43,10 @@ class MpiEvaluator : public Evaluator {
   void evaluate_batch(const Batch& candidates, BatchResult& result) override;
   // Rank 0's own jobs (the best candidate's re-simulation) on its arena.
   void run_jobs(std::span<const std::function<void()>> jobs) override;
+  std::vector<std::size_t> lane_forecast() const override { return grouping_.forecast(); }
+  void set_lane_forecast(std::vector<std::size_t> steps) override {
+    grouping_.set_forecast(std::move(steps));
+  }
   std::string backend() const override { return "mpi"; }
   int threads() const override { return threads_; }
   const MpiEvaluatorInfo& info() const { return info_; }
@@ -54,6 +59,7 @@ class MpiEvaluator : public Evaluator {
   WorkQueue& queue_;
   int threads_;
   std::unique_ptr<class Arena> arena_;
+  detail::LaneGrouping grouping_;  // the lane groups, as the oneTBB backend forms them
   MpiEvaluatorInfo info_;
 };
 
