@@ -38,11 +38,18 @@ const Batch& LaneGrouping::arrange(const EvaluationProblem& problem, const Batch
   order_.resize(n);
   std::iota(order_.begin(), order_.end(), std::size_t{0});
   expected_.clear();
-  rearranged_ = *runs_lanes_ && cases > 0 && n > 0 && previous_steps_.size() == n * cases;
+  // Each slot's episodes as long as the longer of its last two, in batches of this size.
+  std::vector<std::size_t> forecast;
+  for (const std::vector<std::size_t>& steps : recent_)
+    if (steps.size() == n * cases) {
+      if (forecast.empty()) forecast.assign(steps.size(), 0);
+      for (std::size_t k = 0; k < steps.size(); ++k) forecast[k] = std::max(forecast[k], steps[k]);
+    }
+  rearranged_ = *runs_lanes_ && cases > 0 && n > 0 && !forecast.empty();
   if (!rearranged_) return candidates;
   std::vector<std::size_t> length(n, 0);
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < cases; ++j) length[i] += previous_steps_[i * cases + j];
+    for (std::size_t j = 0; j < cases; ++j) length[i] += forecast[i * cases + j];
   std::stable_sort(order_.begin(), order_.end(),
                    [&](std::size_t a, std::size_t b) { return length[a] > length[b]; });
   arranged_.resize(n, candidates.dim());
@@ -50,7 +57,7 @@ const Batch& LaneGrouping::arrange(const EvaluationProblem& problem, const Batch
   for (std::size_t k = 0; k < n; ++k) {
     std::ranges::copy(candidates.row(order_[k]), arranged_.row(k).begin());
     for (std::size_t j = 0; j < cases; ++j)
-      expected_[k * cases + j] = previous_steps_[order_[k] * cases + j];
+      expected_[k * cases + j] = forecast[order_[k] * cases + j];
   }
   return arranged_;
 }
@@ -65,14 +72,20 @@ void LaneGrouping::finish(const EvaluationProblem& problem, BatchResult& result)
         in_order[order_[k] * cases + j] = std::move(result.episodes[k * cases + j]);
     result.episodes = std::move(in_order);
   }
-  previous_steps_.resize(result.episodes.size());
-  for (std::size_t k = 0; k < result.episodes.size(); ++k)
-    previous_steps_[k] = result.episodes[k].steps;
+  std::vector<std::size_t> steps(result.episodes.size());
+  for (std::size_t k = 0; k < steps.size(); ++k) steps[k] = result.episodes[k].steps;
+  if (recent_.size() == 2) recent_.erase(recent_.begin());
+  recent_.push_back(std::move(steps));
 }
 
 void LaneGrouping::reset() {
   runs_lanes_.reset();
-  previous_steps_.clear();
+  recent_.clear();
+}
+
+void LaneGrouping::set_recent_steps(std::vector<std::vector<std::size_t>> steps) {
+  if (steps.size() > 2) steps.erase(steps.begin(), steps.end() - 2);
+  recent_ = std::move(steps);
 }
 
 }  // namespace tuner::detail

@@ -66,9 +66,11 @@ class TbbEvaluator final : public Evaluator {
     arena_.execute([&] { run_jobs_in_parallel(jobs); });
   }
 
-  std::vector<std::size_t> lane_forecast() const override { return grouping_.forecast(); }
-  void set_lane_forecast(std::vector<std::size_t> steps) override {
-    grouping_.set_forecast(std::move(steps));
+  std::vector<std::vector<std::size_t>> lane_forecast() const override {
+    return grouping_.recent_steps();
+  }
+  void set_lane_forecast(std::vector<std::vector<std::size_t>> steps) override {
+    grouping_.set_recent_steps(std::move(steps));
   }
 
   std::string backend() const override { return "tbb"; }

@@ -76,7 +76,7 @@ void take_iteration_line(const json& j, TuningResult& s) {
   s.failures = j.at("failures").get<std::vector<std::string>>();
   s.steps = j.at("steps").get<std::size_t>();
   s.lane_steps = j.at("lane_steps").get<std::size_t>();
-  s.lane_forecast = j.at("lane_forecast").get<std::vector<std::size_t>>();
+  s.lane_forecast = j.at("lane_forecast").get<std::vector<std::vector<std::size_t>>>();
   s.wall_s = j.at("wall_s").get<double>();
   s.cpu_s = j.at("cpu_s").get<double>();
 }

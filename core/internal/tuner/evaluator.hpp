@@ -142,11 +142,12 @@ class TUNER_CORE_EXPORT Evaluator {
   // first job (by index) that threw has its exception rethrown once every job has ended.
   virtual void run_jobs(std::span<const std::function<void()>> jobs);
 
-  // The backend's forecast of the next batch's steps, by which it forms its lane groups
-  // (LaneGrouping), and the same given back when a run resumes; empty and ignored by a backend
-  // without one. It decides what the lanes pay (BatchResult::lane_steps), never a result.
-  virtual std::vector<std::size_t> lane_forecast() const { return {}; }
-  virtual void set_lane_forecast(std::vector<std::size_t> /*steps*/) {}
+  // What the backend forecasts the next batch's steps from, to form its lane groups
+  // (LaneGrouping::recent_steps), and the same given back when a run resumes; empty and ignored
+  // by a backend without one. It decides what the lanes pay (BatchResult::lane_steps), never a
+  // result.
+  virtual std::vector<std::vector<std::size_t>> lane_forecast() const { return {}; }
+  virtual void set_lane_forecast(std::vector<std::vector<std::size_t>> /*recent_steps*/) {}
 
  protected:
   void set_problem(EvaluationProblem problem);
