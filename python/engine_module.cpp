@@ -77,7 +77,7 @@ class TuneCalls {
 // with the same keys and checks; the keywords, which are the command line, win over it.
 void configure_from(tuner::app::TuneHooks& hooks, const std::string& config_text) {
   if (config_text.empty()) return;
-  hooks.configure = [config = json::parse(config_text)](tuner::app::Request& request) {
+  hooks.configure = [config = json::parse(config_text)](tuner::app::RequestValues& request) {
     request.load_config(config, "config={...}");
   };
 }

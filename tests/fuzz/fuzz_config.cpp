@@ -1,5 +1,5 @@
 // libFuzzer target: config file bytes, read from a file as `tuner --config` reads them, into a
-// Request with one option of each shape (scalar, whole number, number, list, name=value list,
+// request store with one option of each shape (scalar, whole number, number, list, name=value list,
 // flag), then resolved the way the commands resolve them. Any input must end in a UsageError or
 // in values; another exception, a crash or a sanitizer report is a bug.
 #include <unistd.h>
@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-#include "request.hpp"
+#include "request_values.hpp"
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
 
@@ -20,7 +20,7 @@ const std::string& config_path() {
   return path;
 }
 
-void resolve(const tuner::app::Request& r) {
+void resolve(const tuner::app::RequestValues& r) {
   (void)r.text("controller", "mismc");
   (void)r.count("iterations", 1, 1'000'000);
   (void)r.count("seed", 0, UINT64_MAX);
@@ -42,17 +42,16 @@ void resolve(const tuner::app::Request& r) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::ofstream(config_path(), std::ios::binary | std::ios::trunc)
       .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
-  CLI::App app;
-  tuner::app::Request request;
-  request.add_scalar(app, "controller", "");
-  request.add_scalar(app, "iterations", "");
-  request.add_scalar(app, "seed", "");
-  request.add_scalar(app, "dt", "");
-  request.add_scalar(app, "config", "");
-  request.add_list(app, "set", "");
-  request.add_list(app, "bounds", "");
-  request.add_list(app, "scenario", "");
-  request.add_flag(app, "quiet", "");
+  using tuner::app::ValueKind;
+  tuner::app::RequestValues request({{"controller", ValueKind::scalar, "", ""},
+                                     {"iterations", ValueKind::scalar, "", ""},
+                                     {"seed", ValueKind::scalar, "", ""},
+                                     {"dt", ValueKind::scalar, "", ""},
+                                     {"config", ValueKind::scalar, "", ""},
+                                     {"set", ValueKind::list, "", ""},
+                                     {"bounds", ValueKind::list, "", ""},
+                                     {"scenario", ValueKind::list, "", ""},
+                                     {"quiet", ValueKind::flag, "", ""}});
   try {
     request.load_config(config_path());
     resolve(request);

@@ -71,7 +71,7 @@ UsageError run_error(const Campaign& c, std::size_t i, const std::string& messag
 PlannedRun plan_run(const Campaign& c, const CampaignOptions& o, std::size_t i) {
   PlannedRun identity;
   TuneHooks hooks;
-  hooks.configure = [&](Request& request) { c.configure(request, i); };
+  hooks.configure = [&](RequestValues& request) { c.configure(request, i); };
   hooks.plan_only = [&](const PlannedRun& planned) { identity = planned; };
   try {
     run_tune(run_args(c, o, i, false), hooks);
@@ -214,7 +214,7 @@ json run_one(const Campaign& c, const CampaignOptions& o, std::size_t i,
   TuneHooks hooks;
   hooks.stop = stop;
   hooks.report = &report;
-  hooks.configure = [&](Request& request) { c.configure(request, i); };
+  hooks.configure = [&](RequestValues& request) { c.configure(request, i); };
   hooks.on_batch = [&after_batch] {
     after_batch();
     if (stop_after > 0 && ++batches == stop_after) std::raise(test_stop_signal());

@@ -101,7 +101,7 @@ json Campaign::identity() const {
   return {{"grid", grid}, {"options", kept}};
 }
 
-void Campaign::configure(Request& request, std::size_t i) const {
+void Campaign::configure(RequestValues& request, std::size_t i) const {
   request.load_config(options, source + ": options");
   const CampaignRun& run = runs[i];
   std::size_t entry = 0;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "request.hpp"
+#include "request_values.hpp"
 
 namespace tuner::app {
 
@@ -33,7 +33,7 @@ struct Campaign {
   nlohmann::json identity() const;
   // Loads run `i`'s configuration into a tune request: the options, then its grid values, each
   // named by its place in the file.
-  void configure(Request& request, std::size_t i) const;
+  void configure(RequestValues& request, std::size_t i) const;
   std::filesystem::path report_path(std::size_t i) const;
   std::filesystem::path checkpoint_path(std::size_t i) const;
   std::filesystem::path index_path() const;

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "problem_builder.hpp"
-#include "request.hpp"
+#include "request_values.hpp"
 
 namespace tuner::app {
 
@@ -38,7 +38,7 @@ struct TuneHooks {
   // Set: loads the run's configuration (a campaign's run) where a --config file would be read;
   // with --resume, over the checkpoint's, so that a different one is refused. The command line
   // still wins.
-  std::function<void(Request& request)> configure;
+  std::function<void(RequestValues& request)> configure;
   // Set: the run is checked and planned as it would run (plugins, problem, optimizer, starting
   // gains), handed here, and nothing is tuned or written.
   std::function<void(const PlannedRun& planned)> plan_only;

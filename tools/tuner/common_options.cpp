@@ -11,20 +11,7 @@
 
 namespace tuner::app {
 
-void add_problem_options(CLI::App& app, Request& request, const std::string& default_controller) {
-  request.add_list(app, "plugin-dir", "also load plugins from DIR (searched first)");
-  request.add_scalar(app, "plant", "plant plugin, or a plant file: model.fmu, model.json", "twsb");
-  request.add_scalar(app, "plant-card", "the card of an FMU --plant (default: model.fmu.json)");
-  request.add_scalar(app, "controller", "controller plugin", default_controller);
-  request.add_list(app, "set",
-                   "KEY=VALUE: a plant parameter (M=10), a scenario parameter (duration=5, "
-                   "theta0=0.1, amplitude=2) or the controller's model (model.M=10)");
-  request.add_scalar(app, "duration", "episode duration in s (the scenario's: 10)");
-  request.add_scalar(app, "dt", "integration and control step in s (the scenario's: 0.001)");
-  request.add_scalar(app, "theta0", "initial tilt in rad (0)");
-}
-
-PluginRegistry make_registry(const Request& request, const std::vector<Given>& more_dirs) {
+PluginRegistry make_registry(const RequestValues& request, const std::vector<Given>& more_dirs) {
   std::vector<std::filesystem::path> dirs;
   std::vector<Given> given = request.list("plugin-dir");
   given.insert(given.end(), more_dirs.begin(), more_dirs.end());
@@ -44,7 +31,7 @@ PluginRegistry make_registry(const Request& request, const std::vector<Given>& m
   return registry;
 }
 
-std::vector<Setting> problem_settings(const Request& request) {
+std::vector<Setting> problem_settings(const RequestValues& request) {
   std::vector<Setting> settings;
   for (const NamedNumber& n : named_numbers(request.list("set")))
     settings.push_back({n.name, n.value, n.where});

@@ -1,19 +1,19 @@
 #pragma once
 // Options shared by the commands that build a problem (simulate, tune).
+#include <CLI/CLI.hpp>
+
 #include "problem_builder.hpp"
-#include "request.hpp"
+#include "request_values.hpp"
 #include "tuner/registry.hpp"
 
 namespace tuner::app {
 
-// --plugin-dir, --plant, --controller, --set, --duration, --dt, --theta0.
-void add_problem_options(CLI::App& app, Request& request, const std::string& default_controller);
-
 // The --plugin-dir folders, then `more_dirs` (a report's), then the default ones.
-PluginRegistry make_registry(const Request& request, const std::vector<Given>& more_dirs = {});
+PluginRegistry make_registry(const RequestValues& request,
+                             const std::vector<Given>& more_dirs = {});
 
 // The settings from --set and the --duration/--dt/--theta0 shorthands, in that order.
-std::vector<Setting> problem_settings(const Request& request);
+std::vector<Setting> problem_settings(const RequestValues& request);
 
 // One-line warnings about skipped plugin files, on stderr.
 void print_registry_warnings(const PluginRegistry& registry);

@@ -48,7 +48,7 @@ std::vector<std::size_t> permutation(std::size_t n, std::mt19937_64& rng) {
 
 }  // namespace
 
-VaryOptions vary_options(const Request& request) {
+VaryOptions vary_options(const RequestValues& request) {
   VaryOptions o;
   for (const Given& g : request.list("vary")) {
     VaryRange r = parse_range(g);

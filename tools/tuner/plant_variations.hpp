@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "problem_builder.hpp"
-#include "request.hpp"
+#include "request_values.hpp"
 #include "tuner/parameter.hpp"
 
 namespace tuner::app {
@@ -33,7 +33,7 @@ struct VaryOptions {
 // Reads the three options; UsageError for a range that is not NAME=LO:HI with LO < HI, a name
 // given twice, or a sample count below 1. The ranges come back sorted by name; the names are
 // checked against the plant later (variation_sets).
-VaryOptions vary_options(const Request& request);
+VaryOptions vary_options(const RequestValues& request);
 
 // The parameter sets: `samples` points of a Latin hypercube over the ranges, drawn from `seed`
 // (the same seed, the same sets on any machine), then with `corners` every corner of the box.

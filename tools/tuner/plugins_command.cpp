@@ -3,6 +3,7 @@
 #include <iostream>
 #include <optional>
 
+#include "cli_binding.hpp"
 #include "commands.hpp"
 #include "common_options.hpp"
 #include "report.hpp"
@@ -75,14 +76,9 @@ namespace {
 // With `listing`, the JSON listing goes there (as with --json) instead of stdout.
 int plugins(std::vector<std::string> args, nlohmann::json* listing) {
   CLI::App app{"List the plugins the engine finds, with their parameters.", "tuner plugins"};
-  Request request;
-  request.add_list(app, "plugin-dir", "also load plugins from DIR (searched first)");
-  request.add_flag(app, "json", "print the listing as JSON");
-  request.add_scalar(app, "plant",
-                     "list only this plant: a plugin or a file (model.fmu, model.json)");
-  request.add_scalar(app, "plant-card", "the card of an FMU --plant (default: model.fmu.json)");
+  const CliBinding binding(app, plugins_options());
   if (!parse_command_line(app, std::move(args))) return 0;
-  request.take_command_line();
+  const RequestValues request = binding.given();
   const PluginRegistry registry = make_registry(request);
   if (const auto plant = request.scalar("plant"); plant && !listing && !request.flag("json")) {
     // One plant, what the engine found in it: for a file, what the model and its card give.

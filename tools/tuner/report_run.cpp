@@ -53,9 +53,7 @@ ReportRun read_report_run(const std::string& path) {
   const json& config = field(doc, "config", json::value_t::object, run.what);
   // The problem options as the command line would give them, parsed by the same code, so that
   // a bad value names the report's key ("--from-report 'r.json': config: set.M").
-  CLI::App options;
-  Request request;
-  add_problem_options(options, request, "");
+  RequestValues request(problem_options(""));
   json problem = json::object();
   for (const char* key : {"plant", "controller", "set", "plugin-dir"})
     if (config.contains(key)) problem[key] = config[key];

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "problem_builder.hpp"
-#include "request.hpp"
+#include "request_values.hpp"
 #include "tuner/constraint.hpp"
 
 namespace tuner::app {

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "atomic_file.hpp"
+#include "cli_binding.hpp"
 #include "commands.hpp"
 #include "common_options.hpp"
 #include "input_figures.hpp"
@@ -22,7 +23,7 @@ namespace {
 
 // The problem: the report's (its scenario `report_index`) or the options', with `given` (the
 // settings of the command line) last, over the report's.
-ProblemSpec simulate_spec(const Request& request, const std::optional<ReportRun>& from,
+ProblemSpec simulate_spec(const RequestValues& request, const std::optional<ReportRun>& from,
                           std::size_t report_index, const std::vector<Setting>& given) {
   ProblemSpec spec;
   if (from) {
@@ -40,7 +41,8 @@ ProblemSpec simulate_spec(const Request& request, const std::optional<ReportRun>
 }
 
 // The report's best gains, --gains, or the controller's defaults, checked against `params`.
-std::vector<double> simulate_gains(const Request& request, const std::optional<ReportRun>& from,
+std::vector<double> simulate_gains(const RequestValues& request,
+                                   const std::optional<ReportRun>& from,
                                    const ParameterList& params, const std::string& controller) {
   if (from) {
     const std::vector<double> gains = report_gains(*from, params);
@@ -68,20 +70,9 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
       "the controller's defaults are used. Negative values need no '=': --gains -1,2.\n"
       "The CSV's row k holds t_k = k*dt, the state at t_k and the voltage applied from t_k to\n"
       "t_(k+1); the last row is t = duration.");
-  Request request;
-  add_problem_options(app, request, "lqr");
-  request.add_scalar(app, "gains", "V1,V2,...: the controller's parameters in order");
-  request.add_scalar(app, "scenario",
-                     "step, sine, disturbance or a scenario file .json; with --from-report, one "
-                     "of the report's scenarios (default: its first)",
-                     "step");
-  request.add_scalar(app, "from-report",
-                     "REPORT.json: simulate a tune report's best gains with its plant, "
-                     "controller, settings and scenario (the episode of its time response)");
-  request.add_scalar(app, "trajectory", "CSV time response", "tuner-trajectory.csv");
-  request.add_scalar(app, "summary", "JSON summary of the episode's metrics", "tuner-summary.json");
+  const CliBinding binding(app, simulate_options());
   if (!parse_command_line(app, std::move(args))) return 0;
-  request.take_command_line();
+  const RequestValues request = binding.given();
 
   std::optional<ReportRun> from;
   if (const auto r = request.scalar("from-report")) {

@@ -11,6 +11,7 @@
 
 #include "atomic_file.hpp"
 #include "checkpoint.hpp"
+#include "cli_binding.hpp"
 #include "commands.hpp"
 #include "common_options.hpp"
 #include "gain_layout.hpp"
@@ -38,10 +39,6 @@ namespace {
 
 using nlohmann::json;
 
-constexpr const char* kDefaultController = "mismc";
-constexpr const char* kDefaultOptimizer = "mcs";
-constexpr std::uint64_t kDefaultSeed = 1;
-constexpr std::size_t kReportTrajectoryPoints = 2001;
 constexpr const char* kNoReport = "none";  // --report none: the run writes no report
 
 struct TuneSetup {
@@ -83,86 +80,10 @@ struct TuneSetup {
   VaryOptions vary;      // plant uncertainty: the sets every scenario runs on
 };
 
-void add_tune_options(CLI::App& app, Request& r) {
-  add_problem_options(app, r, kDefaultController);
-  r.add_scalar(app, "optimizer", "optimizer plugin", kDefaultOptimizer);
-  r.add_list(app, "scenario", "NAME or FILE.json: step, sine, disturbance (default: step)");
-  r.add_scalar(app, "aggregate",
-               "combine the costs of several scenarios (and --vary sets): mean, max, or "
-               "cvar:FRACTION (the mean of the worst FRACTION of them)",
-               "mean");
-  r.add_scalar(app, "cost", "ise, iae, itae, or a weighted sum like ise+0.01*control_effort",
-               "ise");
-  r.add_list(app, "constraint",
-             "METRIC<=VALUE, METRIC>=VALUE or SCENARIO:METRIC<=VALUE: ranked feasibility first");
-  r.add_flag(app, "no-warm-start", "do not put the controller's default gains in the first batch");
-  r.add_list(app, "initial",
-             "V1,V2,... (every tuned gain, in order) or NAME=V,...: a starting candidate");
-  r.add_scalar(app, "initial-from", "REPORT.json: its best gains are a starting candidate");
-  r.add_scalar(app, "iterations", "optimizer iterations T (default: the optimizer's)");
-  r.add_scalar(app, "population",
-               "candidates per batch: particles, nests, DE members, CMA-ES lambda (default: the "
-               "optimizer's)");
-  r.add_scalar(app, "max-evaluations",
-               "evaluation budget; alone, it also sets T to what the budget allows");
-  r.add_scalar(app, "target-cost", "stop once the best cost is at or below this");
-  r.add_scalar(app, "time-limit", "stop at the first iteration boundary after S seconds");
-  r.add_scalar(app, "seed", "random seed: the same seed gives the same report",
-               std::to_string(kDefaultSeed));
-  r.add_scalar(app, "threads", "worker threads (default: all cores); with mpi, of every rank");
-  r.add_scalar(app, "evaluator",
-               "tbb (this machine) or mpi (every rank of an mpirun/srun job: docs/distributed.md)",
-               "tbb");
-  r.add_scalar(app, "worker-timeout",
-               "SECONDS: with mpi, a worker silent this long while it holds work is lost (default: "
-               "60 s plus 10 us per integration step of a batch)");
-  r.add_scalar(app, "on-worker-loss",
-               "continue or abort: with mpi, a lost worker's work goes to the ranks left and the "
-               "run completes (continue), or the run ends with exit 3 (abort)",
-               "continue");
-  r.add_scalar(app, "mpi-root-evaluates",
-               "true or false: with mpi, rank 0 evaluates too (default: true)", "true");
-  r.add_scalar(app, "lanes",
-               "on or off: simulate candidates in lane groups (SIMD) where the plant and the "
-               "controller offer lanes",
-               "on");
-  r.add_list(app, "bounds", "NAME=LO:HI: the search box of a controller parameter");
-  r.add_list(app, "fix", "NAME=VALUE: hold a controller parameter out of the search");
-  r.add_list(app, "scale",
-             "NAME=linear or NAME=log: search a controller parameter on this scale instead of "
-             "the plugin's (tuner plugins marks log ones)");
-  r.add_list(app, "opt", "KEY=VALUE: an optimizer option (tuner plugins lists them)");
-  r.add_scalar(app, "report", "the JSON report (none: no report; ./none names a file)",
-               "tuner-report.json");
-  r.add_scalar(app, "config",
-               "FILE.json with the same keys as these options, or a tune report (its run again); "
-               "the command line wins");
-  r.add_scalar(app, "checkpoint", "FILE: the run's state, written after every iteration");
-  r.add_scalar(app, "resume",
-               "FILE: go on with the run a checkpoint holds, to its original budget (it keeps "
-               "checkpointing there unless --checkpoint says otherwise)");
-  r.add_flag(app, "quiet", "print nothing but errors and warnings (no progress, no summary)");
-  r.add_scalar(app, "verify-horizon",
-               "SECONDS: simulate the best gains again over this horizon in every scenario "
-               "(default: 3 times each scenario's duration; 0: no verification)");
-  r.add_flag(app, "require-verified",
-             "exit 3 (the report still written) when the result does not pass its verification");
-  r.add_list(app, "vary",
-             "NAME=LO:HI: a plant parameter the search varies over this range (every scenario "
-             "runs on every set; docs/tuning.md)");
-  r.add_scalar(app, "vary-samples",
-               "N: plant parameter sets drawn from the seed (a Latin hypercube)",
-               std::to_string(kDefaultVarySamples));
-  r.add_flag(app, "vary-corners", "add every corner of the --vary box to the sets");
-  r.add_scalar(app, "samples",
-               "N or all: time-response samples the report keeps per scenario (all: every step)",
-               std::to_string(kReportTrajectoryPoints));
-}
-
-TuneSetup resolve(const Request& r) {
+TuneSetup resolve(const RequestValues& r) {
   TuneSetup s;
-  s.spec.plant = r.text("plant", "twsb");
-  s.spec.controller = r.text("controller", kDefaultController);
+  s.spec.plant = r.text("plant", kDefaultPlant);
+  s.spec.controller = r.text("controller", kDefaultTuneController);
   s.optimizer_name = r.text("optimizer", kDefaultOptimizer);
   s.spec.scenarios.clear();
   for (const Given& g : r.list("scenario")) s.spec.scenarios.push_back(g.text);
@@ -440,7 +361,7 @@ std::string resume_command(const std::string& checkpoint_path) {
 // --config FILE: a config file, or a tune report, whose "config" (the run as it was resolved:
 // docs/report.md) is then read as one. Anything else that tuner writes is refused by name.
 // Read as a report (whatever it is, it may be one); a config file keeps the limit of one.
-void load_config_or_report(Request& request, const std::string& path) {
+void load_config_or_report(RequestValues& request, const std::string& path) {
   const std::string file = "config file '" + path + "'";
   const json doc = read_report(path, file);
   const bool is_output = doc.is_object() && doc.contains("schema_version") &&
@@ -474,13 +395,13 @@ bool same_file(const std::string& a, const std::string& b) {
 // default --report): refused before anything is read or run.
 // Whether the run writes a report file: not with --report none, and from Python (which keeps the
 // report in memory) only with a --report.
-bool writes_report_file(const Request& request, const TuneHooks& hooks) {
+bool writes_report_file(const RequestValues& request, const TuneHooks& hooks) {
   const auto report = request.scalar("report");
   if (report && report->text == kNoReport) return false;
   return !hooks.report || report;
 }
 
-void refuse_report_over_config(const Request& request, bool writes_report) {
+void refuse_report_over_config(const RequestValues& request, bool writes_report) {
   const auto config = request.scalar("config");
   if (!config || !writes_report) return;
   const auto report = request.scalar("report");
@@ -492,10 +413,17 @@ void refuse_report_over_config(const Request& request, bool writes_report) {
 
 // ---- The steps of a run: parse -> problem -> plan -> tune -> best -> report ----
 
-// Step parse: the command line, over a config file, a report's configuration or a checkpoint's.
-// Returns the checkpoint a --resume names.
-std::optional<Checkpoint> load_configuration(Request& request, const TuneHooks& hooks) {
-  request.take_command_line();
+// Step parse: the values given (the command line, Python's keywords), over a config file, a
+// report's configuration or a checkpoint's. Returns the checkpoint a --resume names.
+struct LoadedRequest {
+  RequestValues request{tune_options()};
+  std::optional<Checkpoint> checkpoint;
+};
+
+LoadedRequest load_configuration(const RequestValues& given, const TuneHooks& hooks) {
+  LoadedRequest loaded;
+  RequestValues& request = loaded.request;
+  request.overlay(given);
   refuse_report_over_config(request, writes_report_file(request, hooks));
   if (const auto resume = request.scalar("resume")) {
     if (request.scalar("config"))
@@ -509,22 +437,23 @@ std::optional<Checkpoint> load_configuration(Request& request, const TuneHooks& 
     config.erase("time-limit");
     request.load_config(config, checkpoint.source);
     if (hooks.configure) hooks.configure(request);
-    request.take_command_line();  // a changed setting is then refused by check_same_run
-    return checkpoint;
+    request.overlay(given);  // a changed setting is then refused by check_same_run
+    loaded.checkpoint = std::move(checkpoint);
+    return loaded;
   }
   if (hooks.configure) {
     if (const auto config = request.scalar("config"))
       throw UsageError(config->where + ": a campaign's run takes its configuration from the " +
                        "campaign file");
     hooks.configure(request);
-    request.take_command_line();
+    request.overlay(given);
   } else if (const auto config = request.scalar("config")) {
     load_config_or_report(request, config->text);
-    request.take_command_line();  // the command line wins over the file
+    request.overlay(given);  // the given values win over the file
     refuse_report_over_config(
         request, writes_report_file(request, hooks));  // a config file may name the report
   }
-  return std::nullopt;
+  return loaded;
 }
 
 // Step problem: the plugins, the episodes, the gains searched and the constraints, checked.
@@ -1157,8 +1086,7 @@ int run_tune_worker(MpiRun& mpi, std::vector<std::string> args) {
   std::signal(SIGINT, SIG_IGN);
   std::signal(SIGTERM, SIG_IGN);
   CLI::App app{"tuner", "tuner"};
-  Request request;
-  add_tune_options(app, request);
+  const CliBinding binding(app, tune_options());
   std::string error;
   std::optional<PluginRegistry> registry;
   int threads = 0;
@@ -1172,9 +1100,10 @@ int run_tune_worker(MpiRun& mpi, std::vector<std::string> args) {
       go = parse_command_line(app, std::move(args));
     }
     if (!go) return 0;
-    load_configuration(request, TuneHooks{});  // a --resume's plugin folders
-    threads = resolve(request).threads;
-    registry.emplace(make_registry(request));
+    const LoadedRequest loaded =
+        load_configuration(binding.given(), TuneHooks{});  // a --resume's plugin folders
+    threads = resolve(loaded.request).threads;
+    registry.emplace(make_registry(loaded.request));
   } catch (const std::exception& e) {
     error = e.what();
   }
@@ -1206,10 +1135,11 @@ int run_tune(std::vector<std::string> args, const TuneHooks& hooks) {
       "  tuner --config tuner-report.json --report rerun.json   (a report's run again)\n"
       "Plugins are found in --plugin-dir folders, then $TUNER_PLUGIN_PATH (colon-separated),\n"
       "then the plugin folder of this installation.");
-  Request request;
-  add_tune_options(app, request);
+  const CliBinding binding(app, tune_options());
   if (!parse_command_line(app, std::move(args))) return 0;
-  const std::optional<Checkpoint> checkpoint = load_configuration(request, hooks);
+  const LoadedRequest loaded = load_configuration(binding.given(), hooks);
+  const RequestValues& request = loaded.request;
+  const std::optional<Checkpoint>& checkpoint = loaded.checkpoint;
   const TuneSetup s = resolve(request);
   check_evaluator_started(s.evaluator, s.evaluator_where, mpi.get());
 

@@ -27,7 +27,7 @@ std::string tracked_unit(const PlantShape& shape) {
 
 }  // namespace
 
-VerifyOptions verify_options(const Request& request) {
+VerifyOptions verify_options(const RequestValues& request) {
   VerifyOptions options;
   options.required = request.flag("require-verified");
   if (const auto h = request.scalar("verify-horizon")) {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "request.hpp"
+#include "request_values.hpp"
 #include "tuner/constraint.hpp"
 #include "tuner/episode.hpp"
 #include "tuner/evaluator.hpp"
@@ -28,7 +28,7 @@ struct VerifyOptions {
 
 // Reads --verify-horizon and --require-verified; UsageError for a horizon that is not 0 or a
 // positive number of seconds.
-VerifyOptions verify_options(const Request& request);
+VerifyOptions verify_options(const RequestValues& request);
 
 // Refuses (UsageError), before any search, a horizon the scenarios cannot run: too many steps at
 // their dt.

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "gain_layout.hpp"
-#include "request.hpp"
+#include "request_values.hpp"
 
 namespace tuner::app {
 

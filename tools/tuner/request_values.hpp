@@ -1,14 +1,15 @@
 #pragma once
-// What the user asked for, as text with its source, from the command line and a config file.
-// Values stay text until they are resolved, so every error can name the value and where it came
-// from ("--iterations: 'x' is not a number", "config file a.json: seed: ...").
-#include <CLI/CLI.hpp>
+// What the user asked for, as text with its source, from a config file, keywords or the command
+// line. Values stay text until they are resolved, so every error can name the value and where it
+// came from ("--iterations: 'x' is not a number", "config file a.json: seed: ...").
 #include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "request_options.hpp"
 
 namespace tuner::app {
 
@@ -17,16 +18,24 @@ struct Given {
   std::string where;
 };
 
-class Request {
+// The values given for one command's options (request_options.hpp), each with where it came
+// from: a config file, a checkpoint's configuration, a campaign's entry, Python keywords or the
+// command line (which the CLI stores through set_scalar/set_list/set_flag). Knows no CLI11.
+class RequestValues {
  public:
-  // Declares an option taking one value ("plant") or many ("set"), with its help text.
-  void add_scalar(CLI::App& app, const std::string& name, const std::string& help,
-                  const std::string& default_text = "");
-  void add_list(CLI::App& app, const std::string& name, const std::string& help);
-  void add_flag(CLI::App& app, const std::string& name, const std::string& help);
+  explicit RequestValues(OptionList options);
 
-  // After CLI11 has parsed: the command-line values, over any the config file set.
-  void take_command_line();
+  const OptionList& options() const { return options_; }
+  // The option of this name, or nullptr.
+  const RequestOption* find(const std::string& name) const;
+
+  void set_scalar(const std::string& name, Given value);
+  // A list replaces the one given before, item order kept.
+  void set_list(const std::string& name, std::vector<Given> items);
+  void set_flag(const std::string& name, bool value);
+  // Every value `over` holds replaces this one's (the command line over a config file).
+  void overlay(const RequestValues& over);
+
   // A JSON config file with the same keys as the long options; throws UsageError.
   void load_config(const std::string& path);
   // The same from a parsed object (a checkpoint's configuration); `file` names its source.
@@ -45,15 +54,7 @@ class Request {
                                      std::uint64_t max) const;
 
  private:
-  struct Slot {
-    bool is_list = false;
-    bool is_flag = false;
-    std::string cli_value;
-    std::vector<std::string> cli_values;
-    bool cli_flag = false;
-    CLI::Option* option = nullptr;
-  };
-  std::map<std::string, Slot> slots_;
+  OptionList options_;
   std::map<std::string, Given> scalars_;
   std::map<std::string, std::vector<Given>> lists_;
   std::map<std::string, bool> flags_;
