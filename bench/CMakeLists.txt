@@ -24,7 +24,7 @@ else()
 endif()
 
 add_executable(tuner_bench ${TUNER_BENCH_SOURCES})
-target_link_libraries(tuner_bench PRIVATE tuner_app tuner::control benchmark::benchmark TBB::tbb)
+target_link_libraries(tuner_bench PRIVATE tuner::engine tuner::control benchmark::benchmark TBB::tbb)
 if(pagmo_FOUND)
   target_link_libraries(tuner_bench PRIVATE Pagmo::pagmo)
 endif()
@@ -54,7 +54,7 @@ endif()
 # under mpirun -np 2, since every rank runs it.
 if(TUNER_MPI_BUILT)
   add_executable(tuner_mpi_bench mpi_batch_bench.cpp bench_support.cpp allocation_counter.cpp)
-  target_link_libraries(tuner_mpi_bench PRIVATE tuner_app tuner::control tuner::mpi
+  target_link_libraries(tuner_mpi_bench PRIVATE tuner::engine tuner::control tuner::mpi
     benchmark::benchmark TBB::tbb)
   if(TUNER_ALL_PLUGINS)
     add_dependencies(tuner_mpi_bench ${TUNER_ALL_PLUGINS})

@@ -17,14 +17,15 @@
 #include <vector>
 
 #include "bench_support.hpp"
-#include "commands.hpp"
+#include "engine.hpp"
+#include "request_options.hpp"
 
 namespace tuner::bench {
 namespace {
 
 // One run's wall times, in s.
 struct RunTimes {
-  double command = 0.0;                                              // run_tune, start to end
+  double command = 0.0;                                              // tune, start to end
   double setup = 0.0;                                                // timing.setup_s
   double search = 0.0;                                               // timing.wall_s
   double evaluation = 0.0;                                           // timing.evaluation_s
@@ -32,24 +33,20 @@ struct RunTimes {
   double report() const { return command - setup - search - best; }  // the report and summary
 };
 
-// The command `tuner ARGS --threads N --quiet --report FILE`, its summary on stdout swallowed
-// (the suite's JSON goes to stdout).
-RunTimes run_command(std::vector<std::string> args, int threads, const std::string& report) {
-  args.insert(args.end(), {"--threads", std::to_string(threads), "--quiet", "--report", report});
+// The run `tuner OPTIONS --threads N --quiet --report FILE` (OPTIONS: a config file's keys) as
+// the engine runs it for the command, with no summary shown (the suite's JSON goes to stdout).
+RunTimes run_command(const nlohmann::json& options, int threads, const std::string& report) {
+  app::RequestValues given(app::tune_options());
+  given.load_config(options, "benchmark options");
+  given.load_value("threads", threads, "benchmark threads");
+  given.load_value("quiet", true, "benchmark quiet");
+  given.load_value("report", report, "benchmark report");
   nlohmann::json doc;
   app::TuneHooks hooks;
   hooks.report = &doc;
-  std::ostringstream swallowed;
-  std::streambuf* saved = std::cout.rdbuf(swallowed.rdbuf());
   RunTimes t;
   int status = 0;
-  try {
-    t.command = wall_seconds([&] { status = app::run_tune(args, hooks); });
-  } catch (...) {
-    std::cout.rdbuf(saved);
-    throw;
-  }
-  std::cout.rdbuf(saved);
+  t.command = wall_seconds([&] { status = app::tune(given, hooks); });
   if (status != 0) throw std::runtime_error("tuner exited with status " + std::to_string(status));
   const nlohmann::json& timing = doc.at("timing");
   t.setup = timing.at("setup_s").get<double>();
@@ -73,7 +70,7 @@ void publish_parts(benchmark::State& state, const std::string& prefix,
   for (auto& [name, values] : parts) state.counters[prefix + name + "_ms"] = 1e3 * median(values);
 }
 
-void BM_RunScaling(benchmark::State& state, const std::vector<std::string>& args) {
+void BM_RunScaling(benchmark::State& state, const nlohmann::json& options) {
   const std::string report = (std::filesystem::temp_directory_path() /
                               ("tuner-bench-scaling-" + std::to_string(::getpid()) + ".json"))
                                  .string();
@@ -81,8 +78,8 @@ void BM_RunScaling(benchmark::State& state, const std::vector<std::string>& args
   const OtherLoad others;
   for (auto _ : state) {
     for (std::size_t p = 0; p < settings().pairs; ++p) {
-      one.push_back(run_command(args, 1, report));
-      two.push_back(run_command(args, 2, report));
+      one.push_back(run_command(options, 1, report));
+      two.push_back(run_command(options, 2, report));
     }
   }
   std::filesystem::remove(report);
@@ -103,11 +100,11 @@ const bool registered = [] {
   if (has_controller("ismc"))
     run_once(benchmark::RegisterBenchmark(
         "BM_RunScaling/mpso_ismc_step_seed1", BM_RunScaling,
-        std::vector<std::string>{"--optimizer", "mpso", "--controller", "ismc", "--scenario",
-                                 "step", "--seed", "1"}));
+        nlohmann::json{
+            {"optimizer", "mpso"}, {"controller", "ismc"}, {"scenario", "step"}, {"seed", 1}}));
   if (has_controller("mismc"))
     run_once(benchmark::RegisterBenchmark("BM_RunScaling/default", BM_RunScaling,
-                                          std::vector<std::string>{}));
+                                          nlohmann::json::object()));
   return true;
 }();
 

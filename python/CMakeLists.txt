@@ -1,5 +1,5 @@
 # The Python package `tuner`: tuner/*.py and the extension module tuner._engine, which links the
-# tuner command's code (tuner_app). The build tree's copy is build/python/tuner, so
+# engine library (tuner_engine). The build tree's copy is build/python/tuner, so
 # PYTHONPATH=build/python imports it; `cmake --install` puts it in TUNER_PYTHON_INSTALL_DIR
 # under the prefix.
 set(TUNER_PYTHON_INSTALL_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages
@@ -26,7 +26,7 @@ set_target_properties(tuner_python PROPERTIES
   INTERPROCEDURAL_OPTIMIZATION_RELEASE ${tuner_python_ipo}
   INTERPROCEDURAL_OPTIMIZATION_MINSIZEREL ${tuner_python_ipo}
   INTERPROCEDURAL_OPTIMIZATION_RELWITHDEBINFO ${tuner_python_ipo})
-target_link_libraries(tuner_python PRIVATE tuner_app)
+target_link_libraries(tuner_python PRIVATE tuner::engine)
 # The engine finds its plugins beside libtuner-core.so (<libdir>/tuner/plugins), so the module
 # needs only to load that library: through an RPATH relative to itself, in both trees.
 file(RELATIVE_PATH to_libdir /prefix/${TUNER_PYTHON_INSTALL_DIR}/tuner /prefix/${CMAKE_INSTALL_LIBDIR})

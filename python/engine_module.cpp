@@ -1,17 +1,23 @@
-// tuner._engine: the tuner command's own code run inside Python. The tuner package (tuner/) turns
-// keywords into the command's arguments, so parsing, defaults and validation are the command's;
-// a config dict comes as JSON and is loaded as a --config file's object is.
-// UsageError becomes ValueError and RunError RuntimeError, with the command's message.
+// tuner._engine: the engine (engine/, tuner::engine) run inside Python. The tuner package
+// (tuner/) hands its keywords over as the engine's given values, [option, keyword, value] in
+// JSON, loaded into the request store as a config file's keys are (each named "keyword NAME" in
+// errors): the defaults and the validation are the command's, from the same option table; a
+// config dict comes as JSON and is loaded as a --config file's object is.
+// UsageError becomes ValueError and RunError RuntimeError, with the engine's message.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <atomic>
+#include <iostream>
 #include <memory>
 #include <mutex>
 #include <optional>
 
-#include "commands.hpp"
+#include "engine.hpp"
+#include "plugins_listing.hpp"
+#include "registry_setup.hpp"
+#include "request_options.hpp"
 #include "tuner/error.hpp"
 #include "tuner/version.hpp"
 
@@ -19,6 +25,45 @@ namespace py = pybind11;
 using nlohmann::json;
 
 namespace {
+
+using tuner::app::RequestValues;
+
+const tuner::app::OptionList& command_options(const std::string& command) {
+  if (command == "tune") return tuner::app::tune_options();
+  if (command == "simulate") return tuner::app::simulate_options();
+  if (command == "plugins") return tuner::app::plugins_options();
+  throw tuner::UsageError("no command '" + command + "'");
+}
+
+// The keywords given, as the package lists them: [[option, keyword, value], ...] in JSON text.
+RequestValues given_values(const std::string& command, const std::string& keywords_json) {
+  RequestValues given(command_options(command));
+  for (const json& item : json::parse(keywords_json)) {
+    const std::string option = item.at(0).get<std::string>();
+    const std::string where = "keyword " + item.at(1).get<std::string>();
+    const json& value = item.at(2);
+    if (!value.is_array()) {
+      given.load_value(option, value, where);
+      continue;
+    }
+    // Each item named with its text, as the command line names "--set M=10".
+    std::vector<tuner::app::Given> items;
+    for (const json& v : value)
+      items.push_back({v.get<std::string>(), where + " " + v.get<std::string>()});
+    given.set_list(option, std::move(items));
+  }
+  return given;
+}
+
+// The option table for the package: [(name, "scalar" | "list" | "flag")] in the table's order.
+std::vector<std::pair<std::string, std::string>> option_kinds(const std::string& command) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const tuner::app::RequestOption& o : command_options(command))
+    out.emplace_back(o.name, o.kind == tuner::app::ValueKind::flag   ? "flag"
+                             : o.kind == tuner::app::ValueKind::list ? "list"
+                                                                     : "scalar");
+  return out;
+}
 
 // Through JSON text, so a value is exactly what json.load gives for the file the command writes
 // (a non-finite number is null there too).
@@ -82,8 +127,7 @@ void configure_from(tuner::app::TuneHooks& hooks, const std::string& config_text
   };
 }
 
-py::object tune(std::vector<std::string> args, py::object callback,
-                const std::string& config_text) {
+py::object tune(const std::string& keywords, py::object callback, const std::string& config_text) {
   TuneCalls calls(std::move(callback));
   json report;
   tuner::app::TuneHooks hooks;
@@ -92,9 +136,11 @@ py::object tune(std::vector<std::string> args, py::object callback,
   hooks.report = &report;
   hooks.on_batch = [&] { calls.between_batches(); };
   hooks.on_iteration = [&](const json& entry) { calls.after_iteration(entry); };
+  hooks.err = &std::cerr;  // warnings, as the command gives them
+  const RequestValues given = given_values("tune", keywords);
   {
     py::gil_scoped_release release;
-    tuner::app::run_tune(std::move(args), hooks);
+    tuner::app::tune(given, hooks);
   }
   calls.raise_kept_error();
   if (report.is_null()) throw tuner::RunError("the tune command wrote no report");
@@ -102,11 +148,12 @@ py::object tune(std::vector<std::string> args, py::object callback,
   return to_python(report);
 }
 
-py::dict simulate(std::vector<std::string> args) {
+py::dict simulate(const std::string& keywords) {
   tuner::app::SimulateCapture capture;
+  const RequestValues given = given_values("simulate", keywords);
   {
     py::gil_scoped_release release;
-    tuner::app::run_simulate(std::move(args), capture);
+    tuner::app::simulate(given, &capture, nullptr, &std::cerr);
   }
   py::dict columns;
   for (const auto& [name, values] : capture.trajectory)
@@ -116,17 +163,16 @@ py::dict simulate(std::vector<std::string> args) {
   return out;
 }
 
-py::object plugins(std::vector<std::string> args) {
-  json listing;
-  tuner::app::run_plugins(std::move(args), listing);
-  return to_python(listing);
+py::object plugins(const std::string& keywords) {
+  return to_python(
+      tuner::app::plugins_listing(tuner::app::make_registry(given_values("plugins", keywords))));
 }
 
-// The problem a tune command line describes, kept to evaluate many batches of full gain vectors
+// The problem a tune request describes, kept to evaluate many batches of full gain vectors
 // (the controller's parameters in order, as `tuner simulate --gains`) on one oneTBB arena.
 class Evaluation {
  public:
-  Evaluation(std::vector<std::string> args, const std::string& config_text) {
+  Evaluation(const std::string& keywords, const std::string& config_text) {
     tuner::app::TuneHooks hooks;
     configure_from(hooks, config_text);
     hooks.problem_only = [&](const tuner::app::Problem& problem, int threads) {
@@ -136,8 +182,10 @@ class Evaluation {
       params_ = problem.controller_parameters;  // for this plant (parameters_for)
       threads_ = threads;
     };
+    hooks.err = &std::cerr;
+    const RequestValues given = given_values("tune", keywords);
     py::gil_scoped_release release;
-    tuner::app::run_tune(std::move(args), hooks);
+    tuner::app::tune(given, hooks);
     if (!problem_.controller) throw tuner::RunError("the tune command built no problem");
     evaluator_ = tuner::make_tbb_evaluator(threads_);
     evaluator_->prepare_local(std::move(problem_));
@@ -205,12 +253,12 @@ PYBIND11_MODULE(_engine, m) {
     }
   });
   m.attr("__version__") = tuner::kToolVersion;  // tuner.__version__: the command's --version
-  m.def("tune", &tune, py::arg("args"), py::arg("callback"), py::arg("config_text") = "");
-  m.def("simulate", &simulate, py::arg("args"));
-  m.def("plugins", &plugins, py::arg("args"));
+  m.def("options", &option_kinds, py::arg("command"));
+  m.def("tune", &tune, py::arg("keywords"), py::arg("callback"), py::arg("config_text") = "");
+  m.def("simulate", &simulate, py::arg("keywords"));
+  m.def("plugins", &plugins, py::arg("keywords"));
   py::class_<Evaluation>(m, "Evaluation")
-      .def(py::init<std::vector<std::string>, std::string>(), py::arg("args"),
-           py::arg("config_text") = "")
+      .def(py::init<std::string, std::string>(), py::arg("keywords"), py::arg("config_text") = "")
       .def("costs", &Evaluation::costs, py::arg("gains"))
       .def_property_readonly("parameters", &Evaluation::parameter_names)
       .def_property_readonly("bounds", &Evaluation::search_box)

@@ -1,20 +1,17 @@
-# The tuner command: a static library with the command logic (linked by the tests too) and main().
-file(GLOB TUNER_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tuner/*.cpp)
-list(REMOVE_ITEM TUNER_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tuner/main.cpp)
-add_library(tuner_app STATIC ${TUNER_APP_SOURCES})
-target_include_directories(tuner_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tuner)
-target_link_libraries(tuner_app PUBLIC tuner::core_internal tuner::control nlohmann_json::nlohmann_json CLI11::CLI11)
-if(TUNER_MPI_BUILT)
-  # --evaluator mpi (tuner/mpi_run.cpp) and tuner campaign over ranks (tuner/campaign_mpi.cpp).
-  target_link_libraries(tuner_app PUBLIC tuner::mpi)
-  target_compile_definitions(tuner_app PRIVATE TUNER_WITH_MPI=1)
-endif()
+# The tuner command: its command-line front end as a static library (CLI11 binding, printing,
+# the sub-commands that translate argv into the engine's requests; linked by the tests too) and
+# main().
+file(GLOB TUNER_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tuner/*.cpp)
+list(REMOVE_ITEM TUNER_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tuner/main.cpp)
+add_library(tuner_cli STATIC ${TUNER_CLI_SOURCES})
+target_include_directories(tuner_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tuner)
+target_link_libraries(tuner_cli PUBLIC tuner::engine CLI11::CLI11)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(tuner_app PRIVATE -Wall -Wextra)
+  target_compile_options(tuner_cli PRIVATE -Wall -Wextra)
 endif()
 
 add_executable(tuner tuner/main.cpp)
-target_link_libraries(tuner PRIVATE tuner_app)
+target_link_libraries(tuner PRIVATE tuner_cli)
 set_target_properties(tuner PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS tuner RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

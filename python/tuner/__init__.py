@@ -1,14 +1,15 @@
 """tuner in Python: tune, simulate and evaluate controllers in this process (docs/python.md).
 
-Each function runs the tuner command's own code: its keywords become the command's options
-(``max_evaluations=600`` is ``--max-evaluations 600``, ``scenarios=[...]`` is ``--scenario`` once
-per item), so the defaults and the validation are the command's. A keyword left at None is an
-option not given: the command's default applies (or the value of a ``config`` file).
+Each function calls the engine the tuner command calls, with no command line between: its
+keywords are the command's options (``max_evaluations=600`` is ``--max-evaluations 600``,
+``scenarios=[...]`` is ``--scenario`` once per item), read from the same option table, so the
+defaults and the validation are the command's. A keyword left at None is an option not given:
+the command's default applies (or the value of a ``config`` file).
 
-Errors: bad input raises ValueError and a run-time failure RuntimeError, each with the command's
-one-line message without its ``tuner: `` prefix (messages name the command's options, as in
-``--seed: 'x' is not a whole number``). A keyword value that has no text form (a dict where a
-number goes) raises TypeError.
+Errors: bad input raises ValueError and a run-time failure RuntimeError, each with the engine's
+one-line message without the command's ``tuner: `` prefix; a value a keyword gave is named by the
+keyword, as in ``keyword seed: 'x' is not a whole number`` (the command says ``--seed``). A
+keyword value that has no text form (a dict where a number goes) raises TypeError.
 """
 from __future__ import annotations
 
@@ -88,46 +89,46 @@ def _rows(value: Any, keyword: str) -> list[str]:
 
 # Options whose two values a bool gives (True is the first).
 _SWITCHES = {"lanes": ("on", "off"), "mpi_root_evaluates": ("true", "false")}
+# Keywords whose option is not the keyword with '-' for '_'.
+_OPTION_NAMES = {"scenarios": "scenario", "constraints": "constraint", "plugin_dirs": "plugin-dir"}
+# NAME=VALUE list options, and those of them whose value may be a (lower, upper) pair.
+_ASSIGNMENTS = ("fix", "opt", "set", "scale")
+_RANGES = ("bounds", "vary")
+# Each command's options and their kinds (scalar, list, flag), from the engine's option table.
+_KINDS = {command: dict(_engine.options(command)) for command in ("tune", "simulate", "plugins")}
 
 
-def _arguments(options: Mapping[str, Any], lists: Sequence[str] = (),
-               assignments: Sequence[str] = (), ranges: Sequence[str] = (),
-               flags: Sequence[str] = ()) -> list[str]:
-    """The command's arguments for the keywords given (None: not given), as --name=value so a
-    value that starts with '-' stays a value."""
-    args = []
+def _given(command: str, options: Mapping[str, Any]) -> str:
+    """The keywords given (None: not given) as the engine's given values: JSON text of
+    [option, keyword, value], each value a text, a list of texts or a flag's bool."""
+    given = []
     for keyword, value in options.items():
         if value is None:
             continue
-        option = "--" + _OPTION_NAMES.get(keyword, keyword.replace("_", "-"))
-        if keyword in flags:
+        option = _OPTION_NAMES.get(keyword, keyword.replace("_", "-"))
+        kind = _KINDS[command][option]
+        if kind == "flag":  # False: not given, as a command line without it
             if value:
-                args.append(option)
+                given.append([option, keyword, True])
             continue
         if keyword in _SWITCHES and isinstance(value, bool):
             value = _SWITCHES[keyword][0 if value else 1]
         if keyword == "initial":
-            items = _rows(value, keyword)
-        elif keyword in ranges:
-            items = _assignments(value, keyword, range_pairs=True)
-        elif keyword in assignments:
-            items = _assignments(value, keyword)
-        elif keyword in lists:
-            items = _items(value, keyword)
+            item = _rows(value, keyword)
+        elif option in _RANGES:
+            item = _assignments(value, keyword, range_pairs=True)
+        elif option in _ASSIGNMENTS:
+            item = _assignments(value, keyword)
+        elif kind == "list":
+            item = _items(value, keyword)
         else:
-            items = [_text(value, keyword)]
-        args += [f"{option}={item}" for item in items]
-    return args
-
-
-# Keywords whose option is not the keyword with '-' for '_'.
-_OPTION_NAMES = {"scenarios": "scenario", "constraints": "constraint", "plugin_dirs": "plugin-dir"}
-_PROBLEM_LISTS = ("scenarios", "constraints", "plugin_dirs")
-_TUNE_FLAGS = ("quiet", "no_warm_start", "require_verified", "vary_corners")
+            item = _text(value, keyword)
+        given.append([option, keyword, item])
+    return json.dumps(given)
 
 
 def _config(options: dict[str, Any]) -> str:
-    """Takes config out of the keywords: a file path stays the --config option; a mapping is
+    """Takes config out of the keywords: a file path stays the config option; a mapping is
     returned as JSON text, loaded by the engine as a config file's object (keywords win)."""
     config = options.get("config")
     if config is None or isinstance(config, (str, os.PathLike)):
@@ -220,10 +221,8 @@ def tune(controller: Optional[str] = None, optimizer: Optional[str] = None,
     callback = options.pop("callback")
     as_arrays = options.pop("numpy")
     config_text = _config(options)
-    args = _arguments(options, lists=_PROBLEM_LISTS, assignments=("fix", "opt", "set", "scale"),
-                      ranges=("bounds", "vary"), flags=_TUNE_FLAGS)
     with _interruptible():
-        result = _engine.tune(args, callback, config_text)
+        result = _engine.tune(_given("tune", options), callback, config_text)
     return _with_arrays(result) if as_arrays else result
 
 
@@ -278,11 +277,10 @@ def simulate(controller: Optional[str] = None, gains: Optional[Sequence[float]] 
         import numpy as np
 
         gains = ",".join(_text(float(g), "gains") for g in np.asarray(gains, dtype=float).ravel())
-    args = _arguments(dict(controller=controller, gains=gains, scenario=scenario, plant=plant,
-                           set=set, duration=duration, dt=dt, theta0=theta0,
-                           plugin_dirs=plugin_dirs, from_report=from_report),
-                      lists=("plugin_dirs",), assignments=("set",))
-    return _engine.simulate(args)
+    return _engine.simulate(_given("simulate", dict(
+        controller=controller, gains=gains, scenario=scenario, plant=plant, set=set,
+        duration=duration, dt=dt, theta0=theta0, plugin_dirs=plugin_dirs,
+        from_report=from_report)))
 
 
 class Evaluator:
@@ -310,8 +308,7 @@ class Evaluator:
         options = dict(locals())
         del options["self"]
         config_text = _config(options)
-        args = _arguments(options, lists=_PROBLEM_LISTS, assignments=("set",))
-        self._evaluation = _engine.Evaluation(args, config_text)
+        self._evaluation = _engine.Evaluation(_given("tune", options), config_text)
 
     @property
     def parameters(self) -> list[str]:
@@ -352,4 +349,4 @@ def plugins(plugin_dirs: Optional[Items] = None) -> dict[str, Any]:
     plugin_dirs: folders searched before the installed plugins (each entry of "plugins" says
     its kind, name, version, path and parameters; "warnings" lists files that were skipped).
     """
-    return _engine.plugins(_arguments(dict(plugin_dirs=plugin_dirs), lists=("plugin_dirs",)))
+    return _engine.plugins(_given("plugins", dict(plugin_dirs=plugin_dirs)))

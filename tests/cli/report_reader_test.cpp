@@ -13,7 +13,7 @@ namespace {
 using nlohmann::json;
 using testing::TunerFolder;
 
-// The limit every reader of a report applies (tools/tuner/report_file.hpp).
+// The limit every reader of a report applies (engine/report_file.hpp).
 constexpr std::uintmax_t kReportLimit = std::uintmax_t{1} << 30;
 
 // Three scenarios of 10 s each, judged by the worst one: a report of some 1.5 MB, above the

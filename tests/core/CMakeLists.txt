@@ -18,7 +18,7 @@ tuner_add_gtest(core_tests
   problem_description_test.cpp operating_point_test.cpp task_order_test.cpp)
 target_compile_definitions(core_tests PRIVATE
   TEST_PLUGIN_FOLDER="${CMAKE_CURRENT_BINARY_DIR}")
-target_link_libraries(core_tests PRIVATE tuner_app TBB::tbb)  # a test runs a slice on its own arena
+target_link_libraries(core_tests PRIVATE tuner::engine tuner_cli TBB::tbb)  # a test runs a slice on its own arena
 add_dependencies(core_tests ${TEST_PLUGINS})
 
 # The evaluator's tests alone, for ThreadSanitizer (tools/ci/sanitizers.sh): built on request

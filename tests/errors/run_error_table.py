@@ -33,7 +33,7 @@ import tempfile
 # Outputs of an earlier run: a refused run must leave them as they are.
 EARLIER_OUTPUTS = ("tuner-report.json", "tuner-trajectory.csv", "tuner-summary.json")
 HUGE_CONFIG_BYTES = 50 * 1024 * 1024
-# One byte above the limit of every reader of reports (tools/tuner/report_file.hpp).
+# One byte above the limit of every reader of reports (engine/report_file.hpp).
 HUGE_REPORT_BYTES = (1 << 30) + 1
 ROW_TIMEOUT_S = 120
 # The repository holding the table (its tools/plot runs the rows that start with tools/plot).

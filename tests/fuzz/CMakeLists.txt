@@ -13,7 +13,7 @@ endif()
 
 foreach(input config scenario campaign problem plant_file)
   add_executable(fuzz_${input} fuzz_${input}.cpp)
-  target_link_libraries(fuzz_${input} PRIVATE tuner_app)
+  target_link_libraries(fuzz_${input} PRIVATE tuner::engine)
   target_compile_options(fuzz_${input} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${input} PRIVATE -fsanitize=fuzzer)
 endforeach()

@@ -2,6 +2,7 @@
 it with (paths from the ctest entry, tests/python/CMakeLists.txt)."""
 import json
 import os
+import re
 import subprocess
 
 import pytest
@@ -56,6 +57,18 @@ def cli_error(*args):
     assert status in (2, 3) and lines, (status, err)
     assert lines[-1].startswith("tuner: "), err
     return status, lines[-1][len("tuner: "):]
+
+
+# Keywords whose option is not the keyword with '_' for '-'.
+KEYWORD_OF_OPTION = {"scenario": "scenarios", "constraint": "constraints", "plugin-dir": "plugin_dirs"}
+
+
+def as_keyword(message):
+    """The command's message as the module gives it: the option it starts with ("--seed",
+    "--set M=-1") named as the keyword instead ("keyword seed", "keyword set M=-1")."""
+    return re.sub(r"^--([a-z0-9-]+)",
+                  lambda m: "keyword " + KEYWORD_OF_OPTION.get(m[1], m[1].replace("-", "_")),
+                  message)
 
 
 def without_wall_times(report):

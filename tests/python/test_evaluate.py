@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import tuner
-from conftest import FAULTY_PLUGINS, cli_report, run_cli
+from conftest import FAULTY_PLUGINS, as_keyword, cli_report, run_cli
 
 PROBLEM = dict(controller="ismc", scenarios=["step", "disturbance"], aggregate="max",
                cost="ise+0.01*control_effort", duration=3)
@@ -143,4 +143,4 @@ def test_bad_problem_keywords_raise_the_commands_errors():
     status, _, err = run_cli("--cost", "nope")
     with pytest.raises(ValueError) as raised:
         tuner.Evaluator(cost="nope")
-    assert status == 2 and str(raised.value) == err.strip().splitlines()[-1][len("tuner: "):]
+    assert status == 2 and str(raised.value) == as_keyword(err.strip().splitlines()[-1][len("tuner: "):])

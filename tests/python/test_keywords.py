@@ -36,6 +36,16 @@ def test_every_long_option_of_the_command_is_a_keyword_and_no_more():
     assert keywords - options == set(), "keywords the command has no option for"
 
 
+def test_the_keywords_are_the_engines_option_table():
+    # The table the command's --help is declared from is the one the module hands values to.
+    table = {name for name, _ in tuner._engine.options("tune")}
+    assert keyword_options() == table - {"help", "version"}
+    kinds = dict(tuner._engine.options("tune"))
+    assert kinds["quiet"] == "flag" and kinds["scenario"] == "list" and kinds["seed"] == "scalar"
+    simulate = {RENAMED.get(n, n.replace("_", "-")) for n in inspect.signature(tuner.simulate).parameters}
+    assert simulate <= {name for name, _ in tuner._engine.options("simulate")}
+
+
 QUICK = dict(controller="state-feedback", optimizer="pso", population=4, iterations=2,
              duration=0.5, seed=3)
 QUICK_OPTIONS = ["--controller", "state-feedback", "--optimizer", "pso", "--population", "4",

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import tuner
-from conftest import FAULTY_PLUGINS, cli_error, run_cli
+from conftest import FAULTY_PLUGINS, as_keyword, cli_error, run_cli
 
 
 def test_the_summary_and_the_time_response_equal_the_commands_files(tmp_path, in_tmp):
@@ -57,7 +57,7 @@ def test_bad_gains_raise_value_error_with_the_commands_message():
     status, message = cli_error("simulate", "--controller", "ismc", "--gains=1,2")
     with pytest.raises(ValueError) as raised:
         tuner.simulate(controller="ismc", gains=[1, 2])
-    assert status == 2 and str(raised.value) == message
+    assert status == 2 and str(raised.value) == as_keyword(message)
 
 
 def test_a_failed_episode_raises_runtime_error_with_the_commands_message(in_tmp):

@@ -9,7 +9,7 @@ import time
 import pytest
 
 import tuner
-from conftest import cli_error, cli_report, run_cli, without_wall_times
+from conftest import as_keyword, cli_error, cli_report, run_cli, without_wall_times
 
 # One problem with every kind of keyword, and the same as command-line options.
 KEYWORDS = dict(controller="ismc", optimizer="pso", scenarios=["step", "sine"], aggregate="max",
@@ -80,7 +80,7 @@ def test_bad_input_raises_value_error_with_the_commands_message(keywords, option
     assert status == 2
     with pytest.raises(ValueError) as raised:
         tuner.tune(**keywords)
-    assert str(raised.value) == message
+    assert str(raised.value) == as_keyword(message)
 
 
 def test_a_run_time_failure_raises_runtime_error_with_the_commands_message(tmp_path, in_tmp):

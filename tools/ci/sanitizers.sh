@@ -32,7 +32,7 @@ configure() {
 run_asan() {
   echo "== sanitizers: AddressSanitizer + UndefinedBehaviorSanitizer, whole test suite"
   # No Python module: an ASan-instrumented extension cannot load into Debian's uninstrumented
-  # python3 (the ASan runtime must come first); its C++ is tuner_app, checked through the CLI.
+  # python3 (the ASan runtime must come first); its C++ is tuner_engine, checked through the CLI.
   # No MPI either: Open MPI's own libraries (not instrumented) leave allocations LeakSanitizer
   # reports at every exit, and the MPI tests (ctest -L mpi, ~1 min of mpirun jobs) would take some
   # three times as long instrumented, more than this job may grow. The MPI code is what the
@@ -48,7 +48,7 @@ run_asan() {
   # Left out, to keep the whole CI under its 30 minutes (docs/reliability.md; the Release suite
   # runs them all): the Python plotting tests (matplotlib's time, not the tuner's), all but the
   # pso instance of the two tests repeated for every optimizer (the same engine paths seven
-  # times), the campaign tests (whole runs, one after another, through the same run_tune) and two
+  # times), the campaign tests (whole runs, one after another, through the same engine tune) and two
   # of the three interrupt tests (the first covers the signal path). One job more than cores:
   # many of these tests wait on child processes.
   ctest --test-dir build-asan -j"$((jobs + 1))" --output-on-failure \

@@ -6,6 +6,8 @@
 #include "cli_binding.hpp"
 #include "commands.hpp"
 #include "common_options.hpp"
+#include "plugins_listing.hpp"
+#include "registry_setup.hpp"
 #include "report.hpp"
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
@@ -13,20 +15,6 @@
 namespace tuner::app {
 
 namespace {
-
-// A plant's parameters, and its shape in *shape.
-ParameterList plugin_parameters(const LoadedPlugin& plugin, std::string* extra,
-                                std::optional<PlantShape>* shape) {
-  const auto factory = plugin.make_factory();
-  if (const auto* p = dynamic_cast<const PlantFactory*>(factory.get())) *shape = p->shape();
-  if (const auto* o = dynamic_cast<const OptimizerFactory*>(factory.get()))
-    *extra = "population " + std::to_string(o->default_population()) + ", iterations " +
-             std::to_string(o->default_iterations()) + ", evaluations " +
-             std::to_string(o->initial_evaluations(o->default_population())) + " + " +
-             std::to_string(o->evaluations_per_iteration(o->default_population())) +
-             " per iteration";
-  return factory->parameters();
-}
 
 // One line per part of a plant's shape, for a person.
 void print_shape(const PlantShape& shape) {
@@ -69,18 +57,13 @@ void print_parameters(const ParameterList& params, const char* range_label) {
               << (q.unit.empty() ? "" : q.unit + "  ") << q.description << '\n';
 }
 
-}  // namespace
-
-namespace {
-
-// With `listing`, the JSON listing goes there (as with --json) instead of stdout.
-int plugins(std::vector<std::string> args, nlohmann::json* listing) {
+int plugins_command(std::vector<std::string> args) {
   CLI::App app{"List the plugins the engine finds, with their parameters.", "tuner plugins"};
   const CliBinding binding(app, plugins_options());
   if (!parse_command_line(app, std::move(args))) return 0;
   const RequestValues request = binding.given();
   const PluginRegistry registry = make_registry(request);
-  if (const auto plant = request.scalar("plant"); plant && !listing && !request.flag("json")) {
+  if (const auto plant = request.scalar("plant"); plant && !request.flag("json")) {
     // One plant, what the engine found in it: for a file, what the model and its card give.
     const auto factory = registry.plant(plant->text);
     const PluginInfo* info = registry.find(PluginKind::plant, plant->text);
@@ -91,30 +74,11 @@ int plugins(std::vector<std::string> args, nlohmann::json* listing) {
     return 0;
   }
 
-  if (listing || request.flag("json")) {
-    nlohmann::json list = nlohmann::json::array();
-    for (const auto& p : registry.plugins()) {
-      nlohmann::json j = plugin_json(p.info());
-      j["description"] = p.info().description;
-      std::string extra;
-      std::optional<PlantShape> shape;
-      try {
-        j["parameters"] = parameters_json(plugin_parameters(p, &extra, &shape));
-        if (shape) j["shape"] = shape_json(*shape);
-      } catch (const std::exception& e) {
-        j["error"] = e.what();
-      }
-      list.push_back(j);
-    }
-    nlohmann::json warnings = registry.warnings();
-    nlohmann::json doc{{"plugins", list}, {"warnings", warnings}};
-    if (listing)
-      *listing = std::move(doc);
-    else
-      write_json(std::cout, doc);
+  if (request.flag("json")) {
+    write_json(std::cout, plugins_listing(registry));
     return 0;
   }
-  print_registry_warnings(registry);
+  print_registry_warnings(registry, &std::cerr);
   for (PluginKind kind : {PluginKind::plant, PluginKind::controller, PluginKind::optimizer}) {
     std::cout << to_string(kind) << "s:\n";
     for (const auto& p : registry.plugins()) {
@@ -141,10 +105,6 @@ int plugins(std::vector<std::string> args, nlohmann::json* listing) {
 
 }  // namespace
 
-int run_plugins(std::vector<std::string> args) { return plugins(std::move(args), nullptr); }
-
-int run_plugins(std::vector<std::string> args, nlohmann::json& listing) {
-  return plugins(std::move(args), &listing);
-}
+int run_plugins(std::vector<std::string> args) { return plugins_command(std::move(args)); }
 
 }  // namespace tuner::app

@@ -1,63 +1,14 @@
-// tuner simulate: one episode, a CSV time response and a JSON summary.
-#include <filesystem>
-#include <iomanip>
+// tuner simulate: the command line translated into a request store for the engine's episode.
 #include <iostream>
 
-#include "atomic_file.hpp"
 #include "cli_binding.hpp"
 #include "commands.hpp"
 #include "common_options.hpp"
-#include "input_figures.hpp"
-#include "margins_report.hpp"
-#include "report.hpp"
-#include "report_run.hpp"
-#include "tuner/error.hpp"
-#include "tuner/format.hpp"
-#include "tuner/metric_table.hpp"
-#include "tuner/version.hpp"
-#include "verification.hpp"
+#include "engine.hpp"
 
 namespace tuner::app {
 
-namespace {
-
-// The problem: the report's (its scenario `report_index`) or the options', with `given` (the
-// settings of the command line) last, over the report's.
-ProblemSpec simulate_spec(const RequestValues& request, const std::optional<ReportRun>& from,
-                          std::size_t report_index, const std::vector<Setting>& given) {
-  ProblemSpec spec;
-  if (from) {
-    spec.plant = from->plant;
-    spec.controller = from->controller;
-    spec.scenarios = {from->scenario_sources[report_index]};
-    spec.settings = from->settings;
-  } else {
-    spec.plant = request.text("plant", "twsb");
-    spec.controller = request.text("controller", "lqr");
-    spec.scenarios = {request.text("scenario", "step")};
-  }
-  spec.settings.insert(spec.settings.end(), given.begin(), given.end());
-  return spec;
-}
-
-// The report's best gains, --gains, or the controller's defaults, checked against `params`.
-std::vector<double> simulate_gains(const RequestValues& request,
-                                   const std::optional<ReportRun>& from,
-                                   const ParameterList& params, const std::string& controller) {
-  if (from) {
-    const std::vector<double> gains = report_gains(*from, params);
-    check_values(params, gains, from->what + ": result.best.gains");
-    return gains;
-  }
-  const auto g = request.scalar("gains");
-  if (!g) return default_values(params);
-  const std::vector<double> gains = parse_number_list(g->text, g->where);
-  check_values(params, gains, g->where + " (" + controller + ")");
-  return gains;
-}
-
-// With `capture`, the outputs go there instead of the files and stdout.
-int simulate(std::vector<std::string> args, SimulateCapture* capture) {
+int run_simulate(std::vector<std::string> args) {
   CLI::App app{"Simulate one closed-loop episode of a controller with given gains.",
                "tuner simulate"};
   app.footer(
@@ -72,125 +23,7 @@ int simulate(std::vector<std::string> args, SimulateCapture* capture) {
       "t_(k+1); the last row is t = duration.");
   const CliBinding binding(app, simulate_options());
   if (!parse_command_line(app, std::move(args))) return 0;
-  const RequestValues request = binding.given();
-
-  std::optional<ReportRun> from;
-  if (const auto r = request.scalar("from-report")) {
-    for (const char* key : {"plant", "controller", "gains"})
-      if (const auto g = request.scalar(key))
-        throw UsageError(g->where + ": cannot be combined with --from-report (the report gives " +
-                         "its " + key + ")");
-    from = read_report_run(r->text);
-  }
-  const PluginRegistry registry =
-      make_registry(request, from ? from->plugin_dirs : std::vector<Given>{});
-  if (from) check_report_plugins(*from, registry);
-  const std::size_t report_index =
-      from ? report_scenario_index(*from, request.scalar("scenario")) : 0;
-  const std::vector<Setting> given_settings = problem_settings(request);
-  const ProblemSpec spec = simulate_spec(request, from, report_index, given_settings);
-  const Problem problem = build_problem(registry, spec);
-  // Settings given over the report's make another episode: nothing to compare it with.
-  if (from && given_settings.empty()) check_same_scenario(*from, report_index, problem);
-  const ParameterList& params = problem.controller_parameters;
-  const std::vector<double> gains = simulate_gains(request, from, params, spec.controller);
-  const ScenarioCase& scenario_case = problem.evaluation.cases.front();
-  const std::vector<Constraint> constraints =
-      from ? report_constraints(*from) : std::vector<Constraint>{};
-
-  // Open both outputs before running, so a bad path fails before any work and leaves nothing.
-  std::optional<AtomicFile> csv, summary;
-  if (!capture) {
-    csv.emplace(request.text("trajectory", "tuner-trajectory.csv"), "trajectory");
-    summary.emplace(request.text("summary", "tuner-summary.json"), "summary");
-  }
-  // Only once the input is known good: a refused run prints its one error line and nothing else.
-  print_registry_warnings(registry);
-
-  TrajectoryRecorder recorder(problem.shape);
-  const EpisodeResult result =
-      evaluate_episode(problem.evaluation, gains, scenario_case, &recorder);
-  recorder.finish();
-
-  nlohmann::json doc{
-      {"schema_version", kReportSchemaVersion},
-      {"tool_version", kToolVersion},
-      {"command", "simulate"},
-      {"plant", spec.plant},
-      {"controller", spec.controller},
-      {"gains", gains_json(params, gains)},
-      {"shape", shape_json(problem.shape)},
-      {"scenario", scenario_json(scenario_case.scenario, problem.shape)},
-      {"plant_values",
-       gains_json(problem.plant_factory->parameters(), problem.plant_values.front())},
-      {"model_values", gains_json(problem.plant_factory->parameters(), problem.model_values)},
-      {"episode", episode_json(result, problem.shape)},
-  };
-  // The CSV relative to the summary's folder, so that tools/plot finds it from anywhere.
-  if (csv)
-    doc["trajectory_csv"] =
-        std::filesystem::absolute(csv->target())
-            .lexically_relative(std::filesystem::absolute(summary->target()).parent_path())
-            .string();
-  if (from) {
-    doc["from_report"] = {{"report", request.scalar("from-report")->text},
-                          {"scenario", from->scenario_names[report_index]}};
-    if (!constraints.empty())
-      doc["episode"]["constraints"] = constraints_json(constraints, result, scenario_case.scenario);
-  }
-  // The verdict a tune's verification gives a scenario: a 30-s simulation of a 10-s run's report
-  // says what its verification over 3 episodes said.
-  const Verdict verdict = judge_episode(result, scenario_case.scenario, constraints, problem.shape);
-  doc["verdict"] = verdict_json(verdict, scenario_case.scenario, problem.shape);
-  const ResultStability stability = result_stability(problem.evaluation, gains);
-  doc["stability"] = stability_json(stability);
-  const std::string failure = "the episode failed: " + result.message;
-  if (capture) {
-    capture->summary = std::move(doc);
-    capture->trajectory = recorder.columns();
-    if (result.status == EpisodeStatus::failed) throw RunError(failure);
-    return 0;
-  }
-  recorder.write_csv(csv->stream());
-  write_json(summary->stream(), doc);
-  csv->commit();
-  summary->commit();
-
-  const EpisodeMetrics& m = result.metrics;
-  std::cout << std::setprecision(6) << spec.controller << " on " << scenario_case.scenario.name
-            << ": " << to_string(result.status)
-            << (result.status == EpisodeStatus::fell && end_verb(result, problem.shape) != "fell"
-                    ? " (" + end_verb(result, problem.shape) + ")"
-                    : std::string())
-            << " at t = " << result.end_time << " s"
-            << (result.message.empty() ? "" : " (" + result.message + ")") << "\n"
-            << "  ISE " << m.ise << with_unit(metric_unit(*find_metric("ise"), problem.shape))
-            << ", IAE " << m.iae << with_unit(metric_unit(*find_metric("iae"), problem.shape))
-            << ", " << watched_peak(m, problem.shape) << ", " << input_figures(m, problem.shape);
-  if (m.settling_time) std::cout << ", settling " << *m.settling_time << " s";
-  for (const nlohmann::json& k : doc["episode"].value("constraints", nlohmann::json::array()))
-    std::cout << "\n  " << constraint_line(k, scenario_case.scenario.name, result, problem.shape);
-  std::cout << "\n  verdict: "
-            << (verdict.holds ? "holds (completed, settled, every constraint kept)"
-                              : "does NOT hold: " + verdict.failure);
-  std::cout << "\n  " << stability_line(stability);
-  const std::string unlimited =
-      no_input_limit_line(problem.evaluation.cases, {result}, problem.shape);
-  if (!unlimited.empty()) std::cout << "\n  " << unlimited;
-  std::cout << "\n  wrote " << csv->target().string() << " and " << summary->target().string()
-            << '\n';
-  if (result.status != EpisodeStatus::failed) return 0;
-  // The files hold the episode up to the fault; stderr says why it stopped.
-  std::cerr << "tuner: " << failure << '\n';
-  return 3;
-}
-
-}  // namespace
-
-int run_simulate(std::vector<std::string> args) { return simulate(std::move(args), nullptr); }
-
-int run_simulate(std::vector<std::string> args, SimulateCapture& capture) {
-  return simulate(std::move(args), &capture);
+  return simulate(binding.given(), nullptr, &std::cout, &std::cerr);
 }
 
 }  // namespace tuner::app

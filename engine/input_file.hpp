@@ -4,9 +4,8 @@
 // exhausting memory.
 #include <cstddef>
 #include <filesystem>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace tuner::app {
 

@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
-#include "common_options.hpp"
 #include "margin_constraints.hpp"
+#include "registry_setup.hpp"
 #include "report.hpp"
 #include "report_file.hpp"
 #include "tuner/error.hpp"

@@ -14,11 +14,6 @@
 
 namespace tuner::app {
 
-// True when args ask for the MPI evaluator: --evaluator mpi (or --evaluator=mpi), or else the
-// "evaluator" key of the --config file (the command line wins, as for every key). Decided
-// before the run reads its options, on every rank, so that only rank 0 reports bad input.
-bool wants_mpi(const std::vector<std::string>& args);
-
 class MpiRun;
 
 // Throws UsageError when the run's evaluator (resolved from the options, `where` its source) is

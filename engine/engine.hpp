@@ -1,0 +1,94 @@
+#pragma once
+// The engine's entry points: a tune run and a simulated episode, each from a request store (the
+// values given, with where each came from; request_values.hpp), never from command-line text.
+// Each returns the process exit status and throws UsageError (exit 2) or RunError (exit 3) for
+// bad input and failures. The front ends (tools/tuner, python/, a campaign's runner) build the
+// store and choose what is shown: every hook left unset shows nothing.
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "problem_builder.hpp"
+#include "request_values.hpp"
+#include "tuner/tuning.hpp"
+
+namespace tuner::app {
+
+// A run as tune would make it: what tells its checkpoint and its report from another run's.
+struct PlannedRun {
+  nlohmann::json checkpoint;  // as a checkpoint records it (checkpoint_run)
+  nlohmann::json report;      // as its report records it (report_run)
+};
+
+class MpiRun;
+
+// What a progress display is told of the search it follows.
+struct ProgressPlan {
+  bool quiet = false;  // --quiet
+  std::size_t iterations = 0, evaluations = 0, scenarios = 0;
+  std::size_t steps_per_evaluation = 0;  // the integration steps of a candidate that stays up
+};
+
+class TuneProgress {
+ public:
+  virtual ~TuneProgress() = default;
+  // After every iteration; steps_done: the integration steps of the run so far.
+  virtual void update(const HistoryEntry& entry, std::size_t steps_done) = 0;
+  virtual void finish() = 0;  // the search has ended
+};
+
+struct TuneHooks {
+  // Set: the summary a run ends with (stdout for the command line).
+  std::ostream* out = nullptr;
+  // Set: warnings and the line that says why a run ended badly (stderr for the command line).
+  std::ostream* err = nullptr;
+  // Set: makes the display of the search's progress.
+  std::function<std::unique_ptr<TuneProgress>(const ProgressPlan& plan)> progress;
+  // Set: rank 0 of the MPI job the front end started for `--evaluator mpi` (mpi_run.hpp).
+  MpiRun* mpi = nullptr;
+  // Set by another thread: the run ends after the batch in flight with status interrupted.
+  const std::atomic<bool>* stop = nullptr;
+  // Set: receives the report; the file is written only when --report is given, and nothing is
+  // printed on stdout.
+  nlohmann::json* report = nullptr;
+  // On the thread that runs the tuning loop: after every evaluated batch, and after every
+  // iteration with its history entry as the report holds it.
+  std::function<void()> on_batch;
+  std::function<void(const nlohmann::json& entry)> on_iteration;
+  // Set: the problem the options describe is built (every controller parameter in it, whatever
+  // --bounds and --fix say) and handed here with the thread count, and nothing is tuned.
+  std::function<void(const Problem& problem, int threads)> problem_only;
+  // Set: loads the run's configuration (a campaign's run) where a --config file would be read;
+  // with --resume, over the checkpoint's, so that a different one is refused. The command line
+  // still wins.
+  std::function<void(RequestValues& request)> configure;
+  // Set: the run is checked and planned as it would run (plugins, problem, optimizer, starting
+  // gains), handed here, and nothing is tuned or written.
+  std::function<void(const PlannedRun& planned)> plan_only;
+};
+
+// One episode's outputs in memory: the summary JSON and the CSV's columns, by name.
+struct SimulateCapture {
+  nlohmann::json summary;
+  std::vector<std::pair<std::string, std::vector<double>>> trajectory;
+};
+
+// A tune run from the values given (over a --config file, a checkpoint's configuration or the
+// hooks' configure, which they win over).
+int tune(const RequestValues& given, const TuneHooks& hooks);
+// Rank > 0 of an `--evaluator mpi` job: serves rank 0 with the plugins the request names;
+// `read_request` gives the request (its failure is sent to rank 0, which reports it).
+int serve_tune_worker(MpiRun& mpi, const std::function<RequestValues()>& read_request);
+
+// One episode from the values given, its files written and its summary on `out`; with
+// `capture`, the outputs go there instead (no file, nothing shown; a failed episode throws
+// RunError). `err`: the line that says why a failed episode stopped.
+int simulate(const RequestValues& given, SimulateCapture* capture, std::ostream* out,
+             std::ostream* err);
+
+}  // namespace tuner::app
