@@ -8,8 +8,11 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -191,8 +194,52 @@ class Evaluation {
     evaluator_->prepare_local(std::move(problem_));
   }
 
-  py::array_t<double> costs(
-      const py::array_t<double, py::array::c_style | py::array::forcecast>& gains) {
+  using Gains = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+  py::array_t<double> costs(const Gains& gains) {
+    const tuner::Batch batch = checked_batch(gains);
+    tuner::BatchResult result;
+    if (batch.size() > 0) {
+      py::gil_scoped_release release;
+      const std::lock_guard<std::mutex> lock(mutex_);  // one batch at a time on the arena
+      evaluator_->evaluate_batch(batch, result);
+    }
+    return py::array_t<double>(result.costs.size(), result.costs.data());
+  }
+
+  // For bench/python_evaluator.py: the best wall time of `repeats` evaluations of the batch by
+  // the engine's evaluator alone (the batch made once, in C++), the reference that costs() is
+  // measured against on the same batch.
+  double engine_seconds(const Gains& gains, int repeats) {
+    const tuner::Batch batch = checked_batch(gains);
+    tuner::BatchResult result;
+    double best = std::numeric_limits<double>::infinity();
+    py::gil_scoped_release release;
+    const std::lock_guard<std::mutex> lock(mutex_);
+    for (int r = 0; r < repeats; ++r) {
+      const auto start = std::chrono::steady_clock::now();
+      evaluator_->evaluate_batch(batch, result);
+      best = std::min(
+          best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+    return best;
+  }
+
+  std::vector<std::string> parameter_names() const {
+    std::vector<std::string> names;
+    for (const auto& p : params_) names.push_back(p.name);
+    return names;
+  }
+  std::vector<std::pair<double, double>> search_box() const {
+    std::vector<std::pair<double, double>> box;
+    for (const auto& p : params_) box.emplace_back(p.lower, p.upper);
+    return box;
+  }
+  int threads() const { return evaluator_->threads(); }
+
+ private:
+  // The rows of `gains`, each checked to be finite (a full parameter vector, in order).
+  tuner::Batch checked_batch(const Gains& gains) const {
     if (gains.ndim() != 2)
       throw tuner::UsageError("gains: expected an array of shape (n, " +
                               std::to_string(params_.size()) + "), got " +
@@ -209,28 +256,9 @@ class Evaluation {
       std::copy(data + i * d, data + (i + 1) * d, batch.row(i).begin());
       tuner::check_values(params_, batch.row(i), "gains[" + std::to_string(i) + "]");
     }
-    tuner::BatchResult result;
-    if (n > 0) {
-      py::gil_scoped_release release;
-      const std::lock_guard<std::mutex> lock(mutex_);  // one batch at a time on the arena
-      evaluator_->evaluate_batch(batch, result);
-    }
-    return py::array_t<double>(result.costs.size(), result.costs.data());
+    return batch;
   }
 
-  std::vector<std::string> parameter_names() const {
-    std::vector<std::string> names;
-    for (const auto& p : params_) names.push_back(p.name);
-    return names;
-  }
-  std::vector<std::pair<double, double>> search_box() const {
-    std::vector<std::pair<double, double>> box;
-    for (const auto& p : params_) box.emplace_back(p.lower, p.upper);
-    return box;
-  }
-  int threads() const { return evaluator_->threads(); }
-
- private:
   tuner::EvaluationProblem problem_;
   std::shared_ptr<const tuner::ControllerFactory> controller_;
   tuner::ParameterList params_;
@@ -260,6 +288,7 @@ PYBIND11_MODULE(_engine, m) {
   py::class_<Evaluation>(m, "Evaluation")
       .def(py::init<std::string, std::string>(), py::arg("keywords"), py::arg("config_text") = "")
       .def("costs", &Evaluation::costs, py::arg("gains"))
+      .def("engine_seconds", &Evaluation::engine_seconds, py::arg("gains"), py::arg("repeats"))
       .def_property_readonly("parameters", &Evaluation::parameter_names)
       .def_property_readonly("bounds", &Evaluation::search_box)
       .def_property_readonly("threads", &Evaluation::threads);

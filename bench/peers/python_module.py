@@ -26,19 +26,10 @@ import os
 import subprocess
 import sys
 import tempfile
-import time
 
 import numpy as np
 
-
-def timed(f, repeats):
-    """The best of `repeats` wall times of f() (the least disturbed by other load)."""
-    best = float("inf")
-    for _ in range(repeats):
-        start = time.perf_counter()
-        f()
-        best = min(best, time.perf_counter() - start)
-    return best
+from python_evaluator import ismc_batch, timed
 
 
 def main():
@@ -53,12 +44,7 @@ def main():
     import tuner
 
     binary = os.path.join(args.build, "bin", "tuner")
-    listing = tuner.plugins()
-    params = next(p for p in listing["plugins"] if p["name"] == "ismc")["parameters"]
-    defaults = np.array([p["default"] for p in params])
-    low = np.minimum(defaults * 0.99, defaults * 1.01)
-    high = np.maximum(defaults * 0.99, defaults * 1.01)
-    gains = np.random.default_rng(1).uniform(low, high, size=(args.batch, len(params)))
+    params, low, high, gains = ismc_batch(tuner, args.batch)
 
     batch = tuner.Evaluator(controller="ismc", threads=args.threads)
     costs = batch(gains)

@@ -144,3 +144,13 @@ def test_bad_problem_keywords_raise_the_commands_errors():
     with pytest.raises(ValueError) as raised:
         tuner.Evaluator(cost="nope")
     assert status == 2 and str(raised.value) == as_keyword(err.strip().splitlines()[-1][len("tuner: "):])
+
+
+def test_the_engines_own_timing_of_a_batch_checks_it_as_the_evaluator_does():
+    # bench/peers/python_evaluator.py compares the Evaluator with this on the same batch.
+    evaluator = tuner.Evaluator(controller="state-feedback", duration=0.2, threads=1)
+    gains = [[-10.0, -20.0, -90.0, -15.0]] * 3
+    seconds = evaluator._evaluation.engine_seconds(np.asarray(gains), 2)
+    assert 0.0 < seconds < 10.0
+    with pytest.raises(ValueError, match="expected 4 columns"):
+        evaluator._evaluation.engine_seconds(np.zeros((2, 3)), 1)
