@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import tuner
-from conftest import FAULTY_PLUGINS, cli_report, run_cli
+from conftest import FAULTY_PLUGINS, as_keyword, cli_report, run_cli
 
 PROBLEM = dict(controller="ismc", scenarios=["step", "disturbance"], aggregate="max",
                cost="ise+0.01*control_effort", duration=3)
@@ -143,4 +143,14 @@ def test_bad_problem_keywords_raise_the_commands_errors():
     status, _, err = run_cli("--cost", "nope")
     with pytest.raises(ValueError) as raised:
         tuner.Evaluator(cost="nope")
-    assert status == 2 and str(raised.value) == err.strip().splitlines()[-1][len("tuner: "):]
+    assert status == 2 and str(raised.value) == as_keyword(err.strip().splitlines()[-1][len("tuner: "):])
+
+
+def test_the_engines_own_timing_of_a_batch_checks_it_as_the_evaluator_does():
+    # bench/peers/python_evaluator.py compares the Evaluator with this on the same batch.
+    evaluator = tuner.Evaluator(controller="state-feedback", duration=0.2, threads=1)
+    gains = [[-10.0, -20.0, -90.0, -15.0]] * 3
+    seconds = evaluator._evaluation.engine_seconds(np.asarray(gains), 2)
+    assert 0.0 < seconds < 10.0
+    with pytest.raises(ValueError, match="expected 4 columns"):
+        evaluator._evaluation.engine_seconds(np.zeros((2, 3)), 1)

@@ -1,64 +1,17 @@
 #include "common_options.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 
 #include "cli_text.hpp"
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
+#include "tuner/registry.hpp"
 #include "tuner/version.hpp"
 
 namespace tuner::app {
-
-void add_problem_options(CLI::App& app, Request& request, const std::string& default_controller) {
-  request.add_list(app, "plugin-dir", "also load plugins from DIR (searched first)");
-  request.add_scalar(app, "plant", "plant plugin, or a plant file: model.fmu, model.json", "twsb");
-  request.add_scalar(app, "plant-card", "the card of an FMU --plant (default: model.fmu.json)");
-  request.add_scalar(app, "controller", "controller plugin", default_controller);
-  request.add_list(app, "set",
-                   "KEY=VALUE: a plant parameter (M=10), a scenario parameter (duration=5, "
-                   "theta0=0.1, amplitude=2) or the controller's model (model.M=10)");
-  request.add_scalar(app, "duration", "episode duration in s (the scenario's: 10)");
-  request.add_scalar(app, "dt", "integration and control step in s (the scenario's: 0.001)");
-  request.add_scalar(app, "theta0", "initial tilt in rad (0)");
-}
-
-PluginRegistry make_registry(const Request& request, const std::vector<Given>& more_dirs) {
-  std::vector<std::filesystem::path> dirs;
-  std::vector<Given> given = request.list("plugin-dir");
-  given.insert(given.end(), more_dirs.begin(), more_dirs.end());
-  for (const Given& d : given) {
-    std::error_code ec;
-    if (!std::filesystem::is_directory(d.text, ec))
-      throw UsageError(d.where + ": '" + d.text + "' is not a folder");
-    dirs.emplace_back(d.text);
-  }
-  PluginRegistry registry(PluginRegistry::default_folders(dirs));
-  if (const auto card = request.scalar("plant-card")) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(card->text, ec))
-      throw UsageError(card->where + ": '" + card->text + "' is not a file");
-    registry.set_plant_card(card->text);
-  }
-  return registry;
-}
-
-std::vector<Setting> problem_settings(const Request& request) {
-  std::vector<Setting> settings;
-  for (const NamedNumber& n : named_numbers(request.list("set")))
-    settings.push_back({n.name, n.value, n.where});
-  for (const char* key : {"duration", "dt", "theta0"})
-    if (const auto v = request.scalar(key))
-      settings.push_back({key, parse_number(v->text, v->where), v->where});
-  return settings;
-}
-
-void print_registry_warnings(const PluginRegistry& registry) {
-  for (const auto& w : registry.warnings())
-    if (w.find("plugin folder does not exist") == std::string::npos)
-      std::cerr << "tuner: warning: " << w << '\n';
-}
 
 namespace {
 
