@@ -65,7 +65,9 @@ const OptionList& tune_options() {
         scalar("time-limit", "stop at the first iteration boundary after S seconds"),
         scalar("seed", "random seed: the same seed gives the same report",
                std::to_string(kDefaultSeed)),
-        scalar("threads", "worker threads (default: all cores); with mpi, of every rank"),
+        scalar("threads",
+               "worker threads (default: all cores); with mpi, of every rank (default: its share "
+               "of its host's cores)"),
         scalar("evaluator",
                "tbb (this machine) or mpi (every rank of an mpirun/srun job: docs/distributed.md)",
                "tbb"),
