@@ -7,8 +7,10 @@
 #include <cstdio>
 #include <ctime>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 
+#include "tuner/constraint.hpp"
 #include "tuner/scenario.hpp"
 
 namespace tuner::bench {
@@ -39,10 +41,30 @@ benchmark::internal::Benchmark* run_once(benchmark::internal::Benchmark* b) {
 }
 
 StepProblem make_step_problem(const std::string& controller) {
+  return make_step_problem(TunedProblem{controller, controller, false});
+}
+
+const std::vector<TunedProblem>& tuned_problems() {
+  static const std::vector<TunedProblem> problems = [] {
+    std::vector<TunedProblem> out;
+    for (const std::string& c : tuned_controllers()) out.push_back({c, c, false});
+    for (const std::string& c : tuned_controllers()) out.push_back({c + "_24V", c, true});
+    return out;
+  }();
+  return problems;
+}
+
+StepProblem make_step_problem(const TunedProblem& tuned) {
   app::ProblemSpec spec;
   spec.plant = "twsb";
-  spec.controller = controller;
+  spec.controller = tuned.controller;
   spec.scenarios = {"step"};
+  if (tuned.buildable) {
+    const std::string where = "the buildable problem (bench_support.cpp)";
+    spec.settings.push_back({"Vmax", 24.0, where});
+    for (const char* text : {"max_abs_theta<=0.3", "max_abs_u_commanded<=24"})
+      spec.objective.constraints.push_back(parse_constraint(text, where, ""));
+  }
   StepProblem out;
   out.problem = app::build_problem(registry(), spec);
   const ParameterList params = out.problem.controller_parameters;
@@ -92,12 +114,32 @@ TuningBudget convergence_budget() {
   return budget;
 }
 
+const std::vector<OptimizerConfig>& convergence_optimizers() {
+  // Our cmaes also at pagmo2's settings (population 30, sigma0 half the box width, from the best
+  // of a uniform first generation) with its IPOP restarts, and jDE as pagmo2's sade runs it:
+  // exponential crossover, a component past a bound redrawn in the box, each member's F and CR
+  // drawn at the start (docs/tuning.md part c, why ours lost).
+  static const std::vector<OptimizerConfig> configs = [] {
+    std::vector<OptimizerConfig> out;
+    for (const std::string& name : our_optimizers()) out.push_back({name, name, 0, {}});
+    out.push_back({"cmaes_p30", "cmaes", 30, {{"sigma0", 0.5}, {"start", 1}}});
+    out.push_back({"jde", "de", 20, {{"variant", 2}, {"crossover", 1}, {"bounds", 1}}});
+    return out;
+  }();
+  return configs;
+}
+
 std::unique_ptr<Optimizer> make_optimizer(const std::string& name, const Box& box,
                                           std::uint64_t seed) {
-  const auto factory = registry().optimizer(name);
+  return make_optimizer(OptimizerConfig{name, name, 0, {}}, box, seed);
+}
+
+std::unique_ptr<Optimizer> make_optimizer(const OptimizerConfig& config, const Box& box,
+                                          std::uint64_t seed) {
+  const auto factory = registry().optimizer(config.optimizer);
   OptimizerSetup setup;
   setup.box = box;
-  setup.population = factory->default_population();
+  setup.population = config.population > 0 ? config.population : factory->default_population();
   if (settings().iterations > 0)
     setup.iterations = settings().iterations;
   else if (settings().max_evaluations > 0)
@@ -107,7 +149,14 @@ std::unique_ptr<Optimizer> make_optimizer(const std::string& name, const Box& bo
   else
     setup.iterations = factory->default_iterations();
   setup.seed = seed;
-  setup.options = default_values(factory->parameters());
+  const ParameterList options = factory->parameters();
+  setup.options = default_values(options);
+  for (const auto& [name, value] : config.options) {
+    const auto at = std::ranges::find(options, name, &ParameterSpec::name);
+    if (at == options.end())
+      throw std::invalid_argument(config.optimizer + " has no option '" + name + "'");
+    setup.options[static_cast<std::size_t>(at - options.begin())] = value;
+  }
   return factory->create(setup);
 }
 
@@ -125,6 +174,14 @@ const std::vector<double>& cost_targets(const std::string& controller) {
   const auto& tuned = tuned_controllers();
   if (std::find(tuned.begin(), tuned.end(), controller) == tuned.end()) return none;
   return settings().max_evaluations >= 5000 ? long_targets : targets;
+}
+
+const std::vector<double>& cost_targets(const TunedProblem& tuned) {
+  // The buildable step's ISE: about 2.8 after 3000 evaluations of cmaes on ismc.
+  static const std::vector<double> buildable{5.0, 4.0, 3.0, 2.8, 2.6};
+  static const std::vector<double> none;
+  if (!tuned.buildable) return cost_targets(tuned.controller);
+  return settings().max_evaluations >= 5000 ? buildable : none;
 }
 
 double process_cpu_s() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }

@@ -60,6 +60,18 @@ struct StepProblem {
 };
 StepProblem make_step_problem(const std::string& controller);
 
+// A problem of the convergence comparison: the paper's step tuning of a controller (named after
+// it), or its buildable variant (NAME_24V: the same step with `--set Vmax=24 --constraint
+// max_abs_theta<=0.3 --constraint max_abs_u_commanded<=24`, the supply and tilt limits of
+// docs/tuning.md part b, folded into the cost by the engine's feasibility-first ranking).
+struct TunedProblem {
+  std::string name;
+  std::string controller;
+  bool buildable = false;
+};
+const std::vector<TunedProblem>& tuned_problems();
+StepProblem make_step_problem(const TunedProblem& tuned);
+
 // The batch size of the batch benchmarks: the paper's MPSO population.
 constexpr std::size_t kSwarmSize = 30;
 
@@ -79,6 +91,19 @@ const std::vector<std::string>& our_optimizers();
 std::unique_ptr<Optimizer> make_optimizer(const std::string& name, const Box& box,
                                           std::uint64_t seed);
 
+// One of our optimizers in the convergence comparison: a plugin at its defaults but for the
+// population (0: the plugin's) and the options given, as `tuner --optimizer O --population P
+// --opt K=V` runs it; `label` names it in the benchmark's name.
+struct OptimizerConfig {
+  std::string label;
+  std::string optimizer;
+  std::size_t population = 0;
+  std::vector<std::pair<std::string, double>> options;
+};
+const std::vector<OptimizerConfig>& convergence_optimizers();
+std::unique_ptr<Optimizer> make_optimizer(const OptimizerConfig& config, const Box& box,
+                                          std::uint64_t seed);
+
 // Iterations that `budget` evaluations allow an optimizer spending `initial` evaluations and then
 // `per_iteration` per iteration (at least 1), as `tuner --max-evaluations` computes them.
 std::size_t iterations_for_budget(std::size_t budget, std::size_t initial,
@@ -88,8 +113,10 @@ std::size_t iterations_for_budget(std::size_t budget, std::size_t initial,
 TuningBudget convergence_budget();
 
 // Cost targets for the convergence benchmarks, per tuned controller (chosen from a measurement,
-// see docs/benchmarks.md); none for the others.
+// see docs/benchmarks.md); none for the others. A buildable problem has its own (its costs are
+// 3-6 times higher: 24 V cannot move the robot as fast).
 const std::vector<double>& cost_targets(const std::string& controller);
+const std::vector<double>& cost_targets(const TunedProblem& tuned);
 
 // A run's best-so-far curve: after `evaluations` candidates, `wall_s` seconds and `cpu_s` seconds
 // of the process's CPU time (all its threads), `best_cost`.

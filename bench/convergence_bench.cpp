@@ -12,10 +12,10 @@
 namespace tuner::bench {
 namespace {
 
-void BM_Convergence(benchmark::State& state, const std::string& optimizer_name,
-                    const std::string& controller) {
-  if (skip_unless_built(state, controller)) return;
-  const StepProblem step = make_step_problem(controller);
+void BM_Convergence(benchmark::State& state, const OptimizerConfig& config,
+                    const TunedProblem& tuned) {
+  if (skip_unless_built(state, tuned.controller)) return;
+  const StepProblem step = make_step_problem(tuned);
   const std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(settings().convergence_threads);
   evaluator->prepare(registry(), step.description);
   std::vector<Curve> curves;
@@ -26,30 +26,29 @@ void BM_Convergence(benchmark::State& state, const std::string& optimizer_name,
     wall_s = 0.0;
     steps = 0;
     for (std::uint64_t seed = 1; seed <= settings().seeds; ++seed) {
-      const std::unique_ptr<Optimizer> optimizer =
-          make_optimizer(optimizer_name, step.layout->box(), seed);
+      const std::unique_ptr<Optimizer> optimizer = make_optimizer(config, step.layout->box(), seed);
       // The curve from the history as each iteration ends, with the run's CPU time then.
       Curve curve;
       TuningCallbacks record;
       record.on_iteration = [&curve](const HistoryEntry& h, const TuningResult& so_far) {
         curve.push_back({h.evaluations, h.wall_s, h.best_cost, so_far.cpu_s});
       };
-      const TuningResult r = tune(*optimizer, {optimizer_name, step.layout->box(), {}}, *evaluator,
-                                  convergence_budget(), record);
+      const TuningResult r = tune(*optimizer, {config.optimizer, step.layout->box(), {}},
+                                  *evaluator, convergence_budget(), record);
       curves.push_back(std::move(curve));
       wall_s += r.wall_s;
       steps += r.steps;
     }
   }
-  state.SetLabel(optimizer_name + " on " + controller);
-  report_convergence(state, curves, cost_targets(controller), wall_s, steps);
+  state.SetLabel(config.label + " on " + tuned.name);
+  report_convergence(state, curves, cost_targets(tuned), wall_s, steps);
 }
 
 const bool registered = [] {
-  for (const std::string& c : tuned_controllers())
-    for (const std::string& o : our_optimizers())
-      run_once(benchmark::RegisterBenchmark(("BM_Convergence/" + c + "/" + o).c_str(),
-                                            BM_Convergence, o, c));
+  for (const TunedProblem& p : tuned_problems())
+    for (const OptimizerConfig& o : convergence_optimizers())
+      run_once(benchmark::RegisterBenchmark(("BM_Convergence/" + p.name + "/" + o.label).c_str(),
+                                            BM_Convergence, o, p));
   return true;
 }();
 

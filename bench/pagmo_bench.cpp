@@ -50,9 +50,9 @@ pagmo::algorithm make_algorithm(const std::string& name, unsigned seed) {
 }
 
 void BM_Pagmo(benchmark::State& state, const std::string& algorithm_name,
-              const std::string& controller) {
-  if (skip_unless_built(state, controller)) return;
-  const StepProblem step = make_step_problem(controller);
+              const TunedProblem& tuned) {
+  if (skip_unless_built(state, tuned.controller)) return;
+  const StepProblem step = make_step_problem(tuned);
   const auto shared = std::make_shared<const EvaluationProblem>(step.problem.evaluation);
   const auto steps = std::make_shared<std::atomic<std::size_t>>(0);
   const pagmo::problem problem{PagmoEpisodeProblem(shared, step.layout->box(), steps)};
@@ -92,8 +92,8 @@ void BM_Pagmo(benchmark::State& state, const std::string& algorithm_name,
       });
     }
   }
-  state.SetLabel("pagmo " + algorithm_name + " on " + controller);
-  report_convergence(state, curves, cost_targets(controller), wall_s, steps->load());
+  state.SetLabel("pagmo " + algorithm_name + " on " + tuned.name);
+  report_convergence(state, curves, cost_targets(tuned), wall_s, steps->load());
 }
 
 // The batch of BM_Batch30 (the same 30 candidates on the same cost) evaluated by pagmo's
@@ -188,9 +188,10 @@ const bool registered = [] {
         ->Arg(2)
         ->UseRealTime()
         ->Unit(benchmark::kMillisecond);
-  for (const std::string& c : tuned_controllers())
+  for (const TunedProblem& p : tuned_problems())
     for (const std::string a : {"pso_gen", "sade", "de1220", "cmaes"})
-      run_once(benchmark::RegisterBenchmark(("BM_Pagmo/" + c + "/" + a).c_str(), BM_Pagmo, a, c));
+      run_once(
+          benchmark::RegisterBenchmark(("BM_Pagmo/" + p.name + "/" + a).c_str(), BM_Pagmo, a, p));
   return true;
 }();
 

@@ -5,16 +5,15 @@
 namespace tuner::bench {
 
 pagmo::vector_double PagmoEpisodeProblem::fitness(const pagmo::vector_double& gains) const {
-  std::vector<double> scenario_costs;
-  scenario_costs.reserve(problem_->cases.size());
-  std::size_t steps = 0;
-  for (const ScenarioCase& c : problem_->cases) {
-    const EpisodeResult e = evaluate_episode(*problem_, gains, c);
-    steps += e.steps;
-    scenario_costs.push_back(problem_->objective.episode_cost(e, c.scenario.duration));
-  }
-  steps_->fetch_add(steps, std::memory_order_relaxed);
-  return {problem_->objective.combine(scenario_costs)};
+  // The candidate's episodes reduced by the evaluator's own combine_costs: with constraints, the
+  // same feasibility-first cost bands (constraint.hpp) that our optimizers are told.
+  BatchResult result;
+  result.episodes.reserve(problem_->cases.size());
+  for (const ScenarioCase& c : problem_->cases)
+    result.episodes.push_back(evaluate_episode(*problem_, gains, c));
+  combine_costs(*problem_, result);
+  steps_->fetch_add(result.steps, std::memory_order_relaxed);
+  return {result.costs.front()};
 }
 
 }  // namespace tuner::bench

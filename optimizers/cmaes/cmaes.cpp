@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <numeric>
 
 #include "tuner/swarm/best.hpp"
@@ -26,7 +28,11 @@ const OptionTable<CmaesOptions>& CmaesOptions::table() {
         "restart when the condition number of C exceeds this"},
        {"tolstall", &CmaesOptions::tolstall, 0.0, 1.0, "",
         "restart when the run's best improved by less than this fraction over 10 + 30n/lambda "
-        "generations (0: never)"}}};
+        "generations (0: never)"},
+       {"start", &CmaesOptions::start, 0.0, 1.0, "",
+        "0 = from the box centre (or the first warm-start row), 1 = from the best of a uniform "
+        "first generation",
+        OptionKind::integer}}};
   return t;
 }
 
@@ -184,6 +190,11 @@ void Cmaes::sample_generation() {
       repaired_[k] = true;
       continue;
     }
+    if (uniform_first()) {
+      for (std::size_t j = 0; j < n_; ++j) row[j] = to_natural(j, rng_.uniform01());
+      repaired_[k] = true;  // not a step from the mean: tell() starts the run from the best
+      continue;
+    }
     for (Eigen::Index j = 0; j < n; ++j) normal[j] = rng_.normal();
     step = B_ * D_.cwiseProduct(normal);
     point = mean_ + sigma_ * step;
@@ -201,6 +212,7 @@ void Cmaes::sample_generation() {
 
 void Cmaes::tell(std::span<const double> costs) {
   awaiting_costs_ = false;
+  const bool from_best = uniform_first();
   if (first_told_) ++iteration_;
   first_told_ = true;
   evaluations_ += costs.size();
@@ -215,6 +227,12 @@ void Cmaes::tell(std::span<const double> costs) {
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::ranges::stable_sort(order,
                            [&](std::size_t a, std::size_t b) { return ranked[a] < ranked[b]; });
+  if (from_best) {
+    // The run starts here, from generation 0's best point, with sigma0 and C = I.
+    for (std::size_t j = 0; j < n_; ++j)
+      mean_[static_cast<Eigen::Index>(j)] = to_unit(j, batch_.row(order.front())[j]);
+    return;
+  }
   update(order);
   const CmaesStop stop = decompose() ? stop_criterion(ranked, order) : CmaesStop::numerical;
   // A numerical failure restarts even without IPOP (at the same lambda): the run cannot go on.

@@ -12,6 +12,10 @@
 // Generation 0 is the initial population (iteration 0): the warm-start rows of
 // OptimizerSetup::initial first, then samples around the initial mean, which is the first
 // warm-start row when there is one, otherwise the box centre. Iteration t is generation t.
+// With start = 1 the samples of generation 0 are uniform in the box instead, and the first run
+// starts from the best point of generation 0 (warm-start rows included) with sigma0 and C = I,
+// as pagmo2's cmaes starts from the best of its initial population: on a box where most points
+// are far from any basin (a fallen balancer), the centre can be a poor start.
 //
 // Bound handling, clamp: a sample outside the unit box is clamped into it and evaluated there (no
 // resampling: it biases the samples away from a face, and the optima of the default boxes lie on
@@ -63,6 +67,8 @@ struct CmaesOptions {
   double tolx = 1e-12;  // times sigma0
   double max_condition = 1e14;
   double tolstall = 1e-5;  // relative improvement of the run's best over the tolfun window
+  double start = 0;        // 0 = the box centre (or the first warm-start row), 1 = the best of a
+                           // uniform first generation
 
   static const OptionTable<CmaesOptions>& table();  // names, ranges, texts
 };
@@ -156,6 +162,7 @@ class Cmaes : public Optimizer {
   CmaesRegime regime_ = CmaesRegime::large;
   std::size_t regime_evaluations_[2] = {0, 0};  // large, small
   bool first_told_ = false;
+  bool uniform_first() const { return options_.start == 1 && !first_told_; }
   bool restart_pending_ = false;
   bool awaiting_costs_ = false;  // ask() was called and tell() has not yet been
 };

@@ -11,12 +11,20 @@ namespace tuner::optimizers {
 
 const OptionTable<DeOptions>& DeOptions::table() {
   static const OptionTable<DeOptions> t{
-      {{"variant", &DeOptions::variant, 0.0, 1.0, "",
-        "0 = DE/rand/1/bin (Storn-Price), 1 = jDE (Brest)", OptionKind::integer},
+      {{"variant", &DeOptions::variant, 0.0, 2.0, "",
+        "0 = DE/rand/1 (Storn-Price), 1 = jDE (Brest) from F and CR, 2 = jDE from each "
+        "member's own random F in [0.1, 1] and CR in [0, 1]",
+        OptionKind::integer},
        {"F", &DeOptions::F, 0.0, 2.0, "",
         "differential weight (jDE: the initial F of every member)"},
-       {"CR", &DeOptions::CR, 0.0, 1.0, "",
-        "crossover rate (jDE: the initial CR of every member)"}}};
+       {"CR", &DeOptions::CR, 0.0, 1.0, "", "crossover rate (jDE: the initial CR of every member)"},
+       {"crossover", &DeOptions::crossover, 0.0, 1.0, "",
+        "0 = binomial, 1 = exponential (a run of consecutive components, Storn-Price)",
+        OptionKind::integer},
+       {"bounds", &DeOptions::bounds, 0.0, 1.0, "",
+        "a component past a bound: 0 = midpoint of the bound and the target, 1 = uniform in "
+        "the box",
+        OptionKind::integer}}};
   return t;
 }
 
@@ -32,7 +40,14 @@ De::De(const OptimizerSetup& setup, const DeOptions& options)
       CR_(setup.population, options.CR),
       trial_F_(F_),
       trial_CR_(CR_),
-      trials_(setup.population, setup.box.dim()) {}
+      trials_(setup.population, setup.box.dim()) {
+  if (options_.variant == 2)
+    // Drawn before the initial population, as pagmo2's sade does for its jDE.
+    for (std::size_t i = 0; i < F_.size(); ++i) {
+      CR_[i] = rng_.uniform01();
+      F_[i] = kJdeFLower + rng_.uniform01() * kJdeFRange;
+    }
+}
 
 const Batch& De::ask() {
   if (!awaiting_costs_) {
@@ -77,21 +92,31 @@ void De::make_trial(std::size_t i, std::span<double> trial) {
   const std::span<const double> x = population_.row(i);
   const std::span<const double> a = population_.row(r1), b = population_.row(r2),
                                 c = population_.row(r3);
-  const std::size_t j_rand = rng_.below(box_.dim());
-  for (std::size_t j = 0; j < box_.dim(); ++j) {
-    const bool crossed = rng_.uniform01() < trial_CR_[i] || j == j_rand;
-    if (!crossed) {
-      trial[j] = x[j];
-      continue;
-    }
+  const std::size_t n_dim = box_.dim();
+  std::ranges::copy(x, trial.begin());
+  auto mutate = [&](std::size_t j) {
     const double v = a[j] + trial_F_[i] * (b[j] - c[j]);
-    if (v < box_.lower[j])
-      trial[j] = 0.5 * (box_.lower[j] + x[j]);
-    else if (v > box_.upper[j])
-      trial[j] = 0.5 * (box_.upper[j] + x[j]);
-    else
+    if (v >= box_.lower[j] && v <= box_.upper[j])
       trial[j] = v;
+    else if (options_.redraw_at_bounds())
+      trial[j] = rng_.uniform(box_.lower[j], box_.upper[j]);
+    else
+      trial[j] = 0.5 * ((v < box_.lower[j] ? box_.lower[j] : box_.upper[j]) + x[j]);
+  };
+  if (options_.exponential()) {
+    // From a random component, consecutive ones (cyclically) while U(0, 1) < CR, at least one.
+    std::size_t j = rng_.below(n_dim);
+    std::size_t length = 0;
+    do {
+      mutate(j);
+      j = (j + 1) % n_dim;
+      ++length;
+    } while (length < n_dim && rng_.uniform01() < trial_CR_[i]);
+    return;
   }
+  const std::size_t j_rand = rng_.below(n_dim);
+  for (std::size_t j = 0; j < n_dim; ++j)
+    if (rng_.uniform01() < trial_CR_[i] || j == j_rand) mutate(j);
 }
 
 void De::tell(std::span<const double> costs) {

@@ -40,12 +40,16 @@ inline constexpr double kJdeFLower = 0.1;
 inline constexpr double kJdeFRange = 0.9;
 
 struct DeOptions {
-  double variant = 0;  // 0 = DE/rand/1/bin, 1 = jDE
-  double F = 0.5;      // differential weight (jDE: every target's initial F_i)
-  double CR = 0.9;     // crossover rate (jDE: every target's initial CR_i)
+  double variant = 0;    // 0 = DE/rand/1, 1 = jDE, 2 = jDE from random F_i and CR_i
+  double F = 0.5;        // differential weight (jDE: every target's initial F_i)
+  double CR = 0.9;       // crossover rate (jDE: every target's initial CR_i)
+  double crossover = 0;  // 0 = binomial, 1 = exponential
+  double bounds = 0;     // 0 = midpoint with the bound, 1 = uniform redraw in the box
 
   static const OptionTable<DeOptions>& table();  // names, ranges, texts
-  bool self_adaptive() const { return variant == 1; }
+  bool self_adaptive() const { return variant >= 1; }
+  bool exponential() const { return crossover == 1; }
+  bool redraw_at_bounds() const { return bounds == 1; }
 };
 
 class De : public Optimizer {

@@ -65,7 +65,11 @@ TEST_P(ResumeEachOptimizer, RunStoppedByItsTimeLimitAndResumedEqualsAnUninterrup
 }
 
 INSTANTIATE_TEST_SUITE_P(Cli, ResumeEachOptimizer,
-                         ::testing::Values("mpso", "mcs", "pso", "cs", "cmaes", "de", "random"));
+                         ::testing::Values("mpso", "mcs", "pso", "cs", "cmaes", "de", "random",
+                                           // The configurations of docs/tuning.md part c.
+                                           "cmaes --population 30 --opt sigma0=0.5 --opt start=1",
+                                           "de --population 20 --opt variant=2 --opt crossover=1 "
+                                           "--opt bounds=1"));
 
 TEST(Resume, BuildsTheRecordedProblemNotTheScenarioFileAsItIsNow) {
   const TunerFolder dir;

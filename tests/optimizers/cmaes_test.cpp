@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <span>
 #include <vector>
 
 #include "benchmark_functions.hpp"
@@ -244,6 +247,70 @@ TEST(Cmaes, BipopAlternatesItsRegimesByTheEvaluationsEachHasSpent) {
   EXPECT_GE(large_runs, 2u);
   EXPECT_GE(small_runs, 2u);
   EXPECT_LT(small_sigma_min, 0.5 * CmaesOptions{}.sigma0);
+}
+
+TEST(Cmaes, StartOneSamplesGenerationZeroUniformlyAndStartsFromItsBest) {
+  // sigma0 = 0.01 keeps start = 0's generation 0 within a few hundredths of the box's width of
+  // the centre; start = 1 spreads it over the box, and the run starts from its best point.
+  const std::size_t n = 3, lambda = 30;
+  const CmaesOptions around{.sigma0 = 0.01}, uniform{.sigma0 = 0.01, .start = 1};
+  Cmaes centred({cube(n, -10, 10), lambda, 5, 4, {}}, around);
+  Cmaes spread({cube(n, -10, 10), lambda, 5, 4, {}}, uniform);
+  auto widest = [&](const Batch& b) {
+    double w = 0.0;
+    for (std::size_t i = 0; i < b.size(); ++i)
+      for (double v : b.row(i)) w = std::max(w, std::abs(v));
+    return w;
+  };
+  EXPECT_LT(widest(centred.ask()), 1.0);
+  const Batch first = spread.ask();
+  EXPECT_GT(widest(first), 8.0);
+  std::vector<double> costs(lambda);
+  for (std::size_t i = 0; i < lambda; ++i) costs[i] = testing::shifted_sphere(first.row(i));
+  const auto best = std::ranges::min_element(costs) - costs.begin();
+  spread.tell(costs);
+  for (std::size_t j = 0; j < n; ++j)
+    EXPECT_DOUBLE_EQ(spread.mean()[static_cast<Eigen::Index>(j)],
+                     (first.row(static_cast<std::size_t>(best))[j] + 10.0) / 20.0);
+  EXPECT_EQ(spread.sigma(), 0.01);  // generation 0 did not adapt sigma
+  // Generation 1 samples around that point.
+  EXPECT_LT(widest(spread.ask()), widest(first));
+}
+
+// A bowl around the box centre with its floor at 1, and a well of depth 0 around (3.5, ..., 3.5)
+// whose basin (where it is below the bowl) holds some 10 % of [-5, 5]^3: most uniform samples
+// of 30 points have one there.
+double centre_trap(std::span<const double> x) {
+  double near_centre = 0.0, near_well = 0.0;
+  for (double xi : x) {
+    near_centre += xi * xi;
+    near_well += (xi - 3.5) * (xi - 3.5);
+  }
+  return std::min(1.0 + 0.05 * near_centre, 0.06 * near_well);
+}
+
+TEST(Cmaes, StartOneFindsAWellTheCentredStartConvergesPast) {
+  // One run each (no restarts), seeds 1..10: from the centre, sigma0 = 0.03 settles in the bowl
+  // (cost 1); from the best of a uniform generation 0, the run starts in the well's basin when
+  // a sample fell there, and converges to its floor.
+  std::size_t centred_found = 0, uniform_found = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed)
+    for (double start : {0.0, 1.0}) {
+      Cmaes cmaes({cube(3, -5, 5), 30, 60, seed, {}},
+                  {.sigma0 = 0.03, .restarts = 0, .start = start});
+      const bool found = testing::run_to_end(cmaes, centre_trap).best_cost < 1e-6;
+      (start == 0.0 ? centred_found : uniform_found) += found;
+    }
+  EXPECT_LE(centred_found, 1u);
+  EXPECT_GE(uniform_found, 8u);
+}
+
+TEST(Cmaes, StartOneIsDeterministicBySeed) {
+  const CmaesOptions o{.tolstall = 0, .start = 1};
+  Cmaes a({cube(4, -2, 2), 12, 40, 8, {}}, o), b({cube(4, -2, 2), 12, 40, 8, {}}, o);
+  EXPECT_EQ(testing::run_to_end(a, testing::rosenbrock).best_cost,
+            testing::run_to_end(b, testing::rosenbrock).best_cost);
+  EXPECT_EQ(a.mean(), b.mean());
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <vector>
 
 #include "benchmark_functions.hpp"
@@ -109,6 +111,123 @@ TEST(De, JdeAdaptsEachMembersFAndCrWithinTheirRanges) {
   // and more of 20; a jDE that never adapts leaves all 20 at 0.5 and 0.9).
   EXPECT_GE(changed_F, 10u);
   EXPECT_GE(changed_CR, 10u);
+}
+
+// The indices where a trial differs from its target.
+std::vector<std::size_t> changed(const Batch& trials, const De& de, std::size_t i) {
+  std::vector<std::size_t> out;
+  for (std::size_t j = 0; j < trials.dim(); ++j)
+    if (trials.row(i)[j] != de.member(i)[j]) out.push_back(j);
+  return out;
+}
+
+TEST(De, ExponentialCrossoverChangesOneCyclicRunOfConsecutiveComponents) {
+  // From a random start j, components j, j+1, ... (mod n) while U < CR: the changed set is one
+  // run, cyclically; binomial crossover at the same CR scatters its components.
+  const std::size_t n = 8, np = 40;
+  De exp({cube(n, -1, 1), np, 5, 3, {}}, {.variant = 0, .F = 0.5, .CR = 0.6, .crossover = 1});
+  De bin({cube(n, -1, 1), np, 5, 3, {}}, {.variant = 0, .F = 0.5, .CR = 0.6, .crossover = 0});
+  std::size_t scattered_bin = 0, lengths = 0;
+  for (De* de : {&exp, &bin}) {
+    de->tell(sphere_costs(de->ask()));
+    const Batch trials = de->ask();
+    for (std::size_t i = 0; i < np; ++i) {
+      const std::vector<std::size_t> c = changed(trials, *de, i);
+      ASSERT_FALSE(c.empty());
+      // One cyclic run: at most one gap between consecutive changed indices (mod n).
+      std::size_t gaps = 0;
+      for (std::size_t k = 0; k < c.size(); ++k) gaps += (c[(k + 1) % c.size()] + n - c[k]) % n > 1;
+      if (de == &exp) {
+        EXPECT_LE(gaps, 1u) << "trial " << i;
+        lengths += c.size();
+      } else {
+        scattered_bin += gaps > 1;
+      }
+    }
+  }
+  // Mean run length (1 - CR^n) / (1 - CR) = 2.4 for CR = 0.6: some 96 of 40 trials.
+  EXPECT_GT(lengths, 60u);
+  EXPECT_LT(lengths, 140u);
+  EXPECT_GT(scattered_bin, 10u);
+}
+
+TEST(De, ARedrawnComponentLandsAnywhereInTheBoxNotHalfwayToTheBound) {
+  // F = 2 throws most mutants out of the unit cube. The midpoint rule puts such a component
+  // exactly halfway between the target's and the bound; a uniform redraw anywhere in [0, 1].
+  std::size_t halfway[2] = {0, 0}, out_of_box = 0;
+  for (int bounds : {0, 1}) {
+    De de({cube(4, 0, 1), 20, 30, 6, {}},
+          {.variant = 0, .F = 2.0, .CR = 1.0, .bounds = static_cast<double>(bounds)});
+    de.tell(sphere_costs(de.ask()));
+    const Batch trials = de.ask();
+    for (std::size_t i = 0; i < trials.size(); ++i)
+      for (std::size_t j = 0; j < 4; ++j) {
+        const double t = trials.row(i)[j], x = de.member(i)[j];
+        out_of_box += t < 0.0 || t > 1.0;
+        // Halfway to a bound: t is (x + 0) / 2 or (x + 1) / 2 exactly.
+        halfway[bounds] += t == 0.5 * x || t == 0.5 * (x + 1.0);
+      }
+  }
+  EXPECT_EQ(out_of_box, 0u);
+  EXPECT_GT(halfway[0], 30u);  // most of the 80 components are repaired halfway
+  EXPECT_EQ(halfway[1], 0u);   // none with a redraw
+}
+
+TEST(De, Variant2DrawsEachMembersInitialFAndCr) {
+  // pagmo2's sade starts jDE from F_i uniform in [0.1, 1] and CR_i uniform in [0, 1]; variant 1
+  // from the options' F and CR.
+  const De drawn({cube(3, -1, 1), 20, 5, 9, {}}, {.variant = 2, .F = 0.5, .CR = 0.9});
+  const De given({cube(3, -1, 1), 20, 5, 9, {}}, {.variant = 1, .F = 0.5, .CR = 0.9});
+  double low_F = 1.0, high_F = 0.0, low_CR = 1.0, high_CR = 0.0;
+  for (std::size_t i = 0; i < 20; ++i) {
+    low_F = std::min(low_F, drawn.member_F(i));
+    high_F = std::max(high_F, drawn.member_F(i));
+    low_CR = std::min(low_CR, drawn.member_CR(i));
+    high_CR = std::max(high_CR, drawn.member_CR(i));
+    EXPECT_EQ(given.member_F(i), 0.5);
+    EXPECT_EQ(given.member_CR(i), 0.9);
+  }
+  EXPECT_GE(low_F, kJdeFLower);
+  EXPECT_LE(high_F, kJdeFLower + kJdeFRange);
+  EXPECT_GT(high_F - low_F, 0.5);  // 20 uniform draws span most of the range
+  EXPECT_GE(low_CR, 0.0);
+  EXPECT_LE(high_CR, 1.0);
+  EXPECT_GT(high_CR - low_CR, 0.5);
+}
+
+// The median over seeds 1..9 of the best cost of `options` on `f` over `box`.
+double median_best(const DeOptions& options, const testing::Objective& f, const Box& box,
+                   std::size_t population, std::size_t iterations) {
+  std::vector<double> best;
+  for (std::uint64_t seed = 1; seed <= 9; ++seed) {
+    De de({box, population, iterations, seed, {}}, options);
+    best.push_back(testing::run_to_end(de, f).best_cost);
+  }
+  std::ranges::nth_element(best, best.begin() + 4);
+  return best[4];
+}
+
+TEST(De, JdeAsPagmosSadeRunsItBeatsDeRand1BinOnRastrigin) {
+  // Rastrigin in 8-D over [-5.12, 5.12], 30 x 200 evaluations: jDE with exponential crossover,
+  // redraws at the bounds and drawn F_i, CR_i (the `jde` configuration of docs/tuning.md part c)
+  // ends lower than DE/rand/1/bin at F = 0.5, CR = 0.9, whose population converges onto local
+  // minima.
+  const Box box = cube(8, -5.12, 5.12);
+  const double plain = median_best({}, testing::rastrigin, box, 30, 200);
+  const double jde =
+      median_best({.variant = 2, .crossover = 1, .bounds = 1}, testing::rastrigin, box, 30, 200);
+  EXPECT_LT(jde, 0.5 * plain) << "jde " << jde << ", de " << plain;
+}
+
+TEST(De, TheSameSeedGivesTheSameRunInEveryMode) {
+  for (const DeOptions& o : {DeOptions{.variant = 2, .crossover = 1, .bounds = 1},
+                             DeOptions{.variant = 1, .crossover = 1}, DeOptions{.bounds = 1}}) {
+    De a({cube(5, -3, 3), 12, 20, 4, {}}, o), b({cube(5, -3, 3), 12, 20, 4, {}}, o);
+    const auto ra = testing::run_to_end(a, testing::rastrigin);
+    const auto rb = testing::run_to_end(b, testing::rastrigin);
+    EXPECT_EQ(ra.best_cost, rb.best_cost);
+    for (std::size_t i = 0; i < 12; ++i) EXPECT_EQ(member(a, i), member(b, i));
+  }
 }
 
 }  // namespace

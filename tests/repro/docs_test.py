@@ -38,8 +38,8 @@ def write(folder, name, e, evaluations=EVALUATIONS, threads="1"):
 class ConvergencePartTest(unittest.TestCase):
     def make(self, folder, de_finals, sade_finals=(0.7, 0.8, 0.9), cmaes_finals=(0.7, 0.8, 0.9)):
         for label, name in convergence_doc.benchmarks("ismc"):
-            finals = {"de": de_finals, "pagmo sade": sade_finals,
-                      "cmaes": cmaes_finals}.get(label, [0.7, 0.8, 0.9])
+            finals = {"de": de_finals, "pagmo sade": sade_finals, "cmaes": cmaes_finals,
+                      "cmaes_p30": cmaes_finals}.get(label, [0.7, 0.8, 0.9])
             write(folder, name, entry(name, finals, {1.0: 60, 0.6: -1}, {1.0: 3, 0.6: 1}))
 
     def part(self, folder):
@@ -54,7 +54,8 @@ class ConvergencePartTest(unittest.TestCase):
         self.assertIn("ismc: met.** Best of ours: `de`, median 0.55", text)
         self.assertIn("| de | 1000 | 60 (3/3) | never (1/3) |", text)
         self.assertIn("| de | 1.00 | 0.06 / 0.60 | never / never |", text)
-        self.assertIn("(median seed): 1: `cmaes`, `pagmo cmaes`, `de`", text)
+        self.assertIn("(median seed): 1: `cmaes`, `pagmo cmaes`, `cmaes_p30`, `pagmo sade`, `de`",
+                      text)
         self.assertIn("; 0.6: none.", text)
 
     def test_target_not_met_when_pagmo_has_the_lower_median(self):
@@ -63,6 +64,13 @@ class ConvergencePartTest(unittest.TestCase):
             text = self.part(folder)
         self.assertIn("ismc: not met.** Best of ours: `cmaes`, median 0.8; best of pagmo2's:"
                       " `sade`, median 0.7 (ours / pagmo2's = 1.143)", text)
+
+    def test_the_buildable_problem_compares_two_of_ours_with_pagmos_four(self):
+        labels = [label for label, _ in convergence_doc.benchmarks("mismc_24V")]
+        self.assertEqual(sorted(labels), ["cmaes_p30", "jde", "pagmo cmaes", "pagmo de1220",
+                                          "pagmo pso_gen", "pagmo sade"])
+        self.assertIn(("jde", "BM_Convergence/mismc_24V/jde"),
+                      convergence_doc.benchmarks("mismc_24V"))
 
     def test_cmaes_against_pagmo_cmaes_is_its_own_target(self):
         with tempfile.TemporaryDirectory() as folder:
