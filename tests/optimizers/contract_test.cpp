@@ -154,9 +154,9 @@ TEST_P(EveryOptimizer, RefusesABadSetupWithAMessageThatSaysWhy) {
   EXPECT_NE(refusal(factory(), {{{0.0}, {}}, 5, 5, 1, {}}).find("bound"), std::string::npos);
   EXPECT_NE(refusal(factory(), {{{1.0}, {0.0}}, 5, 5, 1, {}}).find("dimension 0"),
             std::string::npos);
-  EXPECT_NE(
-      refusal(factory(), {box, 5, 5, 1, {1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0}}).find("expected"),
-      std::string::npos);
+  // One option value more than the optimizer has.
+  const std::vector<double> too_many(factory().parameters().size() + 1, 1.0);
+  EXPECT_NE(refusal(factory(), {box, 5, 5, 1, too_many}).find("expected"), std::string::npos);
   EXPECT_EQ(refusal(factory(), {box, 5, 5, 1, {}}), "(accepted)");
   // Every message says which optimizer refused.
   EXPECT_EQ(refusal(factory(), {box, 1, 5, 1, {}}).rfind(name + ": ", 0), 0u);
@@ -256,10 +256,16 @@ TEST(OptionRules, CrossChecksNameTheOption) {
             std::string::npos);
   EXPECT_NE(refusal(CsFactory(), {box, 5, 5, 1, {0.25, 0.01, 2.5}}).find("beta"),
             std::string::npos);
-  EXPECT_NE(refusal(DeFactory(), {box, 5, 5, 1, {0.5, 0.5, 0.9}}).find("variant = 0.5 must be"),
+  EXPECT_NE(
+      refusal(DeFactory(), {box, 5, 5, 1, {0.5, 0.5, 0.9, 0, 0}}).find("variant = 0.5 must be"),
+      std::string::npos);
+  EXPECT_NE(refusal(DeFactory(), {box, 5, 5, 1, {0, 0.5, 0.9, 0.5, 0}}).find("crossover = 0.5"),
             std::string::npos);
-  EXPECT_NE(refusal(CmaesFactory(), {box, 5, 5, 1, {0.3, 0.5, 2, 1e-12, 1e-12, 1e14, 1e-5}})
+  EXPECT_NE(refusal(CmaesFactory(), {box, 5, 5, 1, {0.3, 0.5, 2, 1e-12, 1e-12, 1e14, 1e-5, 0}})
                 .find("restarts = 0.5 must be"),
+            std::string::npos);
+  EXPECT_NE(refusal(CmaesFactory(), {box, 5, 5, 1, {0.3, 1, 2, 1e-12, 1e-12, 1e14, 1e-5, 0.5}})
+                .find("start = 0.5 must be"),
             std::string::npos);
   EXPECT_EQ(refusal(DeFactory(), {box, 3, 5, 1, {}}),
             "de: population 3 is too small (DE/rand/1 needs at least 4)");
