@@ -34,7 +34,9 @@ class Arena {
   Arena(int threads, const Session& session)
       : threads_(threads > 0 ? std::min(threads, tbb::info::default_concurrency())
                              : default_rank_threads(session)),
-        arena_(threads_) {}
+        arena_(threads_) {
+    set_waiting_for(session, threads_);
+  }
   int threads() const { return threads_; }
   template <class F>
   void run(F&& f) {

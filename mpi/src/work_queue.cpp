@@ -3,8 +3,10 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
@@ -24,14 +26,18 @@ enum QuitKind : char { kQuitNormal = 0, kQuitFailed = 1, kQuitLost = 2 };
 
 using Clock = std::chrono::steady_clock;
 
-// Between probes that found nothing. For the first millisecond of waiting a rank only yields
-// its core (an answer usually comes within it); after that it sleeps, 50 us at first and twice
-// as long each time up to 1 ms: a rank waiting long (a worker while rank 0 ends its slices)
-// would otherwise wake 20,000 times a second, and each wake-up preempts a rank that computes.
+// How long a waiting rank only yields its core before it sleeps (set_waiting_for).
+std::atomic<std::int64_t> g_yield_us{1000};
+
+// Between probes that found nothing. For the first part of waiting a rank only yields its core
+// (an answer usually comes within it; set_waiting_for says how long); after that it sleeps, 50
+// us at first and twice as long each time up to 1 ms: a rank waiting long (a worker while rank 0
+// ends its slices) would otherwise wake 20,000 times a second, and on a host with more threads
+// than cores each wake-up preempts a rank that computes.
 class Idle {
  public:
   void operator()() {
-    if (Clock::now() - since_ < std::chrono::milliseconds(1)) {
+    if (Clock::now() - since_ < std::chrono::microseconds(g_yield_us.load())) {
       std::this_thread::yield();
       return;
     }
@@ -457,6 +463,13 @@ QueueStats WorkQueue::run(std::size_t count, const std::function<Bytes(std::size
   out.drain(options_.timeout_s);
   stats.bytes_sent = out.sent();
   return stats;
+}
+
+void set_waiting_for(const Session& session, int threads_per_rank) {
+  const auto cores = static_cast<std::int64_t>(std::thread::hardware_concurrency());
+  const std::int64_t threads =
+      static_cast<std::int64_t>(session.ranks_on_host()) * std::max(1, threads_per_rank);
+  g_yield_us = cores > 0 && threads <= cores ? 50'000 : 1'000;
 }
 
 void serve(Session& session, const WorkerHandlers& handlers) {

@@ -112,6 +112,14 @@ struct WorkerHandlers {
 // The worker loop (rank > 0): serves rank 0 until it says quit. Returns normally then.
 void serve(Session& session, const WorkerHandlers& handlers);
 
+// How a rank that waits for a message (rank 0 for results, a worker for its next task) spends
+// the wait, from the threads each rank of this host runs: while every thread of the host's ranks
+// has a core of its own, it yields its core for up to 50 ms before it sleeps, since nobody needs
+// the core and a sleep's wake-up comes up to a millisecond late, several times per batch; with
+// more threads than cores, it yields for 1 ms only, so that it does not take turns from a rank
+// that computes. Called when a rank's evaluation threads are known (its arena).
+void set_waiting_for(const Session& session, int threads_per_rank);
+
 // A worker inside a task (on the thread that calls MPI): tells rank 0 it is still at work, at
 // most once per `every_s` seconds whatever the number of calls, so a task longer than the
 // timeout is not taken for a lost worker.
