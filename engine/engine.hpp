@@ -45,6 +45,9 @@ class TuneProgress {
 struct TuneHooks {
   // Set: the summary a run ends with (stdout for the command line).
   std::ostream* out = nullptr;
+  // Set: a request with several problems is refused with all of them, one per line (validate(),
+  // tune_request.hpp); unset, with the first only, as the command's one-line errors are.
+  bool every_problem = false;
   // Set: warnings and the line that says why a run ended badly (stderr for the command line).
   std::ostream* err = nullptr;
   // Set: makes the display of the search's progress.

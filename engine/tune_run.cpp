@@ -23,6 +23,7 @@
 #include "report.hpp"
 #include "report_file.hpp"
 #include "run_warnings.hpp"
+#include "tune_request.hpp"
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
 #include "tuner/option_table.hpp"
@@ -38,159 +39,6 @@ namespace {
 using nlohmann::json;
 
 constexpr const char* kNoReport = "none";  // --report none: the run writes no report
-
-struct TuneSetup {
-  ProblemSpec spec;
-  std::string optimizer_name;
-  std::string cost_text;
-  std::vector<BoundSetting> bounds;
-  std::vector<FixSetting> fixed;
-  std::vector<ScaleSetting> scales;
-  std::vector<NamedNumber> options;
-  std::vector<std::string> constraint_sources;  // where each objective constraint came from
-  std::vector<Constraint> margin_constraints;   // on the stability margins (margin_constraints.hpp)
-  std::vector<std::string> margin_sources;      // where each came from
-  std::string cost_where;                       // where the cost came from
-  // A cost or constraint refused before the plant was known: parsed again against the plant's
-  // metrics (check_metric_names), so that the refusal lists the names it really has.
-  std::vector<Given> unparsed_costs, unparsed_constraints;
-  std::string unparsed_error;
-  bool warm_start = true;  // the defaults are a starting candidate
-  std::vector<Given> initial;
-  std::optional<Given> initial_from;
-  std::optional<std::uint64_t> iterations, population, max_evaluations;
-  std::string max_evaluations_where = "--max-evaluations";  // or a config file's key
-  std::optional<double> target_cost;
-  double time_limit = 0.0;
-  std::uint64_t seed = kDefaultSeed;
-  int threads = 0;
-  std::string evaluator = "tbb";  // tbb or mpi
-  std::string evaluator_where = "--evaluator";
-  MpiOptions mpi;
-  bool lanes = true;  // lane groups where the plant and the controller offer them
-  std::string report_path = "tuner-report.json";
-  std::string checkpoint_path;  // empty: none
-  bool quiet = false;
-  std::vector<std::string> plugin_dirs;
-  std::optional<std::string> samples;                       // as given: a count, or "all"
-  std::size_t trajectory_points = kReportTrajectoryPoints;  // 0: every step
-  VerifyOptions verify;  // the best gains over a longer horizon, after the search
-  VaryOptions vary;      // plant uncertainty: the sets every scenario runs on
-};
-
-TuneSetup resolve(const RequestValues& r) {
-  TuneSetup s;
-  s.spec.plant = r.text("plant", kDefaultPlant);
-  s.spec.controller = r.text("controller", kDefaultTuneController);
-  s.optimizer_name = r.text("optimizer", kDefaultOptimizer);
-  s.spec.scenarios.clear();
-  for (const Given& g : r.list("scenario")) s.spec.scenarios.push_back(g.text);
-  if (s.spec.scenarios.empty()) s.spec.scenarios = {"step"};
-  s.spec.settings = problem_settings(r);
-  s.cost_text = r.text("cost", "ise");
-  const auto cost_where = r.scalar("cost");
-  s.cost_where = cost_where ? cost_where->where : "--cost";
-  // Names of the watched state's metrics (max_abs_<state>) are checked once the plant is known.
-  try {
-    s.spec.objective.weights = parse_cost(s.cost_text, s.cost_where, "");
-  } catch (const UsageError& e) {
-    s.unparsed_costs.push_back({s.cost_text, s.cost_where});
-    if (s.unparsed_error.empty()) s.unparsed_error = e.what();
-  }
-  if (const auto a = r.scalar("aggregate"))
-    parse_aggregate_into(a->text, a->where, s.spec.objective);
-  for (const Given& g : r.list("constraint")) {
-    if (std::optional<Constraint> margin = parse_margin_constraint(g.text, g.where)) {
-      s.margin_constraints.push_back(std::move(*margin));
-      s.margin_sources.push_back(g.where);
-      continue;
-    }
-    try {
-      s.spec.objective.constraints.push_back(parse_constraint(g.text, g.where, ""));
-      s.constraint_sources.push_back(g.where);
-    } catch (const UsageError& e) {
-      s.unparsed_constraints.push_back(g);
-      if (s.unparsed_error.empty()) s.unparsed_error = e.what();
-    }
-  }
-  s.warm_start = !r.flag("no-warm-start");
-  s.initial = r.list("initial");
-  s.initial_from = r.scalar("initial-from");
-  for (const Given& g : r.list("bounds")) {
-    const auto [name, range] = split_assignment(g.text, g.where);
-    const std::size_t colon = range.find(':');
-    if (colon == std::string::npos)
-      throw UsageError(g.where + ": bounds must be NAME=LO:HI, not '" + g.text + "'");
-    s.bounds.push_back({name, parse_number(range.substr(0, colon), g.where),
-                        parse_number(range.substr(colon + 1), g.where), g.where});
-  }
-  for (const Given& g : r.list("scale")) s.scales.push_back(parse_scale_setting(g.text, g.where));
-  for (const NamedNumber& n : named_numbers(r.list("fix")))
-    s.fixed.push_back({n.name, n.value, n.where});
-  s.options = named_numbers(r.list("opt"));
-  s.iterations = r.count("iterations", 1, 1'000'000);
-  s.population = r.count("population", 2, 100'000);
-  s.max_evaluations = r.count("max-evaluations", 1, 1'000'000'000);
-  if (const auto m = r.scalar("max-evaluations")) s.max_evaluations_where = m->where;
-  s.target_cost = r.number("target-cost");
-  if (const auto t = r.number("time-limit")) {
-    if (*t <= 0.0) throw UsageError(r.scalar("time-limit")->where + ": must be positive seconds");
-    s.time_limit = *t;
-  }
-  if (const auto seed = r.count("seed", 0, UINT64_MAX)) s.seed = *seed;
-  if (const auto t = r.scalar("threads")) {
-    const double v = parse_number(t->text, t->where);
-    if (v < 1 && v == std::floor(v)) throw UsageError(t->where + " " + t->text + ": must be >= 1");
-    if (v < 1 || v > 1024 || v != static_cast<int>(v))
-      throw UsageError(t->where + ": '" + t->text + "' is not a thread count from 1 to 1024");
-    s.threads = static_cast<int>(v);
-  }
-  if (const auto e = r.scalar("evaluator")) {
-    if (e->text != "tbb" && e->text != "mpi")
-      throw UsageError(e->where + ": '" + e->text + "' is no evaluator (tbb or mpi)");
-    s.evaluator = e->text;
-    s.evaluator_where = e->where;
-  }
-  if (const auto t = r.number("worker-timeout")) {
-    if (!(*t > 0.0) || !std::isfinite(*t))
-      throw UsageError(r.scalar("worker-timeout")->where + ": must be positive seconds");
-    s.mpi.worker_timeout_s = *t;
-  }
-  if (const auto l = r.scalar("on-worker-loss")) {
-    if (l->text != "continue" && l->text != "abort")
-      throw UsageError(l->where + ": '" + l->text + "' is not continue or abort");
-    s.mpi.survive_loss = l->text == "continue";
-  }
-  if (const auto m = r.scalar("mpi-root-evaluates")) {
-    if (m->text != "true" && m->text != "false")
-      throw UsageError(m->where + ": '" + m->text + "' is not true or false");
-    s.mpi.root_evaluates = m->text == "true";
-  }
-  if (const auto l = r.scalar("lanes")) {
-    if (l->text != "on" && l->text != "off")
-      throw UsageError(l->where + ": '" + l->text + "' is not on or off");
-    s.lanes = l->text == "on";
-  }
-  s.report_path = r.text("report", "tuner-report.json");
-  s.checkpoint_path = r.text("checkpoint", r.text("resume", ""));
-  s.quiet = r.flag("quiet");
-  s.verify = verify_options(r);
-  s.vary = vary_options(r);
-  if (const auto n = r.scalar("samples")) {
-    s.samples = n->text;
-    try {
-      s.trajectory_points = n->text == "all" ? 0 : *r.count("samples", 2, 1'000'000'000);
-    } catch (const UsageError& e) {
-      throw UsageError(std::string(e.what()) + " (a count of samples, or all)");
-    }
-  }
-  // Stored resolved, so that the report names them and a resume from another working folder
-  // finds them (make_registry checks that they exist).
-  for (const Given& d : r.list("plugin-dir"))
-    s.plugin_dirs.push_back(
-        d.text.empty() ? d.text : std::filesystem::absolute(d.text).lexically_normal().string());
-  return s;
-}
 
 // The optimizer's option values: its defaults, then --opt, each checked against its range.
 std::vector<double> optimizer_options(const ParameterList& params,
@@ -209,7 +57,7 @@ std::vector<double> optimizer_options(const ParameterList& params,
   return values;
 }
 
-json config_json(const TuneSetup& s, const ParameterList& controller_params,
+json config_json(const TuneRequest& s, const ParameterList& controller_params,
                  const GainLayout& layout, const ParameterList& option_params,
                  const std::vector<double>& option_values, std::size_t population,
                  std::size_t iterations, const std::vector<StartRow>& user_rows) {
@@ -294,7 +142,7 @@ std::string evaluations_text(const TuningResult& result,
 // why they fail. Empty when they complete every scenario.
 // The metric names of the cost and the constraints against the plant's watched state (parsed
 // before the plant was known).
-void check_metric_names(const TuneSetup& s, const std::string& watched) {
+void check_metric_names(const TuneRequest& s, const std::string& watched) {
   // Refused before the plant was known: parsed again, the error now naming its metrics.
   for (const Given& g : s.unparsed_costs) (void)parse_cost(g.text, g.where, watched);
   for (const Given& g : s.unparsed_constraints) (void)parse_constraint(g.text, g.where, watched);
@@ -468,7 +316,7 @@ struct TuneProblem {
 };
 
 // The problem with and without the --vary sets.
-std::pair<Problem, Problem> varied_and_nominal(const PluginRegistry& registry, const TuneSetup& s,
+std::pair<Problem, Problem> varied_and_nominal(const PluginRegistry& registry, const TuneRequest& s,
                                                std::vector<std::vector<Setting>>& variations) {
   variations = variation_sets(s.vary, s.seed, registry.plant(s.spec.plant)->parameters());
   Problem nominal = build_problem(registry, s.spec);
@@ -478,7 +326,7 @@ std::pair<Problem, Problem> varied_and_nominal(const PluginRegistry& registry, c
   return {build_problem(registry, varied), std::move(nominal)};
 }
 
-TuneProblem build_tune_problem(const PluginRegistry& registry, const TuneSetup& s) {
+TuneProblem build_tune_problem(const PluginRegistry& registry, const TuneRequest& s) {
   std::vector<std::vector<Setting>> variations;
   auto [problem, nominal] = varied_and_nominal(registry, s, variations);
   auto optimizer_factory = registry.optimizer(s.optimizer_name);
@@ -503,7 +351,7 @@ TuneProblem build_tune_problem(const PluginRegistry& registry, const TuneSetup& 
 // The same for a resumed run: the problem the checkpoint recorded, not resolved again from the
 // configuration (a scenario file or a plugin's defaults may have changed since; the plugins are
 // checked against the recorded ones). Checked when the run started, so not checked again.
-TuneProblem resumed_tune_problem(const PluginRegistry& registry, const TuneSetup& s,
+TuneProblem resumed_tune_problem(const PluginRegistry& registry, const TuneRequest& s,
                                  const Checkpoint& checkpoint) {
   const ProblemDescription description =
       problem_description_from_json(checkpoint.identity.at("problem"), checkpoint.source);
@@ -534,7 +382,7 @@ TuneProblem resumed_tune_problem(const PluginRegistry& registry, const TuneSetup
 // first when the warm start holds them), one episode in the first scenario. A run from them
 // would fail every episode, or start from a candidate that cannot be simulated.
 // The episode is outside the search: it draws no random number and is in no count.
-void preflight_fixed_gains(const TuneProblem& p, const TuneSetup& s, bool defaults_start) {
+void preflight_fixed_gains(const TuneProblem& p, const TuneRequest& s, bool defaults_start) {
   if (!defaults_start && s.fixed.empty()) return;
   std::vector<double> gains = default_values(p.controller_params);
   std::string where = "the defaults of controller '" + s.spec.controller + "'";
@@ -565,7 +413,7 @@ struct TunePlan {
   ProblemDescription description;
 };
 
-TunePlan plan_run(TuneProblem& p, const TuneSetup& s) {
+TunePlan plan_run(TuneProblem& p, const TuneRequest& s) {
   TunePlan plan;
   const OptimizerFactory& factory = *p.optimizer_factory;
   plan.option_params = factory.parameters();
@@ -616,7 +464,7 @@ TunePlan plan_run(TuneProblem& p, const TuneSetup& s) {
 }
 
 // The plugins of the run, as the report and a checkpoint name them.
-json run_plugins_json(const PluginRegistry& registry, const TuneSetup& s) {
+json run_plugins_json(const PluginRegistry& registry, const TuneRequest& s) {
   json plugins = json::array();
   for (const auto& p : registry.plugins())
     if ((p.info().kind == PluginKind::plant && p.info().name == s.spec.plant) ||
@@ -651,7 +499,7 @@ struct SearchRun {
 
 // The evaluator of the run, prepared with its problem: oneTBB here, or MPI over the job's ranks
 // (which sends the description to the workers).
-std::unique_ptr<Evaluator> make_evaluator(const PluginRegistry& registry, const TuneSetup& s,
+std::unique_ptr<Evaluator> make_evaluator(const PluginRegistry& registry, const TuneRequest& s,
                                           std::ostream* err, const TunePlan& plan,
                                           const std::vector<ScenarioCase>& cases, MpiRun* mpi) {
   std::unique_ptr<Evaluator> evaluator;
@@ -684,7 +532,7 @@ void hold_while_test_file_exists() {
 }
 
 SearchRun run_search(TuneProblem& p, const TunePlan& plan, Optimizer& optimizer,
-                     Evaluator& evaluator, const TuneSetup& s, const json& run,
+                     Evaluator& evaluator, const TuneRequest& s, const json& run,
                      const std::optional<Checkpoint>& checkpoint, const TuneHooks& hooks,
                      MpiRun* mpi) {
   BatchSpec space{s.optimizer_name, plan.setup.box, {}};
@@ -805,7 +653,7 @@ SetRun simulate_set(const EvaluationProblem& searched, const TuneProblem& p, std
 // The best candidate's episodes, verification, margins and --vary sets are independent: they run
 // as jobs on the evaluator's threads (Evaluator::run_jobs), each writing its own slot, and are
 // put together below in a fixed order, so the report is the same at any thread count.
-BestRun simulate_best(const TuneProblem& p, Evaluator& evaluator, const TuneSetup& s,
+BestRun simulate_best(const TuneProblem& p, Evaluator& evaluator, const TuneRequest& s,
                       const TuningResult& result, std::vector<std::string>& warnings) {
   const EvaluationProblem& searched = evaluator.problem();
   BestRun best;
@@ -919,7 +767,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 // The report's warm_start: whether the controller's defaults started the search (asked for and
 // in the first batch), the start rows handed to the optimizer, how many its first batch held and
 // which it left out.
-json warm_start_json(const TuneSetup& s, const TunePlan& plan, const StartOutcome& start) {
+json warm_start_json(const TuneRequest& s, const TunePlan& plan, const StartOutcome& start) {
   const bool defaults_left_out = plan.defaults_start && !start.missing.empty() &&
                                  start.missing.front() == plan.start_rows.front().where;
   return {{"defaults", s.warm_start && !defaults_left_out},
@@ -928,7 +776,7 @@ json warm_start_json(const TuneSetup& s, const TunePlan& plan, const StartOutcom
           {"left_out", start.missing}};
 }
 
-json report_json(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
+json report_json(const TuneRequest& s, const TuneProblem& p, const TunePlan& plan,
                  const SearchRun& search, const BestRun& best, const json& scenarios,
                  const json& plugins, const RunPhases& phases) {
   const TuningResult& result = search.result;
@@ -988,7 +836,7 @@ json report_json(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
 
 // The summary on stdout (none with --quiet, whose warnings go to stderr) and the closing lines
 // on stderr; returns the exit status.
-int print_summary(const TuneSetup& s, const TuneProblem& p, const TunePlan& plan,
+int print_summary(const TuneRequest& s, const TuneProblem& p, const TunePlan& plan,
                   const TuningResult& result, const BestRun& best,
                   const std::optional<std::filesystem::path>& report, const TuneHooks& hooks) {
   // --quiet, or no stream given: written nowhere.
@@ -1068,7 +916,7 @@ int serve_tune_worker(MpiRun& mpi, const std::function<RequestValues()>& read_re
   try {
     const LoadedRequest loaded =
         load_configuration(read_request(), TuneHooks{});  // a --resume's plugin folders
-    threads = resolve(loaded.request).threads;
+    threads = resolve_tune_request(loaded.request).threads;
     registry.emplace(make_registry(loaded.request));
   } catch (const std::exception& e) {
     error = e.what();
@@ -1082,7 +930,13 @@ int tune(const RequestValues& given, const TuneHooks& hooks) {
   const LoadedRequest loaded = load_configuration(given, hooks);
   const RequestValues& request = loaded.request;
   const std::optional<Checkpoint>& checkpoint = loaded.checkpoint;
-  const TuneSetup s = resolve(request);
+  if (hooks.every_problem)
+    if (const std::vector<std::string> problems = validate(request); problems.size() > 1) {
+      std::string lines = problems.front();
+      for (std::size_t i = 1; i < problems.size(); ++i) lines += "\n" + problems[i];
+      throw UsageError(lines);
+    }
+  const TuneRequest s = resolve_tune_request(request);
   check_evaluator_started(s.evaluator, s.evaluator_where, hooks.mpi);
 
   const PluginRegistry registry = make_registry(request);

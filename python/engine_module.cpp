@@ -140,6 +140,7 @@ py::object tune(const std::string& keywords, py::object callback, const std::str
   hooks.on_batch = [&] { calls.between_batches(); };
   hooks.on_iteration = [&](const json& entry) { calls.after_iteration(entry); };
   hooks.err = &std::cerr;  // warnings, as the command gives them
+  hooks.every_problem = true;  // a Python caller fixes all of its keywords at once
   const RequestValues given = given_values("tune", keywords);
   {
     py::gil_scoped_release release;

@@ -83,6 +83,16 @@ def test_bad_input_raises_value_error_with_the_commands_message(keywords, option
     assert str(raised.value) == as_keyword(message)
 
 
+def test_several_bad_keywords_raise_one_value_error_naming_each(in_tmp):
+    # One line per bad keyword, in the command's option order, each the command's own message
+    # for that option given alone (the command stops at the first).
+    alone = [cli_error("--iterations", "0"), cli_error("--seed", "x"), cli_error("--lanes", "maybe")]
+    assert all(status == 2 for status, _ in alone)
+    with pytest.raises(ValueError) as raised:
+        tuner.tune(lanes="maybe", seed="x", iterations=0)
+    assert str(raised.value).split("\n") == [as_keyword(message) for _, message in alone]
+
+
 def test_a_run_time_failure_raises_runtime_error_with_the_commands_message(tmp_path, in_tmp):
     # A plugin folder holding a text file named like a plugin.
     folder = tmp_path / "not-a-plugin"
