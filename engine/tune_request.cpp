@@ -9,6 +9,7 @@
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
 #include "tuner/objective.hpp"
+#include "tuner/parameter.hpp"
 
 namespace tuner::app {
 
@@ -199,6 +200,69 @@ TuneRequest resolve_tune_request(const RequestValues& given) {
   TuneRequest request;
   for (const Step step : kSteps) step(given, request);
   return request;
+}
+
+nlohmann::json identity_json(const TuneRequest& s) {
+  using nlohmann::json;
+  json set = json::object(), fix = json::object(), scale = json::object();
+  for (const Setting& v : s.spec.settings) set[v.key] = v.value;
+  for (const FixSetting& f : s.fixed) fix[f.name] = f.value;
+  for (const ScaleSetting& k : s.scales) scale[k.name] = to_string(k.scale);
+  json c{{"plant", s.spec.plant},
+         {"controller", s.spec.controller},
+         {"optimizer", s.optimizer_name},
+         {"scenario", s.spec.scenarios},
+         {"aggregate", aggregate_text(s.spec.objective)},
+         {"cost", s.cost_text},
+         {"seed", s.seed},
+         {"set", set},
+         {"fix", fix},
+         {"scale", scale}};
+  json bounds = json::object(), opt = json::object();
+  for (const BoundSetting& b : s.bounds) bounds[b.name] = {b.lower, b.upper};
+  for (const NamedNumber& o : s.options) opt[o.name] = o.value;
+  if (!bounds.empty()) c["bounds"] = bounds;
+  if (!opt.empty()) c["opt"] = opt;
+  if (s.iterations) c["iterations"] = *s.iterations;
+  if (s.population) c["population"] = *s.population;
+  json constraints = json::array();
+  for (const Constraint& k : s.spec.objective.constraints) constraints.push_back(k.text);
+  for (const Constraint& k : s.margin_constraints) constraints.push_back(k.text);
+  if (!constraints.empty()) c["constraint"] = constraints;
+  if (!s.warm_start) c["no-warm-start"] = true;
+  json initial = json::array();
+  for (const Given& row : s.initial) initial.push_back(row.text);
+  if (!initial.empty()) c["initial"] = initial;
+  if (s.initial_from) c["initial-from"] = s.initial_from->text;
+  if (s.max_evaluations) c["max-evaluations"] = *s.max_evaluations;
+  if (s.target_cost) c["target-cost"] = *s.target_cost;
+  if (s.time_limit > 0.0) c["time-limit"] = s.time_limit;
+  if (!s.plugin_dirs.empty()) c["plugin-dir"] = s.plugin_dirs;
+  if (s.samples) c["samples"] = *s.samples;
+  if (!s.lanes) c["lanes"] = "off";
+  if (s.verify.horizon_s) c["verify-horizon"] = *s.verify.horizon_s;
+  if (s.verify.required) c["require-verified"] = true;
+  add_vary_config(c, s.vary);
+  return c;
+}
+
+nlohmann::json to_json(const TuneRequest& s) {
+  nlohmann::json c = identity_json(s);
+  if (s.threads > 0) c["threads"] = s.threads;
+  c["evaluator"] = s.evaluator;
+  if (s.mpi.worker_timeout_s > 0.0) c["worker-timeout"] = s.mpi.worker_timeout_s;
+  c["on-worker-loss"] = s.mpi.survive_loss ? "continue" : "abort";
+  c["mpi-root-evaluates"] = s.mpi.root_evaluates ? "true" : "false";
+  c["report"] = s.report_path;
+  if (!s.checkpoint_path.empty()) c["checkpoint"] = s.checkpoint_path;
+  if (s.quiet) c["quiet"] = true;
+  return c;
+}
+
+TuneRequest tune_request_from_json(const nlohmann::json& doc, const std::string& where) {
+  RequestValues given(tune_options());
+  given.load_config(doc, where);
+  return resolve_tune_request(given);
 }
 
 }  // namespace tuner::app

@@ -6,6 +6,7 @@
 // resolve_tune_request() throws the first of them, in the same order, so the command's one-line
 // errors are those of the list's first line.
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -65,5 +66,16 @@ std::vector<std::string> validate(const RequestValues& given);
 
 // The typed request; throws the first problem validate() lists (UsageError).
 TuneRequest resolve_tune_request(const RequestValues& given);
+
+// The request in the config schema (the long options as keys, as a config file holds them):
+// identity_json, then how this process runs it (threads, the evaluator and its MPI settings,
+// report, checkpoint, quiet). tune_request_from_json(to_json(r)) resolves to r again.
+nlohmann::json to_json(const TuneRequest& request);
+// The options that make the run what it is, as given: what a report's "config" records before
+// planning fills in the optimizer's options, the whole box, the iterations and population and
+// the starting rows (config_json in tune_run.cpp).
+nlohmann::json identity_json(const TuneRequest& request);
+// A config object read as a config file is (`where` names it in errors), resolved.
+TuneRequest tune_request_from_json(const nlohmann::json& doc, const std::string& where);
 
 }  // namespace tuner::app

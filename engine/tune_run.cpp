@@ -61,52 +61,29 @@ json config_json(const TuneRequest& s, const ParameterList& controller_params,
                  const GainLayout& layout, const ParameterList& option_params,
                  const std::vector<double>& option_values, std::size_t population,
                  std::size_t iterations, const std::vector<StartRow>& user_rows) {
-  json set = json::object();
-  for (const Setting& v : s.spec.settings) set[v.key] = v.value;
+  // The request as given, with what planning resolved in place of what was given: the whole box,
+  // every optimizer option, the iterations and population, and the starting candidates as
+  // values (an --initial-from report becomes its row), so a resume needs neither the report nor
+  // the same defaults.
+  json c = identity_json(s);
   json bounds = json::object();
   for (std::size_t j = 0; j < layout.free_indices().size(); ++j)
     bounds[controller_params[layout.free_indices()[j]].name] = {layout.natural_box().lower[j],
                                                                 layout.natural_box().upper[j]};
-  json fix = json::object();
-  for (const FixSetting& f : s.fixed) fix[f.name] = f.value;
-  json scale = json::object();
-  for (const ScaleSetting& k : s.scales) scale[k.name] = to_string(k.scale);
   json opt = json::object();
   for (std::size_t i = 0; i < option_params.size(); ++i)
     opt[option_params[i].name] = option_values[i];
-  json c{{"plant", s.spec.plant},
-         {"controller", s.spec.controller},
-         {"optimizer", s.optimizer_name},
-         {"scenario", s.spec.scenarios},
-         {"aggregate", aggregate_text(s.spec.objective)},
-         {"cost", s.cost_text},
-         {"iterations", iterations},
-         {"population", population},
-         {"seed", s.seed},
-         {"set", set},
-         {"bounds", bounds},
-         {"fix", fix},
-         {"scale", scale},
-         {"opt", opt}};
-  json constraints = json::array();
-  for (const Constraint& k : s.spec.objective.constraints) constraints.push_back(k.text);
-  for (const Constraint& k : s.margin_constraints) constraints.push_back(k.text);
-  if (!constraints.empty()) c["constraint"] = constraints;
-  // The starting candidates are part of the run: resolved to values (an --initial-from report
-  // becomes its row), so a resume needs neither the report nor the same defaults.
-  if (!s.warm_start) c["no-warm-start"] = true;
+  c["bounds"] = bounds;
+  c["opt"] = opt;
+  c["iterations"] = iterations;
+  c["population"] = population;
+  c.erase("initial-from");
   json initial = json::array();
   for (const StartRow& row : user_rows) initial.push_back(row_text(row.values));
-  if (!initial.empty()) c["initial"] = initial;
-  if (s.max_evaluations) c["max-evaluations"] = *s.max_evaluations;
-  if (s.target_cost) c["target-cost"] = *s.target_cost;
-  if (s.time_limit > 0.0) c["time-limit"] = s.time_limit;
-  if (!s.plugin_dirs.empty()) c["plugin-dir"] = s.plugin_dirs;
-  if (s.samples) c["samples"] = *s.samples;
-  if (!s.lanes) c["lanes"] = "off";
-  if (s.verify.horizon_s) c["verify-horizon"] = *s.verify.horizon_s;
-  if (s.verify.required) c["require-verified"] = true;
-  add_vary_config(c, s.vary);
+  if (initial.empty())
+    c.erase("initial");
+  else
+    c["initial"] = initial;
   return c;
 }
 
