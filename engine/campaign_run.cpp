@@ -21,6 +21,8 @@
 #include "engine.hpp"
 #include "report.hpp"
 #include "report_file.hpp"
+#include "run_identity.hpp"
+#include "tune_plan.hpp"
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
 #include "tuner/version.hpp"
@@ -63,18 +65,15 @@ UsageError run_error(const Campaign& c, std::size_t i, const std::string& messag
   return UsageError(c.source + ": run '" + run.id + "': " + message);
 }
 
-// The run as its checkpoint and report record it, from a tune run that plans it and stops.
-PlannedRun plan_run(const Campaign& c, const CampaignOptions& o, std::size_t i) {
-  PlannedRun identity;
-  TuneHooks hooks;
+// The run's identity (what its checkpoint and report record), from its plan.
+RunIdentity plan_run(const Campaign& c, const CampaignOptions& o, std::size_t i) {
+  PlanHooks hooks;
   hooks.configure = [&](RequestValues& request) { c.configure(request, i); };
-  hooks.plan_only = [&](const PlannedRun& planned) { identity = planned; };
   try {
-    tune(given_values(c, o, i, false), hooks);
+    return plan(given_values(c, o, i, false), hooks).identity;
   } catch (const UsageError& e) {
     throw run_error(c, i, e.what());
   }
-  return identity;
 }
 
 // Where a run stands before the campaign goes on: done (its report is final), to resume from
@@ -103,11 +102,11 @@ bool settled(const json& entry) {
 
 // Reads what the output folder already holds of run `i`; refuses (UsageError) a report or
 // checkpoint of another run.
-RunState run_state(const Campaign& c, std::size_t i, const PlannedRun& planned) {
+RunState run_state(const Campaign& c, std::size_t i, const RunIdentity& planned) {
   RunState state;
   state.entry = {{"id", c.runs[i].id},
                  {"grid", c.runs[i].grid},
-                 {"config", planned.report.at("config")},
+                 {"config", planned.report_view().at("config")},
                  {"status", "pending"},
                  {"report", c.report_path(i).filename().string()},
                  {"checkpoint", c.checkpoint_path(i).filename().string()},
@@ -124,9 +123,7 @@ RunState run_state(const Campaign& c, std::size_t i, const PlannedRun& planned) 
           !doc.contains("plugins") || !doc.contains("result"))
         throw UsageError(what + " is not a tune report (remove it, or give another output " +
                          "folder)");
-      const json run =
-          report_run(doc.at("config"), doc.value("scenarios", json()), doc.at("plugins"));
-      if (const auto d = first_difference(run, planned.report))
+      if (const auto d = first_difference(report_view(doc), planned.report_view()))
         throw UsageError(what + " is of another run: " + *d);
       if (final_status(doc.at("status"))) {
         state.entry.update(outcome_of_report(doc));
@@ -134,7 +131,7 @@ RunState run_state(const Campaign& c, std::size_t i, const PlannedRun& planned) 
       }
     }
     if (!state.done && fs::exists(c.checkpoint_path(i))) {
-      check_same_run(read_checkpoint(c.checkpoint_path(i).string()), planned.checkpoint);
+      check_same_run(read_checkpoint(c.checkpoint_path(i).string()), planned.checkpoint_view());
       state.entry["status"] = "interrupted";  // run_one resumes it
     }
   } catch (const UsageError& e) {

@@ -9,6 +9,7 @@
 #include "file_kind.hpp"
 #include "input_file.hpp"
 #include "report.hpp"
+#include "run_identity.hpp"
 #include "tuner/error.hpp"
 #include "tuner/version.hpp"
 
@@ -97,8 +98,8 @@ json header_line(const json& identity) {
 // What must be the same for a checkpoint to resume: its run but the plugin folders.
 json identity_of(const json& run) {
   if (!run.is_object() || !run.contains("config") || !run["config"].is_object()) return run;
-  json identity = checkpoint_run(run.at("config"), run.value("problem", json()),
-                                 run.value("optimizer", json()));
+  json identity = checkpoint_view(run.at("config"), run.value("problem", json()),
+                                  run.value("optimizer", json()));
   identity["config"].erase("plugin-dir");
   return identity;
 }
@@ -212,13 +213,6 @@ Checkpoint read_checkpoint(const std::string& path) {
                      ": malformed batch digest (" + std::string(e.what()) + ")");
   }
   return c;
-}
-
-json checkpoint_run(json config, json problem, json optimizer) {
-  config.erase("time-limit");
-  return {{"config", std::move(config)},
-          {"problem", std::move(problem)},
-          {"optimizer", std::move(optimizer)}};
 }
 
 void check_same_run(const Checkpoint& checkpoint, const json& run) {

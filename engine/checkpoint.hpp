@@ -49,24 +49,15 @@ struct Checkpoint {
 // version, inconsistent counts).
 Checkpoint read_checkpoint(const std::string& path);
 
-// The run as a checkpoint's header records it: the report's config without the time limit (it
-// bounds one session, not the search), with the plugin folders (absolute: a resume uses them
-// unless --plugin-dir names others); the problem description (to_json: the plant and controller
-// by kind, name, version and API version, the plant values, scenarios, gain layout with its
-// pinned rows, objective), and the optimizer's identity (to_json(PluginIdentity)). No plugin
-// file is named: the same plugins resume wherever they are installed.
-nlohmann::json checkpoint_run(nlohmann::json config, nlohmann::json problem,
-                              nlohmann::json optimizer);
-
 // The first path at which two JSON values differ, with both values ("config.seed is 1 there but
 // 2 here"), for refusal messages; nothing when they are equal.
 std::optional<std::string> first_difference(const nlohmann::json& was, const nlohmann::json& now,
                                             const std::string& at = "");
 
-// Refuses (UsageError) a checkpoint whose run differs from `run` (from checkpoint_run), naming
-// the first key that differs and both values. The plugin folders may differ
-// (docs/reliability.md); a checkpoint that recorded more than checkpoint_run keeps (an older
-// one) is compared as checkpoint_run would have recorded it.
+// Refuses (UsageError) a checkpoint whose run differs from `run` (RunIdentity::checkpoint_view),
+// naming the first key that differs and both values. The plugin folders may differ
+// (docs/reliability.md); a checkpoint that recorded more than checkpoint_view keeps (an older
+// one) is compared as checkpoint_view would have recorded it.
 void check_same_run(const Checkpoint& checkpoint, const nlohmann::json& run);
 
 // Brings a fresh optimizer to the checkpoint's state by asking and telling every recorded batch.

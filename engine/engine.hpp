@@ -1,6 +1,9 @@
 #pragma once
 // The engine's entry points: a tune run and a simulated episode, each from a request store (the
 // values given, with where each came from; request_values.hpp), never from command-line text.
+// tune() is plan() (tune_plan.hpp), make_evaluator() and run() (tune_search.hpp), the report
+// file and the summary; a caller that needs one step alone (a campaign's identity, Python's
+// Evaluation) calls that step.
 // Each returns the process exit status and throws UsageError (exit 2) or RunError (exit 3) for
 // bad input and failures. The front ends (tools/tuner, python/, a campaign's runner) build the
 // store and choose what is shown: every hook left unset shows nothing.
@@ -15,32 +18,11 @@
 
 #include "problem_builder.hpp"
 #include "request_values.hpp"
+#include "tune_plan.hpp"
+#include "tune_search.hpp"
 #include "tuner/tuning.hpp"
 
 namespace tuner::app {
-
-// A run as tune would make it: what tells its checkpoint and its report from another run's.
-struct PlannedRun {
-  nlohmann::json checkpoint;  // as a checkpoint records it (checkpoint_run)
-  nlohmann::json report;      // as its report records it (report_run)
-};
-
-class MpiRun;
-
-// What a progress display is told of the search it follows.
-struct ProgressPlan {
-  bool quiet = false;  // --quiet
-  std::size_t iterations = 0, evaluations = 0, scenarios = 0;
-  std::size_t steps_per_evaluation = 0;  // the integration steps of a candidate that stays up
-};
-
-class TuneProgress {
- public:
-  virtual ~TuneProgress() = default;
-  // After every iteration; steps_done: the integration steps of the run so far.
-  virtual void update(const HistoryEntry& entry, std::size_t steps_done) = 0;
-  virtual void finish() = 0;  // the search has ended
-};
 
 struct TuneHooks {
   // Set: the summary a run ends with (stdout for the command line).
@@ -63,16 +45,10 @@ struct TuneHooks {
   // iteration with its history entry as the report holds it.
   std::function<void()> on_batch;
   std::function<void(const nlohmann::json& entry)> on_iteration;
-  // Set: the problem the options describe is built (every controller parameter in it, whatever
-  // --bounds and --fix say) and handed here with the thread count, and nothing is tuned.
-  std::function<void(const Problem& problem, int threads)> problem_only;
   // Set: loads the run's configuration (a campaign's run) where a --config file would be read;
   // with --resume, over the checkpoint's, so that a different one is refused. The command line
   // still wins.
   std::function<void(RequestValues& request)> configure;
-  // Set: the run is checked and planned as it would run (plugins, problem, optimizer, starting
-  // gains), handed here, and nothing is tuned or written.
-  std::function<void(const PlannedRun& planned)> plan_only;
 };
 
 // One episode's outputs in memory: the summary JSON and the CSV's columns, by name.

@@ -148,14 +148,6 @@ json plugin_json(const PluginInfo& info) {
               {"path", info.path.string()}};
 }
 
-json report_run(json config, const json& scenarios, json plugins) {
-  config.erase("time-limit");
-  config.erase("plugin-dir");
-  for (json& p : plugins)
-    if (p.is_object()) p.erase("path");
-  return {{"config", std::move(config)}, {"scenarios", scenarios}, {"plugins", std::move(plugins)}};
-}
-
 json constraints_json(std::span<const Constraint> constraints, const EpisodeResult& episode,
                       const Scenario& scenario) {
   json out = json::array();

@@ -29,10 +29,6 @@ nlohmann::json shape_json(const PlantShape& shape);
 nlohmann::json gains_json(const ParameterList& params, std::span<const double> values);
 nlohmann::json parameters_json(const ParameterList& params);
 nlohmann::json plugin_json(const PluginInfo& info);
-// What a tune report records of its run, from its config, scenarios and plugins: what two reports
-// of the same run share wherever they were made (no time limit, plugin folders or plugin files).
-nlohmann::json report_run(nlohmann::json config, const nlohmann::json& scenarios,
-                          nlohmann::json plugins);
 // Each constraint that applies to the scenario, on this episode: text, value (null for a step
 // that never settled), counted value, violation and whether it holds. An episode that fell
 // holds none.

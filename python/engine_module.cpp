@@ -123,9 +123,9 @@ class TuneCalls {
 
 // config={...}: the object (JSON text from json.dumps) loaded where a --config file would be,
 // with the same keys and checks; the keywords, which are the command line, win over it.
-void configure_from(tuner::app::TuneHooks& hooks, const std::string& config_text) {
-  if (config_text.empty()) return;
-  hooks.configure = [config = json::parse(config_text)](tuner::app::RequestValues& request) {
+std::function<void(tuner::app::RequestValues&)> configuration(const std::string& config_text) {
+  if (config_text.empty()) return nullptr;
+  return [config = json::parse(config_text)](tuner::app::RequestValues& request) {
     request.load_config(config, "config={...}");
   };
 }
@@ -134,12 +134,12 @@ py::object tune(const std::string& keywords, py::object callback, const std::str
   TuneCalls calls(std::move(callback));
   json report;
   tuner::app::TuneHooks hooks;
-  configure_from(hooks, config_text);
+  hooks.configure = configuration(config_text);
   hooks.stop = calls.stop();
   hooks.report = &report;
   hooks.on_batch = [&] { calls.between_batches(); };
   hooks.on_iteration = [&](const json& entry) { calls.after_iteration(entry); };
-  hooks.err = &std::cerr;  // warnings, as the command gives them
+  hooks.err = &std::cerr;      // warnings, as the command gives them
   hooks.every_problem = true;  // a Python caller fixes all of its keywords at once
   const RequestValues given = given_values("tune", keywords);
   {
@@ -177,20 +177,20 @@ py::object plugins(const std::string& keywords) {
 class Evaluation {
  public:
   Evaluation(const std::string& keywords, const std::string& config_text) {
-    tuner::app::TuneHooks hooks;
-    configure_from(hooks, config_text);
-    hooks.problem_only = [&](const tuner::app::Problem& problem, int threads) {
+    tuner::app::PlanHooks hooks;
+    hooks.configure = configuration(config_text);
+    const RequestValues given = given_values("tune", keywords);
+    {
+      py::gil_scoped_release release;
+      const tuner::app::TunePlan plan =
+          tuner::app::plan(given, hooks, tuner::app::PlanDepth::problem);
+      const tuner::app::Problem& problem = plan.problem.problem;
       problem_ = problem.evaluation;
       problem_.controller = problem.controller_factory;
       controller_ = problem.controller_factory;
       params_ = problem.controller_parameters;  // for this plant (parameters_for)
-      threads_ = threads;
-    };
-    hooks.err = &std::cerr;
-    const RequestValues given = given_values("tune", keywords);
-    py::gil_scoped_release release;
-    tuner::app::tune(given, hooks);
-    if (!problem_.controller) throw tuner::RunError("the tune command built no problem");
+      threads_ = plan.request.threads;
+    }
     evaluator_ = tuner::make_tbb_evaluator(threads_);
     evaluator_->prepare_local(std::move(problem_));
   }
