@@ -93,5 +93,9 @@ int serve_tune_worker(MpiRun& mpi, const std::function<RequestValues()>& read_re
 // RunError). `err`: the line that says why a failed episode stopped.
 int simulate(const RequestValues& given, SimulateCapture* capture, std::ostream* out,
              std::ostream* err);
+// The same from the typed request (simulate_request.hpp), which the one above resolves first.
+struct SimulateRequest;
+int simulate(const SimulateRequest& request, SimulateCapture* capture, std::ostream* out,
+             std::ostream* err);
 
 }  // namespace tuner::app

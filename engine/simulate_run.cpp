@@ -1,4 +1,5 @@
-// One simulated episode from the request store: a CSV time response and a JSON summary.
+// One simulated episode from the typed request (simulate_request.hpp): a CSV time response and a
+// JSON summary.
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include "registry_setup.hpp"
 #include "report.hpp"
 #include "report_run.hpp"
+#include "simulate_request.hpp"
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
 #include "tuner/metric_table.hpp"
@@ -20,10 +22,10 @@ namespace tuner::app {
 
 namespace {
 
-// The problem: the report's (its scenario `report_index`) or the options', with `given` (the
-// settings of the command line) last, over the report's.
-ProblemSpec simulate_spec(const RequestValues& request, const std::optional<ReportRun>& from,
-                          std::size_t report_index, const std::vector<Setting>& given) {
+// The problem: the report's (its scenario `report_index`) or the request's, with the request's
+// settings last, over the report's.
+ProblemSpec simulate_spec(const SimulateRequest& request, const std::optional<ReportRun>& from,
+                          std::size_t report_index) {
   ProblemSpec spec;
   if (from) {
     spec.plant = from->plant;
@@ -31,16 +33,16 @@ ProblemSpec simulate_spec(const RequestValues& request, const std::optional<Repo
     spec.scenarios = {from->scenario_sources[report_index]};
     spec.settings = from->settings;
   } else {
-    spec.plant = request.text("plant", "twsb");
-    spec.controller = request.text("controller", "lqr");
-    spec.scenarios = {request.text("scenario", "step")};
+    spec.plant = request.plant;
+    spec.controller = request.controller;
+    spec.scenarios = {request.scenario};
   }
-  spec.settings.insert(spec.settings.end(), given.begin(), given.end());
+  spec.settings.insert(spec.settings.end(), request.settings.begin(), request.settings.end());
   return spec;
 }
 
 // The report's best gains, --gains, or the controller's defaults, checked against `params`.
-std::vector<double> simulate_gains(const RequestValues& request,
+std::vector<double> simulate_gains(const SimulateRequest& request,
                                    const std::optional<ReportRun>& from,
                                    const ParameterList& params, const std::string& controller) {
   if (from) {
@@ -48,37 +50,34 @@ std::vector<double> simulate_gains(const RequestValues& request,
     check_values(params, gains, from->what + ": result.best.gains");
     return gains;
   }
-  const auto g = request.scalar("gains");
-  if (!g) return default_values(params);
-  const std::vector<double> gains = parse_number_list(g->text, g->where);
-  check_values(params, gains, g->where + " (" + controller + ")");
-  return gains;
+  if (!request.gains) return default_values(params);
+  check_values(params, *request.gains, request.gains_where + " (" + controller + ")");
+  return *request.gains;
 }
 
 }  // namespace
 
-int simulate(const RequestValues& request, SimulateCapture* capture, std::ostream* out_stream,
+int simulate(const RequestValues& given, SimulateCapture* capture, std::ostream* out_stream,
+             std::ostream* err_stream) {
+  return simulate(resolve_simulate_request(given), capture, out_stream, err_stream);
+}
+
+int simulate(const SimulateRequest& request, SimulateCapture* capture, std::ostream* out_stream,
              std::ostream* err_stream) {
   std::ostream out(out_stream ? out_stream->rdbuf() : nullptr);
   std::ostream err(err_stream ? err_stream->rdbuf() : nullptr);
   std::optional<ReportRun> from;
-  if (const auto r = request.scalar("from-report")) {
-    for (const char* key : {"plant", "controller", "gains"})
-      if (const auto g = request.scalar(key))
-        throw UsageError(g->where + ": cannot be combined with --from-report (the report gives " +
-                         "its " + key + ")");
-    from = read_report_run(r->text);
-  }
-  const PluginRegistry registry =
-      make_registry(request, from ? from->plugin_dirs : std::vector<Given>{});
+  if (request.from_report) from = read_report_run(*request.from_report);
+  const PluginRegistry registry = make_registry(request.plugin_dirs, request.plant_card,
+                                                from ? from->plugin_dirs : std::vector<Given>{});
   if (from) check_report_plugins(*from, registry);
-  const std::size_t report_index =
-      from ? report_scenario_index(*from, request.scalar("scenario")) : 0;
-  const std::vector<Setting> given_settings = problem_settings(request);
-  const ProblemSpec spec = simulate_spec(request, from, report_index, given_settings);
+  std::optional<Given> scenario;
+  if (!request.scenario_where.empty()) scenario = Given{request.scenario, request.scenario_where};
+  const std::size_t report_index = from ? report_scenario_index(*from, scenario) : 0;
+  const ProblemSpec spec = simulate_spec(request, from, report_index);
   const Problem problem = build_problem(registry, spec);
   // Settings given over the report's make another episode: nothing to compare it with.
-  if (from && given_settings.empty()) check_same_scenario(*from, report_index, problem);
+  if (from && request.settings.empty()) check_same_scenario(*from, report_index, problem);
   const ParameterList& params = problem.controller_parameters;
   const std::vector<double> gains = simulate_gains(request, from, params, spec.controller);
   const ScenarioCase& scenario_case = problem.evaluation.cases.front();
@@ -88,8 +87,8 @@ int simulate(const RequestValues& request, SimulateCapture* capture, std::ostrea
   // Open both outputs before running, so a bad path fails before any work and leaves nothing.
   std::optional<AtomicFile> csv, summary;
   if (!capture) {
-    csv.emplace(request.text("trajectory", "tuner-trajectory.csv"), "trajectory");
-    summary.emplace(request.text("summary", "tuner-summary.json"), "summary");
+    csv.emplace(request.trajectory_path, "trajectory");
+    summary.emplace(request.summary_path, "summary");
   }
   // Only once the input is known good: a refused run prints its one error line and nothing else.
   print_registry_warnings(registry, err_stream);
@@ -120,7 +119,7 @@ int simulate(const RequestValues& request, SimulateCapture* capture, std::ostrea
             .lexically_relative(std::filesystem::absolute(summary->target()).parent_path())
             .string();
   if (from) {
-    doc["from_report"] = {{"report", request.scalar("from-report")->text},
+    doc["from_report"] = {{"report", *request.from_report},
                           {"scenario", from->scenario_names[report_index]}};
     if (!constraints.empty())
       doc["episode"]["constraints"] = constraints_json(constraints, result, scenario_case.scenario);

@@ -6,6 +6,7 @@
 
 #include "margin_constraints.hpp"
 #include "registry_setup.hpp"
+#include "request_steps.hpp"
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
 #include "tuner/objective.hpp"
@@ -15,10 +16,7 @@ namespace tuner::app {
 
 namespace {
 
-// One step of the resolution: some options of the store into the request. Each throws
-// UsageError for the first problem of its options and reads nothing another step writes, so
-// that validate() can go on after a step that failed.
-using Step = void (*)(const RequestValues& r, TuneRequest& s);
+using Step = RequestStep<TuneRequest>;  // request_steps.hpp
 
 constexpr Step kSteps[] = {
     [](const RequestValues& r, TuneRequest& s) {
@@ -184,22 +182,11 @@ constexpr Step kSteps[] = {
 }  // namespace
 
 std::vector<std::string> validate(const RequestValues& given) {
-  std::vector<std::string> problems;
-  TuneRequest request;
-  for (const Step step : kSteps) {
-    try {
-      step(given, request);
-    } catch (const UsageError& e) {
-      problems.emplace_back(e.what());
-    }
-  }
-  return problems;
+  return step_problems<TuneRequest>(given, kSteps);
 }
 
 TuneRequest resolve_tune_request(const RequestValues& given) {
-  TuneRequest request;
-  for (const Step step : kSteps) step(given, request);
-  return request;
+  return resolve_steps<TuneRequest>(given, kSteps);
 }
 
 nlohmann::json identity_json(const TuneRequest& s) {

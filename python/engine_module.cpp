@@ -21,6 +21,7 @@
 #include "plugins_listing.hpp"
 #include "registry_setup.hpp"
 #include "request_options.hpp"
+#include "simulate_request.hpp"
 #include "tuner/error.hpp"
 #include "tuner/version.hpp"
 
@@ -139,7 +140,7 @@ py::object tune(const std::string& keywords, py::object callback, const std::str
   hooks.report = &report;
   hooks.on_batch = [&] { calls.between_batches(); };
   hooks.on_iteration = [&](const json& entry) { calls.after_iteration(entry); };
-  hooks.err = &std::cerr;  // warnings, as the command gives them
+  hooks.err = &std::cerr;      // warnings, as the command gives them
   hooks.every_problem = true;  // a Python caller fixes all of its keywords at once
   const RequestValues given = given_values("tune", keywords);
   {
@@ -154,10 +155,12 @@ py::object tune(const std::string& keywords, py::object callback, const std::str
 
 py::dict simulate(const std::string& keywords) {
   tuner::app::SimulateCapture capture;
-  const RequestValues given = given_values("simulate", keywords);
+  // A Python caller fixes all of its keywords at once, as tune's (TuneHooks::every_problem).
+  const tuner::app::SimulateRequest request = tuner::app::resolve_simulate_request(
+      given_values("simulate", keywords), tuner::app::Problems::every);
   {
     py::gil_scoped_release release;
-    tuner::app::simulate(given, &capture, nullptr, &std::cerr);
+    tuner::app::simulate(request, &capture, nullptr, &std::cerr);
   }
   py::dict columns;
   for (const auto& [name, values] : capture.trajectory)

@@ -16,7 +16,7 @@ tuner_add_gtest(core_tests
   format_test.cpp constraint_test.cpp search_space_test.cpp run_warnings_test.cpp
   batch_check_test.cpp progress_line_test.cpp option_table_test.cpp metric_table_test.cpp
   problem_description_test.cpp operating_point_test.cpp task_order_test.cpp
-  request_values_test.cpp tune_request_test.cpp)
+  request_values_test.cpp simulate_request_test.cpp tune_request_test.cpp)
 target_compile_definitions(core_tests PRIVATE
   TEST_PLUGIN_FOLDER="${CMAKE_CURRENT_BINARY_DIR}")
 target_link_libraries(core_tests PRIVATE tuner::engine tuner_cli TBB::tbb)  # a test runs a slice on its own arena

@@ -60,6 +60,22 @@ def test_bad_gains_raise_value_error_with_the_commands_message():
     assert status == 2 and str(raised.value) == as_keyword(message)
 
 
+def test_several_bad_keywords_raise_one_value_error_naming_each(in_tmp):
+    # One line per bad keyword, in the command's order (a report's own keys first), each the
+    # command's own message for that option given alone (the command stops at the first).
+    alone = [cli_error("simulate", "--from-report", "r.json", "--plant", "twsb"),
+             cli_error("simulate", "--duration", "long"),
+             cli_error("simulate", "--theta0", "tilt")]
+    assert all(status == 2 for status, _ in alone)
+    with pytest.raises(ValueError) as raised:
+        tuner.simulate(theta0="tilt", duration="long", plant="twsb", from_report="r.json")
+    assert str(raised.value).split("\n") == [as_keyword(message) for _, message in alone]
+    # One bad keyword alone is the command's one line.
+    with pytest.raises(ValueError) as raised:
+        tuner.simulate(duration="long")
+    assert str(raised.value) == as_keyword(alone[1][1])
+
+
 def test_a_failed_episode_raises_runtime_error_with_the_commands_message(in_tmp):
     status, message = cli_error("simulate", "--plugin-dir", FAULTY_PLUGINS, "--controller",
                                 "faulty", "--gains=1.5", "--duration", "1")
