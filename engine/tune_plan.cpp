@@ -354,15 +354,6 @@ json optimizer_identity_json(const PluginRegistry& registry, const std::string& 
   return to_json(plugin_identity(*registry.find(PluginKind::optimizer, name)));
 }
 
-// A request with several problems, refused with every one of them, one per line.
-void refuse_every_problem(const RequestValues& request) {
-  const std::vector<std::string> problems = validate(request);
-  if (problems.size() <= 1) return;
-  std::string lines = problems.front();
-  for (std::size_t i = 1; i < problems.size(); ++i) lines += "\n" + problems[i];
-  throw UsageError(lines);
-}
-
 }  // namespace
 
 RequestValues load_request(const RequestValues& given, const PlanHooks& hooks,
@@ -376,8 +367,8 @@ TunePlan plan(const RequestValues& given, const PlanHooks& hooks, PlanDepth dept
   const auto started = std::chrono::steady_clock::now();
   std::optional<Checkpoint> checkpoint;
   RequestValues values = load_request(given, hooks, checkpoint);
-  if (hooks.every_problem) refuse_every_problem(values);
-  TuneRequest request = resolve_tune_request(values);
+  TuneRequest request =
+      resolve_tune_request(values, hooks.every_problem ? Problems::every : Problems::first);
   check_evaluator_started(request.evaluator, request.evaluator_where, hooks.mpi);
   auto registry = std::make_shared<const PluginRegistry>(make_registry(values));
   TuneProblem problem = checkpoint && checkpoint->identity.contains("problem")

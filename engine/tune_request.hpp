@@ -16,6 +16,7 @@
 #include "plant_variations.hpp"
 #include "problem_builder.hpp"
 #include "request_options.hpp"
+#include "request_steps.hpp"
 #include "request_values.hpp"
 #include "tuner/constraint.hpp"
 #include "verification.hpp"
@@ -64,8 +65,9 @@ struct TuneRequest {
 // Every problem of `given` as a tune request, in option order; empty when it resolves.
 std::vector<std::string> validate(const RequestValues& given);
 
-// The typed request; throws the first problem validate() lists (UsageError).
-TuneRequest resolve_tune_request(const RequestValues& given);
+// The typed request; throws the first problem validate() lists, or with Problems::every all of
+// them, one per line (UsageError).
+TuneRequest resolve_tune_request(const RequestValues& given, Problems problems = Problems::first);
 
 // The request in the config schema (the long options as keys, as a config file holds them):
 // identity_json, then how this process runs it (threads, the evaluator and its MPI settings,
