@@ -99,8 +99,9 @@ int main(int argc, char** argv) {
   if (session.rank() != 0) {
     // One MpiEvaluator per benchmark: its setup byte says which problem its batches use.
     mpi::serve_evaluations(
-        session, 1, [](std::span<const char> setup, const EvaluationProblem*& problem) {
+        session, [](std::span<const char> setup, const EvaluationProblem*& problem) {
           problem = &bench::step_problem(!setup.empty() && setup[0] == 1).problem.evaluation;
+          return 1;  // 2 ranks x 1 thread
         });
     return 0;
   }

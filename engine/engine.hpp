@@ -84,9 +84,10 @@ struct SimulateCapture {
 // A tune run from the values given (over a --config file, a checkpoint's configuration or the
 // hooks' configure, which they win over).
 int tune(const RequestValues& given, const TuneHooks& hooks);
-// Rank > 0 of an `--evaluator mpi` job: serves rank 0 with the plugins the request names;
-// `read_request` gives the request (its failure is sent to rank 0, which reports it).
-int serve_tune_worker(MpiRun& mpi, const std::function<RequestValues()>& read_request);
+// Rank > 0 of an `--evaluator mpi` job: serves rank 0 with the plugins and threads of the
+// request rank 0 sends with the problem (tune_worker.hpp), never its own command line; a
+// failure to load them is sent to rank 0, which reports it.
+int serve_tune_worker(MpiRun& mpi);
 
 // One episode from the values given, its files written and its summary on `out`; with
 // `capture`, the outputs go there instead (no file, nothing shown; a failed episode throws

@@ -44,7 +44,7 @@ class OpenMpiRun final : public MpiRun {
     queue_->set_timeout(options.worker_timeout_s);
     queue_->set_root_evaluates(options.root_evaluates);
     queue_->set_survive_loss(options.survive_loss);
-    auto evaluator = std::make_unique<mpi::MpiEvaluator>(*queue_, threads);
+    auto evaluator = std::make_unique<mpi::MpiEvaluator>(*queue_, threads, options.worker_request);
     evaluator_ = evaluator.get();
     return evaluator;
   }
@@ -70,8 +70,17 @@ class OpenMpiRun final : public MpiRun {
         "run gives");
   }
 
-  int serve(const PluginRegistry* registry, int threads, const std::string& error) override {
-    mpi::serve_evaluations(session_, threads, mpi::description_setup(registry, error));
+  int serve(const WorkerRequestReader& read_request) override {
+    WorkerPlugins plugins;  // the last setup's; the problem built from them outlives no setup
+    EvaluationProblem built;
+    mpi::serve_evaluations(session_, [&](std::span<const char> setup,
+                                         const EvaluationProblem*& problem) {
+      auto [request, description] = mpi::read_description_payload(setup, "the setup from rank 0");
+      plugins = read_request(request);
+      built = build_evaluation_problem(*plugins.registry, description);
+      problem = &built;
+      return plugins.threads;
+    });
     return session_.failed() ? 3 : 0;
   }
 

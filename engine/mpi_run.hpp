@@ -25,7 +25,17 @@ struct MpiOptions {
   double worker_timeout_s = 0.0;  // 0: the default for the run (default_worker_timeout)
   bool root_evaluates = true;
   bool survive_loss = true;  // --on-worker-loss continue
+  // What a worker rank needs of the run's request, as rank 0 resolved it (worker_request_json,
+  // tune_worker.hpp): sent with the problem description, since a worker reads no command line.
+  nlohmann::json worker_request = nlohmann::json::object();
 };
+
+// What a worker rank builds from the request rank 0 sends with the problem description.
+struct WorkerPlugins {
+  std::shared_ptr<const PluginRegistry> registry;  // the plugins it builds the problem with
+  int threads = 0;  // its oneTBB arena's (0: the rank's share of its host's cores)
+};
+using WorkerRequestReader = std::function<WorkerPlugins(const nlohmann::json& request)>;
 
 // 60 s plus 10 us per integration step of a whole batch of episodes that run their full
 // duration: some 200 times what a step costs on one core today, so a long episode never trips
@@ -50,11 +60,12 @@ class MpiRun {
   virtual nlohmann::json report_json() const = 0;
   // Rank 0: one warning per worker lost and gone on without (--on-worker-loss continue).
   virtual std::vector<std::string> loss_warnings() const = 0;
-  // Rank > 0: serves rank 0 until it says quit, building the problem from its description with
-  // the plugins in `registry` (null: `error` says why this rank has none, sent back at setup).
+  // Rank > 0: serves rank 0 until it says quit. At each setup, `read_request` makes this rank's
+  // plugins and threads from the request rank 0 sent, and the problem is built from the
+  // description with them; what it throws is sent back to rank 0, which reports it.
   // Returns the worker's exit status: 0, or 3 when rank 0 gave the run up after losing a rank
   // (then this rank leaves without MPI_Finalize, and a 0 would tell mpirun it ended improperly).
-  virtual int serve(const PluginRegistry* registry, int threads, const std::string& error) = 0;
+  virtual int serve(const WorkerRequestReader& read_request) = 0;
 };
 
 }  // namespace tuner::app

@@ -6,6 +6,7 @@
 
 #include "margin_constraints.hpp"
 #include "registry_setup.hpp"
+#include "tune_worker.hpp"
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
 #include "tuner/objective.hpp"
@@ -199,6 +200,7 @@ std::vector<std::string> validate(const RequestValues& given) {
 TuneRequest resolve_tune_request(const RequestValues& given) {
   TuneRequest request;
   for (const Step step : kSteps) step(given, request);
+  request.mpi.worker_request = worker_request_json(request, given);
   return request;
 }
 

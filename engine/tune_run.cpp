@@ -1,4 +1,4 @@
-// The tune run: from the request store to the report (engine.hpp: tune, serve_tune_worker).
+// The tune run: from the request store to the report (engine.hpp: tune).
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -885,21 +885,6 @@ int print_summary(const TuneRequest& s, const TuneProblem& p, const TunePlan& pl
 }
 
 }  // namespace
-
-int serve_tune_worker(MpiRun& mpi, const std::function<RequestValues()>& read_request) {
-  std::string error;
-  std::optional<PluginRegistry> registry;
-  int threads = 0;
-  try {
-    const LoadedRequest loaded =
-        load_configuration(read_request(), TuneHooks{});  // a --resume's plugin folders
-    threads = resolve_tune_request(loaded.request).threads;
-    registry.emplace(make_registry(loaded.request));
-  } catch (const std::exception& e) {
-    error = e.what();
-  }
-  return mpi.serve(registry ? &*registry : nullptr, threads, error);
-}
 
 int tune(const RequestValues& given, const TuneHooks& hooks) {
   const auto run_start = std::chrono::steady_clock::now();

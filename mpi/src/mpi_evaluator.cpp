@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
 #include "tuner/problem_description.hpp"
@@ -32,10 +33,13 @@ int default_rank_threads(const Session& session) {
 class Arena {
  public:
   Arena(int threads, const Session& session)
-      : threads_(threads > 0 ? std::min(threads, tbb::info::default_concurrency())
-                             : default_rank_threads(session)),
-        arena_(threads_) {
+      : threads_(resolved(threads, session)), arena_(threads_) {
     set_waiting_for(session, threads_);
+  }
+  // The threads an arena asked for `threads` runs (0: the rank's share of its host).
+  static int resolved(int threads, const Session& session) {
+    return threads > 0 ? std::min(threads, tbb::info::default_concurrency())
+                       : default_rank_threads(session);
   }
   int threads() const { return threads_; }
   template <class F>
@@ -73,8 +77,10 @@ void MpiEvaluator::run_jobs(std::span<const std::function<void()>> jobs) {
   arena_->run([&] { run_jobs_in_parallel(jobs); });
 }
 
-MpiEvaluator::MpiEvaluator(WorkQueue& queue, int threads)
-    : queue_(queue), arena_(std::make_unique<Arena>(threads, Session::get())) {
+MpiEvaluator::MpiEvaluator(WorkQueue& queue, int threads, nlohmann::json request)
+    : queue_(queue),
+      request_(std::move(request)),
+      arena_(std::make_unique<Arena>(threads, Session::get())) {
   threads_ = arena_->threads();
   const Session& s = Session::get();
   info_.ranks = s.size();
@@ -85,8 +91,8 @@ MpiEvaluator::MpiEvaluator(WorkQueue& queue, int threads)
 }
 
 void MpiEvaluator::prepare(const PluginRegistry& registry, const ProblemDescription& description) {
-  const std::string text = to_json(description).dump();
-  prepare_with(build_evaluation_problem(registry, description), Bytes(text.begin(), text.end()));
+  prepare_with(build_evaluation_problem(registry, description),
+               description_payload(request_, description));
 }
 
 void MpiEvaluator::prepare_local(EvaluationProblem) {
@@ -139,21 +145,23 @@ void MpiEvaluator::evaluate_batch(const Batch& batch, BatchResult& result) {
   combine_costs(problem, result);
 }
 
-void serve_evaluations(Session& session, int threads, const SetupHandler& setup) {
-  Arena arena(threads, session);
+void serve_evaluations(Session& session, const SetupHandler& setup) {
+  std::optional<Arena> arena;  // made at setup, with the threads rank 0 asks for
   const EvaluationProblem* problem = nullptr;
   std::vector<EpisodeResult> episodes;
   Batch slice;
   WorkerHandlers handlers;
   handlers.setup = [&](std::span<const char> payload) {
     problem = nullptr;
-    setup(payload, problem);
+    const int threads = setup(payload, problem);
+    if (!arena || arena->threads() != Arena::resolved(threads, session))
+      arena.emplace(threads, session);
     Writer w;
-    w.u64(static_cast<std::uint64_t>(arena.threads()));
+    w.u64(static_cast<std::uint64_t>(arena->threads()));
     return w.take();
   };
   handlers.task = [&](std::span<const char> payload) {
-    if (problem == nullptr) throw RunError("this rank has no problem to evaluate");
+    if (problem == nullptr || !arena) throw RunError("this rank has no problem to evaluate");
     Reader r(payload, 0);
     const std::size_t begin = r.u64(), end = r.u64(), dim = r.u64();
     if (end < begin || dim == 0 || r.remaining() != (end - begin) * dim * sizeof(double))
@@ -163,7 +171,7 @@ void serve_evaluations(Session& session, int threads, const SetupHandler& setup)
     slice.resize(end - begin, dim);
     for (std::size_t i = 0; i < end - begin; ++i) r.f64s(slice.row(i));
     episodes.resize((end - begin) * problem->cases.size());
-    arena.run([&] { evaluate_slice(*problem, slice, 0, end - begin, episodes); });
+    arena->run([&] { evaluate_slice(*problem, slice, 0, end - begin, episodes); });
     Writer w;
     for (const EpisodeResult& e : episodes) write_episode(w, e);
     return w.take();
@@ -171,16 +179,20 @@ void serve_evaluations(Session& session, int threads, const SetupHandler& setup)
   serve(session, handlers);
 }
 
-SetupHandler description_setup(const PluginRegistry* registry, const std::string& error) {
-  auto built = std::make_shared<EvaluationProblem>();
-  return
-      [registry, error, built](std::span<const char> payload, const EvaluationProblem*& problem) {
-        if (registry == nullptr) throw RunError(error);
-        const nlohmann::json doc = nlohmann::json::parse(payload.begin(), payload.end());
-        *built = build_evaluation_problem(
-            *registry, problem_description_from_json(doc, "the problem description from rank 0"));
-        problem = built.get();
-      };
+Bytes description_payload(const nlohmann::json& request, const ProblemDescription& description) {
+  const std::string text =
+      nlohmann::json{{"request", request}, {"problem", to_json(description)}}.dump();
+  return Bytes(text.begin(), text.end());
+}
+
+std::pair<nlohmann::json, ProblemDescription> read_description_payload(std::span<const char> setup,
+                                                                       const std::string& where) {
+  const nlohmann::json doc = nlohmann::json::parse(setup.begin(), setup.end(), nullptr, false);
+  if (!doc.is_object() || !doc.contains("request") || !doc["request"].is_object() ||
+      !doc.contains("problem"))
+    throw RunError(where +
+                   " is not {\"request\": {...}, \"problem\": ...} (another tuner on rank 0?)");
+  return {doc["request"], problem_description_from_json(doc["problem"], where + ": problem")};
 }
 
 }  // namespace tuner::mpi

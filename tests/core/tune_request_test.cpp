@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -104,6 +105,31 @@ TEST(TuneRequest, ValidateListsEveryProblemAndResolveThrowsTheFirst) {
     EXPECT_EQ(std::string(e.what()), problems[0]);
   }
   EXPECT_TRUE(validate(RequestValues(tune_options())).empty());
+}
+
+// What an MPI worker takes of the request (it reads no command line): the plugin folders and the
+// plant card absolute (a worker may start in another folder), --threads; nothing else, so a
+// worker's own options cannot change the run.
+TEST(TuneRequest, AWorkersRequestIsItsPluginsAndThreads) {
+  RequestValues given(tune_options());
+  given.load_config(json{{"plugin-dir", {"plugins/here"}},
+                         {"plant-card", "cards/m.fmu.json"},
+                         {"threads", 3},
+                         {"seed", 9},
+                         {"max-evaluations", 40}},
+                    "config file w.json");
+  const TuneRequest r = resolve_tune_request(given);
+  const std::string cwd = std::filesystem::current_path().string();
+  EXPECT_EQ(r.mpi.worker_request, (json{{"plugin-dir", {cwd + "/plugins/here"}},
+                                        {"plant-card", cwd + "/cards/m.fmu.json"},
+                                        {"threads", 3}}));
+  // read back as a worker does: the same folders and threads
+  const TuneRequest back = tune_request_from_json(r.mpi.worker_request, "the request from rank 0");
+  EXPECT_EQ(back.plugin_dirs, r.plugin_dirs);
+  EXPECT_EQ(back.threads, 3);
+  EXPECT_EQ(back.mpi.worker_request, r.mpi.worker_request);
+  // the defaults: no folder, no card, each rank's share of its host
+  EXPECT_EQ(tune_request_from_json(json::object(), "{}").mpi.worker_request, json::object());
 }
 
 }  // namespace

@@ -33,7 +33,7 @@ endforeach()
 # The tuner under mpirun against --threads 1 (tests/mpi/mpi_cli_test.py says what each mode does).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 foreach(mode identical issue killed stopped survived missing interrupted refused version root_killed
-    campaign_root_killed supervisor_stopped config)
+    campaign_root_killed supervisor_stopped config argv)
   add_test(NAME mpi_cli_${mode}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_cli_test.py ${mode}
             --tuner $<TARGET_FILE:tuner> --mpirun ${MPIEXEC_EXECUTABLE}

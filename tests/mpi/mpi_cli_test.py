@@ -11,16 +11,21 @@
                  equals the uninterrupted run
   stopped        a worker stopped (SIGSTOP) mid-run: one line naming rank and host within the
                  timeout, exit 3
-  missing        a plugin missing on one rank: one line naming the rank, host and plugin, exit 3
+  missing        a plugin missing on one rank (its TUNER_PLUGIN_PATH, the request naming no
+                 folder): one line naming the rank, host and plugin, exit 3
   interrupted    SIGTERM to mpirun: the interrupted report (exit 143), as without MPI
-  version        a plugin of another version on one rank: one line naming the rank, host, plugin
-                 and both versions, exit 3
+  version        a plugin of another version on one rank (its TUNER_PLUGIN_PATH): one line naming
+                 the rank, host, plugin and both versions, exit 3
   refused        bad input under the fault-prone launch (orte_abort_on_non_zero_status 0, which
-                 leaves mpirun at 0 when a rank merely exits non-zero): one line and exit 2
+                 leaves mpirun at 0 when a rank merely exits non-zero): one line and exit 2;
+                 --help and --version: printed once, exit 0
   root_killed    rank 0 SIGKILLed mid-run under that launch: the job ends within the worker
                  timeout plus 10 s, with a line from each worker ("no word from rank 0")
   campaign_root_killed   the same for a campaign, its workers inside runs
   supervisor_stopped     rank 1's supervisor SIGSTOPped: the finished run's mpirun still ends
+  argv           the workers' own command line is not read: other options on ranks 1 and 2, the
+                 serial run's report and rank 0's --threads; rank 0's plugin folders (--plugin-dir,
+                 a --resume's checkpoint) reach workers whose environment names none
 """
 import argparse
 import json
@@ -58,7 +63,14 @@ def same_run(a, b, what):
 def tune(cwd, options, report, np=None, extra=()):
     cmd = [ARGS.tuner] + options + ["--quiet", "--report", report] + list(extra)
     if np:
-        cmd = mpirun(cmd + ["--evaluator", "mpi"], np)
+        cmd = cmd + ["--evaluator", "mpi"]
+    return tune_with(cwd, cmd, np, report)
+
+
+def tune_with(cwd, cmd, np, report):
+    """Runs cmd (under mpirun on np ranks if np), which must succeed; returns its report."""
+    if np:
+        cmd = mpirun(cmd, np)
     r = run(cmd, cwd)
     assert r.returncode == 0, f"{' '.join(cmd)}: exit {r.returncode}\n{r.stderr}"
     with open(os.path.join(cwd, report)) as f:
@@ -304,16 +316,26 @@ def test_supervisor_stopped(cwd):
     print(f"stopped supervisor: mpirun exit {proc.returncode}, report completed")
 
 
+def wrapper(cwd, name, lines):
+    """A script mpirun starts on every rank in place of the tuner: the shell `lines` (which may
+    test $OMPI_COMM_WORLD_RANK), then the tuner with the script's arguments."""
+    path = os.path.join(cwd, name)
+    with open(path, "w") as f:
+        f.write("#!/bin/sh\n" + "".join(line + "\n" for line in lines)
+                + f'exec "{ARGS.tuner}" "$@"\n')
+    os.chmod(path, 0o755)
+    return path
+
+
 def rank_2_with_plugins(cwd, folder, note):
-    """The rogue plant and controller over 3 ranks, rank 2 loading its plugins from `folder`:
-    the refusal's one line (exit 3), which must name rank 2 and its host."""
-    wrapper = os.path.join(cwd, "per-rank-plugins.sh")
-    with open(wrapper, "w") as f:
-        f.write(f"#!/bin/sh\n# rank 2 {note}\n"
-                f'dir="{ARGS.rogue}"; [ "$OMPI_COMM_WORLD_RANK" = 2 ] && dir="{folder}"\n'
-                f'exec "{ARGS.tuner}" --plugin-dir "$dir" "$@"\n')
-    os.chmod(wrapper, 0o755)
-    r = run(mpirun([wrapper, "--plant", "rogue", "--controller", "rogue", "--optimizer",
+    """The rogue plant and controller over 3 ranks, the request naming no plugin folder: each
+    rank finds them as a node of its own would, in its environment's TUNER_PLUGIN_PATH, which is
+    `folder` on rank 2. The refusal's one line (exit 3), which must name rank 2 and its host."""
+    script = wrapper(cwd, "per-rank-plugins.sh", [
+        f"# rank 2 {note}",
+        f'dir="{ARGS.rogue}"; [ "$OMPI_COMM_WORLD_RANK" = 2 ] && dir="{folder}"',
+        'TUNER_PLUGIN_PATH="$dir"; export TUNER_PLUGIN_PATH'])
+    r = run(mpirun([script, "--plant", "rogue", "--controller", "rogue", "--optimizer",
                     "random", "--max-evaluations", "50", "--quiet", "--evaluator", "mpi"], 3),
             cwd)
     lines = [l for l in r.stderr.splitlines() if l.startswith("tuner:")]
@@ -354,6 +376,12 @@ def test_refused(cwd):
         lines = r.stderr.splitlines()
         assert len(lines) == 1 and lines[0].startswith("tuner: ") and says in lines[0], r.stderr
         print(f"refused under mpirun: '{lines[0]}', exit 2")
+    # --help and --version print on rank 0 only, and its work queue then quits the workers, which
+    # never read the command line: the job ends (within the run's timeout) with exit 0
+    for option, says in (("--help", "Commands:"), ("--version", "tuner ")):
+        r = run(mpirun([ARGS.tuner, "--evaluator", "mpi", option], 3), cwd, timeout=30)
+        assert r.returncode == 0 and r.stdout.count(says) == 1, f"{option}: {r}"
+        print(f"{option} under mpirun: printed once, exit 0")
 
 
 def test_config(cwd):
@@ -378,6 +406,45 @@ def test_config(cwd):
     print("a config file's evaluator mpi: run over 2 ranks, identical")
 
 
+# What the workers' command line says: launch detection (--evaluator mpi) and then options that
+# would change the run, or refuse it, if a worker read them.
+WORKER_ARGV = ["--evaluator", "mpi", "--seed", "99", "--threads", "1", "--max-evaluations", "-5",
+               "--plugin-dir", "/nonexistent", "--plant", "nosuch"]
+
+
+def test_argv(cwd):
+    """A worker's own command line is not read: ranks 1 and 2 launched with WORKER_ARGV (another
+    --seed and --threads; a --max-evaluations, --plugin-dir and --plant rank 0 would refuse)
+    give the serial run's report, each rank with rank 0's --threads; plugin folders named by rank 0's
+    request only (its --plugin-dir, then a --resume's checkpoint) reach the workers, whose
+    environment names none."""
+    script = wrapper(cwd, "worker-argv.sh", [
+        "unset TUNER_PLUGIN_PATH",
+        '[ "$OMPI_COMM_WORLD_RANK" = 0 ] || set -- ' + " ".join(WORKER_ARGV)])
+    options = ["--max-evaluations", "150", "--seed", "4"]
+    serial = tune(cwd, options + ["--threads", "1"], "serial.json")
+    # --threads 2 on rank 0: neither the workers' --threads 1 nor their default (their share of
+    # the cores at 3 ranks, 1 on 2 cores) if rank 0's did not reach them
+    doc = tune_with(cwd, [script] + options + ["--threads", "2", "--evaluator", "mpi", "--quiet",
+                                               "--report", "argv.json"], 3, "argv.json")
+    same_run(serial, doc, "workers launched with other options")
+    threads = [min(2, len(os.sched_getaffinity(0)))] * 3
+    assert doc["evaluator"]["threads_per_rank"] == threads, doc["evaluator"]
+    print(f"workers' own options ignored: the serial run's report, threads_per_rank {threads}")
+
+    rogue = ["--plant", "rogue", "--controller", "rogue", "--optimizer", "random",
+             "--max-evaluations", "50", "--threads", "1"]
+    serial = tune(cwd, rogue + ["--plugin-dir", ARGS.rogue], "rogue-serial.json")
+    doc = tune_with(cwd, [script] + rogue + ["--plugin-dir", ARGS.rogue, "--evaluator", "mpi",
+                                             "--checkpoint", "rogue.ckpt", "--quiet",
+                                             "--report", "rogue.json"], 3, "rogue.json")
+    same_run(serial, doc, "rank 0's --plugin-dir")
+    doc = tune_with(cwd, [script, "--resume", "rogue.ckpt", "--evaluator", "mpi", "--quiet",
+                          "--report", "resumed.json"], 3, "resumed.json")
+    same_run(serial, doc, "a --resume's plugin folder")
+    print("plugin folders of rank 0's request (--plugin-dir, a --resume's) reach the workers")
+
+
 def test_version(cwd):
     """Rank 2 loads plant 'rogue' 1.1.0 (tests/faults' plugins-v2), rank 0 and 1 have 1.0.0."""
     line = rank_2_with_plugins(cwd, ARGS.rogue + "-v2", "loads the other version of the rogue plant")
@@ -392,7 +459,7 @@ if __name__ == "__main__":
                                          "survived",
                                          "interrupted", "refused", "version", "root_killed",
                                          "campaign_root_killed", "supervisor_stopped",
-                                         "config"])
+                                         "config", "argv"])
     parser.add_argument("--tuner", required=True)
     parser.add_argument("--mpirun", required=True)
     parser.add_argument("--rogue", default="")

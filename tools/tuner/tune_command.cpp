@@ -3,7 +3,6 @@
 #include <csignal>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "cli_binding.hpp"
 #include "commands.hpp"
@@ -33,18 +32,6 @@ const char* const kTuneFooter =
     "Plugins are found in --plugin-dir folders, then $TUNER_PLUGIN_PATH (colon-separated),\n"
     "then the plugin folder of this installation.";
 
-// std::cout writes to `buffer` while this lives.
-class CoutRedirect {
- public:
-  explicit CoutRedirect(std::streambuf* buffer) : saved_(std::cout.rdbuf(buffer)) {}
-  ~CoutRedirect() { std::cout.rdbuf(saved_); }
-  CoutRedirect(const CoutRedirect&) = delete;
-  CoutRedirect& operator=(const CoutRedirect&) = delete;
-
- private:
-  std::streambuf* saved_;
-};
-
 // The progress line, for the engine's run.
 class TerminalProgress final : public TuneProgress {
  public:
@@ -59,38 +46,25 @@ class TerminalProgress final : public TuneProgress {
   ProgressLine line_;
 };
 
-// A worker rank of `--evaluator mpi`: the same command line read on this rank, silently. Prints
-// nothing: rank 0 reports, a failure on this rank included. Signals are rank 0's to act on.
-int tune_worker(MpiRun& mpi, std::vector<std::string> args) {
+// A worker rank of `--evaluator mpi`: its request comes from rank 0 with the problem, and its
+// own command line is not read (rank 0 alone parses, prints --help or --version and refuses bad
+// input; its work queue then tells the workers to quit). Prints nothing: rank 0 reports, a
+// failure on this rank included. Signals are rank 0's to act on.
+int tune_worker(MpiRun& mpi) {
   std::signal(SIGINT, SIG_IGN);
   std::signal(SIGTERM, SIG_IGN);
-  CLI::App app{"tuner", "tuner"};
-  const CliBinding binding(app, tune_options());
-  bool go = true;
-  std::string refusal;  // sent to rank 0, which reports it
-  try {
-    // --help and --version print on rank 0 only. The buffer is put back however parsing ends:
-    // left in std::cout after a refusal, it would dangle, and std::cout is flushed at exit.
-    std::ostringstream quiet;
-    const CoutRedirect redirect(quiet.rdbuf());
-    go = parse_command_line(app, std::move(args));
-  } catch (const std::exception& e) {
-    refusal = e.what();
-  }
-  if (!go) return 0;
-  return serve_tune_worker(mpi, [&] {
-    if (!refusal.empty()) throw UsageError(refusal);
-    return binding.given();
-  });
+  return serve_tune_worker(mpi);
 }
 
 }  // namespace
 
 int run_tune(std::vector<std::string> args, const std::atomic<bool>* stop) {
   std::unique_ptr<MpiRun> mpi;
+  // Launch detection only: whether this process is one rank of an MPI job (every rank decides it
+  // the same way from the same launch). A worker's request is rank 0's, sent as JSON.
   if (wants_mpi(args)) {
     mpi = MpiRun::start();
-    if (mpi->rank() > 0) return tune_worker(*mpi, std::move(args));
+    if (mpi->rank() > 0) return tune_worker(*mpi);
   }
   CLI::App app{"Tune a controller's gains with an optimizer; write a JSON report.", "tuner"};
   app.footer(kTuneFooter);

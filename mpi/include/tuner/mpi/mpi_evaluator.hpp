@@ -7,12 +7,15 @@
 // Each rank evaluates a slice on its own oneTBB arena of `threads` threads.
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <span>
 #include <string>
+#include <utility>
 
 #include "tuner/evaluator.hpp"
 #include "tuner/lane_grouping.hpp"
 #include "tuner/mpi/work_queue.hpp"
+#include "tuner/problem_description.hpp"
 
 namespace tuner::mpi {
 
@@ -31,12 +34,14 @@ struct MpiEvaluatorInfo {
 
 class MpiEvaluator : public Evaluator {
  public:
-  // `queue` outlives the evaluator.
-  MpiEvaluator(WorkQueue& queue, int threads);
+  // `queue` outlives the evaluator. `request`: what a worker needs of the run's request to build
+  // its problem (its plugins, its threads; opaque here), sent with the description.
+  MpiEvaluator(WorkQueue& queue, int threads, nlohmann::json request = nlohmann::json::object());
   ~MpiEvaluator() override;
-  // Builds the local problem and sends the description's JSON to every worker, which builds its
-  // own from the plugins it loaded and answers with its thread count, or a failure (another
-  // plugin version, a plugin missing) that is thrown here as RunError naming rank and host.
+  // Builds the local problem and sends the request and the description's JSON to every worker
+  // (description_payload), which builds its own from the plugins it loads and answers with its
+  // thread count, or a failure (another plugin version, a plugin missing) that is thrown here as
+  // RunError naming rank and host.
   void prepare(const PluginRegistry& registry, const ProblemDescription& description) override;
   // Workers cannot receive a problem built from objects: UsageError.
   void prepare_local(EvaluationProblem problem) override;
@@ -60,20 +65,26 @@ class MpiEvaluator : public Evaluator {
  private:
   WorkQueue& queue_;
   int threads_;
+  nlohmann::json request_;
   std::unique_ptr<class Arena> arena_;
   detail::LaneGrouping grouping_;  // the lane groups, as the oneTBB backend forms them
   MpiEvaluatorInfo info_;
 };
 
 // A worker's side. `setup(payload, problem)` builds this rank's problem from rank 0's setup
-// payload and points `problem` at it, or throws (sent back to rank 0 as a failure). Serves
-// until rank 0 says quit.
+// payload, points `problem` at it and returns the threads rank 0 asks of this rank (0: its
+// share of its host's cores), or throws (sent back to rank 0 as a failure). The rank's oneTBB
+// arena is made at setup with those threads, so a worker takes them from rank 0, never from
+// its own command line. Serves until rank 0 says quit.
 using SetupHandler =
-    std::function<void(std::span<const char> setup, const EvaluationProblem*& problem)>;
-void serve_evaluations(Session& session, int threads, const SetupHandler& setup);
+    std::function<int(std::span<const char> setup, const EvaluationProblem*& problem)>;
+void serve_evaluations(Session& session, const SetupHandler& setup);
 
-// The setup handler of a worker that builds its problem from the description's JSON with the
-// plugins in `registry` (null: `error` says why this rank has none, and every setup fails).
-SetupHandler description_setup(const PluginRegistry* registry, const std::string& error);
+// The setup payload of a run from a problem description: {"request": what a worker needs of
+// the run's request, "problem": the description}, as JSON text.
+Bytes description_payload(const nlohmann::json& request, const ProblemDescription& description);
+// A description payload read back (`where` names it in errors): the request and the description.
+std::pair<nlohmann::json, ProblemDescription> read_description_payload(std::span<const char> setup,
+                                                                       const std::string& where);
 
 }  // namespace tuner::mpi
