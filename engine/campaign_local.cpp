@@ -12,9 +12,9 @@ std::unique_ptr<RunHandOut> make_mpi_run_hand_out(double worker_timeout_s,
                                                   bool survive_loss);  // campaign_mpi.cpp
 #endif
 
-void RunHandOut::run(const std::vector<std::size_t>& todo, const RunOne& run_one,
-                     const RunEnded& ended) {
-  for (std::size_t run : todo) ended(run, run_one(run));
+void RunHandOut::run(const std::vector<std::size_t>& todo, const RunRequest& request_of,
+                     const RunOne& run_one, const RunEnded& ended) {
+  for (std::size_t run : todo) ended(run, run_one(request_of(run)));
 }
 
 std::unique_ptr<RunHandOut> make_run_hand_out([[maybe_unused]] double worker_timeout_s,

@@ -54,37 +54,28 @@ class MpiRunHandOut : public RunHandOut {
   bool root() const override { return session_.rank() == 0; }
   void at_work() override { alive_(); }
 
-  void serve(const PrepareCampaign& prepare, const RunOne& run_one) override {
+  void serve(const PlanRuns& plan, const RunOne& run_one) override {
     mpi::WorkerHandlers handlers;
-    handlers.setup = [&](std::span<const char>) { return text_bytes(prepare().dump()); };
+    handlers.setup = [&](std::span<const char> payload) {
+      plan(json::parse(bytes_text(payload, 0)));
+      return mpi::Bytes{};
+    };
     handlers.task = [&](std::span<const char> payload) {
-      mpi::Reader r(payload, 0);
-      const std::uint64_t run = r.u64();
-      r.expect_end();
-      return text_bytes(run_one(run).dump());
+      return text_bytes(run_one(json::parse(bytes_text(payload, 0))).dump());
     };
     mpi::serve(session_, handlers);
   }
 
-  void check_workers(const json& identity) override {
-    const std::vector<mpi::Bytes> replies = queue_->setup({});
-    for (int rank = 1; rank < session_.size(); ++rank)
-      if (json::parse(bytes_text(replies[static_cast<std::size_t>(rank)], rank)) != identity)
-        throw RunError("MPI rank " + std::to_string(rank) + " on host " + session_.host_of(rank) +
-                       " read another campaign from the campaign file (is it the same file?)");
+  void check_workers(const json& requests) override {
+    (void)queue_->setup(text_bytes(requests.dump()));  // a worker's failure: RunError
   }
 
-  void run(const std::vector<std::size_t>& todo, const RunOne& run_one,
-           const RunEnded& ended) override {
+  void run(const std::vector<std::size_t>& todo, const RunRequest& request_of,
+           const RunOne& run_one, const RunEnded& ended) override {
     queue_->run(
-        todo.size(),
-        [&](std::size_t k) {
-          mpi::Writer w;
-          w.u64(todo[k]);
-          return w.take();
-        },
+        todo.size(), [&](std::size_t k) { return text_bytes(request_of(todo[k]).dump()); },
         [&](std::size_t k, mpi::Reader& r) { ended(todo[k], json::parse(r.str())); },
-        [&](std::size_t k) { ended(todo[k], run_one(todo[k])); });
+        [&](std::size_t k) { ended(todo[k], run_one(request_of(todo[k]))); });
     queue_->release();
   }
 

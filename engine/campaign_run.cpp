@@ -11,7 +11,6 @@
 #include <functional>
 #include <iostream>
 #include <memory>
-#include <optional>
 
 #include "atomic_file.hpp"
 #include "campaign_file.hpp"
@@ -34,16 +33,48 @@ using nlohmann::json;
 
 constexpr int kIndexSchemaVersion = 1;
 
+// One run as a process runs it: a campaign of that one run (run 0: the campaign's options, the
+// run's grid values and their places in the file, the output folder) and the campaign's
+// --threads. Made from the run's request, never from the campaign file, so that a worker rank
+// needs no campaign file (and rank 0 plans each run from the request it hands out).
+struct RequestedRun {
+  Campaign campaign;
+  std::string threads;  // empty: the options' or tuner's default
+};
+
+// Run `i`'s request: its configuration and what it is given, as JSON.
+json run_request_json(const Campaign& c, const CampaignOptions& o, std::size_t i) {
+  const CampaignRun& run = c.runs[i];
+  return {
+      {"source", c.source}, {"output", c.output.string()}, {"options", c.options}, {"id", run.id},
+      {"grid", run.grid},   {"places", run.places},        {"threads", o.threads}};
+}
+
+RequestedRun requested_run(const json& request) {
+  RequestedRun r;
+  Campaign& c = r.campaign;
+  c.source = request.at("source").get<std::string>();
+  c.output = request.at("output").get<std::string>();
+  c.options = request.at("options");
+  CampaignRun run;
+  run.id = request.at("id").get<std::string>();
+  run.grid = request.at("grid");
+  run.places = request.at("places").get<std::vector<std::string>>();
+  c.runs.push_back(std::move(run));
+  r.threads = request.at("threads").get<std::string>();
+  return r;
+}
+
 // What a run is given besides its configuration (Campaign::configure): its outputs, quiet, and
 // the campaign's --threads, each named as the option it is.
-RequestValues given_values(const Campaign& c, const CampaignOptions& o, std::size_t i,
-                           bool resume) {
+RequestValues given_values(const RequestedRun& r, bool resume) {
+  const Campaign& c = r.campaign;
   RequestValues given(tune_options());
-  given.set_scalar("report", {c.report_path(i).string(), "--report"});
-  given.set_scalar("checkpoint", {c.checkpoint_path(i).string(), "--checkpoint"});
+  given.set_scalar("report", {c.report_path(0).string(), "--report"});
+  given.set_scalar("checkpoint", {c.checkpoint_path(0).string(), "--checkpoint"});
   given.set_flag("quiet", true);
-  if (resume) given.set_scalar("resume", {c.checkpoint_path(i).string(), "--resume"});
-  if (!o.threads.empty()) given.set_scalar("threads", {o.threads, "--threads"});
+  if (resume) given.set_scalar("resume", {c.checkpoint_path(0).string(), "--resume"});
+  if (!r.threads.empty()) given.set_scalar("threads", {r.threads, "--threads"});
   return given;
 }
 
@@ -64,15 +95,15 @@ UsageError run_error(const Campaign& c, std::size_t i, const std::string& messag
 }
 
 // The run as its checkpoint and report record it, from a tune run that plans it and stops.
-PlannedRun plan_run(const Campaign& c, const CampaignOptions& o, std::size_t i) {
+PlannedRun plan_run(const RequestedRun& r) {
   PlannedRun identity;
   TuneHooks hooks;
-  hooks.configure = [&](RequestValues& request) { c.configure(request, i); };
+  hooks.configure = [&](RequestValues& request) { r.campaign.configure(request, 0); };
   hooks.plan_only = [&](const PlannedRun& planned) { identity = planned; };
   try {
-    tune(given_values(c, o, i, false), hooks);
+    tune(given_values(r, false), hooks);
   } catch (const UsageError& e) {
-    throw run_error(c, i, e.what());
+    throw run_error(r.campaign, 0, e.what());
   }
   return identity;
 }
@@ -202,8 +233,9 @@ int test_stop_signal() {
 }
 
 // One run, in whichever process the hand-out gives it to: its outcome for the index.
-json run_one(const Campaign& c, const CampaignOptions& o, std::size_t i,
-             const std::atomic<bool>* stop, const std::function<void()>& after_batch) {
+json run_one(const RequestedRun& r, const std::atomic<bool>* stop,
+             const std::function<void()>& after_batch) {
+  const Campaign& c = r.campaign;
   static std::uint64_t batches = 0;
   static const std::uint64_t stop_after = test_stop_after_batches();
   json report;
@@ -211,14 +243,14 @@ json run_one(const Campaign& c, const CampaignOptions& o, std::size_t i,
   hooks.stop = stop;
   hooks.report = &report;
   hooks.err = &std::cerr;  // a run's warnings
-  hooks.configure = [&](RequestValues& request) { c.configure(request, i); };
+  hooks.configure = [&](RequestValues& request) { c.configure(request, 0); };
   hooks.on_batch = [&after_batch] {
     after_batch();
     if (stop_after > 0 && ++batches == stop_after) std::raise(test_stop_signal());
   };
   try {
-    const bool resume = fs::exists(c.checkpoint_path(i));
-    tune(given_values(c, o, i, resume), hooks);
+    const bool resume = fs::exists(c.checkpoint_path(0));
+    tune(given_values(r, resume), hooks);
     json outcome = outcome_of_report(report);
     outcome["resumed"] = resume;  // for the line said as it ends, not for the index
     return outcome;
@@ -231,6 +263,7 @@ json run_one(const Campaign& c, const CampaignOptions& o, std::size_t i,
 // folder holds of each, before anything is written.
 struct PreparedCampaign {
   Campaign campaign;
+  std::vector<json> requests;  // by run: what the run is handed out as (run_request_json)
   std::vector<RunState> runs;
   std::vector<std::size_t> todo;       // the runs not done
   std::unique_ptr<CampaignLock> lock;  // rank 0's, from before it reads what the folder holds
@@ -245,16 +278,17 @@ void lock_output_folder(PreparedCampaign& p) {
         std::make_unique<CampaignLock>(c.output, c.source + ": output '" + c.output.string() + "'");
 }
 
-PreparedCampaign prepare_campaign(const CampaignOptions& o, bool writes_folder) {
-  PreparedCampaign p{read_campaign(o.file), {}, {}, {}};
+PreparedCampaign prepare_campaign(const CampaignOptions& o) {
+  PreparedCampaign p{read_campaign(o.file), {}, {}, {}, {}};
   Campaign& c = p.campaign;
   if (!o.output.empty()) c.output = o.output;
   // First: a folder another campaign is writing is refused naming that campaign's process,
   // whatever its index says yet.
-  if (writes_folder) lock_output_folder(p);
+  lock_output_folder(p);
   check_output_folder(c);
   for (std::size_t i = 0; i < c.runs.size(); ++i) {
-    p.runs.push_back(run_state(c, i, plan_run(c, o, i)));
+    p.requests.push_back(run_request_json(c, o, i));
+    p.runs.push_back(run_state(c, i, plan_run(requested_run(p.requests.back()))));
     if (!p.runs.back().done) p.todo.push_back(i);
   }
   return p;
@@ -302,49 +336,51 @@ int run_campaign(const CampaignOptions& o, const std::atomic<bool>* stop, std::o
                  std::ostream& err) {
   const std::unique_ptr<RunHandOut> hand_out =
       make_run_hand_out(o.worker_timeout_s, o.survive_loss);
-  std::optional<PreparedCampaign> p;
-  const RunOne run = [&](std::size_t i) {
+  const RunOne run = [&](const json& request) {
     // A run handed out after a stop is not started: it stays pending.
     if (stop && stop->load()) return json{{"status", "pending"}};
-    return run_one(p->campaign, o, i, stop, [&] { hand_out->at_work(); });
+    return run_one(requested_run(request), stop, [&] { hand_out->at_work(); });
   };
   if (!hand_out->root()) {
+    // A worker rank: every run from the request rank 0 sends (checked and planned before any
+    // starts, so that a plugin missing on this node is found then); no campaign file read.
     hand_out->serve(
-        [&] {
-          p.emplace(prepare_campaign(o, false));
-          return p->campaign.identity();
+        [](const json& requests) {
+          for (const json& request : requests) (void)plan_run(requested_run(request));
         },
         run);
     return 0;
   }
-  p.emplace(prepare_campaign(o, true));
-  const Campaign& c = p->campaign;
-  hand_out->check_workers(c.identity());
+  PreparedCampaign p = prepare_campaign(o);
+  const Campaign& c = p.campaign;
+  hand_out->check_workers(p.requests);
   std::error_code error;
   fs::create_directories(c.output, error);
   if (error)
     throw UsageError(c.source + ": output '" + c.output.string() + "' cannot be made (" +
                      error.message() + ")");
-  lock_output_folder(*p);  // a folder made just now: two campaigns that made it race here
-  write_index(c, p->runs);
+  lock_output_folder(p);  // a folder made just now: two campaigns that made it race here
+  write_index(c, p.runs);
   if (!o.quiet)
-    out << "campaign: " << c.runs.size() << " runs, " << c.runs.size() - p->todo.size()
-        << " done before, " << p->todo.size() << " to run; index " << c.index_path().string()
+    out << "campaign: " << c.runs.size() << " runs, " << c.runs.size() - p.todo.size()
+        << " done before, " << p.todo.size() << " to run; index " << c.index_path().string()
         << std::endl;
-  std::size_t ended = c.runs.size() - p->todo.size();
-  hand_out->run(p->todo, run, [&](std::size_t i, const json& outcome) {
-    if (outcome["status"] == "pending") return;  // not started: the index says so already
-    json entry = outcome;
-    const bool resumed = entry.value("resumed", false);
-    entry.erase("resumed");
-    p->runs[i].entry.erase("message");  // a failure's, from before this run
-    p->runs[i].entry.update(entry);
-    write_index(c, p->runs);
-    ++ended;
-    if (!o.quiet) print_run_line(out, c, i, entry, ended, resumed);
-  });
+  std::size_t ended = c.runs.size() - p.todo.size();
+  hand_out->run(
+      p.todo, [&](std::size_t i) { return p.requests[i]; }, run,
+      [&](std::size_t i, const json& outcome) {
+        if (outcome["status"] == "pending") return;  // not started: the index says so already
+        json entry = outcome;
+        const bool resumed = entry.value("resumed", false);
+        entry.erase("resumed");
+        p.runs[i].entry.erase("message");  // a failure's, from before this run
+        p.runs[i].entry.update(entry);
+        write_index(c, p.runs);
+        ++ended;
+        if (!o.quiet) print_run_line(out, c, i, entry, ended, resumed);
+      });
   for (const std::string& w : hand_out->loss_warnings()) err << "tuner: warning: " << w << '\n';
-  return finish(out, err, o, c, p->runs);
+  return finish(out, err, o, c, p.runs);
 }
 
 }  // namespace tuner::app

@@ -1,7 +1,8 @@
 """tuner campaign: a 2x2x2 grid whose reports are byte for byte those of the same runs made by
 tuner alone (wall times aside), an interrupted campaign (a test hook's SIGINT inside a run, and a
 real SIGINT between runs) resumed to the same index and reports, a report of another run refused,
-and the same reports and index under mpirun -np 2 and -np 3."""
+and the same reports and index under mpirun -np 2 and -np 3, workers that read no campaign file
+included."""
 import argparse
 import hashlib
 import json
@@ -260,6 +261,21 @@ class MpiCampaignTest(CampaignCase):
             self.assertEqual(done.returncode, 0, done.stderr)
             self.assertEqual(done.stdout.count(": completed, best cost"), 8, done.stdout)
             self.assert_same_as_whole(os.path.join(self.work, output))
+
+    def test_workers_need_no_campaign_file(self):
+        """Rank 0 hands each run out as its request: workers started with a campaign file that
+        does not exist, another --output and a --threads that would change every report (the
+        options' is 1) run rank 0's runs, to the same reports and index."""
+        write_campaign(self.work, "requests")
+        worker = [ARGS.tuner, "campaign", "nosuch.json", "--output", "elsewhere", "--threads",
+                  "2", "--quiet"]
+        done = subprocess.run([ARGS.mpirun, "--oversubscribe", "-np", "1", ARGS.tuner,
+                               "campaign", "campaign.json", "--quiet", ":", "-np", "2", *worker],
+                              cwd=self.work, capture_output=True, text=True, timeout=120,
+                              env=MPI_ENV)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assert_same_as_whole(os.path.join(self.work, "requests"))
+        self.assertFalse(os.path.exists(os.path.join(self.work, "elsewhere")))
 
     KILL_HOOKS = ("-x", "TUNER_TEST_CAMPAIGN_STOP_AFTER_BATCHES", "-x",
                   "TUNER_TEST_CAMPAIGN_STOP_SIGNAL")
