@@ -1,5 +1,4 @@
-// The tune run: plan, evaluator, search, report file and summary (engine.hpp: tune,
-// serve_tune_worker).
+// The tune run: plan, evaluator, search, report file and summary (engine.hpp: tune).
 #include <iostream>
 #include <optional>
 
@@ -44,21 +43,7 @@ class HooksObserver final : public TuneObserver {
 
 }  // namespace
 
-int serve_tune_worker(MpiRun& mpi, const std::function<RequestValues()>& read_request) {
-  std::string error;
-  std::optional<PluginRegistry> registry;
-  int threads = 0;
-  try {
-    std::optional<Checkpoint> checkpoint;  // a --resume's plugin folders
-    const RequestValues values = load_request(read_request(), PlanHooks{}, checkpoint);
-    threads = resolve_tune_request(values).threads;
-    registry.emplace(make_registry(values));
-  } catch (const std::exception& e) {
-    error = e.what();
-  }
-  return mpi.serve(registry ? &*registry : nullptr, threads, error);
-}
-
+// The tune run: plan, evaluator, search, report file and summary (engine.hpp: tune).
 int tune(const RequestValues& given, const TuneHooks& hooks) {
   PlanHooks plan_hooks;
   plan_hooks.every_problem = hooks.every_problem;

@@ -12,6 +12,7 @@
 #include "margin_constraints.hpp"
 #include "mpi_run.hpp"
 #include "tune_report.hpp"
+#include "tune_worker.hpp"
 #include "tuner/lanes.hpp"
 
 namespace tuner::app {
@@ -112,6 +113,7 @@ std::unique_ptr<Evaluator> make_evaluator(const TunePlan& plan, std::ostream* er
   std::unique_ptr<Evaluator> evaluator;
   if (mpi) {
     MpiOptions options = s.mpi;
+    options.worker_request = worker_request_json(s, plan.values);
     if (options.worker_timeout_s <= 0.0)
       options.worker_timeout_s =
           default_worker_timeout(full_candidate_steps(plan.problem.problem.evaluation.cases) *

@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "tune_worker.hpp"
 #include "tuner/error.hpp"
 
 namespace tuner::app {
@@ -104,6 +106,35 @@ TEST(TuneRequest, ValidateListsEveryProblemAndResolveThrowsTheFirst) {
     EXPECT_EQ(std::string(e.what()), problems[0]);
   }
   EXPECT_TRUE(validate(RequestValues(tune_options())).empty());
+}
+
+// What an MPI worker takes of the request (it reads no command line): the plugin folders and the
+// plant card absolute (a worker may start in another folder), --threads; nothing else, so a
+// worker's own options cannot change the run.
+TEST(TuneRequest, AWorkersRequestIsItsPluginsAndThreads) {
+  RequestValues given(tune_options());
+  given.load_config(json{{"plugin-dir", {"plugins/here"}},
+                         {"plant-card", "cards/m.fmu.json"},
+                         {"threads", 3},
+                         {"seed", 9},
+                         {"max-evaluations", 40}},
+                    "config file w.json");
+  const TuneRequest r = resolve_tune_request(given);
+  const std::string cwd = std::filesystem::current_path().string();
+  const json sent = worker_request_json(r, given);
+  EXPECT_EQ(sent, (json{{"plugin-dir", {cwd + "/plugins/here"}},
+                        {"plant-card", cwd + "/cards/m.fmu.json"},
+                        {"threads", 3}}));
+  // read back as a worker does: the same folders and threads
+  RequestValues received(tune_options());
+  received.load_config(sent, "the request from rank 0");
+  const TuneRequest back = resolve_tune_request(received);
+  EXPECT_EQ(back.plugin_dirs, r.plugin_dirs);
+  EXPECT_EQ(back.threads, 3);
+  EXPECT_EQ(worker_request_json(back, received), sent);
+  // the defaults: no folder, no card, each rank's share of its host
+  const RequestValues none(tune_options());
+  EXPECT_EQ(worker_request_json(resolve_tune_request(none), none), json::object());
 }
 
 }  // namespace
