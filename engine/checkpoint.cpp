@@ -21,7 +21,8 @@ using nlohmann::json;
 
 // Format 2 identifies the run by its problem description (format 1: by the scenarios' report
 // form and the plugins' list); a format-1 checkpoint is refused, naming both formats.
-constexpr int kCheckpointFormat = 3;  // 3: iterations record the lane forecast
+// 3: iterations record the lane forecast; 4: as the candidates it is made from.
+constexpr int kCheckpointFormat = 4;
 
 std::string hex(std::uint64_t v) {
   std::ostringstream s;
@@ -52,6 +53,17 @@ HistoryEntry history_from_json(const json& h) {
 }
 
 // The line that ends an iteration: its history entry and the run's totals at that point.
+// The candidates the lane groups are forecast from: their rows with every digit (JSON numbers
+// round-trip doubles), so the resumed run forms the groups the uninterrupted one did.
+json lane_forecast_json(const LaneForecast& f) {
+  return {{"dim", f.dim}, {"cases", f.cases}, {"rows", f.rows}, {"steps", f.steps}};
+}
+
+LaneForecast lane_forecast_from_json(const json& j) {
+  return {j.at("dim").get<std::size_t>(), j.at("cases").get<std::size_t>(),
+          j.at("rows").get<std::vector<double>>(), j.at("steps").get<std::vector<std::size_t>>()};
+}
+
 json iteration_line(const TuningResult& s) {
   return {{"iteration", history_json(s.history.back())},
           {"best_gains", s.best_gains},
@@ -62,7 +74,7 @@ json iteration_line(const TuningResult& s) {
           {"failures", s.failures},
           {"steps", s.steps},
           {"lane_steps", s.lane_steps},
-          {"lane_forecast", s.lane_forecast},
+          {"lane_forecast", lane_forecast_json(s.lane_forecast)},
           {"wall_s", s.wall_s},
           {"cpu_s", s.cpu_s}};
 }
@@ -77,7 +89,7 @@ void take_iteration_line(const json& j, TuningResult& s) {
   s.failures = j.at("failures").get<std::vector<std::string>>();
   s.steps = j.at("steps").get<std::size_t>();
   s.lane_steps = j.at("lane_steps").get<std::size_t>();
-  s.lane_forecast = j.at("lane_forecast").get<std::vector<std::vector<std::size_t>>>();
+  s.lane_forecast = lane_forecast_from_json(j.at("lane_forecast"));
   s.wall_s = j.at("wall_s").get<double>();
   s.cpu_s = j.at("cpu_s").get<double>();
 }

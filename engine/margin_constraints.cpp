@@ -50,11 +50,9 @@ class MarginConstrainedEvaluator final : public Evaluator {
     combine_costs(problem(), result, violation_);
   }
   void run_jobs(std::span<const std::function<void()>> jobs) override { inner_->run_jobs(jobs); }
-  std::vector<std::vector<std::size_t>> lane_forecast() const override {
-    return inner_->lane_forecast();
-  }
-  void set_lane_forecast(std::vector<std::vector<std::size_t>> steps) override {
-    inner_->set_lane_forecast(std::move(steps));
+  LaneForecast lane_forecast() const override { return inner_->lane_forecast(); }
+  void set_lane_forecast(LaneForecast forecast) override {
+    inner_->set_lane_forecast(std::move(forecast));
   }
   std::string backend() const override { return inner_->backend(); }
   int threads() const override { return inner_->threads(); }

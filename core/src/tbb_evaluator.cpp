@@ -66,11 +66,9 @@ class TbbEvaluator final : public Evaluator {
     arena_.execute([&] { run_jobs_in_parallel(jobs); });
   }
 
-  std::vector<std::vector<std::size_t>> lane_forecast() const override {
-    return grouping_.recent_steps();
-  }
-  void set_lane_forecast(std::vector<std::vector<std::size_t>> steps) override {
-    grouping_.set_recent_steps(std::move(steps));
+  LaneForecast lane_forecast() const override { return grouping_.forecast(); }
+  void set_lane_forecast(LaneForecast forecast) override {
+    grouping_.set_forecast(std::move(forecast));
   }
 
   std::string backend() const override { return "tbb"; }

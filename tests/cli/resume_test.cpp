@@ -277,7 +277,7 @@ TEST_F(Refusal, ACheckpointOfTheFormatBeforeProblemDescriptions) {
   auto other = lines;
   other[0]["checkpoint_format"] = 1;
   expect_refused(other, "",
-                 "checkpoint format 1, this tuner reads format 3 (format 1 records no "
+                 "checkpoint format 1, this tuner reads format 4 (format 1 records no "
                  "problem description: run it again)");
 }
 

@@ -146,6 +146,10 @@ TEST(TunePlan, TheObserversStopInterruptsAndItsCheckpointResumesToTheUninterrupt
   EXPECT_EQ(finished.report.at("status"), "completed");
   EXPECT_EQ(finished.report.at("result").at("best"), uninterrupted.report.at("result").at("best"));
   EXPECT_EQ(finished.report.at("evaluations"), uninterrupted.report.at("evaluations"));
+  // The checkpoint kept the lane forecast: the resumed run formed the groups, and paid the lane
+  // steps, the uninterrupted one did.
+  EXPECT_EQ(finished.report.at("timing").at("lane_steps"),
+            uninterrupted.report.at("timing").at("lane_steps"));
   fs::remove_all(folder);
 }
 

@@ -532,5 +532,56 @@ TEST(Lanes, TheNextBatchGroupsCandidatesOfLikeLengthAndKeepsEveryResult) {
   EXPECT_LT(grouped.lane_steps, slot_order.lane_steps);
 }
 
+TEST(Lanes, ACandidateIsForecastByItsNearestNeighbourWhateverTheBatchSize) {
+  // 16 candidates, every odd one falling early, then a batch of another size: those 16 in reverse
+  // order, each moved a little, and 8 more near the ones that stay up. Forecast by its nearest
+  // neighbour in the first batch, each candidate of the second is put with its like: two groups
+  // that stay up and one that falls early. In slot order the first two groups would mix them.
+  // A fresh evaluator given the first evaluator's forecast (a resumed run) forms the same groups.
+  const EvaluationProblem problem = twsb_problem(std::make_shared<ismc::IsmcFactory>(), 0.0);
+  const auto falls = [](std::size_t i) { return i % 2 == 1; };
+  const Batch first = candidates(problem.controller->parameters(), 16, [&](std::size_t i, auto& g) {
+    for (double& v : g) v *= 1.0 + 0.002 * static_cast<double>(i);
+    if (falls(i)) g[6] = -400.0;  // l1_theta
+  });
+  Batch second(24, first.dim());
+  for (std::size_t k = 0; k < 24; ++k) {
+    const std::size_t i = k < 16 ? 15 - k : 2 * (k - 16);  // then the ones that stay up again
+    for (std::size_t d = 0; d < first.dim(); ++d)
+      second.row(k)[d] = first.row(i)[d] * (1.0 + (k < 16 ? 1e-4 : 3e-4));
+  }
+  const std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(2);
+  evaluator->prepare_local(problem);
+  BatchResult a, b;
+  evaluator->evaluate_batch(first, a);
+  const LaneForecast after_first = evaluator->lane_forecast();
+  ASSERT_EQ(after_first.steps.size(), 16 * problem.cases.size());
+  evaluator->evaluate_batch(second, b);
+
+  const std::size_t cases = problem.cases.size();
+  const std::size_t full = problem.cases[0].scenario.steps() + problem.cases[1].scenario.steps();
+  std::size_t fallen_group = 0;  // 8 lanes to the longest of the ones that fall, per scenario
+  for (std::size_t j = 0; j < cases; ++j) {
+    std::size_t longest = 0;
+    for (std::size_t k = 0; k < 24; ++k) {
+      const EpisodeResult& e = b.episodes[k * cases + j];
+      const bool fell_early = k < 16 && falls(15 - k);
+      EXPECT_EQ(e.steps == problem.cases[j].scenario.steps(), !fell_early) << k << "," << j;
+      if (fell_early) longest = std::max(longest, e.steps);
+    }
+    fallen_group += 8 * longest;
+  }
+  EXPECT_EQ(b.lane_steps, 2 * 8 * full + fallen_group);
+  EXPECT_LT(b.lane_steps, 3 * 8 * full);
+
+  const std::unique_ptr<Evaluator> resumed = make_tbb_evaluator(1);
+  resumed->prepare_local(problem);
+  resumed->set_lane_forecast(after_first);
+  BatchResult again;
+  resumed->evaluate_batch(second, again);
+  EXPECT_EQ(again.lane_steps, b.lane_steps);
+  EXPECT_EQ(again.costs, b.costs);
+}
+
 }  // namespace
 }  // namespace tuner

@@ -114,6 +114,15 @@ TUNER_CORE_EXPORT void evaluate_slice(const EvaluationProblem& problem, const Ba
 struct ProblemDescription;  // tuner/problem_description.hpp
 class PluginRegistry;       // tuner/registry.hpp
 
+// The candidates a backend evaluated last, as it forecasts the next ones' steps from them
+// (LaneGrouping): each one's row (search coordinates) and its steps in every scenario.
+struct LaneForecast {
+  std::size_t dim = 0, cases = 0;
+  std::vector<double> rows;        // candidate-major, dim each
+  std::vector<std::size_t> steps;  // candidate-major, cases each
+  bool operator==(const LaneForecast&) const = default;
+};
+
 class TUNER_CORE_EXPORT Evaluator {
  public:
   virtual ~Evaluator();
@@ -142,12 +151,11 @@ class TUNER_CORE_EXPORT Evaluator {
   // first job (by index) that threw has its exception rethrown once every job has ended.
   virtual void run_jobs(std::span<const std::function<void()>> jobs);
 
-  // What the backend forecasts the next batch's steps from, to form its lane groups
-  // (LaneGrouping::recent_steps), and the same given back when a run resumes; empty and ignored
-  // by a backend without one. It decides what the lanes pay (BatchResult::lane_steps), never a
-  // result.
-  virtual std::vector<std::vector<std::size_t>> lane_forecast() const { return {}; }
-  virtual void set_lane_forecast(std::vector<std::vector<std::size_t>> /*recent_steps*/) {}
+  // What the backend forecasts a candidate's steps from, to form its lane groups (LaneGrouping),
+  // and the same given back when a run resumes; empty and ignored by a backend without one. It
+  // decides what the lanes pay (BatchResult::lane_steps), never a result.
+  virtual LaneForecast lane_forecast() const { return {}; }
+  virtual void set_lane_forecast(LaneForecast /*forecast*/) {}
 
  protected:
   void set_problem(EvaluationProblem problem);

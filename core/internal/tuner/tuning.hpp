@@ -51,7 +51,7 @@ struct TuningResult {
   std::size_t lane_steps = 0;         // what they cost on lanes (BatchResult::lane_steps)
   // The evaluator's lane forecast at the end of the last iteration (Evaluator::lane_forecast):
   // a checkpoint keeps it, and a resumed run starts from it.
-  std::vector<std::vector<std::size_t>> lane_forecast;
+  LaneForecast lane_forecast;
   double wall_s = 0.0;
   double cpu_s = 0.0;
   // Of wall_s, the time in Evaluator::evaluate_batch; the rest is the loop's serial part (the

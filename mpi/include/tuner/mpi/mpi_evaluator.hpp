@@ -48,11 +48,9 @@ class MpiEvaluator : public Evaluator {
   void evaluate_batch(const Batch& candidates, BatchResult& result) override;
   // Rank 0's own jobs (the best candidate's re-simulation) on its arena.
   void run_jobs(std::span<const std::function<void()>> jobs) override;
-  std::vector<std::vector<std::size_t>> lane_forecast() const override {
-    return grouping_.recent_steps();
-  }
-  void set_lane_forecast(std::vector<std::vector<std::size_t>> steps) override {
-    grouping_.set_recent_steps(std::move(steps));
+  LaneForecast lane_forecast() const override { return grouping_.forecast(); }
+  void set_lane_forecast(LaneForecast forecast) override {
+    grouping_.set_forecast(std::move(forecast));
   }
   std::string backend() const override { return "mpi"; }
   int threads() const override { return threads_; }
