@@ -124,6 +124,9 @@ const std::vector<OptimizerConfig>& convergence_optimizers() {
     for (const std::string& name : our_optimizers()) out.push_back({name, name, 0, {}});
     out.push_back({"cmaes_p30", "cmaes", 30, {{"sigma0", 0.5}, {"start", 1}}});
     out.push_back({"jde", "de", 20, {{"variant", 2}, {"crossover", 1}, {"bounds", 1}}});
+    // jde with JADE's current-to-pbest/1 mutation and archive (docs/optimizers.md, DE).
+    out.push_back(
+        {"jde_pb", "de", 20, {{"variant", 2}, {"crossover", 1}, {"bounds", 1}, {"mutation", 1}}});
     return out;
   }();
   return configs;

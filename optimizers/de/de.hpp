@@ -17,6 +17,21 @@
 // bound and the target's component, (lower + x_i,j) / 2, and likewise above (as in SHADE,
 // Tanabe and Fukunaga 2013): the trial stays inside the box, keeps some of the step's direction,
 // and does not pile up on the wall as clamping would.
+// Mutation current-to-pbest/1 (mutation = 1, JADE: J. Zhang and A. C. Sanderson, IEEE Trans.
+// Evolutionary Computation 13(5), 945-958, 2009) instead of rand/1:
+//     v = x_i + F (x_pbest - x_i) + F (x_r1 - x_r2)
+// x_pbest uniform among the ceil(pbest NP) lowest-cost members (at least 2), r1 among the other
+// members, r2 among the other members and the archive: the targets that trials have replaced,
+// at most NP of them (a random one overwritten when full). The pull towards the best few
+// converges faster than rand/1, and the archive keeps the difference vectors diverse.
+// Restarts (restart_tol > 0): after a generation whose population spread, the largest over the
+// components of (max - min) / (upper - lower), is below restart_tol, every member but the best
+// (the lowest cost, the first of equals) is redrawn uniformly in the box, with F_i and CR_i as
+// at the start (variant 2: drawn again), and the next batch is those members, evaluated like
+// the initial population: the same NP evaluations as a generation, so the budget holds. A
+// population that has collapsed into one basin spends its remaining generations refining a
+// point it cannot leave; on a multimodal cost (mismc's step, docs/tuning.md part c) a fresh
+// population around the kept best can still reach a better basin.
 #include <cstddef>
 #include <memory>
 #include <span>
@@ -40,16 +55,21 @@ inline constexpr double kJdeFLower = 0.1;
 inline constexpr double kJdeFRange = 0.9;
 
 struct DeOptions {
-  double variant = 0;    // 0 = DE/rand/1, 1 = jDE, 2 = jDE from random F_i and CR_i
-  double F = 0.5;        // differential weight (jDE: every target's initial F_i)
-  double CR = 0.9;       // crossover rate (jDE: every target's initial CR_i)
-  double crossover = 0;  // 0 = binomial, 1 = exponential
-  double bounds = 0;     // 0 = midpoint with the bound, 1 = uniform redraw in the box
+  double variant = 0;      // 0 = DE/rand/1, 1 = jDE, 2 = jDE from random F_i and CR_i
+  double F = 0.5;          // differential weight (jDE: every target's initial F_i)
+  double CR = 0.9;         // crossover rate (jDE: every target's initial CR_i)
+  double crossover = 0;    // 0 = binomial, 1 = exponential
+  double bounds = 0;       // 0 = midpoint with the bound, 1 = uniform redraw in the box
+  double mutation = 0;     // 0 = rand/1, 1 = current-to-pbest/1 with an archive (JADE)
+  double pbest = 0.1;      // current-to-pbest: the fraction of the population x_pbest comes from
+  double restart_tol = 0;  // restart below this population spread (fraction of the box); 0 = never
 
   static const OptionTable<DeOptions>& table();  // names, ranges, texts
   bool self_adaptive() const { return variant >= 1; }
   bool exponential() const { return crossover == 1; }
   bool redraw_at_bounds() const { return bounds == 1; }
+  bool restarts() const { return restart_tol > 0; }
+  bool to_pbest() const { return mutation == 1; }
 };
 
 class De : public Optimizer {
@@ -66,10 +86,19 @@ class De : public Optimizer {
   double member_cost(std::size_t i) const { return costs_[i]; }
   double member_F(std::size_t i) const { return F_[i]; }
   double member_CR(std::size_t i) const { return CR_[i]; }
+  // How many restarts have redrawn the population, and the spread after the last generation.
+  std::size_t restarts() const { return restarts_; }
+  double spread() const;
+  std::size_t archive_size() const { return archive_.size(); }
 
  private:
   void make_trials();
   void make_trial(std::size_t i, std::span<double> trial);
+  void draw_control_parameters(std::size_t i);
+  void rank_members();
+  void archive_replaced(std::size_t i);
+  void redraw_all_but_best();
+  void accept_redrawn(std::span<const double> costs);
 
   Box box_;
   Batch initial_;
@@ -81,9 +110,13 @@ class De : public Optimizer {
   std::vector<double> F_, CR_;              // per target (constant unless jDE)
   std::vector<double> trial_F_, trial_CR_;  // those the trials were built with
   Batch trials_;
+  std::vector<std::size_t> ranked_;           // member indices by cost (current-to-pbest)
+  std::vector<std::vector<double>> archive_;  // replaced targets (current-to-pbest)
   std::size_t iteration_ = 0;
   bool initial_told_ = false;
-  bool awaiting_costs_ = false;  // ask() was called and tell() has not yet been
+  bool awaiting_costs_ = false;   // ask() was called and tell() has not yet been
+  bool restart_pending_ = false;  // the next batch is a redrawn population, not trials
+  std::size_t restarts_ = 0;
 };
 
 class DeFactory : public swarm::OptionFactory<DeOptions, De> {

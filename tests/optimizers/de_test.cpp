@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -228,6 +229,152 @@ TEST(De, TheSameSeedGivesTheSameRunInEveryMode) {
     EXPECT_EQ(ra.best_cost, rb.best_cost);
     for (std::size_t i = 0; i < 12; ++i) EXPECT_EQ(member(a, i), member(b, i));
   }
+}
+
+TEST(De, ACurrentToPbestTrialIsTheTargetPulledTowardsOneOfTheBestPlusADifference) {
+  // v = x_i + F (x_p - x_i) + F (x_r1 - x_r2), x_p among the best ceil(0.25 * 8) = 2: every trial
+  // (CR = 1 takes all of v) is that sum for some such p, r1 != i and r2 != i. A warm-start
+  // population near the centre of a wide box keeps every v inside it (no bound repair).
+  const std::size_t np = 8, n = 3;
+  Batch start(np, n);
+  for (std::size_t i = 0; i < np; ++i)
+    for (std::size_t j = 0; j < n; ++j)
+      start.row(i)[j] = 0.01 * static_cast<double>((i * 5 + j * 3) % 7) - 0.03;
+  const double F = 0.7;
+  De de({cube(n, -10, 10), np, 5, 2, {}, start},
+        {.variant = 0, .F = F, .CR = 1.0, .mutation = 1, .pbest = 0.25});
+  const std::vector<double> costs = sphere_costs(de.ask());
+  de.tell(costs);
+  std::vector<std::size_t> by_cost(np);
+  for (std::size_t i = 0; i < np; ++i) by_cost[i] = i;
+  std::ranges::stable_sort(by_cost,
+                           [&](std::size_t a, std::size_t b) { return costs[a] < costs[b]; });
+  const Batch trials = de.ask();
+  for (std::size_t i = 0; i < np; ++i) {
+    bool explained = false;
+    for (std::size_t p : {by_cost[0], by_cost[1]})
+      for (std::size_t r1 = 0; r1 < np; ++r1)
+        for (std::size_t r2 = 0; r2 < np; ++r2) {
+          if (r1 == i || r2 == i) continue;
+          bool all = true;
+          for (std::size_t j = 0; j < n; ++j) {
+            const double x = de.member(i)[j];
+            const double v =
+                x + F * (de.member(p)[j] - x) + F * (de.member(r1)[j] - de.member(r2)[j]);
+            all = all && std::abs(trials.row(i)[j] - v) < 1e-12;
+          }
+          explained = explained || all;
+        }
+    EXPECT_TRUE(explained) << "trial " << i;
+  }
+}
+
+TEST(De, CurrentToPbestArchivesReplacedTargetsUpToThePopulationSize) {
+  De de({cube(4, -1, 1), 10, 60, 3, {}}, {.variant = 2, .mutation = 1});
+  de.tell(sphere_costs(de.ask()));
+  EXPECT_EQ(de.archive_size(), 0u);
+  de.tell(sphere_costs(de.ask()));
+  const std::size_t after_one = de.archive_size();
+  EXPECT_GT(after_one, 0u);  // some of 10 trials beat their target in the first generation
+  while (!de.finished()) de.tell(sphere_costs(de.ask()));
+  EXPECT_EQ(de.archive_size(), 10u);  // full, and never past the population size
+  De plain({cube(4, -1, 1), 10, 60, 3, {}}, {.variant = 2});
+  while (!plain.finished()) plain.tell(sphere_costs(plain.ask()));
+  EXPECT_EQ(plain.archive_size(), 0u);
+}
+
+TEST(De, CurrentToPbestConvergesFasterThanRand1OnTheSphere) {
+  // The pull towards the best few is JADE's point: on a unimodal function, at the same budget
+  // (20 x 60 in 10-D), a median best several times lower than rand/1's (measured: 0.0095 against
+  // 0.075).
+  const Box box = cube(10, -5, 5);
+  const double rand1 = median_best({.variant = 2}, testing::sphere, box, 20, 60);
+  const double to_pbest = median_best({.variant = 2, .mutation = 1}, testing::sphere, box, 20, 60);
+  EXPECT_LT(to_pbest, 0.25 * rand1) << "current-to-pbest " << to_pbest << ", rand/1 " << rand1;
+}
+
+TEST(De, ARestartRedrawsAllButTheBestOnlyOnceTheSpreadFallsBelowTheTolerance) {
+  // On the sphere the population contracts onto the origin; with restart_tol = 0.05 the batch
+  // after a generation whose spread is below 0.05 is a redrawn population (all but the best
+  // uniform in the box, the best kept), and after any other generation it is trials.
+  const double tol = 0.05;
+  De de({cube(4, -1, 1), 12, 200, 5, {}}, {.variant = 2, .restart_tol = tol});
+  de.tell(sphere_costs(de.ask()));
+  std::size_t restarts = 0, generations_without = 0;
+  while (!de.finished()) {
+    const bool collapsed = de.spread() < tol;
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < 12; ++i)
+      if (de.member_cost(i) < de.member_cost(best)) best = i;
+    const std::vector<double> best_row = member(de, best);
+    const Batch batch = de.ask();
+    EXPECT_EQ(de.restarts(), restarts + (collapsed ? 1 : 0)) << "iteration " << de.iteration();
+    if (collapsed) {
+      ++restarts;
+      EXPECT_EQ(row(batch, best), best_row);
+      // The others are fresh uniform draws: their spread is most of the box again.
+      Batch others(11, 4);
+      for (std::size_t i = 0, k = 0; i < 12; ++i)
+        if (i != best) std::ranges::copy(batch.row(i), others.row(k++).begin());
+      double widest = 0.0;
+      for (std::size_t j = 0; j < 4; ++j) {
+        double lo = 1.0, hi = -1.0;
+        for (std::size_t i = 0; i < 11; ++i) {
+          lo = std::min(lo, others.row(i)[j]);
+          hi = std::max(hi, others.row(i)[j]);
+        }
+        widest = std::max(widest, (hi - lo) / 2.0);
+      }
+      EXPECT_GT(widest, 0.5);
+    } else {
+      ++generations_without;
+    }
+    de.tell(sphere_costs(batch));
+    if (collapsed) {
+      // The kept best is still a member with its cost: the population's best did not get worse.
+      double lowest = de.member_cost(0);
+      for (std::size_t i = 1; i < 12; ++i) lowest = std::min(lowest, de.member_cost(i));
+      EXPECT_LE(lowest, testing::sphere(best_row));
+    }
+  }
+  // 200 generations of 12 on a 4-D sphere collapse the population several times, each after a
+  // stretch of ordinary generations (a tolerance never met would give 0, one met always 200).
+  EXPECT_GE(restarts, 2u);
+  EXPECT_GT(generations_without, 10 * restarts);
+}
+
+TEST(De, RestartsOffGiveExactlyTheRunWithoutTheOption) {
+  // restart_tol = 0 (the default) never restarts and draws nothing extra.
+  const DeOptions plain{.variant = 2, .crossover = 1, .bounds = 1};
+  DeOptions off = plain;
+  off.restart_tol = 0.0;
+  De a({cube(5, -3, 3), 12, 300, 4, {}}, plain), b({cube(5, -3, 3), 12, 300, 4, {}}, off);
+  EXPECT_EQ(testing::run_to_end(a, testing::sphere).best_cost,
+            testing::run_to_end(b, testing::sphere).best_cost);
+  EXPECT_EQ(b.restarts(), 0u);
+  EXPECT_LT(b.spread(), 1e-3);  // it had collapsed: a restart rule would have fired
+}
+
+TEST(De, RestartsFindTheNarrowBasinOfATwoBasinFunctionMoreOften) {
+  // Minimum 0 in a narrow well at (0.8, ..., 0.8), a wide bowl with minimum 0.5 at -0.5: a
+  // population that converges into the bowl stays there; restarts draw fresh members, some in
+  // the well. Over 9 seeds, more runs with restarts end at the global minimum.
+  const testing::Objective two_basins = [](std::span<const double> x) {
+    double wide = 0.0, narrow = 0.0;
+    for (double xi : x) {
+      wide += (xi + 0.5) * (xi + 0.5);
+      narrow += (xi - 0.8) * (xi - 0.8);
+    }
+    return std::min(0.5 + wide, narrow < 0.04 ? 25.0 * narrow : 1e9);
+  };
+  std::size_t found[2] = {0, 0};
+  for (int with : {0, 1})
+    for (std::uint64_t seed = 1; seed <= 9; ++seed) {
+      De de({cube(3, -1, 1), 10, 300, seed, {}},
+            {.variant = 2, .crossover = 1, .bounds = 1, .restart_tol = with ? 0.05 : 0.0});
+      found[with] += testing::run_to_end(de, two_basins).best_cost < 0.01;
+    }
+  EXPECT_GT(found[1], found[0] + 2) << "with " << found[1] << ", without " << found[0];
 }
 
 }  // namespace
