@@ -11,13 +11,14 @@ from . import stats
 
 HEADING = "## (c) Convergence speed against pagmo2"
 # Our cmaes and de at their defaults (pso and random, far behind in an earlier run, are left out
-# to save CPU), and two configurations (bench/bench_support.cpp,
-# convergence_optimizers): cmaes_p30 at pagmo2's cmaes settings, jde as pagmo2's sade runs jDE.
-OURS = ("cmaes", "cmaes_p30", "de", "jde")
+# to save CPU), and three configurations (bench/bench_support.cpp,
+# convergence_optimizers): cmaes_p30 at pagmo2's cmaes settings, jde as pagmo2's sade runs jDE,
+# jde_pb that jDE with JADE's current-to-pbest/1 mutation and archive.
+OURS = ("cmaes", "cmaes_p30", "de", "jde", "jde_pb")
 PAGMO = ("cmaes", "sade", "de1220", "pso_gen")
 # The buildable problems (NAME_24V: 24 V, tilt and commanded-voltage constraints) are measured
 # for the best of ours on the paper's problem, against all four of pagmo2's: CPU is scarce.
-OURS_BUILDABLE = ("cmaes_p30", "jde")
+OURS_BUILDABLE = ("cmaes_p30", "jde", "jde_pb")
 PROBLEMS = ("ismc", "mismc", "ismc_24V", "mismc_24V")
 
 
@@ -156,7 +157,8 @@ def part_c(bench, work_dir, controllers, evaluations, seeds, reuse, command):
            " allows, `cmaes` and `de` at their defaults (`cmaes` with IPOP restarts; `pso` and"
            " `random`, far behind in an earlier run, are left out to save CPU), `cmaes_p30` as `--optimizer cmaes --population 30 --opt sigma0=0.5"
            " --opt start=1`, `jde` as `--optimizer de --population 20 --opt variant=2 --opt"
-           " crossover=1 --opt bounds=1`; pagmo2's at population 30 for"
+           " crossover=1 --opt bounds=1`, `jde_pb` as `jde` with `--opt mutation=1`"
+           " (current-to-pbest/1 with an archive, docs/optimizers.md); pagmo2's at population 30 for"
            f" {(evaluations - 30) // 30} generations. The {len(results) * seeds} runs took"
            f" {sum(e['cpu_time'] for e in results.values()) / 60:.1f} min of CPU in all; each"
            f" benchmark process ({seeds} runs) took {min(walls) / 60:.0f}-{max(walls) / 60:.0f}"
