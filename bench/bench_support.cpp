@@ -123,6 +123,11 @@ const std::vector<OptimizerConfig>& convergence_optimizers() {
     std::vector<OptimizerConfig> out;
     for (const std::string& name : our_optimizers()) out.push_back({name, name, 0, {}});
     out.push_back({"cmaes_p30", "cmaes", 30, {{"sigma0", 0.5}, {"start", 1}}});
+    // And as one run, without restarts, as pagmo2's cmaes: on the buildable problems a run
+    // climbs for thousands of evaluations out of the infeasible band, and `stall` restarts it
+    // on the way (docs/tuning.md part c).
+    out.push_back(
+        {"cmaes_p30_1run", "cmaes", 30, {{"sigma0", 0.5}, {"start", 1}, {"restarts", 0}}});
     out.push_back({"jde", "de", 20, {{"variant", 2}, {"crossover", 1}, {"bounds", 1}}});
     // jde with JADE's current-to-pbest/1 mutation and archive (docs/optimizers.md, DE).
     out.push_back(

@@ -18,7 +18,9 @@ OURS = ("cmaes", "cmaes_p30", "de", "jde", "jde_pb")
 PAGMO = ("cmaes", "sade", "de1220", "pso_gen")
 # The buildable problems (NAME_24V: 24 V, tilt and commanded-voltage constraints) are measured
 # for the best of ours on the paper's problem, against all four of pagmo2's: CPU is scarce.
-OURS_BUILDABLE = ("cmaes_p30", "jde", "jde_pb")
+# cmaes_p30_1run is cmaes_p30 without restarts, which on the buildable problems stop runs still
+# climbing out of the infeasible band.
+OURS_BUILDABLE = ("cmaes_p30", "cmaes_p30_1run", "jde", "jde_pb")
 PROBLEMS = ("ismc", "mismc", "ismc_24V", "mismc_24V")
 
 
@@ -156,7 +158,8 @@ def part_c(bench, work_dir, controllers, evaluations, seeds, reuse, command):
            " from the engine's feasibility-first ranking. Ours run with the iterations the budget"
            " allows, `cmaes` and `de` at their defaults (`cmaes` with IPOP restarts; `pso` and"
            " `random`, far behind in an earlier run, are left out to save CPU), `cmaes_p30` as `--optimizer cmaes --population 30 --opt sigma0=0.5"
-           " --opt start=1`, `jde` as `--optimizer de --population 20 --opt variant=2 --opt"
+           " --opt start=1`, `cmaes_p30_1run` (C_24V only) as `cmaes_p30` with `--opt restarts=0`,"
+           " `jde` as `--optimizer de --population 20 --opt variant=2 --opt"
            " crossover=1 --opt bounds=1`, `jde_pb` as `jde` with `--opt mutation=1`"
            " (current-to-pbest/1 with an archive, docs/optimizers.md); pagmo2's at population 30 for"
            f" {(evaluations - 30) // 30} generations. The {len(results) * seeds} runs took"
