@@ -234,12 +234,14 @@ TEST(De, TheSameSeedGivesTheSameRunInEveryMode) {
 TEST(De, ACurrentToPbestTrialIsTheTargetPulledTowardsOneOfTheBestPlusADifference) {
   // v = x_i + F (x_p - x_i) + F (x_r1 - x_r2), x_p among the best ceil(0.25 * 8) = 2: every trial
   // (CR = 1 takes all of v) is that sum for some such p, r1 != i and r2 != i. A warm-start
-  // population near the centre of a wide box keeps every v inside it (no bound repair).
+  // population near the centre of a wide box keeps every v inside it (no bound repair), at
+  // irregular points so that no other combination gives the same sum.
   const std::size_t np = 8, n = 3;
   Batch start(np, n);
   for (std::size_t i = 0; i < np; ++i)
     for (std::size_t j = 0; j < n; ++j)
-      start.row(i)[j] = 0.01 * static_cast<double>((i * 5 + j * 3) % 7) - 0.03;
+      start.row(i)[j] =
+          0.05 * std::sin(1.7 * static_cast<double>(i) + 0.9 * static_cast<double>(j * j + 1));
   const double F = 0.7;
   De de({cube(n, -10, 10), np, 5, 2, {}, start},
         {.variant = 0, .F = F, .CR = 1.0, .mutation = 1, .pbest = 0.25});
