@@ -256,10 +256,14 @@ TEST(OptionRules, CrossChecksNameTheOption) {
             std::string::npos);
   EXPECT_NE(refusal(CsFactory(), {box, 5, 5, 1, {0.25, 0.01, 2.5}}).find("beta"),
             std::string::npos);
-  EXPECT_NE(
-      refusal(DeFactory(), {box, 5, 5, 1, {0.5, 0.5, 0.9, 0, 0}}).find("variant = 0.5 must be"),
-      std::string::npos);
-  EXPECT_NE(refusal(DeFactory(), {box, 5, 5, 1, {0, 0.5, 0.9, 0.5, 0}}).find("crossover = 0.5"),
+  EXPECT_NE(refusal(DeFactory(), {box, 5, 5, 1, {0.5, 0.5, 0.9, 0, 0, 0, 0, 0.1}})
+                .find("variant = 0.5 must be"),
+            std::string::npos);
+  EXPECT_NE(refusal(DeFactory(), {box, 5, 5, 1, {0, 0.5, 0.9, 0.5, 0, 0, 0, 0.1}})
+                .find("crossover = 0.5"),
+            std::string::npos);
+  EXPECT_NE(refusal(DeFactory(), {box, 5, 5, 1, {0, 0.5, 0.9, 0, 0, 0, 0.5, 0.1}})
+                .find("mutation = 0.5 must be"),
             std::string::npos);
   EXPECT_NE(refusal(CmaesFactory(), {box, 5, 5, 1, {0.3, 0.5, 2, 1e-12, 1e-12, 1e14, 1e-5, 0}})
                 .find("restarts = 0.5 must be"),
