@@ -69,7 +69,11 @@ INSTANTIATE_TEST_SUITE_P(Cli, ResumeEachOptimizer,
                                            // The configurations of docs/tuning.md part c.
                                            "cmaes --population 30 --opt sigma0=0.5 --opt start=1",
                                            "de --population 20 --opt variant=2 --opt crossover=1 "
-                                           "--opt bounds=1"));
+                                           "--opt bounds=1",
+                                           "cmaes --population 30 --opt sigma0=0.5 --opt start=1 "
+                                           "--opt restarts=0",
+                                           "de --population 20 --opt variant=2 --opt crossover=1 "
+                                           "--opt bounds=1 --opt mutation=1"));
 
 TEST(Resume, BuildsTheRecordedProblemNotTheScenarioFileAsItIsNow) {
   const TunerFolder dir;
