@@ -78,6 +78,7 @@ const Batch& LaneGrouping::arrange(const EvaluationProblem& problem, const Batch
   const std::size_t cases = problem.cases.size(), n = candidates.size();
   expected_.clear();
   rearranged_ = false;
+  given_.resize(0, candidates.dim());  // none left from a batch whose evaluation threw
   if (!*runs_lanes_ || cases == 0 || n == 0) return candidates;
   given_ = candidates;
   const std::vector<std::size_t> forecast = forecast_steps(candidates, cases);
@@ -111,7 +112,8 @@ void LaneGrouping::finish(const EvaluationProblem& problem, BatchResult& result)
         in_order[order_[k] * cases + j] = std::move(result.episodes[k * cases + j]);
     result.episodes = std::move(in_order);
   }
-  if (!lanes || cases == 0 || given_.size() == 0) return;
+  if (!lanes || cases == 0 || given_.size() == 0 || result.episodes.size() != given_.size() * cases)
+    return;
   const std::size_t dim = given_.dim();
   if (seen_.dim != dim || seen_.cases != cases) seen_ = {dim, cases, {}, {}};
   for (std::size_t i = 0; i < given_.size(); ++i) {
