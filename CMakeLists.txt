@@ -19,13 +19,13 @@ set(TUNER_WITH_MPI AUTO CACHE STRING "Build the MPI evaluator: AUTO, ON or OFF")
 include(GNUInstallDirs)
 
 # The engine API version: a plugin built against another one is refused at load time.
-set(TUNER_API_VERSION 5)
+set(TUNER_API_VERSION 6)
 # The support libraries' own versions (swarm/, control/): a change in the swarm machinery or
 # the control helpers bumps these, not the API version. The SOVERSION is the major version.
 set(TUNER_SWARM_VERSION 1.0.0)
 set(TUNER_SWARM_SOVERSION 1)
-set(TUNER_CONTROL_VERSION 4.0.0)
-set(TUNER_CONTROL_SOVERSION 4)
+set(TUNER_CONTROL_VERSION 5.0.0)
+set(TUNER_CONTROL_SOVERSION 5)
 
 # Build-tree layout mirrors the install tree, so the binary finds its plugins the same way in both:
 # <prefix>/bin/tuner and <prefix>/lib/tuner/plugins/*.so.

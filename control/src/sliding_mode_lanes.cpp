@@ -27,8 +27,11 @@ void IntegralSlidingModeLanes::set_lane(std::size_t lane, const IntegralSlidingM
     loop.z_rate_gain[lane] = g.l2 - g.lambda;
     loop.z_euler_gain[lane] = options_.dt * g.l1;
     loop.enabled[lane] = o.enabled[q] ? 1.0 : 0.0;
+    loop.z[lane] = 0.0;
+    loop.previous_error[lane] = 0.0;
   }
   phi_[lane] = o.phi;
+  started_[lane] = 0.0;
 }
 
 // GCC notes that a 64-byte vector is returned without AVX-512 in the ABI; these helpers are
@@ -59,10 +62,12 @@ inline Lanes broadcast(double x) { return Lanes{} + x; }
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
 const IntegralSlidingModeLanes::Terms&
-IntegralSlidingModeLanes::update(const LaneState& s, const Reference& ref,
+IntegralSlidingModeLanes::update(const LaneState& s, const LaneReference& ref,
                                  const LaneAffineModel& model, const LaneMask& active) {
   const PositionTiltIndices& at = options_.indices;
-  Lanes va = broadcast(0.0);
+  const Lanes zero = broadcast(0.0);
+  const Lanes started = load(started_);
+  Lanes va = zero;
   for (std::size_t q = 0; q < kLoopCount; ++q) {
     Loop& loop = loops_[q];
     const bool x_loop = q == kLoopX;
@@ -75,23 +80,21 @@ IntegralSlidingModeLanes::update(const LaneState& s, const Reference& ref,
           (!(std::abs(b[l]) >= options_.min_input_gain) || !std::isfinite(b[l])))
         throw RunError("integral sliding mode: the model's input gain is too close to 0");
     // loop_error(): the x loop tracks the reference, the theta loop holds 0.
-    const Lanes e = broadcast(x_loop ? ref.value : 0.0) - load(s[x_loop ? at.position : at.tilt]);
-    const Lanes e_dot = broadcast(x_loop ? ref.rate : 0.0) - load(s[rate_index]);
+    const Lanes e = (x_loop ? load(ref.value) : zero) - load(s[x_loop ? at.position : at.tilt]);
+    const Lanes e_dot = (x_loop ? load(ref.rate) : zero) - load(s[rate_index]);
     const Lanes lambda = load(loop.lambda);
-    Lanes z = load(loop.z);
     const Lanes previous = load(loop.previous_error);
-    if (!started_)
-      z = -(lambda * e + e_dot);
-    else
-      z += load(loop.z_rate_gain) * (e - previous) + load(loop.z_euler_gain) * previous;
+    // A lane's first update starts z so that s = 0; later ones integrate (each lane's own).
+    const Lanes z = started != zero ? load(loop.z) + (load(loop.z_rate_gain) * (e - previous) +
+                                                      load(loop.z_euler_gain) * previous)
+                                    : -(lambda * e + e_dot);
     store(z, loop.z);
     store(e, loop.previous_error);
     // sliding_loop_terms(), operation for operation.
     const Lanes sliding = lambda * e + e_dot + z;
-    const Lanes equivalent =
-        (broadcast(x_loop ? ref.acceleration : 0.0) - load(model.f[rate_index]) +
-         load(loop.l1) * e + load(loop.l2) * e_dot) /
-        b;
+    const Lanes equivalent = ((x_loop ? load(ref.acceleration) : zero) - load(model.f[rate_index]) +
+                              load(loop.l1) * e + load(loop.l2) * e_dot) /
+                             b;
     const Lanes ratio = sliding / load(phi_);
     const Lanes one = broadcast(1.0), minus_one = broadcast(-1.0);
     const Lanes saturated = ratio < minus_one ? minus_one : (one < ratio ? one : ratio);  // clamp
@@ -104,7 +107,7 @@ IntegralSlidingModeLanes::update(const LaneState& s, const Reference& ref,
     store(b, terms.input_gain);
   }
   store(va, ismc_voltage_);
-  started_ = true;
+  store(broadcast(1.0), started_);
   return terms_;
 }
 

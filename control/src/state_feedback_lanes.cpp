@@ -20,16 +20,18 @@ void StateFeedbackLanes::set_gains(std::size_t lane, std::span<const double> gai
   for (std::size_t i = 0; i < gain_.size(); ++i) gain_[i][lane] = law.gain[i];
 }
 
-void StateFeedbackLanes::update(double /*t*/, const LaneState& s, const Reference& ref,
-                                const LaneMask& /*active*/, LaneValues& u) {
-  // StateFeedbackLaw::input: feedback summed over i in order, then subtracted from u_ref.
-  LaneValues feedback;
-  for (std::size_t i = 0; i < gain_.size(); ++i) {
-    const double target = shared_.target(i, ref);
-    for (std::size_t l = 0; l < kLaneWidth; ++l) feedback[l] += gain_[i][l] * (s[i][l] - target);
+void StateFeedbackLanes::update(const LaneValues& /*t*/, const LaneState& s,
+                                const LaneReference& ref, const LaneMask& /*active*/,
+                                LaneValues& u) {
+  // StateFeedbackLaw::input per lane at its own reference: feedback summed over i in order,
+  // then subtracted from u_ref.
+  for (std::size_t l = 0; l < kLaneWidth; ++l) {
+    const Reference r = ref.lane(l);
+    double feedback = 0.0;
+    for (std::size_t i = 0; i < gain_.size(); ++i)
+      feedback += gain_[i][l] * (s[i][l] - shared_.target(i, r));
+    u[l] = shared_.reference_input(r) - feedback;
   }
-  const double u_ref = shared_.reference_input(ref);
-  for (std::size_t l = 0; l < kLaneWidth; ++l) u[l] = u_ref - feedback[l];
 }
 
 }  // namespace tuner

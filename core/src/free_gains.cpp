@@ -81,8 +81,8 @@ class FreeGainsLanes final : public ControllerLanes {
     const std::vector<double> full = map_.expand(gains);
     inner_->set_gains(lane, full);
   }
-  void update(double t, const LaneState& s, const Reference& ref, const LaneMask& active,
-              LaneValues& u) override {
+  void update(const LaneValues& t, const LaneState& s, const LaneReference& ref,
+              const LaneMask& active, LaneValues& u) override {
     inner_->update(t, s, ref, active, u);
   }
 

@@ -1,17 +1,23 @@
-// The lane runner: one scenario for up to kLaneWidth candidates in lockstep, each lane's result
-// what run_episode would give it (the same order of checks, the same messages), and the lane
-// group evaluation that falls back to the scalar path.
+// The lane runner: one scenario's candidates through kLaneWidth lanes, each lane's result what
+// run_episode would give its candidate (the same order of checks, the same messages), a lane
+// taking the next candidate as soon as its episode ends; and the fallback to the scalar path.
+#include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <exception>
 #include <memory>
+#include <numeric>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "episode_support.hpp"
 #include "lane_metrics.hpp"
+#include "lane_queue.hpp"
 #include "tuner/error.hpp"
 #include "tuner/evaluator.hpp"
 #include "tuner/lanes.hpp"
@@ -55,90 +61,113 @@ class LaneKernelFault final : public RunError {
                  " of the group (every active lane's output must be written)") {}
 };
 
-// The lanes of one group, with the per-lane bookkeeping of run_episode.
+// What the lanes of one scenario run: candidates taken one at a time, the longest expected first,
+// from a queue that several threads may share, each candidate's result written to its own slot.
+class LaneQueue {
+ public:
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  virtual ~LaneQueue() = default;
+  // The next candidate's row in the batch, or kNone when none is left.
+  virtual std::size_t take() = 0;
+  virtual void write(std::size_t row, EpisodeResult&& result) = 0;
+};
+
+// The lanes of one scenario, with the per-lane bookkeeping of run_episode: each lane runs one
+// candidate's episode at that episode's own time, and the next candidate of the queue as soon as
+// it ends (a refill), until the queue is empty and every lane has ended.
 class LaneRun {
  public:
   LaneRun(const EvaluationProblem& problem, const Plant& plant, const Scenario& scenario,
-          const LaneMask& active, std::span<EpisodeResult> results)
+          const Batch& candidates)
       : problem_(problem),
         plant_(plant),
         scenario_(scenario),
+        candidates_(candidates),
         at_(detail::state_indices(plant.shape())),
-        active_(active),
-        results_(results),
         states_{LaneState(plant.shape().size()), LaneState(plant.shape().size())},
         metrics_{detail::make_accumulator(scenario, plant.shape())},
         sums_(metrics_) {
     // An empty initial state is the plant's operating point, as in run_episode; one of another
-    // size is refused there, so here it sends the group to the scalar path.
+    // size is refused there, so here it sends the candidates to the scalar path.
     if (!scenario.initial.empty() && scenario.initial.size() != s().size())
       throw std::length_error("the initial state does not fit the plant");
-    const State initial =
-        scenario.initial.empty() ? plant.shape().operating_point : scenario.initial;
-    for (std::size_t l = 0; l < kLaneWidth; ++l)
-      s().set_lane(l, active_[l] ? initial : plant.shape().operating_point);
+    initial_ = scenario.initial.empty() ? plant.shape().operating_point : scenario.initial;
+    tabled_ = scenario.steps() < kMaxTabledSamples;
+    row_.fill(LaneQueue::kNone);
+    for (std::size_t l = 0; l < kLaneWidth; ++l) s().set_lane(l, plant.shape().operating_point);
   }
 
-  // Throws what the plugins throw; the caller then discards every lane's result.
-  void run(const PlantLanes& plant_lanes, ControllerLanes& controller) {
+  // Throws what the plugins throw; the caller then runs in_flight() again.
+  void run(const PlantLanes& plant_lanes, ControllerLanes& controller, LaneQueue& queue) {
     const std::size_t n = scenario_.steps();
     const double dt = scenario_.dt;
     const double limit = scenario_.terminal_limit;
-    const ReferenceProfile& reference = scenario_.reference;
-    for (std::size_t k = 0; any_active(); ++k) {
-      const double t = static_cast<double>(k) * dt;
-      const Reference ref = reference.at(t);
+    while (fill(controller, queue)) {
+      if (tabled_) extend_samples();
+      for (std::size_t l = 0; l < kLaneWidth; ++l)
+        if (active_[l]) {
+          t_[l] = static_cast<double>(k_[l]) * dt;
+          ref_.set_lane(l, tabled_ ? reference_at_[k_[l]] : scenario_.reference.at(t_[l]));
+          disturbance_[l] = tabled_ ? disturbance_at_[k_[l]] : plant_.disturbance(t_[l]);
+        }
       fill_unwritten(commanded_, active_);
-      controller.update(t, s(), ref, active_, commanded_);
+      controller.update(t_, s(), ref_, active_, commanded_);
       for (std::size_t l = 0; l < kLaneWidth; ++l)
         if (active_[l] && unwritten(commanded_[l]))
           throw LaneKernelFault(problem_.controller_plugin, "update", l);
+      const LaneValues& y = s()[at_.tracked];
+      const LaneValues& w = s()[at_.watched];
       for (std::size_t l = 0; l < kLaneWidth; ++l) {
         u_[l] = 0.0;
         if (!active_[l]) continue;
         const double c = commanded_[l];
         if (!std::isfinite(c)) {
-          EpisodeResult& r = results_[l];
-          r.status = EpisodeStatus::failed;
-          r.message = detail::non_finite_input_message(c, t);
-          end(l, k);
+          result_[l].status = EpisodeStatus::failed;
+          result_[l].message = detail::non_finite_input_message(c, t_[l]);
+          end(l, k_[l], queue);
           continue;
         }
         u_[l] = plant_.limit_input(c);
+        if (k_[l] == n) {  // the episode's last sample
+          lane_metrics(l).finish(t_[l], ref_.value[l] - y[l], y[l], w[l]);
+          end(l, k_[l], queue);
+        }
       }
-      const double disturbance = plant_.disturbance(t);
-      const LaneValues& y = s()[at_.tracked];
-      const LaneValues& w = s()[at_.watched];
-      if (k == n) {  // every lane still running ends here
-        for (std::size_t l = 0; l < kLaneWidth; ++l)
-          if (active_[l]) {
-            MetricsAccumulator& m = lane_metrics(l);
-            m.finish(t, ref.value - y[l], y[l], w[l]);
-            end(l, k);
-          }
-        return;
-      }
+      if (!any_active()) continue;  // ended lanes take the next candidates
       LaneValues e;
-      for (std::size_t l = 0; l < kLaneWidth; ++l) e[l] = ref.value - y[l];
-      sums_.add(t, dt, e, y, w, u_, commanded_);
-      if (!any_active()) return;
+      for (std::size_t l = 0; l < kLaneWidth; ++l) e[l] = ref_.value[l] - y[l];
+      sums_.add(t_, dt, e, y, w, u_, commanded_);
       LaneState& next = states_[1 - current_];
       for (std::size_t i = 0; i < s().size(); ++i) fill_unwritten(next[i], active_);
-      plant_lanes.step(s(), u_, disturbance, dt, next);
+      plant_lanes.step(s(), u_, disturbance_, dt, next);
+      lane_steps_ += kLaneWidth;
       current_ = 1 - current_;
       check_written();
       const std::vector<TerminalBound>& bounds = scenario_.terminal_bounds;
       for (std::size_t l = 0; l < kLaneWidth; ++l) {
         if (!active_[l]) continue;
+        ++k_[l];
         const bool past_limit = std::abs(s()[at_.watched][l]) >= limit;
         const std::size_t outside =
             bounds.empty()
                 ? 0
                 : detail::outside_bound(bounds, [this, l](std::size_t i) { return s()[i][l]; });
         if (!finite(l) || past_limit || outside < bounds.size())
-          fall(l, k, past_limit || bounds.empty() ? 0 : bounds[outside].condition);
+          fall(l, past_limit || bounds.empty() ? 0 : bounds[outside].condition, queue);
       }
     }
+  }
+
+  // The lane-steps paid so far: kLaneWidth per step of the plant's lanes, idle lanes included.
+  std::size_t lane_steps() const { return lane_steps_; }
+  // Whether the lanes wrote a result (a candidate's episode or its refusal).
+  bool wrote() const { return wrote_; }
+  // The candidates whose episodes had begun and not ended (when run threw).
+  std::vector<std::size_t> in_flight() const {
+    std::vector<std::size_t> rows;
+    for (std::size_t l = 0; l < kLaneWidth; ++l)
+      if (active_[l]) rows.push_back(row_[l]);
+    return rows;
   }
 
  private:
@@ -149,6 +178,75 @@ class LaneRun {
     for (bool a : active_)
       if (a) return true;
     return false;
+  }
+
+  // The reference and the disturbance at every sample an active lane has reached, made once per
+  // runner: each lane reads its own sample instead of calling both per lane and step (the same
+  // values: the same functions at the same times k * dt).
+  void extend_samples() {
+    std::size_t last = 0;
+    for (std::size_t l = 0; l < kLaneWidth; ++l)
+      if (active_[l]) last = std::max(last, k_[l]);
+    for (std::size_t k = disturbance_at_.size(); k <= last; ++k) {
+      const double t = static_cast<double>(k) * scenario_.dt;
+      reference_at_.push_back(scenario_.reference.at(t));
+      disturbance_at_.push_back(plant_.disturbance(t));
+    }
+  }
+
+  // Starts the queue's next candidates in the idle lanes; false once no lane is active (the
+  // queue is empty and every episode ended).
+  bool fill(ControllerLanes& controller, LaneQueue& queue) {
+    for (std::size_t l = 0; l < kLaneWidth; ++l)
+      while (!active_[l] && !drained_) {
+        const std::size_t row = queue.take();
+        if (row == LaneQueue::kNone) {
+          drained_ = true;
+          break;
+        }
+        start(l, row, controller, queue);
+      }
+    // Lanes never given gains run an accepted candidate's, so that they compute ordinary
+    // numbers.
+    if (accepted_ != LaneQueue::kNone)
+      for (std::size_t l = 0; l < kLaneWidth; ++l)
+        if (!has_gains_[l]) {
+          controller.set_gains(l, candidates_.row(accepted_));
+          has_gains_[l] = true;
+        }
+    return any_active();
+  }
+
+  // Candidate `row` begins its episode in lane l, unless the controller refuses its gains.
+  void start(std::size_t l, std::size_t row, ControllerLanes& controller, LaneQueue& queue) {
+    try {
+      controller.set_gains(l, candidates_.row(row));
+    } catch (const std::exception& e) {
+      queue.write(row, refused(std::string("creating the controller: ") + e.what()));
+      wrote_ = true;
+      return;
+    } catch (...) {
+      queue.write(row,
+                  refused("creating the controller: an exception that is not a std::exception"));
+      wrote_ = true;
+      return;
+    }
+    has_gains_[l] = true;
+    if (accepted_ == LaneQueue::kNone) accepted_ = row;
+    row_[l] = row;
+    k_[l] = 0;
+    result_[l] = EpisodeResult{};
+    gathered_[l] = false;
+    sums_.reset_lane(l);
+    s().set_lane(l, initial_);
+    active_[l] = true;
+  }
+
+  static EpisodeResult refused(std::string message) {
+    EpisodeResult r;
+    r.status = EpisodeStatus::failed;
+    r.message = std::move(message);
+    return r;
   }
 
   void check_written() const {
@@ -164,17 +262,18 @@ class LaneRun {
   }
 
   // Lane l met end condition `condition` (or left the finite numbers: non_finite first, as in
-  // run_episode) at the end of step k.
-  void fall(std::size_t l, std::size_t k, std::size_t condition) {
-    results_[l].status = finite(l) ? EpisodeStatus::fell : EpisodeStatus::non_finite;
-    results_[l].ended_by = condition;
-    const double t_end = static_cast<double>(k + 1) * scenario_.dt;
-    MetricsAccumulator& m = lane_metrics(l);
+  // run_episode) at the end of its step k_[l].
+  void fall(std::size_t l, std::size_t condition, LaneQueue& queue) {
+    EpisodeResult& r = result_[l];
+    r.status = finite(l) ? EpisodeStatus::fell : EpisodeStatus::non_finite;
+    r.ended_by = condition;
+    const double t_end = static_cast<double>(k_[l]) * scenario_.dt;
     if (finite(l)) {
       const double y = s()[at_.tracked][l];
-      m.finish(t_end, scenario_.reference.at(t_end).value - y, y, s()[at_.watched][l]);
+      lane_metrics(l).finish(t_end, scenario_.reference.at(t_end).value - y, y,
+                             s()[at_.watched][l]);
     }
-    end(l, k + 1);
+    end(l, k_[l], queue);
   }
 
   // Lane l's scalar accumulator, holding its progress so far (for its last sample and its
@@ -188,23 +287,41 @@ class LaneRun {
   }
 
   // Lane l's episode ended after `steps` steps: its result as run_episode gives it, and a
-  // harmless state for the steps the other lanes still take.
-  void end(std::size_t l, std::size_t steps) {
-    EpisodeResult& r = results_[l];
+  // harmless state until the lane takes another candidate.
+  void end(std::size_t l, std::size_t steps, LaneQueue& queue) {
+    EpisodeResult& r = result_[l];
     r.steps = steps;
     r.end_time = static_cast<double>(steps) * scenario_.dt;
     r.metrics = lane_metrics(l).metrics();
     detail::fail_if_metrics_not_finite(r);
     active_[l] = false;
     s().set_lane(l, plant_.shape().operating_point);
+    queue.write(row_[l], std::move(r));
+    wrote_ = true;
+    row_[l] = LaneQueue::kNone;
   }
+
+  // Episodes of more samples compute them per step (tables of 32 MiB at most).
+  static constexpr std::size_t kMaxTabledSamples = std::size_t{1} << 20;
+  bool tabled_ = false;
 
   const EvaluationProblem& problem_;
   const Plant& plant_;
   const Scenario& scenario_;
+  const Batch& candidates_;
   const detail::StateIndices at_;
-  LaneMask active_;
-  std::span<EpisodeResult> results_;
+  State initial_;
+  std::vector<Reference> reference_at_;
+  std::vector<double> disturbance_at_;
+  // Per lane: its candidate's row, its episode's steps so far and result, whether it runs.
+  std::array<std::size_t, kLaneWidth> row_{};
+  std::array<std::size_t, kLaneWidth> k_{};
+  std::array<EpisodeResult, kLaneWidth> result_{};
+  LaneMask active_{};
+  std::array<bool, kLaneWidth> has_gains_{};
+  std::size_t accepted_ = LaneQueue::kNone;  // a candidate whose gains the controller took
+  bool drained_ = false;
+  bool wrote_ = false;
   // The state before and after a step, in turns (no copy of 800 bytes per step).
   std::array<LaneState, 2> states_;
   // One scalar accumulator, which each ending lane's progress passes through in turn (a lane
@@ -213,43 +330,158 @@ class LaneRun {
   detail::LaneMetrics sums_;
   std::array<bool, kLaneWidth> gathered_{};
   std::size_t current_ = 0;
-  LaneValues commanded_, u_;
+  std::size_t lane_steps_ = 0;
+  LaneValues t_, disturbance_, commanded_, u_;
+  LaneReference ref_;
 };
 
-// The group on the lane interface; false if the plugins offer none for it. Throws what they
-// throw.
-bool run_lane_group(const EvaluationProblem& problem, const Batch& candidates, std::size_t begin,
-                    std::size_t end, const ScenarioCase& c, std::span<EpisodeResult> results) {
-  const PlantLanes* plant_lanes = c.plant->lanes();
-  if (plant_lanes == nullptr) return false;
+// A slice's candidates in one scenario (lane_queue.hpp).
+class SliceQueue final : public LaneQueue {
+ public:
+  SliceQueue(std::size_t begin, std::span<const std::size_t> order, std::atomic<std::size_t>& next,
+             std::size_t cases, std::size_t scenario, std::span<EpisodeResult> out)
+      : begin_(begin), order_(order), next_(next), cases_(cases), scenario_(scenario), out_(out) {}
+  std::size_t take() override {
+    const std::size_t i = next_.fetch_add(1, std::memory_order_relaxed);
+    return i < order_.size() ? order_[i] : kNone;
+  }
+  void write(std::size_t row, EpisodeResult&& result) override {
+    out_[(row - begin_) * cases_ + scenario_] = std::move(result);
+  }
+
+ private:
+  std::size_t begin_;
+  std::span<const std::size_t> order_;
+  std::atomic<std::size_t>& next_;
+  std::size_t cases_, scenario_;
+  std::span<EpisodeResult> out_;
+};
+
+// A queue of exactly one candidate (a candidate run again alone).
+class OneCandidate final : public LaneQueue {
+ public:
+  explicit OneCandidate(std::size_t row) : row_(row) {}
+  std::size_t take() override { return std::exchange(row_, kNone); }
+  void write(std::size_t /*row*/, EpisodeResult&& result) override { result_ = std::move(result); }
+  EpisodeResult result_;
+
+ private:
+  std::size_t row_;
+};
+
+// The lane interface of scenario case c for `problem`, or nullptrs when a plugin offers none.
+struct ScenarioLanes {
+  const PlantLanes* plant = nullptr;
+  std::unique_ptr<ControllerLanes> controller;
+};
+ScenarioLanes scenario_lanes(const EvaluationProblem& problem, const ScenarioCase& c) {
+  ScenarioLanes lanes{c.plant->lanes(), nullptr};
+  if (lanes.plant == nullptr) return lanes;
   const ControllerSetup setup{problem.model.get(), c.scenario.dt,
                               problem.model ? &problem.model->shape() : nullptr};
-  const std::unique_ptr<ControllerLanes> controller = problem.controller->create_lanes(setup);
-  if (!controller) return false;
-  LaneMask active{};
-  std::size_t accepted = kLaneWidth;  // the first lane whose gains the controller took
-  for (std::size_t l = 0; l < end - begin; ++l) {
+  lanes.controller = problem.controller->create_lanes(setup);
+  return lanes;
+}
+
+// One candidate alone on the lanes, and on the scalar path if that throws too (a lane plugin
+// that throws for it). A candidate's result is so the same whichever candidates shared its lanes.
+EpisodeResult run_alone(const EvaluationProblem& problem, const Batch& candidates, std::size_t row,
+                        const ScenarioCase& c, std::size_t& lane_steps, bool& on_lanes) {
+  try {
+    ScenarioLanes lanes = scenario_lanes(problem, c);
+    if (lanes.plant != nullptr && lanes.controller) {
+      OneCandidate one(row);
+      LaneRun run(problem, *c.plant, c.scenario, candidates);
+      try {
+        run.run(*lanes.plant, *lanes.controller, one);
+      } catch (...) {
+        lane_steps += run.lane_steps();
+        throw;
+      }
+      lane_steps += run.lane_steps();
+      on_lanes = true;
+      return std::move(one.result_);
+    }
+  } catch (const LaneKernelFault&) {
+    throw;
+  } catch (...) {
+  }
+  EpisodeResult r = evaluate_episode(problem, candidates.row(row), c);
+  lane_steps += r.steps;
+  return r;
+}
+
+// Every candidate of `queue` in scenario case c, on the lanes when both plugins offer them, else
+// (or for a candidate the lanes threw on, see run_alone) one at a time. Returns true if a result
+// came from the lanes; adds what they paid to lane_steps.
+bool run_on_lanes(const EvaluationProblem& problem, const Batch& candidates, const ScenarioCase& c,
+                  LaneQueue& queue, std::size_t& lane_steps) {
+  ScenarioLanes lanes;
+  try {
+    lanes = scenario_lanes(problem, c);
+  } catch (...) {
+    lanes = {};  // the scalar path below says what went wrong, candidate by candidate
+  }
+  bool ran = false;
+  while (lanes.plant != nullptr && lanes.controller) {
+    std::optional<LaneRun> run;
     try {
-      controller->set_gains(l, candidates.row(begin + l));
-      active[l] = true;
-      if (accepted == kLaneWidth) accepted = l;
-    } catch (const std::exception& e) {
-      results[l].status = EpisodeStatus::failed;
-      results[l].message = std::string("creating the controller: ") + e.what();
+      run.emplace(problem, *c.plant, c.scenario, candidates);
     } catch (...) {
-      results[l].status = EpisodeStatus::failed;
-      results[l].message = "creating the controller: an exception that is not a std::exception";
+      break;  // a scenario the lanes cannot run: every candidate on the scalar path
+    }
+    try {
+      run->run(*lanes.plant, *lanes.controller, queue);
+      lane_steps += run->lane_steps();
+      return ran || run->wrote();
+    } catch (const LaneKernelFault&) {
+      throw;  // a kernel that runs but computes garbage: no fallback hides it
+    } catch (...) {
+      // Which candidate's lane threw is unknown: each one that was running runs again alone,
+      // then the rest of the queue on fresh lanes.
+      lane_steps += run->lane_steps();
+      ran = ran || run->wrote();
+      for (std::size_t row : run->in_flight())
+        queue.write(row, run_alone(problem, candidates, row, c, lane_steps, ran));
+    }
+    try {
+      lanes = scenario_lanes(problem, c);
+    } catch (...) {
+      lanes = {};
     }
   }
-  if (accepted == kLaneWidth) return true;  // every candidate failed at creation
-  // The other lanes run accepted gains, so that they compute ordinary numbers.
-  for (std::size_t l = 0; l < kLaneWidth; ++l)
-    if (!active[l]) controller->set_gains(l, candidates.row(begin + accepted));
-  LaneRun(problem, *c.plant, c.scenario, active, results).run(*plant_lanes, *controller);
-  return true;
+  for (std::size_t row = queue.take(); row != LaneQueue::kNone; row = queue.take()) {
+    EpisodeResult r = evaluate_episode(problem, candidates.row(row), c);
+    lane_steps += r.steps;
+    queue.write(row, std::move(r));
+  }
+  return ran;
 }
 
 }  // namespace
+
+namespace detail {
+
+std::size_t evaluate_queue(const EvaluationProblem& problem, const Batch& candidates,
+                           std::size_t begin, std::span<const std::size_t> order,
+                           std::atomic<std::size_t>& next, std::size_t scenario,
+                           std::span<EpisodeResult> out) {
+  const ScenarioCase& c = problem.cases[scenario];
+  SliceQueue queue(begin, order, next, problem.cases.size(), scenario, out);
+  std::size_t paid = 0;
+  if (problem.lanes) {
+    run_on_lanes(problem, candidates, c, queue, paid);
+    return paid;
+  }
+  for (std::size_t row = queue.take(); row != LaneQueue::kNone; row = queue.take()) {
+    EpisodeResult r = evaluate_episode(problem, candidates.row(row), c);
+    paid += r.steps;
+    queue.write(row, std::move(r));
+  }
+  return paid;
+}
+
+}  // namespace detail
 
 bool lanes_available(const EvaluationProblem& problem) {
   if (!problem.controller || problem.cases.empty()) return false;
@@ -266,28 +498,20 @@ bool lanes_available(const EvaluationProblem& problem) {
 
 bool evaluate_lane_group(const EvaluationProblem& problem, const Batch& candidates,
                          std::size_t begin, std::size_t end, std::size_t scenario,
-                         std::span<EpisodeResult> out) {
-  const std::size_t cases = problem.cases.size();
-  const ScenarioCase& c = problem.cases[scenario];
-  if (problem.lanes && end > begin && end - begin <= kLaneWidth) {
-    std::array<EpisodeResult, kLaneWidth> results{};
-    bool ran = false;
-    try {
-      ran = run_lane_group(problem, candidates, begin, end, c, results);
-    } catch (const LaneKernelFault&) {
-      throw;  // a kernel that runs but computes garbage: no fallback hides it
-    } catch (...) {
-      ran = false;  // the scalar path below says what went wrong, candidate by candidate
-    }
-    if (ran) {
-      for (std::size_t i = begin; i < end; ++i)
-        out[(i - begin) * cases + scenario] = std::move(results[i - begin]);
-      return true;
-    }
+                         std::span<EpisodeResult> out, std::size_t* lane_steps) {
+  std::vector<std::size_t> order(end > begin ? end - begin : 0);
+  std::iota(order.begin(), order.end(), begin);
+  std::atomic<std::size_t> next{0};
+  SliceQueue queue(begin, order, next, problem.cases.size(), scenario, out);
+  std::size_t paid = 0;
+  bool ran = false;
+  if (problem.lanes) {
+    ran = run_on_lanes(problem, candidates, problem.cases[scenario], queue, paid);
+  } else {
+    paid = detail::evaluate_queue(problem, candidates, begin, order, next, scenario, out);
   }
-  for (std::size_t i = begin; i < end; ++i)
-    out[(i - begin) * cases + scenario] = evaluate_episode(problem, candidates.row(i), c);
-  return false;
+  if (lane_steps != nullptr) *lane_steps = paid;
+  return ran;
 }
 
 }  // namespace tuner

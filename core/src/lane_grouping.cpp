@@ -7,32 +7,6 @@
 
 namespace tuner::detail {
 
-namespace {
-
-// What a batch's lane groups paid: each group of each scenario steps all of its lanes until its
-// longest episode ends. The groups are rows [g*W, (g+1)*W) of the batch as evaluated
-// (evaluate_slice); a group that fell back to the scalar path is counted as if it had run on
-// lanes (it happens only when a lane plugin throws).
-std::size_t lane_steps_paid(std::size_t cases, std::span<const EpisodeResult> episodes,
-                            bool lanes) {
-  std::size_t paid = 0;
-  if (!lanes || cases == 0) {
-    for (const EpisodeResult& e : episodes) paid += e.steps;
-    return paid;
-  }
-  const std::size_t candidates = episodes.size() / cases, width = lane_group_size();
-  for (std::size_t begin = 0; begin < candidates; begin += width)
-    for (std::size_t j = 0; j < cases; ++j) {
-      std::size_t longest = 0;
-      for (std::size_t i = begin; i < std::min(begin + width, candidates); ++i)
-        longest = std::max(longest, episodes[i * cases + j].steps);
-      paid += width * longest;
-    }
-  return paid;
-}
-
-}  // namespace
-
 std::vector<std::size_t> LaneGrouping::forecast_steps(const Batch& candidates,
                                                       std::size_t cases) const {
   const std::size_t dim = candidates.dim();
@@ -104,7 +78,6 @@ const Batch& LaneGrouping::arrange(const EvaluationProblem& problem, const Batch
 void LaneGrouping::finish(const EvaluationProblem& problem, BatchResult& result) {
   const std::size_t cases = problem.cases.size();
   const bool lanes = runs_lanes_.value_or(false);
-  result.lane_steps = lane_steps_paid(cases, result.episodes, lanes);
   if (rearranged_) {
     std::vector<EpisodeResult> in_order(result.episodes.size());
     for (std::size_t k = 0; k < order_.size(); ++k)

@@ -1,6 +1,6 @@
 // The oneTBB backend: the whole batch is one slice (evaluate_slice), run on this evaluator's
-// task arena, its lane groups formed and its longest tasks started first as forecast by the
-// previous batch (lane_grouping.hpp).
+// task arena, its longest episodes started first as forecast from the candidates evaluated
+// before (lane_grouping.hpp).
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/task_arena.h>
@@ -56,7 +56,8 @@ class TbbEvaluator final : public Evaluator {
     const Batch& arranged = grouping_.arrange(p, candidates);
     result.episodes.resize(candidates.size() * p.cases.size());
     arena_.execute([&] {
-      evaluate_slice(p, arranged, 0, arranged.size(), result.episodes, grouping_.expected_steps());
+      result.lane_steps = evaluate_slice(p, arranged, 0, arranged.size(), result.episodes,
+                                         grouping_.expected_steps());
     });
     grouping_.finish(p, result);
     combine_costs(p, result);

@@ -4,11 +4,17 @@
 //
 // Its shape: two states, the input `u` limited by `u_max`, the position tracked, and a terminal
 // condition |x| >= x_max (the mass hits its end stops), so an unstable closed loop ends early.
+//
+// It also offers lanes (tuner/lanes.hpp): 8 candidates' steps per call, each lane the scalar
+// step's operations (rk4_step over the same rates), so that lanes and the scalar path give the
+// same bits. A plain loop over the lanes; the compiler may vectorize it.
 #include <algorithm>
+#include <array>
 #include <memory>
 #include <span>
 
 #include "tuner/error.hpp"
+#include "tuner/lanes.hpp"
 #include "tuner/plant.hpp"
 #include "tuner/plugin.hpp"
 
@@ -25,24 +31,79 @@ tuner::PlantShape msd_shape() {
   return s;
 }
 
+// The equations, for a State (the scalar interface) and a lane's std::array alike.
+struct MassSpringDamperRates {
+  double inverse_mass, c, k;
+  template <class Vector>
+  Vector operator()(const Vector& s, const tuner::PlantInput& in) const {
+    Vector rates = s;
+    rates[0] = s[1];
+    rates[1] = (in.u - c * s[1] - k * s[0]) * inverse_mass;
+    return rates;
+  }
+};
+
+class MassSpringDamperLanes final : public tuner::PlantLanes {
+ public:
+  explicit MassSpringDamperLanes(const MassSpringDamperRates& rates) : rates_(rates) {}
+
+  void step(const tuner::LaneState& s, const tuner::LaneValues& u,
+            const tuner::LaneValues& disturbance, double dt,
+            tuner::LaneState& next) const override {
+    next.resize(2);
+    for (std::size_t l = 0; l < tuner::kLaneWidth; ++l) {
+      const std::array<double, 2> x{s[0][l], s[1][l]};
+      const std::array<double, 2> x_next = tuner::rk4_step(rates_, x, {u[l], disturbance[l]}, dt);
+      next[0][l] = x_next[0];
+      next[1][l] = x_next[1];
+    }
+  }
+  // ds/dt = f + b u: f the rates at u = 0, b = [0, 1/m] (what Plant::affine computes).
+  void affine(const tuner::LaneState& s, const tuner::LaneValues& disturbance,
+              tuner::LaneAffineModel& out) const override {
+    out.f.resize(2);
+    out.b.resize(2);
+    for (std::size_t l = 0; l < tuner::kLaneWidth; ++l) {
+      const std::array<double, 2> f =
+          rates_(std::array<double, 2>{s[0][l], s[1][l]}, tuner::PlantInput{0.0, disturbance[l]});
+      out.f[0][l] = f[0];
+      out.f[1][l] = f[1];
+      out.b[0][l] = 0.0;
+      out.b[1][l] = rates_.inverse_mass;
+    }
+  }
+
+ private:
+  MassSpringDamperRates rates_;
+};
+
 class MassSpringDamper final : public tuner::Plant {
  public:
   MassSpringDamper(double m, double c, double k, double u_max)
-      : inverse_mass_(1.0 / m), c_(c), k_(k), u_max_(u_max) {}
+      : rates_{1.0 / m, c, k}, u_max_(u_max), lanes_(rates_) {}
 
   const tuner::PlantShape& shape() const override { return shape_; }
 
   tuner::State derivative(const tuner::State& s, const tuner::PlantInput& in) const override {
-    return {s[1], (in.u - c_ * s[1] - k_ * s[0]) * inverse_mass_};
+    return rates_(s, in);
+  }
+  tuner::State step(const tuner::State& s, const tuner::PlantInput& in, double dt) const override {
+    return tuner::rk4_step(rates_, s, in, dt);
+  }
+  tuner::AffineModel affine(const tuner::State& s, double disturbance) const override {
+    return {rates_(s, {0.0, disturbance}), tuner::State{0.0, rates_.inverse_mass}};
   }
   double disturbance(double) const override { return 0.0; }
   double limit_input(double u) const override {
     return u_max_ > 0.0 ? std::clamp(u, -u_max_, u_max_) : u;
   }
+  const tuner::PlantLanes* lanes() const override { return &lanes_; }
 
  private:
-  double inverse_mass_, c_, k_, u_max_;
+  MassSpringDamperRates rates_;
+  double u_max_;
   tuner::PlantShape shape_ = msd_shape();
+  MassSpringDamperLanes lanes_;
 };
 
 class MassSpringDamperFactory final : public tuner::PlantFactory {

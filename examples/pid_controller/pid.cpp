@@ -11,17 +11,36 @@
 //
 // It needs a position-and-tilt plant: check_plant() refuses another at start, and create() reads
 // where x, x_dot, theta and theta_dot sit from the plant's shape (PlantShape::position_tilt).
+//
+// It also offers lanes (tuner/lanes.hpp): the same law for 8 candidates per call, which the
+// engine uses on a plant with lanes (the bundled twsb). Each lane keeps its own integrators and
+// starts them afresh in set_gains, since the engine starts a new candidate in a lane as soon as
+// the previous one's episode ends.
+#include <array>
 #include <memory>
 #include <span>
 
 #include "tuner/controller.hpp"
 #include "tuner/error.hpp"
+#include "tuner/lanes.hpp"
 #include "tuner/parameter.hpp"
 #include "tuner/plugin.hpp"
 
 namespace {
 
 enum Gain { kpTheta, kiTheta, kdTheta, kpX, kiX, kdX, kGainCount };
+
+// Name, default, search box [lower, upper], unit, description; the order is the gain order.
+tuner::ParameterList pid_parameters() {
+  return {
+      {"kp_theta", 258.0, 0.0, 1000.0, "V/rad", "tilt: proportional gain"},
+      {"ki_theta", 0.0, 0.0, 500.0, "V/(rad s)", "tilt: integral gain"},
+      {"kd_theta", 32.0, 0.0, 150.0, "V s/rad", "tilt: derivative gain"},
+      {"kp_x", 32.0, 0.0, 150.0, "V/m", "position: proportional gain on x - x_d"},
+      {"ki_x", 0.0, 0.0, 50.0, "V/(m s)", "position: integral gain"},
+      {"kd_x", 40.0, 0.0, 200.0, "V s/m", "position: derivative gain on x_dot - x_d_dot"},
+  };
+}
 
 class Pid final : public tuner::Controller {
  public:
@@ -48,6 +67,40 @@ class Pid final : public tuner::Controller {
   double int_x_ = 0.0;
 };
 
+// The same law over the lanes: the operations of Pid::update in the same order, lane by lane, so
+// that a lane gives the scalar controller's bits (a plain loop the compiler vectorizes).
+class PidLanes final : public tuner::ControllerLanes {
+ public:
+  PidLanes(double dt, const tuner::PositionTiltIndices& at) : dt_(dt), at_(at) {}
+
+  void set_gains(std::size_t lane, std::span<const double> gains) override {
+    tuner::check_values(pid_parameters(), gains, "pid");  // refused as create() refuses
+    for (int i = 0; i < kGainCount; ++i) k_[i][lane] = gains[i];
+    int_theta_[lane] = 0.0;  // a new candidate's episode in this lane: its integrators at 0
+    int_x_[lane] = 0.0;
+  }
+
+  void update(const tuner::LaneValues& /*t*/, const tuner::LaneState& s,
+              const tuner::LaneReference& ref, const tuner::LaneMask& /*active*/,
+              tuner::LaneValues& u) override {
+    for (std::size_t l = 0; l < tuner::kLaneWidth; ++l) {
+      const double e_theta = s[at_.tilt][l];
+      const double e_x = s[at_.position][l] - ref.value[l];
+      int_theta_[l] += e_theta * dt_;
+      int_x_[l] += e_x * dt_;
+      u[l] = k_[kpTheta][l] * e_theta + k_[kiTheta][l] * int_theta_[l] +
+             k_[kdTheta][l] * s[at_.tilt_rate][l] + k_[kpX][l] * e_x + k_[kiX][l] * int_x_[l] +
+             k_[kdX][l] * (s[at_.velocity][l] - ref.rate[l]);
+    }
+  }
+
+ private:
+  std::array<tuner::LaneValues, kGainCount> k_{};
+  double dt_;
+  tuner::PositionTiltIndices at_;
+  tuner::LaneValues int_theta_, int_x_;
+};
+
 class PidFactory final : public tuner::ControllerFactory {
  public:
   // Once at start: a plant without a position and a tilt is refused with one line (exit 2).
@@ -58,26 +111,30 @@ class PidFactory final : public tuner::ControllerFactory {
           "position_tilt)");
   }
 
-  // Name, default, search box [lower, upper], unit, description; the order is the gain order.
-  tuner::ParameterList parameters() const override {
-    return {
-        {"kp_theta", 258.0, 0.0, 1000.0, "V/rad", "tilt: proportional gain"},
-        {"ki_theta", 0.0, 0.0, 500.0, "V/(rad s)", "tilt: integral gain"},
-        {"kd_theta", 32.0, 0.0, 150.0, "V s/rad", "tilt: derivative gain"},
-        {"kp_x", 32.0, 0.0, 150.0, "V/m", "position: proportional gain on x - x_d"},
-        {"ki_x", 0.0, 0.0, 50.0, "V/(m s)", "position: integral gain"},
-        {"kd_x", 40.0, 0.0, 200.0, "V s/m", "position: derivative gain on x_dot - x_d_dot"},
-    };
-  }
+  tuner::ParameterList parameters() const override { return pid_parameters(); }
 
   std::unique_ptr<tuner::Controller> create(std::span<const double> gains,
                                             const tuner::ControllerSetup& setup) const override {
     tuner::check_values(parameters(), gains, "pid");  // count and finiteness
+    return std::make_unique<Pid>(gains, period(setup), indices(setup));
+  }
+
+  // The lanes, for the same setups create() serves.
+  std::unique_ptr<tuner::ControllerLanes> create_lanes(
+      const tuner::ControllerSetup& setup) const override {
+    return std::make_unique<PidLanes>(period(setup), indices(setup));
+  }
+
+ private:
+  static double period(const tuner::ControllerSetup& setup) {
     if (!(setup.dt > 0.0)) throw tuner::UsageError("pid: the control period must be > 0");
+    return setup.dt;
+  }
+  static const tuner::PositionTiltIndices& indices(const tuner::ControllerSetup& setup) {
     const tuner::PlantShape* shape = tuner::plant_shape(setup);
     if (shape == nullptr || !shape->position_tilt)
       throw tuner::UsageError("pid: needs a position-and-tilt plant");
-    return std::make_unique<Pid>(gains, setup.dt, *shape->position_tilt);
+    return *shape->position_tilt;
   }
 };
 

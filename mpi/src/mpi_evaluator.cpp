@@ -128,19 +128,27 @@ void MpiEvaluator::evaluate_batch(const Batch& batch, BatchResult& result) {
   const std::size_t tasks = (n + size - 1) / size;
   const auto begin_of = [&](std::size_t t) { return t * size; };
   const auto end_of = [&](std::size_t t) { return std::min(n, (t + 1) * size); };
+  // What each slice's lanes paid, by slice (a slice evaluated twice, after a lost worker, counts
+  // once).
+  std::vector<std::size_t> lane_steps(tasks, 0);
   const QueueStats stats = queue_.run(
       tasks, [&](std::size_t t) { return slice_payload(candidates, begin_of(t), end_of(t)); },
       [&](std::size_t t, Reader& r) {
         for (std::size_t k = begin_of(t) * cases; k < end_of(t) * cases; ++k)
           result.episodes[k] = read_episode(r);
+        lane_steps[t] = r.u64();
       },
       [&](std::size_t t) {
         const std::span<EpisodeResult> out(result.episodes.data() + begin_of(t) * cases,
                                            (end_of(t) - begin_of(t)) * cases);
-        arena_->run([&] { evaluate_slice(problem, candidates, begin_of(t), end_of(t), out); });
+        arena_->run([&] {
+          lane_steps[t] = evaluate_slice(problem, candidates, begin_of(t), end_of(t), out);
+        });
       });
   info_.last_batch_bytes_sent = stats.bytes_sent;
   info_.last_batch_bytes_received = stats.bytes_received;
+  result.lane_steps = 0;
+  for (std::size_t paid : lane_steps) result.lane_steps += paid;
   grouping_.finish(problem, result);
   combine_costs(problem, result);
 }
@@ -166,14 +174,16 @@ void serve_evaluations(Session& session, const SetupHandler& setup) {
     const std::size_t begin = r.u64(), end = r.u64(), dim = r.u64();
     if (end < begin || dim == 0 || r.remaining() != (end - begin) * dim * sizeof(double))
       throw RunError("a malformed slice from rank 0");
-    // The slice as a batch of its own: begin is a multiple of the lane group, so its candidates
-    // fall in the same groups as in rank 0's batch.
+    // The slice as a batch of its own (a candidate's result depends on it alone).
     slice.resize(end - begin, dim);
     for (std::size_t i = 0; i < end - begin; ++i) r.f64s(slice.row(i));
     episodes.resize((end - begin) * problem->cases.size());
-    arena->run([&] { evaluate_slice(*problem, slice, 0, end - begin, episodes); });
+    std::size_t lane_steps = 0;
+    arena->run([&] { lane_steps = evaluate_slice(*problem, slice, 0, end - begin, episodes); });
+    // The reply: the slice's episodes, then what its lanes paid.
     Writer w;
     for (const EpisodeResult& e : episodes) write_episode(w, e);
+    w.u64(lane_steps);
     return w.take();
   };
   serve(session, handlers);

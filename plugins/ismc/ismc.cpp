@@ -54,9 +54,9 @@ class IsmcLanes final : public ControllerLanes {
     check_values(ismc_parameters(), gains, "ismc");
     law_.set_lane(lane, sliding_mode_options(gains, dt_, indices_));
   }
-  void update(double /*t*/, const LaneState& s, const Reference& ref, const LaneMask& active,
-              LaneValues& u) override {
-    model_->affine(s, 0.0, affine_);
+  void update(const LaneValues& /*t*/, const LaneState& s, const LaneReference& ref,
+              const LaneMask& active, LaneValues& u) override {
+    model_->affine(s, no_disturbance_, affine_);  // the model knows no disturbance
     law_.update(s, ref, affine_, active);
     u = law_.ismc_voltage();
   }
@@ -67,6 +67,7 @@ class IsmcLanes final : public ControllerLanes {
   IntegralSlidingModeLanes law_;
   const PlantLanes* model_;
   LaneAffineModel affine_;
+  const LaneValues no_disturbance_{};
 };
 
 }  // namespace

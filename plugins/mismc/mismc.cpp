@@ -102,9 +102,9 @@ class MismcLanes final : public ControllerLanes {
     law_.set_lane(lane, law);
     adalines_.set_lane(lane, adaline);
   }
-  void update(double /*t*/, const LaneState& s, const Reference& ref, const LaneMask& active,
-              LaneValues& u) override {
-    model_->affine(s, 0.0, affine_);
+  void update(const LaneValues& /*t*/, const LaneState& s, const LaneReference& ref,
+              const LaneMask& active, LaneValues& u) override {
+    model_->affine(s, no_disturbance_, affine_);  // the model knows no disturbance
     law_.update(s, ref, affine_, active);
     adalines_.voltage(law_, u);
   }
@@ -116,6 +116,7 @@ class MismcLanes final : public ControllerLanes {
   AdalineLanes adalines_;
   const PlantLanes* model_;
   LaneAffineModel affine_;
+  const LaneValues no_disturbance_{};
 };
 
 }  // namespace

@@ -21,12 +21,13 @@ struct TwsbLaneCoefficients {
          gravity_torque = 0.0, a11 = 0.0, a22 = 0.0, a11_a22 = 0.0, Z = 0.0;
 };
 
-// One instruction set's kernels, on the rows of lane states (LaneState::rows()): step(c, s, u,
-// disturbance, dt, next) and affine(c, s, disturbance, f, b).
+// One instruction set's kernels, on the rows of lane states (LaneState::rows()) and on
+// LaneValues' doubles: step(c, s, u, disturbance, dt, next) and affine(c, s, disturbance, f, b).
 struct TwsbLaneKernels {
   const char* isa;
-  void (*step)(const TwsbLaneCoefficients&, const double*, const double*, double, double, double*);
-  void (*affine)(const TwsbLaneCoefficients&, const double*, double, double*, double*);
+  void (*step)(const TwsbLaneCoefficients&, const double*, const double*, const double*, double,
+               double*);
+  void (*affine)(const TwsbLaneCoefficients&, const double*, const double*, double*, double*);
 };
 
 // The kernels for xsimd's default architecture (SSE2 on baseline x86-64), which every build has.
@@ -41,15 +42,16 @@ class TwsbLanes final : public PlantLanes {
   TwsbLanes() = default;
   TwsbLanes(const TwsbLaneCoefficients& c, const TwsbLaneKernels& kernels)
       : c_(c), kernels_(&kernels) {}
-  void step(const LaneState& s, const LaneValues& u, double disturbance, double dt,
+  void step(const LaneState& s, const LaneValues& u, const LaneValues& disturbance, double dt,
             LaneState& next) const override {
     next.resize(4);
-    kernels_->step(c_, s.rows(), u.data(), disturbance, dt, next.rows());
+    kernels_->step(c_, s.rows(), u.data(), disturbance.data(), dt, next.rows());
   }
-  void affine(const LaneState& s, double disturbance, LaneAffineModel& out) const override {
+  void affine(const LaneState& s, const LaneValues& disturbance,
+              LaneAffineModel& out) const override {
     out.f.resize(4);
     out.b.resize(4);
-    kernels_->affine(c_, s.rows(), disturbance, out.f.rows(), out.b.rows());
+    kernels_->affine(c_, s.rows(), disturbance.data(), out.f.rows(), out.b.rows());
   }
   const char* isa() const { return kernels_->isa; }
 

@@ -70,11 +70,12 @@ struct TwsbLaneMath {
 
   // rk4_step over rates, B::size lanes at a time.
   static void step(const TwsbLaneCoefficients& c, const double* s, const double* u,
-                   double disturbance, double dt, double* next) {
-    const B force(disturbance), half(0.5 * dt), full(dt), dt6(dt / 6.0);
+                   const double* disturbance, double dt, double* next) {
+    const B half(0.5 * dt), full(dt), dt6(dt / 6.0);
     for (std::size_t l = 0; l < kLaneWidth; l += B::size) {
       const Vector v = load(s, l);
       const B ul = B::load_aligned(u + l);
+      const B force = B::load_aligned(disturbance + l);
       const Vector k1 = rates(c, v, ul, force);
       const Vector k2 = rates(c, axpy(v, half, k1), ul, force);
       const Vector k3 = rates(c, axpy(v, half, k2), ul, force);
@@ -88,11 +89,12 @@ struct TwsbLaneMath {
   }
 
   // TwsbPlant::affine: f at Va = 0, b from the voltage's column of the right-hand side.
-  static void affine(const TwsbLaneCoefficients& c, const double* s, double disturbance,
+  static void affine(const TwsbLaneCoefficients& c, const double* s, const double* disturbance,
                      double* f_rows, double* b_rows) {
-    const B force(disturbance), zero(0.0);
+    const B zero(0.0);
     for (std::size_t l = 0; l < kLaneWidth; l += B::size) {
       const Vector v = load(s, l);
+      const B force = B::load_aligned(disturbance + l);
       const auto [sin_t, cos_t] = xsimd::sincos(v.theta);
       const B coupling = B(c.m_lg) * cos_t;
       const B inverse_det = B(1.0) / (B(c.a11_a22) - coupling * coupling);

@@ -135,7 +135,9 @@ TEST(TunePlan, TheObserversStopInterruptsAndItsCheckpointResumesToTheUninterrupt
   EXPECT_EQ(stopping.checkpoints.back(), checkpoint);
   EXPECT_EQ(stopping.checkpoint_evaluations.size(), stopping.iterations.size());
 
-  RequestValues resume = given({{"report", "none"}});
+  // One thread as before: what the lanes pay depends on the threads (which candidates shared a
+  // runner), and the checkpoint does not keep them.
+  RequestValues resume = given({{"report", "none"}, {"threads", 1}});
   resume.set_scalar("resume", {checkpoint, "--resume"});
   TunePlan resumed = plan(resume, {});
   ASSERT_TRUE(resumed.checkpoint.has_value());
@@ -146,8 +148,8 @@ TEST(TunePlan, TheObserversStopInterruptsAndItsCheckpointResumesToTheUninterrupt
   EXPECT_EQ(finished.report.at("status"), "completed");
   EXPECT_EQ(finished.report.at("result").at("best"), uninterrupted.report.at("result").at("best"));
   EXPECT_EQ(finished.report.at("evaluations"), uninterrupted.report.at("evaluations"));
-  // The checkpoint kept the lane forecast: the resumed run formed the groups, and paid the lane
-  // steps, the uninterrupted one did.
+  // The checkpoint kept the lane forecast: the resumed run ordered its batches, and paid the lane
+  // steps, as the uninterrupted one did.
   EXPECT_EQ(finished.report.at("timing").at("lane_steps"),
             uninterrupted.report.at("timing").at("lane_steps"));
   fs::remove_all(folder);

@@ -30,11 +30,11 @@ class RogueControllerLanes final : public tuner::ControllerLanes {
     k_x_[lane] = gains[0];
     k_v_[lane] = gains[1];
   }
-  void update(double, const tuner::LaneState& s, const tuner::Reference& ref,
+  void update(const tuner::LaneValues&, const tuner::LaneState& s, const tuner::LaneReference& ref,
               const tuner::LaneMask&, tuner::LaneValues& u) override {
     const std::size_t written = half_ ? tuner::kLaneWidth / 2 : tuner::kLaneWidth;
     for (std::size_t l = 0; l < written; ++l)
-      u[l] = k_x_[l] * (s[0][l] - ref.value) + k_v_[l] * s[1][l];
+      u[l] = k_x_[l] * (s[0][l] - ref.value[l]) + k_v_[l] * s[1][l];
   }
 
  private:

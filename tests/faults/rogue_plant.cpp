@@ -26,19 +26,20 @@ tuner::PlantShape rogue_shape() {
 class RoguePlantLanes final : public tuner::PlantLanes {
  public:
   RoguePlantLanes(const tuner::Plant& plant, bool half) : plant_(plant), half_(half) {}
-  void step(const tuner::LaneState& s, const tuner::LaneValues& u, double disturbance, double dt,
+  void step(const tuner::LaneState& s, const tuner::LaneValues& u,
+            const tuner::LaneValues& disturbance, double dt,
             tuner::LaneState& next) const override {
     next.resize(s.size());
     const std::size_t written = half_ ? tuner::kLaneWidth / 2 : tuner::kLaneWidth;
     for (std::size_t l = 0; l < written; ++l)
-      next.set_lane(l, plant_.step(s.lane(l), {u[l], disturbance}, dt));
+      next.set_lane(l, plant_.step(s.lane(l), {u[l], disturbance[l]}, dt));
   }
-  void affine(const tuner::LaneState& s, double disturbance,
+  void affine(const tuner::LaneState& s, const tuner::LaneValues& disturbance,
               tuner::LaneAffineModel& out) const override {
     out.f.resize(s.size());
     out.b.resize(s.size());
     for (std::size_t l = 0; l < tuner::kLaneWidth; ++l) {
-      const tuner::AffineModel m = plant_.affine(s.lane(l), disturbance);
+      const tuner::AffineModel m = plant_.affine(s.lane(l), disturbance[l]);
       out.f.set_lane(l, m.f);
       out.b.set_lane(l, m.b);
     }

@@ -41,6 +41,18 @@ LaneValues random_inputs(std::mt19937_64& rng) {
   return u;
 }
 
+// first + l * increment in lane l: lanes that run at their own times see their own values.
+LaneValues per_lane(double first, double increment) {
+  LaneValues v;
+  for (std::size_t l = 0; l < kLaneWidth; ++l) v[l] = first + increment * static_cast<double>(l);
+  return v;
+}
+
+// Step k's reference, another in every lane.
+LaneReference per_lane_reference(int k) {
+  return {per_lane(1.0, -0.15), per_lane(0.1 * k, 0.03), per_lane(0.01, -0.002)};
+}
+
 bool same_bits(const LaneState& a, const LaneState& b) {
   return a.size() == b.size() &&
          std::memcmp(a.rows(), b.rows(), a.size() * sizeof(LaneValues)) == 0;
@@ -78,8 +90,8 @@ TEST(LaneKernels, EveryInstructionSetGivesTheSameBits) {
       const twsb::TwsbLanes plant(c, sets[k]);
       LaneState next;
       LaneAffineModel model;
-      plant.step(s, u, 3.0, 1e-3, next);
-      plant.affine(s, 3.0, model);
+      plant.step(s, u, per_lane(3.0, 0.5), 1e-3, next);
+      plant.affine(s, per_lane(3.0, 0.5), model);
       if (k == 0) {
         first = next;
         first_model = model;
@@ -104,11 +116,13 @@ TEST(LaneKernels, ALaneStepIsTheScalarStepToRounding) {
     const LaneValues u = random_inputs(rng);
     LaneState next;
     LaneAffineModel model;
-    plant.lanes()->step(s, u, 20.0, 1e-3, next);
-    plant.lanes()->affine(s, 20.0, model);
+    // Each lane its own disturbance (lanes run at their own times).
+    const LaneValues force = per_lane(20.0, -5.0);
+    plant.lanes()->step(s, u, force, 1e-3, next);
+    plant.lanes()->affine(s, force, model);
     for (std::size_t l = 0; l < kLaneWidth; ++l) {
-      const State scalar = plant.step(s.lane(l), {u[l], 20.0}, 1e-3);
-      const AffineModel scalar_model = plant.affine(s.lane(l), 20.0);
+      const State scalar = plant.step(s.lane(l), {u[l], force[l]}, 1e-3);
+      const AffineModel scalar_model = plant.affine(s.lane(l), force[l]);
       for (std::size_t i = 0; i < 4; ++i) {
         // A few ulps of the state (sin and cos within 1 ulp each, four stages).
         EXPECT_NEAR(next[i][l], scalar[i], 1e-14 * std::max(1.0, std::abs(scalar[i])));
@@ -144,11 +158,15 @@ TEST(LaneKernels, TheLaneSlidingModeLawGivesTheScalarLawsBits) {
     const LaneState s = random_states(rng);
     LaneAffineModel model{random_states(rng), random_states(rng)};
     for (std::size_t l = 0; l < kLaneWidth; ++l) model.b[1][l] = model.b[3][l] = 1.0 + l;
-    const Reference ref{1.0, 0.1 * k, 0.01};
+    if (k == 25) {  // lane 2 starts another episode (a refill): a fresh controller's bits
+      lanes.set_lane(2, scalar[2].options());
+      scalar[2] = IntegralSlidingMode(scalar[2].options());
+    }
+    const LaneReference ref = per_lane_reference(k);
     lanes.update(s, ref, model, active);
     const LaneValues& va = lanes.ismc_voltage();
     for (std::size_t l = 0; l < kLaneWidth; ++l) {
-      scalar[l].update(s.lane(l), ref, {model.f.lane(l), model.b.lane(l)});
+      scalar[l].update(s.lane(l), ref.lane(l), {model.f.lane(l), model.b.lane(l)});
       ASSERT_EQ(va[l], scalar[l].ismc_voltage()) << "lane " << l << ", step " << k;
       // The terms a law built on ISMC's reads (mismc's Adaline), loop by enabled loop.
       for (std::size_t q = 0; q < kLoopCount; ++q) {
@@ -213,13 +231,13 @@ TEST(LaneKernels, TheLaneMismcLawGivesTheScalarControllersBits) {
     LaneAffineModel lane_model{random_states(rng), random_states(rng)};
     for (std::size_t l = 0; l < kLaneWidth; ++l)
       lane_model.b[1][l] = lane_model.b[3][l] = (l % 2 == 0 ? 1.0 : -1.0) * (0.5 + l);
-    const Reference ref{1.0, 0.1 * k, 0.01};
+    const LaneReference ref = per_lane_reference(k);
     law.update(s, ref, lane_model, active);
     LaneValues va;
     adalines.voltage(law, va);
     for (std::size_t l = 0; l < kLaneWidth; ++l) {
       model.next = {lane_model.f.lane(l), lane_model.b.lane(l)};
-      const double expected = scalar[l].update(0.0, s.lane(l), ref);
+      const double expected = scalar[l].update(0.0, s.lane(l), ref.lane(l));
       ASSERT_TRUE(same_value(va[l], expected))
           << "lane " << l << ", step " << k << ": " << va[l] << " against " << expected;
       for (std::size_t q = 0; q < kLoopCount; ++q)
@@ -252,10 +270,11 @@ TEST(LaneKernels, TheLaneStateFeedbackLawGivesTheScalarLawsBits) {
   active.fill(true);
   for (int k = 0; k < 50; ++k) {
     const LaneState s = random_states(rng);
-    const Reference ref{0.7, 0.2, 0.0};
+    const LaneReference ref = per_lane_reference(k);
     LaneValues u;
-    lanes.update(0.0, s, ref, active, u);
-    for (std::size_t l = 0; l < kLaneWidth; ++l) ASSERT_EQ(u[l], scalar[l].input(s.lane(l), ref));
+    lanes.update(LaneValues{}, s, ref, active, u);
+    for (std::size_t l = 0; l < kLaneWidth; ++l)
+      ASSERT_EQ(u[l], scalar[l].input(s.lane(l), ref.lane(l)));
   }
 }
 

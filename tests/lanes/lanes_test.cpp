@@ -114,21 +114,18 @@ Batch candidates(const ParameterList& params, std::size_t n, Vary vary) {
   return b;
 }
 
-// Every group of every scenario on lanes and every episode on the scalar path: the same results;
-// and the batch has episodes of each outcome (completed, fell, failed), so that each kind of
-// lane ending was compared.
+// Every scenario of the batch on lanes (11 candidates through 8 lanes: the ones that fall or are
+// refused make room for the next while the others run on, at their own times) and every episode
+// on the scalar path: the same results; and the batch has episodes of each outcome (completed,
+// fell, failed), so that each kind of lane ending was compared.
 void expect_lanes_match_scalar_in_every_outcome(const EvaluationProblem& problem,
                                                 const Batch& batch) {
   ASSERT_TRUE(lanes_available(problem)) << "the problem offers no lanes";
   const std::size_t cases = problem.cases.size();
   std::vector<EpisodeResult> lanes(batch.size() * cases);
-  for (std::size_t begin = 0; begin < batch.size(); begin += kLaneWidth) {
-    const std::size_t end = std::min(begin + kLaneWidth, batch.size());
-    for (std::size_t j = 0; j < cases; ++j)
-      EXPECT_TRUE(evaluate_lane_group(problem, batch, begin, end, j,
-                                      std::span(lanes).subspan(begin * cases)))
-          << "group at " << begin << " did not run on lanes";
-  }
+  for (std::size_t j = 0; j < cases; ++j)
+    EXPECT_TRUE(evaluate_lane_group(problem, batch, 0, batch.size(), j, lanes))
+        << problem.cases[j].scenario.name << " did not run on lanes";
   std::size_t completed = 0, fell = 0, failed = 0;
   for (std::size_t i = 0; i < batch.size(); ++i)
     for (std::size_t j = 0; j < cases; ++j) {
@@ -197,12 +194,8 @@ TEST(Lanes, TerminalWindowsEndTheSameStepOnLanesAndScalar) {
   std::size_t by_window = 0;
   const std::size_t cases = problem.cases.size();
   std::vector<EpisodeResult> lanes(batch.size() * cases);
-  for (std::size_t begin = 0; begin < batch.size(); begin += kLaneWidth) {
-    const std::size_t end = std::min(begin + kLaneWidth, batch.size());
-    for (std::size_t j = 0; j < cases; ++j)
-      ASSERT_TRUE(evaluate_lane_group(problem, batch, begin, end, j,
-                                      std::span(lanes).subspan(begin * cases)));
-  }
+  for (std::size_t j = 0; j < cases; ++j)
+    ASSERT_TRUE(evaluate_lane_group(problem, batch, 0, batch.size(), j, lanes));
   for (std::size_t i = 0; i < batch.size(); ++i)
     for (std::size_t j = 0; j < cases; ++j) {
       const EpisodeResult scalar = evaluate_episode(problem, batch.row(i), problem.cases[j]);
@@ -295,17 +288,18 @@ class ExactLanePlant final : public Plant, private PlantLanes {
   const PlantLanes* lanes() const override { return this; }
 
  private:
-  void step(const LaneState& s, const LaneValues& u, double disturbance, double dt,
+  void step(const LaneState& s, const LaneValues& u, const LaneValues& disturbance, double dt,
             LaneState& next) const override {
     next.resize(s.size());
     for (std::size_t l = 0; l < kLaneWidth; ++l)
-      next.set_lane(l, inner_.step(s.lane(l), {u[l], disturbance}, dt));
+      next.set_lane(l, inner_.step(s.lane(l), {u[l], disturbance[l]}, dt));
   }
-  void affine(const LaneState& s, double disturbance, LaneAffineModel& out) const override {
+  void affine(const LaneState& s, const LaneValues& disturbance,
+              LaneAffineModel& out) const override {
     out.f.resize(s.size());
     out.b.resize(s.size());
     for (std::size_t l = 0; l < kLaneWidth; ++l) {
-      const AffineModel m = inner_.affine(s.lane(l), disturbance);
+      const AffineModel m = inner_.affine(s.lane(l), disturbance[l]);
       out.f.set_lane(l, m.f);
       out.b.set_lane(l, m.b);
     }
@@ -347,10 +341,10 @@ TEST(Lanes, TheLaneRunnersMetricsAreTheScalarEpisodesBitForBit) {
     if (i % 3 == 0) g[1] *= 0.05;
     if (i == 7) g[0] = -g[0];
   });
+  // All 11 through the 8 lanes: the three beyond them start in lanes freed by falls, their
+  // metrics accumulated from a reset while the other lanes go on.
   std::vector<EpisodeResult> lanes(batch.size());
-  for (std::size_t begin = 0; begin < batch.size(); begin += kLaneWidth)
-    ASSERT_TRUE(evaluate_lane_group(p, batch, begin, std::min(begin + kLaneWidth, batch.size()), 0,
-                                    std::span(lanes).subspan(begin)));
+  ASSERT_TRUE(evaluate_lane_group(p, batch, 0, batch.size(), 0, lanes));
   std::size_t completed = 0, fell = 0, settled = 0;
   for (std::size_t i = 0; i < batch.size(); ++i) {
     const EpisodeResult scalar = evaluate_episode(p, batch.row(i), p.cases[0]);
@@ -380,9 +374,10 @@ class ThrowingLanesFactory final : public ControllerFactory {
     struct Throwing final : ControllerLanes {
       std::unique_ptr<ControllerLanes> inner;
       void set_gains(std::size_t l, std::span<const double> g) override { inner->set_gains(l, g); }
-      void update(double t, const LaneState& s, const Reference& r, const LaneMask& a,
-                  LaneValues& u) override {
-        if (t > 0.5) throw std::runtime_error("lanes give up");
+      void update(const LaneValues& t, const LaneState& s, const LaneReference& r,
+                  const LaneMask& a, LaneValues& u) override {
+        for (std::size_t l = 0; l < kLaneWidth; ++l)
+          if (a[l] && t[l] > 0.5) throw std::runtime_error("lanes give up");
         inner->update(t, s, r, a, u);
       }
     };
@@ -432,28 +427,100 @@ TEST(Lanes, TheSameBatchGivesTheSameResultsAtOneAndTwoThreads) {
   }
 }
 
-TEST(Lanes, ASliceBeginningAtAGroupBoundaryGivesTheWholeBatchsBits) {
-  // What a distributed backend relies on: slices at multiples of lane_group_size() run the same
-  // lane groups as the whole batch.
-  const EvaluationProblem problem = twsb_problem(std::make_shared<ismc::IsmcFactory>(), 0.0);
+TEST(Lanes, ACandidatesResultDoesNotDependOnTheCandidatesBesideIt) {
+  // 19 candidates, a third of them falling at different times, on the pushed step (a
+  // disturbance at 0.5 s of each episode's own time): the whole batch through the lanes (refills
+  // while other lanes run), a slice of it beginning anywhere, each candidate alone, and the batch
+  // on 1 and 3 threads all give each candidate the same bits. What lets the backends split a
+  // batch anywhere and stay reproducible at any thread or rank count.
+  const EvaluationProblem problem = twsb_problem(std::make_shared<mismc::MismcFactory>(), 0.0);
   const Batch batch = candidates(problem.controller->parameters(), 19, [](std::size_t i, auto& g) {
-    for (double& v : g) v *= 1.0 + 0.003 * static_cast<double>(i);
+    for (std::size_t j = 0; j < kSlidingModeParameterCount; ++j)
+      g[j] *= 1.0 + 0.003 * static_cast<double>(i);
+    if (i % 3 == 1) g[6] = -40.0 * static_cast<double>(i);  // l1_theta: falls, sooner for larger i
   });
   const std::size_t cases = problem.cases.size();
-  std::vector<EpisodeResult> whole(batch.size() * cases), tail((batch.size() - 8) * cases);
+  std::vector<EpisodeResult> whole(batch.size() * cases), tail((batch.size() - 3) * cases);
   evaluate_slice(problem, batch, 0, batch.size(), whole);
-  evaluate_slice(problem, batch, lane_group_size(), batch.size(), tail);
-  for (std::size_t k = 0; k < tail.size(); ++k) {
-    EXPECT_EQ(tail[k].metrics.ise, whole[8 * cases + k].metrics.ise) << k;
-    EXPECT_EQ(tail[k].steps, whole[8 * cases + k].steps) << k;
+  evaluate_slice(problem, batch, 3, batch.size(), tail);
+  const auto same = [](const EpisodeResult& a, const EpisodeResult& b, const std::string& what) {
+    EXPECT_EQ(a.status, b.status) << what;
+    EXPECT_EQ(a.steps, b.steps) << what;
+    expect_identical_metrics(a.metrics, b.metrics, what);
+  };
+  std::size_t fell = 0;
+  for (std::size_t i = 0; i < batch.size(); ++i)
+    for (std::size_t j = 0; j < cases; ++j) {
+      const std::string what = "candidate " + std::to_string(i) + ", scenario " + std::to_string(j);
+      std::vector<EpisodeResult> alone(cases);
+      ASSERT_TRUE(evaluate_lane_group(problem, batch, i, i + 1, j, alone));
+      same(whole[i * cases + j], alone[j], what + ", alone");
+      if (i >= 3) same(whole[i * cases + j], tail[(i - 3) * cases + j], what + ", in the slice");
+      fell += whole[i * cases + j].status == EpisodeStatus::fell;
+    }
+  EXPECT_GE(fell, 2 * 6u);  // lanes were refilled mid-episode
+  for (int threads : {1, 3}) {
+    const testing::ScopedEnv oversubscribe("TUNER_TEST_OVERSUBSCRIBE", "1");
+    const std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(threads);
+    evaluator->prepare_local(problem);
+    BatchResult r;
+    evaluator->evaluate_batch(batch, r);
+    ASSERT_EQ(r.episodes.size(), whole.size());
+    for (std::size_t k = 0; k < whole.size(); ++k)
+      same(r.episodes[k], whole[k],
+           std::to_string(threads) + " threads, episode " + std::to_string(k));
+    EXPECT_GE(r.lane_steps, r.steps);
   }
 }
 
-TEST(Lanes, LaneStepsCountEveryLaneOfAGroupUntilItsLongestEpisodeEnds) {
-  // 11 candidates near the defaults, all of which stay up on both 2-s scenarios: two groups per
-  // scenario (8 and 3), each stepping 8 lanes for the whole episode, so the lanes pay 16 episodes
-  // per scenario for 11 done. Then candidate 1 falls (its theta loop pushes the wrong way): the
-  // paid steps stay, the done ones drop by its lost steps. Without lanes both counts are equal.
+TEST(Lanes, RefilledLanesRunEachCandidateAtItsOwnTime) {
+  // A sine reference, a step that starts at 0.4 s and the push at 0.5 s, each at the episode's
+  // own time: 21 candidates through 8 lanes, some falling early, so that most start in a lane
+  // freed mid-run while others go on at other times. Each must give the scalar episode of its
+  // candidate (which knows nothing of lanes).
+  for (const std::shared_ptr<const ControllerFactory>& factory :
+       std::vector<std::shared_ptr<const ControllerFactory>>{
+           std::make_shared<ismc::IsmcFactory>(), std::make_shared<mismc::MismcFactory>()}) {
+    EvaluationProblem problem = twsb_problem(factory, 0.0);
+    Scenario sine = step_scenario(0.0);
+    sine.name = "sine";
+    sine.reference.kind = ReferenceProfile::Kind::sine;
+    sine.reference.amplitude = 0.3;
+    sine.reference.omega = 3.0;
+    sine.reference.phase = 0.4;
+    problem.cases[0] = {sine, twsb_plant(0.0, 0.0)};
+    problem.cases[1].scenario.reference.start = 0.4;
+    const Batch batch = candidates(factory->parameters(), 21, [](std::size_t i, auto& g) {
+      for (std::size_t j = 0; j < kSlidingModeParameterCount; ++j)
+        g[j] *= 1.0 + 0.004 * static_cast<double>(i % 7);
+      if (i % 4 == 1) g[6] = -30.0 * static_cast<double>(i);  // l1_theta: falls, at its own time
+    });
+    const std::size_t cases = problem.cases.size();
+    std::vector<EpisodeResult> lanes(batch.size() * cases);
+    for (std::size_t j = 0; j < cases; ++j)
+      ASSERT_TRUE(evaluate_lane_group(problem, batch, 0, batch.size(), j, lanes));
+    std::size_t completed_later = 0, fell_first = 0;
+    for (std::size_t i = 0; i < batch.size(); ++i)
+      for (std::size_t j = 0; j < cases; ++j) {
+        const EpisodeResult scalar = evaluate_episode(problem, batch.row(i), problem.cases[j]);
+        expect_same_episode(
+            lanes[i * cases + j], scalar,
+            "candidate " + std::to_string(i) + ", " + problem.cases[j].scenario.name);
+        completed_later += i >= kLaneWidth && scalar.status == EpisodeStatus::completed;
+        fell_first += i < kLaneWidth && scalar.status == EpisodeStatus::fell;
+      }
+    EXPECT_GT(fell_first, 0u);       // refills began while the other lanes ran
+    EXPECT_GT(completed_later, 0u);  // and a refilled lane ran a whole episode
+  }
+}
+
+TEST(Lanes, LaneStepsCountEveryStepOfTheLanesTillTheQueueRunsDry) {
+  // 11 candidates near the defaults that stay up on both 2-s scenarios, on one thread: the 8
+  // lanes run the first 8 to the end, then the last 3 with 5 lanes idle, so the lanes pay 16
+  // episodes per scenario for 11 done. Then candidate 1 falls after f steps: candidate 8 takes
+  // its lane at once and ends at f + n; the other two start when the first 8 end, at their last
+  // sample, which takes no step: with candidate 8 still running, that sample costs the lanes one
+  // idle step, so 8 * (2n + 1). Without lanes both counts are equal.
   EvaluationProblem problem = twsb_problem(std::make_shared<ismc::IsmcFactory>(), 0.0);
   const ParameterList params = problem.controller->parameters();
   const auto near_defaults = [](std::size_t i, auto& g) {
@@ -475,7 +542,7 @@ TEST(Lanes, LaneStepsCountEveryLaneOfAGroupUntilItsLongestEpisodeEnds) {
                             one_falls);
   ASSERT_EQ(one_falls.episodes[2].status, EpisodeStatus::fell);
   EXPECT_LT(one_falls.steps, up.steps);
-  EXPECT_EQ(one_falls.lane_steps, up.lane_steps);
+  EXPECT_EQ(one_falls.lane_steps, up.lane_steps + 2 * 8);
   problem.lanes = false;
   evaluator->prepare_local(problem);
   evaluator->evaluate_batch(candidates(params, 11, near_defaults), scalar);
@@ -488,18 +555,20 @@ TEST(Lanes, LaneStepsCountEveryLaneOfAGroupUntilItsLongestEpisodeEnds) {
 namespace tuner {
 namespace {
 
-TEST(Lanes, TheNextBatchGroupsCandidatesOfLikeLengthAndKeepsEveryResult) {
+TEST(Lanes, TheNextBatchStartsTheLongestFirstAndKeepsEveryResult) {
   // 16 candidates near the defaults, every odd one with its theta loop pushing the wrong way (it
-  // falls early): in slot order each of the two groups holds four of each and steps all 8 lanes
-  // for whole episodes. The same batch again, grouped by the first one's steps, puts the eight
-  // that stay up in one group and the eight that fall in the other, which stops early: fewer
-  // lane steps, and every candidate's episodes the same, in the candidates' order.
+  // falls early), on one thread. In slot order the lanes take 0-7; each of the four that fall is
+  // replaced at once, and the last that stay up start only after falls, so the lanes run past
+  // one episode's length. The same batch again, ordered by the first one's steps, runs the eight
+  // that stay up first and then the eight that fall, together: 8 lanes for one episode plus the
+  // longest fall, the least any order can pay. Every candidate's episodes the same, in the
+  // candidates' order.
   const EvaluationProblem problem = twsb_problem(std::make_shared<ismc::IsmcFactory>(), 0.0);
   const Batch batch = candidates(problem.controller->parameters(), 16, [](std::size_t i, auto& g) {
     for (double& v : g) v *= 1.0 + 0.002 * static_cast<double>(i);
     if (i % 2 == 1) g[6] = -400.0;  // l1_theta
   });
-  const std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(2);
+  const std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(1);
   evaluator->prepare_local(problem);
   BatchResult slot_order, grouped;
   evaluator->evaluate_batch(batch, slot_order);
@@ -520,16 +589,17 @@ TEST(Lanes, TheNextBatchGroupsCandidatesOfLikeLengthAndKeepsEveryResult) {
   EXPECT_EQ(grouped.costs, slot_order.costs);
   EXPECT_EQ(grouped.steps, slot_order.steps);
   const std::size_t full = problem.cases[0].scenario.steps() + problem.cases[1].scenario.steps();
-  EXPECT_EQ(slot_order.lane_steps, 2 * 8 * full);
-  std::size_t fallen_group = 0;  // the fallen ones' group: 8 lanes to the longest, per scenario
+  std::size_t longest_falls = 0;  // the longest fall, per scenario
   for (std::size_t j = 0; j < cases; ++j) {
     std::size_t longest = 0;
     for (std::size_t i = 1; i < batch.size(); i += 2)
       longest = std::max(longest, slot_order.episodes[i * cases + j].steps);
-    fallen_group += 8 * longest;
+    longest_falls += longest;
   }
-  EXPECT_EQ(grouped.lane_steps, 8 * full + fallen_group);
+  EXPECT_EQ(grouped.lane_steps, 8 * (full + longest_falls));
+  EXPECT_GT(slot_order.lane_steps, 8 * full);
   EXPECT_LT(grouped.lane_steps, slot_order.lane_steps);
+  EXPECT_LT(slot_order.lane_steps, 2 * 8 * full);  // what groups without refill paid
 }
 
 TEST(Lanes, ACandidateIsForecastByItsNearestNeighbourWhateverTheBatchSize) {
@@ -550,7 +620,7 @@ TEST(Lanes, ACandidateIsForecastByItsNearestNeighbourWhateverTheBatchSize) {
     for (std::size_t d = 0; d < first.dim(); ++d)
       second.row(k)[d] = first.row(i)[d] * (1.0 + (k < 16 ? 1e-4 : 3e-4));
   }
-  const std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(2);
+  const std::unique_ptr<Evaluator> evaluator = make_tbb_evaluator(1);
   evaluator->prepare_local(problem);
   BatchResult a, b;
   evaluator->evaluate_batch(first, a);
@@ -571,6 +641,7 @@ TEST(Lanes, ACandidateIsForecastByItsNearestNeighbourWhateverTheBatchSize) {
     }
     fallen_group += 8 * longest;
   }
+  // The 16 that stay up first, 8 at a time, then the 8 that fall together.
   EXPECT_EQ(b.lane_steps, 2 * 8 * full + fallen_group);
   EXPECT_LT(b.lane_steps, 3 * 8 * full);
 

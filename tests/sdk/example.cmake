@@ -94,8 +94,29 @@ function(check_plant listing i name states units terminal)
   endforeach()
 endfunction()
 
+# A plant with lanes (examples/mass_spring_damper): state-feedback runs on them, and since each
+# lane does the scalar step's operations, the run gives the bits of the same run with --lanes off.
+function(check_plant_lanes name)
+  foreach(lanes on off)
+    set(report ${build}/lanes_${lanes}.json)
+    sdk_run(COMMAND ${SDK_PREFIX}/bin/tuner --plugin-dir ${build} --plant ${name}
+            --controller state-feedback --max-evaluations 200 --threads 2 --quiet
+            --lanes ${lanes} --report ${report})
+    file(READ ${report} report_json)
+    string(JSON used GET "${report_json}" lanes used)
+    string(JSON cost_${lanes} GET "${report_json}" result best cost)
+    set(used_${lanes} ${used})
+  endforeach()
+  sdk_expect("${used_on}" ON "lanes.used of state-feedback on ${name}")
+  sdk_expect("${used_off}" OFF "lanes.used with --lanes off")
+  sdk_expect("${cost_on}" "${cost_off}" "the best cost on lanes and on the scalar path")
+endfunction()
+
 if(kind STREQUAL "plant")
   check_plant("${listing}" ${i} ${name} "${states}" "${units}" ${terminal})
+  if(example STREQUAL "mass_spring_damper")
+    check_plant_lanes(${name})
+  endif()
   return()
 endif()
 
@@ -117,6 +138,10 @@ string(JSON failed GET "${report_json}" failed_episodes)
 sdk_expect("${failed}" 0 "failed episodes of the tuning run")
 string(JSON best_status GET "${report_json}" result metrics step status)
 sdk_expect("${best_status}" completed "the best candidate's step episode")
+if(example STREQUAL "pid_controller")  # pid's lanes beside twsb's
+  string(JSON used GET "${report_json}" lanes used)
+  sdk_expect("${used}" ON "lanes.used of pid on twsb")
+endif()
 sdk_find_plugin(JSON "${report_json}" NAME ${name} KIND ${kind} OUT i)
 string(JSON path GET "${report_json}" plugins ${i} path)
 sdk_expect("${path}" "${expected}" "path of ${name} in the report")

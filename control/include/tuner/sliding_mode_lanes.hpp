@@ -18,9 +18,10 @@ class TUNER_CONTROL_EXPORT IntegralSlidingModeLanes {
   // are not valid.
   explicit IntegralSlidingModeLanes(const IntegralSlidingModeOptions& options);
 
-  // Lane `lane` runs `options` (valid: sliding_mode_options() checked them). Only the gains, phi
-  // and the enabled loops may differ between lanes; dt, min_input_gain and the indices are the
-  // constructor's.
+  // Lane `lane` runs `options` (valid: sliding_mode_options() checked them) from its start: its
+  // integrators and previous errors reset, its next update() the first of its episode (the
+  // other lanes go on). Only the gains, phi and the enabled loops may differ between lanes; dt,
+  // min_input_gain and the indices are the constructor's.
   void set_lane(std::size_t lane, const IntegralSlidingModeOptions& options);
 
   // The terms of one loop over every lane that a law built on ISMC's needs (mismc replaces the
@@ -30,11 +31,11 @@ class TUNER_CONTROL_EXPORT IntegralSlidingModeLanes {
   };
   using Terms = std::array<LoopTerms, kLoopCount>;
 
-  // One control step of every lane (IntegralSlidingMode::update): each loop's terms and ISMC's
-  // voltage per lane. Throws RunError if an active lane's enabled loop has |b_q| <
-  // min_input_gain or a b_q that is not finite (the scalar law's condition; the engine then runs
-  // the group on the scalar path, which says which).
-  const Terms& update(const LaneState& s, const Reference& ref, const LaneAffineModel& model,
+  // One control step of every lane (IntegralSlidingMode::update), lane l for reference
+  // ref.lane(l): each loop's terms and ISMC's voltage per lane. Throws RunError if an active lane's
+  // enabled loop has |b_q| < min_input_gain or a b_q that is not finite (the scalar law's
+  // condition; the engine then runs the group on the scalar path, which says which).
+  const Terms& update(const LaneState& s, const LaneReference& ref, const LaneAffineModel& model,
                       const LaneMask& active);
 
   // From the last update: its terms, ISMC's voltage (the sum over each lane's enabled loops of
@@ -53,7 +54,7 @@ class TUNER_CONTROL_EXPORT IntegralSlidingModeLanes {
   LaneValues phi_;
   Terms terms_{};
   LaneValues ismc_voltage_;
-  bool started_ = false;
+  LaneValues started_;  // 1 once a lane's first update ran since its set_lane, else 0
 };
 
 }  // namespace tuner

@@ -21,8 +21,8 @@ class TUNER_CONTROL_EXPORT StateFeedbackLanes final : public ControllerLanes {
   explicit StateFeedbackLanes(MakeLaw make_law) : make_law_(std::move(make_law)) {}
 
   void set_gains(std::size_t lane, std::span<const double> gains) override;
-  void update(double t, const LaneState& s, const Reference& ref, const LaneMask& active,
-              LaneValues& u) override;
+  void update(const LaneValues& t, const LaneState& s, const LaneReference& ref,
+              const LaneMask& active, LaneValues& u) override;
 
  private:
   MakeLaw make_law_;

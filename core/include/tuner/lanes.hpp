@@ -9,17 +9,23 @@
 // for a model-based controller, when its model plant does: the controller's own create_lanes
 // decides that), and the scalar interface otherwise: a plugin without lanes works as before.
 //
-// What the engine guarantees a lane plugin:
-// - A lane group is up to kLaneWidth candidates of a batch (the engine chooses which: those it
-//   expects to run about as long) in one scenario. All lanes of a group share the plant, the time,
-//   the reference and the plant's disturbance; only the controller's gains, and so the states and
-//   inputs, differ.
-// - Lanes that are not active (a candidate whose episode ended, a lane past the end of a partial
-//   group, a lane whose gains the controller refused) carry a finite, harmless state (the
-//   plant's operating point) and input 0. Their results are ignored: compute them anyway (it is
-//   cheaper than masking), but do not throw because of them.
-// - Per-step functions may throw; the engine then runs the whole group again on the scalar
-//   interface, whose results and messages it reports (an exception costs time, never accuracy).
+// What the engine guarantees a lane plugin (API version 6):
+// - The lanes hold candidates of one scenario (the engine chooses which, and when: those it
+//   expects to run longest first). All lanes share the plant and dt; each lane runs its own
+//   episode at its own time, so the time, the reference and the plant's disturbance are per lane.
+//   When a lane's episode ends, the engine may start the next candidate in it at once (a
+//   refill): it calls ControllerLanes::set_gains for that lane again, and that lane's next
+//   update() is the first of its episode, at its time 0, while the other lanes go on.
+// - Lanes that are not active (a candidate whose episode ended and no candidate left to start, a
+//   lane never filled, a lane whose gains the controller refused) carry a finite, harmless state
+//   (the plant's operating point) and input 0. Their results are ignored: compute them anyway (it
+//   is cheaper than masking), but do not throw because of them.
+// - A lane's results depend on its own candidate only: never mix lanes (no reduction across
+//   them), so that a candidate's result is the same whichever lane, and beside whichever others,
+//   it runs.
+// - Per-step functions may throw; the engine then runs each candidate that was in the lanes on
+//   the lanes again alone, and one that throws alone on the scalar interface, whose result and
+//   message it reports (an exception costs time, never accuracy).
 #include <array>
 #include <cstddef>
 #include <span>
@@ -33,9 +39,6 @@ namespace tuner {
 // by the API (not by the CPU or the build), so the group a candidate runs in, and hence its
 // result, never depends on where it runs.
 inline constexpr std::size_t kLaneWidth = 8;
-
-// lane_group_size() (tuner/evaluator.hpp) is kLaneWidth: a backend that splits a batch begins
-// its slices at multiples of it.
 
 // One double per lane, aligned for the widest vector load (and so with no padding: an array of
 // them is one contiguous run of doubles).
@@ -90,6 +93,19 @@ class LaneState {
   std::size_t size_ = 0;
 };
 
+// The reference of every lane at its own time (Reference, lane by lane).
+struct LaneReference {
+  LaneValues value, rate, acceleration;
+
+  // Lane l's reference as a Reference, and back.
+  Reference lane(std::size_t l) const { return {value[l], rate[l], acceleration[l]}; }
+  void set_lane(std::size_t l, const Reference& r) {
+    value[l] = r.value;
+    rate[l] = r.rate;
+    acceleration[l] = r.acceleration;
+  }
+};
+
 // ds/dt = f + b*u for every lane (AffineModel, lane by lane).
 struct LaneAffineModel {
   LaneState f;
@@ -101,30 +117,38 @@ struct LaneAffineModel {
 class TUNER_CORE_EXPORT PlantLanes {
  public:
   virtual ~PlantLanes();
-  // Plant::step for every lane: one RK4 step of length dt, lane l's input u[l] and the shared
-  // disturbance held over it. `next` has the size of `s` on return (it may not alias `s`).
-  virtual void step(const LaneState& s, const LaneValues& u, double disturbance, double dt,
-                    LaneState& next) const = 0;
-  // Plant::affine for every lane (for model-based controllers).
-  virtual void affine(const LaneState& s, double disturbance, LaneAffineModel& out) const = 0;
+  // Plant::step for every lane: one RK4 step of length dt, lane l's input u[l] and its
+  // disturbance disturbance[l] held over it. `next` has the size of `s` on return (it may not
+  // alias `s`).
+  virtual void step(const LaneState& s, const LaneValues& u, const LaneValues& disturbance,
+                    double dt, LaneState& next) const = 0;
+  // Plant::affine for every lane, lane l at disturbance[l] (for model-based controllers, which
+  // pass 0 as they do to Plant::affine).
+  virtual void affine(const LaneState& s, const LaneValues& disturbance,
+                      LaneAffineModel& out) const = 0;
 };
 
-// A controller for one lane group in one scenario (ControllerFactory::create_lanes): the lane
-// counterpart of one Controller per candidate. Used by one thread, destroyed on it.
+// A controller for the lanes of one scenario (ControllerFactory::create_lanes): the lane
+// counterpart of one Controller per candidate, each lane a candidate's controller from its
+// set_gains to the end of its episode. Used by one thread, destroyed on it.
 class TUNER_CORE_EXPORT ControllerLanes {
  public:
   virtual ~ControllerLanes();
-  // Lane `lane` gets one candidate's gains (parameters_for_model order), before the first
-  // update(). Throws, as create() would, for gains it refuses: the engine then fails that
-  // candidate's episode with the message ("creating the controller: ...") and the lane stays
-  // inactive. A lane whose gains are never set must still compute something finite-or-not
-  // harmlessly.
+  // Lane `lane` gets one candidate's gains (parameters_for_model order) and starts afresh: its
+  // controller state is what create() would give for those gains (integrators, learned weights,
+  // previous samples reset), and its next update() is the first of its episode. Called before
+  // the first update() and again whenever the engine starts another candidate in the lane;
+  // never touches another lane. Throws, as create() would, for gains it refuses: the engine then
+  // fails that candidate's episode with the message ("creating the controller: ...") and the
+  // lane stays inactive. A lane whose gains are never set, or were refused, must still compute
+  // something finite-or-not harmlessly.
   virtual void set_gains(std::size_t lane, std::span<const double> gains) = 0;
-  // Controller::update for every lane: u[l] from lane l's state, at time t, for the shared
-  // reference. Active lanes follow the rules of Controller::update (a non-finite u[l] fails that
-  // candidate's episode); an exception makes the engine run the group on the scalar interface.
-  virtual void update(double t, const LaneState& s, const Reference& ref, const LaneMask& active,
-                      LaneValues& u) = 0;
+  // Controller::update for every lane: u[l] from lane l's state, at lane l's time t[l], for lane
+  // l's reference (ref.lane(l)). Active lanes follow the rules of Controller::update (a
+  // non-finite u[l] fails that candidate's episode); an exception makes the engine run the
+  // lanes' candidates again (see above).
+  virtual void update(const LaneValues& t, const LaneState& s, const LaneReference& ref,
+                      const LaneMask& active, LaneValues& u) = 0;
 };
 
 }  // namespace tuner

@@ -48,10 +48,10 @@ struct BatchResult {
   std::vector<EpisodeResult> episodes;  // candidate-major: episodes[i * cases + j]
   std::vector<double> costs;            // one per candidate
   std::size_t steps = 0;                // integration steps over the batch
-  // What the steps cost on lanes: each lane group of each scenario steps all kLaneWidth lanes
-  // until its longest episode ends (ended and unfilled lanes idle), so it pays kLaneWidth times
-  // that episode's steps. Equal to `steps` without lanes. steps / lane_steps is the lanes'
-  // efficiency.
+  // What the steps cost on lanes: kLaneWidth for every step of the plant's lanes, idle lanes
+  // included (a lane idles once the queue has no candidate left to start in it). Equal to
+  // `steps` without lanes. steps / lane_steps is the lanes' efficiency; it depends on the
+  // threads (which lanes a candidate shared), never a result.
   std::size_t lane_steps = 0;
 };
 
@@ -66,15 +66,17 @@ TUNER_CORE_EXPORT EpisodeResult evaluate_episode(const EvaluationProblem& proble
 TUNER_CORE_EXPORT bool lanes_available(const EvaluationProblem& problem);
 
 // The episodes of candidates [begin, end) of `candidates` in scenario case `scenario`, written to
-// out[(i - begin) * cases + scenario]: one lane group (begin a multiple of lane_group_size(),
-// end - begin at most it) on the lane interface when problem.lanes and both plugins offer it,
-// else one evaluate_episode per candidate. A lane group whose plugins throw is evaluated again
-// one candidate at a time, whose results it keeps. Runs on the calling thread. True if the
-// results came from the lane interface.
+// out[(i - begin) * cases + scenario], on the calling thread: through the lanes (tuner/lanes.hpp)
+// in that order, each lane taking the next candidate as soon as its episode ends, when
+// problem.lanes and both plugins offer them, else one evaluate_episode per candidate. A candidate
+// that was in the lanes when a plugin threw runs again alone, and on the scalar path if the
+// lanes throw for it alone too, so that its result never depends on the candidates beside it.
+// True if lanes ran; *lane_steps (if given) gets what they paid (BatchResult::lane_steps).
 TUNER_CORE_EXPORT bool evaluate_lane_group(const EvaluationProblem& problem,
                                            const Batch& candidates, std::size_t begin,
                                            std::size_t end, std::size_t scenario,
-                                           std::span<EpisodeResult> out);
+                                           std::span<EpisodeResult> out,
+                                           std::size_t* lane_steps = nullptr);
 
 // The serial reduction shared by every backend: per-candidate costs from the episodes, and the
 // batch's steps (BatchResult; its lane steps are the backend's, LaneGrouping). A caller
@@ -88,28 +90,29 @@ TUNER_CORE_EXPORT void combine_costs(const EvaluationProblem& problem, BatchResu
 // arena runs inside it).
 TUNER_CORE_EXPORT void run_jobs_in_parallel(std::span<const std::function<void()>> jobs);
 
-// The number of consecutive candidates of a batch that are evaluated together (lanes): a backend
-// that splits a batch hands out slices whose begin is a multiple of it, so the group a candidate
-// is evaluated in depends on the batch as the backend arranged it (LaneGrouping: from the
-// previous batch's results) only, never on threads or processes.
+// The number of candidates the lanes run at once (kLaneWidth). A candidate's result does not
+// depend on which candidates share its lanes, so a backend may split a batch anywhere; slices of
+// a multiple of it keep the lanes full.
 TUNER_CORE_EXPORT std::size_t lane_group_size();
 
 // Evaluates candidates [begin, end) of `candidates` in every scenario of `problem`, writing
 // episode (i - begin) * cases + j of `out` for candidate i and scenario j; `out` holds exactly
 // (end - begin) * cases episodes (std::invalid_argument otherwise). Runs its episodes in parallel
-// on the calling thread's oneTBB arena. Every backend evaluates with it, so a worker process
-// computes exactly what the one-machine backend does.
-TUNER_CORE_EXPORT void evaluate_slice(const EvaluationProblem& problem, const Batch& candidates,
-                                      std::size_t begin, std::size_t end,
-                                      std::span<EpisodeResult> out);
-// The same, starting the tasks expected to be longest first: expected_steps holds, in the layout
-// of `out`, each episode's expected steps (the steps the episode in the same slot of the previous
-// batch took, for a backend that has them); empty, or of another size, for no forecast. Only when
-// each result is ready depends on it, never the result.
-TUNER_CORE_EXPORT void evaluate_slice(const EvaluationProblem& problem, const Batch& candidates,
-                                      std::size_t begin, std::size_t end,
-                                      std::span<EpisodeResult> out,
-                                      std::span<const std::size_t> expected_steps);
+// on the calling thread's oneTBB arena: with lanes, each thread runs the lanes of a scenario,
+// taking candidates from one queue per scenario. Every backend evaluates with it, so a worker
+// process computes exactly what the one-machine backend does. Returns the lane steps paid
+// (BatchResult::lane_steps).
+TUNER_CORE_EXPORT std::size_t evaluate_slice(const EvaluationProblem& problem,
+                                             const Batch& candidates, std::size_t begin,
+                                             std::size_t end, std::span<EpisodeResult> out);
+// The same, starting the episodes expected to be longest first: expected_steps holds, in the
+// layout of `out`, each episode's expected steps (LaneGrouping's forecast, for a backend that has
+// one); empty, or of another size, for no forecast. Only when each result is ready, and what the
+// lanes pay, depends on it, never the result.
+TUNER_CORE_EXPORT std::size_t evaluate_slice(const EvaluationProblem& problem,
+                                             const Batch& candidates, std::size_t begin,
+                                             std::size_t end, std::span<EpisodeResult> out,
+                                             std::span<const std::size_t> expected_steps);
 
 struct ProblemDescription;  // tuner/problem_description.hpp
 class PluginRegistry;       // tuner/registry.hpp

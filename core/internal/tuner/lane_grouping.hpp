@@ -1,16 +1,15 @@
 #pragma once
-// Which candidates of a batch share a lane group. A group steps all kLaneWidth lanes until its
-// longest episode ends, so a group of one candidate that stays up and seven that fall early pays
-// eight whole episodes for one (the default run's lanes did 29 % useful work in slot order).
-// Candidates near one another in the search space run about as long (a nest's new egg lands near
-// it, a particle moves a little, a swarm closes in), so each candidate is forecast by its nearest
-// neighbour among the last kForecastMemory candidates evaluated (each search coordinate scaled by
-// its range among them), whatever the optimizer and the batch size. Ordered by that forecast,
-// longest first, candidates of like length share a group.
+// The order in which the lanes take a batch's candidates. A lane takes the next candidate as soon
+// as its episode ends, so what the lanes pay beyond the candidates' own steps is the end of the
+// batch, when the queue is empty and the last episodes run with idle lanes beside them: short
+// if the long episodes started first. Candidates near one another in the search space run about
+// as long (a nest's new egg lands near it, a particle moves a little, a swarm closes in), so each
+// candidate is forecast by its nearest neighbour among the last kForecastMemory candidates
+// evaluated (each search coordinate scaled by its range among them), whatever the optimizer and
+// the batch size, and the batch is arranged by that forecast, longest first.
 //
-// Every lane of a group computes its own candidate only, so the order changes what the lanes
-// pay, never a result: each backend arranges the batch the same way from the same previous
-// results, so the groups, like the results, are the same at any thread or rank count.
+// Every lane computes its own candidate only, so the order changes what the lanes pay, never a
+// result.
 #include <cstddef>
 #include <optional>
 #include <span>
@@ -35,14 +34,14 @@ class TUNER_CORE_EXPORT LaneGrouping {
   // The arranged batch's expected steps, in evaluate_slice's layout (episode k * cases + j);
   // empty without a forecast.
   std::span<const std::size_t> expected_steps() const { return expected_; }
-  // After the arranged batch was evaluated into result.episodes (in its order): the lane steps
-  // its groups paid, then the episodes back in the order of the candidates arrange() was given,
-  // which join what the next batches are forecast from.
+  // After the arranged batch was evaluated into result.episodes (in its order): the episodes back
+  // in the order of the candidates arrange() was given, which join what the next batches are
+  // forecast from.
   void finish(const EvaluationProblem& problem, BatchResult& result);
   // A new problem: no forecast, and whether it runs lanes is asked again.
   void reset();
   // What the forecast is made from, as a checkpoint keeps it, and given back on resuming, so
-  // that the resumed run forms the groups the uninterrupted one did.
+  // that the resumed run orders its batches as the uninterrupted one did.
   const LaneForecast& forecast() const { return seen_; }
   void set_forecast(LaneForecast forecast);
 
