@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <numeric>
 
 #include "tuner/swarm/best.hpp"
@@ -32,6 +33,15 @@ const OptionTable<CmaesOptions>& CmaesOptions::table() {
        {"start", &CmaesOptions::start, 0.0, 1.0, "",
         "0 = from the box centre (or the first warm-start row), 1 = from the best of a uniform "
         "first generation",
+        OptionKind::integer},
+       {"restart_mean", &CmaesOptions::restart_mean, 0.0, 1.0, "",
+        "0 = a restart's mean is uniform in the box, 1 = the best point found so far",
+        OptionKind::integer},
+       {"restart_sigma", &CmaesOptions::restart_sigma, 1e-6, 1.0, "",
+        "factor on a restart's initial step size (IPOP: sigma0; BIPOP's small regime: its own)"},
+       {"active", &CmaesOptions::active, 0.0, 1.0, "",
+        "1 = active covariance update: the worse half of each generation enters C with "
+        "negative weights",
         OptionKind::integer}}};
   return t;
 }
@@ -86,7 +96,8 @@ Cmaes::Cmaes(const OptimizerSetup& setup, const CmaesOptions& options)
       evaluation_budget_(setup.population *
                          (std::min(setup.iterations, SIZE_MAX / setup.population - 1) + 1)),
       lambda_(setup.population),
-      large_lambda_(setup.population) {
+      large_lambda_(setup.population),
+      best_point_(Eigen::VectorXd::Constant(static_cast<Eigen::Index>(setup.box.dim()), 0.5)) {
   Eigen::VectorXd mean = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(n_), 0.5);
   if (initial_.size() > 0)
     for (std::size_t j = 0; j < n_; ++j) mean[j] = to_unit(j, initial_.row(0)[j]);
@@ -107,12 +118,15 @@ double Cmaes::to_natural(std::size_t j, double z) const {
 void Cmaes::start_run(const Eigen::VectorXd& mean, double sigma) {
   const auto n = static_cast<Eigen::Index>(n_);
   const double nd = static_cast<double>(n_);
-  // The tutorial's Table 1 (Eqs. 49-58), positive weights only.
+  // The tutorial's Table 1 (Eqs. 49-58): w'_i = ln((lambda + 1) / 2) - ln i, the mu positive
+  // ones normalized to sum 1.
   mu_ = std::max<std::size_t>(1, lambda_ / 2);
-  weights_.resize(static_cast<Eigen::Index>(mu_));
-  for (std::size_t i = 0; i < mu_; ++i)
-    weights_[static_cast<Eigen::Index>(i)] =
+  Eigen::VectorXd raw(static_cast<Eigen::Index>(lambda_));
+  for (std::size_t i = 0; i < lambda_; ++i)
+    raw[static_cast<Eigen::Index>(i)] =
         std::log((static_cast<double>(lambda_) + 1.0) / 2.0) - std::log(static_cast<double>(i + 1));
+  const auto mu = static_cast<Eigen::Index>(mu_);
+  weights_ = raw.head(mu);
   weights_ /= weights_.sum();
   mueff_ = 1.0 / weights_.squaredNorm();
   cs_ = (mueff_ + 2.0) / (nd + mueff_ + 5.0);
@@ -121,6 +135,15 @@ void Cmaes::start_run(const Eigen::VectorXd& mean, double sigma) {
   c1_ = 2.0 / ((nd + 1.3) * (nd + 1.3) + mueff_);
   cmu_ =
       std::min(1.0 - c1_, 2.0 * (mueff_ - 2.0 + 1.0 / mueff_) / ((nd + 2.0) * (nd + 2.0) + mueff_));
+  negative_weights_.resize(0);
+  const Eigen::VectorXd tail = raw.tail(static_cast<Eigen::Index>(lambda_) - mu);
+  if (options_.active == 1 && cmu_ > 0.0 && tail.size() > 0 && tail.sum() < 0.0) {
+    // Eq. 53: the negative weights sum to -min(alpha_mu, alpha_mueff, alpha_posdef).
+    const double mueff_minus = tail.sum() * tail.sum() / tail.squaredNorm();
+    const double alpha = std::min({1.0 + c1_ / cmu_, 1.0 + 2.0 * mueff_minus / (mueff_ + 2.0),
+                                   (1.0 - c1_ - cmu_) / (nd * cmu_)});
+    negative_weights_ = alpha * tail / std::abs(tail.sum());
+  }
   chi_n_ = std::sqrt(nd) * (1.0 - 1.0 / (4.0 * nd) + 1.0 / (21.0 * nd * nd));
 
   mean_ = mean;
@@ -165,8 +188,12 @@ const Batch& Cmaes::ask() {
       lambda_ = large_lambda_;
     }
     Eigen::VectorXd mean(static_cast<Eigen::Index>(n_));
-    for (std::size_t j = 0; j < n_; ++j) mean[static_cast<Eigen::Index>(j)] = rng_.uniform01();
-    start_run(mean, sigma);
+    if (options_.restart_mean == 1 && best_cost_ < std::numeric_limits<double>::infinity()) {
+      mean = best_point_;  // a local restart around the best point of every run so far
+    } else {
+      for (std::size_t j = 0; j < n_; ++j) mean[static_cast<Eigen::Index>(j)] = rng_.uniform01();
+    }
+    start_run(mean, sigma * options_.restart_sigma);
   }
   // The last generation may be cut to the evaluations that remain.
   batch_.resize(std::min(lambda_, evaluation_budget_ - evaluations_), n_);
@@ -227,6 +254,11 @@ void Cmaes::tell(std::span<const double> costs) {
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::ranges::stable_sort(order,
                            [&](std::size_t a, std::size_t b) { return ranked[a] < ranked[b]; });
+  if (ranked[order.front()] < best_cost_) {
+    best_cost_ = ranked[order.front()];
+    for (std::size_t j = 0; j < n_; ++j)
+      best_point_[static_cast<Eigen::Index>(j)] = to_unit(j, batch_.row(order.front())[j]);
+  }
   if (from_best) {
     // The run starts here, from generation 0's best point, with sigma0 and C = I.
     for (std::size_t j = 0; j < n_; ++j)
@@ -272,7 +304,16 @@ void Cmaes::update(std::span<const std::size_t> order) {
     const auto y = steps_.col(static_cast<Eigen::Index>(order[i]));
     rank_mu += weights_[static_cast<Eigen::Index>(i)] * y * y.transpose();
   }
-  C_ = (1.0 + c1_ * delta - c1_ - cmu_) * C_ + c1_ * pc_ * pc_.transpose() + cmu_ * rank_mu;
+  // Active: ranks mu + 1..lambda with negative weights, each step rescaled to Mahalanobis length
+  // sqrt(n) (Eq. 46), so a long step cannot remove more than its share of C.
+  for (Eigen::Index i = 0; i < negative_weights_.size(); ++i) {
+    const auto y = steps_.col(static_cast<Eigen::Index>(order[mu_ + static_cast<std::size_t>(i)]));
+    const double length2 = (inv_sqrt_C_ * y).squaredNorm();
+    if (length2 > 0.0) rank_mu += negative_weights_[i] * (nd / length2) * y * y.transpose();
+  }
+  const double weight_sum = 1.0 + negative_weights_.sum();
+  C_ = (1.0 + c1_ * delta - c1_ - cmu_ * weight_sum) * C_ + c1_ * pc_ * pc_.transpose() +
+       cmu_ * rank_mu;
   sigma_ *= std::exp((cs_ / ds_) * (ps_norm / chi_n_ - 1.0));
 }
 

@@ -17,6 +17,14 @@
 // as pagmo2's cmaes starts from the best of its initial population: on a box where most points
 // are far from any basin (a fallen balancer), the centre can be a poor start.
 //
+// Active (active = 1): the full weights of the tutorial's Eqs. 49-53. The mean still moves by the
+// mu positive weights; the rank-mu update of C also takes ranks mu + 1..lambda with negative
+// weights (scaled so that C stays positive definite, Eq. 53), each step rescaled to the
+// Mahalanobis length sqrt(n) (Eq. 46's w_i°). C then shrinks along the directions where the
+// samples are worst, which on a ridge or a narrow valley learns its shape several times faster
+// than the positive update alone (Jastrebski & Arnold, CEC 2006), and a sample of a failed or
+// fallen candidate (ranked last) pushes the search away from where it fell.
+//
 // Bound handling, clamp: a sample outside the unit box is clamped into it and evaluated there (no
 // resampling: it biases the samples away from a face, and the optima of the default boxes lie on
 // faces, docs/optimizers.md). The step of a clamped sample
@@ -42,6 +50,7 @@
 // remains, and total_iterations() then drops to the iteration it completes.
 #include <Eigen/Dense>
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <span>
 #include <string>
@@ -66,9 +75,13 @@ struct CmaesOptions {
   double tolfun = 1e-12;
   double tolx = 1e-12;  // times sigma0
   double max_condition = 1e14;
-  double tolstall = 1e-5;  // relative improvement of the run's best over the tolfun window
-  double start = 0;        // 0 = the box centre (or the first warm-start row), 1 = the best of a
-                           // uniform first generation
+  double tolstall = 1e-5;    // relative improvement of the run's best over the tolfun window
+  double start = 0;          // 0 = the box centre (or the first warm-start row), 1 = the best of a
+                             // uniform first generation
+  double restart_mean = 0;   // 0 = a restart's mean uniform in the box, 1 = the best point so far
+  double restart_sigma = 1;  // factor on a restart's sigma
+  double active = 0;         // 1 = the active covariance update: the worse half of each generation
+                             // enters C with negative weights (the tutorial's Eqs. 50-53)
 
   static const OptionTable<CmaesOptions>& table();  // names, ranges, texts
 };
@@ -142,8 +155,9 @@ class Cmaes : public Optimizer {
 
   // The strategy parameters of the current lambda (the tutorial's Table 1).
   std::size_t lambda_ = 0, mu_ = 0;
-  std::size_t large_lambda_ = 0;  // of the last large-regime run (the first run's, lambda0)
-  Eigen::VectorXd weights_;
+  std::size_t large_lambda_ = 0;      // of the last large-regime run (the first run's, lambda0)
+  Eigen::VectorXd weights_;           // the mu positive recombination weights, sum 1
+  Eigen::VectorXd negative_weights_;  // of ranks mu + 1..lambda in C (active = 1), else empty
   double mueff_ = 0, cs_ = 0, ds_ = 0, cc_ = 0, c1_ = 0, cmu_ = 0, chi_n_ = 0;
 
   // The state of the current run.
@@ -152,6 +166,9 @@ class Cmaes : public Optimizer {
   double sigma_ = 0;
   std::size_t run_generation_ = 0;
   std::vector<double> best_history_, median_history_;
+  // The best candidate of every run so far (comparable cost, box-normalized point).
+  Eigen::VectorXd best_point_;
+  double best_cost_ = std::numeric_limits<double>::infinity();
 
   Batch batch_;
   Eigen::MatrixXd steps_;       // column k: (z_k - m) / sigma of candidate k

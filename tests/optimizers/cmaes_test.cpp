@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -303,6 +305,52 @@ TEST(Cmaes, StartOneFindsAWellTheCentredStartConvergesPast) {
     }
   EXPECT_LE(centred_found, 1u);
   EXPECT_GE(uniform_found, 8u);
+}
+
+// Evaluations until a run's best cost falls below `target` on a rotated ellipsoid of condition
+// 1e6 in n = 8 (minimum 0 at 0.3 in each coordinate of [-1, 1]^8), or the budget if never.
+std::size_t evaluations_to(double target, const CmaesOptions& options, std::uint64_t seed) {
+  const std::size_t n = 8;
+  auto ellipsoid = [n](std::span<const double> x) {
+    // y = H (x - 0.3) with H the orthogonal Householder reflection I - 2 v v^T / n (v = ones):
+    // the axes are not the box's, so C must learn a rotated shape.
+    double shift_sum = 0.0;
+    for (double xi : x) shift_sum += xi - 0.3;
+    double sum = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double y = (x[i] - 0.3) - 2.0 * shift_sum / static_cast<double>(n);
+      sum += std::pow(1e6, static_cast<double>(i) / static_cast<double>(n - 1)) * y * y;
+    }
+    return sum;
+  };
+  Cmaes cmaes({cube(n, -1, 1), 10, 3000, seed, {}}, options);
+  std::size_t evaluations = 0;
+  while (!cmaes.finished()) {
+    const Batch& b = cmaes.ask();
+    std::vector<double> costs(b.size());
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < b.size(); ++i)
+      best = std::min(best, costs[i] = ellipsoid(b.row(i)));
+    evaluations += b.size();
+    if (best < target) return evaluations;
+    cmaes.tell(costs);
+  }
+  return evaluations;
+}
+
+TEST(Cmaes, ActiveUpdateLearnsAnIllConditionedShapeFaster) {
+  // The negative weights shrink C along the worst samples' directions: on the rotated ellipsoid
+  // the active run reaches 1e-10 in clearly fewer evaluations than the positive update alone, in
+  // every seed. A wrong sign or scale of the negative weights slows it or breaks C (a numerical
+  // restart, which would show as no progress).
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const std::size_t passive = evaluations_to(1e-10, {.restarts = 0}, seed);
+    const std::size_t active = evaluations_to(1e-10, {.restarts = 0, .active = 1}, seed);
+    std::printf("seed %llu: passive %zu, active %zu\n", static_cast<unsigned long long>(seed),
+                passive, active);
+    EXPECT_LT(passive, 30010u);  // the positive update converges too
+    EXPECT_LT(static_cast<double>(active), 0.8 * static_cast<double>(passive));
+  }
 }
 
 TEST(Cmaes, StartOneIsDeterministicBySeed) {
