@@ -128,6 +128,13 @@ const std::vector<OptimizerConfig>& convergence_optimizers() {
     // on the way (docs/tuning.md part c).
     out.push_back(
         {"cmaes_p30_1run", "cmaes", 30, {{"sigma0", 0.5}, {"start", 1}, {"restarts", 0}}});
+    // One run with the active covariance update at population 50: the negative weights push C
+    // away from the fallen and infeasible samples, and the run climbs out of the infeasible
+    // band and converges within the budget (docs/tuning.md part c).
+    out.push_back({"cmaes_p50_active",
+                   "cmaes",
+                   50,
+                   {{"sigma0", 0.5}, {"start", 1}, {"restarts", 0}, {"active", 1}}});
     out.push_back({"jde", "de", 20, {{"variant", 2}, {"crossover", 1}, {"bounds", 1}}});
     // jde with JADE's current-to-pbest/1 mutation and archive (docs/optimizers.md, DE).
     out.push_back(

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <limits>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "benchmark_functions.hpp"
@@ -107,6 +108,42 @@ TEST(Cmaes, AFlatCostRestartsWithADoubledPopulation) {
     single.tell(std::vector<double>(b.size(), 1.0));
   }
   EXPECT_EQ(single.restarts(), 0u);
+}
+
+TEST(Cmaes, ALocalRestartStartsFromTheBestPointSoFar) {
+  // Generation 0's candidate 2 costs 0, every later one 1: the flat costs meet tolfun and the
+  // run restarts. With restart_mean = 1 the new run's mean is that best candidate (in box
+  // coordinates of [-1, 1]^3) and its sigma sigma0 * restart_sigma; with the default, a uniform
+  // mean, which misses it.
+  auto restarted_mean = [](const CmaesOptions& options, std::vector<double>& best) {
+    Cmaes cmaes({cube(3, -1, 1), 6, 400, 5, {}}, options);
+    bool first = true;
+    while (cmaes.restarts() == 0) {
+      const Batch& b = cmaes.ask();
+      if (cmaes.restarts() > 0) break;
+      std::vector<double> costs(b.size(), 1.0);
+      if (first) {
+        costs[2] = 0.0;
+        best.assign(b.row(2).begin(), b.row(2).end());
+      }
+      first = false;
+      cmaes.tell(costs);
+    }
+    EXPECT_EQ(cmaes.last_stop(), CmaesStop::tolfun);
+    return std::pair(Eigen::VectorXd(cmaes.mean()), cmaes.sigma());
+  };
+  std::vector<double> best;
+  const CmaesOptions local{.sigma0 = 0.4, .restart_mean = 1, .restart_sigma = 0.25};
+  const auto [mean, sigma] = restarted_mean(local, best);
+  ASSERT_EQ(best.size(), 3u);
+  for (Eigen::Index j = 0; j < 3; ++j) EXPECT_DOUBLE_EQ(-1.0 + 2.0 * mean[j], best[j]);
+  EXPECT_DOUBLE_EQ(sigma, 0.4 * 0.25);
+  const auto [uniform, sigma_uniform] = restarted_mean({.sigma0 = 0.4}, best);
+  EXPECT_GT((-1.0 + 2.0 * uniform.array() - Eigen::Map<const Eigen::ArrayXd>(best.data(), 3))
+                .abs()
+                .maxCoeff(),
+            1e-3);
+  EXPECT_EQ(sigma_uniform, 0.4);
 }
 
 TEST(Cmaes, AConvergedRunRestartsOnTolfunOrTolxAndSearchesAgain) {

@@ -19,8 +19,9 @@ PAGMO = ("cmaes", "sade", "de1220", "pso_gen")
 # The buildable problems (NAME_24V: 24 V, tilt and commanded-voltage constraints) are measured
 # for the best of ours on the paper's problem, against all four of pagmo2's: CPU is scarce.
 # cmaes_p30_1run is cmaes_p30 without restarts, which on the buildable problems stop runs still
-# climbing out of the infeasible band.
-OURS_BUILDABLE = ("cmaes_p30", "cmaes_p30_1run", "jde", "jde_pb")
+# climbing out of the infeasible band; cmaes_p50_active is one run at population 50 with the
+# active covariance update.
+OURS_BUILDABLE = ("cmaes_p30", "cmaes_p30_1run", "cmaes_p50_active", "jde", "jde_pb")
 PROBLEMS = ("ismc", "mismc", "ismc_24V", "mismc_24V")
 
 
@@ -159,6 +160,8 @@ def part_c(bench, work_dir, controllers, evaluations, seeds, reuse, command):
            " allows, `cmaes` and `de` at their defaults (`cmaes` with IPOP restarts; `pso` and"
            " `random`, far behind in an earlier run, are left out to save CPU), `cmaes_p30` as `--optimizer cmaes --population 30 --opt sigma0=0.5"
            " --opt start=1`, `cmaes_p30_1run` (C_24V only) as `cmaes_p30` with `--opt restarts=0`,"
+           " `cmaes_p50_active` (C_24V only) as `cmaes_p30_1run` at `--population 50` with"
+           " `--opt active=1` (the active covariance update, docs/optimizers.md),"
            " `jde` as `--optimizer de --population 20 --opt variant=2 --opt"
            " crossover=1 --opt bounds=1`, `jde_pb` as `jde` with `--opt mutation=1`"
            " (current-to-pbest/1 with an archive, docs/optimizers.md); pagmo2's at population 30 for"
