@@ -65,9 +65,10 @@ class ConvergencePartTest(unittest.TestCase):
         self.assertIn("ismc: not met.** Best of ours: `cmaes`, median 0.8; best of pagmo2's:"
                       " `sade`, median 0.7 (ours / pagmo2's = 1.143)", text)
 
-    def test_the_buildable_problem_compares_four_of_ours_with_pagmos_four(self):
+    def test_the_buildable_problem_compares_five_of_ours_with_pagmos_four(self):
         labels = [label for label, _ in convergence_doc.benchmarks("mismc_24V")]
-        self.assertEqual(sorted(labels), ["cmaes_p30", "cmaes_p30_1run", "jde", "jde_pb",
+        self.assertEqual(sorted(labels), ["cmaes_p30", "cmaes_p30_1run", "cmaes_p50_active",
+                                          "jde", "jde_pb",
                                           "pagmo cmaes", "pagmo de1220", "pagmo pso_gen",
                                           "pagmo sade"])
         self.assertIn(("jde", "BM_Convergence/mismc_24V/jde"),
