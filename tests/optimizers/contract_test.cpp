@@ -265,12 +265,22 @@ TEST(OptionRules, CrossChecksNameTheOption) {
   EXPECT_NE(refusal(DeFactory(), {box, 5, 5, 1, {0, 0.5, 0.9, 0, 0, 0, 0.5, 0.1}})
                 .find("mutation = 0.5 must be"),
             std::string::npos);
-  EXPECT_NE(refusal(CmaesFactory(), {box, 5, 5, 1, {0.3, 0.5, 2, 1e-12, 1e-12, 1e14, 1e-5, 0}})
-                .find("restarts = 0.5 must be"),
-            std::string::npos);
-  EXPECT_NE(refusal(CmaesFactory(), {box, 5, 5, 1, {0.3, 1, 2, 1e-12, 1e-12, 1e14, 1e-5, 0.5}})
-                .find("start = 0.5 must be"),
-            std::string::npos);
+  EXPECT_NE(
+      refusal(CmaesFactory(), {box, 5, 5, 1, {0.3, 0.5, 2, 1e-12, 1e-12, 1e14, 1e-5, 0, 0, 1, 0}})
+          .find("restarts = 0.5 must be"),
+      std::string::npos);
+  EXPECT_NE(
+      refusal(CmaesFactory(), {box, 5, 5, 1, {0.3, 1, 2, 1e-12, 1e-12, 1e14, 1e-5, 0.5, 0, 1, 0}})
+          .find("start = 0.5 must be"),
+      std::string::npos);
+  EXPECT_NE(
+      refusal(CmaesFactory(), {box, 5, 5, 1, {0.3, 1, 2, 1e-12, 1e-12, 1e14, 1e-5, 0, 0.5, 1, 0}})
+          .find("restart_mean = 0.5 must be"),
+      std::string::npos);
+  EXPECT_NE(
+      refusal(CmaesFactory(), {box, 5, 5, 1, {0.3, 1, 2, 1e-12, 1e-12, 1e14, 1e-5, 0, 0, 1, 0.5}})
+          .find("active = 0.5 must be"),
+      std::string::npos);
   EXPECT_EQ(refusal(DeFactory(), {box, 3, 5, 1, {}}),
             "de: population 3 is too small (DE/rand/1 needs at least 4)");
   std::string error;
