@@ -1,6 +1,7 @@
 #include "lane_metrics.hpp"
 
 #include <cmath>
+#include <cstring>
 
 namespace tuner::detail {
 
@@ -11,57 +12,78 @@ LaneMetrics::LaneMetrics(const MetricsAccumulator& like)
       band_(like.band()),
       tail_(like.tail()) {}
 
+// GCC notes that a 64-byte vector is returned without AVX-512 in the ABI; these helpers are
+// internal and inlined, so no call passes one.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
 namespace {
 
-// std::max(a, b) as it is written: b only if a < b (so a NaN b leaves a).
-inline double max_of(double a, double b) { return a < b ? b : a; }
+// All kLaneWidth lanes as one GCC vector, split by the compiler into the widest registers of the
+// variant it compiles (tuner/sliding_mode_lanes.cpp does the same): each operation is the scalar
+// one on every lane. A plain loop over the lanes does not vectorize (GCC keeps its branches).
+using Lanes = double __attribute__((vector_size(kLaneWidth * sizeof(double))));
+
+inline Lanes ld(const LaneValues& v) {
+  Lanes r;
+  std::memcpy(&r, v.data(), sizeof r);
+  return r;
+}
+inline void st(LaneValues& v, const Lanes& r) { std::memcpy(v.data(), &r, sizeof r); }
+
+// std::max(a, b) as it is written: b only if a < b (so a NaN b leaves a); std::abs as the sign
+// bit cleared.
+inline Lanes max_of(Lanes a, Lanes b) { return a < b ? b : a; }
+using LaneBits = long long __attribute__((vector_size(kLaneWidth * sizeof(double))));
+inline Lanes abs_of(Lanes a) { return (Lanes)((LaneBits)a & ~(LaneBits{} + (1LL << 63))); }
 
 }  // namespace
 
-// Plain loops over the lanes, which GCC vectorizes; compiled for AVX-512F, AVX2 and the baseline
-// with -ffp-contract=off (core/CMakeLists.txt), so that every variant, and each lane, gives the
-// scalar accumulator's bits (inline in tuner/metrics.hpp, whose order this follows).
+// One sample of every lane in GCC vector operations; compiled for AVX-512F, AVX2 and the
+// baseline with -ffp-contract=off (core/CMakeLists.txt), so that every variant, and each lane,
+// gives the scalar accumulator's bits (inline in tuner/metrics.hpp, whose order this follows).
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
-void LaneMetrics::add(double t, double dt, const LaneValues& e, const LaneValues& y,
-                      const LaneValues& w, const LaneValues& u, const LaneValues& commanded) {
-  const bool have_sample = have_sample_, have_u = have_u_;
+void LaneMetrics::add(double t, double dt, const LaneValues& e_in, const LaneValues& y_in,
+                      const LaneValues& w_in, const LaneValues& u_in,
+                      const LaneValues& commanded) {
   const double h = t - t_prev_;
   const bool tail = t >= tail_.start;
   const bool before_tail = !tail && t >= 2.0 * tail_.start - tail_.end;
-  for (std::size_t l = 0; l < kLaneWidth; ++l) {
-    max_abs_u_commanded_[l] = max_of(max_abs_u_commanded_[l], std::abs(commanded[l]));
-    const double abs_e = std::abs(e[l]);
-    const double e2 = e[l] * e[l];
-    const double w2 = w[l] * w[l];
-    if (have_sample) {
-      ise_[l] += 0.5 * h * (e2_prev_[l] + e2);
-      iae_[l] += 0.5 * h * (abs_e_prev_[l] + abs_e);
-      itae_[l] += 0.5 * h * (t_prev_ * abs_e_prev_[l] + t * abs_e);
-      ise_watched_[l] += 0.5 * h * (w2_prev_[l] + w2);
-    }
-    abs_e_prev_[l] = abs_e;
-    e2_prev_[l] = e2;
-    w2_prev_[l] = w2;
-    max_abs_watched_[l] = max_of(max_abs_watched_[l], std::abs(w[l]));
-    final_abs_error_[l] = abs_e;
-    if (tail) tail_max_[l] = max_of(tail_max_[l], abs_e);
-    if (before_tail) before_max_[l] = max_of(before_max_[l], abs_e);
-    if (step_metrics_) {
-      const double error_to_target = y[l] - step_target_;
-      const bool outside = std::abs(error_to_target) > band_;
-      const bool enters = !outside && in_band_[l] == 0.0;
-      settle_candidate_[l] = enters ? t : settle_candidate_[l];
-      in_band_[l] = outside ? 0.0 : 1.0;
-      max_excess_[l] = max_of(max_excess_[l], error_to_target * step_sign_);
-    }
-    const double ul = u[l];
-    control_effort_[l] += ul * ul * dt;
-    max_abs_u_[l] = max_of(max_abs_u_[l], std::abs(ul));
-    if (have_u) total_variation_u_[l] += std::abs(ul - u_prev_[l]);
-    u_prev_[l] = ul;
+  const Lanes e = ld(e_in), w = ld(w_in), u = ld(u_in);
+  st(max_abs_u_commanded_, max_of(ld(max_abs_u_commanded_), abs_of(ld(commanded))));
+  const Lanes abs_e = abs_of(e);
+  const Lanes e2 = e * e;
+  const Lanes w2 = w * w;
+  if (have_sample_) {
+    st(ise_, ld(ise_) + 0.5 * h * (ld(e2_prev_) + e2));
+    st(iae_, ld(iae_) + 0.5 * h * (ld(abs_e_prev_) + abs_e));
+    st(itae_, ld(itae_) + 0.5 * h * (t_prev_ * ld(abs_e_prev_) + t * abs_e));
+    st(ise_watched_, ld(ise_watched_) + 0.5 * h * (ld(w2_prev_) + w2));
   }
+  st(abs_e_prev_, abs_e);
+  st(e2_prev_, e2);
+  st(w2_prev_, w2);
+  st(max_abs_watched_, max_of(ld(max_abs_watched_), abs_of(w)));
+  st(final_abs_error_, abs_e);
+  if (tail) st(tail_max_, max_of(ld(tail_max_), abs_e));
+  if (before_tail) st(before_max_, max_of(ld(before_max_), abs_e));
+  if (step_metrics_) {
+    // in_band_ is 1 or 0 per lane, so a lane enters the band (and starts a settling candidate)
+    // where the new value is the larger. Each select is one ?: on one comparison, which every
+    // variant keeps in vector registers (AVX-512F alone cannot widen a reused mask).
+    const Lanes zero{}, error_to_target = ld(y_in) - step_target_;
+    const Lanes in_band = zero + band_ < abs_of(error_to_target) ? zero : zero + 1.0;
+    st(settle_candidate_, ld(in_band_) < in_band ? zero + t : ld(settle_candidate_));
+    st(in_band_, in_band);
+    st(max_excess_, max_of(ld(max_excess_), error_to_target * step_sign_));
+  }
+  st(control_effort_, ld(control_effort_) + u * u * dt);
+  st(max_abs_u_, max_of(ld(max_abs_u_), abs_of(u)));
+  if (have_u_) st(total_variation_u_, ld(total_variation_u_) + abs_of(u - ld(u_prev_)));
+  st(u_prev_, u);
   have_sample_ = have_u_ = true;
   in_tail_ = in_tail_ || tail;
   t_prev_ = last_t_ = t;
