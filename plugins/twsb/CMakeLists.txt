@@ -26,6 +26,8 @@ target_link_libraries(twsb_lanes PUBLIC tuner::core)
 # Debian's xsimd target also links xtl, which it does not need (header-only): headers only.
 target_include_directories(twsb_lanes SYSTEM PRIVATE ${xsimd_INCLUDE_DIRS})
 target_include_directories(twsb_lanes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# lane_sincos.hpp, shared with the other plants' lane kernels.
+target_include_directories(twsb_lanes PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../shared)
 set_target_properties(twsb_lanes PROPERTIES CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
 tuner_warnings(twsb_lanes)

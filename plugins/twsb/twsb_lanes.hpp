@@ -3,10 +3,10 @@
 // lanes with xsimd, compiled for xsimd's default architecture on every target and, on x86 with a
 // compiler that takes the flags, also for AVX2 and AVX-512F (twsb_lanes_<isa>.cpp); the widest
 // the CPU runs is picked once per process. Every x86 variant does the same IEEE operations in the
-// same order (no FMA contraction: the lane sources build with -ffp-contract=off, and xsimd 8's
-// sin and cos use no fused operation on SSE2, AVX2 or AVX-512F), so they give the same bits; they
-// differ from the scalar plant only by xsimd's sin and cos against the C library's (both
-// within 1 ulp), docs/design.md.
+// same order (no FMA contraction: the lane sources build with -ffp-contract=off, and the lane
+// sin and cos, lane_sincos.hpp, use no fused operation), so they give the same bits; they differ
+// from the scalar plant only by that sin and cos against the C library's (within 2 ulp),
+// docs/design.md.
 #include <string>
 #include <vector>
 

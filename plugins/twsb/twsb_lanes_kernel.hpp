@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <xsimd/xsimd.hpp>
 
+#include "lane_sincos.hpp"
 #include "twsb_lanes.hpp"
 
 namespace tuner::twsb {
@@ -40,7 +41,7 @@ struct TwsbLaneMath {
   }
 
   static Vector rates(const TwsbLaneCoefficients& c, const Vector& s, B u, B force) {
-    const auto [sin_t, cos_t] = xsimd::sincos(s.theta);
+    const auto [sin_t, cos_t] = lanes::sincos(s.theta);
     const B coupling = B(c.m_lg) * cos_t;
     const B inverse_det = B(1.0) / (B(c.a11_a22) - coupling * coupling);
     const Accelerations a = accelerations(c, s, u, force, sin_t, cos_t, coupling, inverse_det);
@@ -93,7 +94,7 @@ struct TwsbLaneMath {
     const B force(disturbance), zero(0.0);
     for (std::size_t l = 0; l < kLaneWidth; l += B::size) {
       const Vector v = load(s, l);
-      const auto [sin_t, cos_t] = xsimd::sincos(v.theta);
+      const auto [sin_t, cos_t] = lanes::sincos(v.theta);
       const B coupling = B(c.m_lg) * cos_t;
       const B inverse_det = B(1.0) / (B(c.a11_a22) - coupling * coupling);
       const Accelerations f = accelerations(c, v, zero, force, sin_t, cos_t, coupling, inverse_det);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <random>
 #include <vector>
@@ -11,6 +12,7 @@
 
 #include "adaline_lanes.hpp"
 #include "ismc.hpp"
+#include "lane_sincos.hpp"
 #include "mismc.hpp"
 #include "tuner/sliding_mode_lanes.hpp"
 #include "tuner/state_feedback_lanes.hpp"
@@ -90,6 +92,59 @@ TEST(LaneKernels, EveryInstructionSetGivesTheSameBits) {
       ASSERT_TRUE(same_bits(model.b, first_model.b)) << sets[k].isa << " b differs";
     }
   }
+}
+
+// How many units in the last place a is from the C library's b (0 when both are the same NaN
+// class or the same value, the distance measured in b's ulp otherwise).
+double ulps_from(double a, double b) {
+  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b) ? 0.0 : 1e300;
+  if (a == b) return 0.0;
+  const double ulp = std::nextafter(std::abs(b), INFINITY) - std::abs(b);
+  return std::abs(a - b) / ulp;
+}
+
+TEST(LaneKernels, TheLaneSincosIsTheCLibrarysToAnUlpOrTwo) {
+  using B = xsimd::batch<double, xsimd::default_arch>;
+  std::vector<double> xs = {0.0, -0.0, 1e-300, -1e-8, 0.5, M_PI / 4, M_PI / 4 + 1e-16, M_PI / 2,
+                            -M_PI, 3 * M_PI / 4, 10.0, 20 * M_PI, -20 * M_PI,
+                            // Past 20 pi, xsimd's reduction (the wide path), and no number.
+                            20 * M_PI + 1e-6, 1e3, -1e6, 1e22, INFINITY, -INFINITY, NAN};
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> episode(-2.0, 2.0), wide(-20 * M_PI, 20 * M_PI);
+  for (int i = 0; i < 100000; ++i) xs.push_back(i % 2 == 0 ? episode(rng) : wide(rng));
+  // Each quadrant's edges, where the reduction and the swap of sin and cos change.
+  for (int k = -40; k <= 40; ++k)
+    for (double d : {-1e-9, 0.0, 1e-9}) xs.push_back(k * M_PI / 4 + d);
+  while (xs.size() % B::size != 0) xs.push_back(1.0);
+  double worst_sin = 0.0, worst_cos = 0.0;
+  for (std::size_t i = 0; i < xs.size(); i += B::size) {
+    const auto [s, c] = lanes::sincos(B::load_unaligned(xs.data() + i));
+    alignas(64) double sv[B::size], cv[B::size];
+    s.store_aligned(sv);
+    c.store_aligned(cv);
+    for (std::size_t l = 0; l < B::size; ++l) {
+      const double x = xs[i + l];
+      // Near a zero of sin or cos, the reduction's rounding (a few ulps of the reduced angle) is
+      // many ulps of the tiny result: measure there against the angle's size instead.
+      const double s_err = ulps_from(sv[l], std::sin(x)), c_err = ulps_from(cv[l], std::cos(x));
+      const bool tiny_sin = std::abs(std::sin(x)) < 1e-6, tiny_cos = std::abs(std::cos(x)) < 1e-6;
+      if (tiny_sin)
+        EXPECT_NEAR(sv[l], std::sin(x), 4e-16 * std::max(1.0, std::abs(x))) << "x = " << x;
+      else
+        worst_sin = std::max(worst_sin, s_err);
+      if (tiny_cos)
+        EXPECT_NEAR(cv[l], std::cos(x), 4e-16 * std::max(1.0, std::abs(x))) << "x = " << x;
+      else
+        worst_cos = std::max(worst_cos, c_err);
+      if (!std::isnan(std::sin(x)))  // the sign of sin(-0) and of a result near 0 too
+        ASSERT_EQ(std::signbit(sv[l]), std::signbit(std::sin(x))) << "x = " << x;
+    }
+  }
+  RecordProperty("worst_sin_ulps", std::to_string(worst_sin));
+  RecordProperty("worst_cos_ulps", std::to_string(worst_cos));
+  std::printf("worst sin %.3f ulp, cos %.3f ulp\n", worst_sin, worst_cos);
+  EXPECT_LE(worst_sin, 2.0);
+  EXPECT_LE(worst_cos, 2.0);
 }
 
 TEST(LaneKernels, ALaneStepIsTheScalarStepToRounding) {
