@@ -1,6 +1,7 @@
 #include "tuner/sliding_mode_lanes.hpp"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstring>
 
@@ -51,6 +52,24 @@ inline Lanes load(const LaneValues& v) {
 inline void store(const Lanes& r, LaneValues& v) { std::memcpy(v.data(), &r, sizeof r); }
 inline Lanes broadcast(double x) { return Lanes{} + x; }
 
+// Not 0 in an enabled lane whose |b| is below min_gain, not finite or not a number: the scalar
+// test as a sum of two selects, each one ?: on one comparison (AVX-512F keeps those in vector
+// registers; it does a select on a combined mask lane by lane).
+inline Lanes input_gain_too_small(const Lanes& b, const Lanes& enabled, double min_gain) {
+  using Bits = long long __attribute__((vector_size(sizeof(Lanes))));
+  const Lanes zero = broadcast(0.0), one = broadcast(1.0);
+  const Lanes abs_b = (Lanes)((Bits)b & ~(Bits{} + (1LL << 63)));
+  const Lanes low = abs_b >= broadcast(min_gain) ? zero : one;
+  const Lanes not_finite = abs_b <= broadcast(DBL_MAX) ? zero : one;
+  return (low + not_finite) * enabled;
+}
+
+inline bool any_lane(const Lanes& flags) {
+  double sum = 0.0;
+  for (std::size_t l = 0; l < kLaneWidth; ++l) sum += flags[l];
+  return sum != 0.0;
+}
+
 }  // namespace
 
 // Compiled for AVX-512F, AVX2 and the baseline, the widest the CPU runs picked at load time; the
@@ -69,11 +88,12 @@ IntegralSlidingModeLanes::update(const LaneState& s, const Reference& ref,
     const std::size_t rate_index = x_loop ? at.velocity : at.tilt_rate;
     const Lanes b = load(model.b[rate_index]);
     // |b| checked as the scalar law does (the group then goes to the scalar path, which says
-    // which candidate and why).
-    for (std::size_t l = 0; l < kLaneWidth; ++l)
-      if (active[l] && loop.enabled[l] != 0.0 &&
-          (!(std::abs(b[l]) >= options_.min_input_gain) || !std::isfinite(b[l])))
-        throw RunError("integral sliding mode: the model's input gain is too close to 0");
+    // which candidate and why): lane by lane only where the vector test flags a lane.
+    if (any_lane(input_gain_too_small(b, load(loop.enabled), options_.min_input_gain)))
+      for (std::size_t l = 0; l < kLaneWidth; ++l)
+        if (active[l] && loop.enabled[l] != 0.0 &&
+            (!(std::abs(b[l]) >= options_.min_input_gain) || !std::isfinite(b[l])))
+          throw RunError("integral sliding mode: the model's input gain is too close to 0");
     // loop_error(): the x loop tracks the reference, the theta loop holds 0.
     const Lanes e = broadcast(x_loop ? ref.value : 0.0) - load(s[x_loop ? at.position : at.tilt]);
     const Lanes e_dot = broadcast(x_loop ? ref.rate : 0.0) - load(s[rate_index]);

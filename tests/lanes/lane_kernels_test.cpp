@@ -14,6 +14,7 @@
 #include "ismc.hpp"
 #include "lane_sincos.hpp"
 #include "mismc.hpp"
+#include "tuner/error.hpp"
 #include "tuner/sliding_mode_lanes.hpp"
 #include "tuner/state_feedback_lanes.hpp"
 #include "twsb.hpp"
@@ -218,6 +219,43 @@ TEST(LaneKernels, TheLaneSlidingModeLawGivesTheScalarLawsBits) {
       }
     }
   }
+}
+
+TEST(LaneKernels, TheLaneSlidingModeLawRefusesAnInputGainTheScalarLawRefuses) {
+  // One lane's b (the x loop's, rate row 1) at a time: below the least gain, zero, infinite,
+  // not a number; thrown where that lane is active with its x loop on, as the scalar law refuses it
+  // (tuner::RunError; IntegralSlidingMode::update's test), and not where the lane is idle, its x
+  // loop off, or b just large enough.
+  const std::vector<double> d = default_values(ismc::ismc_parameters());
+  const IntegralSlidingModeOptions on = sliding_mode_options(d, 1e-3);
+  std::vector<double> off_gains = d;
+  off_gains[2] = off_gains[4] = off_gains[5] = 0.0;  // k_x, l1_x, l2_x: the x loop off
+  const IntegralSlidingModeOptions off = sliding_mode_options(off_gains, 1e-3);
+  const double least = on.min_input_gain;
+  std::mt19937_64 rng(9);
+  const LaneState s = random_states(rng);
+  const Reference ref{1.0, 0.0, 0.0};
+  for (std::size_t lane : {std::size_t{0}, std::size_t{5}, std::size_t{7}})
+    for (double bad : std::initializer_list<double>{0.5 * least, -0.5 * least, 0.0, -0.0, INFINITY,
+                                                    -INFINITY, NAN}) {
+      LaneAffineModel model{random_states(rng), random_states(rng)};
+      for (std::size_t l = 0; l < kLaneWidth; ++l) model.b[1][l] = model.b[3][l] = 1.0 + l;
+      model.b[1][lane] = bad;
+      LaneMask active;
+      active.fill(true);
+      IntegralSlidingModeLanes lanes(on);
+      EXPECT_THROW(lanes.update(s, ref, model, active), RunError) << "b = " << bad;
+      active[lane] = false;
+      IntegralSlidingModeLanes idle(on);
+      EXPECT_NO_THROW(idle.update(s, ref, model, active)) << "b = " << bad << " in an idle lane";
+      active[lane] = true;
+      IntegralSlidingModeLanes x_loop_off(on);
+      x_loop_off.set_lane(lane, off);
+      EXPECT_NO_THROW(x_loop_off.update(s, ref, model, active)) << "b = " << bad;
+      model.b[1][lane] = std::copysign(least, bad);  // the least gain itself passes
+      IntegralSlidingModeLanes just(on);
+      if (!std::isnan(bad)) EXPECT_NO_THROW(just.update(s, ref, model, active)) << "b = " << bad;
+    }
 }
 
 // A model plant whose affine form is whatever the test sets next: so that the scalar MISMC
