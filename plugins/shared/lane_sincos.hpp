@@ -30,23 +30,14 @@ template <class A>
   return xsimd::sincos(x);
 }
 
+// sin r and cos r for |r| <= pi/4: r + r z S(z) and 1 - z C(z) with z = r^2, S and C by Estrin's
+// scheme (xsimd's sin_eval and cos_eval coefficients, lowest order first).
 template <class A>
-[[gnu::always_inline]] inline std::pair<xsimd::batch<double, A>, xsimd::batch<double, A>> sincos(
-    const xsimd::batch<double, A>& x) {
+[[gnu::always_inline]] inline std::pair<xsimd::batch<double, A>, xsimd::batch<double, A>>
+reduced_sincos(const xsimd::batch<double, A>& r) {
   using B = xsimd::batch<double, A>;
-  namespace k = xsimd::constants;
   const auto c = [](std::uint64_t bits) { return B(std::bit_cast<double>(bits)); };
-  const B ax = xsimd::abs(x);
-  if (!xsimd::all(ax <= k::twentypi<B>())) return wide_sincos(x);  // and a NaN
-  // n = round(|x| 2 / pi) by the 1.5 2^52 shift, which rounds to nearest on every set (SSE2 has
-  // no rounding instruction); q = n mod 4 likewise (n / 4 - 3/8 rounds to floor(n / 4)).
-  const B shift(6755399441055744.0);
-  const B n = (ax * k::twoopi<B>() + shift) - shift;
-  const B q = n - B(4.0) * (((n * B(0.25) - B(0.375)) + shift) - shift);
-  const B r = ((ax - n * k::pio2_1<B>()) - n * k::pio2_2<B>()) - n * k::pio2_3<B>();
   const B z = r * r, z2 = z * z, z4 = z2 * z2;
-  // sin r = r + r z S(z), cos r = 1 - z C(z); S and C by Estrin's scheme (xsimd's sin_eval and
-  // cos_eval coefficients, lowest order first).
   const B s_poly = (c(0xbfc5555555555548) + c(0x3f8111111110f7d0) * z) +
                    z2 * (c(0xbf2a01a019bfdf03) + c(0x3ec71de3567d4896) * z) +
                    z4 * (c(0xbe5ae5e5a9291691) + c(0x3de5d8fd1fcf0ec1) * z);
@@ -54,11 +45,32 @@ template <class A>
       (c(0x3fe0000000000000) + c(0xbfa5555555555551) * z) +
       z2 * (c(0x3f56c16c16c15d47) + c(0xbefa01a019ddbcd9) * z) +
       z4 * ((c(0x3e927e4f8e06d9a5) + c(0xbe21eea7c1e514d4) * z) + z2 * c(0x3da8ff831ad9b219));
-  const B sin_r = r + (r * z) * s_poly;
-  const B cos_r = B(1.0) - z * c_poly;
+  return {r + (r * z) * s_poly, B(1.0) - z * c_poly};
+}
+
+template <class A>
+[[gnu::always_inline]] inline std::pair<xsimd::batch<double, A>, xsimd::batch<double, A>> sincos(
+    const xsimd::batch<double, A>& x) {
+  using B = xsimd::batch<double, A>;
+  namespace k = xsimd::constants;
+  const B ax = xsimd::abs(x);
+  const B sign(-0.0);
+  // Within pi/4 (where a balancing episode stays) no reduction: the general path's n is 0 there
+  // and r is |x| exactly, so this shortcut gives its bits, twenty-odd cycles sooner.
+  if (xsimd::all(ax <= k::pio4<B>())) {
+    const auto [sin_r, cos_r] = reduced_sincos(ax);
+    return {sin_r ^ (x & sign), cos_r};
+  }
+  if (!xsimd::all(ax <= k::twentypi<B>())) return wide_sincos(x);  // and a NaN
+  // n = round(|x| 2 / pi) by the 1.5 2^52 shift, which rounds to nearest on every set (SSE2 has
+  // no rounding instruction); q = n mod 4 likewise (n / 4 - 3/8 rounds to floor(n / 4)).
+  const B shift(6755399441055744.0);
+  const B n = (ax * k::twoopi<B>() + shift) - shift;
+  const B q = n - B(4.0) * (((n * B(0.25) - B(0.375)) + shift) - shift);
+  const B r = ((ax - n * k::pio2_1<B>()) - n * k::pio2_2<B>()) - n * k::pio2_3<B>();
+  const auto [sin_r, cos_r] = reduced_sincos(r);
   // The quadrant: odd swaps sin and cos; sin is negative in 2 and 3 (times x's sign), cos in 1, 2.
   const auto odd = (q == B(1.0)) || (q == B(3.0));
-  const B sign(-0.0);
   const B sin_sign = (x & sign) ^ xsimd::select(q >= B(2.0), sign, B(0.0));
   const B cos_sign = xsimd::select((q == B(1.0)) || (q == B(2.0)), sign, B(0.0));
   return {xsimd::select(odd, cos_r, sin_r) ^ sin_sign, xsimd::select(odd, sin_r, cos_r) ^ cos_sign};

@@ -3,6 +3,7 @@
 // feedback) give the scalar laws' bits for the same states and models.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -141,6 +142,23 @@ TEST(LaneKernels, TheLaneSincosIsTheCLibrarysToAnUlpOrTwo) {
         ASSERT_EQ(std::signbit(sv[l]), std::signbit(std::sin(x))) << "x = " << x;
     }
   }
+  // Within pi/4 a batch skips the reduction, which must not change a bit: each small angle again
+  // beside one past pi/4 (which sends its batch down the general path).
+  if (B::size > 1)
+    for (double x : xs) {
+      if (!(std::abs(x) <= M_PI / 4)) continue;
+      alignas(64) double small[B::size], mixed[B::size];
+      for (std::size_t l = 0; l < B::size; ++l) small[l] = mixed[l] = x;
+      mixed[B::size - 1] = 2.0;
+      const auto [s_small, c_small] = lanes::sincos(B::load_aligned(small));
+      const auto [s_mixed, c_mixed] = lanes::sincos(B::load_aligned(mixed));
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(s_small.get(0)),
+                std::bit_cast<std::uint64_t>(s_mixed.get(0)))
+          << "x = " << x;
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(c_small.get(0)),
+                std::bit_cast<std::uint64_t>(c_mixed.get(0)))
+          << "x = " << x;
+    }
   RecordProperty("worst_sin_ulps", std::to_string(worst_sin));
   RecordProperty("worst_cos_ulps", std::to_string(worst_cos));
   std::printf("worst sin %.3f ulp, cos %.3f ulp\n", worst_sin, worst_cos);
