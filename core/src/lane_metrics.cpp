@@ -21,8 +21,9 @@ LaneMetrics::LaneMetrics(const MetricsAccumulator& like)
 namespace {
 
 // All kLaneWidth lanes as one GCC vector, split by the compiler into the widest registers of the
-// variant it compiles (tuner/sliding_mode_lanes.cpp does the same): each operation is the scalar
-// one on every lane. A plain loop over the lanes does not vectorize (GCC keeps its branches).
+// variant it compiles (control/src/sliding_mode_lanes.cpp does the same): each operation is the
+// scalar one on every lane. A plain loop over the lanes does not vectorize (GCC keeps its
+// branches).
 using Lanes = double __attribute__((vector_size(kLaneWidth * sizeof(double))));
 
 inline Lanes ld(const LaneValues& v) {

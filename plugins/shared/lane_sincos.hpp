@@ -1,12 +1,12 @@
 #pragma once
 // sin and cos of every lane of one xsimd batch of doubles, for the plants' lane kernels: inline,
-// without branches for the angles an episode visits (|x| <= 20 pi, the range xsimd's own sincos
-// reduces the same way), xsimd::sincos beyond. Why not xsimd::sincos alone: it is an out-of-line
-// call with three all() tests before its polynomials, and it evaluates them by Horner's rule, a
-// chain of twelve dependent operations each; the RK4 stages of a lane step wait on it four times in
-// a row. Here the same minimax polynomials (Cephes' / xsimd 8's coefficients on [-pi/4, pi/4]) are
-// evaluated by Estrin's scheme, whose dependent chain is half as long, and the whole is inlined
-// into the kernel.
+// with no reduction where every lane is within pi/4 (where a balancing episode stays), xsimd's
+// reduction up to 20 pi, xsimd::sincos beyond. Why not xsimd::sincos alone: it is an out-of-line
+// call that tests all() up to three times before its polynomials and evaluates them by Horner's
+// rule, a chain of twelve dependent operations each; the RK4 stages of a lane step wait on it four
+// times in a row. Here the same minimax polynomials (Cephes' / xsimd 8's coefficients on
+// [-pi/4, pi/4]) are evaluated by Estrin's scheme, whose dependent chain is half as long, and the
+// whole is inlined into the kernel.
 //
 // Accuracy: the reduction is xsimd's (Cody-Waite, pi/2 in three parts), the polynomials xsimd's;
 // Estrin's order rounds differently from Horner's, so a result may differ from xsimd's and from
