@@ -1,6 +1,7 @@
 #include "lane_metrics.hpp"
 
 #include <cmath>
+#include <cstring>
 
 namespace tuner::detail {
 
@@ -11,65 +12,92 @@ LaneMetrics::LaneMetrics(const MetricsAccumulator& like)
       band_(like.band()),
       tail_(like.tail()) {}
 
+// GCC notes that a 64-byte vector is returned without AVX-512 in the ABI; these helpers are
+// internal and inlined, so no call passes one.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
 namespace {
 
-// std::max(a, b) as it is written: b only if a < b (so a NaN b leaves a).
-inline double max_of(double a, double b) { return a < b ? b : a; }
+// All kLaneWidth lanes as one GCC vector, split by the compiler into the widest registers of the
+// variant it compiles (control/src/sliding_mode_lanes.cpp does the same): each operation is the
+// scalar one on every lane. A plain loop over the lanes does not vectorize (GCC keeps its
+// branches).
+using Lanes = double __attribute__((vector_size(kLaneWidth * sizeof(double))));
+
+inline Lanes ld(const LaneValues& v) {
+  Lanes r;
+  std::memcpy(&r, v.data(), sizeof r);
+  return r;
+}
+inline void st(LaneValues& v, const Lanes& r) { std::memcpy(v.data(), &r, sizeof r); }
+
+// std::max(a, b) as it is written: b only if a < b (so a NaN b leaves a); std::abs as the sign
+// bit cleared.
+inline Lanes max_of(Lanes a, Lanes b) { return a < b ? b : a; }
+using LaneBits = long long __attribute__((vector_size(kLaneWidth * sizeof(double))));
+inline Lanes abs_of(Lanes a) { return (Lanes)((LaneBits)a & ~(LaneBits{} + (1LL << 63))); }
 
 }  // namespace
 
-// Plain loops over the lanes, which GCC vectorizes; compiled for AVX-512F, AVX2 and the baseline
-// with -ffp-contract=off (core/CMakeLists.txt), so that every variant, and each lane, gives the
-// scalar accumulator's bits (inline in tuner/metrics.hpp, whose order this follows).
+// One sample of every lane in GCC vector operations; compiled for AVX-512F, AVX2 and the
+// baseline with -ffp-contract=off (core/CMakeLists.txt), so that every variant, and each lane,
+// gives the scalar accumulator's bits (inline in tuner/metrics.hpp, whose order this follows).
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
-void LaneMetrics::add(const LaneValues& t, double dt, const LaneValues& e, const LaneValues& y,
-                      const LaneValues& w, const LaneValues& u, const LaneValues& commanded) {
-  const double before_tail_start = 2.0 * tail_.start - tail_.end;
-  for (std::size_t l = 0; l < kLaneWidth; ++l) {
-    const double tl = t[l];
-    const bool have_sample = have_sample_[l] != 0.0, have_u = have_u_[l] != 0.0;
-    const double h = tl - t_prev_[l];
-    const bool tail = tl >= tail_.start;
-    const bool before_tail = !tail && tl >= before_tail_start;
-    max_abs_u_commanded_[l] = max_of(max_abs_u_commanded_[l], std::abs(commanded[l]));
-    const double abs_e = std::abs(e[l]);
-    const double e2 = e[l] * e[l];
-    const double w2 = w[l] * w[l];
-    // The first sample of an episode adds no area (selects rather than branches: one episode
-    // per lane, each at its own sample).
-    ise_[l] = have_sample ? ise_[l] + 0.5 * h * (e2_prev_[l] + e2) : ise_[l];
-    iae_[l] = have_sample ? iae_[l] + 0.5 * h * (abs_e_prev_[l] + abs_e) : iae_[l];
-    itae_[l] =
-        have_sample ? itae_[l] + 0.5 * h * (t_prev_[l] * abs_e_prev_[l] + tl * abs_e) : itae_[l];
-    ise_watched_[l] =
-        have_sample ? ise_watched_[l] + 0.5 * h * (w2_prev_[l] + w2) : ise_watched_[l];
-    abs_e_prev_[l] = abs_e;
-    e2_prev_[l] = e2;
-    w2_prev_[l] = w2;
-    max_abs_watched_[l] = max_of(max_abs_watched_[l], std::abs(w[l]));
-    final_abs_error_[l] = abs_e;
-    tail_max_[l] = tail ? max_of(tail_max_[l], abs_e) : tail_max_[l];
-    before_max_[l] = before_tail ? max_of(before_max_[l], abs_e) : before_max_[l];
-    if (step_metrics_) {
-      const double error_to_target = y[l] - step_target_;
-      const bool outside = std::abs(error_to_target) > band_;
-      const bool enters = !outside && in_band_[l] == 0.0;
-      settle_candidate_[l] = enters ? tl : settle_candidate_[l];
-      in_band_[l] = outside ? 0.0 : 1.0;
-      max_excess_[l] = max_of(max_excess_[l], error_to_target * step_sign_);
-    }
-    const double ul = u[l];
-    control_effort_[l] += ul * ul * dt;
-    max_abs_u_[l] = max_of(max_abs_u_[l], std::abs(ul));
-    total_variation_u_[l] =
-        have_u ? total_variation_u_[l] + std::abs(ul - u_prev_[l]) : total_variation_u_[l];
-    u_prev_[l] = ul;
-    have_sample_[l] = have_u_[l] = 1.0;
-    in_tail_[l] = in_tail_[l] != 0.0 || tail ? 1.0 : 0.0;
-    t_prev_[l] = last_t_[l] = tl;
+void LaneMetrics::add(const LaneValues& t_in, double dt, const LaneValues& e_in,
+                      const LaneValues& y_in, const LaneValues& w_in, const LaneValues& u_in,
+                      const LaneValues& commanded) {
+  const Lanes zero{}, one = zero + 1.0;
+  const Lanes t = ld(t_in), t_prev = ld(t_prev_);
+  const Lanes h = t - t_prev;
+  const Lanes tail_start = zero + tail_.start,
+              before_start = zero + (2.0 * tail_.start - tail_.end);
+  const Lanes e = ld(e_in), w = ld(w_in), u = ld(u_in);
+  st(max_abs_u_commanded_, max_of(ld(max_abs_u_commanded_), abs_of(ld(commanded))));
+  const Lanes abs_e = abs_of(e);
+  const Lanes e2 = e * e;
+  const Lanes w2 = w * w;
+  // The first sample of a lane's episode adds no area. Each select is one ?: on one comparison,
+  // which every variant keeps in vector registers (AVX-512F alone cannot widen a reused mask).
+  const Lanes have_sample = ld(have_sample_);
+  st(ise_, have_sample != zero ? ld(ise_) + 0.5 * h * (ld(e2_prev_) + e2) : ld(ise_));
+  st(iae_, have_sample != zero ? ld(iae_) + 0.5 * h * (ld(abs_e_prev_) + abs_e) : ld(iae_));
+  st(itae_, have_sample != zero ? ld(itae_) + 0.5 * h * (t_prev * ld(abs_e_prev_) + t * abs_e)
+                                : ld(itae_));
+  st(ise_watched_,
+     have_sample != zero ? ld(ise_watched_) + 0.5 * h * (ld(w2_prev_) + w2) : ld(ise_watched_));
+  st(abs_e_prev_, abs_e);
+  st(e2_prev_, e2);
+  st(w2_prev_, w2);
+  st(max_abs_watched_, max_of(ld(max_abs_watched_), abs_of(w)));
+  st(final_abs_error_, abs_e);
+  // Each lane at its own time: in the tail, or in the window before it (steady_periodic).
+  st(tail_max_, t >= tail_start ? max_of(ld(tail_max_), abs_e) : ld(tail_max_));
+  st(before_max_, t >= tail_start
+                      ? ld(before_max_)
+                      : (t >= before_start ? max_of(ld(before_max_), abs_e) : ld(before_max_)));
+  st(in_tail_, t >= tail_start ? one : ld(in_tail_));
+  if (step_metrics_) {
+    // in_band_ is 1 or 0 per lane, so a lane enters the band (and starts a settling candidate)
+    // where the new value is the larger.
+    const Lanes error_to_target = ld(y_in) - step_target_;
+    const Lanes in_band = zero + band_ < abs_of(error_to_target) ? zero : one;
+    st(settle_candidate_, ld(in_band_) < in_band ? t : ld(settle_candidate_));
+    st(in_band_, in_band);
+    st(max_excess_, max_of(ld(max_excess_), error_to_target * step_sign_));
   }
+  st(control_effort_, ld(control_effort_) + u * u * dt);
+  st(max_abs_u_, max_of(ld(max_abs_u_), abs_of(u)));
+  st(total_variation_u_, ld(have_u_) != zero ? ld(total_variation_u_) + abs_of(u - ld(u_prev_))
+                                             : ld(total_variation_u_));
+  st(u_prev_, u);
+  st(have_sample_, one);
+  st(have_u_, one);
+  st(t_prev_, t);
+  st(last_t_, t);
 }
 
 void LaneMetrics::reset_lane(std::size_t l) {
