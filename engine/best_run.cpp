@@ -116,6 +116,12 @@ BestRun simulate_best(const TuneProblem& p, Evaluator& evaluator, const TuneRequ
       verify_scenario(best.verification, nominal_problem, result.best_gains, j, p.problem.shape);
     });
   jobs.emplace_back([&] { best.stability = result_stability(searched, result.best_gains); });
+  // Margin constraints add to the search's cost outside the episodes: no comparison then.
+  std::string lanes_disagree;
+  if (s.margin_constraints.empty())
+    jobs.emplace_back([&] {
+      lanes_disagree = lane_agreement_warning(searched, result.best_gains, result.best_cost);
+    });
   for (std::size_t k = 0; k < p.variations.size(); ++k)
     jobs.emplace_back(
         [&, k] { set_runs[k] = simulate_set(searched, p, k, result.best_gains, s.verify); });
@@ -143,6 +149,7 @@ BestRun simulate_best(const TuneProblem& p, Evaluator& evaluator, const TuneRequ
     }
   best.fall_warning = best_gains_warning(nominal, episodes, p.problem.shape);
   if (!best.fall_warning.empty()) warnings.push_back(best.fall_warning);
+  if (!lanes_disagree.empty()) warnings.push_back(lanes_disagree);
   for (const Constraint& k : s.margin_constraints) {
     const ConstraintCheck check = check_margin_constraint(k, best.stability.margins);
     const std::string line = margin_constraint_line(k, check);

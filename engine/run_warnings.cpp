@@ -1,5 +1,8 @@
 #include "run_warnings.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "tuner/format.hpp"
 
 namespace tuner::app {
@@ -41,6 +44,24 @@ std::vector<std::string> edge_warnings(const GainLayout& layout,
                   format_number(lower) + ":" + format_number(upper));
   }
   return out;
+}
+
+std::string lane_agreement_warning(const EvaluationProblem& searched,
+                                   std::span<const double> best_gains, double best_cost) {
+  if (!searched.lanes || !std::isfinite(best_cost) || !lanes_available(searched)) return {};
+  BatchResult scalar;
+  for (const ScenarioCase& c : searched.cases)
+    scalar.episodes.push_back(evaluate_episode(searched, best_gains, c));
+  combine_costs(searched, scalar);
+  const double cost = scalar.costs.at(0);
+  const double difference = std::abs(cost - best_cost) / std::max(std::abs(best_cost), 1e-300);
+  if (difference <= kLaneAgreement) return {};
+  return "the best candidate's cost on the scalar path is " + format_number(cost) +
+         " where the search on lanes gave " + format_number(best_cost) + " (relative difference " +
+         format_number(difference) +
+         "): a lane plugin disagrees with its scalar code or carries one candidate's state into "
+         "the next (ControllerLanes::set_gains must restart its lane), and this run will not "
+         "reproduce at another thread count; compare with --lanes off";
 }
 
 std::vector<std::string> near_fall_warnings(std::span<const Scenario> scenarios,

@@ -8,6 +8,7 @@
 
 #include "gain_layout.hpp"
 #include "tuner/episode.hpp"
+#include "tuner/evaluator.hpp"
 #include "tuner/scenario.hpp"
 
 namespace tuner::app {
@@ -28,6 +29,23 @@ std::pair<double, double> widened_box(double lower, double upper, bool widen_low
 // value, the bound, and a --bounds that widens that side (widened_box).
 std::vector<std::string> edge_warnings(const GainLayout& layout,
                                        std::span<const double> best_search);
+
+// How far the best candidate's cost on the scalar path may be from the search's on lanes,
+// relative. Lanes agree with the scalar path to rounding (twsb's vector sin and cos by an ulp or
+// two), about 1e-13 over an ordinary episode; a stiff high-gain loop amplifies that (the default
+// run's best, l1_theta 4696 and 2051 V, differs by 1.05e-5). A lane plugin that keeps a
+// candidate's state into the next, or computes other physics, moves it by 0.4 % to 16 % in the
+// cases tried (tests/faults: 0.5 %).
+inline constexpr double kLaneAgreement = 1e-3;
+
+// The best candidate's cost again on the scalar path (every case of `searched`, which knows
+// nothing of lanes) against `best_cost` from a search on lanes: a line when they differ by more
+// than kLaneAgreement. Such a run had a lane plugin that disagrees with its scalar code, or
+// carries one candidate's state into the next (a ControllerLanes::set_gains that does not restart
+// its lane), and does not reproduce at another thread count. Empty when they agree, when the
+// search ran no lanes, or when the cost is not finite.
+std::string lane_agreement_warning(const EvaluationProblem& searched,
+                                   std::span<const double> best_gains, double best_cost);
 
 // For each scenario whose episode completed with max |w| of the terminal state w within 10 % of
 // its terminal limit (none for a plant without terminal condition).

@@ -112,16 +112,14 @@ class LaneRun {
         }
       fill_unwritten(commanded_, active_);
       controller.update(t_, s(), ref_, active_, commanded_);
-      for (std::size_t l = 0; l < kLaneWidth; ++l)
-        if (active_[l] && unwritten(commanded_[l]))
-          throw LaneKernelFault(problem_.controller_plugin, "update", l);
       const LaneValues& y = s()[at_.tracked];
       const LaneValues& w = s()[at_.watched];
       for (std::size_t l = 0; l < kLaneWidth; ++l) {
         u_[l] = 0.0;
         if (!active_[l]) continue;
         const double c = commanded_[l];
-        if (!std::isfinite(c)) {
+        if (!(c - c == 0.0)) {  // not finite: the engine's unwritten NaN, or the law's own
+          if (unwritten(c)) throw LaneKernelFault(problem_.controller_plugin, "update", l);
           result_[l].status = EpisodeStatus::failed;
           result_[l].message = detail::non_finite_input_message(c, t_[l]);
           end(l, k_[l], queue);
@@ -142,12 +140,21 @@ class LaneRun {
       plant_lanes.step(s(), u_, disturbance_, dt, next);
       lane_steps_ += kLaneWidth;
       current_ = 1 - current_;
-      check_written();
+      // One pass over every lane, which vectorizes: x - x is 0 for a finite x and NaN otherwise
+      // (the engine's unwritten NaN included), so a lane's sum is 0 exactly when its new state
+      // is finite. Only lanes that are not, or are past the fall limit, or meet a terminal
+      // window, take the per-lane checks.
+      LaneValues not_finite{};
+      for (std::size_t i = 0; i < s().size(); ++i)
+        for (std::size_t l = 0; l < kLaneWidth; ++l) not_finite[l] += s()[i][l] - s()[i][l];
       const std::vector<TerminalBound>& bounds = scenario_.terminal_bounds;
+      const LaneValues& watched = s()[at_.watched];
       for (std::size_t l = 0; l < kLaneWidth; ++l) {
         if (!active_[l]) continue;
         ++k_[l];
-        const bool past_limit = std::abs(s()[at_.watched][l]) >= limit;
+        if (not_finite[l] == 0.0 && std::abs(watched[l]) < limit && bounds.empty()) continue;
+        check_written(l);
+        const bool past_limit = std::abs(watched[l]) >= limit;
         const std::size_t outside =
             bounds.empty()
                 ? 0
@@ -249,10 +256,11 @@ class LaneRun {
     return r;
   }
 
-  void check_written() const {
-    for (std::size_t l = 0; l < kLaneWidth; ++l)
-      for (std::size_t i = 0; active_[l] && i < s().size(); ++i)
-        if (unwritten(s()[i][l])) throw LaneKernelFault(problem_.plant_plugin, "step", l);
+  // Active lane l's new state holds the engine's unwritten NaN: the plant's kernel did not write
+  // it.
+  void check_written(std::size_t l) const {
+    for (std::size_t i = 0; i < s().size(); ++i)
+      if (unwritten(s()[i][l])) throw LaneKernelFault(problem_.plant_plugin, "step", l);
   }
 
   bool finite(std::size_t l) const {

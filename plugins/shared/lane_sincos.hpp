@@ -1,10 +1,11 @@
 #pragma once
 // sin and cos of every lane of one xsimd batch of doubles, for the plants' lane kernels: inline,
 // with no reduction where every lane is within pi/4 (where a balancing episode stays), xsimd's
-// reduction up to 20 pi, xsimd::sincos beyond. Why not xsimd::sincos alone: it is an out-of-line
-// call that tests all() up to three times before its polynomials and evaluates them by Horner's
-// rule, a chain of twelve dependent operations each; the RK4 stages of a lane step wait on it four
-// times in a row. Here the same minimax polynomials (Cephes' / xsimd 8's coefficients on
+// reduction up to 20 pi, xsimd::sincos for a lane beyond (each lane's bits its own). Why not
+// xsimd::sincos alone: it is an out-of-line call that tests all() up to three times before its
+// polynomials and evaluates them by Horner's rule, a chain of twelve dependent operations each; the
+// RK4 stages of a lane step wait on it four times in a row. Here the same minimax polynomials
+// (Cephes' / xsimd 8's coefficients on
 // [-pi/4, pi/4]) are evaluated by Estrin's scheme, whose dependent chain is half as long, and the
 // whole is inlined into the kernel.
 //
@@ -48,20 +49,14 @@ reduced_sincos(const xsimd::batch<double, A>& r) {
   return {r + (r * z) * s_poly, B(1.0) - z * c_poly};
 }
 
+// xsimd's reduction to [-pi/4, pi/4] and the quadrant's signs, for |x| up to 20 pi (beyond, the
+// lane's result is not meaningful and sincos below replaces it).
 template <class A>
-[[gnu::always_inline]] inline std::pair<xsimd::batch<double, A>, xsimd::batch<double, A>> sincos(
-    const xsimd::batch<double, A>& x) {
+[[gnu::always_inline]] inline std::pair<xsimd::batch<double, A>, xsimd::batch<double, A>>
+reduced_range_sincos(const xsimd::batch<double, A>& x, const xsimd::batch<double, A>& ax) {
   using B = xsimd::batch<double, A>;
   namespace k = xsimd::constants;
-  const B ax = xsimd::abs(x);
   const B sign(-0.0);
-  // Within pi/4 (where a balancing episode stays) no reduction: the general path's n is 0 there
-  // and r is |x| exactly, so this shortcut gives its bits, twenty-odd cycles sooner.
-  if (xsimd::all(ax <= k::pio4<B>())) {
-    const auto [sin_r, cos_r] = reduced_sincos(ax);
-    return {sin_r ^ (x & sign), cos_r};
-  }
-  if (!xsimd::all(ax <= k::twentypi<B>())) return wide_sincos(x);  // and a NaN
   // n = round(|x| 2 / pi) by the 1.5 2^52 shift, which rounds to nearest on every set (SSE2 has
   // no rounding instruction); q = n mod 4 likewise (n / 4 - 3/8 rounds to floor(n / 4)).
   const B shift(6755399441055744.0);
@@ -74,6 +69,29 @@ template <class A>
   const B sin_sign = (x & sign) ^ xsimd::select(q >= B(2.0), sign, B(0.0));
   const B cos_sign = xsimd::select((q == B(1.0)) || (q == B(2.0)), sign, B(0.0));
   return {xsimd::select(odd, cos_r, sin_r) ^ sin_sign, xsimd::select(odd, sin_r, cos_r) ^ cos_sign};
+}
+
+// Each lane's result depends on that lane's x only, never on which path its neighbours need: a
+// lane's episode must not depend on the candidates beside it (tuner/lanes.hpp).
+template <class A>
+[[gnu::always_inline]] inline std::pair<xsimd::batch<double, A>, xsimd::batch<double, A>> sincos(
+    const xsimd::batch<double, A>& x) {
+  using B = xsimd::batch<double, A>;
+  namespace k = xsimd::constants;
+  const B ax = xsimd::abs(x);
+  // Within pi/4 (where a balancing episode stays) no reduction: the general path's n is 0 there
+  // and r is |x| exactly, so this shortcut gives its bits, twenty-odd cycles sooner.
+  if (xsimd::all(ax <= k::pio4<B>())) {
+    const auto [sin_r, cos_r] = reduced_sincos(ax);
+    return {sin_r ^ (x & B(-0.0)), cos_r};
+  }
+  const auto reduced = reduced_range_sincos(x, ax);
+  const auto in_range = ax <= k::twentypi<B>();  // false for a NaN too
+  if (xsimd::all(in_range)) return reduced;
+  // A lane beyond 20 pi (or NaN) takes xsimd's sincos; the others keep the reduced path's bits.
+  const auto wide = wide_sincos(x);
+  return {xsimd::select(in_range, reduced.first, wide.first),
+          xsimd::select(in_range, reduced.second, wide.second)};
 }
 
 }  // namespace tuner::lanes

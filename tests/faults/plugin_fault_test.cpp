@@ -141,6 +141,28 @@ TEST(PluginFault, WorkingLaneKernelsGiveTheScalarCostUnderTheUnwrittenLaneCheck)
   EXPECT_EQ(lanes["result"]["best"]["cost"].get<double>(),
             scalar["result"]["best"]["cost"].get<double>());
   EXPECT_EQ(lanes["failed_episodes"], 0);
+  EXPECT_EQ((on.out + on.err).find("on the scalar path is"), std::string::npos) << on.out;
+}
+
+// A lane controller whose lanes drift from its scalar law (state set_gains does not reset): the
+// run completes, and a warning says that the best candidate's cost on the scalar path is not the
+// search's, naming both, in the report too.
+TEST(PluginFault, ALaneControllerThatDisagreesWithItsScalarLawIsAWarning) {
+  const TunerFolder dir;
+  const auto r = run_rogue(dir, "controller.lanes.leak", "--lanes on");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string said = r.out + r.err;  // the summary's warning lines, or stderr's when quiet
+  ASSERT_NE(said.find("warning: the best candidate's cost on the scalar path is "),
+            std::string::npos)
+      << said;
+  EXPECT_NE(said.find("ControllerLanes::set_gains must restart its lane"), std::string::npos);
+  const auto report = dir.json("r.json");
+  EXPECT_TRUE(report["lanes"]["used"].get<bool>());
+  bool in_report = false;
+  for (const auto& w : report["warnings"])
+    in_report =
+        in_report || w.get<std::string>().find("on the scalar path is") != std::string::npos;
+  EXPECT_TRUE(in_report) << report["warnings"];
 }
 
 // An optimizer that leaves the start rows out of its first batch: one warning line, and the

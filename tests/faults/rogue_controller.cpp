@@ -22,10 +22,11 @@ class RogueController final : public tuner::Controller {
 };
 
 // The same law over lanes; TUNER_TEST_FAULT=controller.lanes.half makes update() write only the
-// first half of the lanes (a kernel with a wrong loop bound).
+// first half of the lanes (a kernel with a wrong loop bound), controller.lanes.leak adds a drift
+// per lane that set_gains never resets (a lane that carries one candidate's state into the next).
 class RogueControllerLanes final : public tuner::ControllerLanes {
  public:
-  explicit RogueControllerLanes(bool half) : half_(half) {}
+  RogueControllerLanes(bool half, bool leak) : half_(half), leak_(leak) {}
   void set_gains(std::size_t lane, std::span<const double> gains) override {
     k_x_[lane] = gains[0];
     k_v_[lane] = gains[1];
@@ -35,10 +36,16 @@ class RogueControllerLanes final : public tuner::ControllerLanes {
     const std::size_t written = half_ ? tuner::kLaneWidth / 2 : tuner::kLaneWidth;
     for (std::size_t l = 0; l < written; ++l)
       u[l] = k_x_[l] * (s[0][l] - ref.value[l]) + k_v_[l] * s[1][l];
+    if (leak_)
+      for (std::size_t l = 0; l < written; ++l) {
+        u[l] += drift_[l];
+        drift_[l] += 1e-3;
+      }
   }
 
  private:
-  bool half_;
+  bool half_, leak_;
+  tuner::LaneValues drift_;
   tuner::LaneValues k_x_, k_v_;
 };
 
@@ -61,7 +68,8 @@ class RogueControllerFactory final : public tuner::ControllerFactory {
   std::unique_ptr<tuner::ControllerLanes> create_lanes(
       const tuner::ControllerSetup&) const override {
     if (!rogue::lanes_wanted()) return nullptr;
-    return std::make_unique<RogueControllerLanes>(fault_.entry == "lanes" && fault_.how == "half");
+    return std::make_unique<RogueControllerLanes>(fault_.entry == "lanes" && fault_.how == "half",
+                                                  fault_.entry == "lanes" && fault_.how == "leak");
   }
 
  private:

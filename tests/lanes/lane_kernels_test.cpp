@@ -171,6 +171,25 @@ TEST(LaneKernels, TheLaneSincosIsTheCLibrarysToAnUlpOrTwo) {
                 std::bit_cast<std::uint64_t>(c_mixed.get(0)))
           << "x = " << x;
     }
+  // Nor may a lane past 20 pi (or a NaN: a lane whose robot diverged) change its neighbours'
+  // bits: a candidate's result must not depend on the candidates beside it.
+  if (B::size > 1)
+    for (double x : xs) {
+      if (!(std::abs(x) <= 20 * M_PI)) continue;
+      for (double neighbour : {1e3, -1e22, std::nan("")}) {
+        alignas(64) double alone[B::size], beside[B::size];
+        for (std::size_t l = 0; l < B::size; ++l) alone[l] = beside[l] = x;
+        beside[B::size - 1] = neighbour;
+        const auto [s_alone, c_alone] = lanes::sincos(B::load_aligned(alone));
+        const auto [s_beside, c_beside] = lanes::sincos(B::load_aligned(beside));
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(s_alone.get(0)),
+                  std::bit_cast<std::uint64_t>(s_beside.get(0)))
+            << "x = " << x << " beside " << neighbour;
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(c_alone.get(0)),
+                  std::bit_cast<std::uint64_t>(c_beside.get(0)))
+            << "x = " << x << " beside " << neighbour;
+      }
+    }
   RecordProperty("worst_sin_ulps", std::to_string(worst_sin));
   RecordProperty("worst_cos_ulps", std::to_string(worst_cos));
   std::printf("worst sin %.3f ulp, cos %.3f ulp\n", worst_sin, worst_cos);
