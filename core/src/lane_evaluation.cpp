@@ -189,12 +189,18 @@ class LaneRun {
 
   // The reference and the disturbance at every sample an active lane has reached, made once per
   // runner: each lane reads its own sample instead of calling both per lane and step (the same
-  // values: the same functions at the same times k * dt).
+  // values: the same functions at the same times k * dt). Made a chunk at a time, so that a batch
+  // of early falls does not pay for samples none of its episodes reach.
   void extend_samples() {
     std::size_t last = 0;
     for (std::size_t l = 0; l < kLaneWidth; ++l)
       if (active_[l]) last = std::max(last, k_[l]);
-    for (std::size_t k = disturbance_at_.size(); k <= last; ++k) {
+    if (last < disturbance_at_.size()) return;
+    const std::size_t samples = scenario_.steps() + 1;
+    const std::size_t end = std::min(samples, std::max(last + 1, 2 * disturbance_at_.size() + 256));
+    reference_at_.reserve(samples);
+    disturbance_at_.reserve(samples);
+    for (std::size_t k = disturbance_at_.size(); k < end; ++k) {
       const double t = static_cast<double>(k) * scenario_.dt;
       reference_at_.push_back(scenario_.reference.at(t));
       disturbance_at_.push_back(plant_.disturbance(t));

@@ -53,33 +53,32 @@ void LaneMetrics::add(const LaneValues& t_in, double dt, const LaneValues& e_in,
   const Lanes zero{}, one = zero + 1.0;
   const Lanes t = ld(t_in), t_prev = ld(t_prev_);
   const Lanes h = t - t_prev;
-  const Lanes tail_start = zero + tail_.start,
-              before_start = zero + (2.0 * tail_.start - tail_.end);
   const Lanes e = ld(e_in), w = ld(w_in), u = ld(u_in);
   st(max_abs_u_commanded_, max_of(ld(max_abs_u_commanded_), abs_of(ld(commanded))));
   const Lanes abs_e = abs_of(e);
   const Lanes e2 = e * e;
   const Lanes w2 = w * w;
-  // The first sample of a lane's episode adds no area. Each select is one ?: on one comparison,
-  // which every variant keeps in vector registers (AVX-512F alone cannot widen a reused mask).
-  const Lanes have_sample = ld(have_sample_);
-  st(ise_, have_sample != zero ? ld(ise_) + 0.5 * h * (ld(e2_prev_) + e2) : ld(ise_));
-  st(iae_, have_sample != zero ? ld(iae_) + 0.5 * h * (ld(abs_e_prev_) + abs_e) : ld(iae_));
-  st(itae_, have_sample != zero ? ld(itae_) + 0.5 * h * (t_prev * ld(abs_e_prev_) + t * abs_e)
-                                : ld(itae_));
-  st(ise_watched_,
-     have_sample != zero ? ld(ise_watched_) + 0.5 * h * (ld(w2_prev_) + w2) : ld(ise_watched_));
+  // The scalar accumulator adds no area at an episode's first sample. A lane's first sample is at
+  // its t = 0 with t_prev reset to 0, so h is +0 and each area below is 0.5 * +0 * (a finite sum
+  // of non-negative terms) = +0, which leaves the sum's bits: no select (no mask, which AVX-512F
+  // alone cannot reuse in vector registers).
+  st(ise_, ld(ise_) + 0.5 * h * (ld(e2_prev_) + e2));
+  st(iae_, ld(iae_) + 0.5 * h * (ld(abs_e_prev_) + abs_e));
+  st(itae_, ld(itae_) + 0.5 * h * (t_prev * ld(abs_e_prev_) + t * abs_e));
+  st(ise_watched_, ld(ise_watched_) + 0.5 * h * (ld(w2_prev_) + w2));
   st(abs_e_prev_, abs_e);
   st(e2_prev_, e2);
   st(w2_prev_, w2);
   st(max_abs_watched_, max_of(ld(max_abs_watched_), abs_of(w)));
   st(final_abs_error_, abs_e);
-  // Each lane at its own time: in the tail, or in the window before it (steady_periodic).
-  st(tail_max_, t >= tail_start ? max_of(ld(tail_max_), abs_e) : ld(tail_max_));
-  st(before_max_, t >= tail_start
-                      ? ld(before_max_)
-                      : (t >= before_start ? max_of(ld(before_max_), abs_e) : ld(before_max_)));
-  st(in_tail_, t >= tail_start ? one : ld(in_tail_));
+  // Each lane at its own time: 1 or 0 for in the tail, and for in the window before it
+  // (steady_periodic), each one ?: on one comparison; a maximum with |e| times 0 leaves a maximum
+  // of non-negative values as it is.
+  const Lanes in_tail = t >= zero + tail_.start ? one : zero;
+  const Lanes before = (t >= zero + (2.0 * tail_.start - tail_.end) ? one : zero) - in_tail;
+  st(tail_max_, max_of(ld(tail_max_), abs_e * in_tail));
+  st(before_max_, max_of(ld(before_max_), abs_e * before));
+  st(in_tail_, max_of(ld(in_tail_), in_tail));
   if (step_metrics_) {
     // in_band_ is 1 or 0 per lane, so a lane enters the band (and starts a settling candidate)
     // where the new value is the larger.
@@ -91,8 +90,9 @@ void LaneMetrics::add(const LaneValues& t_in, double dt, const LaneValues& e_in,
   }
   st(control_effort_, ld(control_effort_) + u * u * dt);
   st(max_abs_u_, max_of(ld(max_abs_u_), abs_of(u)));
-  st(total_variation_u_, ld(have_u_) != zero ? ld(total_variation_u_) + abs_of(u - ld(u_prev_))
-                                             : ld(total_variation_u_));
+  // No variation at an episode's first input: have_u_ is 0 there, and 0 times a finite |du| adds
+  // +0 (u is finite: a non-finite command ends the episode before it is sampled).
+  st(total_variation_u_, ld(total_variation_u_) + ld(have_u_) * abs_of(u - ld(u_prev_)));
   st(u_prev_, u);
   st(have_sample_, one);
   st(have_u_, one);

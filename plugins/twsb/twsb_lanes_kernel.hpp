@@ -40,7 +40,9 @@ struct TwsbLaneMath {
             (B(c.a11) * rhs_theta - coupling * rhs_x) * inverse_det};
   }
 
-  static Vector rates(const TwsbLaneCoefficients& c, const Vector& s, B u, B force) {
+  // Inlined into step's four stages (a call per stage would pass its vectors through memory).
+  [[gnu::always_inline]] static Vector rates(const TwsbLaneCoefficients& c, const Vector& s, B u,
+                                             B force) {
     const auto [sin_t, cos_t] = lanes::sincos(s.theta);
     const B coupling = B(c.m_lg) * cos_t;
     const B inverse_det = B(1.0) / (B(c.a11_a22) - coupling * coupling);
