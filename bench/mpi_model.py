@@ -49,8 +49,11 @@ def main():
     print(f"10-step batch: TBB {tbb_short * 1e6:.0f} us, MPI {mpi_short * 1e6:.0f} us")
     width = int(m["BM_MpiBatch/1"]["lane_group"])
 
-    def slice_size(p, r):
-        return -(-(-(-p // (8 * r))) // width) * width
+    def slice_size(p, r):  # mpi::slice_size
+        balanced = -(-max(1, -(-p // (8 * r))) // width) * width
+        if balanced < 2 * width and -(-p // (2 * width)) >= r:
+            return 2 * width
+        return balanced
 
     def slices(p, r):
         return -(-p // slice_size(p, r))

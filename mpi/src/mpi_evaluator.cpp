@@ -53,10 +53,18 @@ class Arena {
 };
 
 std::size_t slice_size(std::size_t candidates, std::size_t evaluating_ranks) {
-  const std::size_t group = lane_group_size();
-  const std::size_t slices = std::max<std::size_t>(1, 8 * evaluating_ranks);
-  const std::size_t size = std::max<std::size_t>(1, (candidates + slices - 1) / slices);
-  return (size + group - 1) / group * group;
+  const std::size_t width = lane_group_size();
+  const std::size_t ranks = std::max<std::size_t>(1, evaluating_ranks);
+  // About eight slices per evaluating rank, so that uneven episodes balance...
+  const std::size_t per_slice =
+      std::max<std::size_t>(1, (candidates + 8 * ranks - 1) / (8 * ranks));
+  const std::size_t balanced = (per_slice + width - 1) / width * width;
+  // ...but two lanes' worth where every rank still gets a slice: a rank's lanes take the next
+  // candidate of its slice as soon as an episode ends, and a slice of one lane width has none
+  // to take (-np 2 on a 30-candidate swarm: lane efficiency 0.79 with slices of 8, 0.82 of 16).
+  const std::size_t refilled = 2 * width;
+  if (balanced < refilled && (candidates + refilled - 1) / refilled >= ranks) return refilled;
+  return balanced;
 }
 
 namespace {

@@ -19,9 +19,10 @@
 
 namespace tuner::mpi {
 
-// Candidates per slice: a multiple of lane_group_size() (so a candidate's lane group depends
-// on its row in the arranged batch only, LaneGrouping); about eight slices per evaluating rank, so
-// that uneven episodes balance.
+// Candidates per slice: a multiple of lane_group_size() (so that the lanes start full); about
+// eight slices per evaluating rank, so that uneven episodes balance, but at least two lane widths
+// where every evaluating rank still gets a slice, so that a rank's lanes refill. A candidate's
+// result does not depend on its slice.
 std::size_t slice_size(std::size_t candidates, std::size_t evaluating_ranks);
 
 struct MpiEvaluatorInfo {
