@@ -5,7 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "tuner/controller.hpp"
 #include "tuner/episode.hpp"
+#include "tuner/evaluator.hpp"
 #include "tuner/metrics.hpp"
 #include "tuner/plant.hpp"
 #include "tuner/reference_profile.hpp"
@@ -39,6 +41,12 @@ StateIndices state_indices(const PlantShape& shape);
 
 // The message of an episode whose controller returned `commanded` (not finite) at t.
 std::string non_finite_input_message(double commanded, double t);
+
+// What a controller of `problem` is created with for a scenario of control period dt: the model
+// plant and its shape (the scalar and the lane controllers alike).
+inline ControllerSetup controller_setup(const EvaluationProblem& problem, double dt) {
+  return {problem.model.get(), dt, problem.model ? &problem.model->shape() : nullptr};
+}
 
 // A completed episode whose metrics are not all finite becomes a failed one.
 void fail_if_metrics_not_finite(EpisodeResult& result);

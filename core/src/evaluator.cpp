@@ -15,9 +15,8 @@ EpisodeResult evaluate_episode(const EvaluationProblem& problem, std::span<const
                                const ScenarioCase& scenario_case, TrajectorySink* sink) {
   EpisodeResult result;
   try {
-    const ControllerSetup setup{problem.model.get(), scenario_case.scenario.dt,
-                                problem.model ? &problem.model->shape() : nullptr};
-    const std::unique_ptr<Controller> controller = problem.controller->create(gains, setup);
+    const std::unique_ptr<Controller> controller = problem.controller->create(
+        gains, detail::controller_setup(problem, scenario_case.scenario.dt));
     if (!controller) {
       result.status = EpisodeStatus::failed;
       result.message = "the controller factory returned no controller";

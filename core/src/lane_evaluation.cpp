@@ -391,9 +391,8 @@ struct ScenarioLanes {
 ScenarioLanes scenario_lanes(const EvaluationProblem& problem, const ScenarioCase& c) {
   ScenarioLanes lanes{c.plant->lanes(), nullptr};
   if (lanes.plant == nullptr) return lanes;
-  const ControllerSetup setup{problem.model.get(), c.scenario.dt,
-                              problem.model ? &problem.model->shape() : nullptr};
-  lanes.controller = problem.controller->create_lanes(setup);
+  lanes.controller =
+      problem.controller->create_lanes(detail::controller_setup(problem, c.scenario.dt));
   return lanes;
 }
 
@@ -423,6 +422,17 @@ EpisodeResult run_alone(const EvaluationProblem& problem, const Batch& candidate
   EpisodeResult r = evaluate_episode(problem, candidates.row(row), c);
   lane_steps += r.steps;
   return r;
+}
+
+// Every candidate left in `queue` on the scalar path, one evaluate_episode each; adds their steps
+// (what they cost) to lane_steps.
+void run_scalar(const EvaluationProblem& problem, const Batch& candidates, const ScenarioCase& c,
+                LaneQueue& queue, std::size_t& lane_steps) {
+  for (std::size_t row = queue.take(); row != LaneQueue::kNone; row = queue.take()) {
+    EpisodeResult r = evaluate_episode(problem, candidates.row(row), c);
+    lane_steps += r.steps;
+    queue.write(row, std::move(r));
+  }
 }
 
 // Every candidate of `queue` in scenario case c, on the lanes when both plugins offer them, else
@@ -464,12 +474,17 @@ bool run_on_lanes(const EvaluationProblem& problem, const Batch& candidates, con
       lanes = {};
     }
   }
-  for (std::size_t row = queue.take(); row != LaneQueue::kNone; row = queue.take()) {
-    EpisodeResult r = evaluate_episode(problem, candidates.row(row), c);
-    lane_steps += r.steps;
-    queue.write(row, std::move(r));
-  }
+  run_scalar(problem, candidates, c, queue, lane_steps);
   return ran;
+}
+
+// The queue on the lanes where problem.lanes asks for them, else on the scalar path; true if a
+// result came from the lanes.
+bool run_queue(const EvaluationProblem& problem, const Batch& candidates, const ScenarioCase& c,
+               LaneQueue& queue, std::size_t& lane_steps) {
+  if (problem.lanes) return run_on_lanes(problem, candidates, c, queue, lane_steps);
+  run_scalar(problem, candidates, c, queue, lane_steps);
+  return false;
 }
 
 }  // namespace
@@ -480,18 +495,9 @@ std::size_t evaluate_queue(const EvaluationProblem& problem, const Batch& candid
                            std::size_t begin, std::span<const std::size_t> order,
                            std::atomic<std::size_t>& next, std::size_t scenario,
                            std::span<EpisodeResult> out) {
-  const ScenarioCase& c = problem.cases[scenario];
   SliceQueue queue(begin, order, next, problem.cases.size(), scenario, out);
   std::size_t paid = 0;
-  if (problem.lanes) {
-    run_on_lanes(problem, candidates, c, queue, paid);
-    return paid;
-  }
-  for (std::size_t row = queue.take(); row != LaneQueue::kNone; row = queue.take()) {
-    EpisodeResult r = evaluate_episode(problem, candidates.row(row), c);
-    paid += r.steps;
-    queue.write(row, std::move(r));
-  }
+  run_queue(problem, candidates, problem.cases[scenario], queue, paid);
   return paid;
 }
 
@@ -502,9 +508,8 @@ bool lanes_available(const EvaluationProblem& problem) {
   for (const ScenarioCase& c : problem.cases)
     if (!c.plant || c.plant->lanes() == nullptr) return false;
   try {
-    const ControllerSetup setup{problem.model.get(), problem.cases.front().scenario.dt,
-                                problem.model ? &problem.model->shape() : nullptr};
-    return problem.controller->create_lanes(setup) != nullptr;
+    return problem.controller->create_lanes(
+               detail::controller_setup(problem, problem.cases.front().scenario.dt)) != nullptr;
   } catch (...) {
     return false;
   }
@@ -518,12 +523,7 @@ bool evaluate_lane_group(const EvaluationProblem& problem, const Batch& candidat
   std::atomic<std::size_t> next{0};
   SliceQueue queue(begin, order, next, problem.cases.size(), scenario, out);
   std::size_t paid = 0;
-  bool ran = false;
-  if (problem.lanes) {
-    ran = run_on_lanes(problem, candidates, problem.cases[scenario], queue, paid);
-  } else {
-    paid = detail::evaluate_queue(problem, candidates, begin, order, next, scenario, out);
-  }
+  const bool ran = run_queue(problem, candidates, problem.cases[scenario], queue, paid);
   if (lane_steps != nullptr) *lane_steps = paid;
   return ran;
 }
