@@ -19,7 +19,7 @@ set(TUNER_WITH_MPI AUTO CACHE STRING "Build the MPI evaluator: AUTO, ON or OFF")
 include(GNUInstallDirs)
 
 # The engine API version: a plugin built against another one is refused at load time.
-set(TUNER_API_VERSION 6)
+set(TUNER_API_VERSION 7)
 # The support libraries' own versions (swarm/, control/): a change in the swarm machinery or
 # the control helpers bumps these, not the API version. The SOVERSION is the major version.
 set(TUNER_SWARM_VERSION 1.0.0)

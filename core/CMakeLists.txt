@@ -28,7 +28,8 @@ target_link_libraries(tuner_core
 # The lane runner's metrics are compiled for several instruction sets (target_clones): without
 # contraction into FMA, so that each gives the same bits as the others and each lane the scalar
 # accumulator's.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/lane_metrics.cpp PROPERTIES
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/lane_metrics.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/lane_evaluation.cpp PROPERTIES
   COMPILE_OPTIONS "-ffp-contract=off")
 
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/tuner/tool_version.hpp

@@ -6,6 +6,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <exception>
 #include <memory>
 #include <numeric>
@@ -18,6 +19,7 @@
 #include "episode_support.hpp"
 #include "lane_metrics.hpp"
 #include "lane_queue.hpp"
+#include "lane_vectors.hpp"
 #include "tuner/error.hpp"
 #include "tuner/evaluator.hpp"
 #include "tuner/lanes.hpp"
@@ -46,10 +48,14 @@ constexpr std::uint64_t kUnwrittenBits = 0x7ff8'dead'0000'1a9eULL;
 
 bool unwritten(double v) { return std::bit_cast<std::uint64_t>(v) == kUnwrittenBits; }
 
-// Only the active lanes: the others keep the finite, harmless values the kernels are promised.
-void fill_unwritten(LaneValues& values, const LaneMask& active) {
-  for (std::size_t l = 0; l < kLaneWidth; ++l)
-    if (active[l]) values[l] = std::bit_cast<double>(kUnwrittenBits);
+using namespace detail::lane_vectors;
+
+// Only the active lanes (`active`: a lane's bits set): the others keep the finite, harmless
+// values the kernels are promised. Bitwise on the lanes, which vectorizes.
+[[gnu::always_inline]] inline void fill_unwritten(LaneValues& values, LaneBits active) {
+  const LaneBits v = (LaneBits)ld(values);
+  st(values,
+     (Lanes)((v & ~active) | ((LaneBits{} + static_cast<long long>(kUnwrittenBits)) & active)));
 }
 
 // A lane kernel that left an active lane unwritten: the run ends (exit 3), since its other
@@ -83,6 +89,7 @@ class LaneRun {
         plant_(plant),
         scenario_(scenario),
         candidates_(candidates),
+        steps_(scenario.steps()),
         at_(detail::state_indices(plant.shape())),
         states_{LaneState(plant.shape().size()), LaneState(plant.shape().size())},
         metrics_{detail::make_accumulator(scenario, plant.shape())},
@@ -92,76 +99,56 @@ class LaneRun {
     if (!scenario.initial.empty() && scenario.initial.size() != s().size())
       throw std::length_error("the initial state does not fit the plant");
     initial_ = scenario.initial.empty() ? plant.shape().operating_point : scenario.initial;
-    tabled_ = scenario.steps() < kMaxTabledSamples;
+    tabled_ = steps_ < kMaxTabledSamples;
     row_.fill(LaneQueue::kNone);
     for (std::size_t l = 0; l < kLaneWidth; ++l) s().set_lane(l, plant.shape().operating_point);
   }
 
   // Throws what the plugins throw; the caller then runs in_flight() again.
   void run(const PlantLanes& plant_lanes, ControllerLanes& controller, LaneQueue& queue) {
-    const std::size_t n = scenario_.steps();
+    if (std::exception_ptr thrown = run_steps(plant_lanes, controller, queue))
+      std::rethrow_exception(thrown);
+  }
+
+  // The steps, compiled for AVX-512F, AVX2 and the baseline (the per-lane bookkeeping in the
+  // widest registers). What the plugins throw is caught here and returned: GCC 12 gives a call
+  // through a target_clones dispatcher no unwind path, so an exception leaving a clone would end
+  // the process.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+  __attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+  std::exception_ptr
+  run_steps(const PlantLanes& plant_lanes, ControllerLanes& controller, LaneQueue& queue) noexcept {
+    try {
+      step_lanes(plant_lanes, controller, queue);
+    } catch (...) {
+      return std::current_exception();
+    }
+    return nullptr;
+  }
+
+  // Every lane's episodes, a step of the group at a time, until the queue is empty and every
+  // lane has ended.
+  [[gnu::always_inline]] void step_lanes(const PlantLanes& plant_lanes, ControllerLanes& controller,
+                                         LaneQueue& queue) {
     const double dt = scenario_.dt;
-    const double limit = scenario_.terminal_limit;
-    while (fill(controller, queue)) {
-      if (tabled_) extend_samples();
-      for (std::size_t l = 0; l < kLaneWidth; ++l)
-        if (active_[l]) {
-          t_[l] = static_cast<double>(k_[l]) * dt;
-          ref_.set_lane(l, tabled_ ? reference_at_[k_[l]] : scenario_.reference.at(t_[l]));
-          disturbance_[l] = tabled_ ? disturbance_at_[k_[l]] : plant_.disturbance(t_[l]);
-        }
-      fill_unwritten(commanded_, active_);
+    while (refill(controller, queue)) {
+      lane_inputs();
+      fill_unwritten(commanded_, ld(active_bits_));
       controller.update(t_, s(), ref_, active_, commanded_);
+      limit_commands(plant_lanes, queue);
+      if (active_count_ == 0) continue;  // ended lanes take the next candidates
       const LaneValues& y = s()[at_.tracked];
-      const LaneValues& w = s()[at_.watched];
-      for (std::size_t l = 0; l < kLaneWidth; ++l) {
-        u_[l] = 0.0;
-        if (!active_[l]) continue;
-        const double c = commanded_[l];
-        if (!(c - c == 0.0)) {  // not finite: the engine's unwritten NaN, or the law's own
-          if (unwritten(c)) throw LaneKernelFault(problem_.controller_plugin, "update", l);
-          result_[l].status = EpisodeStatus::failed;
-          result_[l].message = detail::non_finite_input_message(c, t_[l]);
-          end(l, k_[l], queue);
-          continue;
-        }
-        u_[l] = plant_.limit_input(c);
-        if (k_[l] == n) {  // the episode's last sample
-          lane_metrics(l).finish(t_[l], ref_.value[l] - y[l], y[l], w[l]);
-          end(l, k_[l], queue);
-        }
-      }
-      if (!any_active()) continue;  // ended lanes take the next candidates
       LaneValues e;
       for (std::size_t l = 0; l < kLaneWidth; ++l) e[l] = ref_.value[l] - y[l];
-      sums_.add(t_, dt, e, y, w, u_, commanded_);
+      sums_.add(t_, dt, e, y, s()[at_.watched], u_, commanded_);
       LaneState& next = states_[1 - current_];
-      for (std::size_t i = 0; i < s().size(); ++i) fill_unwritten(next[i], active_);
+      const LaneBits active = ld(active_bits_);
+      for (std::size_t i = 0; i < s().size(); ++i) fill_unwritten(next[i], active);
       plant_lanes.step(s(), u_, disturbance_, dt, next);
       lane_steps_ += kLaneWidth;
       current_ = 1 - current_;
-      // One pass over every lane, which vectorizes: x - x is 0 for a finite x and NaN otherwise
-      // (the engine's unwritten NaN included), so a lane's sum is 0 exactly when its new state
-      // is finite. Only lanes that are not, or are past the fall limit, or meet a terminal
-      // window, take the per-lane checks.
-      LaneValues not_finite{};
-      for (std::size_t i = 0; i < s().size(); ++i)
-        for (std::size_t l = 0; l < kLaneWidth; ++l) not_finite[l] += s()[i][l] - s()[i][l];
-      const std::vector<TerminalBound>& bounds = scenario_.terminal_bounds;
-      const LaneValues& watched = s()[at_.watched];
-      for (std::size_t l = 0; l < kLaneWidth; ++l) {
-        if (!active_[l]) continue;
-        ++k_[l];
-        if (not_finite[l] == 0.0 && std::abs(watched[l]) < limit && bounds.empty()) continue;
-        check_written(l);
-        const bool past_limit = std::abs(watched[l]) >= limit;
-        const std::size_t outside =
-            bounds.empty()
-                ? 0
-                : detail::outside_bound(bounds, [this, l](std::size_t i) { return s()[i][l]; });
-        if (!finite(l) || past_limit || outside < bounds.size())
-          fall(l, past_limit || bounds.empty() ? 0 : bounds[outside].condition, queue);
-      }
+      check_steps(queue);
     }
   }
 
@@ -181,10 +168,117 @@ class LaneRun {
   LaneState& s() { return states_[current_]; }
   const LaneState& s() const { return states_[current_]; }
 
-  bool any_active() const {
-    for (bool a : active_)
-      if (a) return true;
-    return false;
+  // Each lane's time, reference and disturbance at its own step k_[l]. From the tables every lane
+  // reads one (an idle lane's k_ is 0 or a sample its last episode reached, so its values are
+  // finite), which is branch-free; past them only the active lanes call the functions.
+  [[gnu::always_inline]] void lane_inputs() {
+    const double dt = scenario_.dt;
+    if (!tabled_) {
+      for (std::size_t l = 0; l < kLaneWidth; ++l)
+        if (active_[l]) {
+          t_[l] = static_cast<double>(k_[l]) * dt;
+          ref_.set_lane(l, scenario_.reference.at(t_[l]));
+          disturbance_[l] = plant_.disturbance(t_[l]);
+        }
+      return;
+    }
+    if (max_k_ >= disturbance_at_.size()) extend_samples();
+    st(t_, ld(k_as_double_) * dt);  // static_cast<double>(k) * dt, as run_episode's
+    if (uniform_) {  // every sample is the first: every lane's inputs are it, written once
+      if (!uniform_written_)
+        for (std::size_t l = 0; l < kLaneWidth; ++l) {
+          ref_.set_lane(l, reference_at_.front());
+          disturbance_[l] = disturbance_at_.front();
+        }
+      uniform_written_ = true;
+      return;
+    }
+    for (std::size_t l = 0; l < kLaneWidth; ++l) {
+      const std::size_t k = k_[l];
+      ref_.value[l] = reference_at_[k].value;
+      ref_.rate[l] = reference_at_[k].rate;
+      ref_.acceleration[l] = reference_at_[k].acceleration;
+      disturbance_[l] = disturbance_at_[k];
+    }
+  }
+
+  // The controller's commands through the plant's input limit (its lanes' one call) into u_, 0
+  // on idle lanes. A lane whose command is not finite fails (checked on the command, as
+  // run_episode does, since a limit would clamp an infinite one), one at its episode's last
+  // sample ends; when no lane does either and every input is finite (almost every step) one
+  // pass over the lanes finds it.
+  [[gnu::always_inline]] void limit_commands(const PlantLanes& plant_lanes, LaneQueue& queue) {
+    const std::size_t n = steps_;
+    const LaneBits active_bits = ld(active_bits_);
+    fill_unwritten(u_, active_bits);
+    plant_lanes.limit_input(commanded_, u_);
+    const Lanes active = ones_where(active_bits), c = ld(commanded_), u = ld(u_);
+    st(u_, (Lanes)((LaneBits)u & active_bits));
+    Lanes special = c - c == 0.0 ? Lanes{} : active;
+    special = u - u == 0.0 ? special : active;  // unwritten, or the plant's own non-finite input
+    special = ld(k_as_double_) == static_cast<double>(n) ? active : special;
+    if (!any(special)) return;
+    const LaneValues& y = s()[at_.tracked];
+    const LaneValues& w = s()[at_.watched];
+    for (std::size_t l = 0; l < kLaneWidth; ++l) {
+      if (!active_[l]) continue;
+      const double command = commanded_[l];
+      if (!(command - command == 0.0)) {  // the engine's unwritten NaN, or the law's own
+        if (unwritten(command)) throw LaneKernelFault(problem_.controller_plugin, "update", l);
+        result_[l].status = EpisodeStatus::failed;
+        result_[l].message = detail::non_finite_input_message(command, t_[l]);
+        u_[l] = 0.0;
+        end(l, k_[l], queue);
+        continue;
+      }
+      if (unwritten(u_[l])) throw LaneKernelFault(problem_.plant_plugin, "limit_input", l);
+      if (k_[l] == n) {  // the episode's last sample
+        lane_metrics(l).finish(t_[l], ref_.value[l] - y[l], y[l], w[l]);
+        end(l, k_[l], queue);
+      }
+    }
+  }
+
+  // After a step: every active lane one step on, and the per-lane checks (written, finite, the
+  // fall limit, the terminal window) only for the lanes that need them. x - x is 0 for a finite x
+  // and NaN otherwise (the engine's unwritten NaN included), so a lane's sum over its states is 0
+  // exactly when its new state is finite: one pass over every lane, which vectorizes, flags the
+  // lanes that are not, or are past the fall limit; with a terminal window every lane is checked.
+  [[gnu::always_inline]] void check_steps(LaneQueue& queue) {
+    const Lanes zero{};
+    Lanes not_finite = zero;
+    for (std::size_t i = 0; i < s().size(); ++i) {
+      const Lanes x = ld(s()[i]);
+      not_finite += x - x;
+    }
+    const std::vector<TerminalBound>& bounds = scenario_.terminal_bounds;
+    const double limit = scenario_.terminal_limit;
+    const LaneValues& watched = s()[at_.watched];
+    const Lanes active = ones_where(ld(active_bits_));
+    st(k_as_double_, ld(k_as_double_) + active);
+    for (std::size_t l = 0; l < kLaneWidth; ++l) k_[l] += active_[l];
+    ++max_k_;
+    Lanes flagged = not_finite == 0.0 ? zero : active;
+    flagged = abs_of(ld(watched)) < limit ? flagged : active;  // a NaN is not below the limit
+    if (bounds.empty() && !any(flagged)) return;
+    for (std::size_t l = 0; l < kLaneWidth; ++l) {
+      if (!active_[l] || (bounds.empty() && flagged[l] == 0.0)) continue;
+      check_written(l);
+      const bool past_limit = std::abs(watched[l]) >= limit;
+      const std::size_t outside =
+          bounds.empty()
+              ? 0
+              : detail::outside_bound(bounds, [this, l](std::size_t i) { return s()[i][l]; });
+      if (!finite(l) || past_limit || outside < bounds.size())
+        fall(l, past_limit || bounds.empty() ? 0 : bounds[outside].condition, queue);
+    }
+  }
+
+  // Starts the queue's next candidates in idle lanes, while it has any; false once no lane is
+  // active (the queue is empty and every episode ended).
+  [[gnu::always_inline]] bool refill(ControllerLanes& controller, LaneQueue& queue) {
+    if (active_count_ < kLaneWidth && !drained_) fill(controller, queue);
+    return active_count_ > 0;
   }
 
   // The reference and the disturbance at every sample an active lane has reached, made once per
@@ -193,10 +287,10 @@ class LaneRun {
   // of early falls does not pay for samples none of its episodes reach.
   void extend_samples() {
     std::size_t last = 0;
-    for (std::size_t l = 0; l < kLaneWidth; ++l)
-      if (active_[l]) last = std::max(last, k_[l]);
+    for (std::size_t l = 0; l < kLaneWidth; ++l) last = std::max(last, k_[l]);
+    max_k_ = last;
     if (last < disturbance_at_.size()) return;
-    const std::size_t samples = scenario_.steps() + 1;
+    const std::size_t samples = steps_ + 1;
     const std::size_t end = std::min(samples, std::max(last + 1, 2 * disturbance_at_.size() + 256));
     reference_at_.reserve(samples);
     disturbance_at_.reserve(samples);
@@ -204,7 +298,17 @@ class LaneRun {
       const double t = static_cast<double>(k) * scenario_.dt;
       reference_at_.push_back(scenario_.reference.at(t));
       disturbance_at_.push_back(plant_.disturbance(t));
+      uniform_ = uniform_ && same_bits(reference_at_.back(), reference_at_.front()) &&
+                 same_bits(disturbance_at_.back(), disturbance_at_.front());
     }
+  }
+
+  static bool same_bits(double a, double b) {
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+  }
+  static bool same_bits(const Reference& a, const Reference& b) {
+    return same_bits(a.value, b.value) && same_bits(a.rate, b.rate) &&
+           same_bits(a.acceleration, b.acceleration);
   }
 
   // Starts the queue's next candidates in the idle lanes; false once no lane is active (the
@@ -227,7 +331,7 @@ class LaneRun {
           controller.set_gains(l, candidates_.row(accepted_));
           has_gains_[l] = true;
         }
-    return any_active();
+    return active_count_ > 0;
   }
 
   // Candidate `row` begins its episode in lane l, unless the controller refuses its gains.
@@ -253,6 +357,9 @@ class LaneRun {
     sums_.reset_lane(l);
     s().set_lane(l, initial_);
     active_[l] = true;
+    active_bits_[l] = -1;
+    k_as_double_[l] = 0.0;
+    ++active_count_;
   }
 
   static EpisodeResult refused(std::string message) {
@@ -309,6 +416,10 @@ class LaneRun {
     r.metrics = lane_metrics(l).metrics();
     detail::fail_if_metrics_not_finite(r);
     active_[l] = false;
+    active_bits_[l] = 0;
+    --active_count_;
+    k_[l] = 0;  // an idle lane reads the tables' first sample (lane_inputs)
+    k_as_double_[l] = 0.0;
     s().set_lane(l, plant_.shape().operating_point);
     queue.write(row_[l], std::move(r));
     wrote_ = true;
@@ -318,11 +429,16 @@ class LaneRun {
   // Episodes of more samples compute them per step (tables of 32 MiB at most).
   static constexpr std::size_t kMaxTabledSamples = std::size_t{1} << 20;
   bool tabled_ = false;
+  // Whether every sample of the tables so far is the first one, to the bit (a step reference and
+  // a constant disturbance, the usual scenario), and whether the lanes' inputs hold it already.
+  bool uniform_ = true;
+  bool uniform_written_ = false;
 
   const EvaluationProblem& problem_;
   const Plant& plant_;
   const Scenario& scenario_;
   const Batch& candidates_;
+  const std::size_t steps_;  // the scenario's (Scenario::steps() is not inline: once)
   const detail::StateIndices at_;
   State initial_;
   std::vector<Reference> reference_at_;
@@ -332,6 +448,11 @@ class LaneRun {
   std::array<std::size_t, kLaneWidth> k_{};
   std::array<EpisodeResult, kLaneWidth> result_{};
   LaneMask active_{};
+  LaneBitValues active_bits_{};  // active_ as bits, for the vector selects
+  LaneValues k_as_double_{};     // k_ as doubles (exact), for the vector operations
+  std::size_t active_count_ = 0;
+  // At least the largest k_ of any lane: the tables are extended once it reaches their end.
+  std::size_t max_k_ = 0;
   std::array<bool, kLaneWidth> has_gains_{};
   std::size_t accepted_ = LaneQueue::kNone;  // a candidate whose gains the controller took
   bool drained_ = false;

@@ -1,7 +1,8 @@
 #include "lane_metrics.hpp"
 
 #include <cmath>
-#include <cstring>
+
+#include "lane_vectors.hpp"
 
 namespace tuner::detail {
 
@@ -12,34 +13,7 @@ LaneMetrics::LaneMetrics(const MetricsAccumulator& like)
       band_(like.band()),
       tail_(like.tail()) {}
 
-// GCC notes that a 64-byte vector is returned without AVX-512 in the ABI; these helpers are
-// internal and inlined, so no call passes one.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wpsabi"
-#endif
-
-namespace {
-
-// All kLaneWidth lanes as one GCC vector, split by the compiler into the widest registers of the
-// variant it compiles (control/src/sliding_mode_lanes.cpp does the same): each operation is the
-// scalar one on every lane. A plain loop over the lanes does not vectorize (GCC keeps its
-// branches).
-using Lanes = double __attribute__((vector_size(kLaneWidth * sizeof(double))));
-
-inline Lanes ld(const LaneValues& v) {
-  Lanes r;
-  std::memcpy(&r, v.data(), sizeof r);
-  return r;
-}
-inline void st(LaneValues& v, const Lanes& r) { std::memcpy(v.data(), &r, sizeof r); }
-
-// std::max(a, b) as it is written: b only if a < b (so a NaN b leaves a); std::abs as the sign
-// bit cleared.
-inline Lanes max_of(Lanes a, Lanes b) { return a < b ? b : a; }
-using LaneBits = long long __attribute__((vector_size(kLaneWidth * sizeof(double))));
-inline Lanes abs_of(Lanes a) { return (Lanes)((LaneBits)a & ~(LaneBits{} + (1LL << 63))); }
-
-}  // namespace
+using namespace lane_vectors;
 
 // One sample of every lane in GCC vector operations; compiled for AVX-512F, AVX2 and the
 // baseline with -ffp-contract=off (core/CMakeLists.txt), so that every variant, and each lane,

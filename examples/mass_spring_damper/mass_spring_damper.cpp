@@ -43,9 +43,16 @@ struct MassSpringDamperRates {
   }
 };
 
+// The force actually applied for a commanded one (the plant and its lanes share it, so that both
+// give the same bits).
+double limit_force(double u, double u_max) {
+  return u_max > 0.0 ? std::clamp(u, -u_max, u_max) : u;
+}
+
 class MassSpringDamperLanes final : public tuner::PlantLanes {
  public:
-  explicit MassSpringDamperLanes(const MassSpringDamperRates& rates) : rates_(rates) {}
+  MassSpringDamperLanes(const MassSpringDamperRates& rates, double u_max)
+      : rates_(rates), u_max_(u_max) {}
 
   void step(const tuner::LaneState& s, const tuner::LaneValues& u,
             const tuner::LaneValues& disturbance, double dt,
@@ -72,15 +79,20 @@ class MassSpringDamperLanes final : public tuner::PlantLanes {
       out.b[1][l] = rates_.inverse_mass;
     }
   }
+  // API 7: the input limit for every lane in one call.
+  void limit_input(const tuner::LaneValues& commanded, tuner::LaneValues& u) const override {
+    for (std::size_t l = 0; l < tuner::kLaneWidth; ++l) u[l] = limit_force(commanded[l], u_max_);
+  }
 
  private:
   MassSpringDamperRates rates_;
+  double u_max_;
 };
 
 class MassSpringDamper final : public tuner::Plant {
  public:
   MassSpringDamper(double m, double c, double k, double u_max)
-      : rates_{1.0 / m, c, k}, u_max_(u_max), lanes_(rates_) {}
+      : rates_{1.0 / m, c, k}, u_max_(u_max), lanes_(rates_, u_max) {}
 
   const tuner::PlantShape& shape() const override { return shape_; }
 
@@ -94,9 +106,7 @@ class MassSpringDamper final : public tuner::Plant {
     return {rates_(s, {0.0, disturbance}), tuner::State{0.0, rates_.inverse_mass}};
   }
   double disturbance(double) const override { return 0.0; }
-  double limit_input(double u) const override {
-    return u_max_ > 0.0 ? std::clamp(u, -u_max_, u_max_) : u;
-  }
+  double limit_input(double u) const override { return limit_force(u, u_max_); }
   const tuner::PlantLanes* lanes() const override { return &lanes_; }
 
  private:

@@ -93,7 +93,7 @@ TwsbPlant::TwsbPlant(const TwsbParameters& params) : p_(params) {
   a11_a22_ = a11_ * a22_;
   lanes_ = TwsbLanes({back_emf_rate_, wheel_force_gain_, torque_gain_, m_lg_, gravity_torque_, a11_,
                       a22_, a11_a22_, p_.Z},
-                     best_twsb_lane_kernels());
+                     p_.Vmax, best_twsb_lane_kernels());
 
   // The mass matrix's determinant is >= m*Ig > 0 (a11 >= m) for accepted values; this only guards
   // against values so extreme that it underflows or overflows.
@@ -169,10 +169,7 @@ double TwsbPlant::disturbance(double t) const {
   return plants::Pulse{p_.F, p_.F_start, p_.F_duration}.at(t);
 }
 
-double TwsbPlant::limit_input(double commanded) const {
-  if (p_.Vmax <= 0.0) return commanded;
-  return std::clamp(commanded, -p_.Vmax, p_.Vmax);
-}
+double TwsbPlant::limit_input(double commanded) const { return limit_voltage(commanded, p_.Vmax); }
 
 ParameterList TwsbFactory::parameters() const { return twsb_parameters(); }
 

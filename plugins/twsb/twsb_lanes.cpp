@@ -3,6 +3,7 @@
 // CMakeLists.txt's choice (TUNER_TWSB_LANES_AVX2, TUNER_TWSB_LANES_AVX512F).
 #include "twsb_lanes.hpp"
 
+#include <cstring>
 #include <xsimd/xsimd.hpp>
 
 namespace tuner::twsb {
@@ -21,6 +22,34 @@ std::vector<TwsbLaneKernels> runnable_twsb_lane_kernels() {
   if (cpu.avx512f) sets.push_back(twsb_lane_kernels_avx512f());
 #endif
   return sets;
+}
+
+namespace {
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"  // the vectors below never cross a call
+#endif
+
+// std::clamp(c, -Vmax, Vmax) on all 8 lanes as one GCC vector (the same comparisons, so the same
+// bits), compiled for the widest registers the CPU has: the engine's lane runner reads u in one
+// 64-byte load, which the narrower stores of a plain loop (GCC prefers 32-byte vectors even for
+// AVX-512) could not forward to, and would stall on.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+void limit_voltages(const LaneValues& commanded, double Vmax, LaneValues& u) {
+  using Lanes = double __attribute__((vector_size(kLaneWidth * sizeof(double))));
+  Lanes c;
+  std::memcpy(&c, commanded.data(), sizeof c);
+  const Lanes lo = Lanes{} - Vmax, hi = Lanes{} + Vmax;
+  const Lanes limited = Vmax <= 0.0 ? c : c < lo ? lo : (hi < c ? hi : c);
+  std::memcpy(u.data(), &limited, sizeof limited);
+}
+
+}  // namespace
+
+void TwsbLanes::limit_input(const LaneValues& commanded, LaneValues& u) const {
+  limit_voltages(commanded, Vmax_, u);
 }
 
 const TwsbLaneKernels& best_twsb_lane_kernels() {

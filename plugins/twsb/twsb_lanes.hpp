@@ -7,6 +7,7 @@
 // sin and cos, lane_sincos.hpp, use no fused operation), so they give the same bits; they differ
 // from the scalar plant only by that sin and cos against the C library's (within 2 ulp),
 // docs/design.md.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -37,11 +38,17 @@ TwsbLaneKernels twsb_lane_kernels_generic();
 std::vector<TwsbLaneKernels> runnable_twsb_lane_kernels();
 const TwsbLaneKernels& best_twsb_lane_kernels();
 
+// The applied voltage for a commanded one: clamped to [-Vmax, Vmax], not limited for Vmax = 0
+// (TwsbPlant::limit_input and its lanes, so that both give the same bits).
+inline double limit_voltage(double commanded, double Vmax) {
+  return Vmax <= 0.0 ? commanded : std::clamp(commanded, -Vmax, Vmax);
+}
+
 class TwsbLanes final : public PlantLanes {
  public:
   TwsbLanes() = default;
-  TwsbLanes(const TwsbLaneCoefficients& c, const TwsbLaneKernels& kernels)
-      : c_(c), kernels_(&kernels) {}
+  TwsbLanes(const TwsbLaneCoefficients& c, double Vmax, const TwsbLaneKernels& kernels)
+      : c_(c), Vmax_(Vmax), kernels_(&kernels) {}
   void step(const LaneState& s, const LaneValues& u, const LaneValues& disturbance, double dt,
             LaneState& next) const override {
     next.resize(4);
@@ -53,10 +60,12 @@ class TwsbLanes final : public PlantLanes {
     out.b.resize(4);
     kernels_->affine(c_, s.rows(), disturbance.data(), out.f.rows(), out.b.rows());
   }
+  void limit_input(const LaneValues& commanded, LaneValues& u) const override;
   const char* isa() const { return kernels_->isa; }
 
  private:
   TwsbLaneCoefficients c_;
+  double Vmax_ = 0.0;
   const TwsbLaneKernels* kernels_ = nullptr;
 };
 

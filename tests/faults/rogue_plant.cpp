@@ -21,11 +21,13 @@ tuner::PlantShape rogue_shape() {
   return s;
 }
 
-// The plant's lanes, one lane at a time through Plant::step; TUNER_TEST_FAULT=plant.lanes.half
-// makes step() write only the first half of the lanes (a kernel with a wrong loop bound).
+// The plant's lanes, one lane at a time through the scalar plant; TUNER_TEST_FAULT=plant.lanes.half
+// makes step() write only the first half of the lanes (a kernel with a wrong loop bound), and
+// plant.lanes.limit_half limit_input() the same.
 class RoguePlantLanes final : public tuner::PlantLanes {
  public:
-  RoguePlantLanes(const tuner::Plant& plant, bool half) : plant_(plant), half_(half) {}
+  RoguePlantLanes(const tuner::Plant& plant, bool half, bool limit_half)
+      : plant_(plant), half_(half), limit_half_(limit_half) {}
   void step(const tuner::LaneState& s, const tuner::LaneValues& u,
             const tuner::LaneValues& disturbance, double dt,
             tuner::LaneState& next) const override {
@@ -44,10 +46,14 @@ class RoguePlantLanes final : public tuner::PlantLanes {
       out.b.set_lane(l, m.b);
     }
   }
+  void limit_input(const tuner::LaneValues& commanded, tuner::LaneValues& u) const override {
+    const std::size_t written = limit_half_ ? tuner::kLaneWidth / 2 : tuner::kLaneWidth;
+    for (std::size_t l = 0; l < written; ++l) u[l] = plant_.limit_input(commanded[l]);
+  }
 
  private:
   const tuner::Plant& plant_;
-  bool half_;
+  bool half_, limit_half_;
 };
 
 class RoguePlant final : public tuner::Plant {
@@ -55,7 +61,8 @@ class RoguePlant final : public tuner::Plant {
   RoguePlant(double a, rogue::Fault fault)
       : a_(a),
         fault_(std::move(fault)),
-        lanes_(*this, fault_.entry == "lanes" && fault_.how == "half") {}
+        lanes_(*this, fault_.entry == "lanes" && fault_.how == "half",
+               fault_.entry == "lanes" && fault_.how == "limit_half") {}
   const tuner::PlantShape& shape() const override { return shape_; }
   tuner::State derivative(const tuner::State& s, const tuner::PlantInput& in) const override {
     rogue::maybe_throw(fault_, "derivative");

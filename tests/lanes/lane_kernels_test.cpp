@@ -5,8 +5,10 @@
 
 #include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <vector>
 #include <xsimd/xsimd.hpp>
@@ -78,6 +80,36 @@ TEST(LaneKernels, ThePlantRunsTheWidestBuiltVariantTheCpuRuns) {
 #endif
 }
 
+// API 7's lane input limit is the scalar limit_input to the bit on every lane: inside, on and
+// beyond the limit, at the infinities and NaN, with the limit set (24 V) and not (0).
+TEST(LaneKernels, TheLaneInputLimitIsTheScalarOneOnEveryLane) {
+  for (const double vmax : {24.0, 0.0}) {
+    twsb::TwsbParameters p;
+    p.Vmax = vmax;
+    const twsb::TwsbPlant plant{p};
+    const LaneValues commanded{-1e300, -24.000000000000004,
+                               -24.0,  -3.5,
+                               0.0,    23.999,
+                               1e9,    std::numeric_limits<double>::infinity()};
+    LaneValues u{};
+    plant.lanes()->limit_input(commanded, u);
+    for (std::size_t l = 0; l < kLaneWidth; ++l)
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(u[l]),
+                std::bit_cast<std::uint64_t>(plant.limit_input(commanded[l])))
+          << "Vmax " << vmax << ", lane " << l << ", commanded " << commanded[l];
+    LaneValues nan_commanded = commanded;
+    nan_commanded[3] = std::numeric_limits<double>::quiet_NaN();
+    plant.lanes()->limit_input(nan_commanded, u);  // an idle lane's NaN command: no throw
+    EXPECT_TRUE(std::isnan(u[3]));
+    if (vmax > 0.0) {
+      EXPECT_EQ(u[0], -24.0);
+      EXPECT_EQ(u[6], 24.0);
+    } else {
+      EXPECT_EQ(u[6], 1e9);
+    }
+  }
+}
+
 TEST(LaneKernels, EveryInstructionSetGivesTheSameBits) {
   const std::vector<twsb::TwsbLaneKernels> sets = twsb::runnable_twsb_lane_kernels();
   if (sets.size() == 1)
@@ -91,7 +123,7 @@ TEST(LaneKernels, EveryInstructionSetGivesTheSameBits) {
     LaneState first(4);
     LaneAffineModel first_model{LaneState(4), LaneState(4)};
     for (std::size_t k = 0; k < sets.size(); ++k) {
-      const twsb::TwsbLanes plant(c, sets[k]);
+      const twsb::TwsbLanes plant(c, 0.0, sets[k]);
       LaneState next;
       LaneAffineModel model;
       plant.step(s, u, per_lane(3.0, 0.5), 1e-3, next);

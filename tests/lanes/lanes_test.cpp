@@ -304,6 +304,9 @@ class ExactLanePlant final : public Plant, private PlantLanes {
       out.b.set_lane(l, m.b);
     }
   }
+  void limit_input(const LaneValues& commanded, LaneValues& u) const override {
+    for (std::size_t l = 0; l < kLaneWidth; ++l) u[l] = inner_.limit_input(commanded[l]);
+  }
   testing::LinearPlant inner_;
 };
 

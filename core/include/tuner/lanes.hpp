@@ -9,7 +9,7 @@
 // for a model-based controller, when its model plant does: the controller's own create_lanes
 // decides that), and the scalar interface otherwise: a plugin without lanes works as before.
 //
-// What the engine guarantees a lane plugin (API version 6):
+// What the engine guarantees a lane plugin (API version 7):
 // - The lanes hold candidates of one scenario (the engine chooses which, and when: those it
 //   expects to run longest first). All lanes share the plant and dt; each lane runs its own
 //   episode at its own time, so the time, the reference and the plant's disturbance are per lane.
@@ -126,6 +126,11 @@ class TUNER_CORE_EXPORT PlantLanes {
   // pass 0 as they do to Plant::affine).
   virtual void affine(const LaneState& s, const LaneValues& disturbance,
                       LaneAffineModel& out) const = 0;
+  // Plant::limit_input for every lane (API 7): u[l] is limit_input(commanded[l]), to the bit.
+  // Every active lane's must be written; the others' is ignored, and their commands may be any
+  // value (NaN included), which must not throw. One call per step of the group, where the
+  // engine made one virtual call per lane before.
+  virtual void limit_input(const LaneValues& commanded, LaneValues& u) const = 0;
 };
 
 // A controller for the lanes of one scenario (ControllerFactory::create_lanes): the lane

@@ -22,7 +22,7 @@
 
 namespace tuner {
 
-inline constexpr std::uint32_t kApiVersion = 6;
+inline constexpr std::uint32_t kApiVersion = 7;
 inline constexpr const char* kToolVersion = TUNER_TOOL_VERSION;
 
 }  // namespace tuner
