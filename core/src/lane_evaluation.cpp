@@ -212,12 +212,14 @@ class LaneRun {
     const LaneBits active_bits = ld(active_bits_);
     fill_unwritten(u_, active_bits);
     plant_lanes.limit_input(commanded_, u_);
-    const Lanes active = ones_where(active_bits), c = ld(commanded_), u = ld(u_);
+    const Lanes c = ld(commanded_), u = ld(u_);
     st(u_, (Lanes)((LaneBits)u & active_bits));
-    Lanes special = c - c == 0.0 ? Lanes{} : active;
-    special = u - u == 0.0 ? special : active;  // unwritten, or the plant's own non-finite input
-    special = ld(k_as_double_) == static_cast<double>(n) ? active : special;
-    if (!any(special)) return;
+    // x - x is +0 (no bit set) for a finite x and NaN otherwise: bits, not comparisons, which
+    // GCC turns back into scalar code where several of them meet.
+    const LaneBits not_finite = (LaneBits)(c - c) | (LaneBits)(u - u);  // u: unwritten, or NaN
+    const Lanes at_last =
+        ld(k_as_double_) == static_cast<double>(n) ? ones_where(active_bits) : Lanes{};
+    if (!any((Lanes)((not_finite & active_bits) | (LaneBits)at_last))) return;
     const LaneValues& y = s()[at_.tracked];
     const LaneValues& w = s()[at_.watched];
     for (std::size_t l = 0; l < kLaneWidth; ++l) {
@@ -258,8 +260,9 @@ class LaneRun {
     st(k_as_double_, ld(k_as_double_) + active);
     for (std::size_t l = 0; l < kLaneWidth; ++l) k_[l] += active_[l];
     ++max_k_;
-    Lanes flagged = not_finite == 0.0 ? zero : active;
-    flagged = abs_of(ld(watched)) < limit ? flagged : active;  // a NaN is not below the limit
+    // Bits set where an active lane is not finite or past the limit (a NaN is not below it).
+    const Lanes past = abs_of(ld(watched)) < limit ? zero : active;
+    const Lanes flagged = (Lanes)(((LaneBits)not_finite & ld(active_bits_)) | (LaneBits)past);
     if (bounds.empty() && !any(flagged)) return;
     for (std::size_t l = 0; l < kLaneWidth; ++l) {
       if (!active_[l] || (bounds.empty() && flagged[l] == 0.0)) continue;

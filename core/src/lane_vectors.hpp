@@ -45,12 +45,13 @@ inline Lanes abs_of(Lanes a) { return (Lanes)((LaneBits)a & ~(LaneBits{} + (1LL 
 // scalar code.)
 inline Lanes ones_where(LaneBits b) { return (Lanes)((LaneBits)(Lanes{} + 1.0) & b); }
 
-// Whether any lane of `v`, of lanes 1 or +0, is 1: an OR of the lanes' bits, which GCC reduces
-// as a tree (a sum of doubles it must add in order, one lane after another).
+// Whether any lane of `v` has a bit set (lanes of 1 and +0, or of bits): an OR, which GCC reduces
+// as a tree where a sum of doubles is added in order, lane after lane.
 inline bool any(Lanes v) {
-  double r = 0.0;
-  for (std::size_t l = 0; l < kLaneWidth; ++l) r += v[l];
-  return r != 0.0;
+  const LaneBits bits = (LaneBits)v;
+  long long r = 0;
+  for (std::size_t l = 0; l < kLaneWidth; ++l) r |= bits[l];
+  return r != 0;
 }
 
 }  // namespace tuner::detail::lane_vectors
