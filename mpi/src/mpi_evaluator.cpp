@@ -67,6 +67,26 @@ std::size_t slice_size(std::size_t candidates, std::size_t evaluating_ranks) {
   return balanced;
 }
 
+std::vector<std::size_t> deal_slices(std::span<const std::size_t> expected_steps, std::size_t cases,
+                                     std::size_t candidates, std::size_t size) {
+  const std::size_t tasks = size == 0 ? 0 : (candidates + size - 1) / size;
+  if (tasks < 2 || cases == 0 || expected_steps.size() != candidates * cases) return {};
+  std::vector<std::size_t> dealt(candidates);
+  std::vector<std::size_t> load(tasks, 0), filled(tasks, 0);
+  for (std::size_t k = 0; k < candidates; ++k) {
+    std::size_t steps = 0;
+    for (std::size_t j = 0; j < cases; ++j) steps += expected_steps[k * cases + j];
+    std::size_t to = tasks;
+    for (std::size_t t = 0; t < tasks; ++t) {
+      const std::size_t room = std::min(candidates, (t + 1) * size) - t * size;
+      if (filled[t] < room && (to == tasks || load[t] < load[to])) to = t;
+    }
+    dealt[to * size + filled[to]++] = k;
+    load[to] += steps;
+  }
+  return dealt;
+}
+
 namespace {
 
 // A task: [begin][end][dim][the slice's candidates, row-major].
@@ -126,13 +146,20 @@ void MpiEvaluator::evaluate_batch(const Batch& batch, BatchResult& result) {
   const EvaluationProblem& problem = this->problem();
   // The lane groups as the oneTBB backend forms them, so that every group, and so every result,
   // is the same at any rank count.
-  const Batch& candidates = grouping_.arrange(problem, batch);
+  const Batch& arranged = grouping_.arrange(problem, batch);
   const std::size_t cases = problem.cases.size();
-  const std::size_t n = candidates.size();
+  const std::size_t n = arranged.size();
   result.episodes.resize(n * cases);
   const std::size_t ranks =
       static_cast<std::size_t>(queue_.workers()) + (queue_.options().root_evaluates ? 1 : 0);
   const std::size_t size = slice_size(n, ranks);
+  const std::vector<std::size_t> dealt = deal_slices(grouping_.expected_steps(), cases, n, size);
+  if (!dealt.empty()) {
+    dealt_.resize(n, arranged.dim());
+    for (std::size_t k = 0; k < n; ++k)
+      std::ranges::copy(arranged.row(dealt[k]), dealt_.row(k).begin());
+  }
+  const Batch& candidates = dealt.empty() ? arranged : dealt_;
   const std::size_t tasks = (n + size - 1) / size;
   const auto begin_of = [&](std::size_t t) { return t * size; };
   const auto end_of = [&](std::size_t t) { return std::min(n, (t + 1) * size); };
@@ -157,6 +184,13 @@ void MpiEvaluator::evaluate_batch(const Batch& batch, BatchResult& result) {
   info_.last_batch_bytes_received = stats.bytes_received;
   result.lane_steps = 0;
   for (std::size_t paid : lane_steps) result.lane_steps += paid;
+  if (!dealt.empty()) {  // back in the arranged order
+    undealt_.resize(n * cases);
+    for (std::size_t k = 0; k < n; ++k)
+      for (std::size_t j = 0; j < cases; ++j)
+        undealt_[dealt[k] * cases + j] = std::move(result.episodes[k * cases + j]);
+    std::swap(result.episodes, undealt_);
+  }
   grouping_.finish(problem, result);
   combine_costs(problem, result);
 }

@@ -16,6 +16,11 @@ add_executable(mpi_rank_supervisor_test rank_supervisor_test.cpp)
 target_link_libraries(mpi_rank_supervisor_test PRIVATE tuner::mpi GTest::gtest_main)
 gtest_discover_tests(mpi_rank_supervisor_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mpi TIMEOUT 60)
 
+# Rank 0's deal of a batch to its slices: arithmetic, no launcher either.
+add_executable(mpi_slice_deal_test slice_deal_test.cpp)
+target_link_libraries(mpi_slice_deal_test PRIVATE tuner::mpi GTest::gtest_main)
+gtest_discover_tests(mpi_slice_deal_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mpi TIMEOUT 60)
+
 add_executable(mpi_work_queue_test work_queue_test.cpp)
 target_link_libraries(mpi_work_queue_test PRIVATE tuner::mpi)
 # Each entry needs both the exit status 0 and rank 0's "passed MODE" line (expect_passed.sh).

@@ -25,6 +25,16 @@ namespace tuner::mpi {
 // result does not depend on its slice.
 std::size_t slice_size(std::size_t candidates, std::size_t evaluating_ranks);
 
+// Where each candidate of an arranged batch (longest forecast first; `expected_steps` its
+// forecast, `cases` per candidate as LaneGrouping::expected_steps gives it) goes among slices of
+// `size`: position k of the dealt batch holds arranged row dealt[k]. Each candidate in turn joins
+// the slice with the least forecast work so far that has room (the longest-processing-time rule),
+// so that the ranks' slices take about as long, and each slice keeps the longest first; in
+// contiguous slices the longest candidates would all share the first. Empty (no dealing) without
+// a forecast or with a single slice. The deal moves candidates between slices, never a result.
+std::vector<std::size_t> deal_slices(std::span<const std::size_t> expected_steps, std::size_t cases,
+                                     std::size_t candidates, std::size_t size);
+
 struct MpiEvaluatorInfo {
   int ranks = 1;
   std::vector<std::string> hosts;     // by rank
@@ -67,6 +77,8 @@ class MpiEvaluator : public Evaluator {
   nlohmann::json request_;
   std::unique_ptr<class Arena> arena_;
   detail::LaneGrouping grouping_;  // the lane groups, as the oneTBB backend forms them
+  Batch dealt_;                    // the arranged batch dealt to the slices (deal_slices)
+  std::vector<EpisodeResult> undealt_;
   MpiEvaluatorInfo info_;
 };
 
