@@ -113,8 +113,10 @@ class LaneRun {
   // The steps, compiled for AVX-512F, AVX2 and the baseline (the per-lane bookkeeping in the
   // widest registers). What the plugins throw is caught here and returned: GCC 12 gives a call
   // through a target_clones dispatcher no unwind path, so an exception leaving a clone would end
-  // the process.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+  // the process. Not under ThreadSanitizer: this clone's dispatcher, local to the library, is
+  // resolved while the library loads, before TSan's runtime is up, and its instrumented code
+  // crashes there.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_THREAD__)
   __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
   std::exception_ptr
