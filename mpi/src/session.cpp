@@ -73,6 +73,11 @@ Session::~Session() {
   }
   // The lost rank cannot take part in MPI_Finalize; a failed run must reach mpirun's status.
   std::fflush(nullptr);
+  // Interrupted by a signal (exit 130 or 143), which mpirun forwards to every rank as it ends the
+  // job itself: an MPI_Abort racing that shutdown can leave Open MPI 4.1's mpirun deadlocked in
+  // PMIx_server_finalize with every rank gone (one run in three of mpi_cli_interrupted). Rank 0
+  // leaves without it: mpirun sees a rank end without finalizing and ends the job, non-zero.
+  if (rank_ == 0 && (exit_status_ == 130 || exit_status_ == 143)) std::_Exit(exit_status_);
   if (rank_ == 0) MPI_Abort(MPI_COMM_WORLD, exit_status_ == kUnset ? 3 : exit_status_);
 }
 
