@@ -65,3 +65,8 @@ endif()
 if(TARGET test_fmus)
   add_dependencies(tuner_bench test_fmus)
 endif()
+# The plain loop's variant with twsb's sin and cos (plugins/shared/scalar_sincos.hpp), built as the
+# plant is (no FMA contraction).
+target_include_directories(tuner_bench SYSTEM PRIVATE ${xsimd_INCLUDE_DIRS})
+target_include_directories(tuner_bench PRIVATE ${PROJECT_SOURCE_DIR}/plugins/shared)
+set_source_files_properties(reference_loop_bench.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

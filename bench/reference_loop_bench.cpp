@@ -4,17 +4,23 @@
 // affine model, the law with z integrated as in tuner/sliding_mode.hpp, the trapezoidal ISE), in
 // one function the compiler sees whole at -O3. It refuses to report unless its ISE equals the
 // engine's for the same gains (to kIseTolerance), so that the two time the same episode;
-// bench/summarize.py divides the engine's ns per step by this one's.
+// bench/summarize.py divides the engine's ns per step by this one's. Its sin and cos are the C
+// library's (the yardstick of issues 15 and 28); BM_ReferenceLoop/ismc_lane_sincos is the same loop
+// with the engine's own (twsb's, the lane polynomials of plugins/shared/lane_sincos.hpp), the
+// stricter yardstick: what a plain loop makes of the engine's arithmetic.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "allocation_counter.hpp"
 #include "bench_support.hpp"
+#include "scalar_sincos.hpp"
 #include "tuner/evaluator.hpp"
 #include "tuner/format.hpp"
 #include "tuner/parameter.hpp"
@@ -80,12 +86,25 @@ inline void accelerations(const Robot& p, double x_dot, double sin_t, double cos
   cos_t = std::cos(theta);
 }
 
+// Whose sin and cos the loop calls: the C library's, or the lane polynomials twsb uses.
+enum class Sincos { c_library, lanes };
+
+template <Sincos kSincos>
+std::pair<double, double> sin_cos(double theta) {
+  if constexpr (kSincos == Sincos::lanes)
+    return lanes::scalar_sincos(theta);
+  else
+    return {std::sin(theta), std::cos(theta)};
+}
+
 // kSeparateModel: false is the plain loop, where GCC computes sin and cos of theta_k once for the
 // model and the first RK4 stage (4 sincos calls per step); true keeps them apart (5, as the
 // engine), to show what that one call costs.
-template <bool kSeparateModel>
-LoopResult reference_episode(const Robot& p, const Gains& g, double duration, double dt,
-                             double x_target, double theta_fall) {
+// Flattened: with the inlined polynomials GCC would otherwise call the RK4 stages' lambda out of
+// line (with the C library's sin and cos it inlines it either way).
+template <bool kSeparateModel, Sincos kSincos = Sincos::c_library>
+[[gnu::flatten]] LoopResult reference_episode(const Robot& p, const Gains& g, double duration,
+                                              double dt, double x_target, double theta_fall) {
   const std::size_t n = static_cast<std::size_t>(std::llround(duration / dt));
   double s[4] = {0.0, 0.0, 0.0, 0.0};
   double z[2] = {0.0, 0.0}, e_prev[2] = {0.0, 0.0};
@@ -98,8 +117,7 @@ LoopResult reference_episode(const Robot& p, const Gains& g, double duration, do
     if constexpr (kSeparateModel) {
       separate_sin_cos(s[2], sin_t, cos_t);
     } else {
-      sin_t = std::sin(s[2]);
-      cos_t = std::cos(s[2]);
+      std::tie(sin_t, cos_t) = sin_cos<kSincos>(s[2]);
     }
     double f[2], b[2];
     accelerations(p, s[1], sin_t, cos_t, s[3], 0.0, f[0], f[1]);
@@ -135,7 +153,8 @@ LoopResult reference_episode(const Robot& p, const Gains& g, double duration, do
     const auto rates = [&](const double* x, double* d) {
       d[0] = x[1];
       d[2] = x[3];
-      accelerations(p, x[1], std::sin(x[2]), std::cos(x[2]), x[3], va, d[1], d[3]);
+      const auto [sin_x, cos_x] = sin_cos<kSincos>(x[2]);
+      accelerations(p, x[1], sin_x, cos_x, x[3], va, d[1], d[3]);
     };
     rates(s, k1);
     for (int i = 0; i < 4; ++i) y[i] = s[i] + 0.5 * dt * k1[i];
@@ -158,7 +177,7 @@ LoopResult reference_episode(const Robot& p, const Gains& g, double duration, do
   return out;
 }
 
-template <bool kSeparateModel>
+template <bool kSeparateModel, Sincos kSincos = Sincos::c_library>
 void BM_ReferenceLoop(benchmark::State& state) {
   if (skip_unless_built(state, "ismc")) return;
   const StepProblem step = make_step_problem("ismc");
@@ -173,7 +192,7 @@ void BM_ReferenceLoop(benchmark::State& state) {
 
   const double engine_ise = evaluate_episode(step.problem.evaluation, v, c).metrics.ise;
   const LoopResult check =
-      reference_episode<kSeparateModel>(robot, gains, duration, dt, target, fall);
+      reference_episode<kSeparateModel, kSincos>(robot, gains, duration, dt, target, fall);
   const double difference = std::abs(check.ise - engine_ise) / std::abs(engine_ise);
   if (check.fell || !(difference <= kIseTolerance)) {
     state.SkipWithError(("the loop's ISE " + format_number(check.ise) + " is not the engine's " +
@@ -186,7 +205,7 @@ void BM_ReferenceLoop(benchmark::State& state) {
   const std::size_t allocations_before = allocation_count();
   for (auto _ : state) {
     const LoopResult r =
-        reference_episode<kSeparateModel>(robot, gains, duration, dt, target, fall);
+        reference_episode<kSeparateModel, kSincos>(robot, gains, duration, dt, target, fall);
     benchmark::DoNotOptimize(r.ise);
     steps += r.steps;
   }
@@ -202,6 +221,9 @@ const bool registered = [] {
   benchmark::RegisterBenchmark("BM_ReferenceLoop/ismc", BM_ReferenceLoop<false>)
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("BM_ReferenceLoop/ismc_separate_model", BM_ReferenceLoop<true>)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_ReferenceLoop/ismc_lane_sincos",
+                               BM_ReferenceLoop<false, Sincos::lanes>)
       ->Unit(benchmark::kMillisecond);
   return true;
 }();

@@ -32,21 +32,26 @@ template <class A>
 }
 
 // sin r and cos r for |r| <= pi/4: r + r z S(z) and 1 - z C(z) with z = r^2, S and C by Estrin's
-// scheme (xsimd's sin_eval and cos_eval coefficients, lowest order first).
-template <class A>
-[[gnu::always_inline]] inline std::pair<xsimd::batch<double, A>, xsimd::batch<double, A>>
-reduced_sincos(const xsimd::batch<double, A>& r) {
-  using B = xsimd::batch<double, A>;
-  const auto c = [](std::uint64_t bits) { return B(std::bit_cast<double>(bits)); };
-  const B z = r * r, z2 = z * z, z4 = z2 * z2;
-  const B s_poly = (c(0xbfc5555555555548) + c(0x3f8111111110f7d0) * z) +
+// scheme (xsimd's sin_eval and cos_eval coefficients, lowest order first). T is a batch or a
+// double: the same operations in the same order, so a lane and a scalar give the same bits.
+template <class T>
+[[gnu::always_inline]] inline std::pair<T, T> polynomial_sincos(const T& r) {
+  const auto c = [](std::uint64_t bits) { return T(std::bit_cast<double>(bits)); };
+  const T z = r * r, z2 = z * z, z4 = z2 * z2;
+  const T s_poly = (c(0xbfc5555555555548) + c(0x3f8111111110f7d0) * z) +
                    z2 * (c(0xbf2a01a019bfdf03) + c(0x3ec71de3567d4896) * z) +
                    z4 * (c(0xbe5ae5e5a9291691) + c(0x3de5d8fd1fcf0ec1) * z);
-  const B c_poly =
+  const T c_poly =
       (c(0x3fe0000000000000) + c(0xbfa5555555555551) * z) +
       z2 * (c(0x3f56c16c16c15d47) + c(0xbefa01a019ddbcd9) * z) +
       z4 * ((c(0x3e927e4f8e06d9a5) + c(0xbe21eea7c1e514d4) * z) + z2 * c(0x3da8ff831ad9b219));
-  return {r + (r * z) * s_poly, B(1.0) - z * c_poly};
+  return {r + (r * z) * s_poly, T(1.0) - z * c_poly};
+}
+
+template <class A>
+[[gnu::always_inline]] inline std::pair<xsimd::batch<double, A>, xsimd::batch<double, A>>
+reduced_sincos(const xsimd::batch<double, A>& r) {
+  return polynomial_sincos(r);
 }
 
 // xsimd's reduction to [-pi/4, pi/4] and the quadrant's signs, for |x| up to 20 pi (beyond, the

@@ -1,37 +1,39 @@
-# The lane kernels (twsb_lanes.hpp): one file per instruction set, each built for its set, all
-# without FMA contraction so that they give the same bits; a static library that the plugin and
-# the programs built on twsb's sources (tests, stability_study) link. The generic variant (xsimd's
+# The plant (twsb.cpp) and its lane kernels (twsb_lanes.hpp): one kernel file per instruction set,
+# each built for its set, all without FMA contraction so that they give the same bits, and the
+# scalar plant built the same way, since its sin and cos are the kernels' (scalar_sincos.hpp); a
+# static library that the plugin and the programs built on twsb (tests, stability_study) link. The generic variant (xsimd's
 # default architecture for the build's flags) is always built; the AVX2 and AVX-512F ones only
 # for an x86 target whose compiler takes the flag, and twsb_lanes.cpp dispatches to those built.
 include(CheckCXXCompilerFlag)
-add_library(twsb_lanes STATIC twsb_lanes.cpp twsb_lanes_generic.cpp)
+add_library(twsb_model STATIC twsb.cpp twsb_lanes.cpp twsb_lanes_generic.cpp)
+set_target_properties(twsb_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   check_cxx_compiler_flag(-mavx2 TUNER_CXX_HAS_MAVX2)
   check_cxx_compiler_flag(-mavx512f TUNER_CXX_HAS_MAVX512F)
 endif()
 if(TUNER_CXX_HAS_MAVX2)
-  target_sources(twsb_lanes PRIVATE twsb_lanes_avx2.cpp)
+  target_sources(twsb_model PRIVATE twsb_lanes_avx2.cpp)
   set_source_files_properties(twsb_lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
-  target_compile_definitions(twsb_lanes PRIVATE TUNER_TWSB_LANES_AVX2)
+  target_compile_definitions(twsb_model PRIVATE TUNER_TWSB_LANES_AVX2)
 endif()
 if(TUNER_CXX_HAS_MAVX512F)
-  target_sources(twsb_lanes PRIVATE twsb_lanes_avx512f.cpp)
+  target_sources(twsb_model PRIVATE twsb_lanes_avx512f.cpp)
   # GCC 12 warns about its own avx512fintrin.h (the rounding intrinsic's unused pass-through).
   set_source_files_properties(twsb_lanes_avx512f.cpp PROPERTIES COMPILE_OPTIONS
     "-mavx512f;-Wno-maybe-uninitialized")
-  target_compile_definitions(twsb_lanes PRIVATE TUNER_TWSB_LANES_AVX512F)
+  target_compile_definitions(twsb_model PRIVATE TUNER_TWSB_LANES_AVX512F)
 endif()
-target_compile_options(twsb_lanes PRIVATE -ffp-contract=off)
-target_link_libraries(twsb_lanes PUBLIC tuner::core)
+target_compile_options(twsb_model PRIVATE -ffp-contract=off)
+target_link_libraries(twsb_model PUBLIC tuner::core)
 # Debian's xsimd target also links xtl, which it does not need (header-only): headers only.
-target_include_directories(twsb_lanes SYSTEM PRIVATE ${xsimd_INCLUDE_DIRS})
-target_include_directories(twsb_lanes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# lane_sincos.hpp, shared with the other plants' lane kernels.
-target_include_directories(twsb_lanes PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../shared)
-set_target_properties(twsb_lanes PROPERTIES CXX_VISIBILITY_PRESET hidden
+target_include_directories(twsb_model SYSTEM PRIVATE ${xsimd_INCLUDE_DIRS})
+target_include_directories(twsb_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# lane_sincos.hpp and scalar_sincos.hpp, shared with the other plants' lane kernels.
+target_include_directories(twsb_model PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../shared)
+set_target_properties(twsb_model PROPERTIES CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
-tuner_warnings(twsb_lanes)
+tuner_warnings(twsb_model)
 
-tuner_add_plugin(twsb twsb.cpp plugin.cpp)
+tuner_add_plugin(twsb plugin.cpp)
 target_include_directories(twsb PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(twsb PRIVATE twsb_lanes)
+target_link_libraries(twsb PRIVATE twsb_model)

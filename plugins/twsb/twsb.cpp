@@ -5,6 +5,7 @@
 
 #include "tuner/error.hpp"
 #include "tuner/format.hpp"
+#include "twsb_equations.hpp"
 
 namespace tuner::twsb {
 
@@ -84,16 +85,17 @@ TwsbPlant::TwsbPlant(const TwsbParameters& params) : p_(params) {
         p_.M * (q - lg_) * (q - lg_);
   a11_ = 2.0 * p_.Mw + 2.0 * p_.Iw / (p_.r * p_.r) + m_;
   a22_ = ig_ + m_ * lg_ * lg_;
-  torque_gain_ = 2.0 * p_.Km / p_.R;
   // Constant factors of the equations, made once so that a derivative has one division.
-  back_emf_rate_ = p_.Ke / p_.r;
-  wheel_force_gain_ = torque_gain_ / p_.r;
-  m_lg_ = m_ * lg_;
-  gravity_torque_ = m_ * p_.g * lg_;
-  a11_a22_ = a11_ * a22_;
-  lanes_ = TwsbLanes({back_emf_rate_, wheel_force_gain_, torque_gain_, m_lg_, gravity_torque_, a11_,
-                      a22_, a11_a22_, p_.Z},
-                     p_.Vmax, best_twsb_lane_kernels());
+  c_.torque_gain = 2.0 * p_.Km / p_.R;
+  c_.back_emf_rate = p_.Ke / p_.r;
+  c_.wheel_force_gain = c_.torque_gain / p_.r;
+  c_.m_lg = m_ * lg_;
+  c_.gravity_torque = m_ * p_.g * lg_;
+  c_.a11 = a11_;
+  c_.a22 = a22_;
+  c_.a11_a22 = a11_ * a22_;
+  c_.Z = p_.Z;
+  lanes_ = TwsbLanes(c_, p_.Vmax, best_twsb_lane_kernels());
 
   // The mass matrix's determinant is >= m*Ig > 0 (a11 >= m) for accepted values; this only guards
   // against values so extreme that it underflows or overflows.
@@ -104,65 +106,24 @@ TwsbPlant::TwsbPlant(const TwsbParameters& params) : p_(params) {
                      ", l = " + format_number(p_.l) + ", M = " + format_number(p_.M));
 }
 
-inline TwsbPlant::MassMatrix TwsbPlant::mass_matrix(double cos_t) const {
-  const double coupling = m_lg_ * cos_t;
-  // det >= a11*a22 - (m Lg)^2 > 0 for every theta.
-  return {coupling, 1.0 / (a11_a22_ - coupling * coupling)};
-}
+namespace {
+using Equations = TwsbEquations<double>;
 
-inline TwsbPlant::Accelerations TwsbPlant::solve(const MassMatrix& mm, double rhs_x,
-                                                 double rhs_theta) const {
-  // [a11 coupling; coupling a22] [x_dd; theta_dd] = [rhs_x; rhs_theta], by Cramer's rule.
-  return {(rhs_x * a22_ - mm.coupling * rhs_theta) * mm.inverse_det,
-          (a11_ * rhs_theta - mm.coupling * rhs_x) * mm.inverse_det};
-}
-
-inline TwsbPlant::Accelerations TwsbPlant::accelerations(const Vector& s, const PlantInput& in,
-                                                         double sin_t, double cos_t,
-                                                         const MassMatrix& mm) const {
-  const double theta_dot = s[kThetaDot];
-  // The motors' voltage minus their back-EMF (V); the torque of both on the wheels is
-  // torque_gain times it, and its reaction acts on the body.
-  const double drive = in.u - back_emf_rate_ * s[kXDot];
-  // Lagrange, theta from upright: gravity enters with +sin, the paper's Eq. 6 has the hanging
-  // pendulum's sign.
-  // The disturbance is the horizontal force on the body (N), Z above the axle.
-  const double force = in.disturbance;
-  const double rhs_x = wheel_force_gain_ * drive + m_lg_ * theta_dot * theta_dot * sin_t + force;
-  const double rhs_theta = -(torque_gain_ * drive) + gravity_torque_ * sin_t + force * p_.Z * cos_t;
-  return solve(mm, rhs_x, rhs_theta);
-}
-
-inline TwsbPlant::Vector TwsbPlant::rates(const Vector& s, const PlantInput& in) const {
-  const double sin_t = std::sin(s[kTheta]);
-  const double cos_t = std::cos(s[kTheta]);
-  const Accelerations a = accelerations(s, in, sin_t, cos_t, mass_matrix(cos_t));
-  return {s[kXDot], a.x_dd, s[kThetaDot], a.theta_dd};
-}
+Equations::Vector vector_of(const State& s) { return {s[kX], s[kXDot], s[kTheta], s[kThetaDot]}; }
+State state_of(const Equations::Vector& v) { return {v.x, v.x_dot, v.theta, v.theta_dot}; }
+}  // namespace
 
 State TwsbPlant::derivative(const State& s, const PlantInput& in) const {
-  const Vector d = rates({s[0], s[1], s[2], s[3]}, in);
-  return {d[0], d[1], d[2], d[3]};
+  return state_of(Equations::rates(c_, vector_of(s), in.u, in.disturbance));
 }
 
 State TwsbPlant::step(const State& s, const PlantInput& in, double dt) const {
-  const Vector next = rk4_step([this](const Vector& x, const PlantInput& u) { return rates(x, u); },
-                               Vector{s[0], s[1], s[2], s[3]}, in, dt);
-  return {next[0], next[1], next[2], next[3]};
+  return state_of(Equations::rk4(c_, vector_of(s), in.u, in.disturbance, dt));
 }
 
 AffineModel TwsbPlant::affine(const State& s, double force) const {
-  // The voltage enters only through tau, linearly: f is the solution at Va = 0 (the same
-  // expressions as derivative(), so the same bits as the default's f) and b the solution for the
-  // voltage's own column of the right-hand side, d(rhs)/dVa = [torque_gain/r; -torque_gain]
-  // (exact, where the default's difference of the solutions at Va = 1 and 0 rounds).
-  const Vector v{s[0], s[1], s[2], s[3]};
-  const double sin_t = std::sin(v[kTheta]);
-  const double cos_t = std::cos(v[kTheta]);
-  const MassMatrix mm = mass_matrix(cos_t);
-  const Accelerations f = accelerations(v, {0.0, force}, sin_t, cos_t, mm);
-  const Accelerations b = solve(mm, wheel_force_gain_, -torque_gain_);
-  return {{v[kXDot], f.x_dd, v[kThetaDot], f.theta_dd}, {0.0, b.x_dd, 0.0, b.theta_dd}};
+  const Equations::Affine model = Equations::affine(c_, vector_of(s), force);
+  return {state_of(model.f), state_of(model.b)};
 }
 
 double TwsbPlant::disturbance(double t) const {

@@ -4,7 +4,6 @@
 // State s = [x, x_dot, theta, theta_dot]; theta from upright, positive leaning toward +x.
 // The two equations of motion are a 2x2 linear system in (x_dd, theta_dd), solved exactly
 // at every evaluation (the paper's Eqs. 5-6 each contain the other's acceleration).
-#include <array>
 #include <span>
 #include <vector>
 
@@ -52,7 +51,8 @@ ParameterList twsb_parameters();
 // the `disturbance` scenario (payload and a force pulse, Karam & Mjeed 2018).
 const PlantShape& twsb_shape();
 
-// Final, so that step() and affine() inline the derivative (rates()) instead of calling it.
+// The equations are twsb_equations.hpp's, shared with the lanes: the scalar path gives every
+// lane's bits.
 class TwsbPlant final : public Plant {
  public:
   // Throws UsageError naming the offending value if a parameter is out of range.
@@ -60,8 +60,8 @@ class TwsbPlant final : public Plant {
 
   const PlantShape& shape() const override { return twsb_shape(); }
   State derivative(const State& s, const PlantInput& in) const override;
-  // rk4_step() over the inlined derivative on a fixed 4-vector (the compiler unrolls it): the
-  // same arithmetic as Plant::step, bit for bit, at the cost of a 4-state plant.
+  // The classic RK4 step, Plant::step's arithmetic bit for bit (rk4_step over derivative()), with
+  // everything inlined.
   State step(const State& s, const PlantInput& in, double dt) const override;
   // Analytic: one evaluation of the equations, b from the voltage's column of the right-hand
   // side (docs/plant.md). f is bit for bit the default's; b agrees with it to rounding.
@@ -86,27 +86,9 @@ class TwsbPlant final : public Plant {
   static constexpr double kTimeTolerance = plants::Pulse::kTimeTolerance;
 
  private:
-  // The equations of motion (the body of derivative()), non-virtual so that step() inlines them,
-  // in pieces that affine() shares.
-  struct MassMatrix {
-    double coupling, inverse_det;  // m Lg cos(theta), and 1 / the matrix's determinant
-  };
-  struct Accelerations {
-    double x_dd, theta_dd;
-  };
-  MassMatrix mass_matrix(double cos_t) const;
-  Accelerations solve(const MassMatrix& mm, double rhs_x, double rhs_theta) const;
-  using Vector = std::array<double, 4>;  // [x, x_dot, theta, theta_dot]
-  Accelerations accelerations(const Vector& s, const PlantInput& in, double sin_t, double cos_t,
-                              const MassMatrix& mm) const;
-  Vector rates(const Vector& s, const PlantInput& in) const;
-
   TwsbParameters p_;
   double m_ = 0.0, lg_ = 0.0, ig_ = 0.0, a11_ = 0.0, a22_ = 0.0;
-  double torque_gain_ = 0.0;                                  // 2*Km/R (N m/V)
-  double back_emf_rate_ = 0.0;                                // Ke/r (V s/m)
-  double wheel_force_gain_ = 0.0;                             // torque_gain/r (N/V)
-  double m_lg_ = 0.0, gravity_torque_ = 0.0, a11_a22_ = 0.0;  // m Lg, m g Lg, a11 a22
+  TwsbCoefficients c_;
   TwsbLanes lanes_;
 };
 

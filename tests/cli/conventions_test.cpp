@@ -145,18 +145,19 @@ TEST(Conventions, QuietPrintsNothingButWarningsAndReportNoneWritesNoReport) {
 }
 
 TEST(Conventions, TheDefaultRunDoesNotWarnAboutTheLambdaThatCancelsOut) {
-  // On the scalar path (--lanes off), whose search ends with lambda_theta on its box edge; on
-  // lanes (the default) it ends near the default gains (the two paths' sin and cos differ by an
-  // ulp, and the search follows different costs from there).
+  // The default run ends with lambda_theta on its box edge, on lanes and on the scalar path alike
+  // (the two give the same bits).
   const TunerFolder dir;
-  const auto r = dir.run("--lanes off --report r.json");
-  ASSERT_EQ(r.status, 0) << r.err;
-  const json report = dir.json("r.json");
-  EXPECT_EQ(report["result"]["best"]["cost"].get<double>(), 0.814808345399306);
-  // lambda_theta ends on its box edge (-20), which for a gain that cancels out means nothing.
-  EXPECT_EQ(report["result"]["best"]["gains"]["lambda_theta"].get<double>(), -20.0);
-  EXPECT_FALSE(has(r.out, "warning: gain lambda")) << r.out;
-  for (const auto& w : report["warnings"]) EXPECT_FALSE(has(w.get<std::string>(), "lambda")) << w;
+  for (const std::string lanes : {"on", "off"}) {
+    const auto r = dir.run("--lanes " + lanes + " --report r.json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const json report = dir.json("r.json");
+    EXPECT_EQ(report["result"]["best"]["cost"].get<double>(), 0.807899094842271) << lanes;
+    // lambda_theta ends on its box edge (-20), which for a gain that cancels out means nothing.
+    EXPECT_EQ(report["result"]["best"]["gains"]["lambda_theta"].get<double>(), -20.0) << lanes;
+    EXPECT_FALSE(has(r.out, "warning: gain lambda")) << r.out;
+    for (const auto& w : report["warnings"]) EXPECT_FALSE(has(w.get<std::string>(), "lambda")) << w;
+  }
 }
 
 TEST(Conventions, AnUnknownMetricIsListedAgainstThePlantsRealMetrics) {

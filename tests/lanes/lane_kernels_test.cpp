@@ -17,6 +17,7 @@
 #include "ismc.hpp"
 #include "lane_sincos.hpp"
 #include "mismc.hpp"
+#include "scalar_sincos.hpp"
 #include "tuner/error.hpp"
 #include "tuner/sliding_mode_lanes.hpp"
 #include "tuner/state_feedback_lanes.hpp"
@@ -114,7 +115,7 @@ TEST(LaneKernels, EveryInstructionSetGivesTheSameBits) {
   const std::vector<twsb::TwsbLaneKernels> sets = twsb::runnable_twsb_lane_kernels();
   if (sets.size() == 1)
     GTEST_SKIP() << "this build and CPU run only the " << sets[0].isa << " kernels";
-  const twsb::TwsbLaneCoefficients c{0.59, 0.47, 0.0368, 1.2, 11.8, 6.9, 0.5, 3.4, 0.4};
+  const twsb::TwsbCoefficients c{0.59, 0.47, 0.0368, 1.2, 11.8, 6.9, 0.5, 3.4, 0.4};
   std::mt19937_64 rng(7);
   for (int trial = 0; trial < 2000; ++trial) {
     const LaneState s = random_states(rng);
@@ -149,7 +150,7 @@ double ulps_from(double a, double b) {
   return std::abs(a - b) / ulp;
 }
 
-TEST(LaneKernels, TheLaneSincosIsTheCLibrarysToAnUlpOrTwo) {
+TEST(LaneKernels, TheLaneSincosIsTheCLibrarysToAnUlpOrTwoAndTheScalarOnesBits) {
   using B = xsimd::batch<double, xsimd::default_arch>;
   std::vector<double> xs = {0.0, -0.0, 1e-300, -1e-8, 0.5, M_PI / 4, M_PI / 4 + 1e-16, M_PI / 2,
                             -M_PI, 3 * M_PI / 4, 10.0, 20 * M_PI, -20 * M_PI,
@@ -184,6 +185,16 @@ TEST(LaneKernels, TheLaneSincosIsTheCLibrarysToAnUlpOrTwo) {
         worst_cos = std::max(worst_cos, c_err);
       if (!std::isnan(std::sin(x)))  // the sign of sin(-0) and of a result near 0 too
         ASSERT_EQ(std::signbit(sv[l]), std::signbit(std::sin(x))) << "x = " << x;
+      // The scalar plant's sin and cos are a lane's, bit for bit (a NaN for a NaN).
+      const auto [scalar_s, scalar_c] = lanes::scalar_sincos(x);
+      if (std::isnan(sv[l])) {
+        ASSERT_TRUE(std::isnan(scalar_s) && std::isnan(scalar_c)) << "x = " << x;
+      } else {
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(scalar_s), std::bit_cast<std::uint64_t>(sv[l]))
+            << "x = " << x;
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(scalar_c), std::bit_cast<std::uint64_t>(cv[l]))
+            << "x = " << x;
+      }
     }
   }
   // Within pi/4 a batch skips the reduction, which must not change a bit: each small angle again
@@ -229,13 +240,16 @@ TEST(LaneKernels, TheLaneSincosIsTheCLibrarysToAnUlpOrTwo) {
   EXPECT_LE(worst_cos, 2.0);
 }
 
-TEST(LaneKernels, ALaneStepIsTheScalarStepToRounding) {
+TEST(LaneKernels, ALaneStepAndModelAreTheScalarPlantsBits) {
+  // The scalar plant and the lanes share their equations and their sin and cos
+  // (twsb_equations.hpp), so every lane of every instruction set gives the scalar bits, for states
+  // whose tilt needs the reduction too (random_states: |theta| up to 2 rad).
   twsb::TwsbParameters p;
   p.F = 20.0;  // the force pulse's term too
   const twsb::TwsbPlant plant(p);
   ASSERT_NE(plant.lanes(), nullptr);
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
   std::mt19937_64 rng(11);
-  double worst = 0.0;
   for (int trial = 0; trial < 500; ++trial) {
     const LaneState s = random_states(rng);
     const LaneValues u = random_inputs(rng);
@@ -249,17 +263,12 @@ TEST(LaneKernels, ALaneStepIsTheScalarStepToRounding) {
       const State scalar = plant.step(s.lane(l), {u[l], force[l]}, 1e-3);
       const AffineModel scalar_model = plant.affine(s.lane(l), force[l]);
       for (std::size_t i = 0; i < 4; ++i) {
-        // A few ulps of the state (sin and cos within 1 ulp each, four stages).
-        EXPECT_NEAR(next[i][l], scalar[i], 1e-14 * std::max(1.0, std::abs(scalar[i])));
-        EXPECT_NEAR(model.f[i][l], scalar_model.f[i],
-                    1e-12 * std::max(1.0, std::abs(scalar_model.f[i])));
-        EXPECT_NEAR(model.b[i][l], scalar_model.b[i],
-                    1e-12 * std::max(1.0, std::abs(scalar_model.b[i])));
-        worst = std::max(worst, std::abs(next[i][l] - scalar[i]));
+        ASSERT_EQ(bits(next[i][l]), bits(scalar[i])) << "step, lane " << l << ", state " << i;
+        ASSERT_EQ(bits(model.f[i][l]), bits(scalar_model.f[i])) << "f, lane " << l << ", " << i;
+        ASSERT_EQ(bits(model.b[i][l]), bits(scalar_model.b[i])) << "b, lane " << l << ", " << i;
       }
     }
   }
-  EXPECT_GT(worst, 0.0) << "no lane differs at all: are the lanes the scalar path?";
 }
 
 TEST(LaneKernels, TheLaneSlidingModeLawGivesTheScalarLawsBits) {

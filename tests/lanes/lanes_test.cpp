@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -26,17 +28,12 @@
 namespace tuner {
 namespace {
 
-// How far a lane's metrics may be from the scalar episode's, relative to the metric (absolute
-// below 1e-12). The lane plant's sin and cos (xsimd) and the C library's differ by at most 1 ulp
-// in a few percent of the calls; the closed loop carries such differences along its 2000 steps
-// without amplifying them beyond a few hundred ulps for the stable candidates, and fallen ones
-// stop at the same step (their divergence is far faster than the differences grow). 1e-9 leaves
-// a margin of 10^4 over what the test sees (about 1e-13) while any real difference of the law or
-// the bookkeeping (a step missed, a sample counted twice) moves a metric by 1e-4 or more.
-constexpr double kMetricTolerance = 1e-9;
-
-void expect_near_metric(double lane, double scalar, const std::string& what) {
-  EXPECT_LE(std::abs(lane - scalar), kMetricTolerance * std::max(1e-3, std::abs(scalar)))
+// A lane's metrics are the scalar episode's bits: the bundled lane plant computes the scalar
+// plant's operations in its order, its sin and cos included (twsb_equations.hpp), the lane laws
+// give the scalar laws' bits, and the lane runner sums each metric as the scalar accumulator does.
+// Any difference (an ulp of a sin, a step missed, a sample counted twice) fails.
+void expect_same_metric(double lane, double scalar, const std::string& what) {
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(lane), std::bit_cast<std::uint64_t>(scalar))
       << what << ": lanes " << lane << ", scalar " << scalar;
 }
 
@@ -49,22 +46,22 @@ void expect_same_episode(const EpisodeResult& lane, const EpisodeResult& scalar,
   EXPECT_EQ(lane.ended_by, scalar.ended_by) << what;
   const EpisodeMetrics& a = lane.metrics;
   const EpisodeMetrics& b = scalar.metrics;
-  expect_near_metric(a.ise, b.ise, what + " ise");
-  expect_near_metric(a.iae, b.iae, what + " iae");
-  expect_near_metric(a.itae, b.itae, what + " itae");
-  expect_near_metric(a.ise_watched, b.ise_watched, what + " ise_watched");
-  expect_near_metric(a.max_abs_watched, b.max_abs_watched, what + " max_abs_watched");
-  expect_near_metric(a.control_effort, b.control_effort, what + " control_effort");
-  expect_near_metric(a.max_abs_u, b.max_abs_u, what + " max_abs_u");
-  expect_near_metric(a.max_abs_u_commanded, b.max_abs_u_commanded, what + " max_abs_u_commanded");
-  expect_near_metric(a.total_variation_u, b.total_variation_u, what + " total_variation_u");
-  expect_near_metric(a.final_abs_error, b.final_abs_error, what + " final_abs_error");
-  expect_near_metric(a.tail_abs_error, b.tail_abs_error, what + " tail_abs_error");
+  expect_same_metric(a.ise, b.ise, what + " ise");
+  expect_same_metric(a.iae, b.iae, what + " iae");
+  expect_same_metric(a.itae, b.itae, what + " itae");
+  expect_same_metric(a.ise_watched, b.ise_watched, what + " ise_watched");
+  expect_same_metric(a.max_abs_watched, b.max_abs_watched, what + " max_abs_watched");
+  expect_same_metric(a.control_effort, b.control_effort, what + " control_effort");
+  expect_same_metric(a.max_abs_u, b.max_abs_u, what + " max_abs_u");
+  expect_same_metric(a.max_abs_u_commanded, b.max_abs_u_commanded, what + " max_abs_u_commanded");
+  expect_same_metric(a.total_variation_u, b.total_variation_u, what + " total_variation_u");
+  expect_same_metric(a.final_abs_error, b.final_abs_error, what + " final_abs_error");
+  expect_same_metric(a.tail_abs_error, b.tail_abs_error, what + " tail_abs_error");
   EXPECT_EQ(a.settled, b.settled) << what << " settled";
   EXPECT_EQ(a.settling_time.has_value(), b.settling_time.has_value()) << what;
   if (a.settling_time && b.settling_time) EXPECT_EQ(*a.settling_time, *b.settling_time) << what;
   EXPECT_EQ(a.overshoot.has_value(), b.overshoot.has_value()) << what;
-  if (a.overshoot && b.overshoot) expect_near_metric(*a.overshoot, *b.overshoot, what + " os");
+  if (a.overshoot && b.overshoot) expect_same_metric(*a.overshoot, *b.overshoot, what + " os");
 }
 
 // The nominal robot with a 0.1 s push at 0.5 s and a voltage limit (0: none).
@@ -141,7 +138,7 @@ void expect_lanes_match_scalar_in_every_outcome(const EvaluationProblem& problem
   EXPECT_GT(failed, 0u);
 }
 
-TEST(Lanes, IsmcOnTwsbAgreesWithTheScalarPath) {
+TEST(Lanes, IsmcOnTwsbGivesTheScalarPathsBits) {
   const auto factory = std::make_shared<ismc::IsmcFactory>();
   // Every third candidate's theta loop pushes the wrong way (falls); candidate 5 has phi <= 0
   // (refused at creation); the rest are the defaults, slightly varied.
@@ -153,7 +150,7 @@ TEST(Lanes, IsmcOnTwsbAgreesWithTheScalarPath) {
   expect_lanes_match_scalar_in_every_outcome(twsb_problem(factory, 0.0), batch);
 }
 
-TEST(Lanes, MismcOnTwsbAgreesWithTheScalarPath) {
+TEST(Lanes, MismcOnTwsbGivesTheScalarPathsBits) {
   const auto factory = std::make_shared<mismc::MismcFactory>();
   // As for ismc, with learning rates from 1e-5 to 1 (the fast ones move the weights to their
   // limit within the episode) and candidate 4's weight limit below its initial weight (refused).
@@ -167,7 +164,7 @@ TEST(Lanes, MismcOnTwsbAgreesWithTheScalarPath) {
   expect_lanes_match_scalar_in_every_outcome(twsb_problem(factory, 0.0), batch);
 }
 
-TEST(Lanes, StateFeedbackOnTwsbAgreesWithTheScalarPath) {
+TEST(Lanes, StateFeedbackOnTwsbGivesTheScalarPathsBits) {
   const auto factory = std::make_shared<state_feedback::StateFeedbackFactory>();
   // A positive tilt gain cannot hold the robot up (falls); candidate 7 has a gain that is NaN.
   const Batch batch = candidates(factory->parameters(), 11, [](std::size_t i, auto& g) {
@@ -205,7 +202,7 @@ TEST(Lanes, TerminalWindowsEndTheSameStepOnLanesAndScalar) {
   EXPECT_GT(by_window, 0u);  // the windows were met, not only the fall angle
 }
 
-TEST(Lanes, LqrOnTwsbAgreesWithTheScalarPath) {
+TEST(Lanes, LqrOnTwsbGivesTheScalarPathsBits) {
   const auto factory = std::make_shared<lqr::LqrFactory>();
   // A cheap voltage (small r) and a heavy position weight saturate the 24 V limit and fall on
   // the 1 m step; candidate 4 has a weight of 0 (refused).

@@ -8,12 +8,11 @@ tuner_add_gtest(plant_tests
   linear_model_test.cpp
   controllers_test.cpp
   any_plant_lqr_test.cpp
-  ${plugins}/twsb/twsb.cpp
   ${plugins}/lqr/lqr.cpp
   ${plugins}/state_feedback/state_feedback.cpp)
 target_include_directories(plant_tests PRIVATE
   ${plugins}/twsb ${plugins}/lqr ${plugins}/state_feedback)
-target_link_libraries(plant_tests PRIVATE Eigen3::Eigen twsb_lanes)
+target_link_libraries(plant_tests PRIVATE Eigen3::Eigen twsb_model)
 
 # Physics of the other bundled plants' equations (docs/plant.md), from their model headers.
 tuner_add_gtest(plant_models_tests

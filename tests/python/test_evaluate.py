@@ -39,12 +39,11 @@ def test_the_best_cost_of_a_tune_report_is_the_evaluated_cost_of_its_gains(tmp_p
 
 def test_each_cost_is_the_ise_tuner_simulate_measures_or_a_fall_ranked_by_its_time(tmp_path):
     gains = box_samples(8, seed=1)
-    # One candidate at a time, as simulate runs it: the same doubles. The lane path (the
-    # default, as the command's) sums in another order: the same to rounding.
+    # One candidate at a time, as simulate runs it: the same doubles; and the lane path (the
+    # default, as the command's) gives the same bits.
     costs = tuner.evaluate(gains, controller="ismc", scenarios=["step"], duration=3, lanes=False)
     lane_costs = tuner.evaluate(gains, controller="ismc", scenarios=["step"], duration=3)
-    assert np.allclose(lane_costs, costs, rtol=1e-12, atol=0) and not np.array_equal(lane_costs,
-                                                                                      costs)
+    assert np.array_equal(lane_costs, costs)
     summary = tmp_path / "s.json"
     falls = []
     for row, cost in zip(gains, costs):
