@@ -1,5 +1,6 @@
 #pragma once
-// sin and cos of every lane of one xsimd batch of doubles, for the plants' lane kernels: inline,
+// sin and cos of every lane of one xsimd batch of doubles, for the plants' lane kernels (and,
+// through scalar_sincos.hpp, for their scalar equations, with the same bits): inline,
 // with no reduction where every lane is within pi/4 (where a balancing episode stays), xsimd's
 // reduction up to 20 pi, xsimd::sincos for a lane beyond (each lane's bits its own). Why not
 // xsimd::sincos alone: it is an out-of-line call that tests all() up to three times before its
@@ -48,12 +49,6 @@ template <class T>
   return {r + (r * z) * s_poly, T(1.0) - z * c_poly};
 }
 
-template <class A>
-[[gnu::always_inline]] inline std::pair<xsimd::batch<double, A>, xsimd::batch<double, A>>
-reduced_sincos(const xsimd::batch<double, A>& r) {
-  return polynomial_sincos(r);
-}
-
 // xsimd's reduction to [-pi/4, pi/4] and the quadrant's signs, for |x| up to 20 pi (beyond, the
 // lane's result is not meaningful and sincos below replaces it).
 template <class A>
@@ -68,7 +63,7 @@ reduced_range_sincos(const xsimd::batch<double, A>& x, const xsimd::batch<double
   const B n = (ax * k::twoopi<B>() + shift) - shift;
   const B q = n - B(4.0) * (((n * B(0.25) - B(0.375)) + shift) - shift);
   const B r = ((ax - n * k::pio2_1<B>()) - n * k::pio2_2<B>()) - n * k::pio2_3<B>();
-  const auto [sin_r, cos_r] = reduced_sincos(r);
+  const auto [sin_r, cos_r] = polynomial_sincos(r);
   // The quadrant: odd swaps sin and cos; sin is negative in 2 and 3 (times x's sign), cos in 1, 2.
   const auto odd = (q == B(1.0)) || (q == B(3.0));
   const B sin_sign = (x & sign) ^ xsimd::select(q >= B(2.0), sign, B(0.0));
@@ -87,7 +82,7 @@ template <class A>
   // Within pi/4 (where a balancing episode stays) no reduction: the general path's n is 0 there
   // and r is |x| exactly, so this shortcut gives its bits, twenty-odd cycles sooner.
   if (xsimd::all(ax <= k::pio4<B>())) {
-    const auto [sin_r, cos_r] = reduced_sincos(ax);
+    const auto [sin_r, cos_r] = polynomial_sincos(ax);
     return {sin_r ^ (x & B(-0.0)), cos_r};
   }
   const auto reduced = reduced_range_sincos(x, ax);
