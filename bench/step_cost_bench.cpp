@@ -2,7 +2,10 @@
 // and what speed work could gain: the plant's derivative, the RK4 step (twsb's own, with the
 // derivative inlined), the affine model (twsb's analytic one, computed by the model-based
 // controllers every step) and each controller's update. Single calls on one thread at a state of
-// a typical episode, through the loaded plugins as the engine calls them.
+// a typical episode, through the loaded plugins as the engine calls them. The `_latency` variants
+// chain each call on the one before (the next call's state depends on the last result), as an
+// episode does: an episode's step costs at least the RK4 step's latency plus the update's, which
+// the calls on one state, overlapped by the CPU, do not show.
 #include <benchmark/benchmark.h>
 
 #include "bench_support.hpp"
@@ -33,7 +36,23 @@ void BM_PlantCall(benchmark::State& state, const std::string& what) {
   state.SetLabel("twsb");
 }
 
-void BM_ControllerUpdate(benchmark::State& state, const std::string& controller) {
+// 100 RK4 steps in a row from kTypical (0.1 s, the robot leaning, within pi/4), each from the
+// last one's result (Time is per 100 steps; steps/s).
+void BM_StepLatency(benchmark::State& state) {
+  constexpr int kSteps = 100;
+  const StepProblem step = make_step_problem("state-feedback");
+  const Plant& plant = *step.problem.evaluation.cases.front().plant;
+  for (auto _ : state) {
+    State s = kTypical;
+    for (int i = 0; i < kSteps; ++i) s = plant.step(s, {1.0, 0.0}, 1e-3);
+    benchmark::DoNotOptimize(s);
+  }
+  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(state.iterations()) * kSteps,
+                                                 benchmark::Counter::kIsRate);
+  state.SetLabel("twsb");
+}
+
+void BM_ControllerUpdate(benchmark::State& state, const std::string& controller, bool chained) {
   if (skip_unless_built(state, controller)) return;
   const StepProblem step = make_step_problem(controller);
   const EvaluationProblem& problem = step.problem.evaluation;
@@ -47,14 +66,21 @@ void BM_ControllerUpdate(benchmark::State& state, const std::string& controller)
     benchmark::DoNotOptimize(s);
     double u = ctl->update(static_cast<double>(k++) * c.scenario.dt, s, ref);
     benchmark::DoNotOptimize(u);
+    // The next state depends on u (by less than an ulp of it: the state stays kTypical).
+    if (chained) s[3] = kTypical[3] + u * 1e-300;
   }
 }
 
 const bool registered = [] {
   for (const std::string w : {"derivative", "rk4_step", "affine"})
     benchmark::RegisterBenchmark(("BM_StepCost/plant/" + w).c_str(), BM_PlantCall, w);
-  for (const std::string& c : throughput_controllers())
-    benchmark::RegisterBenchmark(("BM_StepCost/update/" + c).c_str(), BM_ControllerUpdate, c);
+  benchmark::RegisterBenchmark("BM_StepCost/plant/rk4_step_latency", BM_StepLatency);
+  for (const std::string& c : throughput_controllers()) {
+    benchmark::RegisterBenchmark(("BM_StepCost/update/" + c).c_str(), BM_ControllerUpdate, c,
+                                 false);
+    benchmark::RegisterBenchmark(("BM_StepCost/update_latency/" + c).c_str(), BM_ControllerUpdate,
+                                 c, true);
+  }
   return true;
 }();
 
