@@ -56,13 +56,23 @@ struct TwsbEquations {
     return solve(c, rhs_x, rhs_theta, coupling, inverse_det);
   }
 
-  // ds/dt at (s, u, force). det >= a11 a22 - (m Lg)^2 > 0 for every theta.
+  // What the tilt alone decides: its sin and cos, m Lg cos(theta) and 1 / the mass matrix's
+  // determinant (det >= a11 a22 - (m Lg)^2 > 0 for every theta).
+  struct Tilt {
+    T sin_t, cos_t, coupling, inverse_det;
+  };
+  [[gnu::always_inline]] static Tilt tilt(const TwsbCoefficients& c, const T& theta) {
+    const auto [sin_t, cos_t] = sin_cos(theta);
+    const T coupling = T(c.m_lg) * cos_t;
+    return {sin_t, cos_t, coupling, T(1.0) / (T(c.a11_a22) - coupling * coupling)};
+  }
+
+  // ds/dt at (s, u, force).
   [[gnu::always_inline]] static Vector rates(const TwsbCoefficients& c, const Vector& s, T u,
                                              T force) {
-    const auto [sin_t, cos_t] = sin_cos(s.theta);
-    const T coupling = T(c.m_lg) * cos_t;
-    const T inverse_det = T(1.0) / (T(c.a11_a22) - coupling * coupling);
-    const Accelerations a = accelerations(c, s, u, force, sin_t, cos_t, coupling, inverse_det);
+    const Tilt at = tilt(c, s.theta);
+    const Accelerations a =
+        accelerations(c, s, u, force, at.sin_t, at.cos_t, at.coupling, at.inverse_det);
     return {s.x_dot, a.x_dd, s.theta_dot, a.theta_dd};
   }
 
@@ -96,13 +106,12 @@ struct TwsbEquations {
     Vector f, b;
   };
   [[gnu::always_inline]] static Affine affine(const TwsbCoefficients& c, const Vector& s, T force) {
-    const auto [sin_t, cos_t] = sin_cos(s.theta);
-    const T coupling = T(c.m_lg) * cos_t;
-    const T inverse_det = T(1.0) / (T(c.a11_a22) - coupling * coupling);
+    const Tilt at = tilt(c, s.theta);
     const T zero(0.0);
-    const Accelerations f = accelerations(c, s, zero, force, sin_t, cos_t, coupling, inverse_det);
+    const Accelerations f =
+        accelerations(c, s, zero, force, at.sin_t, at.cos_t, at.coupling, at.inverse_det);
     const Accelerations b =
-        solve(c, T(c.wheel_force_gain), -T(c.torque_gain), coupling, inverse_det);
+        solve(c, T(c.wheel_force_gain), -T(c.torque_gain), at.coupling, at.inverse_det);
     return {{s.x_dot, f.x_dd, s.theta_dot, f.theta_dd}, {zero, b.x_dd, zero, b.theta_dd}};
   }
 };
