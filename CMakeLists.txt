@@ -24,7 +24,7 @@ set(TUNER_API_VERSION 7)
 # the control helpers bumps these, not the API version. The SOVERSION is the major version.
 set(TUNER_SWARM_VERSION 1.0.0)
 set(TUNER_SWARM_SOVERSION 1)
-set(TUNER_CONTROL_VERSION 5.0.0)
+set(TUNER_CONTROL_VERSION 5.1.0)
 set(TUNER_CONTROL_SOVERSION 5)
 
 # Build-tree layout mirrors the install tree, so the binary finds its plugins the same way in both:

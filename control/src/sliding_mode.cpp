@@ -79,8 +79,11 @@ IntegralSlidingMode::IntegralSlidingMode(const IntegralSlidingModeOptions& optio
   }
 }
 
-const SlidingTerms& IntegralSlidingMode::update(const State& s, const Reference& ref,
-                                                const AffineModel& model) {
+// update()'s body, inlined into both of its entry points so that update_ismc_voltage() returns
+// the voltage it summed in a register.
+[[gnu::always_inline]] inline double IntegralSlidingMode::step_terms(const State& s,
+                                                                     const Reference& ref,
+                                                                     const AffineModel& model) {
   double va = 0.0;
   for (std::size_t q = 0; q < kLoopCount; ++q) {
     if (!options_.enabled[q]) continue;
@@ -107,7 +110,18 @@ const SlidingTerms& IntegralSlidingMode::update(const State& s, const Reference&
   }
   ismc_voltage_ = va;
   started_ = true;
+  return va;
+}
+
+const SlidingTerms& IntegralSlidingMode::update(const State& s, const Reference& ref,
+                                                const AffineModel& model) {
+  step_terms(s, ref, model);
   return terms_;
+}
+
+double IntegralSlidingMode::update_ismc_voltage(const State& s, const Reference& ref,
+                                                const AffineModel& model) {
+  return step_terms(s, ref, model);
 }
 
 ParameterList sliding_mode_parameters() {

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <new>
+#include <type_traits>
+#include <utility>
 
 #include "episode_support.hpp"
 #include "tuner/error.hpp"
@@ -63,13 +66,20 @@ void run_steps(const Plant& plant, Controller& controller, const Scenario& scena
   const std::vector<TerminalBound>& bounds = scenario.terminal_bounds;
   const ReferenceProfile& reference = scenario.reference;
   // An empty initial state is the plant's operating point (a scenario not fitted to the plant).
-  State s = scenario.initial.empty() ? plant.shape().operating_point : scenario.initial;
-  if (s.size() != plant.shape().size())
-    throw UsageError("the initial state has " + std::to_string(s.size()) +
+  // Two states the loop alternates between: the plant's step writes the next one in place (a
+  // returned prvalue initializes its object directly), where `s = plant.step(...)` copied all
+  // kMaxStateDim values through the stack on the episode's critical path, every step.
+  State first = scenario.initial.empty() ? plant.shape().operating_point : scenario.initial;
+  State second;
+  State* current = &first;
+  State* next = &second;
+  if (current->size() != plant.shape().size())
+    throw UsageError("the initial state has " + std::to_string(current->size()) +
                      " values, the plant has " + std::to_string(plant.shape().size()) + " states");
   // A plant that keeps state of its own (an FMU) steps through its episode object.
-  const std::unique_ptr<PlantEpisode> episode = plant.start_episode(s);
+  const std::unique_ptr<PlantEpisode> episode = plant.start_episode(*current);
   for (;; ++k) {
+    const State& s = *current;
     const double t = static_cast<double>(k) * dt;  // a product, never accumulated
     const Reference ref = reference.at(t);
     // Checked before the plant's limit, which would clamp an infinite input to its bound.
@@ -89,11 +99,18 @@ void run_steps(const Plant& plant, Controller& controller, const Scenario& scena
     }
     metrics.command(commanded);
     metrics.add(t, dt, e, s[at.tracked], s[at.watched], u);
-    s = episode ? episode->step(s, {u, disturbance}, t, dt) : plant.step(s, {u, disturbance}, dt);
-    const bool is_finite = finite(s);
-    const bool past_limit = std::abs(s[at.watched]) >= limit;
+    // Constructing over the old value ends its lifetime, which needs no destructor.
+    static_assert(std::is_trivially_destructible_v<State>);
+    ::new (static_cast<void*>(next)) State(episode ? episode->step(s, {u, disturbance}, t, dt)
+                                                   : plant.step(s, {u, disturbance}, dt));
+    std::swap(current, next);
+    const State& stepped = *current;
+    const bool is_finite = finite(stepped);
+    const bool past_limit = std::abs(stepped[at.watched]) >= limit;
     const std::size_t outside =
-        bounds.empty() ? 0 : detail::outside_bound(bounds, [&s](std::size_t i) { return s[i]; });
+        bounds.empty()
+            ? 0
+            : detail::outside_bound(bounds, [&stepped](std::size_t i) { return stepped[i]; });
     if (!is_finite || past_limit || outside < bounds.size()) {
       // Non-finite first: a NaN state is the plant's numbers failing, not one of its events.
       result.status = !is_finite ? EpisodeStatus::non_finite : EpisodeStatus::fell;
@@ -101,10 +118,11 @@ void run_steps(const Plant& plant, Controller& controller, const Scenario& scena
       ++k;
       const double t_end = static_cast<double>(k) * dt;
       const Reference ref_end = reference.at(t_end);
-      if (finite(s))
-        metrics.finish(t_end, ref_end.value - s[at.tracked], s[at.tracked], s[at.watched]);
+      if (is_finite)
+        metrics.finish(t_end, ref_end.value - stepped[at.tracked], stepped[at.tracked],
+                       stepped[at.watched]);
       if constexpr (kRecording)
-        sink->record(t_end, s, std::numeric_limits<double>::quiet_NaN(), ref_end,
+        sink->record(t_end, stepped, std::numeric_limits<double>::quiet_NaN(), ref_end,
                      plant.disturbance(t_end));
       return;
     }

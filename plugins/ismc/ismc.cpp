@@ -10,8 +10,7 @@ IsmcController::IsmcController(const IntegralSlidingModeOptions& options, const 
     : law_(options), model_(&model) {}
 
 double IsmcController::update(double /*t*/, const State& s, const Reference& ref) {
-  law_.update(s, ref, model_->affine(s, 0.0));
-  return law_.ismc_voltage();
+  return law_.update_ismc_voltage(s, ref, model_->affine(s, 0.0));
 }
 
 ParameterList ismc_parameters() { return sliding_mode_parameters(); }

@@ -103,6 +103,9 @@ class TUNER_CONTROL_EXPORT IntegralSlidingMode {
   // The first call sets z = -s0 (s = 0: no reaching phase). Throws RunError if an enabled loop's
   // |b_q| < min_input_gain or b_q is not finite (the engine then marks the episode failed).
   const SlidingTerms& update(const State& s, const Reference& ref, const AffineModel& model);
+  // update(), returning ismc_voltage() in a register: ismc's step, where reading the voltage back
+  // from the object after the call would put a store and a load on the episode's critical path.
+  double update_ismc_voltage(const State& s, const Reference& ref, const AffineModel& model);
 
   // The terms of the last update (zeros before the first).
   const SlidingTerms& terms() const { return terms_; }
@@ -113,6 +116,9 @@ class TUNER_CONTROL_EXPORT IntegralSlidingMode {
   double ismc_voltage() const { return ismc_voltage_; }
 
  private:
+  // update()'s work, for both entry points; returns the voltage it stores in ismc_voltage_.
+  double step_terms(const State& s, const Reference& ref, const AffineModel& model);
+
   IntegralSlidingModeOptions options_;
   SlidingTerms terms_{};
   std::array<double, kLoopCount> z_{};
