@@ -1,0 +1,72 @@
+#!/usr/bin/env python3
+"""The engine's episode against its yardsticks, as ratios taken round by round on a noisy machine.
+
+Each round is one tuner_bench process that runs the engine benchmark and every yardstick once, in
+a random order (--benchmark_enable_random_interleaving), and the round's ratio is the engine's
+rate over the yardstick's. A VM whose speed drifts by 20 % within a minute moves both sides of a
+round alike; the median of the rounds' ratios is the figure, their range says how far one round
+can be trusted.
+
+    interleaved_ratio.py --bench build/bin/tuner_bench [--rounds 15] [--min-time 0.2]
+                         [--engine BM_Episode/ismc]
+                         [--yardstick BM_ReferenceLoop/ismc --yardstick ...]
+
+Every benchmark named must report the steps/s counter. Pin the process yourself (taskset -c N)
+and keep the other CPU idle. Exits 1 if a benchmark is missing or reports an error.
+"""
+import argparse
+import json
+import re
+import statistics
+import subprocess
+import sys
+
+COUNTER = "steps/s"
+
+
+def one_round(bench, names, min_time):
+    pattern = "^(" + "|".join(re.escape(n) for n in names) + ")$"
+    out = subprocess.run(
+        [bench, "--benchmark_filter=" + pattern, "--benchmark_enable_random_interleaving=true",
+         "--benchmark_min_time=" + str(min_time), "--benchmark_format=json"],
+        check=True, capture_output=True, text=True).stdout
+    rates = {}
+    for b in json.loads(out)["benchmarks"]:
+        if b.get("error_occurred"):
+            sys.exit(f"interleaved_ratio.py: {b['name']}: {b.get('error_message', 'error')}")
+        if COUNTER in b:
+            rates[b["run_name"]] = b[COUNTER]
+    missing = [n for n in names if n not in rates]
+    if missing:
+        sys.exit(f"interleaved_ratio.py: no {COUNTER} from {', '.join(missing)} in {bench}")
+    return rates
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--bench", required=True, help="the tuner_bench binary")
+    parser.add_argument("--engine", default="BM_Episode/ismc")
+    parser.add_argument("--yardstick", action="append",
+                        help="repeatable; default BM_ReferenceLoop/ismc and .../ismc_lane_sincos")
+    parser.add_argument("--rounds", type=int, default=15)
+    parser.add_argument("--min-time", type=float, default=0.2, help="seconds per benchmark")
+    args = parser.parse_args()
+    if args.rounds < 1:
+        sys.exit(f"interleaved_ratio.py: --rounds {args.rounds}: must be >= 1")
+    if not args.min_time > 0:
+        sys.exit(f"interleaved_ratio.py: --min-time {args.min_time}: must be > 0")
+    yardsticks = args.yardstick or ["BM_ReferenceLoop/ismc", "BM_ReferenceLoop/ismc_lane_sincos"]
+    names = [args.engine] + yardsticks
+    rounds = [one_round(args.bench, names, args.min_time) for _ in range(args.rounds)]
+    for name in names:
+        rates = [r[name] / 1e6 for r in rounds]
+        print(f"{name}: median {statistics.median(rates):.2f} M {COUNTER} "
+              f"(rounds {min(rates):.2f}-{max(rates):.2f})")
+    for y in yardsticks:
+        ratios = [r[args.engine] / r[y] for r in rounds]
+        print(f"{args.engine} / {y}: median {statistics.median(ratios):.3f} "
+              f"(rounds {min(ratios):.3f}-{max(ratios):.3f}, {len(ratios)} rounds)")
+
+
+if __name__ == "__main__":
+    main()
