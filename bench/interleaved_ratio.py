@@ -10,6 +10,11 @@ can be trusted.
     interleaved_ratio.py --bench build/bin/tuner_bench [--rounds 15] [--min-time 0.2]
                          [--engine BM_Episode/ismc]
                          [--yardstick BM_ReferenceLoop/ismc --yardstick ...]
+                         [--tuner build/bin/tuner]
+
+--tuner adds to each round the scalar path's real run, `tuner --quiet --controller ismc
+--optimizer mpso --max-evaluations 10000 --seed 1 --threads 1 --lanes off`, whose rate is its
+report's timing.steps / timing.evaluation_s, set against the same round's yardsticks.
 
 Every benchmark named must report the steps/s counter. Pin the process yourself (taskset -c N)
 and keep the other CPU idle. Exits 1 if a benchmark is missing or reports an error.
@@ -20,8 +25,12 @@ import re
 import statistics
 import subprocess
 import sys
+import tempfile
 
 COUNTER = "steps/s"
+TUNING_RUN = "tuning run, --lanes off"
+TUNING_ARGS = ["--quiet", "--controller", "ismc", "--optimizer", "mpso", "--max-evaluations",
+               "10000", "--seed", "1", "--threads", "1", "--lanes", "off"]
 
 
 def one_round(bench, names, min_time):
@@ -42,12 +51,23 @@ def one_round(bench, names, min_time):
     return rates
 
 
+def tuning_rate(tuner):
+    with tempfile.TemporaryDirectory() as work:
+        report = work + "/report.json"
+        subprocess.run([tuner] + TUNING_ARGS + ["--report", report], check=True,
+                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        with open(report) as fh:
+            timing = json.load(fh)["timing"]
+    return timing["steps"] / timing["evaluation_s"]
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--bench", required=True, help="the tuner_bench binary")
     parser.add_argument("--engine", default="BM_Episode/ismc")
     parser.add_argument("--yardstick", action="append",
                         help="repeatable; default BM_ReferenceLoop/ismc and .../ismc_lane_sincos")
+    parser.add_argument("--tuner", help="the tuner binary: add the 10k --lanes off run to rounds")
     parser.add_argument("--rounds", type=int, default=15)
     parser.add_argument("--min-time", type=float, default=0.2, help="seconds per benchmark")
     args = parser.parse_args()
@@ -57,15 +77,22 @@ def main():
         sys.exit(f"interleaved_ratio.py: --min-time {args.min_time}: must be > 0")
     yardsticks = args.yardstick or ["BM_ReferenceLoop/ismc", "BM_ReferenceLoop/ismc_lane_sincos"]
     names = [args.engine] + yardsticks
-    rounds = [one_round(args.bench, names, args.min_time) for _ in range(args.rounds)]
-    for name in names:
+    rounds = []
+    for _ in range(args.rounds):
+        rates = one_round(args.bench, names, args.min_time)
+        if args.tuner:
+            rates[TUNING_RUN] = tuning_rate(args.tuner)
+        rounds.append(rates)
+    engines = [args.engine] + ([TUNING_RUN] if args.tuner else [])
+    for name in engines + yardsticks:
         rates = [r[name] / 1e6 for r in rounds]
         print(f"{name}: median {statistics.median(rates):.2f} M {COUNTER} "
               f"(rounds {min(rates):.2f}-{max(rates):.2f})")
-    for y in yardsticks:
-        ratios = [r[args.engine] / r[y] for r in rounds]
-        print(f"{args.engine} / {y}: median {statistics.median(ratios):.3f} "
-              f"(rounds {min(ratios):.3f}-{max(ratios):.3f}, {len(ratios)} rounds)")
+    for engine in engines:
+        for y in yardsticks:
+            ratios = [r[engine] / r[y] for r in rounds]
+            print(f"{engine} / {y}: median {statistics.median(ratios):.3f} "
+                  f"(rounds {min(ratios):.3f}-{max(ratios):.3f}, {len(ratios)} rounds)")
 
 
 if __name__ == "__main__":
