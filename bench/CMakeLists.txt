@@ -48,6 +48,14 @@ if(TUNER_BUILD_TESTS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_benchmarks.sh --smoke
                    --build ${CMAKE_BINARY_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/bench-smoke)
   set_tests_properties(bench_smoke PROPERTIES TIMEOUT 120)
+  # The round-by-round ratios once, shrunk (two rounds, tiny times): the script runs and finds
+  # every rate it divides; a missing benchmark or counter fails it.
+  add_test(NAME bench_interleaved_ratio_smoke
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/interleaved_ratio.py
+                   --bench $<TARGET_FILE:tuner_bench> --tuner $<TARGET_FILE:tuner>
+                   --rounds 2 --min-time 0.01)
+  set_tests_properties(bench_interleaved_ratio_smoke PROPERTIES TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "tuning run, --lanes off / BM_ReferenceLoop/ismc_lane_sincos: median")
 endif()
 
 # The MPI evaluator's per-batch cost against oneTBB's (docs/distributed.md): its own binary, run

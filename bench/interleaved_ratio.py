@@ -21,6 +21,7 @@ and keep the other CPU idle. Exits 1 if a benchmark is missing or reports an err
 """
 import argparse
 import json
+import os
 import re
 import statistics
 import subprocess
@@ -35,10 +36,14 @@ TUNING_ARGS = ["--quiet", "--controller", "ismc", "--optimizer", "mpso", "--max-
 
 def one_round(bench, names, min_time):
     pattern = "^(" + "|".join(re.escape(n) for n in names) + ")$"
-    out = subprocess.run(
+    run = subprocess.run(
         [bench, "--benchmark_filter=" + pattern, "--benchmark_enable_random_interleaving=true",
          "--benchmark_min_time=" + str(min_time), "--benchmark_format=json"],
-        check=True, capture_output=True, text=True).stdout
+        capture_output=True, text=True)
+    if run.returncode != 0:
+        last = (run.stderr.strip().splitlines() or ["no message"])[-1]
+        sys.exit(f"interleaved_ratio.py: {bench} exited with {run.returncode}: {last}")
+    out = run.stdout
     rates = {}
     for b in json.loads(out)["benchmarks"]:
         if b.get("error_occurred"):
@@ -54,8 +59,11 @@ def one_round(bench, names, min_time):
 def tuning_rate(tuner):
     with tempfile.TemporaryDirectory() as work:
         report = work + "/report.json"
-        subprocess.run([tuner] + TUNING_ARGS + ["--report", report], check=True,
-                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        run = subprocess.run([tuner] + TUNING_ARGS + ["--report", report],
+                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        if run.returncode != 0:
+            last = (run.stderr.strip().splitlines() or ["no message"])[-1]
+            sys.exit(f"interleaved_ratio.py: {tuner} exited with {run.returncode}: {last}")
         with open(report) as fh:
             timing = json.load(fh)["timing"]
     return timing["steps"] / timing["evaluation_s"]
@@ -75,6 +83,9 @@ def main():
         sys.exit(f"interleaved_ratio.py: --rounds {args.rounds}: must be >= 1")
     if not args.min_time > 0:
         sys.exit(f"interleaved_ratio.py: --min-time {args.min_time}: must be > 0")
+    for flag, path in (("--bench", args.bench), ("--tuner", args.tuner)):
+        if path is not None and not os.access(path, os.X_OK):
+            sys.exit(f"interleaved_ratio.py: {flag} {path}: not an executable file")
     yardsticks = args.yardstick or ["BM_ReferenceLoop/ismc", "BM_ReferenceLoop/ismc_lane_sincos"]
     names = [args.engine] + yardsticks
     rounds = []
