@@ -3,7 +3,6 @@
 // feedback) give the scalar laws' bits for the same states and models.
 #include <gtest/gtest.h>
 
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -18,6 +17,7 @@
 #include "lane_sincos.hpp"
 #include "mismc.hpp"
 #include "scalar_sincos.hpp"
+#include "support/bits.hpp"
 #include "tuner/error.hpp"
 #include "tuner/sliding_mode_lanes.hpp"
 #include "tuner/state_feedback_lanes.hpp"
@@ -95,8 +95,7 @@ TEST(LaneKernels, TheLaneInputLimitIsTheScalarOneOnEveryLane) {
     LaneValues u{};
     plant.lanes()->limit_input(commanded, u);
     for (std::size_t l = 0; l < kLaneWidth; ++l)
-      EXPECT_EQ(std::bit_cast<std::uint64_t>(u[l]),
-                std::bit_cast<std::uint64_t>(plant.limit_input(commanded[l])))
+      EXPECT_EQ(test_support::bits_of(u[l]), test_support::bits_of(plant.limit_input(commanded[l])))
           << "Vmax " << vmax << ", lane " << l << ", commanded " << commanded[l];
     LaneValues nan_commanded = commanded;
     nan_commanded[3] = std::numeric_limits<double>::quiet_NaN();
@@ -190,10 +189,8 @@ TEST(LaneKernels, TheLaneSincosIsTheCLibrarysToAnUlpOrTwoAndTheScalarOnesBits) {
       if (std::isnan(sv[l])) {
         ASSERT_TRUE(std::isnan(scalar_s) && std::isnan(scalar_c)) << "x = " << x;
       } else {
-        ASSERT_EQ(std::bit_cast<std::uint64_t>(scalar_s), std::bit_cast<std::uint64_t>(sv[l]))
-            << "x = " << x;
-        ASSERT_EQ(std::bit_cast<std::uint64_t>(scalar_c), std::bit_cast<std::uint64_t>(cv[l]))
-            << "x = " << x;
+        ASSERT_EQ(test_support::bits_of(scalar_s), test_support::bits_of(sv[l])) << "x = " << x;
+        ASSERT_EQ(test_support::bits_of(scalar_c), test_support::bits_of(cv[l])) << "x = " << x;
       }
     }
   }
@@ -207,11 +204,9 @@ TEST(LaneKernels, TheLaneSincosIsTheCLibrarysToAnUlpOrTwoAndTheScalarOnesBits) {
       mixed[B::size - 1] = 2.0;
       const auto [s_small, c_small] = lanes::sincos(B::load_aligned(small));
       const auto [s_mixed, c_mixed] = lanes::sincos(B::load_aligned(mixed));
-      ASSERT_EQ(std::bit_cast<std::uint64_t>(s_small.get(0)),
-                std::bit_cast<std::uint64_t>(s_mixed.get(0)))
+      ASSERT_EQ(test_support::bits_of(s_small.get(0)), test_support::bits_of(s_mixed.get(0)))
           << "x = " << x;
-      ASSERT_EQ(std::bit_cast<std::uint64_t>(c_small.get(0)),
-                std::bit_cast<std::uint64_t>(c_mixed.get(0)))
+      ASSERT_EQ(test_support::bits_of(c_small.get(0)), test_support::bits_of(c_mixed.get(0)))
           << "x = " << x;
     }
   // Nor may a lane past 20 pi (or a NaN: a lane whose robot diverged) change its neighbours'
@@ -225,11 +220,9 @@ TEST(LaneKernels, TheLaneSincosIsTheCLibrarysToAnUlpOrTwoAndTheScalarOnesBits) {
         beside[B::size - 1] = neighbour;
         const auto [s_alone, c_alone] = lanes::sincos(B::load_aligned(alone));
         const auto [s_beside, c_beside] = lanes::sincos(B::load_aligned(beside));
-        ASSERT_EQ(std::bit_cast<std::uint64_t>(s_alone.get(0)),
-                  std::bit_cast<std::uint64_t>(s_beside.get(0)))
+        ASSERT_EQ(test_support::bits_of(s_alone.get(0)), test_support::bits_of(s_beside.get(0)))
             << "x = " << x << " beside " << neighbour;
-        ASSERT_EQ(std::bit_cast<std::uint64_t>(c_alone.get(0)),
-                  std::bit_cast<std::uint64_t>(c_beside.get(0)))
+        ASSERT_EQ(test_support::bits_of(c_alone.get(0)), test_support::bits_of(c_beside.get(0)))
             << "x = " << x << " beside " << neighbour;
       }
     }
@@ -248,7 +241,6 @@ TEST(LaneKernels, ALaneStepAndModelAreTheScalarPlantsBits) {
   p.F = 20.0;  // the force pulse's term too
   const twsb::TwsbPlant plant(p);
   ASSERT_NE(plant.lanes(), nullptr);
-  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
   std::mt19937_64 rng(11);
   for (int trial = 0; trial < 500; ++trial) {
     const LaneState s = random_states(rng);
@@ -263,9 +255,12 @@ TEST(LaneKernels, ALaneStepAndModelAreTheScalarPlantsBits) {
       const State scalar = plant.step(s.lane(l), {u[l], force[l]}, 1e-3);
       const AffineModel scalar_model = plant.affine(s.lane(l), force[l]);
       for (std::size_t i = 0; i < 4; ++i) {
-        ASSERT_EQ(bits(next[i][l]), bits(scalar[i])) << "step, lane " << l << ", state " << i;
-        ASSERT_EQ(bits(model.f[i][l]), bits(scalar_model.f[i])) << "f, lane " << l << ", " << i;
-        ASSERT_EQ(bits(model.b[i][l]), bits(scalar_model.b[i])) << "b, lane " << l << ", " << i;
+        ASSERT_EQ(test_support::bits_of(next[i][l]), test_support::bits_of(scalar[i]))
+            << "step, lane " << l << ", state " << i;
+        ASSERT_EQ(test_support::bits_of(model.f[i][l]), test_support::bits_of(scalar_model.f[i]))
+            << "f, lane " << l << ", " << i;
+        ASSERT_EQ(test_support::bits_of(model.b[i][l]), test_support::bits_of(scalar_model.b[i]))
+            << "b, lane " << l << ", " << i;
       }
     }
   }

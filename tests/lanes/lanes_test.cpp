@@ -6,7 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -19,6 +18,7 @@
 #include "lqr.hpp"
 #include "mismc.hpp"
 #include "state_feedback.hpp"
+#include "support/bits.hpp"
 #include "support/linear_plant.hpp"
 #include "support/scoped_env.hpp"
 #include "tuner/evaluator.hpp"
@@ -33,7 +33,7 @@ namespace {
 // give the scalar laws' bits, and the lane runner sums each metric as the scalar accumulator does.
 // Any difference (an ulp of a sin, a step missed, a sample counted twice) fails.
 void expect_same_metric(double lane, double scalar, const std::string& what) {
-  EXPECT_EQ(std::bit_cast<std::uint64_t>(lane), std::bit_cast<std::uint64_t>(scalar))
+  EXPECT_EQ(test_support::bits_of(lane), test_support::bits_of(scalar))
       << what << ": lanes " << lane << ", scalar " << scalar;
 }
 

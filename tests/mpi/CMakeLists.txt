@@ -22,6 +22,7 @@ target_link_libraries(mpi_slice_deal_test PRIVATE tuner::mpi GTest::gtest_main)
 gtest_discover_tests(mpi_slice_deal_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mpi TIMEOUT 60)
 
 add_executable(mpi_work_queue_test work_queue_test.cpp)
+target_include_directories(mpi_work_queue_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(mpi_work_queue_test PRIVATE tuner::mpi)
 # Each entry needs both the exit status 0 and rank 0's "passed MODE" line (expect_passed.sh).
 set(expect_passed ${CMAKE_CURRENT_SOURCE_DIR}/expect_passed.sh)

@@ -8,11 +8,12 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <iostream>
 #include <limits>
 #include <string>
 #include <thread>
+
+#include "support/bits.hpp"
 
 namespace {
 
@@ -27,7 +28,9 @@ void check(bool ok, const std::string& what) {
   }
 }
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(double a, double b) {
+  return tuner::test_support::bits_of(a) == tuner::test_support::bits_of(b);
+}
 
 void framing_round_trip() {
   tuner::EpisodeResult e;
