@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "closed_loop.hpp"
+#include "support/bits.hpp"
 #include "tuner/error.hpp"
 #include "twsb.hpp"
 
@@ -100,6 +101,32 @@ TEST(SlidingMode, IsmcVoltageIsTheSumOfTheEnabledLoopsTermsOfTheLastUpdate) {
       EXPECT_EQ(law.ismc_voltage(), expected);
       EXPECT_NE(law.ismc_voltage(), 0.0);
     }
+  }
+}
+
+TEST(SlidingMode, UpdateIsmcVoltageIsUpdateThenIsmcVoltageStepForStep) {
+  // Two laws, one driven by update() + ismc_voltage(), one by update_ismc_voltage(), along the
+  // same states: the same voltage to the bit, the same terms, and so the same integrators (a
+  // step of one that skipped z's update would show in the next step's s).
+  const twsb::TwsbPlant robot{twsb::TwsbParameters{}};
+  const IntegralSlidingModeOptions options = sliding_mode_options(
+      std::vector<double>{1.0, 1.0, 0.77, 36.4, -8.9, -9.4, 3.5, 1.9, 0.98}, 1e-3);
+  IntegralSlidingMode two_calls(options), one_call(options);
+  const Reference ref{1.0, 0.0, 0.0};
+  for (const State& s : {State{0.0, 0.0, 0.0, 0.0}, State{0.3, 0.4, 0.05, -0.2},
+                         State{0.9, -0.1, -0.02, 0.3}, State{1.1, 0.0, 0.01, 0.0}}) {
+    const AffineModel model = robot.affine(s, 0.0);
+    two_calls.update(s, ref, model);
+    const double va = one_call.update_ismc_voltage(s, ref, model);
+    EXPECT_EQ(test_support::bits_of(va), test_support::bits_of(two_calls.ismc_voltage()));
+    EXPECT_EQ(test_support::bits_of(one_call.ismc_voltage()), test_support::bits_of(va));
+    for (std::size_t q = 0; q < kLoopCount; ++q) {
+      EXPECT_EQ(test_support::bits_of(one_call.terms()[q].s),
+                test_support::bits_of(two_calls.terms()[q].s));
+      EXPECT_EQ(test_support::bits_of(one_call.terms()[q].z),
+                test_support::bits_of(two_calls.terms()[q].z));
+    }
+    EXPECT_NE(va, 0.0);
   }
 }
 
