@@ -41,21 +41,6 @@ struct TwsbEquations {
             (T(c.a11) * rhs_theta - coupling * rhs_x) * inverse_det};
   }
 
-  [[gnu::always_inline]] static Accelerations accelerations(const TwsbCoefficients& c,
-                                                            const Vector& s, T u, T force, T sin_t,
-                                                            T cos_t, T coupling, T inverse_det) {
-    // The motors' voltage minus their back-EMF (V); the torque of both on the wheels is
-    // torque_gain times it, and its reaction acts on the body.
-    const T drive = u - T(c.back_emf_rate) * s.x_dot;
-    // Lagrange, theta from upright: gravity enters with +sin, the paper's Eq. 6 has the hanging
-    // pendulum's sign. The disturbance is the horizontal force on the body (N), Z above the axle.
-    const T rhs_x =
-        T(c.wheel_force_gain) * drive + T(c.m_lg) * s.theta_dot * s.theta_dot * sin_t + force;
-    const T rhs_theta =
-        -(T(c.torque_gain) * drive) + T(c.gravity_torque) * sin_t + force * T(c.Z) * cos_t;
-    return solve(c, rhs_x, rhs_theta, coupling, inverse_det);
-  }
-
   // What the tilt alone decides: its sin and cos, m Lg cos(theta) and 1 / the mass matrix's
   // determinant (det >= a11 a22 - (m Lg)^2 > 0 for every theta).
   struct Tilt {
@@ -67,12 +52,26 @@ struct TwsbEquations {
     return {sin_t, cos_t, coupling, T(1.0) / (T(c.a11_a22) - coupling * coupling)};
   }
 
+  [[gnu::always_inline]] static Accelerations accelerations(const TwsbCoefficients& c,
+                                                            const Vector& s, T u, T force,
+                                                            const Tilt& at) {
+    // The motors' voltage minus their back-EMF (V); the torque of both on the wheels is
+    // torque_gain times it, and its reaction acts on the body.
+    const T drive = u - T(c.back_emf_rate) * s.x_dot;
+    // Lagrange, theta from upright: gravity enters with +sin, the paper's Eq. 6 has the hanging
+    // pendulum's sign. The disturbance is the horizontal force on the body (N), Z above the axle.
+    const T rhs_x =
+        T(c.wheel_force_gain) * drive + T(c.m_lg) * s.theta_dot * s.theta_dot * at.sin_t + force;
+    const T rhs_theta =
+        -(T(c.torque_gain) * drive) + T(c.gravity_torque) * at.sin_t + force * T(c.Z) * at.cos_t;
+    return solve(c, rhs_x, rhs_theta, at.coupling, at.inverse_det);
+  }
+
   // ds/dt at (s, u, force).
   [[gnu::always_inline]] static Vector rates(const TwsbCoefficients& c, const Vector& s, T u,
                                              T force) {
     const Tilt at = tilt(c, s.theta);
-    const Accelerations a =
-        accelerations(c, s, u, force, at.sin_t, at.cos_t, at.coupling, at.inverse_det);
+    const Accelerations a = accelerations(c, s, u, force, at);
     return {s.x_dot, a.x_dd, s.theta_dot, a.theta_dd};
   }
 
@@ -108,8 +107,7 @@ struct TwsbEquations {
   [[gnu::always_inline]] static Affine affine(const TwsbCoefficients& c, const Vector& s, T force) {
     const Tilt at = tilt(c, s.theta);
     const T zero(0.0);
-    const Accelerations f =
-        accelerations(c, s, zero, force, at.sin_t, at.cos_t, at.coupling, at.inverse_det);
+    const Accelerations f = accelerations(c, s, zero, force, at);
     const Accelerations b =
         solve(c, T(c.wheel_force_gain), -T(c.torque_gain), at.coupling, at.inverse_det);
     return {{s.x_dot, f.x_dd, s.theta_dot, f.theta_dd}, {zero, b.x_dd, zero, b.theta_dd}};
