@@ -34,16 +34,20 @@ TUNING_ARGS = ["--quiet", "--controller", "ismc", "--optimizer", "mpso", "--max-
                "10000", "--seed", "1", "--threads", "1", "--lanes", "off"]
 
 
-def one_round(bench, names, min_time):
-    pattern = "^(" + "|".join(re.escape(n) for n in names) + ")$"
-    run = subprocess.run(
-        [bench, "--benchmark_filter=" + pattern, "--benchmark_enable_random_interleaving=true",
-         "--benchmark_min_time=" + str(min_time), "--benchmark_format=json"],
-        capture_output=True, text=True)
+def checked_run(command):
+    """The command's standard output; its last line of standard error and exit 1 if it fails."""
+    run = subprocess.run(command, capture_output=True, text=True)
     if run.returncode != 0:
         last = (run.stderr.strip().splitlines() or ["no message"])[-1]
-        sys.exit(f"interleaved_ratio.py: {bench} exited with {run.returncode}: {last}")
-    out = run.stdout
+        sys.exit(f"interleaved_ratio.py: {command[0]} exited with {run.returncode}: {last}")
+    return run.stdout
+
+
+def one_round(bench, names, min_time):
+    pattern = "^(" + "|".join(re.escape(n) for n in names) + ")$"
+    out = checked_run(
+        [bench, "--benchmark_filter=" + pattern, "--benchmark_enable_random_interleaving=true",
+         "--benchmark_min_time=" + str(min_time), "--benchmark_format=json"])
     rates = {}
     for b in json.loads(out)["benchmarks"]:
         if b.get("error_occurred"):
@@ -59,11 +63,7 @@ def one_round(bench, names, min_time):
 def tuning_rate(tuner):
     with tempfile.TemporaryDirectory() as work:
         report = work + "/report.json"
-        run = subprocess.run([tuner] + TUNING_ARGS + ["--report", report],
-                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-        if run.returncode != 0:
-            last = (run.stderr.strip().splitlines() or ["no message"])[-1]
-            sys.exit(f"interleaved_ratio.py: {tuner} exited with {run.returncode}: {last}")
+        checked_run([tuner] + TUNING_ARGS + ["--report", report])
         with open(report) as fh:
             timing = json.load(fh)["timing"]
     return timing["steps"] / timing["evaluation_s"]
