@@ -24,6 +24,20 @@ if(TUNER_CXX_HAS_MAVX512F)
   target_compile_definitions(twsb_model PRIVATE TUNER_TWSB_LANES_AVX512F)
 endif()
 target_compile_options(twsb_model PRIVATE -ffp-contract=off)
+# The scalar plant without the compiler's straight-line (SLP) vectorizer. With it GCC packs the
+# step's result into two 16-byte stores, (x, x_dot) and (theta, theta_dot), and loads it back in
+# pairs; the next step's tilt theta_k+1 is ready after the third RK4 stage, but the store that
+# holds it waits for theta_dot_k+1, ready only after the fourth, so the next model's sin and cos,
+# the first thing the next step computes, could not overlap the last stage. Stored one by one,
+# they do: 1.05 times the plain loop instead of 0.96 (docs/benchmarks.md, "The step's result
+# stored value by value"). The same IEEE operations either way (same bits).
+check_cxx_compiler_flag(-fno-tree-slp-vectorize TUNER_CXX_HAS_NO_TREE_SLP)
+check_cxx_compiler_flag(-fno-slp-vectorize TUNER_CXX_HAS_NO_SLP)
+if(TUNER_CXX_HAS_NO_TREE_SLP)
+  set_source_files_properties(twsb.cpp PROPERTIES COMPILE_OPTIONS -fno-tree-slp-vectorize)
+elseif(TUNER_CXX_HAS_NO_SLP)
+  set_source_files_properties(twsb.cpp PROPERTIES COMPILE_OPTIONS -fno-slp-vectorize)
+endif()
 target_link_libraries(twsb_model PUBLIC tuner::core)
 # Debian's xsimd target also links xtl, which it does not need (header-only): headers only.
 target_include_directories(twsb_model SYSTEM PRIVATE ${xsimd_INCLUDE_DIRS})
