@@ -16,6 +16,7 @@
 // value vector, so the list, the order and the struct cannot drift apart.
 // Header only: this folder has no CMakeLists.txt, so it is no plugin of its own.
 #include <algorithm>
+#include <array>
 #include <memory>
 #include <span>
 #include <string>
@@ -38,9 +39,23 @@ class ModelPlant final : public Plant {
 
   const PlantShape& shape() const override { return shape_; }
   State derivative(const State& s, const PlantInput& in) const override { return rates(s, in); }
-  // rk4_step() over the inlined equations: the same arithmetic as Plant::step, bit for bit.
+  // rk4_step() over the inlined equations: the same arithmetic as Plant::step, bit for bit, on
+  // arrays of the model's own size, which the compiler keeps in registers (a State's twelve slots
+  // and run-time size it keeps in memory).
   State step(const State& s, const PlantInput& in, double dt) const override {
-    return rk4_step([this](const State& x, const PlantInput& u) { return rates(x, u); }, s, in, dt);
+    using Vector = std::array<double, Model::kStates>;
+    Vector x;
+    std::copy_n(s.data(), Model::kStates, x.begin());
+    const Vector next = rk4_step(
+        [this](const Vector& v, const PlantInput& u) {
+          Vector d;
+          model_.rates(v.data(), u.u, u.disturbance, d.data());
+          return d;
+        },
+        x, in, dt);
+    State out(Model::kStates);
+    std::copy(next.begin(), next.end(), out.begin());
+    return out;
   }
   // Analytic: f is the derivative at u = 0 (the default's f, bit for bit), b the model's exact
   // input column (where the default's difference of two derivatives rounds).

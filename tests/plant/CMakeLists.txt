@@ -28,6 +28,7 @@ target_link_libraries(plant_models_tests PRIVATE Eigen3::Eigen)
 tuner_add_gtest(bundled_plants_tests bundled_plants_test.cpp
   ${plugins}/cartpole/cartpole.cpp
   ${plugins}/dc_motor/dc_motor.cpp
-  ${plugins}/double_cartpole/double_cartpole.cpp)
+  ${plugins}/double_cartpole/double_cartpole.cpp
+  ${plugins}/maglev/maglev.cpp)
 target_include_directories(bundled_plants_tests PRIVATE ${plugins}/shared
-  ${plugins}/cartpole ${plugins}/dc_motor ${plugins}/double_cartpole)
+  ${plugins}/cartpole ${plugins}/dc_motor ${plugins}/double_cartpole ${plugins}/maglev)

@@ -1,5 +1,5 @@
-// The cartpole, dc-motor and double-cartpole plugins' plants: their shapes and parameters agree,
-// they compute the equations of their model headers (whose physics the *_physics_test files
+// The cartpole, dc-motor, double-cartpole and maglev plugins' plants: their shapes and parameters
+// agree, they compute the equations of their model headers (whose physics the *_physics_test files
 // check), step() is the engine's RK4 bit for bit, affine() is exact, and the disturbance pulse,
 // the input limit and bad values behave.
 #include <gtest/gtest.h>
@@ -16,6 +16,7 @@
 #include "cartpole.hpp"
 #include "dc_motor.hpp"
 #include "double_cartpole.hpp"
+#include "maglev.hpp"
 #include "tuner/error.hpp"
 
 namespace tuner {
@@ -44,7 +45,8 @@ Case make_case(double input_scale) {
 
 std::vector<Case> cases() {
   return {make_case<cartpole::CartpoleTraits>(12.0), make_case<dc_motor::DcMotorTraits>(24.0),
-          make_case<double_cartpole::DoubleCartpoleTraits>(40.0)};
+          make_case<double_cartpole::DoubleCartpoleTraits>(40.0),
+          make_case<maglev::MaglevTraits>(30.0)};
 }
 
 class BundledPlant : public ::testing::TestWithParam<Case> {
@@ -85,9 +87,17 @@ TEST_P(BundledPlant, ShapeNamesExistingParametersAndFitsTheState) {
   EXPECT_EQ(shape.operating_point.size(), n);
   EXPECT_LT(shape.tracked_state, n);
   EXPECT_TRUE(find_parameter(params, shape.input_limit_parameter)) << shape.input_limit_parameter;
-  ASSERT_TRUE(shape.terminal);
-  EXPECT_LT(shape.terminal->state, n);
-  EXPECT_TRUE(find_parameter(params, shape.terminal->limit_parameter));
+  // Every end condition, a symmetric limit or a window (maglev's gap), on a state of the plant
+  // and bounded by parameters of its own.
+  const std::vector<TerminalWindow> ends = end_conditions(shape);
+  ASSERT_FALSE(ends.empty());
+  for (const TerminalWindow& w : ends) {
+    EXPECT_LT(w.state, n);
+    for (std::string bound : {w.lower_parameter, w.upper_parameter}) {
+      if (bound.starts_with('-')) bound.erase(0, 1);
+      if (!bound.empty()) EXPECT_TRUE(find_parameter(params, bound)) << bound;
+    }
+  }
   ASSERT_FALSE(shape.scenarios.empty());
   for (const PlantScenario& sc : shape.scenarios)
     for (const auto& [name, value] : sc.plant_overrides) {
@@ -110,7 +120,9 @@ TEST_P(BundledPlant, OperatingPointIsAnEquilibrium) {
   const PlantShape& shape = plant->shape();
   const State ds = plant->derivative(shape.operating_point, {shape.operating_input, 0.0});
   ASSERT_EQ(ds.size(), shape.states.size());
-  for (double v : ds) EXPECT_EQ(v, 0.0);
+  // Exactly 0 where the equilibrium is 0 = 0 (the pendulums upright, the motor at rest); maglev's
+  // g - k i0^2 / (m z0^2) rounds to a few ulps of g.
+  for (double v : ds) EXPECT_NEAR(v, 0.0, 1e-13);
 }
 
 // The plugin's derivative() hands the state, input and disturbance to its model header's rates()
@@ -190,6 +202,7 @@ TEST(BundledPlantTables, EveryParameterIsAMemberOfItsOwn) {
   testing::expect_one_member_per_row(dc_motor::DcMotorTraits::table(), "dc-motor");
   testing::expect_one_member_per_row(double_cartpole::DoubleCartpoleTraits::table(),
                                      "double-cartpole");
+  testing::expect_one_member_per_row(maglev::MaglevTraits::table(), "maglev");
 }
 
 INSTANTIATE_TEST_SUITE_P(Plants, BundledPlant, ::testing::ValuesIn(cases()), [](const auto& info) {
