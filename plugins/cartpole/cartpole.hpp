@@ -19,6 +19,8 @@ struct CartpoleTraits {
   using Model = CartpoleModel;
   using Parameters = CartpoleParameters;
   static constexpr const char* kName = "cartpole";
+  // Its lanes pay: 1.32-1.55 times the scalar path per candidate-step (docs/benchmarks.md).
+  static constexpr bool kOffersLanes = true;
   // Name, member, accepted range, unit and description of every parameter, in order.
   static const OptionTable<Parameters>& table();
   static PlantShape shape();

@@ -20,6 +20,8 @@ struct DcMotorTraits {
   using Model = DcMotorModel;
   using Parameters = DcMotorParameters;
   static constexpr const char* kName = "dc-motor";
+  // Its lanes pay: 1.64 times the scalar path per candidate-step (docs/benchmarks.md).
+  static constexpr bool kOffersLanes = true;
   // Name, member, accepted range, unit and description of every parameter, in order.
   static const OptionTable<Parameters>& table();
   static PlantShape shape();

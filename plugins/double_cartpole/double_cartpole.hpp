@@ -20,6 +20,10 @@ struct DoubleCartpoleTraits {
   using Model = DoubleCartpoleModel;
   using Parameters = DoubleCartpoleParameters;
   static constexpr const char* kName = "double-cartpole";
+  // No lanes: three sines and cosines per derivative dominate, which the plain-loop lanes
+  // compute one lane at a time as the scalar path does; with its idle lanes it ran 0.88-0.95
+  // times the scalar path (docs/benchmarks.md).
+  static constexpr bool kOffersLanes = false;
   // Name, member, accepted range, unit and description of every parameter, in order.
   static const OptionTable<Parameters>& table();
   static PlantShape shape();

@@ -20,6 +20,8 @@ struct MaglevTraits {
   using Model = MaglevModel;
   using Parameters = MaglevParameters;
   static constexpr const char* kName = "maglev";
+  // Its lanes pay: 1.49-1.53 times the scalar path per candidate-step (docs/benchmarks.md).
+  static constexpr bool kOffersLanes = true;
   // Name, member, accepted range, unit and description of every parameter, in order.
   static const OptionTable<Parameters>& table();
   static PlantShape shape();

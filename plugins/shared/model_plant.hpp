@@ -1,6 +1,6 @@
 #pragma once
 // A bundled plant from its equations: the Plant and PlantFactory members that the cartpole,
-// dc-motor and double-cartpole plugins share, written once over their model classes.
+// dc-motor, double-cartpole and maglev plugins share, written once over their model classes.
 //
 // A Model has
 //   static constexpr std::size_t kStates;
@@ -10,6 +10,7 @@
 // and a Traits class names the plugin and its parameters:
 //   using Model = ...;  using Parameters = ...;  // a ModelParameters<Constants>
 //   static constexpr const char* kName;
+//   static constexpr bool kOffersLanes;  // whether the plant offers its lanes (where they pay)
 //   static const OptionTable<Parameters>& table();  static PlantShape shape();
 // The table (name, member, range, unit, text per parameter; the default is the member's value in
 // a default-made Parameters) gives the factory's parameters() and the checked Parameters of a
@@ -24,64 +25,142 @@
 #include <vector>
 
 #include "pulse.hpp"
+#include "tuner/lanes.hpp"
 #include "tuner/option_table.hpp"
 #include "tuner/parameter.hpp"
 #include "tuner/plant.hpp"
 
 namespace tuner::plants {
 
-// Final, so that step() and affine() inline Model::rates instead of calling derivative().
+// A model's equations on arrays of its own size, which the compiler keeps in registers (a
+// State's twelve slots and run-time size it keeps in memory), and its input limit: written once
+// for the plant and its lanes, so that the two give the same bits.
 template <class Model>
+class ModelEquations {
+ public:
+  using Vector = std::array<double, Model::kStates>;
+
+  ModelEquations(const Model& model, double input_limit) : model_(model), limit_(input_limit) {}
+
+  Vector rates(const Vector& s, const PlantInput& in) const {
+    Vector ds;
+    model_.rates(s.data(), in.u, in.disturbance, ds.data());
+    return ds;
+  }
+  // rk4_step() over the inlined equations: the same arithmetic as Plant::step, bit for bit.
+  Vector step(const Vector& s, const PlantInput& in, double dt) const {
+    return rk4_step([this](const Vector& x, const PlantInput& u) { return rates(x, u); }, s, in,
+                    dt);
+  }
+  Vector input_rates(const Vector& s) const {
+    Vector b;
+    model_.input_rates(s.data(), b.data());
+    return b;
+  }
+  // |u| <= the limit, 0 meaning none. NaN passes through (the engine fails its episode).
+  double limit_input(double commanded) const {
+    return limit_ > 0.0 ? std::clamp(commanded, -limit_, limit_) : commanded;
+  }
+  const Model& model() const { return model_; }
+
+ private:
+  Model model_;
+  double limit_;
+};
+
+// The plant's lanes (tuner/lanes.hpp): each lane the scalar plant's operations, a plain loop over
+// the lanes. Its sin and cos are the C library's, one lane at a time; what it saves is the
+// engine's per-candidate work (a virtual call per step and per function, the scalar loop's
+// checks), which the lanes do once for eight, and the lane controllers' SIMD.
+template <class Model>
+class ModelPlantLanes final : public PlantLanes {
+ public:
+  using Vector = typename ModelEquations<Model>::Vector;
+
+  explicit ModelPlantLanes(const ModelEquations<Model>& equations) : equations_(equations) {}
+
+  void step(const LaneState& s, const LaneValues& u, const LaneValues& disturbance, double dt,
+            LaneState& next) const override {
+    next.resize(Model::kStates);
+    for (std::size_t l = 0; l < kLaneWidth; ++l)
+      scatter(equations_.step(gather(s, l), {u[l], disturbance[l]}, dt), l, next);
+  }
+  void affine(const LaneState& s, const LaneValues& disturbance,
+              LaneAffineModel& out) const override {
+    out.f.resize(Model::kStates);
+    out.b.resize(Model::kStates);
+    for (std::size_t l = 0; l < kLaneWidth; ++l) {
+      const Vector x = gather(s, l);
+      scatter(equations_.rates(x, {0.0, disturbance[l]}), l, out.f);
+      scatter(equations_.input_rates(x), l, out.b);
+    }
+  }
+  void limit_input(const LaneValues& commanded, LaneValues& u) const override {
+    for (std::size_t l = 0; l < kLaneWidth; ++l) u[l] = equations_.limit_input(commanded[l]);
+  }
+
+ private:
+  static Vector gather(const LaneState& s, std::size_t l) {
+    Vector x;
+    for (std::size_t i = 0; i < Model::kStates; ++i) x[i] = s[i][l];
+    return x;
+  }
+  static void scatter(const Vector& x, std::size_t l, LaneState& out) {
+    for (std::size_t i = 0; i < Model::kStates; ++i) out[i][l] = x[i];
+  }
+
+  ModelEquations<Model> equations_;  // its own copy: the lanes own what they compute with
+};
+
+// Final, so that step() and affine() inline Model::rates instead of calling derivative().
+// kOffersLanes: lanes() gives the plant's lanes, or nullptr (the engine then runs it one
+// candidate at a time) for a model whose lanes, a plain loop, would not pay.
+template <class Model, bool kOffersLanes>
 class ModelPlant final : public Plant {
  public:
+  using Vector = typename ModelEquations<Model>::Vector;
+
   ModelPlant(PlantShape shape, const Model& model, const Pulse& disturbance, double input_limit)
-      : shape_(std::move(shape)), model_(model), disturbance_(disturbance), limit_(input_limit) {}
+      : shape_(std::move(shape)),
+        equations_(model, input_limit),
+        lanes_(equations_),
+        disturbance_(disturbance) {}
 
   const PlantShape& shape() const override { return shape_; }
-  State derivative(const State& s, const PlantInput& in) const override { return rates(s, in); }
-  // rk4_step() over the inlined equations: the same arithmetic as Plant::step, bit for bit, on
-  // arrays of the model's own size, which the compiler keeps in registers (a State's twelve slots
-  // and run-time size it keeps in memory).
+  State derivative(const State& s, const PlantInput& in) const override {
+    return state_of(equations_.rates(vector_of(s), in));
+  }
   State step(const State& s, const PlantInput& in, double dt) const override {
-    using Vector = std::array<double, Model::kStates>;
-    Vector x;
-    std::copy_n(s.data(), Model::kStates, x.begin());
-    const Vector next = rk4_step(
-        [this](const Vector& v, const PlantInput& u) {
-          Vector d;
-          model_.rates(v.data(), u.u, u.disturbance, d.data());
-          return d;
-        },
-        x, in, dt);
-    State out(Model::kStates);
-    std::copy(next.begin(), next.end(), out.begin());
-    return out;
+    return state_of(equations_.step(vector_of(s), in, dt));
   }
   // Analytic: f is the derivative at u = 0 (the default's f, bit for bit), b the model's exact
   // input column (where the default's difference of two derivatives rounds).
   AffineModel affine(const State& s, double disturbance) const override {
-    AffineModel a{rates(s, {0.0, disturbance}), State(Model::kStates)};
-    model_.input_rates(s.data(), a.b.data());
-    return a;
+    const Vector x = vector_of(s);
+    return {state_of(equations_.rates(x, {0.0, disturbance})), state_of(equations_.input_rates(x))};
   }
   double disturbance(double t) const override { return disturbance_.at(t); }
-  double limit_input(double commanded) const override {
-    return limit_ > 0.0 ? std::clamp(commanded, -limit_, limit_) : commanded;
-  }
+  double limit_input(double commanded) const override { return equations_.limit_input(commanded); }
+  const PlantLanes* lanes() const override { return kOffersLanes ? &lanes_ : nullptr; }
 
-  const Model& model() const { return model_; }
+  const Model& model() const { return equations_.model(); }
 
  private:
-  State rates(const State& s, const PlantInput& in) const {
-    State ds(Model::kStates);
-    model_.rates(s.data(), in.u, in.disturbance, ds.data());
-    return ds;
+  static Vector vector_of(const State& s) {
+    Vector x;
+    std::copy_n(s.data(), Model::kStates, x.begin());
+    return x;
+  }
+  static State state_of(const Vector& x) {
+    State s(Model::kStates);
+    std::copy(x.begin(), x.end(), s.begin());
+    return s;
   }
 
   PlantShape shape_;
-  Model model_;
+  ModelEquations<Model> equations_;
+  ModelPlantLanes<Model> lanes_;
   Pulse disturbance_;
-  double limit_;
 };
 
 // A scenario with the default reference (a unit step of the tracked output) and duration that
@@ -109,7 +188,7 @@ struct ModelParameters : ConstantsT {
 };
 
 template <class Traits>
-using PlantOf = ModelPlant<typename Traits::Model>;
+using PlantOf = ModelPlant<typename Traits::Model, Traits::kOffersLanes>;
 
 // The plant of Traits for values in Traits::table() order; throws UsageError naming a value of
 // the wrong count, not finite or out of range.

@@ -309,6 +309,32 @@ TEST(Simulate, DurationAndTimeStepAreCheckedTogetherWhateverTheirOrder) {
       << r.err;
 }
 
+// The model plants' lanes (plugins/shared/model_plant.hpp) compute each lane with the scalar
+// plant's operations: on lanes and off, the same search to the bit (maglev rests at its operating
+// point, not at zero, which is also what its idle lanes hold). double-cartpole offers none.
+TEST(Tune, TheModelPlantsLanesGiveTheScalarPathsReport) {
+  const TunerFolder dir;
+  for (const char* pair :
+       {"--plant cartpole --controller ismc", "--plant dc-motor --controller lqr",
+        "--plant maglev --controller state-feedback"}) {
+    const std::string base =
+        std::string(pair) + " --optimizer mpso --population 11 --iterations 2 --duration 2 --quiet";
+    ASSERT_EQ(dir.run(base + " --report on.json").status, 0) << pair;
+    ASSERT_EQ(dir.run(base + " --lanes off --report off.json").status, 0) << pair;
+    json on = reproducible(dir.json("on.json")), off = reproducible(dir.json("off.json"));
+    EXPECT_EQ(dir.json("on.json")["lanes"]["used"], true) << pair;
+    EXPECT_EQ(dir.json("off.json")["lanes"]["used"], false) << pair;
+    on["config"].erase("lanes");
+    off["config"].erase("lanes");
+    EXPECT_EQ(on.dump(), off.dump()) << pair;
+  }
+  ASSERT_EQ(dir.run("--plant double-cartpole --controller lqr --optimizer pso --population 4 "
+                    "--iterations 1 --duration 1 --quiet --report double.json")
+                .status,
+            0);
+  EXPECT_EQ(dir.json("double.json")["lanes"]["used"], false);
+}
+
 TEST(Tune, LanesAreUsedByDefaultGiveTheSameReportAtOneAndTwoThreadsAndTurnOff) {
   const TunerFolder dir;
   const std::string base =

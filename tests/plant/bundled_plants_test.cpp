@@ -18,6 +18,7 @@
 #include "double_cartpole.hpp"
 #include "maglev.hpp"
 #include "tuner/error.hpp"
+#include "tuner/lanes.hpp"
 
 namespace tuner {
 namespace {
@@ -28,6 +29,7 @@ struct Case {
   // The model's equations for the default values: ds = rates(s, u, d).
   std::function<void(const double*, double, double, double*)> rates;
   double input_scale;  // random inputs in +- this
+  bool lanes;          // whether the plant offers lanes
 };
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
@@ -40,7 +42,7 @@ Case make_case(double input_scale) {
   const typename Traits::Model model(static_cast<const typename Parameters::Constants&>(defaults));
   return {Traits::kName, factory,
           [model](const double* s, double u, double d, double* ds) { model.rates(s, u, d, ds); },
-          input_scale};
+          input_scale, Traits::kOffersLanes};
 }
 
 std::vector<Case> cases() {
@@ -158,6 +160,40 @@ TEST_P(BundledPlant, AffineModelIsExact) {
     ASSERT_EQ(a.b.size(), x.s.size());
     for (std::size_t i = 0; i < x.s.size(); ++i)
       EXPECT_NEAR(a.f[i] + a.b[i] * x.in.u, at_u[i], 1e-12 * (1.0 + std::abs(at_u[i])));
+  }
+}
+
+// Lane l of the plant's lanes is the scalar plant for lane l's state and input, bit for bit:
+// step, affine and the input limit (NaN commands included, which must not throw).
+TEST_P(BundledPlant, LanesAreTheScalarPlantLaneByLane) {
+  const auto plant = make({{GetParam().factory->shape().input_limit_parameter, 5.0}});
+  const PlantLanes* lanes = plant->lanes();
+  ASSERT_EQ(lanes != nullptr, GetParam().lanes);
+  if (!lanes) return;
+  const std::vector<Sample> x = samples(kLaneWidth, 9);
+  const std::size_t n = x[0].s.size();
+  LaneState s(n), next, stale(n);
+  LaneValues u, d, commanded, limited;
+  for (std::size_t l = 0; l < kLaneWidth; ++l) {
+    s.set_lane(l, x[l].s);
+    u[l] = x[l].in.u;
+    d[l] = x[l].in.disturbance;
+    commanded[l] = l == 3 ? std::nan("") : 3.0 * x[l].in.u;
+  }
+  lanes->step(s, u, d, 1e-3, next);
+  LaneAffineModel affine{stale, stale};
+  lanes->affine(s, d, affine);
+  EXPECT_NO_THROW(lanes->limit_input(commanded, limited));
+  ASSERT_EQ(next.size(), n);
+  for (std::size_t l = 0; l < kLaneWidth; ++l) {
+    EXPECT_EQ(next.lane(l), plant->step(x[l].s, x[l].in, 1e-3)) << "lane " << l;
+    const AffineModel a = plant->affine(x[l].s, x[l].in.disturbance);
+    EXPECT_EQ(affine.f.lane(l), a.f) << "lane " << l;
+    EXPECT_EQ(affine.b.lane(l), a.b) << "lane " << l;
+    if (l == 3)
+      EXPECT_TRUE(std::isnan(limited[l]));
+    else
+      EXPECT_EQ(limited[l], plant->limit_input(commanded[l])) << "lane " << l;
   }
 }
 
