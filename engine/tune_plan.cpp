@@ -380,6 +380,11 @@ TunePlan plan(const RequestValues& given, const PlanHooks& hooks, PlanDepth dept
                 .request = std::move(request),
                 .registry = std::move(registry),
                 .problem = std::move(problem),
+                // Filled below, at PlanDepth::run only.
+                .search = {},
+                .optimizer = nullptr,
+                .identity = {},
+                .report_file = std::nullopt,
                 .mpi = hooks.mpi};
   const TuneRequest& s = plan.request;
   const PluginRegistry& registry_ref = *plan.registry;
