@@ -109,7 +109,9 @@ class ModelPlantLanes final : public PlantLanes {
     for (std::size_t i = 0; i < Model::kStates; ++i) out[i][l] = x[i];
   }
 
-  ModelEquations<Model> equations_;  // its own copy: the lanes own what they compute with
+  // A copy, not a reference to the plant's: make_plant returns the plant by value and the factory
+  // moves it into place, which would leave a reference to the moved-from plant's equations.
+  ModelEquations<Model> equations_;
 };
 
 // Final, so that step() and affine() inline Model::rates instead of calling derivative().
